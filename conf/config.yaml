@@ -1,0 +1,15 @@
+# Defaults of every stage. Pick parts with Hydra overrides, e.g.
+#   python -m stages.propose dataset=synth_hot3d segmentor=oracle
+defaults:
+  - dataset: synth_hopev2
+  - segmentor: classical
+  - descriptor: classical
+  - renderer: torch
+  - onboarding: static_demo
+  - engine: local
+  - _self_
+
+seed: 0
+device: cpu            # cpu | cuda
+outputs_root: outputs  # every artifact: outputs/<dataset.name>/...
+bop_root: ${outputs_root}/bop  # built-in synthetic datasets; real ones set dataset.root

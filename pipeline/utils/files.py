@@ -1,0 +1,69 @@
+"""Atomic file writes and small JSON helpers shared by every stage.
+
+A stage never leaves a half-written artifact behind: it writes to a temporary file in the
+same folder and renames it into place (atomic on POSIX), so a run killed mid-write (SIGKILL
+included) leaves either the old file or none.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+
+def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:
+    """Call ``write(tmp_path)`` then rename tmp_path to ``path`` atomically."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp" + path.suffix, dir=path.parent)
+    os.close(fd)
+    tmp_path = Path(tmp)
+    try:
+        write(tmp_path)
+        os.replace(tmp_path, path)
+    finally:
+        if tmp_path.exists():
+            tmp_path.unlink()
+    return path
+
+
+def write_json(path: str | Path, obj: Any, indent: int | None = 2) -> Path:
+    """Write JSON atomically, keys in insertion order, deterministic float formatting."""
+
+    def _w(tmp: Path) -> None:
+        with open(tmp, "w") as f:
+            json.dump(obj, f, indent=indent, allow_nan=False)
+            f.write("\n")
+
+    return atomic_write(path, _w)
+
+
+def write_text(path: str | Path, text: str) -> Path:
+    return atomic_write(path, lambda tmp: tmp.write_text(text))
+
+
+def write_bytes(path: str | Path, data: bytes) -> Path:
+    return atomic_write(path, lambda tmp: tmp.write_bytes(data))
+
+
+class FileFormatError(ValueError):
+    """A dataset or artifact file is missing or malformed; the message names the path."""
+
+
+def read_json(path: str | Path, what: str = "JSON file") -> Any:
+    """Read a JSON file, raising ``FileFormatError`` naming the path on any problem."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileFormatError(f"{what} not found: {path}")
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except json.JSONDecodeError as e:
+        raise FileFormatError(f"{what} {path} is not valid JSON: {e.msg} at line {e.lineno}, "
+                              f"column {e.colno}") from e
+    except UnicodeDecodeError as e:
+        raise FileFormatError(f"{what} {path} is not UTF-8 text: {e}") from e
