@@ -6,6 +6,9 @@ defaults:
   - descriptor: classical
   - renderer: torch
   - onboarding: static_demo
+  - templates: default
+  - matching: default
+  - score: default
   - engine: local
   - _self_
 
