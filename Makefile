@@ -1,0 +1,45 @@
+# Two entry points on a fresh machine:
+#   make demo   light venv (.venv: torch CPU, weight-free back-ends), then the whole DVC DAG on the
+#               built-in synthetic datasets, ending in the AP report
+#   make test   full venv (.venv-test: + torchvision, timm, segment-anything, onnx, dev tools),
+#               then ruff and the test suite
+PYTHON ?= python3
+VENV := .venv
+TEST_VENV := .venv-test
+# torch 2.13.0 (CPU build) is the light install for the demo; torchvision only exists for
+# 2.14.1 here, so the model back-ends' venv pins that pair.
+DEMO_TORCH := torch==2.13.0
+TEST_TORCH := torch==2.14.1 torchvision==0.29.1
+export OMP_NUM_THREADS ?= 2
+export PYTHONHASHSEED := 0
+
+.PHONY: demo test lint bench clean-outputs
+
+$(VENV)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install -q --upgrade pip
+	$(VENV)/bin/pip install -q $(DEMO_TORCH)
+	$(VENV)/bin/pip install -q -e .
+	touch $@
+
+$(TEST_VENV)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(TEST_VENV)
+	$(TEST_VENV)/bin/pip install -q --upgrade pip
+	$(TEST_VENV)/bin/pip install -q $(TEST_TORCH)
+	$(TEST_VENV)/bin/pip install -q -e '.[models,dev]'
+	touch $@
+
+demo: $(VENV)/.installed
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" dvc repro
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" python -m stages.report
+
+test: $(TEST_VENV)/.installed
+	$(TEST_VENV)/bin/ruff check .
+	$(TEST_VENV)/bin/python -m pytest -q -n 2 --durations=15
+
+lint: $(TEST_VENV)/.installed
+	$(TEST_VENV)/bin/ruff check .
+	$(TEST_VENV)/bin/ruff format --check .
+
+clean-outputs:
+	rm -rf outputs dvc.lock

@@ -1,0 +1,45 @@
+from pathlib import Path
+
+import pytest
+
+from pipeline.engine import run_units
+from pipeline.utils.files import write_json
+
+
+def test_run_units_records_failures_and_goes_on(tmp_path: Path):
+    def work(key: str) -> None:
+        if key == "b":
+            raise ValueError("bad unit b")
+        write_json(tmp_path / f"{key}.json", {"key": key})
+
+    report = run_units("demo", ["a", "b", "c"], work, progress=False)
+    assert report.done == ["a", "c"]
+    assert [f.key for f in report.failed] == ["b"]
+    assert report.failed[0].error == "ValueError"
+    assert "bad unit b" in report.failed[0].message
+    d = report.to_dict()
+    assert d["n_done"] == 2 and d["n_failed"] == 1 and not report.ok
+
+
+def test_run_units_resumes_without_redoing_finished_units(tmp_path: Path):
+    calls: list[str] = []
+
+    def work(key: str) -> None:
+        calls.append(key)
+        write_json(tmp_path / f"{key}.json", {"key": key})
+
+    def is_done(key: str) -> bool:
+        return (tmp_path / f"{key}.json").exists()
+
+    write_json(tmp_path / "a.json", {"key": "a"})  # finished by an earlier, interrupted run
+    report = run_units("demo", ["a", "b"], work, is_done=is_done, progress=False)
+    assert calls == ["b"]
+    assert report.resumed == ["a"] and report.done == ["b"]
+
+
+def test_fail_fast_reraises():
+    def work(key: str) -> None:
+        raise RuntimeError("boom")
+
+    with pytest.raises(RuntimeError, match="boom"):
+        run_units("demo", ["a"], work, fail_fast=True, progress=False)
