@@ -40,7 +40,8 @@ class Camera:
 
     def __post_init__(self) -> None:
         if self.model not in CAMERA_MODELS:
-            raise ValueError(f"unknown camera model {self.model!r}; expected one of {CAMERA_MODELS}")
+            raise ValueError(f"unknown camera model {self.model!r}; expected one of "
+                             f"{CAMERA_MODELS}")
         if self.width <= 0 or self.height <= 0:
             raise ValueError(f"camera size must be positive, got {self.width}x{self.height}")
 
@@ -62,7 +63,9 @@ class Camera:
         """(width, height) in pixels."""
         return self.width, self.height
 
-    def crop_resize(self, x0: float, y0: float, w: float, h: float, out_w: int, out_h: int) -> Camera:
+    def crop_resize(
+        self, x0: float, y0: float, w: float, h: float, out_w: int, out_h: int
+    ) -> Camera:
         """The camera of the image crop [x0, x0 + w) x [y0, y0 + h) resized to out_w x out_h.
 
         Pixel centres map as u' = (u - x0 + 0.5) * out_w / w - 0.5, which is what
@@ -98,7 +101,8 @@ class Camera:
             r = np.hypot(x, y)
             theta = np.arctan2(r, z)
             valid = (r > 0) | (z > 0)
-            scale = np.where(r > 1e-12, theta / np.maximum(r, 1e-300), 1.0 / np.where(z > 0, z, 1.0))
+            scale = np.where(r > 1e-12, theta / np.maximum(r, 1e-300),
+                             1.0 / np.where(z > 0, z, 1.0))
             a, b = x * scale, y * scale
         uv = np.stack([self.fx * a + self.cx, self.fy * b + self.cy], axis=1)
         return uv, valid
@@ -241,7 +245,13 @@ class Fisheye624:
 
     def pixel_rays(self) -> np.ndarray:
         v, u = np.mgrid[0 : self.height, 0 : self.width].astype(np.float64)
-        return self.unproject(np.stack([u.ravel(), v.ravel()], 1)).reshape(self.height, self.width, 3)
+        uv = np.stack([u.ravel(), v.ravel()], 1)
+        return self.unproject(uv).reshape(self.height, self.width, 3)
+
+    def enlarged(self, pad_x: int, pad_y: int) -> Fisheye624:
+        """The same camera on a canvas padded by pad_x / pad_y pixels on every side."""
+        return replace(self, cx=self.cx + pad_x, cy=self.cy + pad_y,
+                       width=self.width + 2 * pad_x, height=self.height + 2 * pad_y)
 
     def ideal_equidistant(self) -> Camera:
         """The zero-distortion equidistant camera with the same focal lengths, centre and size."""
@@ -264,7 +274,8 @@ def undistort_image(
     uv[~valid] = -1e6
     map_x = uv[:, 0].reshape(dst.height, dst.width).astype(np.float32)
     map_y = uv[:, 1].reshape(dst.height, dst.width).astype(np.float32)
-    return cv2.remap(image, map_x, map_y, interpolation, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+    return cv2.remap(image, map_x, map_y, interpolation, borderMode=cv2.BORDER_CONSTANT,
+                     borderValue=0)
 
 
 def transform_points(R: np.ndarray, t: np.ndarray, pts: np.ndarray) -> np.ndarray:

@@ -1,0 +1,323 @@
+"""Read access to a BOP scenewise dataset: real ones under a BOP root, or those built here.
+
+Layout (``docs/BOP_FORMAT.md``)::
+
+    <root>/models/obj_XXXXXX.ply, models_info.json
+    <root>/<split>/<scene_id:06d>/scene_camera[_m].json, scene_gt[_m].json,
+        scene_gt_info[_m].json, {rgb|gray|<m>}/NNNNNN.{png|jpg}, mask[_m]/, mask_visib[_m]/,
+        depth[_m]/
+    <root>/onboarding_static/obj_XXXXXX_{up,down}/ (the same files, one object)
+    <root>/test_targets_bop19.json, test_targets_bop24.json
+
+HOT3D stores one set of files per camera stream (modality ``rgb``, ``gray1``, ``gray2``):
+``scene_camera_gray1.json``, ``gray1/``, ``mask_visib_gray1/`` ...; a scene is read in the
+first modality of ``modalities`` whose ``scene_camera_<m>.json`` exists. Their cameras are
+FISHEYE624; ``read_image`` / ``read_mask`` resample to the ideal equidistant camera
+(``ideal_camera``) unless ``undistort=False``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+
+from pipeline.bop import io
+from pipeline.bop.camera import Camera, Fisheye624, undistort_image
+from pipeline.utils.files import FileFormatError
+
+IMAGE_DIRS: tuple[str, ...] = ("rgb", "gray")
+
+
+@dataclass(frozen=True)
+class GtInstance:
+    """One annotated object instance of an image."""
+
+    gt_id: int  # index in the image's scene_gt list (the KKKKKK of mask file names)
+    obj_id: int
+    R: np.ndarray  # [3, 3] model-to-camera rotation
+    t_mm: np.ndarray  # [3] model-to-camera translation, mm
+    info: dict[str, Any] | None  # the scene_gt_info record, when the file exists
+
+    @property
+    def T_m2c(self) -> np.ndarray:  # [4, 4]
+        T = np.eye(4)
+        T[:3, :3], T[:3, 3] = self.R, self.t_mm
+        return T
+
+    @property
+    def valid_pose(self) -> bool:
+        """False for HOT3D's placeholder poses (all -1) of objects not seen by a stream."""
+        return not (np.all(self.R == -1) and np.all(self.t_mm == -1))
+
+
+class BopScene:
+    """One scene folder (a test scene or an onboarding sequence), in one modality."""
+
+    def __init__(self, scene_dir: str | Path, modality: str | None = None,
+                 image_ext: str | None = None) -> None:
+        self.dir = Path(scene_dir)
+        self.modality = modality
+        self.image_ext = image_ext
+        if not self.dir.is_dir():
+            raise FileFormatError(f"scene folder not found: {self.dir}")
+        if not self.scene_camera_path.is_file():
+            raise FileFormatError(f"scene camera file not found: {self.scene_camera_path}")
+
+    # ---- paths -----------------------------------------------------------------------
+    def _suffix(self) -> str:
+        return f"_{self.modality}" if self.modality else ""
+
+    def file(self, stem: str) -> Path:
+        """``<dir>/<stem>[_<modality>].json``, e.g. ``file("scene_gt")``."""
+        return self.dir / f"{stem}{self._suffix()}.json"
+
+    def folder(self, stem: str) -> Path:
+        """``<dir>/<stem>[_<modality>]``, e.g. ``folder("mask_visib")``."""
+        return self.dir / f"{stem}{self._suffix()}"
+
+    @property
+    def scene_camera_path(self) -> Path:
+        return self.file("scene_camera")
+
+    @cached_property
+    def image_dir(self) -> Path:
+        if self.modality:
+            return self.dir / self.modality
+        for d in IMAGE_DIRS:
+            if (self.dir / d).is_dir():
+                return self.dir / d
+        raise FileFormatError(f"no image folder ({' or '.join(IMAGE_DIRS)}) in {self.dir}")
+
+    def image_path(self, im_id: int) -> Path:
+        return io.find_image(self.image_dir, im_id, self.image_ext)
+
+    def mask_path(self, im_id: int, gt_id: int, visib: bool) -> Path:
+        return self.folder("mask_visib" if visib else "mask") / f"{im_id:06d}_{gt_id:06d}.png"
+
+    # ---- annotations -----------------------------------------------------------------
+    @cached_property
+    def scene_camera(self) -> dict[int, dict[str, Any]]:
+        return io.load_scene_camera(self.scene_camera_path)
+
+    @cached_property
+    def scene_gt(self) -> dict[int, list[dict[str, Any]]] | None:
+        p = self.file("scene_gt")
+        return io.load_scene_gt(p) if p.is_file() else None
+
+    @cached_property
+    def scene_gt_info(self) -> dict[int, list[dict[str, Any]]] | None:
+        p = self.file("scene_gt_info")
+        return io.load_scene_gt_info(p) if p.is_file() else None
+
+    def image_ids(self) -> list[int]:
+        return sorted(self.scene_camera)
+
+    def _entry(self, im_id: int) -> dict[str, Any]:
+        try:
+            return self.scene_camera[int(im_id)]
+        except KeyError:
+            raise KeyError(f"image {im_id} not in {self.scene_camera_path}") from None
+
+    @cached_property
+    def _size(self) -> tuple[int, int]:
+        """(width, height) of this scene's images, from its first image file."""
+        return io.image_size(self.image_path(self.image_ids()[0]))
+
+    def camera(self, im_id: int) -> Camera | Fisheye624:
+        """The raw camera of an image: ``Camera`` (cam_K) or ``Fisheye624`` (cam_model)."""
+        e = self._entry(im_id)
+        if "cam_K" in e:
+            w, h = self._size
+            return io.camera_from_entry(e, w, h, where=f"{self.scene_camera_path} image {im_id}")
+        return io.camera_from_entry(e, where=f"{self.scene_camera_path} image {im_id}")
+
+    def ideal_camera(self, im_id: int) -> Camera:
+        """The distortion-free camera images are read in (equidistant for FISHEYE624)."""
+        cam = self.camera(im_id)
+        return cam.ideal_equidistant() if isinstance(cam, Fisheye624) else cam
+
+    def depth_scale(self, im_id: int) -> float:
+        return float(self._entry(im_id).get("depth_scale", 1.0))
+
+    def cam_pose_w2c(self, im_id: int) -> tuple[np.ndarray, np.ndarray] | None:
+        """(R_w2c [3, 3], t_w2c_mm [3]) when stored."""
+        e = self._entry(im_id)
+        if "cam_R_w2c" in e and "cam_t_w2c" in e:
+            return e["cam_R_w2c"], e["cam_t_w2c"]
+        return None
+
+    def gt(self, im_id: int) -> list[GtInstance]:
+        """The image's GT instances (empty list when the scene has no ``scene_gt``)."""
+        if self.scene_gt is None:
+            return []
+        recs = self.scene_gt.get(int(im_id), [])
+        infos = self.scene_gt_info.get(int(im_id)) if self.scene_gt_info is not None else None
+        if infos is not None and len(infos) != len(recs):
+            raise FileFormatError(f"{self.file('scene_gt_info')}: image {im_id} has {len(infos)} "
+                                  f"records but {self.file('scene_gt')} has {len(recs)}")
+        return [GtInstance(k, r["obj_id"], r["cam_R_m2c"], r["cam_t_m2c"],
+                           infos[k] if infos is not None else None) for k, r in enumerate(recs)]
+
+    def has_masks(self, visib: bool = True) -> bool:
+        return self.folder("mask_visib" if visib else "mask").is_dir()
+
+    # ---- pixels ----------------------------------------------------------------------
+    def _maybe_undistort(self, im_id: int, img: np.ndarray, undistort: bool,
+                         interpolation: int) -> np.ndarray:
+        cam = self.camera(im_id)
+        if undistort and isinstance(cam, Fisheye624):
+            return undistort_image(img, cam, cam.ideal_equidistant(), interpolation)
+        return img
+
+    def read_image(self, im_id: int, undistort: bool = True) -> np.ndarray:
+        """uint8 ``[H, W, 3]`` RGB or ``[H, W]`` gray, in ``ideal_camera`` when ``undistort``."""
+        img = io.read_image(self.image_path(im_id))
+        return self._maybe_undistort(im_id, img, undistort, cv2.INTER_LINEAR)
+
+    def read_mask(self, im_id: int, gt_id: int, visib: bool = True,
+                  undistort: bool = True) -> np.ndarray:
+        """bool ``[H, W]``: ``mask_visib`` (visible part) or ``mask`` (amodal silhouette)."""
+        m = io.read_mask(self.mask_path(im_id, gt_id, visib))
+        if undistort and isinstance(self.camera(im_id), Fisheye624):
+            m = self._maybe_undistort(im_id, m.astype(np.uint8), True, cv2.INTER_NEAREST) > 0
+        return m
+
+    def read_depth(self, im_id: int, undistort: bool = True) -> np.ndarray:
+        """float32 ``[H, W]`` depth in mm (0 = none); nearest resampling when undistorting."""
+        d = io.read_depth(io.find_image(self.folder("depth"), im_id, ".png"),
+                          self.depth_scale(im_id))
+        return self._maybe_undistort(im_id, d, undistort, cv2.INTER_NEAREST)
+
+
+class BopDataset:
+    """A BOP dataset root, read through one split (see the module docstring)."""
+
+    def __init__(self, root: str | Path, split: str = "test",
+                 modalities: Sequence[str] | None = None, image_ext: str | None = None,
+                 onboarding_split: str = "onboarding_static",
+                 onboarding_modalities: Sequence[str] | None = None) -> None:
+        self.root = Path(root)
+        self.split = split
+        self.modalities = list(modalities) if modalities else None
+        self.image_ext = image_ext
+        self.onboarding_split = onboarding_split
+        self.onboarding_modalities = list(onboarding_modalities) if onboarding_modalities else None
+        if not self.root.is_dir():
+            raise FileFormatError(f"BOP dataset root not found: {self.root} (set BOP_ROOT or "
+                                  f"dataset.root, or build it with `python -m stages.data`)")
+        self._scenes: dict[int, BopScene] = {}
+
+    @staticmethod
+    def from_config(ds_cfg: Any) -> BopDataset:
+        """From a ``conf/dataset/*.yaml`` node (``root, split, modalities, image_ext, ...``)."""
+        g = ds_cfg.get if hasattr(ds_cfg, "get") else lambda k, d=None: getattr(ds_cfg, k, d)
+        root = Path(g("root"))
+        if not root.is_dir():
+            kind = g("kind", "real")
+            hint = ("build it first: python -m stages.data dataset=" + str(g("name"))
+                    if kind == "synthetic" else
+                    "set BOP_ROOT (the folder holding the BOP datasets) or dataset.root=<path>")
+            raise FileFormatError(f"dataset {g('name')!r}: root {root} not found; {hint}")
+        return BopDataset(root, g("split", "test"), g("modalities"), g("image_ext"),
+                          g("onboarding_split", "onboarding_static"), g("onboarding_modalities"))
+
+    @property
+    def split_dir(self) -> Path:
+        return self.root / self.split
+
+    def scene_ids(self) -> list[int]:
+        if not self.split_dir.is_dir():
+            raise FileFormatError(f"split folder not found: {self.split_dir}")
+        return sorted(int(p.name) for p in self.split_dir.iterdir()
+                      if p.is_dir() and p.name.isdigit())
+
+    def _pick_modality(self, scene_dir: Path, modalities: list[str] | None) -> str | None:
+        if not modalities:
+            return None
+        for m in modalities:
+            if (scene_dir / f"scene_camera_{m}.json").is_file():
+                return m
+        if (scene_dir / "scene_camera.json").is_file():
+            return None
+        raise FileFormatError(f"{scene_dir}: none of scene_camera_{{{','.join(modalities)}}}.json "
+                              f"exists")
+
+    def scene(self, scene_id: int) -> BopScene:
+        if scene_id not in self._scenes:
+            d = self.split_dir / f"{int(scene_id):06d}"
+            if not d.is_dir():
+                raise FileFormatError(f"scene folder not found: {d}")
+            self._scenes[scene_id] = BopScene(d, self._pick_modality(d, self.modalities),
+                                              self.image_ext)
+        return self._scenes[scene_id]
+
+    def scene_modality(self, scene_id: int) -> str | None:
+        return self.scene(scene_id).modality
+
+    # delegation, keyed by scene
+    def image_ids(self, scene_id: int) -> list[int]:
+        return self.scene(scene_id).image_ids()
+
+    def camera(self, scene_id: int, im_id: int) -> Camera | Fisheye624:
+        return self.scene(scene_id).camera(im_id)
+
+    def ideal_camera(self, scene_id: int, im_id: int) -> Camera:
+        return self.scene(scene_id).ideal_camera(im_id)
+
+    def read_image(self, scene_id: int, im_id: int, undistort: bool = True) -> np.ndarray:
+        return self.scene(scene_id).read_image(im_id, undistort)
+
+    def image_path(self, scene_id: int, im_id: int) -> Path:
+        return self.scene(scene_id).image_path(im_id)
+
+    def gt(self, scene_id: int, im_id: int) -> list[GtInstance]:
+        return self.scene(scene_id).gt(im_id)
+
+    def read_mask(self, scene_id: int, im_id: int, gt_id: int, visib: bool = True,
+                  undistort: bool = True) -> np.ndarray:
+        return self.scene(scene_id).read_mask(im_id, gt_id, visib, undistort)
+
+    def read_depth(self, scene_id: int, im_id: int, undistort: bool = True) -> np.ndarray:
+        return self.scene(scene_id).read_depth(im_id, undistort)
+
+    # dataset-level files
+    def targets(self, filename: str = "test_targets_bop24.json") -> list[dict]:
+        return io.load_targets(self.root / filename)
+
+    def models_info(self) -> dict[int, dict] | None:
+        p = self.root / "models" / "models_info.json"
+        return io.load_models_info(p) if p.is_file() else None
+
+    def obj_ids(self) -> list[int]:
+        """Object ids from ``models_info.json``, else from the onboarding folder names."""
+        info = self.models_info()
+        if info is not None:
+            return sorted(info)
+        d = self.root / self.onboarding_split
+        if not d.is_dir():
+            raise FileFormatError(f"{self.root}: neither models/models_info.json nor "
+                                  f"{self.onboarding_split}/ exists, cannot list the objects")
+        ids = {int(p.name.split("_")[1]) for p in d.iterdir()
+               if p.is_dir() and p.name.startswith("obj_") and p.name.count("_") >= 2}
+        return sorted(ids)
+
+    def model_path(self, obj_id: int) -> Path:
+        p = self.root / "models" / f"obj_{int(obj_id):06d}.ply"
+        if not p.is_file():
+            raise FileFormatError(f"object model not found: {p}")
+        return p
+
+    def onboarding(self, obj_id: int, side: str) -> BopScene:
+        """The static onboarding sequence ``<onboarding_split>/obj_XXXXXX_<side>``."""
+        if side not in ("up", "down"):
+            raise ValueError(f"onboarding side must be 'up' or 'down', got {side!r}")
+        d = self.root / self.onboarding_split / f"obj_{int(obj_id):06d}_{side}"
+        if not d.is_dir():
+            raise FileFormatError(f"onboarding sequence not found: {d}")
+        return BopScene(d, self._pick_modality(d, self.onboarding_modalities), self.image_ext)

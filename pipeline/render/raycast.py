@@ -1,0 +1,540 @@
+"""Exact per-pixel rendering of textured triangle meshes by ray casting (any camera model).
+
+Every pixel's ray comes from the camera itself (``Camera.pixel_rays`` / ``Fisheye624``), so a
+pinhole, an equidistant or a distorted FISHEYE624 image is rendered exactly: no rasterisation
+approximation, no undistortion step. Rays are intersected with Intel Embree (``embreex``
+through ``trimesh.ray.ray_pyembree``): one BVH per mesh, built once in the model frame and
+reused for every pose (the rays are moved into the model frame instead of the mesh into the
+camera frame), and each mesh only gets the rays of the cone around its bounding sphere.
+
+Shading (Lambert + ambient, two-sided), per pixel with ray ``d`` hitting mesh point ``p``:
+
+    c = albedo(p) * (ambient + diffuse * max(0, n(p) . l)),   n flipped so that n . d < 0
+
+with ``albedo`` the bilinearly sampled base-colour texture (or interpolated vertex colours),
+``n`` the interpolated vertex normal and ``l`` the unit direction towards a directional light,
+camera frame. Depth is the z coordinate (BOP convention), not the ray length.
+
+``render_meshes_reference`` is the slow pure-NumPy oracle (Moeller-Trumbore against every
+triangle) the tests compare against.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pipeline.bop.camera import Camera, Fisheye624
+from pipeline.utils.files import FileFormatError, atomic_write
+
+AnyCamera = Camera | Fisheye624
+GLTF_TO_MM = 1000.0  # glTF scenes are in metres (glTF 2.0 spec); BOP models in millimetres
+
+
+@dataclass(eq=False)
+class TexturedMesh:
+    """A triangle mesh in millimetres with a base colour from a texture or vertex colours."""
+
+    vertices: np.ndarray  # [V, 3] float64, mm, model frame
+    faces: np.ndarray  # [F, 3] int64
+    uv: np.ndarray | None = None  # [V, 2] float64 texture coords, origin bottom-left
+    texture: np.ndarray | None = None  # [Ht, Wt, 3] uint8 RGB
+    vertex_colors: np.ndarray | None = None  # [V, 3] uint8 RGB (used when no texture)
+    name: str = ""
+    _cache: dict[str, Any] = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        self.vertices = np.ascontiguousarray(self.vertices, dtype=np.float64).reshape(-1, 3)
+        self.faces = np.ascontiguousarray(self.faces, dtype=np.int64).reshape(-1, 3)
+        if len(self.faces) == 0:
+            raise ValueError(f"mesh {self.name!r} has no faces")
+        if self.faces.min() < 0 or self.faces.max() >= len(self.vertices):
+            raise ValueError(f"mesh {self.name!r}: face indices out of range")
+        if self.uv is not None:
+            self.uv = np.asarray(self.uv, dtype=np.float64).reshape(-1, 2)
+            if self.texture is None or len(self.uv) != len(self.vertices):
+                raise ValueError(f"mesh {self.name!r}: uv needs a texture and one uv per vertex")
+            self.texture = np.ascontiguousarray(self.texture, dtype=np.uint8)[..., :3]
+        if self.vertex_colors is not None:
+            self.vertex_colors = np.asarray(self.vertex_colors, dtype=np.uint8)[:, :3]
+
+    # ---- derived geometry (cached) -------------------------------------------------------
+    @property
+    def vertex_normals(self) -> np.ndarray:  # [V, 3] unit, area-weighted face normals
+        if "vn" not in self._cache:
+            tri = self.vertices[self.faces]
+            fn = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])  # |fn| = 2 * area
+            vn = np.zeros_like(self.vertices)
+            for k in range(3):
+                np.add.at(vn, self.faces[:, k], fn)
+            n = np.linalg.norm(vn, axis=1, keepdims=True)
+            self._cache["vn"] = vn / np.where(n > 0, n, 1.0)
+        return self._cache["vn"]
+
+    @property
+    def bounding_sphere(self) -> tuple[np.ndarray, float]:
+        """(centre [3], radius) enclosing every vertex (bbox centre; not minimal)."""
+        if "bs" not in self._cache:
+            c = 0.5 * (self.vertices.min(0) + self.vertices.max(0))
+            self._cache["bs"] = (c, float(np.linalg.norm(self.vertices - c, axis=1).max()))
+        return self._cache["bs"]
+
+    def intersector(self):
+        """Embree intersector of this mesh in the model frame (built once)."""
+        if "isect" not in self._cache:
+            import trimesh
+            from trimesh.ray.ray_pyembree import RayMeshIntersector
+
+            tm = trimesh.Trimesh(self.vertices, self.faces, process=False, validate=False)
+            self._cache["isect"] = RayMeshIntersector(tm, scale_to_box=True)
+        return self._cache["isect"]
+
+    def albedo(self, face_idx: np.ndarray, bary: np.ndarray) -> np.ndarray:
+        """Base colour in [0, 1], float32 [N, 3], at barycentric coords bary [N, 3] of faces [N]."""
+        f = self.faces[face_idx]  # [N, 3]
+        if self.uv is not None:
+            uv = np.einsum("nk,nkc->nc", bary, self.uv[f])
+            return sample_texture(self.texture, uv)
+        if self.vertex_colors is not None:
+            c = np.einsum("nk,nkc->nc", bary, self.vertex_colors[f].astype(np.float64))
+            return (c / 255.0).astype(np.float32)
+        return np.full((len(face_idx), 3), 0.7, dtype=np.float32)
+
+    def transformed(self, R: np.ndarray, t_mm: np.ndarray) -> TexturedMesh:
+        """A copy with vertices R v + t (e.g. to re-centre a model)."""
+        v = self.vertices @ np.asarray(R, dtype=np.float64).T + np.asarray(t_mm).reshape(1, 3)
+        return TexturedMesh(v, self.faces, self.uv, self.texture, self.vertex_colors, self.name)
+
+    # ---- file output -------------------------------------------------------------------
+    def save_ply(self, path: str | Path) -> Path:
+        """Write a BOP-style binary PLY (mm): x y z nx ny nz and either ``texture_u texture_v``
+        with a ``TextureFile`` comment (texture PNG written beside it) or ``red green blue``."""
+        from pipeline.bop.io import write_image
+
+        path = Path(path)
+        n = self.vertex_normals.astype(np.float32)
+        cols = [("x", "f4"), ("y", "f4"), ("z", "f4"), ("nx", "f4"), ("ny", "f4"), ("nz", "f4")]
+        header = ["ply", "format binary_little_endian 1.0"]
+        if self.uv is not None:
+            tex_name = path.stem + ".png"
+            header.append(f"comment TextureFile {tex_name}")
+            write_image(path.parent / tex_name, self.texture)
+            cols += [("texture_u", "f4"), ("texture_v", "f4")]
+        elif self.vertex_colors is not None:
+            cols += [("red", "u1"), ("green", "u1"), ("blue", "u1")]
+        header.append(f"element vertex {len(self.vertices)}")
+        names = {"f4": "float", "u1": "uchar"}
+        header += [f"property {names[t]} {c}" for c, t in cols]
+        header += [f"element face {len(self.faces)}", "property list uchar int vertex_indices",
+                   "end_header"]
+        vert = np.zeros(len(self.vertices), dtype=[(c, "<" + t) for c, t in cols])
+        for i, c in enumerate("xyz"):
+            vert[c] = self.vertices[:, i]
+            vert["n" + c] = n[:, i]
+        if self.uv is not None:
+            vert["texture_u"], vert["texture_v"] = self.uv[:, 0], self.uv[:, 1]
+        elif self.vertex_colors is not None:
+            for i, c in enumerate(("red", "green", "blue")):
+                vert[c] = self.vertex_colors[:, i]
+        face = np.zeros(len(self.faces), dtype=[("n", "u1"), ("v", "<i4", (3,))])
+        face["n"], face["v"] = 3, self.faces
+        data = ("\n".join(header) + "\n").encode("ascii") + vert.tobytes() + face.tobytes()
+        return atomic_write(path, lambda tmp: tmp.write_bytes(data))
+
+
+def sample_texture(texture: np.ndarray, uv: np.ndarray) -> np.ndarray:
+    """Bilinear texture lookup with wrap-around.
+
+    Args:
+        texture: [Ht, Wt, 3] uint8.
+        uv: [N, 2] texture coordinates, u right, v up (origin at the bottom-left corner).
+    Returns:
+        [N, 3] float32 colours in [0, 1]. Texel (i, j) has its centre at
+        u = (j + 0.5) / Wt, v = 1 - (i + 0.5) / Ht.
+    """
+    h, w = texture.shape[:2]
+    x = np.mod(uv[:, 0], 1.0) * w - 0.5
+    y = np.mod(1.0 - uv[:, 1], 1.0) * h - 0.5
+    x0, y0 = np.floor(x).astype(np.int64), np.floor(y).astype(np.int64)
+    fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+    x0m, x1m = np.mod(x0, w), np.mod(x0 + 1, w)
+    y0m, y1m = np.mod(y0, h), np.mod(y0 + 1, h)
+    t = texture.astype(np.float32)
+    c = ((t[y0m, x0m] * (1 - fx) + t[y0m, x1m] * fx) * (1 - fy)
+         + (t[y1m, x0m] * (1 - fx) + t[y1m, x1m] * fx) * fy)
+    return (c / 255.0).astype(np.float32)
+
+
+# ---- loading ----------------------------------------------------------------------------
+def _from_trimesh(geom, name: str) -> TexturedMesh:
+    """Convert one trimesh.Trimesh (texture or colour visuals) to a TexturedMesh."""
+    vis = geom.visual
+    v, f = np.asarray(geom.vertices), np.asarray(geom.faces)
+    if getattr(vis, "kind", None) == "texture" and getattr(vis, "uv", None) is not None:
+        mat = vis.material
+        img = getattr(mat, "baseColorTexture", None) or getattr(mat, "image", None)
+        factor = getattr(mat, "baseColorFactor", None)
+        if factor is None:
+            factor = getattr(mat, "diffuse", None)
+        fac = (np.ones(3) if factor is None
+               else np.asarray(factor, dtype=np.float64).reshape(-1)[:3] / 255.0)
+        if img is not None:
+            tex = np.asarray(img.convert("RGB"), dtype=np.float64) * fac
+            return TexturedMesh(v, f, np.asarray(vis.uv), np.clip(tex, 0, 255).astype(np.uint8),
+                                name=name)
+        col = np.clip(np.round(fac * 255), 0, 255).astype(np.uint8)
+        return TexturedMesh(v, f, vertex_colors=np.tile(col, (len(v), 1)), name=name)
+    try:
+        vc = np.asarray(vis.to_color().vertex_colors)[:, :3]
+    except Exception:
+        vc = None
+    return TexturedMesh(v, f, vertex_colors=vc, name=name)
+
+
+def _merge(parts: list[TexturedMesh], name: str) -> TexturedMesh:
+    """Concatenate meshes; several textures are stacked into one atlas (uv remapped)."""
+    if len(parts) == 1:
+        return parts[0]
+    if all(p.uv is not None for p in parts):
+        w = max(p.texture.shape[1] for p in parts)
+        import cv2
+
+        texs = [cv2.resize(p.texture, (w, max(1, round(p.texture.shape[0] * w /
+                                                      p.texture.shape[1]))),
+                           interpolation=cv2.INTER_AREA) for p in parts]
+        heights = [t.shape[0] for t in texs]
+        total = sum(heights)
+        uvs, top = [], 0
+        for p, h in zip(parts, heights, strict=True):
+            uv = np.mod(p.uv, 1.0)  # atlas cells cannot wrap
+            v_atlas = 1.0 - (top + (1.0 - uv[:, 1]) * h) / total
+            uvs.append(np.stack([uv[:, 0], v_atlas], axis=1))
+            top += h
+        tex, uv = np.concatenate(texs, 0), np.concatenate(uvs, 0)
+        vc = None
+    else:
+        tex = uv = None
+        vc = np.concatenate([p.vertex_colors if p.vertex_colors is not None
+                             else _vertex_albedo(p) for p in parts], 0)
+    offs = np.cumsum([0] + [len(p.vertices) for p in parts])[:-1]
+    v = np.concatenate([p.vertices for p in parts], 0)
+    f = np.concatenate([p.faces + o for p, o in zip(parts, offs, strict=True)], 0)
+    return TexturedMesh(v, f, uv, tex, vc, name)
+
+
+def _vertex_albedo(p: TexturedMesh) -> np.ndarray:
+    if p.uv is not None:
+        return np.round(sample_texture(p.texture, p.uv) * 255).astype(np.uint8)
+    return np.full((len(p.vertices), 3), 178, dtype=np.uint8)
+
+
+def load_textured_mesh(path: str | Path, unit_scale: float | None = None) -> TexturedMesh:
+    """Load a GLB / glTF (base-colour texture, node transforms applied) or PLY / OBJ model.
+
+    Args:
+        unit_scale: multiplies the coordinates to get millimetres; default 1000 for glTF
+            (metres by the spec) and 1 for everything else (BOP models are in mm).
+    """
+    import trimesh
+
+    path = Path(path)
+    if not path.is_file():
+        raise FileFormatError(f"mesh file not found: {path}")
+    try:
+        loaded = trimesh.load(str(path), process=False)
+    except Exception as e:
+        raise FileFormatError(f"mesh {path} could not be loaded: {type(e).__name__}: {e}") from e
+    is_gltf = path.suffix.lower() in (".glb", ".gltf")
+    scale = unit_scale if unit_scale is not None else (GLTF_TO_MM if is_gltf else 1.0)
+    if isinstance(loaded, trimesh.Scene):
+        parts = []
+        for node in loaded.graph.nodes_geometry:
+            T, gname = loaded.graph[node]
+            g = loaded.geometry[gname].copy()
+            g.apply_transform(T)
+            parts.append(_from_trimesh(g, f"{path.stem}:{node}"))
+        if not parts:
+            raise FileFormatError(f"mesh {path} holds no geometry")
+        mesh = _merge(parts, path.stem)
+    else:
+        mesh = _from_trimesh(loaded, path.stem)
+    if scale != 1.0:
+        mesh = TexturedMesh(mesh.vertices * scale, mesh.faces, mesh.uv, mesh.texture,
+                            mesh.vertex_colors, mesh.name)
+    return mesh
+
+
+# ---- rays ---------------------------------------------------------------------------------
+_RAY_CACHE: OrderedDict[Any, np.ndarray] = OrderedDict()
+_RAY_CACHE_SIZE = 8
+
+
+def camera_rays(camera: AnyCamera) -> np.ndarray:
+    """Unit rays of every pixel centre, [H*W, 3] float64 row-major (cached per camera)."""
+    key = camera
+    if key in _RAY_CACHE:
+        _RAY_CACHE.move_to_end(key)
+        return _RAY_CACHE[key]
+    rays = np.ascontiguousarray(camera.pixel_rays().reshape(-1, 3))
+    rays.setflags(write=False)
+    _RAY_CACHE[key] = rays
+    while len(_RAY_CACHE) > _RAY_CACHE_SIZE:
+        _RAY_CACHE.popitem(last=False)
+    return rays
+
+
+def region_rays(camera: AnyCamera, box: tuple[int, int, int, int],
+                roundtrip_px: float = 1e-3) -> tuple[np.ndarray, np.ndarray]:
+    """Rays of the pixels of ``box = (x0, y0, x1, y1)`` (exclusive ends) of ``camera``.
+
+    Pixels whose ray does not project back onto them (beyond a fisheye's field of view, where
+    the model is not invertible) get a zero ray and valid False.
+    Returns rays [h*w, 3] and valid [h*w].
+    """
+    x0, y0, x1, y1 = box
+    v, u = np.mgrid[y0:y1, x0:x1].astype(np.float64)
+    uv = np.stack([u.ravel(), v.ravel()], 1)
+    with np.errstate(all="ignore"):
+        rays = camera.unproject(uv)
+        back, ok = camera.project(rays)
+    valid = ok & np.all(np.isfinite(rays), 1) & (np.abs(back - uv).max(1) < roundtrip_px)
+    rays[~valid] = 0.0
+    return rays, valid
+
+
+@dataclass
+class RayHits:
+    """Nearest hits of a set of rays against one posed mesh."""
+
+    ray_idx: np.ndarray  # [K] int64, index into the rays that were cast
+    face_idx: np.ndarray  # [K] int64
+    dist_mm: np.ndarray  # [K] float64, distance along the (unit) ray
+    points_model: np.ndarray  # [K, 3] hit points in the model frame
+
+
+def cast_mesh(mesh: TexturedMesh, R: np.ndarray, t_mm: np.ndarray, rays: np.ndarray,
+              candidates: np.ndarray | None = None) -> RayHits:
+    """Intersect camera rays (origin at the camera centre) with ``mesh`` posed by (R, t).
+
+    In the model frame the camera centre is ``o = -R^T t`` and a ray ``d`` becomes ``R^T d``;
+    distances along unit rays are preserved by the rotation.
+
+    Args:
+        rays: [N, 3] unit rays, camera frame.
+        candidates: optional [N] bool; only these rays are cast.
+    """
+    R = np.asarray(R, dtype=np.float64).reshape(3, 3)
+    t = np.asarray(t_mm, dtype=np.float64).reshape(3)
+    idx = np.arange(len(rays)) if candidates is None else np.flatnonzero(candidates)
+    empty = RayHits(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 3)))
+    if len(idx) == 0:
+        return empty
+    o = -R.T @ t
+    d_m = rays[idx] @ R  # = (R^T d^T)^T
+    origins = np.broadcast_to(o, d_m.shape)
+    tri, ray, loc = mesh.intersector().intersects_id(
+        origins, d_m, multiple_hits=False, return_locations=True)
+    if len(tri) == 0:
+        return empty
+    tri, ray = np.asarray(tri, np.int64), np.asarray(ray, np.int64)
+    loc = np.asarray(loc, np.float64)
+    dist = np.einsum("nc,nc->n", loc - o, d_m[ray])
+    keep = dist > 0
+    return RayHits(idx[ray[keep]], tri[keep], dist[keep], loc[keep])
+
+
+def sphere_cone_candidates(mesh: TexturedMesh, R: np.ndarray, t_mm: np.ndarray,
+                           rays: np.ndarray) -> np.ndarray:
+    """[N] bool: rays inside the cone around the posed mesh's bounding sphere (exact cull)."""
+    c_m, r = mesh.bounding_sphere
+    c = np.asarray(R, dtype=np.float64) @ c_m + np.asarray(t_mm, dtype=np.float64).reshape(3)
+    dist = float(np.linalg.norm(c))
+    if dist <= r * 1.0001:
+        return np.ones(len(rays), dtype=bool)
+    cos_lim = np.sqrt(max(0.0, 1.0 - (r / dist) ** 2))
+    return rays @ (c / dist) >= cos_lim - 1e-9
+
+
+@dataclass
+class MeshRender:
+    """Output of ``render_meshes``."""
+
+    rgb: np.ndarray  # [H, W, 3] uint8
+    depth: np.ndarray  # [H, W] float32, z in mm, 0 = no surface
+    instance: np.ndarray  # [H, W] int32, index into items, -1 = background
+    amodal: list[np.ndarray] | None = None  # per item bool [H, W]: the item alone (if asked)
+
+
+DEFAULT_LIGHT: dict[str, Any] = {"direction": (0.0, 0.0, -1.0), "ambient": 0.35, "diffuse": 0.65}
+
+
+def _shade(mesh: TexturedMesh, R: np.ndarray, hits: RayHits, rays: np.ndarray,
+           light: dict[str, Any]) -> np.ndarray:
+    """Lambert + ambient colours [K, 3] float32 in [0, 1] of the given hits."""
+    import trimesh
+
+    tri = mesh.vertices[mesh.faces[hits.face_idx]]  # [K, 3, 3]
+    bary = trimesh.triangles.points_to_barycentric(tri, hits.points_model)
+    bary = np.clip(bary, 0.0, 1.0)
+    bary /= np.maximum(bary.sum(1, keepdims=True), 1e-12)
+    alb = mesh.albedo(hits.face_idx, bary)
+    n_m = np.einsum("nk,nkc->nc", bary, mesh.vertex_normals[mesh.faces[hits.face_idx]])
+    n_c = n_m @ np.asarray(R, dtype=np.float64).T
+    n_c /= np.maximum(np.linalg.norm(n_c, axis=1, keepdims=True), 1e-12)
+    d = rays[hits.ray_idx]
+    flip = np.einsum("nc,nc->n", n_c, d) > 0
+    n_c[flip] *= -1
+    ldir = np.asarray(light.get("direction", DEFAULT_LIGHT["direction"]), dtype=np.float64)
+    ldir = ldir / np.linalg.norm(ldir)
+    lam = np.clip(n_c @ ldir, 0.0, None)
+    inten = float(light.get("ambient", 0.35)) + float(light.get("diffuse", 0.65)) * lam
+    col = alb * inten[:, None].astype(np.float32)
+    tint = light.get("color")
+    if tint is not None:
+        col = col * np.asarray(tint, dtype=np.float32).reshape(1, 3)
+    return col
+
+
+def render_meshes(
+    items: Sequence[tuple[TexturedMesh, np.ndarray, np.ndarray]],
+    camera: AnyCamera,
+    light: dict[str, Any] | None = None,
+    background: Sequence[int] | np.ndarray = (0, 0, 0),
+    return_amodal: bool = False,
+    shade: bool = True,
+) -> MeshRender:
+    """Render posed meshes with one camera, exactly per pixel.
+
+    Args:
+        items: (mesh, R [3, 3], t_mm [3]) model-to-camera poses.
+        camera: any ``Camera`` or a raw ``Fisheye624``.
+        light: ``{"direction": [3] towards the light (camera frame), "ambient", "diffuse",
+            "color": optional [3] tint}``; default a head light.
+        background: RGB of pixels hitting nothing, or an [H, W, 3] uint8 image.
+        return_amodal: also return each item's silhouette as if alone (BOP ``mask/``).
+        shade: False skips colours (rgb stays the background; faster for GT-only renders).
+    """
+    light = DEFAULT_LIGHT if light is None else light
+    rays = camera_rays(camera)
+    n = len(rays)
+    best = np.full(n, np.inf)
+    owner = np.full(n, -1, dtype=np.int32)
+    all_hits: list[RayHits] = []
+    amodal = [] if return_amodal else None
+    for k, (mesh, R, t) in enumerate(items):
+        hits = cast_mesh(mesh, R, t, rays, sphere_cone_candidates(mesh, R, t, rays))
+        all_hits.append(hits)
+        if amodal is not None:
+            m = np.zeros(n, dtype=bool)
+            m[hits.ray_idx] = True
+            amodal.append(m.reshape(camera.height, camera.width))
+        closer = hits.dist_mm < best[hits.ray_idx]
+        best[hits.ray_idx[closer]] = hits.dist_mm[closer]
+        owner[hits.ray_idx[closer]] = k
+    depth = np.where(owner >= 0, best * rays[:, 2], 0.0).astype(np.float32)
+    bg = np.asarray(background, dtype=np.uint8)
+    if bg.ndim == 3:
+        rgb = bg.reshape(n, 3).astype(np.float32) / 255.0
+    else:
+        rgb = np.tile(bg.reshape(1, 3).astype(np.float32) / 255.0, (n, 1))
+    if shade:
+        for k, (mesh, R, _t) in enumerate(items):
+            h = all_hits[k]
+            win = owner[h.ray_idx] == k
+            if not np.any(win):
+                continue
+            sub = RayHits(h.ray_idx[win], h.face_idx[win], h.dist_mm[win], h.points_model[win])
+            rgb[sub.ray_idx] = _shade(mesh, R, sub, rays, light)
+    out = np.clip(np.round(rgb * 255.0), 0, 255).astype(np.uint8)
+    return MeshRender(out.reshape(camera.height, camera.width, 3),
+                      depth.reshape(camera.height, camera.width),
+                      owner.reshape(camera.height, camera.width), amodal)
+
+
+def render_silhouette(mesh: TexturedMesh, R: np.ndarray, t_mm: np.ndarray, camera: AnyCamera,
+                      box: tuple[int, int, int, int] | None = None) -> np.ndarray:
+    """bool [y1 - y0, x1 - x0]: pixels of ``box`` (default the whole image) whose ray hits the
+    posed mesh. Only that box's rays are computed (for big enlarged canvases)."""
+    box = (0, 0, camera.width, camera.height) if box is None else box
+    x0, y0, x1, y1 = box
+    out = np.zeros((max(0, y1 - y0), max(0, x1 - x0)), dtype=bool)
+    if out.size == 0:
+        return out
+    rays, valid = region_rays(camera, box)
+    hits = cast_mesh(mesh, R, t_mm, rays, valid & sphere_cone_candidates(mesh, R, t_mm, rays))
+    out.reshape(-1)[hits.ray_idx] = True
+    return out
+
+
+def projected_box(mesh: TexturedMesh, R: np.ndarray, t_mm: np.ndarray, camera: AnyCamera,
+                  pad_px: int = 2) -> tuple[int, int, int, int] | None:
+    """Integer box (x0, y0, x1, y1) around the projected vertices, padded, clipped to the
+    image; None when a vertex is behind the camera (the box would be unbounded)."""
+    pts = mesh.vertices @ np.asarray(R, dtype=np.float64).T + np.asarray(t_mm).reshape(1, 3)
+    if isinstance(camera, Camera) and camera.model == "pinhole" and np.any(pts[:, 2] <= 1e-6):
+        return None
+    uv, ok = camera.project(pts)
+    if not np.all(ok) or not np.all(np.isfinite(uv)):
+        return None
+    x0 = int(np.floor(uv[:, 0].min())) - pad_px
+    y0 = int(np.floor(uv[:, 1].min())) - pad_px
+    x1 = int(np.ceil(uv[:, 0].max())) + pad_px + 1
+    y1 = int(np.ceil(uv[:, 1].max())) + pad_px + 1
+    x0, y0 = max(0, x0), max(0, y0)
+    x1, y1 = min(camera.width, x1), min(camera.height, y1)
+    if x1 <= x0 or y1 <= y0:
+        return (0, 0, 0, 0)
+    return (x0, y0, x1, y1)
+
+
+# ---- slow reference ------------------------------------------------------------------------
+def intersect_reference(origin: np.ndarray, dirs: np.ndarray, tris: np.ndarray,
+                        eps: float = 1e-12) -> tuple[np.ndarray, np.ndarray]:
+    """Moeller-Trumbore nearest hit of rays against every triangle (pure NumPy, slow).
+
+    Args:
+        origin: [3] common ray origin. dirs: [N, 3] unit directions. tris: [F, 3, 3].
+    Returns:
+        dist [N] (inf where no hit) and face [N] (-1 where no hit).
+    """
+    e1, e2 = tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0]  # [F, 3]
+    dist = np.full(len(dirs), np.inf)
+    face = np.full(len(dirs), -1, dtype=np.int64)
+    for s in range(0, len(dirs), 256):
+        d = dirs[s : s + 256][:, None, :]  # [n, 1, 3]
+        p = np.cross(d, e2[None])  # [n, F, 3]
+        det = np.einsum("fc,nfc->nf", e1, p)
+        ok = np.abs(det) > eps
+        inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+        tv = origin[None, :] - tris[:, 0]  # [F, 3]
+        u = np.einsum("fc,nfc->nf", tv, p) * inv
+        q = np.cross(tv, e1)  # [F, 3]
+        v = np.einsum("nc,fc->nf", d[:, 0], q) * inv
+        tt = np.einsum("fc,fc->f", e2, q)[None] * inv
+        hit = ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (tt > 0)
+        tt = np.where(hit, tt, np.inf)
+        j = np.argmin(tt, axis=1)
+        dist[s : s + 256] = tt[np.arange(len(j)), j]
+        face[s : s + 256] = np.where(np.isfinite(dist[s : s + 256]), j, -1)
+    return dist, face
+
+
+def render_meshes_reference(items: Sequence[tuple[TexturedMesh, np.ndarray, np.ndarray]],
+                            camera: AnyCamera) -> tuple[np.ndarray, np.ndarray]:
+    """Oracle for ``render_meshes``: (depth float64 [H, W] mm, instance int32 [H, W])."""
+    rays = camera.pixel_rays().reshape(-1, 3)
+    best = np.full(len(rays), np.inf)
+    owner = np.full(len(rays), -1, dtype=np.int32)
+    for k, (mesh, R, t) in enumerate(items):
+        tris = mesh.vertices[mesh.faces] @ np.asarray(R).T + np.asarray(t).reshape(1, 1, 3)
+        dist, _ = intersect_reference(np.zeros(3), rays, tris)
+        closer = dist < best
+        best[closer], owner[closer] = dist[closer], k
+    depth = np.where(owner >= 0, best * rays[:, 2], 0.0)
+    return depth.reshape(camera.height, camera.width), owner.reshape(camera.height, camera.width)
+
