@@ -1,0 +1,81 @@
+"""``gfreedet-score``: score any BOP 2D-detection results file against any BOP dataset.
+
+    gfreedet-score --dataset-root DIR --results FILE [--targets test_targets_bop24.json]
+                   [--out scores.json] [--split SPLIT] [--modalities rgb,gray1]
+                   [--evaluator faster|pycocotools] [--visib-gt-min 0.1]
+
+The split defaults to the one in the results file name (``METHOD_DATASET-SPLIT[-TYPE].json``,
+split folder ``SPLIT[_TYPE]``), as in the BOP toolkit. ``--out`` gets the BOP scores JSON;
+``per_object_ap.csv`` and ``pr_curve.csv`` are written beside it. Exit status 2 on a
+malformed results or dataset file (the message names it).
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from pipeline.metrics.cocoeval_bop import EVALUATORS
+from pipeline.metrics.evaluate import format_report, score_results_file, write_scores
+from pipeline.metrics.results import parse_result_filename
+from pipeline.utils.files import FileFormatError
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="gfreedet-score", description=__doc__.split("\n\n")[0])
+    p.add_argument("--dataset-root", required=True, type=Path,
+                   help="BOP dataset folder (holds the split folder and the targets file)")
+    p.add_argument("--results", required=True, type=Path,
+                   help="BOP results JSON, named METHOD_DATASET-SPLIT[-TYPE].json")
+    p.add_argument("--targets", default="test_targets_bop24.json",
+                   help="targets file name inside the dataset root (default: %(default)s)")
+    p.add_argument("--out", type=Path, default=Path("scores.json"),
+                   help="scores JSON to write (default: %(default)s)")
+    p.add_argument("--split", default=None,
+                   help="split folder (default: from the results file name)")
+    p.add_argument("--modalities", default=None,
+                   help="comma-separated per-modality file suffixes to try per scene "
+                        "(HOT3D: rgb,gray1)")
+    p.add_argument("--evaluator", choices=EVALUATORS, default="faster")
+    p.add_argument("--visib-gt-min", type=float, default=0.1,
+                   help="GT with visib_fract below this is ignored (default: %(default)s)")
+    p.add_argument("--time-tolerance-s", type=float, default=0.001)
+    p.add_argument("--raw-pixels", action="store_true",
+                   help="score in the raw (distorted) fisheye pixels instead of the ideal "
+                        "camera's (HOT3D)")
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    from pipeline.bop.dataset import BopDataset
+
+    try:
+        name = parse_result_filename(args.results)
+        split = args.split or (name.split + (f"_{name.split_type}" if name.split_type else ""))
+        mods = [m for m in args.modalities.split(",") if m] if args.modalities else None
+        dataset = BopDataset(args.dataset_root, split=split, modalities=mods)
+        scores = score_results_file(dataset, args.results, args.targets, args.visib_gt_min,
+                                    args.evaluator, time_tolerance_s=args.time_tolerance_s,
+                                    undistort=not args.raw_pixels)
+    except FileFormatError as e:
+        print(f"gfreedet-score: error: {e}", file=sys.stderr)
+        return 2
+    out = args.out
+    if out.suffix != ".json":
+        out = out / "scores.json"
+    meta = {"method": name.method, "dataset": name.dataset, "split": split,
+            "results_file": str(args.results), "dataset_root": str(args.dataset_root),
+            "targets": args.targets}
+    write_scores(out.parent, scores, meta, scores_name=out.name)
+    print(format_report(scores, f"{name.method} on {name.dataset}-{split}"))
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,241 @@
+"""COCOeval with the BOP fork's ignore semantics, on pycocotools (oracle) or faster-coco-eval.
+
+The BOP toolkit scores 2D detections with COCOeval from the BOP fork of cocoapi
+(MartinSmeyer/cocoapi, installed by bop_toolkit's requirements). The fork changes exactly one
+thing in ``COCOeval._prepare`` (``PythonAPI/pycocotools/cocoeval.py``, default
+``COCOAPI_ISCROWD_AS_IGNORE=0``)::
+
+    stock pycocotools:  gt['ignore'] = 'iscrowd' in gt and gt['iscrowd']   # ignore := iscrowd
+    BOP fork:           gt['ignore'] = gt['ignore'] if 'ignore' in gt else 0
+                        gt['iscrowd'] = 'iscrowd' in gt and gt['iscrowd']
+
+so a GT annotation with ``ignore = True, iscrowd = 0`` (BOP's ``visib_fract < 0.1``
+instances) stays ignored. Consequences inside the unchanged ``evaluateImg``, per IoU threshold
+``t``: GTs are sorted ignored-last; a detection matches the best-IoU (>= t) *unmatched*
+non-ignored GT, and only if there is none, the best unmatched ignored GT (because
+``iscrowd = 0``, an ignored GT is matched at most once, unlike a crowd region); a detection
+matched to an ignored GT is ignored (neither TP nor FP); ignored GTs do not count in the
+recall denominator ``npig``. A second detection on the same ignored instance is therefore a
+false positive.
+
+Two implementations:
+- ``BopCOCOeval``: a subclass of stock ``pycocotools.cocoeval.COCOeval`` whose ``_prepare``
+  restores the annotation's own ``ignore`` flag after the stock overwrite. Pure Python: the
+  reference (oracle) of the tests.
+- ``BopCOCOevalFast``: the same override on ``faster_coco_eval.COCOeval_faster`` (C++
+  ``evaluateImg``/``accumulate``; its ``_prepare`` overwrites ``ignore`` with ``iscrowd`` just
+  like stock pycocotools, and its C++ reads the flag from the annotation dicts when it
+  evaluates, so restoring the flag after the Python ``_prepare`` is honoured: tested against
+  ``BopCOCOeval`` on hand-built and random cases with ignored GT).
+
+``make_coco`` builds a COCO API object from an in-memory dict (stock ``COCO()`` takes only a
+file path) and ``evaluate_bbox`` runs either evaluator and returns the accumulated arrays.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from pycocotools.coco import COCO as PyCOCO
+from pycocotools.cocoeval import COCOeval as PyCOCOeval
+
+EVALUATORS = ("pycocotools", "faster")
+
+# pycocotools' defaults, built the way pycocotools builds them (np.linspace, not arange), so
+# that the IoU thresholds compare bit-equal to the stock ones (summarize() finds AP50/AP75
+# with ``iouThr == p.iouThrs``).
+COCO_IOU_THRS = np.linspace(0.5, 0.95, int(np.round((0.95 - 0.5) / 0.05)) + 1, endpoint=True)
+COCO_REC_THRS = np.linspace(0.0, 1.00, int(np.round((1.00 - 0.0) / 0.01)) + 1, endpoint=True)
+AREA_LABELS = ("all", "small", "medium", "large")
+
+
+def _restore_ignore(anns: dict[int, dict], flags: dict[int, Any]) -> None:
+    """Apply the BOP fork's rule to every GT annotation dict, in place."""
+    for ann_id, ann in anns.items():
+        ann["ignore"] = flags[ann_id]
+        ann["iscrowd"] = "iscrowd" in ann and ann["iscrowd"]
+
+
+def _ignore_flags(coco_gt: Any) -> dict[int, Any]:
+    """The BOP fork's ``gt['ignore'] if 'ignore' in gt else 0`` for every GT annotation.
+
+    The flags are cached on the COCO object at its first evaluation: ``_prepare`` overwrites
+    ``ignore`` in the shared annotation dicts, so a second evaluator on the same COCO object
+    must not read the overwritten values.
+    """
+    flags = getattr(coco_gt, "_bop_ignore_flags", None)
+    if flags is None:
+        flags = {i: (a["ignore"] if "ignore" in a else 0) for i, a in coco_gt.anns.items()}
+        coco_gt._bop_ignore_flags = flags
+    return flags
+
+
+class BopCOCOeval(PyCOCOeval):
+    """Stock pycocotools COCOeval that keeps each GT's ``ignore`` flag (BOP fork semantics)."""
+
+    def _prepare(self) -> None:
+        flags = _ignore_flags(self.cocoGt)
+        super()._prepare()
+        _restore_ignore(self.cocoGt.anns, flags)
+
+
+def _faster_classes() -> tuple[type, type]:
+    try:
+        from faster_coco_eval import COCO as FastCOCO
+        from faster_coco_eval import COCOeval_faster
+    except ImportError as e:  # pragma: no cover - depends on the environment
+        raise ImportError(
+            "score.evaluator=faster needs the faster-coco-eval package "
+            "(pip install 'faster-coco-eval>=1.6,<2'), or set score.evaluator=pycocotools"
+        ) from e
+    return FastCOCO, COCOeval_faster
+
+
+def _bop_fast_class() -> type:
+    _, COCOeval_faster = _faster_classes()
+
+    class BopCOCOevalFast(COCOeval_faster):
+        """faster-coco-eval's C++ COCOeval that keeps each GT's ``ignore`` flag."""
+
+        def _prepare(self) -> None:
+            flags = _ignore_flags(self.cocoGt)
+            super()._prepare()
+            _restore_ignore(self.cocoGt.anns, flags)
+
+    return BopCOCOevalFast
+
+
+def make_coco(dataset: dict, evaluator: str = "pycocotools") -> Any:
+    """COCO API object (of the evaluator's library) over an in-memory COCO dict.
+
+    The dict is indexed, not copied: the evaluators write into its annotation dicts.
+    """
+    if evaluator == "pycocotools":
+        coco = PyCOCO()
+    elif evaluator == "faster":
+        FastCOCO, _ = _faster_classes()
+        coco = FastCOCO()
+    else:
+        raise ValueError(f"unknown evaluator {evaluator!r}: choose one of {EVALUATORS}")
+    coco.dataset = dataset
+    with contextlib.redirect_stdout(io.StringIO()):
+        coco.createIndex()
+    return coco
+
+
+@dataclass
+class CocoEvalArrays:
+    """What COCOeval.accumulate produces, plus the parameters it used.
+
+    precision: float64 [T, R, K, A, M], -1 where a category has no non-ignored GT.
+    recall:    float64 [T, K, A, M].
+    """
+
+    precision: np.ndarray  # [T, R, K, A, M]
+    recall: np.ndarray  # [T, K, A, M]
+    iou_thrs: np.ndarray  # [T]
+    rec_thrs: np.ndarray  # [R]
+    cat_ids: list[int]  # [K]
+    area_labels: list[str]  # [A]
+    max_dets: list[int]  # [M]
+    stats: np.ndarray | None = None  # [12] pycocotools' own summarize(), reference path only
+
+
+def coco_iou_thresholds(values: Sequence[float] | None) -> np.ndarray:
+    """Config IoU thresholds as an array; pycocotools' own array when they are its defaults."""
+    if values is None:
+        return COCO_IOU_THRS.copy()
+    thr = np.asarray(list(values), dtype=np.float64)
+    if thr.shape == COCO_IOU_THRS.shape and np.allclose(thr, COCO_IOU_THRS, atol=1e-9):
+        return COCO_IOU_THRS.copy()
+    if thr.ndim != 1 or thr.size == 0 or np.any((thr <= 0) | (thr > 1)):
+        raise ValueError(f"score.iou_thresholds must be a non-empty list in (0, 1], got {values}")
+    return thr
+
+
+def evaluate_bbox(
+    gt: dict,
+    dets: list[dict],
+    evaluator: str = "faster",
+    iou_thrs: Sequence[float] | None = None,
+    max_dets: Sequence[int] = (1, 10, 100),
+) -> CocoEvalArrays:
+    """Run COCOeval (iouType bbox, BOP ignore semantics) on a GT dict and detections.
+
+    Args:
+        gt: COCO GT dict (``images``, ``annotations`` with ``ignore``/``iscrowd``/``area``/
+            ``bbox``, ``categories``); its annotation dicts are modified by the evaluator.
+        dets: non-empty list of ``{image_id, category_id, bbox [4], score}`` whose image ids are
+            all in ``gt``; modified in place by ``loadRes`` (``id``, ``area``, ``iscrowd``).
+        evaluator: ``pycocotools`` (reference) or ``faster``.
+        iou_thrs: IoU thresholds [T]; None: COCO's 0.50:0.05:0.95.
+        max_dets: [M] detections kept per image and category (sorted by score).
+    """
+    if not dets:
+        raise ValueError("evaluate_bbox needs at least one detection (the toolkit scores -1)")
+    if len(max_dets) != 3:
+        raise ValueError(f"score.max_dets must have three values like [1, 10, 100], got {max_dets}")
+    coco_gt = make_coco(gt, evaluator)
+    quiet = contextlib.redirect_stdout(io.StringIO())
+    with quiet:
+        coco_dt = coco_gt.loadRes(dets)
+    if evaluator == "pycocotools":
+        ev = BopCOCOeval(coco_gt, coco_dt, "bbox")
+    else:
+        ev = _bop_fast_class()(coco_gt, coco_dt, "bbox", print_function=lambda *a, **k: None)
+    ev.params.imgIds = sorted(coco_gt.getImgIds())
+    ev.params.iouThrs = coco_iou_thresholds(iou_thrs)
+    ev.params.maxDets = [int(m) for m in max_dets]
+    with contextlib.redirect_stdout(io.StringIO()):
+        ev.evaluate()
+        ev.accumulate()
+        stats = None
+        if evaluator == "pycocotools":
+            ev.summarize()
+            stats = np.asarray(ev.stats, dtype=np.float64)
+    p = ev.params
+    return CocoEvalArrays(
+        precision=np.asarray(ev.eval["precision"], dtype=np.float64),
+        recall=np.asarray(ev.eval["recall"], dtype=np.float64),
+        iou_thrs=np.asarray(p.iouThrs, dtype=np.float64),
+        rec_thrs=np.asarray(p.recThrs, dtype=np.float64),
+        cat_ids=[int(c) for c in p.catIds],
+        area_labels=list(p.areaRngLbl),
+        max_dets=[int(m) for m in p.maxDets],
+        stats=stats,
+    )
+
+
+def summarize(arr: CocoEvalArrays) -> np.ndarray:
+    """pycocotools' ``_summarizeDets`` on accumulated arrays: the 12 stats, float64 [12].
+
+    Each stat is the mean of the entries > -1 of ``precision[t, :, k, a, m]`` (AP) or
+    ``recall[t, k, a, m]`` (AR) over the selected IoU thresholds and all categories; -1 when
+    there is none. Since a category's entries are all -1 or all set, AP = mean over the
+    categories with non-ignored GT of the per-category AP (what BOP reports).
+    """
+    m0, m1, m2 = arr.max_dets
+
+    def one(ap: bool, iou: float | None = None, area: str = "all", md: int = m2) -> float:
+        if md not in arr.max_dets:  # pycocotools: empty selection -> -1
+            return -1.0
+        a = arr.area_labels.index(area)
+        m = arr.max_dets.index(md)
+        s = arr.precision[:, :, :, a, m] if ap else arr.recall[:, :, a, m]
+        if iou is not None:
+            s = s[np.where(iou == arr.iou_thrs)[0]]
+        valid = s[s > -1]
+        return -1.0 if valid.size == 0 else float(np.mean(valid))
+
+    return np.array([
+        one(True, md=100),  # pycocotools' _summarize(1): maxDets=100 literally
+        one(True, 0.5), one(True, 0.75),
+        one(True, area="small"), one(True, area="medium"), one(True, area="large"),
+        one(False, md=m0), one(False, md=m1), one(False, md=m2),
+        one(False, area="small"), one(False, area="medium"), one(False, area="large"),
+    ])

@@ -1,0 +1,118 @@
+"""Score one BOP results file against one BOP dataset and write the score artifacts.
+
+``score_results_file`` = load + validate the results (``results``), build the COCO GT of the
+target images (``gt``), score (``scorer``). ``write_scores`` writes ``scores.json`` (BOP's
+field names at the top level, the toolkit's ``scores_bop22_coco_bbox.json`` content, plus
+``counts`` / ``meta`` / ``pipeline_failures`` objects), ``per_object_ap.csv`` and
+``pr_curve.csv`` (columns ``recall, precision_iou50, precision_mean`` for ``dvc plots``).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import logging
+from collections.abc import Mapping, Sequence
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+from pipeline.metrics.gt import build_coco_gt
+from pipeline.metrics.results import load_results_json
+from pipeline.metrics.scorer import DetectionScores, score_results
+from pipeline.utils.files import write_json, write_text
+
+log = logging.getLogger(__name__)
+
+PER_OBJECT_COLUMNS = ("obj_id", "AP", "AP50", "AP75", "AR100", "n_gt", "n_gt_ignored", "n_det")
+PR_COLUMNS = ("recall", "precision_iou50", "precision_mean")
+
+
+def score_results_file(
+    dataset: Any,
+    results_path: str | Path,
+    targets_filename: str = "test_targets_bop24.json",
+    visib_gt_min: float = 0.1,
+    evaluator: str = "faster",
+    iou_thresholds: Sequence[float] | None = None,
+    max_dets: Sequence[int] = (1, 10, 100),
+    time_tolerance_s: float = 0.001,
+    undistort: bool = True,
+) -> DetectionScores:
+    """Score a BOP results JSON against a ``BopDataset`` (its targets file, its GT masks)."""
+    records = load_results_json(results_path)
+    targets = dataset.targets(targets_filename)
+    gt = build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort)
+    return score_results(gt, records, evaluator, iou_thresholds, max_dets, time_tolerance_s,
+                         source=str(results_path))
+
+
+def scores_json(scores: DetectionScores, meta: Mapping[str, Any] | None = None,
+                pipeline_failures: Mapping[str, int] | None = None) -> dict[str, Any]:
+    """``scores.json`` content: BOP fields at the top level, then counts and metadata."""
+    out: dict[str, Any] = scores.bop_dict()
+    out["counts"] = {
+        "n_images": scores.n_images, "n_records": scores.n_records,
+        "n_scored": scores.n_scored, "n_dropped_not_target": scores.n_dropped_not_target,
+        "n_dropped_empty_bbox": scores.n_dropped_empty_bbox,
+        "n_unknown_category": scores.n_unknown_category,
+        "n_objects_with_gt": sum(1 for o in scores.per_object if o.n_gt > 0),
+    }
+    out["evaluator"] = scores.evaluator
+    if pipeline_failures is not None:
+        out["pipeline_failures"] = {k: int(v) for k, v in pipeline_failures.items()}
+    if meta:
+        out["meta"] = dict(meta)
+    return out
+
+
+def per_object_csv(scores: DetectionScores) -> str:
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=PER_OBJECT_COLUMNS, lineterminator="\n")
+    w.writeheader()
+    for o in scores.per_object:
+        row = asdict(o)
+        w.writerow({k: (f"{row[k]:.6f}" if isinstance(row[k], float) else row[k])
+                    for k in PER_OBJECT_COLUMNS})
+    return buf.getvalue()
+
+
+def pr_curve_csv(scores: DetectionScores) -> str:
+    lines = [",".join(PR_COLUMNS)]
+    for r, p50, pm in zip(scores.recall_thresholds, scores.precision_iou50,
+                          scores.precision_mean, strict=True):
+        lines.append(f"{r:.2f},{p50:.6f},{pm:.6f}")
+    return "\n".join(lines) + "\n"
+
+
+def write_scores(out_dir: str | Path, scores: DetectionScores,
+                 meta: Mapping[str, Any] | None = None,
+                 pipeline_failures: Mapping[str, int] | None = None,
+                 scores_name: str = "scores.json") -> dict[str, Path]:
+    """Write ``scores.json``, ``per_object_ap.csv``, ``pr_curve.csv`` atomically."""
+    out_dir = Path(out_dir)
+    return {
+        "scores": write_json(out_dir / scores_name,
+                             scores_json(scores, meta, pipeline_failures)),
+        "per_object": write_text(out_dir / "per_object_ap.csv", per_object_csv(scores)),
+        "pr_curve": write_text(out_dir / "pr_curve.csv", pr_curve_csv(scores)),
+    }
+
+
+def format_report(scores: DetectionScores, title: str = "") -> str:
+    """A short plain-text AP report (what the score stage prints)."""
+    s = scores.stats
+    pct = lambda v: "  -  " if v < 0 else f"{100 * v:5.1f}"  # noqa: E731
+    t = scores.average_time_per_image
+    lines = [f"== BOP 2D detection scores{': ' + title if title else ''} ==",
+             f"AP {pct(s['AP'])} | AP50 {pct(s['AP50'])} | AP75 {pct(s['AP75'])} | "
+             f"AP_s {pct(s['AP_small'])} | AP_m {pct(s['AP_medium'])} | "
+             f"AP_l {pct(s['AP_large'])}",
+             f"AR1 {pct(s['AR1'])} | AR10 {pct(s['AR10'])} | AR100 {pct(s['AR100'])}",
+             f"time/image {'n/a' if t < 0 else f'{t:.3f} s'} | images {scores.n_images} | "
+             f"detections scored {scores.n_scored} of {scores.n_records}"]
+    objs = [o for o in scores.per_object if o.n_gt > 0]
+    if objs:
+        lines.append("per object AP: " + ", ".join(f"{o.obj_id}:{pct(o.AP).strip()}"
+                                                   for o in objs))
+    return "\n".join(lines)

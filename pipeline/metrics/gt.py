@@ -1,0 +1,172 @@
+"""COCO ground truth of a BOP split for 2D detection, as the BOP toolkit builds it.
+
+Rules, and where they come from (bop_toolkit ``scripts/calc_gt_coco.py`` with
+``bbox_type = amodal``, ``bop_toolkit_lib/pycoco_utils.py`` and
+``scripts/eval_bop22_coco.py``):
+- Images: only those of the targets file (``test_targets_bop24.json``: ``{scene_id, im_id}``;
+  bop19 records with ``obj_id, inst_count`` are reduced to their images). Every target image
+  is an image of the GT, also one without any instance (its detections are false positives).
+- Instances: every ``scene_gt`` record of the image, ``gt_id`` = its index. The visible mask
+  (``mask_visib/NNNNNN_KKKKKK.png``, non-zero = object) gives ``area`` (pixel count) and
+  ``segmentation`` (RLE); an instance whose visible mask is empty is skipped, and so is one
+  whose amodal mask (``mask/``) is empty.
+- Box: ``bbox_from_binary_mask`` of the *amodal* mask (clipped to the image):
+  ``[x_min, y_min, x_max - x_min + 1, y_max - y_min + 1]`` in integer pixels -- not
+  ``bbox_obj``/``bbox_visib`` of ``scene_gt_info`` (no +1, unclipped).
+- ``ignore = visib_fract < 0.1`` (``scene_gt_info``; threshold ``score.visib_gt_min``) and
+  ``iscrowd = 0`` on every annotation: low-visibility instances are neither required nor
+  penalised (``cocoeval_bop`` keeps the flag, as the BOP fork of cocoapi does).
+- Categories: every object id of the dataset (``models_info.json``; else, as the pipeline's
+  reader does, the onboarding folder names), ``{"id": obj_id, "name": str(obj_id)}``.
+- Image ids: the toolkit evaluates scene by scene files merged in the order of the scenes'
+  first appearance in the targets file, each scene's image ids offset past the previous
+  ones. Ids here are dense (1, 2, ...) in the same order -- scenes by first appearance in the
+  targets, images by ``im_id`` -- so ties between equal scores are broken exactly as there.
+  Each image record also carries ``scene_id`` and ``im_id``.
+
+HOT3D (FISHEYE624 cameras): masks are read through ``BopDataset.read_mask(...,
+undistort=True)``, i.e. resampled into the ideal equidistant camera (``ideal_camera``),
+because the pipeline predicts boxes in those ideal pixels. The toolkit scores HOT3D in the
+raw fisheye pixels; results of a method that works in raw pixels must be scored with
+``undistort=False``.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Iterable, Mapping
+from typing import Any
+
+import numpy as np
+from pycocotools import mask as mask_utils
+
+from pipeline.utils.files import FileFormatError
+
+log = logging.getLogger(__name__)
+
+
+def target_images(targets: Iterable[Mapping[str, Any]]) -> list[tuple[int, int]]:
+    """Unique ``(scene_id, im_id)`` of a targets list, in the toolkit's evaluation order.
+
+    Scenes in the order of their first record, images of a scene by increasing ``im_id``.
+    """
+    per_scene: dict[int, set[int]] = {}
+    for k, t in enumerate(targets):
+        try:
+            per_scene.setdefault(int(t["scene_id"]), set()).add(int(t["im_id"]))
+        except (KeyError, TypeError, ValueError) as e:
+            raise FileFormatError(f"targets record {k} needs integer scene_id and im_id, "
+                                  f"got {t!r:.80}") from e
+    return [(s, i) for s, ims in per_scene.items() for i in sorted(ims)]
+
+
+def bbox_from_mask(mask: np.ndarray) -> list[int]:
+    """Tight box of a non-empty ``bool [H, W]`` mask: ``[x, y, w, h]`` with ``w = x1 - x0 + 1``.
+
+    The toolkit's ``pycoco_utils.bbox_from_binary_mask``.
+    """
+    rows = np.flatnonzero(mask.any(axis=1))
+    cols = np.flatnonzero(mask.any(axis=0))
+    if rows.size == 0:
+        raise ValueError("bbox_from_mask: empty mask")
+    return [int(cols[0]), int(rows[0]), int(cols[-1] - cols[0] + 1), int(rows[-1] - rows[0] + 1)]
+
+
+def mask_to_rle(mask: np.ndarray) -> dict:
+    """pycocotools compressed RLE ``{"size": [H, W], "counts": str}`` of ``bool [H, W]``."""
+    rle = mask_utils.encode(np.asfortranarray(mask.astype(np.uint8)))
+    rle["counts"] = rle["counts"].decode("ascii")
+    return rle
+
+
+def annotation_from_masks(
+    ann_id: int,
+    image_id: int,
+    obj_id: int,
+    mask_visib: np.ndarray,  # bool [H, W]
+    mask_amodal: np.ndarray,  # bool [H, W]
+    visib_fract: float,
+    visib_gt_min: float = 0.1,
+    with_rle: bool = True,
+) -> dict | None:
+    """One COCO GT annotation (BOP rules of the module docstring), None when it is skipped."""
+    area = int(np.count_nonzero(mask_visib))
+    if area < 1 or not mask_amodal.any():
+        return None
+    ann = {
+        "id": int(ann_id),
+        "image_id": int(image_id),
+        "category_id": int(obj_id),
+        "iscrowd": 0,
+        "area": area,
+        "bbox": bbox_from_mask(mask_amodal),
+        "ignore": bool(visib_fract < visib_gt_min),
+        "width": int(mask_visib.shape[1]),
+        "height": int(mask_visib.shape[0]),
+    }
+    if with_rle:
+        ann["segmentation"] = mask_to_rle(mask_visib)
+    return ann
+
+
+def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
+                  visib_gt_min: float = 0.1, with_rle: bool = True,
+                  undistort: bool = True) -> dict:
+    """COCO GT dict of the target images of a ``pipeline.bop.dataset.BopDataset``.
+
+    Args:
+        dataset: a ``BopDataset`` (``image_ids``, ``gt``, ``read_mask``, ``obj_ids``).
+        targets: records with ``scene_id``, ``im_id`` (``dataset.targets(...)``).
+        visib_gt_min: instances with ``visib_fract`` below it get ``ignore = True``.
+        with_rle: store the visible mask's RLE (not needed for bbox scoring; the toolkit does).
+        undistort: read masks in the ideal camera (see the module docstring).
+    Returns:
+        ``{"images": [{id, scene_id, im_id, width, height}], "annotations": [...],
+        "categories": [{id, name}]}``.
+    """
+    images: list[dict] = []
+    annotations: list[dict] = []
+    gt_obj_ids: set[int] = set()
+    known: dict[int, set[int]] = {}
+    for image_id, (scene_id, im_id) in enumerate(target_images(targets), start=1):
+        if scene_id not in known:
+            known[scene_id] = set(dataset.image_ids(scene_id))
+        if im_id not in known[scene_id]:
+            raise FileFormatError(f"target image {im_id} of scene {scene_id} is not in the "
+                                  f"dataset at {getattr(dataset, 'root', '?')} (split "
+                                  f"{getattr(dataset, 'split', '?')}); check the targets file")
+        size: tuple[int, int] | None = None
+        for inst in dataset.gt(scene_id, im_id):
+            if inst.info is None or "visib_fract" not in inst.info:
+                raise FileFormatError(
+                    f"scene {scene_id} image {im_id} gt {inst.gt_id}: no visib_fract (the "
+                    "scene_gt_info file is missing or incomplete); scoring needs it to mark "
+                    "low-visibility instances as ignored")
+            m_vis = dataset.read_mask(scene_id, im_id, inst.gt_id, visib=True, undistort=undistort)
+            size = (m_vis.shape[1], m_vis.shape[0])
+            if not m_vis.any():
+                continue
+            m_full = dataset.read_mask(scene_id, im_id, inst.gt_id, visib=False,
+                                       undistort=undistort)
+            ann = annotation_from_masks(len(annotations) + 1, image_id, inst.obj_id, m_vis,
+                                        m_full, float(inst.info["visib_fract"]), visib_gt_min,
+                                        with_rle)
+            if ann is not None:
+                annotations.append(ann)
+                gt_obj_ids.add(int(inst.obj_id))
+        if size is None:
+            cam = dataset.ideal_camera(scene_id, im_id) if undistort else \
+                dataset.camera(scene_id, im_id)
+            size = (int(cam.width), int(cam.height))
+        images.append({"id": image_id, "scene_id": scene_id, "im_id": im_id,
+                       "width": int(size[0]), "height": int(size[1])})
+    try:
+        obj_ids = [int(o) for o in dataset.obj_ids()]
+    except FileFormatError as e:
+        log.warning("%s; using the object ids present in the GT as categories", e)
+        obj_ids = sorted(gt_obj_ids)
+    return {
+        "images": images,
+        "annotations": annotations,
+        "categories": [{"id": o, "name": str(o), "supercategory": "bop"} for o in obj_ids],
+    }

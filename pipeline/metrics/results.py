@@ -1,0 +1,201 @@
+"""BOP 2D-detection results files: loading, validation and per-image times.
+
+A results file (BOP 2022+ COCO-style, ``docs/bop_challenge_2022.md``) is a JSON list of
+``{scene_id, image_id, category_id, score, bbox: [x, y, w, h], time}`` records (optionally
+``segmentation``), named ``METHOD_DATASET-SPLIT[-SPLITTYPE].json`` (or ``.json.gz``).
+
+Rules, and where they come from (bop_toolkit, ``bop_toolkit_lib/inout.py`` and
+``scripts/eval_bop22_coco.py``):
+- ``check_coco_results``: an empty list is an error ("Empty results"); every record must have
+  ``scene_id``, ``image_id``, ``category_id`` and ``score``; ``scene_id``, ``image_id`` and
+  ``category_id`` are ``int``; ``score`` is a ``float`` (a JSON ``1`` is an int and fails;
+  write ``1.0``); ``bbox``, where present, is a list; ``time``, where present, is a float or an
+  int.
+- ``check_consistent_timings``: per ``(scene_id, image_id)``, every record's ``time`` differs
+  from the first one's by at most 1 ms (``abs(t - t0) > 0.001`` fails; the tolerance is
+  ``score.time_tolerance_s``); a negative time anywhere makes the times unavailable, and the
+  average time per image is then -1. The average is the mean over the distinct images that
+  have records in the file (all of them, also those outside the targets).
+- ``eval_bop22_coco.py``: for ``ann_type = bbox``, records whose ``bbox`` is empty (falsy) are
+  dropped before scoring.
+- ``parse_result_filename``: the method is the text before the first ``_``; the rest is
+  ``DATASET-SPLIT[-SPLITTYPE]`` after stripping everything from the first ``.``.
+
+Where this module is stricter than the toolkit, it rejects what would crash the toolkit or
+give meaningless scores, with a message: a missing ``time`` counts as "not available" (the
+toolkit's ``check_consistent_timings`` raises ``KeyError``; its own writer
+``save_coco_results`` writes -1 when the time is unknown, so this is the value it means);
+``bool`` is not accepted as an id (Python's ``isinstance(True, int)`` is true); scores and box
+values must be finite; a ``bbox`` must hold 4 numbers with ``w, h >= 0`` (or be empty); a
+missing ``bbox`` is an error (``KeyError`` in the toolkit). Dataset names with ``_`` (the
+pipeline's synthetic ``synth_*`` datasets) are accepted: the toolkit's parser would take only
+the text up to the second ``_`` as ``DATASET-SPLIT`` and fail, and none of its own datasets
+has a ``_`` in its name.
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pipeline.utils.files import FileFormatError
+
+MAX_REPORTED = 10  # bad records listed in an error message
+
+
+class ResultsFormatError(FileFormatError):
+    """A results file breaks the BOP results format; the message lists the first bad records."""
+
+
+@dataclass(frozen=True)
+class ResultName:
+    method: str
+    dataset: str
+    split: str
+    split_type: str | None
+
+
+_NAME_RE = re.compile(r"^(?P<method>[^_./]+)_(?P<dataset>[^./]+?)-(?P<split>[^-_./]+)"
+                      r"(?:-(?P<split_type>[^-_./]+))?$")
+
+
+def parse_result_filename(path: str | Path) -> ResultName:
+    """``METHOD_DATASET-SPLIT[-SPLITTYPE].json[.gz]`` -> its parts; raises on other names.
+
+    >>> parse_result_filename("gfreedet-sam_hopev2-test.json")
+    ResultName(method='gfreedet-sam', dataset='hopev2', split='test', split_type=None)
+    """
+    name = Path(path).name
+    stem = name.split(".")[0]
+    if not (name.endswith(".json") or name.endswith(".json.gz")):
+        raise ResultsFormatError(f"results file {path}: the name must end with .json or .json.gz "
+                                 "(BOP: METHOD_DATASET-SPLIT[-SPLITTYPE].json)")
+    m = _NAME_RE.match(stem)
+    if m is None:
+        raise ResultsFormatError(
+            f"results file {path}: the name {name!r} does not follow BOP's "
+            "METHOD_DATASET-SPLIT[-SPLITTYPE].json (the method has no '_', e.g. "
+            "'gfreedet-sam_hopev2-test.json')")
+    return ResultName(m["method"], m["dataset"], m["split"], m["split_type"])
+
+
+def load_results_json(path: str | Path) -> Any:
+    """The parsed JSON of a results file (``.json`` or gzip ``.json.gz``)."""
+    path = Path(path)
+    if not path.is_file():
+        raise ResultsFormatError(f"results file not found: {path}")
+    try:
+        if path.name.endswith(".gz"):
+            with gzip.open(path, "rt", encoding="utf8") as f:
+                return json.load(f)
+        with open(path, encoding="utf8") as f:
+            return json.load(f)
+    except json.JSONDecodeError as e:
+        raise ResultsFormatError(f"results file {path} is not valid JSON: {e.msg} at line "
+                                 f"{e.lineno}, column {e.colno}") from e
+    except (OSError, UnicodeDecodeError) as e:
+        raise ResultsFormatError(f"results file {path} cannot be read: {e}") from e
+
+
+def _is_int(v: Any) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _is_num(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _record_problem(r: Any) -> str | None:
+    """What is wrong with one record (toolkit rules first), None when it is fine."""
+    if not isinstance(r, dict):
+        return f"not a JSON object but {type(r).__name__}"
+    for key in ("scene_id", "image_id", "category_id", "score"):
+        if key not in r:
+            return f"{key} key missing"
+    for key in ("scene_id", "image_id", "category_id"):
+        if not _is_int(r[key]):
+            return f"{key} must be an int, got {r[key]!r}"
+    if not isinstance(r["score"], float):
+        return f"score must be a float (write 1.0, not 1), got {r['score']!r}"
+    if not math.isfinite(r["score"]):
+        return f"score must be finite, got {r['score']!r}"
+    if "bbox" not in r:
+        return "bbox key missing (2D detection results need [x, y, w, h])"
+    bb = r["bbox"]
+    if not isinstance(bb, list):
+        return f"bbox must be a list [x, y, w, h], got {type(bb).__name__}"
+    if bb and (len(bb) != 4 or not all(_is_num(v) for v in bb) or bb[2] < 0 or bb[3] < 0):
+        return f"bbox must be 4 finite numbers [x, y, w, h] with w, h >= 0, got {bb!r}"
+    if "time" in r and not _is_num(r["time"]):
+        return f"time must be a finite float or int (seconds), got {r['time']!r}"
+    return None
+
+
+def validate_results(records: Any, source: str = "results",
+                     time_tolerance_s: float = 0.001) -> tuple[dict[tuple[int, int], float], bool]:
+    """Check records as the BOP toolkit does; return the per-image times.
+
+    Returns:
+        times: ``{(scene_id, image_id): time_s}`` (the first record's time of each image).
+        times_available: False when any record has a negative or missing time.
+    Raises:
+        ResultsFormatError listing the first bad records (index and problem) or the first
+        images whose records disagree on ``time`` by more than ``time_tolerance_s``.
+    """
+    if not isinstance(records, list):
+        raise ResultsFormatError(f"{source}: expected a JSON list of detection records, got "
+                                 f"{type(records).__name__}")
+    if not records:
+        raise ResultsFormatError(f"{source}: empty results (the BOP toolkit rejects an empty "
+                                 "file); write at least one detection")
+    bad: list[str] = []
+    n_bad = 0
+    for i, r in enumerate(records):
+        problem = _record_problem(r)
+        if problem is not None:
+            n_bad += 1
+            if len(bad) < MAX_REPORTED:
+                bad.append(f"  record {i}: {problem}: {_short(r)}")
+    if n_bad:
+        raise ResultsFormatError(f"{source}: {n_bad} of {len(records)} records are malformed; "
+                                 "first ones:\n" + "\n".join(bad))
+    times: dict[tuple[int, int], float] = {}
+    available = True
+    clashes: list[str] = []
+    n_clash = 0
+    for i, r in enumerate(records):
+        t = r.get("time", -1.0)
+        if t < 0:
+            available = False
+        key = (r["scene_id"], r["image_id"])
+        t0 = times.setdefault(key, t)
+        if abs(t0 - t) > time_tolerance_s:
+            n_clash += 1
+            if len(clashes) < MAX_REPORTED:
+                clashes.append(f"  record {i}: scene {key[0]} image {key[1]}: time {t} "
+                               f"!= {t0} of the image's first record")
+    if n_clash:
+        raise ResultsFormatError(
+            f"{source}: the running time is not the same for all records of an image "
+            f"(tolerance {time_tolerance_s} s) in {n_clash} records; first ones:\n"
+            + "\n".join(clashes))
+    return times, available
+
+
+def average_time_per_image(times: dict[tuple[int, int], float], available: bool) -> float:
+    """Mean of the per-image times, or -1 when times are not available (the toolkit's rule)."""
+    if not available or not times:
+        return -1.0
+    return float(np.mean(list(times.values())))
+
+
+def _short(r: Any, limit: int = 160) -> str:
+    s = json.dumps(r, default=str) if isinstance(r, (dict, list)) else repr(r)
+    return s if len(s) <= limit else s[: limit - 3] + "..."

@@ -1,0 +1,191 @@
+"""Score BOP 2D-detection results against a COCO GT exactly as ``eval_bop22_coco.py`` does.
+
+Rules, and where they come from (bop_toolkit ``scripts/eval_bop22_coco.py``, ann_type
+``bbox``, bbox_type ``amodal``; GT rules in ``pipeline.metrics.gt``, results-file rules in
+``pipeline.metrics.results``, ignore semantics in ``pipeline.metrics.cocoeval_bop``):
+1. The results file is checked first (``check_coco_results``); a malformed file stops the
+   evaluation with an error.
+2. Records with an empty ``bbox`` are dropped; so are records of images that are not in the
+   targets (the toolkit filters results by the targets' scene ids and image ids per scene).
+   The records' order is kept, scene by scene in the targets' order: detection ids follow
+   it, and pycocotools breaks score ties (stable mergesort) by it.
+3. COCOeval, iouType ``bbox``: IoU thresholds 0.50:0.05:0.95, 101 recall thresholds,
+   ``maxDets = [1, 10, 100]`` (per image *and* category: the top-scoring 100 of each object
+   id), area ranges all/small/medium/large on the GT's visible-mask area and on the
+   detections' box area ``w * h``; categories = the dataset's object ids (a detection of an
+   id outside them is never evaluated); ``imgIds`` = the GT's images.
+4. Reported: ``coco_eval.stats`` under BOP's names ``AP, AP50, AP75, AP_small, AP_medium,
+   AP_large, AR1, AR10, AR100, AR_small, AR_medium, AR_large``. Each is the mean over the
+   categories that have at least one non-ignored GT instance (a category without one has
+   precision -1 and drops out: detections of an object absent from the GT cost nothing).
+5. ``average_time_per_image``: the mean per-image time over every image of the file
+   (``check_consistent_timings`` on all records, before filtering), -1 when any time is
+   negative or missing.
+6. When no detection is left after step 2, pycocotools' ``loadRes`` fails on the empty list
+   and the toolkit writes -1 for every score and for the time; so does ``score_results``.
+
+Beyond the toolkit's file: per-object AP (``precision[:, :, k, all, 100]`` averaged like
+``AP``), and precision-recall curves at IoU 0.5 and averaged over the IoU thresholds (mean
+over the valid categories at each recall threshold).
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from pipeline.metrics.cocoeval_bop import CocoEvalArrays, evaluate_bbox, summarize
+from pipeline.metrics.results import average_time_per_image, validate_results
+
+log = logging.getLogger(__name__)
+
+BOP_STATS = ("AP", "AP50", "AP75", "AP_small", "AP_medium", "AP_large",
+             "AR1", "AR10", "AR100", "AR_small", "AR_medium", "AR_large")
+
+
+@dataclass
+class ObjectAP:
+    obj_id: int
+    AP: float  # mean precision over IoU .50:.95 and recall thresholds, -1 without GT
+    AP50: float
+    AP75: float
+    AR100: float
+    n_gt: int  # non-ignored GT instances
+    n_gt_ignored: int
+    n_det: int  # scored detections (on target images, non-empty box)
+
+
+@dataclass
+class DetectionScores:
+    """BOP scores of one results file, plus per-object AP and PR curves."""
+
+    stats: dict[str, float]  # BOP_STATS -> value (fraction, -1 = undefined)
+    average_time_per_image: float  # s, -1 when unavailable
+    per_object: list[ObjectAP]
+    recall_thresholds: np.ndarray  # [R]
+    precision_iou50: np.ndarray  # [R] mean over valid categories, -1 where none
+    precision_mean: np.ndarray  # [R] mean over IoU thresholds and valid categories
+    n_images: int  # images of the GT (the targets)
+    n_records: int  # records in the file
+    n_scored: int  # detections evaluated
+    n_dropped_not_target: int  # records of images outside the targets
+    n_dropped_empty_bbox: int
+    n_unknown_category: int  # scored detections whose category is no object of the dataset
+    evaluator: str = "faster"
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def bop_dict(self) -> dict[str, float]:
+        """The toolkit's ``scores_bop22_coco_bbox.json`` content."""
+        out = {k: float(self.stats[k]) for k in BOP_STATS}
+        out["average_time_per_image"] = float(self.average_time_per_image)
+        return out
+
+
+def _mean_valid(a: np.ndarray) -> float:
+    v = a[a > -1]
+    return -1.0 if v.size == 0 else float(np.mean(v))
+
+
+def _pr_curves(arr: CocoEvalArrays) -> tuple[np.ndarray, np.ndarray]:
+    """[R] precision at IoU 0.5 and [R] precision averaged over IoU thresholds (area all)."""
+    a = arr.area_labels.index("all")
+    p = arr.precision[:, :, :, a, -1]  # [T, R, K]
+    valid_k = np.all(p > -1, axis=(0, 1))  # categories with non-ignored GT
+    t50 = np.where(np.isclose(arr.iou_thrs, 0.5))[0]
+    if not valid_k.any():
+        r = arr.rec_thrs.size
+        return -np.ones(r), -np.ones(r)
+    pk = p[:, :, valid_k]
+    p50 = pk[t50[0]].mean(axis=1) if t50.size else -np.ones(arr.rec_thrs.size)
+    return p50, pk.mean(axis=(0, 2))
+
+
+def score_results(
+    gt: dict,
+    records: list[dict],
+    evaluator: str = "faster",
+    iou_thresholds: Sequence[float] | None = None,
+    max_dets: Sequence[int] = (1, 10, 100),
+    time_tolerance_s: float = 0.001,
+    source: str = "results",
+) -> DetectionScores:
+    """Validate ``records`` and score them against ``gt`` (rules in the module docstring).
+
+    Args:
+        gt: COCO GT dict from ``pipeline.metrics.gt.build_coco_gt`` (images carry
+            ``scene_id``/``im_id``); it is copied, not modified.
+        records: parsed BOP results (list of dicts); not modified.
+        evaluator: ``faster`` (faster-coco-eval, C++) or ``pycocotools`` (reference).
+        source: the file name, for error messages.
+    """
+    times, times_ok = validate_results(records, source, time_tolerance_s)
+    img_of = {(im["scene_id"], im["im_id"]): im["id"] for im in gt["images"]}
+    cat_ids = {c["id"] for c in gt["categories"]}
+    scene_order: dict[int, int] = {}
+    for im in gt["images"]:
+        scene_order.setdefault(im["scene_id"], len(scene_order))
+    per_scene: list[list[dict]] = [[] for _ in scene_order]
+    n_not_target = n_empty = n_unknown = 0
+    for r in records:
+        if not r["bbox"]:
+            n_empty += 1
+            continue
+        image_id = img_of.get((r["scene_id"], r["image_id"]))
+        if image_id is None:
+            n_not_target += 1
+            continue
+        if r["category_id"] not in cat_ids:
+            n_unknown += 1
+        per_scene[scene_order[r["scene_id"]]].append(
+            {"image_id": image_id, "category_id": r["category_id"],
+             "bbox": [float(v) for v in r["bbox"]], "score": r["score"]})
+    dets = [d for scene in per_scene for d in scene]
+    if n_not_target:
+        log.info("%s: %d records are on images outside the targets and are not scored",
+                 source, n_not_target)
+    n_det_per_cat: dict[int, int] = {}
+    for d in dets:
+        n_det_per_cat[d["category_id"]] = n_det_per_cat.get(d["category_id"], 0) + 1
+    gt_counts = {c: [0, 0] for c in cat_ids}
+    for a in gt["annotations"]:
+        if a["category_id"] in gt_counts:
+            gt_counts[a["category_id"]][1 if a.get("ignore", 0) else 0] += 1
+    common = dict(n_images=len(gt["images"]), n_records=len(records), n_scored=len(dets),
+                  n_dropped_not_target=n_not_target, n_dropped_empty_bbox=n_empty,
+                  n_unknown_category=n_unknown, evaluator=evaluator)
+    if not dets:
+        log.warning("%s: no detection on the target images: every score is -1 (as the BOP "
+                    "toolkit reports it)", source)
+        r = 101
+        return DetectionScores(
+            stats={k: -1.0 for k in BOP_STATS}, average_time_per_image=-1.0,
+            per_object=[ObjectAP(c, -1.0, -1.0, -1.0, -1.0, gt_counts[c][0], gt_counts[c][1], 0)
+                        for c in sorted(cat_ids)],
+            recall_thresholds=np.linspace(0, 1, r), precision_iou50=-np.ones(r),
+            precision_mean=-np.ones(r), **common)
+    gt_copy = {"images": gt["images"], "categories": gt["categories"],
+               "annotations": [dict(a) for a in gt["annotations"]]}
+    arr = evaluate_bbox(gt_copy, dets, evaluator, iou_thresholds, max_dets)
+    stats_vec = arr.stats if arr.stats is not None else summarize(arr)
+    a_all = arr.area_labels.index("all")
+    t50 = np.where(np.isclose(arr.iou_thrs, 0.5))[0]
+    t75 = np.where(np.isclose(arr.iou_thrs, 0.75))[0]
+    per_object = []
+    for k, c in enumerate(arr.cat_ids):
+        pk = arr.precision[:, :, k, a_all, -1]  # [T, R]
+        per_object.append(ObjectAP(
+            obj_id=c, AP=_mean_valid(pk),
+            AP50=_mean_valid(pk[t50]) if t50.size else -1.0,
+            AP75=_mean_valid(pk[t75]) if t75.size else -1.0,
+            AR100=_mean_valid(arr.recall[:, k, a_all, -1]),
+            n_gt=gt_counts[c][0], n_gt_ignored=gt_counts[c][1], n_det=n_det_per_cat.get(c, 0)))
+    p50, pmean = _pr_curves(arr)
+    return DetectionScores(
+        stats={k: float(v) for k, v in zip(BOP_STATS, stats_vec, strict=True)},
+        average_time_per_image=average_time_per_image(times, times_ok),
+        per_object=per_object, recall_thresholds=arr.rec_thrs.copy(),
+        precision_iou50=p50, precision_mean=pmean, **common)
