@@ -5,6 +5,7 @@ defaults:
   - segmentor: classical
   - descriptor: classical
   - renderer: torch
+  - onboard_masks: grabcut_hull
   - onboarding: static_demo
   - templates: default
   - matching: default
