@@ -1,0 +1,146 @@
+"""The scorer against plain pycocotools (nothing ignored) and the two evaluators against each
+other (with ignored GT), on random cases with score ties, duplicates, empty images, absent
+objects and unknown object ids."""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+import io
+
+import numpy as np
+import pytest
+from pycocotools.coco import COCO
+from pycocotools.cocoeval import COCOeval
+
+from pipeline.metrics.cocoeval_bop import evaluate_bbox, make_coco, summarize
+from pipeline.metrics.scorer import BOP_STATS, score_results
+
+
+def random_case(seed: int, p_ignore: float, n_images: int = 25, n_cats: int = 5):
+    rng = np.random.default_rng(seed)
+    images, anns, recs = [], [], []
+    for i in range(n_images):
+        scene, im = 1 + i % 3, i
+        images.append({"id": i + 1, "scene_id": scene, "im_id": im, "width": 640,
+                       "height": 480})
+        t = float(rng.uniform(0.05, 0.5))
+        for _ in range(int(rng.integers(0, 6))):
+            x, y = rng.uniform(0, 500, 2)
+            w, h = rng.uniform(4, 160, 2)
+            c = int(rng.integers(1, n_cats))  # the last category never has GT
+            anns.append({"id": len(anns) + 1, "image_id": i + 1, "category_id": c,
+                         "bbox": [float(np.floor(x)), float(np.floor(y)), float(np.ceil(w)),
+                                  float(np.ceil(h))],
+                         "area": int(w * h * rng.uniform(0.02, 1.0)), "iscrowd": 0,
+                         "ignore": bool(rng.random() < p_ignore)})
+            for _ in range(int(rng.integers(0, 4))):  # near-duplicates of the GT
+                j = rng.normal(0, 6, 4)
+                cc = c if rng.random() < 0.8 else int(rng.integers(1, n_cats + 1))
+                recs.append({"scene_id": scene, "image_id": im, "category_id": cc,
+                             "bbox": [x + j[0], y + j[1], max(1.0, w + j[2]), max(1.0, h + j[3])],
+                             "score": float(np.round(rng.random(), 1)),  # many ties
+                             "time": t})
+        for _ in range(int(rng.integers(0, 4))):  # clutter, incl. unknown object id 42
+            c = int(rng.integers(1, n_cats + 1)) if rng.random() < 0.9 else 42
+            recs.append({"scene_id": scene, "image_id": im, "category_id": c,
+                         "bbox": [float(v) for v in rng.uniform(1, 300, 4)],
+                         "score": float(rng.random()), "time": t})
+    rng.shuffle(recs)
+    gt = {"images": images, "annotations": anns,
+          "categories": [{"id": c, "name": str(c)} for c in range(1, n_cats + 1)]}
+    return gt, recs
+
+
+def plain_pycocotools_stats(gt: dict, recs: list[dict]) -> np.ndarray:
+    """Stock pycocotools, as eval_bop22_coco.py calls it, on the same dense image ids."""
+    img_of = {(im["scene_id"], im["im_id"]): im["id"] for im in gt["images"]}
+    order = {}
+    for im in gt["images"]:
+        order.setdefault(im["scene_id"], len(order))
+    dets = sorted(({"image_id": img_of[(r["scene_id"], r["image_id"])],
+                    "category_id": r["category_id"], "bbox": r["bbox"], "score": r["score"],
+                    "_s": order[r["scene_id"]]} for r in recs), key=lambda d: d["_s"])
+    with contextlib.redirect_stdout(io.StringIO()):
+        coco_gt = COCO()
+        coco_gt.dataset = copy.deepcopy(gt)
+        coco_gt.createIndex()
+        coco_dt = coco_gt.loadRes([{k: v for k, v in d.items() if k != "_s"} for d in dets])
+        ev = COCOeval(coco_gt, coco_dt, "bbox")
+        ev.params.imgIds = sorted(coco_gt.getImgIds())
+        ev.evaluate()
+        ev.accumulate()
+        ev.summarize()
+    return np.asarray(ev.stats)
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("evaluator", ["pycocotools", "faster"])
+def test_matches_plain_pycocotools_when_nothing_is_ignored(seed, evaluator):
+    gt, recs = random_case(seed, p_ignore=0.0)
+    ref = plain_pycocotools_stats(gt, recs)
+    s = score_results(gt, recs, evaluator)
+    ours = np.array([s.stats[k] for k in BOP_STATS])
+    np.testing.assert_allclose(ours, ref, rtol=0, atol=1e-9)
+    assert ref[0] > 0.05  # the case is not degenerate
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_faster_equals_reference_with_ignored_gt(seed):
+    gt, recs = random_case(100 + seed, p_ignore=0.3)
+    a = score_results(gt, recs, "pycocotools")
+    b = score_results(gt, recs, "faster")
+    for k in BOP_STATS:
+        assert b.stats[k] == pytest.approx(a.stats[k], abs=1e-12), k
+    np.testing.assert_allclose([o.AP for o in b.per_object], [o.AP for o in a.per_object],
+                               atol=1e-12)
+    np.testing.assert_allclose(b.precision_mean, a.precision_mean, atol=1e-12)
+    # ... and the ignore flag matters here: stock pycocotools scores differently
+    assert abs(plain_pycocotools_stats(gt, recs)[0] - a.stats["AP"]) > 1e-4
+
+
+def test_summarize_equals_pycocotools_summarize():
+    gt, recs = random_case(7, p_ignore=0.2)
+    dets = [{"image_id": 1 + r["image_id"], "category_id": r["category_id"],
+             "bbox": r["bbox"], "score": r["score"]} for r in recs]
+    arr = evaluate_bbox(copy.deepcopy(gt), dets, "pycocotools")
+    np.testing.assert_array_equal(summarize(arr), arr.stats)
+
+
+def _stock_faster_ap(gt, dets):
+    from faster_coco_eval import COCOeval_faster
+
+    coco_gt = make_coco(copy.deepcopy(gt), "faster")
+    coco_dt = coco_gt.loadRes(copy.deepcopy(dets))
+    ev = COCOeval_faster(coco_gt, coco_dt, "bbox", print_function=lambda *a, **k: None)
+    ev.evaluate()
+    ev.accumulate()
+    return summarize_from(ev)
+
+
+def summarize_from(ev) -> float:
+    p = np.asarray(ev.eval["precision"])[:, :, :, 0, -1]
+    return float(p[p > -1].mean())
+
+
+def test_stock_faster_coco_eval_drops_the_ignore_flag_and_ours_keeps_it():
+    # one visible GT detected, one ignored GT missed: BOP AP 1, stock (ignore lost) 51/101
+    gt = {"images": [{"id": 1, "width": 640, "height": 480}],
+          "annotations": [
+              {"id": 1, "image_id": 1, "category_id": 1, "bbox": [0, 0, 50, 50], "area": 2500,
+               "iscrowd": 0, "ignore": False},
+              {"id": 2, "image_id": 1, "category_id": 1, "bbox": [200, 200, 50, 50],
+               "area": 100, "iscrowd": 0, "ignore": True}],
+          "categories": [{"id": 1, "name": "1"}]}
+    dets = [{"image_id": 1, "category_id": 1, "bbox": [0, 0, 50, 50], "score": 0.9}]
+    assert _stock_faster_ap(gt, dets) == pytest.approx(51 / 101)
+    for evaluator in ("faster", "pycocotools"):
+        arr = evaluate_bbox(copy.deepcopy(gt), copy.deepcopy(dets), evaluator)
+        assert summarize(arr)[0] == pytest.approx(1.0)
+
+
+def test_evaluating_twice_on_one_coco_object_keeps_flags():
+    gt, recs = random_case(3, p_ignore=0.4)
+    first = score_results(gt, recs, "faster").stats["AP"]
+    assert score_results(gt, recs, "pycocotools").stats["AP"] == pytest.approx(first, abs=1e-12)
+    assert all("ignore" in a for a in gt["annotations"])  # the input is not modified

@@ -1,0 +1,153 @@
+"""COCO GT from a tiny BOP folder written here, and the CLI end to end on it."""
+
+from __future__ import annotations
+
+import json
+
+import cv2
+import numpy as np
+import pytest
+
+from pipeline.bop.dataset import BopDataset
+from pipeline.metrics import cli
+from pipeline.metrics.gt import bbox_from_mask, build_coco_gt, target_images
+from pipeline.utils.files import FileFormatError, write_json
+
+W, H = 80, 64
+K = [100.0, 0.0, 40.0, 0.0, 100.0, 32.0, 0.0, 0.0, 1.0]
+POSE = {"cam_R_m2c": [1, 0, 0, 0, 1, 0, 0, 0, 1], "cam_t_m2c": [0, 0, 500]}
+
+
+def rect(r0, r1, c0, c1):
+    m = np.zeros((H, W), bool)
+    m[r0:r1, c0:c1] = True
+    return m
+
+
+def write_scene(root, scene_id, images):
+    """images: {im_id: [(obj_id, amodal mask, visible mask, visib_fract)]}."""
+    d = root / "test" / f"{scene_id:06d}"
+    cams, gts, infos = {}, {}, {}
+    for im_id, insts in images.items():
+        cams[str(im_id)] = {"cam_K": K, "depth_scale": 1.0}
+        cv2.imwrite(str(_mk(d / "rgb") / f"{im_id:06d}.png"), np.zeros((H, W, 3), np.uint8))
+        gts[str(im_id)] = [{"obj_id": o, **POSE} for o, *_ in insts]
+        infos[str(im_id)] = [{"bbox_obj": [0, 0, 1, 1], "bbox_visib": [0, 0, 1, 1],
+                              "px_count_all": 1, "px_count_valid": 1, "px_count_visib": 1,
+                              "visib_fract": vf} for *_, vf in insts]
+        for k, (_, full, vis, _) in enumerate(insts):
+            for folder, m in (("mask", full), ("mask_visib", vis)):
+                cv2.imwrite(str(_mk(d / folder) / f"{im_id:06d}_{k:06d}.png"),
+                            m.astype(np.uint8) * 255)
+    write_json(d / "scene_camera.json", cams)
+    write_json(d / "scene_gt.json", gts)
+    write_json(d / "scene_gt_info.json", infos)
+
+
+def _mk(p):
+    p.mkdir(parents=True, exist_ok=True)
+    return p
+
+
+@pytest.fixture()
+def bop_root(tmp_path):
+    root = tmp_path / "tiny"
+    write_json(root / "models" / "models_info.json",
+               {str(o): {"diameter": 10.0} for o in (1, 2, 3)})
+    write_scene(root, 1, {
+        0: [(1, rect(10, 30, 20, 60), rect(10, 20, 20, 60), 0.5),  # box from the amodal mask
+            (2, rect(40, 50, 40, 50), np.zeros((H, W), bool), 0.0),  # empty visible: skipped
+            (3, rect(0, 10, 0, 10), rect(0, 1, 0, 5), 0.05)],  # visib_fract < 0.1: ignore
+        1: [],  # no instance
+        2: [(1, rect(5, 15, 5, 15), rect(5, 15, 5, 15), 1.0)],  # not a target
+    })
+    write_scene(root, 2, {7: [(2, rect(30, 60, 10, 70), rect(30, 60, 10, 70), 1.0)]})
+    write_json(root / "test_targets_bop24.json",
+               [{"scene_id": 2, "im_id": 7}, {"scene_id": 1, "im_id": 1},
+                {"scene_id": 1, "im_id": 0}])
+    return root
+
+
+def test_bbox_from_mask_is_the_plus_one_box():
+    assert bbox_from_mask(rect(10, 30, 20, 60)) == [20, 10, 40, 20]
+    assert bbox_from_mask(rect(3, 4, 5, 6)) == [5, 3, 1, 1]
+
+
+def test_target_images_order():
+    t = [{"scene_id": 5, "im_id": 3}, {"scene_id": 1, "im_id": 9}, {"scene_id": 5, "im_id": 1},
+         {"scene_id": 5, "im_id": 3, "obj_id": 2, "inst_count": 1}]
+    assert target_images(t) == [(5, 1), (5, 3), (1, 9)]
+
+
+def test_build_coco_gt(bop_root):
+    ds = BopDataset(bop_root)
+    gt = build_coco_gt(ds, ds.targets())
+    assert [(im["scene_id"], im["im_id"]) for im in gt["images"]] == [(2, 7), (1, 0), (1, 1)]
+    assert [im["id"] for im in gt["images"]] == [1, 2, 3]
+    assert all((im["width"], im["height"]) == (W, H) for im in gt["images"])
+    anns = gt["annotations"]
+    assert [(a["image_id"], a["category_id"]) for a in anns] == [(1, 2), (2, 1), (2, 3)]
+    a = anns[1]
+    assert a["bbox"] == [20, 10, 40, 20] and a["area"] == 400
+    assert a["ignore"] is False and a["iscrowd"] == 0
+    assert anns[2]["ignore"] is True and anns[2]["bbox"] == [0, 0, 10, 10]
+    assert anns[2]["area"] == 5
+    from pycocotools import mask as mu
+
+    assert mu.decode(a["segmentation"]).sum() == 400
+    assert [c["id"] for c in gt["categories"]] == [1, 2, 3]
+    # the threshold is a parameter
+    gt2 = build_coco_gt(ds, ds.targets(), visib_gt_min=0.01)
+    assert gt2["annotations"][2]["ignore"] is False
+
+
+def test_missing_gt_info_is_a_clear_error(bop_root):
+    (bop_root / "test" / "000001" / "scene_gt_info.json").unlink()
+    ds = BopDataset(bop_root)
+    with pytest.raises(FileFormatError, match="visib_fract"):
+        build_coco_gt(ds, [{"scene_id": 1, "im_id": 0}])
+
+
+def test_target_not_in_dataset_is_a_clear_error(bop_root):
+    ds = BopDataset(bop_root)
+    with pytest.raises(FileFormatError, match="target image 99 of scene 1"):
+        build_coco_gt(ds, [{"scene_id": 1, "im_id": 99}])
+
+
+def det(scene, im, cat, bb, score, time=0.5):
+    return {"scene_id": scene, "image_id": im, "category_id": cat, "bbox": bb,
+            "score": score, "time": time}
+
+
+def test_cli_end_to_end(bop_root, tmp_path, capsys):
+    recs = [det(1, 0, 1, [20.0, 10.0, 40.0, 20.0], 0.9),  # TP of object 1
+            det(1, 0, 3, [0.0, 0.0, 10.0, 10.0], 0.95),  # on the ignored instance
+            det(2, 7, 2, [10.0, 30.0, 60.0, 30.0], 0.8, 0.25),  # TP of object 2
+            det(1, 1, 2, [0.0, 0.0, 5.0, 5.0], 0.3, 0.75),  # FP below the TP
+            det(1, 2, 1, [5.0, 5.0, 10.0, 10.0], 0.9, 0.5)]  # not a target image
+    res = tmp_path / "gfreedet-test_tiny-test.json"
+    res.write_text(json.dumps(recs))
+    out = tmp_path / "out" / "my_scores.json"
+    rc = cli.main(["--dataset-root", str(bop_root), "--results", str(res), "--out", str(out),
+                   "--evaluator", "pycocotools"])
+    assert rc == 0
+    s = json.loads(out.read_text())
+    assert s["AP"] == pytest.approx(1.0) and s["AP50"] == pytest.approx(1.0)
+    assert s["average_time_per_image"] == pytest.approx((0.5 + 0.25 + 0.75) / 3)
+    assert s["counts"]["n_dropped_not_target"] == 1 and s["counts"]["n_images"] == 3
+    assert s["meta"]["method"] == "gfreedet-test"
+    csv = (out.parent / "per_object_ap.csv").read_text().splitlines()
+    assert csv[0] == "obj_id,AP,AP50,AP75,AR100,n_gt,n_gt_ignored,n_det"
+    assert csv[3].startswith("3,-1.000000,")  # object 3: only an ignored instance
+    pr = (out.parent / "pr_curve.csv").read_text().splitlines()
+    assert pr[0] == "recall,precision_iou50,precision_mean" and len(pr) == 102
+    assert "AP 100.0 | AP50 100.0" in capsys.readouterr().out
+
+
+def test_cli_malformed_results_exit_2(bop_root, tmp_path, capsys):
+    res = tmp_path / "m_tiny-test.json"
+    res.write_text(json.dumps([det(1, 0, 1, [0.0, 0.0, 1.0, 1.0], 1)]))
+    assert cli.main(["--dataset-root", str(bop_root), "--results", str(res),
+                     "--out", str(tmp_path / "s.json")]) == 2
+    err = capsys.readouterr().err
+    assert "record 0: score must be a float" in err and str(res) in err
