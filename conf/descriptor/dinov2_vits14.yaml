@@ -1,0 +1,9 @@
+# DINOv2 ViT-S/14 via timm, official weights (docs/CHECKPOINTS.md); dim 384
+name: dinov2_vits14
+_target_: pipeline.models.descriptors.dinov2.Dinov2Descriptor
+checkpoint: ${oc.env:GFREEDET_CKPT_DIR,checkpoints}/dinov2_vits14_pretrain.pth
+model: dinov2_vits14
+crop_size: 224               # 16 x 16 patches of 14 px
+valid_thresh: 0.5            # valid patch: crop-mask mean over the patch > this (SAM-6D)
+batch_size: 64
+amp_dtype: bfloat16          # CUDA autocast dtype; null = fp32 (the CPU is always fp32)

@@ -1,0 +1,11 @@
+# Matching proposals to objects (CNOS / SAM-6D), REFERENCE.md section 2.8-2.9
+top_k: 5                     # global score = mean of the top-K template cosines per object
+visible_ratio: false         # SAM-6D-style visible-ratio weighting of the final score
+score_threshold: 0.15        # CNOS confidence threshold (SAM-6D: 0.2)
+nms_iou: 0.25                # per-object NMS IoU on boxes (CNOS)
+max_dets: 100                # detections per image
+write_segmentation: false    # add the proposal mask RLE to each result record
+method_name: null            # results file {method}_{ds}-test.json; null: gfreedet-<seg>
+                             # (onboarding.source static) or cnos-<seg> (source cad)
+fixed_time: null             # debug: write this time (s) on every record -> byte-identical files
+proposal_batch: 256          # proposals described per descriptor call

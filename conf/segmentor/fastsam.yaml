@@ -1,0 +1,15 @@
+# FastSAM exported to ONNX (scripts/export_fastsam_onnx.py), run by ONNX Runtime; CNOS settings
+name: fastsam
+_target_: pipeline.models.segmenters.fastsam.FastSamSegmenter
+checkpoint: ${oc.env:GFREEDET_CKPT_DIR,checkpoints}/FastSAM-x.onnx
+model_name: fastsam_x        # fastsam_x | fastsam_s (for the missing-checkpoint message)
+imgsz: 640
+conf: 0.25
+iou: 0.9
+max_det: 200
+mask_threshold: 0.5
+num_masks: 32
+letterbox_fill: 114
+intra_op_threads: 0          # ONNX Runtime CPU threads, 0 = default
+min_box_frac: 0.05
+min_mask_frac: 3.0e-4

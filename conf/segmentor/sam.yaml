@@ -1,0 +1,20 @@
+# segment-anything automatic mask generator, CNOS's settings (REFERENCE.md section 2.6)
+name: sam
+_target_: pipeline.models.segmenters.sam.SamSegmenter
+checkpoint: ${oc.env:GFREEDET_CKPT_DIR,checkpoints}/sam_vit_h_4b8939.pth
+model_type: vit_h            # vit_h | vit_l | vit_b (checkpoint must match)
+points_per_side: 32
+points_per_batch: 64
+pred_iou_thresh: 0.88
+stability_score_thresh: 0.97
+stability_score_offset: 1.0
+box_nms_thresh: 0.7
+crop_n_layers: 0
+crop_nms_thresh: 0.7
+crop_overlap_ratio: 0.3413333333   # 512 / 1500
+crop_n_points_downscale_factor: 1
+min_mask_region_area: 0
+resize_width: 640            # CNOS runs SAM at width 640; null = full resolution
+min_box_frac: 0.05           # drop box area fraction <= 0.05^2 (CNOS)
+min_mask_frac: 3.0e-4        # drop mask area fraction <= 3e-4 (CNOS)
+max_proposals: null

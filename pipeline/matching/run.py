@@ -1,0 +1,79 @@
+"""Matching one image's proposals (stage ``match``): crops, descriptors, scores, detections.
+
+Per-image time written to the results = the segmenter's seconds (from the proposals parquet)
++ the seconds of this function (crops, descriptors, matching, selection), measured with
+``time.perf_counter`` after a device synchronisation. Reading the image from disk is not
+counted (BOP counts processing time; I/O is the same for every method).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import torch
+
+from pipeline.matching.detect import Detections, select_detections
+from pipeline.matching.scoring import TemplateBank, score_proposals
+from pipeline.models.crops import make_crops
+from pipeline.models.descriptors.base import Descriptor
+from pipeline.models.descriptors.store import decode_arrays
+from pipeline.models.segmenters.base import Proposals
+
+
+def bank_from_table(df: pd.DataFrame, device: str = "cpu") -> TemplateBank:
+    """A ``TemplateBank`` from the template descriptor parquet table."""
+    cls, patches, valid = decode_arrays(df)
+    return TemplateBank.build(df["obj_id"].to_numpy(), df["template_id"].to_numpy(), cls,
+                              patches, valid, device=device)
+
+
+@dataclass
+class ImageMatch:
+    detections: Detections
+    seconds: float  # crops + descriptors + matching
+    n_proposals: int
+
+
+def _sync(device: torch.device) -> None:
+    if device.type == "cuda":
+        torch.cuda.synchronize(device)
+
+
+def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
+                bank: TemplateBank, mcfg) -> ImageMatch:
+    """Detections of one image (``image`` uint8 [H, W, 3], already colour-converted)."""
+    dev = bank.cls.device
+    _sync(dev)
+    t0 = time.perf_counter()
+    n = len(props)
+    if n == 0:
+        det = Detections(np.zeros(0, np.int64), np.zeros(0, np.float32),
+                         np.zeros((0, 4), np.float32), np.zeros(0, np.int64))
+        return ImageMatch(det, time.perf_counter() - t0, 0)
+    cls_l, pat_l, val_l = [], [], []
+    step = int(mcfg.proposal_batch)
+    for i0 in range(0, n, step):
+        crops, cmasks = make_crops(image, props.masks[i0:i0 + step],
+                                   props.boxes_xywh[i0:i0 + step], descriptor.crop_size)
+        c, p, v = descriptor.describe(crops, cmasks)
+        cls_l.append(c)
+        pat_l.append(p)
+        val_l.append(v)
+    ms = score_proposals(torch.cat(cls_l), torch.cat(pat_l), torch.cat(val_l), bank,
+                         top_k=int(mcfg.top_k), visible_ratio=bool(mcfg.visible_ratio))
+    boxes = torch.from_numpy(props.boxes_xywh).to(dev)
+    det = select_detections(boxes, ms.score, ms.obj_id, float(mcfg.score_threshold),
+                            float(mcfg.nms_iou), int(mcfg.max_dets))
+    _sync(dev)
+    return ImageMatch(det, time.perf_counter() - t0, n)
+
+
+def method_name(cfg) -> str:
+    """``matching.method_name``, or ``gfreedet-<seg>`` (``cnos-<seg>`` for CAD templates)."""
+    if cfg.matching.get("method_name"):
+        return str(cfg.matching.method_name)
+    prefix = "cnos" if cfg.onboarding.source == "cad" else "gfreedet"
+    return f"{prefix}-{cfg.segmentor.name}"

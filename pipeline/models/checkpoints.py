@@ -1,0 +1,72 @@
+"""Checkpoint files: where each one is published, and a clear error when one is missing.
+
+No machine running this pipeline is assumed to reach the internet: checkpoint paths are config
+values (``segmentor.checkpoint``, ``descriptor.checkpoint``; default folder
+``$GFREEDET_CKPT_DIR`` or ``checkpoints/``) and a missing file raises ``MissingCheckpointError``
+naming the config key, the path, the official file name and where it is published.
+``docs/CHECKPOINTS.md`` lists the same table for humans.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class CheckpointInfo:
+    official_name: str  # file name as published
+    url: str  # where it is published
+    note: str = ""
+
+
+_DINOV2 = "https://dl.fbaipublicfiles.com/dinov2"
+_SAM = "https://dl.fbaipublicfiles.com/segment_anything"
+
+KNOWN_CHECKPOINTS: dict[str, CheckpointInfo] = {
+    "sam_vit_h": CheckpointInfo("sam_vit_h_4b8939.pth", f"{_SAM}/sam_vit_h_4b8939.pth"),
+    "sam_vit_l": CheckpointInfo("sam_vit_l_0b3195.pth", f"{_SAM}/sam_vit_l_0b3195.pth"),
+    "sam_vit_b": CheckpointInfo("sam_vit_b_01ec64.pth", f"{_SAM}/sam_vit_b_01ec64.pth"),
+    "dinov2_vits14": CheckpointInfo("dinov2_vits14_pretrain.pth",
+                                    f"{_DINOV2}/dinov2_vits14/dinov2_vits14_pretrain.pth"),
+    "dinov2_vitb14": CheckpointInfo("dinov2_vitb14_pretrain.pth",
+                                    f"{_DINOV2}/dinov2_vitb14/dinov2_vitb14_pretrain.pth"),
+    "dinov2_vitl14": CheckpointInfo("dinov2_vitl14_pretrain.pth",
+                                    f"{_DINOV2}/dinov2_vitl14/dinov2_vitl14_pretrain.pth"),
+    "dinov2_vitg14": CheckpointInfo("dinov2_vitg14_pretrain.pth",
+                                    f"{_DINOV2}/dinov2_vitg14/dinov2_vitg14_pretrain.pth"),
+    "fastsam_x": CheckpointInfo(
+        "FastSAM-x.onnx",
+        "https://github.com/CASIA-IVA-Lab/FastSAM (FastSAM-x.pt, README 'Model Checkpoints')",
+        note="export FastSAM-x.pt to ONNX once with scripts/export_fastsam_onnx.py "
+             "(needs ultralytics; see docs/CHECKPOINTS.md)"),
+    "fastsam_s": CheckpointInfo(
+        "FastSAM-s.onnx",
+        "https://github.com/CASIA-IVA-Lab/FastSAM (FastSAM-s.pt, README 'Model Checkpoints')",
+        note="export FastSAM-s.pt to ONNX once with scripts/export_fastsam_onnx.py"),
+}
+
+
+class MissingCheckpointError(FileNotFoundError):
+    """A configured checkpoint file does not exist; the message says how to get it."""
+
+
+def require_checkpoint(path: str | Path, config_key: str, known: str) -> Path:
+    """Return ``path`` if it is a file, else raise ``MissingCheckpointError``.
+
+    Args:
+        path: the configured file.
+        config_key: the config key that holds it (e.g. ``segmentor.checkpoint``).
+        known: key into ``KNOWN_CHECKPOINTS`` (e.g. ``sam_vit_h``).
+    """
+    path = Path(path)
+    if path.is_file():
+        return path
+    info = KNOWN_CHECKPOINTS[known]
+    msg = (f"checkpoint not found: {path} (config key `{config_key}`). "
+           f"Get the official file `{info.official_name}` from {info.url}, put it at that path "
+           f"(or set {config_key}=/path/to/{info.official_name}, or GFREEDET_CKPT_DIR to its "
+           "folder). Weight-free alternatives: segmentor=classical / descriptor=classical.")
+    if info.note:
+        msg += f" Note: {info.note}."
+    raise MissingCheckpointError(msg)

@@ -1,0 +1,70 @@
+"""Describing the templates of one object (stage ``describe_templates``).
+
+Template folder contract (docs/ARCHITECTURE.md): ``<dir>/obj_XXXXXX/{rgb,depth,mask}/NNNNNN.png``
++ ``poses.json`` (``{"camera": ..., "templates": [{"template_id", "R": [9], "t_mm": [3],
+"bbox"}]}``). Each template is cropped like a proposal (``make_crops`` on its mask's tight
+box), so templates and proposals go through exactly the same preprocessing.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from pipeline.bop import io
+from pipeline.models.crops import make_crops, to_model_image
+from pipeline.models.descriptors.base import Descriptor
+from pipeline.models.descriptors.store import template_rows
+from pipeline.models.masks import masks_to_boxes_xywh
+from pipeline.utils.files import FileFormatError, read_json
+
+
+def template_objects(templates_dir: str | Path) -> list[int]:
+    """Object ids with a template folder ``obj_XXXXXX`` under ``templates_dir``."""
+    d = Path(templates_dir)
+    if not d.is_dir():
+        raise FileFormatError(f"templates folder not found: {d} (run stages.render_templates "
+                              "for this dataset and onboarding source first)")
+    return sorted(int(p.name[4:]) for p in d.iterdir()
+                  if p.is_dir() and p.name.startswith("obj_") and p.name[4:].isdigit())
+
+
+def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Descriptor,
+                              color: str = "rgb", batch: int = 64) -> tuple[list[dict], int]:
+    """Template descriptor rows of one object, and the number of templates skipped because
+    their mask is empty."""
+    obj_dir = Path(obj_dir)
+    poses = read_json(obj_dir / "poses.json", "template poses")
+    if not isinstance(poses, dict) or not isinstance(poses.get("templates"), list):
+        raise FileFormatError(f"{obj_dir / 'poses.json'}: expected {{'templates': [...]}}")
+    entries = sorted(poses["templates"], key=lambda t: int(t["template_id"]))
+    rows: list[dict] = []
+    skipped = 0
+    for i0 in range(0, len(entries), batch):
+        chunk = entries[i0:i0 + batch]
+        crops, cmasks, keep = [], [], []
+        for t in chunk:
+            tid = int(t["template_id"])
+            img = to_model_image(io.read_image(obj_dir / "rgb" / f"{tid:06d}.png"), color)
+            mask = io.read_mask(obj_dir / "mask" / f"{tid:06d}.png")
+            if mask.shape != img.shape[:2]:
+                raise FileFormatError(f"{obj_dir}: template {tid} mask {mask.shape} vs image "
+                                      f"{img.shape[:2]}")
+            if not mask.any():
+                skipped += 1
+                continue
+            c, m = make_crops(img, mask[None], masks_to_boxes_xywh(mask[None]),
+                              descriptor.crop_size)
+            crops.append(c[0])
+            cmasks.append(m[0])
+            keep.append(t)
+        if not keep:
+            continue
+        cls, patches, valid = descriptor.describe(np.stack(crops), np.stack(cmasks))
+        rows += template_rows(
+            obj_id, [int(t["template_id"]) for t in keep],
+            [np.asarray(t["R"], np.float64) for t in keep],
+            [np.asarray(t["t_mm"], np.float64) for t in keep],
+            cls.cpu().numpy(), patches.cpu().numpy(), valid.cpu().numpy())
+    return rows, skipped

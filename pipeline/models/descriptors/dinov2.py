@@ -1,0 +1,156 @@
+"""``dinov2_vit{s,b,l,g}14``: DINOv2 ViTs from timm with the official checkpoints.
+
+Official files (``dinov2_vitX14_pretrain.pth``, Meta's DINOv2 hub code) are plain state dicts:
+``cls_token [1, 1, D]``, ``pos_embed [1, 1 + 37 * 37, D]`` (trained at 518 px), ``mask_token
+[1, D]``, ``patch_embed.proj.{weight [D, 3, 14, 14], bias}``, per block ``N``:
+``blocks.N.{norm1, attn.qkv, attn.proj, ls1.gamma, norm2, mlp.fc1, mlp.fc2, ls2.gamma}``
+(ViT-g: SwiGLU ``mlp.w12 [2 * 4096, D]``, ``mlp.w3 [D, 4096]``), and ``norm.{weight, bias}``.
+
+Loading (``load_dinov2``): the timm model (``vit_{small,base,large,giant}_patch14_dinov2``,
+built at ``img_size = crop_size`` on the ``meta`` device, no classifier head) receives the
+checkpoint read with ``torch.load(weights_only=True, mmap=True)`` and assigned with
+``strict=True`` after exactly these documented changes:
+
+- ``mask_token`` is dropped (used only by DINOv2's masked-image training; timm has no slot);
+- ViT-g: ``mlp.w12`` -> ``mlp.fc1``, ``mlp.w3`` -> ``mlp.fc2`` (same tensors, timm's names);
+- ``pos_embed``'s 37 x 37 patch grid is resampled once, bicubically (timm
+  ``resample_abs_pos_embed``, antialiased), to the grid of ``crop_size`` (16 x 16 at 224),
+  the class-token embedding kept as is. DINOv2's own hub model interpolates at every forward
+  the same way (bicubic; it adds a 0.1 offset to the scale factor, a sub-pixel difference).
+
+Outputs: ``forward_features`` (final LayerNorm applied); CLS = token 0, patches = tokens 1..P
+(16 x 16 = 256 at 224, row-major), both L2-normalised. Input normalisation: ImageNet
+mean/std. Valid patch: crop-mask mean over the 14 x 14 patch > ``valid_thresh``.
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+
+from pipeline.models.checkpoints import require_checkpoint
+from pipeline.models.descriptors.base import Descriptor, as_tensor, valid_patches
+
+IMAGENET_MEAN = (0.485, 0.456, 0.406)
+IMAGENET_STD = (0.229, 0.224, 0.225)
+
+# descriptor name -> (timm model name, embed dim, depth)
+DINOV2_ARCHS: dict[str, tuple[str, int, int]] = {
+    "dinov2_vits14": ("vit_small_patch14_dinov2", 384, 12),
+    "dinov2_vitb14": ("vit_base_patch14_dinov2", 768, 12),
+    "dinov2_vitl14": ("vit_large_patch14_dinov2", 1024, 24),
+    "dinov2_vitg14": ("vit_giant_patch14_dinov2", 1536, 40),
+}
+DROPPED_KEYS = ("mask_token",)
+
+
+def convert_official_state_dict(state: dict, model) -> dict:
+    """Official DINOv2 state dict -> timm ``VisionTransformer`` keys (see the module doc)."""
+    from timm.layers import resample_abs_pos_embed
+
+    out = {}
+    for k, v in state.items():
+        if k in DROPPED_KEYS:
+            continue
+        if ".mlp.w12." in k:
+            k = k.replace(".mlp.w12.", ".mlp.fc1.")
+        elif ".mlp.w3." in k:
+            k = k.replace(".mlp.w3.", ".mlp.fc2.")
+        out[k] = v
+    if "pos_embed" in out:
+        pe = out["pos_embed"]
+        grid = model.patch_embed.grid_size
+        n_old = pe.shape[1] - 1
+        if n_old != grid[0] * grid[1]:
+            out["pos_embed"] = resample_abs_pos_embed(
+                pe.float(), new_size=list(grid), num_prefix_tokens=1, interpolation="bicubic",
+                antialias=True, verbose=False)
+    return out
+
+
+def load_dinov2(name: str, checkpoint: str, crop_size: int = 224, device: str = "cpu",
+                config_key: str = "descriptor.checkpoint"):
+    """timm DINOv2 ViT with the official weights, strictly loaded (see the module doc)."""
+    import timm
+
+    if name not in DINOV2_ARCHS:
+        raise ValueError(f"descriptor {name!r}: expected one of {sorted(DINOV2_ARCHS)}")
+    timm_name, _, _ = DINOV2_ARCHS[name]
+    path = require_checkpoint(checkpoint, config_key, name)
+    state = torch.load(path, map_location="cpu", weights_only=True, mmap=True)
+    if not isinstance(state, dict) or "cls_token" not in state:
+        raise RuntimeError(f"{path}: expected the official DINOv2 state dict (keys cls_token, "
+                           f"pos_embed, blocks.*), got {type(state).__name__} with keys "
+                           f"{list(state)[:5] if isinstance(state, dict) else '-'}")
+    with torch.device("meta"):
+        model = timm.create_model(timm_name, pretrained=False, img_size=crop_size,
+                                  num_classes=0)
+    conv = convert_official_state_dict(state, model)
+    try:
+        model.load_state_dict(conv, strict=True, assign=True)
+    except RuntimeError as e:
+        raise RuntimeError(f"{path} does not match {name} ({timm_name}; config key "
+                           f"`{config_key}`): {e}") from e
+    left = [n for n, t in list(model.named_parameters()) + list(model.named_buffers())
+            if t.is_meta]
+    if left:
+        raise RuntimeError(f"{name}: tensors not initialised by {path}: {left}")
+    return model.to(device).eval()
+
+
+class Dinov2Descriptor(Descriptor):
+    def __init__(
+        self,
+        checkpoint: str,
+        model: str = "dinov2_vitl14",
+        crop_size: int = 224,
+        valid_thresh: float = 0.5,
+        batch_size: int = 64,
+        amp_dtype: str | None = "bfloat16",
+        device: str = "cpu",
+    ) -> None:
+        """
+        Args:
+            checkpoint: the official ``dinov2_vitX14_pretrain.pth``.
+            model: ``dinov2_vits14``, ``dinov2_vitb14``, ``dinov2_vitl14`` or ``dinov2_vitg14``.
+            crop_size: crop side S (multiple of 14; 224 gives a 16 x 16 patch grid).
+            valid_thresh: a patch is valid when the crop mask covers more than this of it.
+            batch_size: crops per forward pass.
+            amp_dtype: autocast dtype on CUDA (``bfloat16``, ``float16`` or None = fp32);
+                the CPU always runs fp32.
+            device: ``cpu`` or ``cuda``.
+        """
+        if crop_size % 14:
+            raise ValueError(f"descriptor.crop_size={crop_size} must be a multiple of 14")
+        self.name = model
+        self.device = torch.device(device)
+        self.model = load_dinov2(model, checkpoint, crop_size, str(self.device))
+        self.crop_size = int(crop_size)
+        self.grid = crop_size // 14
+        self.dim = self.patch_dim = DINOV2_ARCHS[model][1]
+        self.valid_thresh = float(valid_thresh)
+        self.batch_size = int(batch_size)
+        self.amp_dtype = getattr(torch, amp_dtype) if amp_dtype else None
+        self._mean = torch.tensor(IMAGENET_MEAN, device=self.device).view(1, 3, 1, 1)
+        self._std = torch.tensor(IMAGENET_STD, device=self.device).view(1, 3, 1, 1)
+
+    @torch.inference_mode()
+    def describe(self, crops, masks):
+        crops = as_tensor(crops, self.device).float()
+        masks = as_tensor(masks, self.device).bool()
+        cls_out, patch_out = [], []
+        use_amp = self.amp_dtype is not None and self.device.type == "cuda"
+        for i in range(0, crops.shape[0], self.batch_size):
+            x = (crops[i:i + self.batch_size] - self._mean) / self._std
+            with torch.autocast(self.device.type, dtype=self.amp_dtype, enabled=use_amp):
+                tok = self.model.forward_features(x)  # [b, 1 + P, D], final norm applied
+            tok = tok.float()
+            cls_out.append(F.normalize(tok[:, 0], dim=-1))
+            patch_out.append(F.normalize(tok[:, 1:], dim=-1))
+        p = self.grid * self.grid
+        if not cls_out:
+            return (torch.zeros(0, self.dim, device=self.device),
+                    torch.zeros(0, p, self.dim, device=self.device),
+                    torch.zeros(0, p, dtype=torch.bool, device=self.device))
+        return (torch.cat(cls_out), torch.cat(patch_out),
+                valid_patches(masks, 14, self.valid_thresh))

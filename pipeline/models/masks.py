@@ -1,0 +1,68 @@
+"""Mask utilities: compressed RLE (pycocotools), tight boxes, box IoU.
+
+Box convention everywhere in the pipeline: ``[x, y, w, h]`` in pixels with ``x = min column``,
+``y = min row``, ``w = max column - min column + 1``, ``h = max row - min row + 1`` (the BOP
+toolkit's convention for the COCO GT box of a mask, so a perfect mask gives IoU 1 with its GT).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pycocotools import mask as mask_utils
+
+
+def rle_encode(mask: np.ndarray) -> dict:
+    """bool [H, W] -> ``{"size": [H, W], "counts": str}`` (compressed RLE)."""
+    rle = mask_utils.encode(np.asfortranarray(mask.astype(np.uint8)))
+    return {"size": [int(rle["size"][0]), int(rle["size"][1])],
+            "counts": rle["counts"].decode("ascii")}
+
+
+def rle_decode(counts: str, height: int, width: int) -> np.ndarray:
+    """Compressed RLE counts -> bool [H, W]."""
+    rle = {"size": [int(height), int(width)], "counts": counts.encode("ascii")}
+    return mask_utils.decode(rle).astype(bool)
+
+
+def masks_to_boxes_xywh(masks: np.ndarray) -> np.ndarray:
+    """Tight boxes of masks: bool [M, H, W] -> float32 [M, 4] ``[x, y, w, h]`` (+1 widths).
+
+    An empty mask gives ``[0, 0, 0, 0]``.
+    """
+    masks = np.asarray(masks, dtype=bool)
+    m = masks.shape[0]
+    out = np.zeros((m, 4), dtype=np.float32)
+    if m == 0:
+        return out
+    rows = masks.any(axis=2)  # [M, H]
+    cols = masks.any(axis=1)  # [M, W]
+    nonempty = rows.any(axis=1)
+    h, w = masks.shape[1], masks.shape[2]
+    y0 = rows.argmax(axis=1)
+    y1 = h - 1 - rows[:, ::-1].argmax(axis=1)
+    x0 = cols.argmax(axis=1)
+    x1 = w - 1 - cols[:, ::-1].argmax(axis=1)
+    out[:, 0] = x0
+    out[:, 1] = y0
+    out[:, 2] = x1 - x0 + 1
+    out[:, 3] = y1 - y0 + 1
+    out[~nonempty] = 0
+    return out
+
+
+def box_iou_xywh(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """IoU matrix of boxes a [N, 4] and b [M, 4] in ``[x, y, w, h]`` -> float64 [N, M].
+
+    Areas are w * h (continuous boxes, as COCOeval computes bbox IoU).
+    """
+    a = np.asarray(a, dtype=np.float64).reshape(-1, 4)
+    b = np.asarray(b, dtype=np.float64).reshape(-1, 4)
+    ax1, ay1 = a[:, 0] + a[:, 2], a[:, 1] + a[:, 3]
+    bx1, by1 = b[:, 0] + b[:, 2], b[:, 1] + b[:, 3]
+    iw = np.clip(np.minimum(ax1[:, None], bx1[None]) - np.maximum(a[:, None, 0], b[None, :, 0]),
+                 0, None)
+    ih = np.clip(np.minimum(ay1[:, None], by1[None]) - np.maximum(a[:, None, 1], b[None, :, 1]),
+                 0, None)
+    inter = iw * ih
+    union = (a[:, 2] * a[:, 3])[:, None] + (b[:, 2] * b[:, 3])[None] - inter
+    return np.where(union > 0, inter / np.maximum(union, 1e-12), 0.0)

@@ -1,0 +1,73 @@
+"""Greedy non-maximum suppression on boxes, in torch (CPU or CUDA), with a slow reference.
+
+Boxes are continuous ``[x0, y0, x1, y1]`` (area = (x1 - x0) * (y1 - y0)), as COCO and
+ultralytics compute box IoU. Greedy NMS: visit boxes by descending score (ties: lower index
+first); keep a box unless a kept box overlaps it with IoU > ``iou_thr``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+
+def box_iou_xyxy(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
+    """IoU matrix of a [N, 4] and b [M, 4] (xyxy) -> [N, M]."""
+    area_a = (a[:, 2] - a[:, 0]).clamp_min(0) * (a[:, 3] - a[:, 1]).clamp_min(0)
+    area_b = (b[:, 2] - b[:, 0]).clamp_min(0) * (b[:, 3] - b[:, 1]).clamp_min(0)
+    lt = torch.maximum(a[:, None, :2], b[None, :, :2])
+    rb = torch.minimum(a[:, None, 2:], b[None, :, 2:])
+    wh = (rb - lt).clamp_min(0)
+    inter = wh[..., 0] * wh[..., 1]
+    union = area_a[:, None] + area_b[None] - inter
+    return torch.where(union > 0, inter / union.clamp_min(1e-12), torch.zeros_like(inter))
+
+
+def nms(boxes: torch.Tensor, scores: torch.Tensor, iou_thr: float,
+        labels: torch.Tensor | None = None) -> torch.Tensor:
+    """Greedy NMS; with ``labels`` boxes only suppress boxes of the same label.
+
+    Args:
+        boxes: [N, 4] xyxy.  scores: [N].  labels: [N] int or None (class-agnostic).
+    Returns:
+        kept indices [K] (int64, on ``boxes.device``), by descending score.
+    """
+    n = boxes.shape[0]
+    if n == 0:
+        return torch.zeros(0, dtype=torch.long, device=boxes.device)
+    order = torch.sort(scores, descending=True, stable=True).indices
+    b = boxes[order].float()
+    over = box_iou_xyxy(b, b) > iou_thr  # [N, N]
+    if labels is not None:
+        lab = labels[order]
+        over &= lab[:, None] == lab[None, :]
+    over = over.cpu().numpy()
+    keep = np.ones(n, dtype=bool)
+    for i in range(n):  # O(N) Python steps over a precomputed matrix
+        if keep[i]:
+            keep[i + 1:] &= ~over[i, i + 1:]
+    return order[torch.from_numpy(keep).to(order.device)]
+
+
+def nms_reference(boxes: np.ndarray, scores: np.ndarray, iou_thr: float,
+                  labels: np.ndarray | None = None) -> np.ndarray:
+    """Slow, obviously-correct NMS (Python loops, IoU pair by pair) for the tests."""
+    order = sorted(range(len(scores)), key=lambda i: (-float(scores[i]), i))
+    kept: list[int] = []
+    for i in order:
+        ok = True
+        for j in kept:
+            if labels is not None and labels[i] != labels[j]:
+                continue
+            x0, y0 = max(boxes[i][0], boxes[j][0]), max(boxes[i][1], boxes[j][1])
+            x1, y1 = min(boxes[i][2], boxes[j][2]), min(boxes[i][3], boxes[j][3])
+            inter = max(0.0, x1 - x0) * max(0.0, y1 - y0)
+            ai = max(0.0, boxes[i][2] - boxes[i][0]) * max(0.0, boxes[i][3] - boxes[i][1])
+            aj = max(0.0, boxes[j][2] - boxes[j][0]) * max(0.0, boxes[j][3] - boxes[j][1])
+            union = ai + aj - inter
+            if union > 0 and inter / union > iou_thr:
+                ok = False
+                break
+        if ok:
+            kept.append(i)
+    return np.asarray(kept, dtype=np.int64)

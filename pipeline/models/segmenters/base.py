@@ -1,0 +1,87 @@
+"""The segmenter interface: ``Segmenter.propose(image, ctx) -> Proposals``."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from pipeline.models.masks import masks_to_boxes_xywh
+
+
+@dataclass
+class ImageContext:
+    """What a segmenter may know about the image besides its pixels.
+
+    ``dataset`` is a ``pipeline.bop.dataset.BopDataset``; only the oracle reads it (GT masks).
+    """
+
+    scene_id: int
+    im_id: int
+    dataset: Any = None
+
+
+@dataclass
+class Proposals:
+    masks: np.ndarray  # bool [M, H, W]
+    boxes_xywh: np.ndarray  # float32 [M, 4], tight box of each mask (+1 widths)
+    scores: np.ndarray  # float32 [M], the segmenter's own confidence
+
+    def __post_init__(self) -> None:
+        m = self.masks.shape[0]
+        if self.boxes_xywh.shape != (m, 4) or self.scores.shape != (m,):
+            raise ValueError(f"Proposals: inconsistent shapes masks {self.masks.shape}, "
+                             f"boxes {self.boxes_xywh.shape}, scores {self.scores.shape}")
+
+    def __len__(self) -> int:
+        return int(self.masks.shape[0])
+
+    @staticmethod
+    def empty(height: int, width: int) -> Proposals:
+        return Proposals(np.zeros((0, height, width), bool), np.zeros((0, 4), np.float32),
+                         np.zeros((0,), np.float32))
+
+    @staticmethod
+    def from_masks(masks: np.ndarray, scores: np.ndarray) -> Proposals:
+        """Proposals whose boxes are the tight boxes of ``masks`` (bool [M, H, W])."""
+        masks = np.asarray(masks, dtype=bool)
+        return Proposals(masks, masks_to_boxes_xywh(masks),
+                         np.asarray(scores, dtype=np.float32).reshape(-1))
+
+    def select(self, keep: np.ndarray) -> Proposals:
+        return Proposals(self.masks[keep], self.boxes_xywh[keep], self.scores[keep])
+
+
+def size_filter(props: Proposals, min_box_frac: float, min_mask_frac: float) -> Proposals:
+    """Drop tiny proposals, as CNOS's ``remove_very_small_detections``.
+
+    Keeps a proposal when ``(w * h) / (W * H) > min_box_frac ** 2`` (CNOS ``min_box_size``
+    0.05) and ``mask.sum() / (W * H) > min_mask_frac`` (CNOS ``min_mask_size`` 3e-4).
+    """
+    if len(props) == 0:
+        return props
+    h, w = props.masks.shape[1:]
+    area_img = float(h * w)
+    box_frac = props.boxes_xywh[:, 2] * props.boxes_xywh[:, 3] / area_img
+    mask_frac = props.masks.reshape(len(props), -1).sum(axis=1) / area_img
+    keep = (box_frac > min_box_frac**2) & (mask_frac > min_mask_frac) & (mask_frac > 0)
+    return props.select(keep)
+
+
+class Segmenter(ABC):
+    """A class-agnostic proposal generator. Subclasses list every threshold in ``__init__``."""
+
+    name: str = "segmenter"
+
+    @abstractmethod
+    def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:
+        """Object proposals of one image.
+
+        Args:
+            image: uint8 [H, W, 3] RGB (gray datasets: gray repeated to 3 channels).
+            ctx: ids of the image (and the dataset, for the oracle).
+        Returns:
+            ``Proposals`` after the box and mask size filters, sorted by descending score.
+        """

@@ -1,0 +1,143 @@
+"""``sam``: segment-anything's automatic mask generator (AMG) on the official checkpoints.
+
+Loading never unpickles arbitrary objects: the network is built on the ``meta`` device from
+segment-anything's registry (``vit_h`` / ``vit_l`` / ``vit_b``), the official state dict is read
+with ``torch.load(weights_only=True, mmap=True)`` and assigned with ``strict=True`` (every
+checkpoint key used, every model key present). The two non-persistent buffers
+(``pixel_mean``, ``pixel_std``, not in the checkpoint) are re-created with SAM's constants.
+
+CNOS runs SAM on the image resized to a width of 640 px (``resize_width``) and upsamples the
+masks back; the thresholds default to CNOS's (``conf/segmentor/sam.yaml``).
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from pipeline.models.checkpoints import require_checkpoint
+from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter, size_filter
+
+SAM_PIXEL_MEAN = (123.675, 116.28, 103.53)
+SAM_PIXEL_STD = (58.395, 57.12, 57.375)
+SAM_MODEL_TYPES = ("vit_h", "vit_l", "vit_b")
+
+
+def load_sam(model_type: str, checkpoint: str, device: str = "cpu",
+             config_key: str = "segmentor.checkpoint"):
+    """The ``segment_anything.modeling.Sam`` of ``model_type`` with the official weights.
+
+    Raises ``MissingCheckpointError`` when ``checkpoint`` is missing, ``RuntimeError`` (from
+    ``load_state_dict(strict=True)``) when its keys or shapes do not match the architecture.
+    """
+    import torch
+    from segment_anything import sam_model_registry
+
+    if model_type not in SAM_MODEL_TYPES:
+        raise ValueError(f"segmentor.model_type={model_type!r}: expected one of {SAM_MODEL_TYPES}")
+    path = require_checkpoint(checkpoint, config_key, f"sam_{model_type}")
+    state = torch.load(path, map_location="cpu", weights_only=True, mmap=True)
+    if not isinstance(state, dict):
+        raise RuntimeError(f"{path}: expected a state dict (the official SAM file), got "
+                           f"{type(state).__name__}")
+    with torch.device("meta"):
+        sam = sam_model_registry[model_type](checkpoint=None)
+    try:
+        sam.load_state_dict(state, strict=True, assign=True)
+    except RuntimeError as e:
+        raise RuntimeError(f"{path} does not match SAM {model_type} (config key "
+                           f"`{config_key}`; check segmentor.model_type): {e}") from e
+    sam.pixel_mean = torch.tensor(SAM_PIXEL_MEAN).view(-1, 1, 1)
+    sam.pixel_std = torch.tensor(SAM_PIXEL_STD).view(-1, 1, 1)
+    left = [n for n, t in list(sam.named_parameters()) + list(sam.named_buffers()) if t.is_meta]
+    if left:
+        raise RuntimeError(f"SAM {model_type}: tensors not initialised by {path}: {left}")
+    return sam.to(device).eval()
+
+
+class SamSegmenter(Segmenter):
+    name = "sam"
+
+    def __init__(
+        self,
+        checkpoint: str,
+        model_type: str = "vit_h",
+        points_per_side: int = 32,
+        points_per_batch: int = 64,
+        pred_iou_thresh: float = 0.88,
+        stability_score_thresh: float = 0.97,
+        stability_score_offset: float = 1.0,
+        box_nms_thresh: float = 0.7,
+        crop_n_layers: int = 0,
+        crop_nms_thresh: float = 0.7,
+        crop_overlap_ratio: float = 512 / 1500,
+        crop_n_points_downscale_factor: int = 1,
+        min_mask_region_area: int = 0,
+        resize_width: int | None = 640,
+        min_box_frac: float = 0.05,
+        min_mask_frac: float = 3e-4,
+        max_proposals: int | None = None,
+        device: str = "cpu",
+    ) -> None:
+        """
+        Args:
+            checkpoint: the official SAM file (``sam_vit_h_4b8939.pth`` for vit_h).
+            model_type: ``vit_h``, ``vit_l`` or ``vit_b``.
+            points_per_side: AMG grid of point prompts per image side.
+            points_per_batch: prompts decoded per batch (memory vs speed).
+            pred_iou_thresh: drop masks whose predicted IoU is lower.
+            stability_score_thresh: drop masks whose stability score is lower (CNOS 0.97).
+            stability_score_offset: logit offset of the stability score.
+            box_nms_thresh: box IoU of AMG's NMS between masks.
+            crop_n_layers: AMG crop layers (0 = whole image only).
+            crop_nms_thresh: box IoU of the NMS between crops.
+            crop_overlap_ratio: overlap of AMG crops.
+            crop_n_points_downscale_factor: point-grid downscale per crop layer.
+            min_mask_region_area: AMG hole / island removal area (pixels; 0 = off).
+            resize_width: run SAM on the image resized to this width (CNOS 640; None = as is).
+            min_box_frac: CNOS box filter, box area fraction must exceed min_box_frac ** 2.
+            min_mask_frac: CNOS mask filter, mask area fraction must exceed this.
+            max_proposals: keep at most this many (highest predicted IoU); None = all.
+            device: ``cpu`` or ``cuda``.
+        """
+        from segment_anything import SamAutomaticMaskGenerator
+
+        self.model = load_sam(model_type, checkpoint, device)
+        self.amg = SamAutomaticMaskGenerator(
+            self.model, points_per_side=points_per_side, points_per_batch=points_per_batch,
+            pred_iou_thresh=pred_iou_thresh, stability_score_thresh=stability_score_thresh,
+            stability_score_offset=stability_score_offset, box_nms_thresh=box_nms_thresh,
+            crop_n_layers=crop_n_layers, crop_nms_thresh=crop_nms_thresh,
+            crop_overlap_ratio=crop_overlap_ratio,
+            crop_n_points_downscale_factor=crop_n_points_downscale_factor,
+            min_mask_region_area=min_mask_region_area, output_mode="binary_mask")
+        self.resize_width = resize_width
+        self.min_box_frac = float(min_box_frac)
+        self.min_mask_frac = float(min_mask_frac)
+        self.max_proposals = max_proposals
+
+    def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:
+        import torch
+
+        if image.ndim == 2:
+            image = np.repeat(image[..., None], 3, axis=2)
+        H, W = image.shape[:2]
+        work = image
+        if self.resize_width and W != self.resize_width:
+            h2 = max(1, round(H * self.resize_width / W))
+            work = cv2.resize(image, (self.resize_width, h2), interpolation=cv2.INTER_LINEAR)
+        with torch.inference_mode():
+            out = self.amg.generate(np.ascontiguousarray(work))
+        if not out:
+            return Proposals.empty(H, W)
+        masks = np.stack([o["segmentation"] for o in out])
+        if masks.shape[1:] != (H, W):
+            masks = np.stack([cv2.resize(m.astype(np.uint8), (W, H),
+                                         interpolation=cv2.INTER_NEAREST) for m in masks]) > 0
+        scores = np.array([o["predicted_iou"] for o in out], np.float32)
+        props = size_filter(Proposals.from_masks(masks, scores), self.min_box_frac,
+                            self.min_mask_frac)
+        order = np.argsort(-props.scores, kind="stable")
+        if self.max_proposals is not None:
+            order = order[: self.max_proposals]
+        return props.select(order)

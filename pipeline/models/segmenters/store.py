@@ -1,0 +1,82 @@
+"""The proposals parquet, one per scene: ``outputs/<ds>/proposals/<seg>/scene_NNNNNN.parquet``.
+
+Columns (docs/ARCHITECTURE.md): ``scene_id:int, im_id:int, proposal_id:int, rle_counts:str,
+height:int, width:int, bbox_x, bbox_y, bbox_w, bbox_h:float, score:float, time_s:float``
+(segmenter seconds for the whole image, repeated on each row). An image with zero proposals
+is one row with ``proposal_id = -1`` (empty RLE), so a re-run knows it was done.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from pipeline.models.masks import rle_decode, rle_encode
+from pipeline.models.segmenters.base import Proposals
+from pipeline.utils.files import FileFormatError, atomic_write
+
+COLUMNS = ("scene_id", "im_id", "proposal_id", "rle_counts", "height", "width", "bbox_x",
+           "bbox_y", "bbox_w", "bbox_h", "score", "time_s")
+
+
+def proposal_rows(scene_id: int, im_id: int, props: Proposals, time_s: float) -> list[dict]:
+    """Rows of one image (an empty image gives the single ``proposal_id = -1`` row)."""
+    h, w = props.masks.shape[1:]
+    if len(props) == 0:
+        return [dict(scene_id=scene_id, im_id=im_id, proposal_id=-1, rle_counts="", height=h,
+                     width=w, bbox_x=0.0, bbox_y=0.0, bbox_w=0.0, bbox_h=0.0, score=0.0,
+                     time_s=float(time_s))]
+    rows = []
+    for i in range(len(props)):
+        b = props.boxes_xywh[i]
+        rows.append(dict(scene_id=scene_id, im_id=im_id, proposal_id=i,
+                         rle_counts=rle_encode(props.masks[i])["counts"], height=h, width=w,
+                         bbox_x=float(b[0]), bbox_y=float(b[1]), bbox_w=float(b[2]),
+                         bbox_h=float(b[3]), score=float(props.scores[i]), time_s=float(time_s)))
+    return rows
+
+
+def write_proposals(path: str | Path, rows: list[dict]) -> Path:
+    df = pd.DataFrame(rows, columns=list(COLUMNS)).astype({
+        "scene_id": "int64", "im_id": "int64", "proposal_id": "int64", "height": "int64",
+        "width": "int64", "bbox_x": "float64", "bbox_y": "float64", "bbox_w": "float64",
+        "bbox_h": "float64", "score": "float64", "time_s": "float64"})
+    return atomic_write(path, lambda tmp: df.to_parquet(tmp, index=False))
+
+
+def read_proposals(path: str | Path) -> pd.DataFrame:
+    path = Path(path)
+    if not path.is_file():
+        raise FileFormatError(f"proposals file not found: {path} (run stages.propose first)")
+    df = pd.read_parquet(path)
+    missing = [c for c in COLUMNS if c not in df.columns]
+    if missing:
+        raise FileFormatError(f"proposals file {path} lacks columns {missing}")
+    return df
+
+
+@dataclass
+class ImageProposals:
+    scene_id: int
+    im_id: int
+    proposals: Proposals
+    time_s: float
+
+
+def iter_images(df: pd.DataFrame):
+    """Yield ``ImageProposals`` per image of a proposals table, by (scene_id, im_id)."""
+    for (sid, iid), g in df.groupby(["scene_id", "im_id"], sort=True):
+        g = g.sort_values("proposal_id")
+        h, w = int(g["height"].iloc[0]), int(g["width"].iloc[0])
+        t = float(g["time_s"].iloc[0])
+        g = g[g["proposal_id"] >= 0]
+        if len(g) == 0:
+            props = Proposals.empty(h, w)
+        else:
+            masks = np.stack([rle_decode(c, h, w) for c in g["rle_counts"]])
+            boxes = g[["bbox_x", "bbox_y", "bbox_w", "bbox_h"]].to_numpy(np.float32)
+            props = Proposals(masks, boxes, g["score"].to_numpy(np.float32))
+        yield ImageProposals(int(sid), int(iid), props, t)

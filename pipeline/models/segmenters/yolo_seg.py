@@ -1,0 +1,127 @@
+"""YOLOv8-seg pre- and post-processing (FastSAM), written once, in torch.
+
+The exported graph (ultralytics ``format=onnx``) maps ``images`` float32 [1, 3, S, S] (RGB,
+letterboxed, / 255) to
+
+- ``output0`` [1, 4 + nc + nm, A]: per anchor ``(cx, cy, w, h)`` in letterbox pixels, ``nc``
+  class confidences (already sigmoid; FastSAM has nc = 1), ``nm`` = 32 mask coefficients;
+  A = (S/8)^2 + (S/16)^2 + (S/32)^2 = 8400 at S = 640.
+- ``output1`` [1, nm, S/4, S/4]: mask prototypes P.
+
+Decoding (ultralytics ``non_max_suppression`` + ``process_mask_native``):
+
+1. keep anchors with conf = max_c p_c > ``conf``; box xywh -> xyxy;
+2. greedy NMS (class-agnostic for nc = 1) at IoU ``iou``; the ``max_det`` best remain;
+3. mask logits L_k = c_k . P (over the nm channels) at S/4 resolution; the letterbox padding is
+   cut away, L_k is resized bilinearly to the original image, zeroed outside the detection's
+   box (in image pixels), and the mask is sigmoid(L_k) > ``mask_threshold``;
+4. boxes un-letterboxed: x = (x' - pad_x) / r, clipped to the image.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from pipeline.models.nms import nms
+
+
+@dataclass(frozen=True)
+class Letterbox:
+    ratio: float  # resize factor r (original -> letterbox)
+    pad_x: float  # left padding in letterbox pixels (fractional: (S - round(W r)) / 2)
+    pad_y: float
+    height: int  # original image size
+    width: int
+    size: int  # letterbox side S
+
+
+def letterbox(image: np.ndarray, size: int = 640, fill: int = 114) -> tuple[np.ndarray, Letterbox]:
+    """Resize keeping the aspect ratio so the longest side is ``size``, pad to ``size``^2.
+
+    As ultralytics ``LetterBox(auto=False, center=True)``: new size (round(W r), round(H r)),
+    r = min(S/H, S/W), bilinear resize, padding ``fill`` split evenly (top = round(dh - 0.1),
+    left = round(dw - 0.1)). Returns the uint8 [S, S, 3] image and the transform.
+    """
+    h, w = image.shape[:2]
+    r = min(size / h, size / w)
+    nw, nh = int(round(w * r)), int(round(h * r))
+    dw, dh = (size - nw) / 2.0, (size - nh) / 2.0
+    out = cv2.resize(image, (nw, nh), interpolation=cv2.INTER_LINEAR) if (nw, nh) != (w, h) \
+        else image
+    top, bottom = int(round(dh - 0.1)), int(round(dh + 0.1))
+    left, right = int(round(dw - 0.1)), int(round(dw + 0.1))
+    out = cv2.copyMakeBorder(out, top, bottom, left, right, cv2.BORDER_CONSTANT,
+                             value=(fill, fill, fill))
+    return out, Letterbox(r, float(left), float(top), h, w, size)
+
+
+def to_input(lb_image: np.ndarray) -> np.ndarray:
+    """uint8 [S, S, 3] RGB -> float32 [1, 3, S, S] in [0, 1] (the graph's ``images``)."""
+    return np.ascontiguousarray(lb_image.transpose(2, 0, 1)[None].astype(np.float32) / 255.0)
+
+
+@dataclass
+class SegDetections:
+    boxes_xyxy: torch.Tensor  # float32 [K, 4], original image pixels
+    scores: torch.Tensor  # float32 [K]
+    masks: torch.Tensor  # bool [K, H, W]
+
+
+def decode(
+    output0: torch.Tensor,  # [1, 4 + nc + nm, A]
+    output1: torch.Tensor,  # [1, nm, Sm, Sm]
+    lb: Letterbox,
+    conf: float = 0.25,
+    iou: float = 0.9,
+    max_det: int = 200,
+    mask_threshold: float = 0.5,
+    num_masks: int = 32,
+    chunk: int = 32,
+) -> SegDetections:
+    """Detections of one image from the raw graph outputs (see the module docstring)."""
+    pred = output0[0].transpose(0, 1).float()  # [A, 4 + nc + nm]
+    nc = pred.shape[1] - 4 - num_masks
+    if nc < 1:
+        raise ValueError(f"output0 has {pred.shape[1]} channels: expected 4 + nc + {num_masks}")
+    cls = pred[:, 4:4 + nc]
+    score, _ = cls.max(dim=1)
+    sel = score > conf
+    pred, score = pred[sel], score[sel]
+    xy, wh = pred[:, 0:2], pred[:, 2:4]
+    boxes = torch.cat([xy - wh / 2, xy + wh / 2], dim=1)  # letterbox pixels
+    keep = nms(boxes, score, iou)[:max_det]
+    boxes, score, coef = boxes[keep], score[keep], pred[keep, 4 + nc:]
+    H, W = lb.height, lb.width
+    # un-letterbox the boxes
+    bx = boxes.clone()
+    bx[:, [0, 2]] = ((bx[:, [0, 2]] - lb.pad_x) / lb.ratio).clamp(0, W)
+    bx[:, [1, 3]] = ((bx[:, [1, 3]] - lb.pad_y) / lb.ratio).clamp(0, H)
+    k = bx.shape[0]
+    masks = torch.zeros((k, H, W), dtype=torch.bool, device=output0.device)
+    if k == 0:
+        return SegDetections(bx, score, masks)
+    protos = output1[0].float()  # [nm, Sm, Sm]
+    nm, sm_h, sm_w = protos.shape
+    s = sm_h / lb.size  # prototype pixels per letterbox pixel
+    top, left = int(lb.pad_y * s), int(lb.pad_x * s)
+    bottom = int(round(sm_h - (lb.size - lb.pad_y - H * lb.ratio) * s))
+    right = int(round(sm_w - (lb.size - lb.pad_x - W * lb.ratio) * s))
+    logit_thr = float(np.log(mask_threshold / (1.0 - mask_threshold)))
+    cols = torch.arange(W, device=output0.device, dtype=torch.float32)[None, None, :]
+    rows = torch.arange(H, device=output0.device, dtype=torch.float32)[None, :, None]
+    for i0 in range(0, k, chunk):
+        c = coef[i0:i0 + chunk]  # [c, nm]
+        logits = (c @ protos.reshape(nm, -1)).reshape(-1, sm_h, sm_w)
+        logits = logits[:, top:bottom, left:right]
+        logits = F.interpolate(logits[None], size=(H, W), mode="bilinear",
+                               align_corners=False)[0]
+        b = bx[i0:i0 + chunk]
+        inside = ((cols >= b[:, 0, None, None]) & (cols < b[:, 2, None, None])
+                  & (rows >= b[:, 1, None, None]) & (rows < b[:, 3, None, None]))
+        masks[i0:i0 + chunk] = (logits > logit_thr) & inside
+    return SegDetections(bx, score, masks)

@@ -1,0 +1,78 @@
+"""Stage ``describe_templates``: descriptors of every template, cached to parquet.
+
+    python -m stages.describe_templates dataset=synth_hopev2 descriptor=classical \
+        onboarding=static_demo
+
+Reads ``outputs/<ds>/templates/<source>/obj_XXXXXX/`` (``source = cfg.onboarding.source``) and
+writes ``outputs/<ds>/descriptors/<descriptor>/<source>/templates.parquet`` (work units =
+objects, kept under ``parts/`` so an interrupted run resumes) and ``report.json``. The folder
+remembers the config and the templates' ``poses.json`` times, so re-rendered templates are
+re-described.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+
+import pandas as pd
+from omegaconf import OmegaConf
+
+from pipeline.config import dataset_out_dir, load_config
+from pipeline.engine import run_units
+from pipeline.engine.state import open_stage_dir
+from pipeline.models import build_descriptor
+from pipeline.models.describe import describe_object_templates, template_objects
+from pipeline.models.descriptors.store import COLUMNS, write_templates
+from pipeline.utils.files import write_json
+
+log = logging.getLogger("stages.describe_templates")
+
+
+def main(argv: list[str]) -> int:
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    cfg = load_config(argv)
+    source = cfg.onboarding.source
+    tdir = dataset_out_dir(cfg) / "templates" / source
+    objs = template_objects(tdir)
+    stamps = {f"obj_{o:06d}": (tdir / f"obj_{o:06d}" / "poses.json").stat().st_mtime_ns
+              if (tdir / f"obj_{o:06d}" / "poses.json").is_file() else None for o in objs}
+    out = open_stage_dir(
+        dataset_out_dir(cfg) / "descriptors" / cfg.descriptor.name / source,
+        {"descriptor": OmegaConf.to_container(cfg.descriptor), "color": cfg.dataset.color,
+         "source": source, "templates": stamps})
+    parts = out / "parts"
+    state: dict = {}
+    skipped: dict[str, int] = {}
+
+    def work(key: str) -> None:
+        if "desc" not in state:
+            state["desc"] = build_descriptor(cfg.descriptor, cfg.device)
+        rows, n_skip = describe_object_templates(tdir / key, int(key[4:]), state["desc"],
+                                                 color=cfg.dataset.color)
+        if not rows:
+            raise ValueError(f"{tdir / key}: no template with a non-empty mask")
+        skipped[key] = n_skip
+        write_templates(parts / f"{key}.parquet", rows)
+
+    keys = [f"obj_{o:06d}" for o in objs]
+    report = run_units("describe_templates", keys, work,
+                       is_done=lambda k: (parts / f"{k}.parquet").is_file(),
+                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+    tables = [pd.read_parquet(parts / f"{k}.parquet") for k in keys
+              if (parts / f"{k}.parquet").is_file()]
+    if tables:
+        write_templates(out / "templates.parquet", pd.concat(tables, ignore_index=True)[
+            list(COLUMNS)])
+    rep = report.to_dict()
+    rep["templates_skipped_empty_mask"] = skipped
+    rep["n_templates"] = int(sum(len(t) for t in tables))
+    write_json(out / "report.json", rep)
+    log.info("describe_templates %s/%s/%s: %d objects, %d templates, %d failed",
+             cfg.dataset.name, cfg.descriptor.name, source, len(tables), rep["n_templates"],
+             len(report.failed))
+    return 0 if report.ok and tables else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

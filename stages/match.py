@@ -1,0 +1,126 @@
+"""Stage ``match``: proposals x template descriptors -> BOP results JSON.
+
+    python -m stages.match dataset=synth_hopev2 segmentor=classical descriptor=classical
+
+Reads ``outputs/<ds>/proposals/<seg>/scene_NNNNNN.parquet`` and
+``outputs/<ds>/descriptors/<descriptor>/<source>/templates.parquet``, describes every proposal
+(crops of the test image, same colour conversion as ``propose``), scores and selects
+detections (``cfg.matching``) and writes ``outputs/<ds>/results/<method>_<ds>-test.json``
+(``method = matching.method_name`` or ``gfreedet-<seg>`` / ``cnos-<seg>`` for CAD templates).
+Work units = scenes (kept under ``results/<method>/``, resumable), with ``report.json`` there.
+
+Every record of one image carries time = segmenter seconds + matching seconds of that image.
+Records are sorted (scene, image, -score, category, box); everything but ``time`` is
+deterministic, and ``matching.fixed_time=<s>`` writes that time on every record instead, which
+makes the file byte-identical across runs.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import sys
+
+import numpy as np
+from omegaconf import OmegaConf
+
+from pipeline.bop.dataset import BopDataset
+from pipeline.config import dataset_out_dir, load_config
+from pipeline.engine import run_units
+from pipeline.engine.state import open_stage_dir
+from pipeline.matching.detect import bop_records, sort_records
+from pipeline.matching.run import bank_from_table, match_image, method_name
+from pipeline.models import build_descriptor
+from pipeline.models.crops import to_model_image
+from pipeline.models.descriptors.store import read_templates
+from pipeline.models.masks import rle_encode
+from pipeline.models.segmenters.store import iter_images, read_proposals
+from pipeline.utils.files import read_json, write_json
+from stages.propose import targets_by_scene
+
+log = logging.getLogger("stages.match")
+
+
+def main(argv: list[str]) -> int:
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    cfg = load_config(argv)
+    ds = BopDataset.from_config(cfg.dataset)
+    root = dataset_out_dir(cfg)
+    seg, source = cfg.segmentor.name, cfg.onboarding.source
+    method = method_name(cfg)
+    results_path = root / "results" / f"{method}_{cfg.dataset.name}-test.json"
+    mcfg = {k: v for k, v in OmegaConf.to_container(cfg.matching).items() if k != "fixed_time"}
+    tmpl_path = root / "descriptors" / cfg.descriptor.name / source / "templates.parquet"
+    prop_dir = root / "proposals" / seg
+    work_dir = open_stage_dir(root / "results" / method, {
+        "dataset": OmegaConf.to_container(cfg.dataset),
+        "segmentor": OmegaConf.to_container(cfg.segmentor),
+        "descriptor": OmegaConf.to_container(cfg.descriptor), "matching": mcfg,
+        "source": source,
+        "inputs": {"templates": tmpl_path.stat().st_mtime_ns if tmpl_path.is_file() else None}})
+    scenes = targets_by_scene(ds, cfg.dataset.targets_file)
+    state: dict = {}
+
+    def setup() -> None:
+        if state:
+            return
+        state["desc"] = build_descriptor(cfg.descriptor, cfg.device)
+        state["bank"] = bank_from_table(read_templates(tmpl_path), cfg.device)
+
+    def part(key: str):
+        return work_dir / f"{key}.json"
+
+    def work(key: str) -> None:
+        setup()
+        sid = int(key.split("_")[1])
+        wanted = set(scenes[sid])
+        df = read_proposals(prop_dir / f"{key}.parquet")
+        seen, recs = set(), []
+        for ip in iter_images(df):
+            if ip.im_id not in wanted:
+                continue
+            seen.add(ip.im_id)
+            img = to_model_image(ds.read_image(sid, ip.im_id), cfg.dataset.color)
+            m = match_image(img, ip.proposals, state["desc"], state["bank"], cfg.matching)
+            segs = None
+            if cfg.matching.write_segmentation:
+                segs = [rle_encode(ip.proposals.masks[i]) for i in m.detections.proposal_index]
+            recs += bop_records(sid, ip.im_id, m.detections, ip.time_s + m.seconds, segs)
+        missing = sorted(wanted - seen)
+        if missing:
+            raise ValueError(f"{prop_dir / (key + '.parquet')} has no proposals for images "
+                             f"{missing[:10]}: re-run stages.propose")
+        write_json(part(key), {"scene_id": sid, "n_images": len(seen), "records": recs},
+                   indent=None)
+
+    keys = [f"scene_{s:06d}" for s in scenes]
+    report = run_units("match", keys, work, is_done=lambda k: part(k).is_file(),
+                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+    records, times, n_images = [], {}, 0
+    for k in keys:
+        if not part(k).is_file():
+            continue
+        p = read_json(part(k), "match part")
+        n_images += int(p["n_images"])
+        for r in p["records"]:
+            times[(r["scene_id"], r["image_id"])] = r["time"]
+        records += p["records"]
+    if cfg.matching.fixed_time is not None:
+        for r in records:
+            r["time"] = float(cfg.matching.fixed_time)
+    records = sort_records(records)
+    write_json(results_path, records, indent=None)
+    rep = report.to_dict()
+    rep.update({"method": method, "results": str(results_path), "n_images": n_images,
+                "n_detections": len(records),
+                "mean_time_s_images_with_detections": float(np.mean(list(times.values())))
+                if times else None})
+    write_json(work_dir / "report.json", rep)
+    log.info("match %s: %d images, %d detections -> %s (%d scene failures)", method, n_images,
+             len(records), results_path, len(report.failed))
+    print(json.dumps({k: rep[k] for k in ("method", "n_images", "n_detections")}))
+    return 0 if report.ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,85 @@
+"""Stage ``propose``: object proposals for every target image, cached per segmenter.
+
+    python -m stages.propose dataset=synth_hopev2 segmentor=classical
+
+Reads the images of ``<root>/<targets_file>`` (``cfg.dataset``) through ``BopDataset``
+(undistorted to the ideal camera; gray datasets get gray repeated to 3 channels), runs
+``cfg.segmentor`` and writes ``outputs/<ds>/proposals/<seg>/scene_NNNNNN.parquet`` (one work
+unit per scene, resumable) and ``report.json``. On CUDA one untimed warm-up call runs first.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+import time
+from collections import defaultdict
+
+from omegaconf import OmegaConf
+
+from pipeline.bop.dataset import BopDataset
+from pipeline.config import dataset_out_dir, load_config
+from pipeline.engine import run_units
+from pipeline.engine.state import open_stage_dir
+from pipeline.models import build_segmenter
+from pipeline.models.crops import to_model_image
+from pipeline.models.segmenters.base import ImageContext
+from pipeline.models.segmenters.store import proposal_rows, write_proposals
+from pipeline.utils.files import write_json
+
+log = logging.getLogger("stages.propose")
+
+
+def targets_by_scene(ds: BopDataset, targets_file: str) -> dict[int, list[int]]:
+    """``{scene_id: sorted unique im_ids}`` of the targets file."""
+    by: dict[int, set[int]] = defaultdict(set)
+    for t in ds.targets(targets_file):
+        by[int(t["scene_id"])].add(int(t["im_id"]))
+    return {s: sorted(v) for s, v in sorted(by.items())}
+
+
+def main(argv: list[str]) -> int:
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    cfg = load_config(argv)
+    ds = BopDataset.from_config(cfg.dataset)
+    seg_name = cfg.segmentor.name
+    out = open_stage_dir(dataset_out_dir(cfg) / "proposals" / seg_name,
+                         {"dataset": OmegaConf.to_container(cfg.dataset),
+                          "segmentor": OmegaConf.to_container(cfg.segmentor)})
+    scenes = targets_by_scene(ds, cfg.dataset.targets_file)
+    state: dict = {}
+
+    def segmenter():
+        if "seg" not in state:
+            state["seg"] = build_segmenter(cfg.segmentor, cfg.device)
+            if str(cfg.device).startswith("cuda") and scenes:
+                s0 = next(iter(scenes))
+                img = to_model_image(ds.read_image(s0, scenes[s0][0]), cfg.dataset.color)
+                state["seg"].propose(img, ImageContext(s0, scenes[s0][0], ds))  # warm-up
+        return state["seg"]
+
+    def path(key: str):
+        return out / f"{key}.parquet"
+
+    def work(key: str) -> None:
+        sid = int(key.split("_")[1])
+        seg = segmenter()
+        rows = []
+        for im_id in scenes[sid]:
+            img = to_model_image(ds.read_image(sid, im_id), cfg.dataset.color)
+            t0 = time.perf_counter()
+            props = seg.propose(img, ImageContext(sid, im_id, ds))
+            rows += proposal_rows(sid, im_id, props, time.perf_counter() - t0)
+        write_proposals(path(key), rows)
+
+    keys = [f"scene_{s:06d}" for s in scenes]
+    report = run_units("propose", keys, work, is_done=lambda k: path(k).is_file(),
+                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+    write_json(out / "report.json", report.to_dict())
+    log.info("propose %s/%s: %d scenes done, %d resumed, %d failed", cfg.dataset.name, seg_name,
+             len(report.done), len(report.resumed), len(report.failed))
+    return 0 if report.ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
