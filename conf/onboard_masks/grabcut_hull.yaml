@@ -1,0 +1,51 @@
+# Weight-free onboarding masks: desk plane + desk mosaic, visual hull, GrabCut, iterated.
+# (pipeline/onboarding/grabcut_hull.py; lengths in pixels are at the stated resolutions)
+method: grabcut_hull
+max_frames: null        # keep at most this many frames per sequence, evenly spaced (null: all)
+iterations: 2           # GrabCut -> re-carve rounds
+work_max_side: 320      # working resolution (longest image side, px) for desk and hull
+extrude_to_desk: true   # the hull stands on the desk: voxels under kept ones are object too
+up_min_spread: 0.02     # camera x-axes spread below which `up` falls back to mean camera up
+desk:
+  n_views: 12           # frames used by the plane sweep (farthest viewing directions)
+  sweep_below: 1.0      # sweep h from -sweep_below * field half-width ...
+  sweep_above: 0.1      # ... to +sweep_above * field half-width (object origin at 0)
+  coarse_step_cells: 0.5  # coarse sweep step, in coarse mosaic cells
+  n_fine: 9             # fine sweep steps within +-1 coarse step
+  sweep_extent: 1.0     # swept plane patch half-size, in field half-widths
+  sweep_min_view_frac: 0.75  # a patch point counts when this fraction of sweep frames see it
+  cells_coarse: 64      # patch cells per side, coarse sweep
+  cells_fine: 128       # patch cells per side, fine sweep and tilt refinement
+  tilt_deg: 2.0         # first normal tilt step; halved when no tilt improves
+  tilt_rounds: 3
+  tau: 40.0             # residual truncation of the consistency cost (grey levels)
+  min_views: 3          # a plane point counts when at least this many frames see it
+  min_contrast: 0.15    # sweep contrast below this: desk untextured, plane not used to carve
+  mosaic_extent: 1.5    # desk mosaic half-size, in field half-widths
+  cells_mosaic: 192     # desk mosaic cells per side
+  envelope_px: 1        # desk difference tolerates this misregistration (working px)
+  exclude_dilate_px: 3  # current silhouettes, dilated by this, are left out of the mosaic
+seed:
+  rounds: 2             # seed/hull rounds (later ones leave the hull out of the mosaic)
+  tau: 30.0             # desk difference (grey levels) above which a pixel seeds the object
+  open_px: 1            # morphological opening radius of the seeds (working px)
+hull:
+  coarse_extent: 1.0    # coarse grid: cube of +-coarse_extent field half-widths
+  coarse_n: 40          # voxels along the coarse box's longest side
+  fine_n: 64            # voxels along the refined box's longest side
+  refine_pad: 1.0       # refined box = kept voxels' bounds padded by this many voxels
+  tol_px: 1.0           # extra tolerance (working px) of the inside-mask test
+  min_seen: 3           # a voxel needs this many frames that see it
+  miss_frac: 0.1        # allowed misses = max(min_miss, floor(miss_frac * n_seen))
+  min_miss: 1
+  below_tol: 0.5        # keep voxels down to this many voxel sizes below the desk plane
+grabcut:
+  max_side: 200         # GrabCut crop resolution (longest side, px)
+  crop_margin: 0.15     # crop = silhouette box + this fraction of its longest side
+  bg_margin_px: 6       # sure background beyond the silhouette dilated by this (crop px)
+  fg_erode_px: 4        # sure foreground within the silhouette eroded by this (crop px) ...
+  tau_object: 40.0      # ... where the desk difference exceeds this
+  tau_desk: 12.0        # inside the silhouette, desk difference below this: probable background
+  iterations: 3         # cv2.grabCut iterations
+  min_component_frac: 0.1  # drop components smaller than this fraction of the largest
+  fill_holes: true

@@ -1,0 +1,1 @@
+"""Onboarding from static sequences: object masks from images, intrinsics and poses alone."""

@@ -1,0 +1,320 @@
+"""The desk under the object: its plane (photo-consistency sweep) and a background model.
+
+The object stands still on a desk while the camera orbits it. Desk points are on one plane
+``{n . x = h}`` (object frame), so a grid of plane points ``p`` projects into every frame and,
+at the right plane, all frames see the same desk colour there (Lambertian desk; views where the
+object hides ``p`` are outliers). The sweep scores a plane by the robust spread of those
+samples,
+
+    cost(n, h) = mean_p  mean_v min(|I_v(pi_v(p)) - med_v I_v(pi_v(p))|, tau),
+
+minimised over ``h`` (coarse, then fine) and small tilts of ``n``. The per-point median is the
+desk *mosaic* (the desk seen from above without the object); a frame's desk-difference map is
+then ``|I(u) - mosaic(ray(u) meets the plane)|``: large on the object, small on the desk.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from pipeline.bop.camera import Camera
+from pipeline.onboarding.geometry import (
+    Plane,
+    camera_centers,
+    intersect_plane,
+    object_rays,
+    project_points,
+    scaled_camera,
+)
+
+
+@dataclass
+class Frames:
+    """Frames at one resolution: V images float32 [H, W, C] (C = 1 or 3) and their cameras."""
+
+    images: list[np.ndarray]
+    cameras: list[Camera]
+    R: np.ndarray  # [V, 3, 3]
+    t_mm: np.ndarray  # [V, 3]
+    valid: list[np.ndarray] | None = None  # V bool [H, W] or None (all valid)
+    _rays: dict = field(default_factory=dict)
+
+    def rays(self, i: int) -> np.ndarray:
+        """[H, W, 3] object-frame pixel rays of frame i (cached)."""
+        if i not in self._rays:
+            self._rays[i] = object_rays(self.cameras[i], self.R[i])
+        return self._rays[i]
+
+    def resized(self, scale: float) -> Frames:
+        """All frames resized by ``scale`` (area averaging when shrinking)."""
+        if abs(scale - 1.0) < 1e-9:
+            return self
+        cams = [scaled_camera(c, scale) for c in self.cameras]
+        ims = [_as_hwc(cv2.resize(im, c.size, interpolation=cv2.INTER_AREA if scale < 1
+                                  else cv2.INTER_LINEAR)) for im, c in zip(self.images, cams,
+                                                                             strict=True)]
+        val = None
+        if self.valid is not None:
+            val = [cv2.resize(v.astype(np.uint8), c.size, interpolation=cv2.INTER_NEAREST) > 0
+                   for v, c in zip(self.valid, cams, strict=True)]
+        return Frames(ims, cams, self.R, self.t_mm, val)
+
+    def subset(self, idx: list[int]) -> Frames:
+        return Frames([self.images[i] for i in idx], [self.cameras[i] for i in idx],
+                      self.R[idx], self.t_mm[idx],
+                      None if self.valid is None else [self.valid[i] for i in idx])
+
+
+def _as_map(x: np.ndarray, width: int = 1024) -> np.ndarray:
+    """[N] coordinates -> float32 [ceil(N / width), width] remap map (padded with -1e4)."""
+    rows = -(-len(x) // width)
+    out = np.full(rows * width, -1e4, np.float32)
+    out[: len(x)] = x
+    return out.reshape(rows, width)
+
+
+def _as_hwc(im: np.ndarray) -> np.ndarray:
+    return im[:, :, None] if im.ndim == 2 else im
+
+
+def frames_from_images(images: list[np.ndarray], cameras: list[Camera], R: np.ndarray,
+                       t_mm: np.ndarray, valid: list[np.ndarray] | None) -> Frames:
+    """uint8 [H, W(, 3)] images -> ``Frames`` of float32 [H, W, C]."""
+    return Frames([_as_hwc(np.asarray(im, dtype=np.float32)) for im in images], list(cameras),
+                  np.asarray(R, dtype=np.float64), np.asarray(t_mm, dtype=np.float64),
+                  None if valid is None else list(valid))
+
+
+@dataclass
+class MosaicGrid:
+    """A square grid of plane points: ``p_jk = foot + a_k e1 + b_j e2``, ``a, b`` cell centres
+    of ``[-half_mm, half_mm]`` in ``n_cells`` steps."""
+
+    plane: Plane
+    half_mm: float
+    n_cells: int
+
+    @property
+    def cell_mm(self) -> float:
+        return 2 * self.half_mm / self.n_cells
+
+    def points(self) -> np.ndarray:  # [n, n, 3]
+        c = -self.half_mm + (np.arange(self.n_cells) + 0.5) * self.cell_mm
+        e1, e2 = self.plane.basis()
+        return (self.plane.foot[None, None] + c[None, :, None] * e1[None, None]
+                + c[:, None, None] * e2[None, None])
+
+    def to_cell(self, pts: np.ndarray) -> np.ndarray:
+        """Plane points [..., 3] -> fractional cell coordinates [..., 2] (col, row)."""
+        e1, e2 = self.plane.basis()
+        d = pts - self.plane.foot
+        return np.stack([(d @ e1 + self.half_mm) / self.cell_mm - 0.5,
+                         (d @ e2 + self.half_mm) / self.cell_mm - 0.5], axis=-1)
+
+
+def sample_views(frames: Frames, pts: np.ndarray, exclude: list[np.ndarray] | None = None
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """Colours of object-frame points [..., 3] in every frame (bilinear).
+
+    Args:
+        exclude: V bool [H, W] per frame; samples landing on True are invalid (e.g. the
+            current object estimate, so that the object does not pollute the desk model).
+    Returns:
+        samples [V, ..., C] float32 and ok [V, ...] bool.
+    """
+    shape = pts.shape[:-1]
+    flat = pts.reshape(-1, 3)
+    S, OK = [], []
+    for i, (im, cam) in enumerate(zip(frames.images, frames.cameras, strict=True)):
+        uv, inside, _ = project_points(cam, frames.R[i], frames.t_mm[i], flat)
+        mx, my = _as_map(uv[:, 0]), _as_map(uv[:, 1])  # cv2.remap maps must be < 32767 long
+        n = len(flat)
+        s = _as_hwc(cv2.remap(im, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE))
+        s = s.reshape(-1, s.shape[-1])[:n]
+        ok = inside.copy()
+        bad = None if frames.valid is None else ~frames.valid[i]
+        if exclude is not None:
+            bad = exclude[i] if bad is None else (bad | exclude[i])
+        if bad is not None:
+            b = cv2.remap(bad.astype(np.uint8), mx, my, cv2.INTER_NEAREST,
+                          borderMode=cv2.BORDER_CONSTANT, borderValue=1)
+            ok &= b.reshape(-1)[:n] == 0
+        S.append(s.reshape(*shape, -1))
+        OK.append(ok.reshape(shape))
+    return np.stack(S), np.stack(OK)
+
+
+def masked_median(S: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per-point lower median over the valid views.
+
+    Args:
+        S: [V, ..., C] samples; ok: [V, ...] validity.
+    Returns:
+        median [..., C] float32 (0 where no view is valid) and count [...] int of valid views.
+    """
+    big = np.float32(3e38)
+    X = np.where(ok[..., None], S, big)
+    X = np.sort(X, axis=0)
+    cnt = ok.sum(0)
+    k = np.maximum(cnt - 1, 0) // 2
+    med = np.take_along_axis(X, k[None, ..., None].repeat(X.shape[-1], -1), axis=0)[0]
+    med = np.where(cnt[..., None] > 0, med, 0.0).astype(np.float32)
+    return med, cnt
+
+
+def masked_median_reference(S: np.ndarray, ok: np.ndarray) -> np.ndarray:
+    """Slow reference of ``masked_median`` (loops over points)."""
+    V = S.shape[0]
+    flatS = S.reshape(V, -1, S.shape[-1])
+    flatok = ok.reshape(V, -1)
+    out = np.zeros(flatS.shape[1:], np.float32)
+    for p in range(flatS.shape[1]):
+        vals = flatS[flatok[:, p], p]
+        if len(vals):
+            srt = np.sort(vals, axis=0)
+            out[p] = srt[(len(vals) - 1) // 2]
+    return out.reshape(S.shape[1:])
+
+
+def _robust_spread(S: np.ndarray, ok: np.ndarray, tau: float, min_views: int) -> float:
+    """mean_p mean_v min(max_c |S_v - med_v S|, tau) over points seen by >= min_views frames."""
+    med, cnt = masked_median(S, ok)
+    r = np.minimum(np.abs(S - med[None]).max(-1), tau)
+    r = np.where(ok, r, 0.0)
+    use = cnt >= min_views
+    if not use.any():
+        return float(tau)
+    return float((r.sum(0)[use] / cnt[use]).mean())
+
+
+def consistency_cost(frames: Frames, grid: MosaicGrid, tau: float, min_views: int) -> float:
+    """Normalised photo-inconsistency of a plane (see the module docstring); lower is better.
+
+    The raw spread depends on the texture's contrast in the sampled region, which changes
+    with the plane. It is divided by the spread of the same samples with each frame's grid
+    shifted by a different offset (uncorrelated samples): ~1 for a wrong plane, << 1 at the
+    desk whatever its contrast.
+    """
+    S, ok = sample_views(frames, grid.points())
+    raw = _robust_spread(S, ok, tau, min_views)
+    n = grid.n_cells
+    Ss, oks = np.empty_like(S), np.empty_like(ok)
+    for v in range(len(S)):
+        sh = ((v * (n // 3 + 1)) % n, (v * (n // 5 + 1)) % n)
+        Ss[v] = np.roll(S[v], sh, axis=(0, 1))
+        oks[v] = np.roll(ok[v], sh, axis=(0, 1))
+    base = _robust_spread(Ss, oks, tau, min_views)
+    return raw / max(base, 1e-6)
+
+
+@dataclass
+class PlaneFit:
+    plane: Plane
+    contrast: float  # (median cost - min cost) / median cost over the sweep; ~0: no desk texture
+    costs: list[tuple[float, float]]  # (h, cost) of the fine sweep
+
+
+def fit_desk_plane(frames: Frames, up: np.ndarray, half_mm: float, cfg) -> PlaneFit:
+    """Sweep the desk height ``h`` (coarse then fine), then refine the normal's tilt.
+
+    Args:
+        frames: the sweep views at working resolution.
+        up: [3] initial normal (``geometry.estimate_up``).
+        half_mm: half-size of the object's neighbourhood (field half-width at its distance).
+        cfg: ``onboard_masks.desk`` (sweep_extent, sweep_min_view_frac, sweep_below,
+            sweep_above, coarse_step_cells, n_fine, cells_coarse, cells_fine, tau, min_views,
+            tilt_deg, tilt_rounds).
+    """
+    ext = cfg.sweep_extent * half_mm
+    min_views = max(int(cfg.min_views), int(np.ceil(cfg.sweep_min_view_frac * len(frames.R))))
+    C = camera_centers(frames.R, frames.t_mm)
+    h_max = min(cfg.sweep_above * half_mm, float((C @ up).min()) - 1e-3 * half_mm)
+    # steps of coarse_step_cells coarse cells: the cost's basin is about one cell wide
+    step_c = cfg.coarse_step_cells * 2 * ext / int(cfg.cells_coarse)
+    h_min = -cfg.sweep_below * half_mm
+    hs = np.linspace(h_min, h_max, max(2, int(np.ceil((h_max - h_min) / step_c)) + 1))
+
+    def level(cells: int) -> Frames:
+        # shrink images so one cell spans about one pixel (no aliasing in the samples)
+        f = np.median([c.fx for c in frames.cameras])
+        dist = float(np.median(np.linalg.norm(frames.t_mm, axis=1)))
+        px_per_cell = (2 * ext / cells) * f / dist
+        return frames.resized(min(1.0, 1.0 / px_per_cell)) if px_per_cell > 1.5 else frames
+
+    fr_c = level(int(cfg.cells_coarse))
+    costs_c = [consistency_cost(fr_c, MosaicGrid(Plane(up, float(h)), ext, int(cfg.cells_coarse)),
+                                cfg.tau, min_views) for h in hs]
+    k = int(np.argmin(costs_c))
+    step = hs[1] - hs[0] if len(hs) > 1 else half_mm
+    hs_f = np.linspace(hs[k] - step, min(hs[k] + step, h_max), int(cfg.n_fine))
+    fr_f = level(int(cfg.cells_fine))
+    n_f = int(cfg.cells_fine)
+    costs_f = [consistency_cost(fr_f, MosaicGrid(Plane(up, float(h)), ext, n_f), cfg.tau,
+                                min_views) for h in hs_f]
+    kf = int(np.argmin(costs_f))
+    best, best_cost = Plane(up, float(hs_f[kf])), float(costs_f[kf])
+    delta = np.deg2rad(cfg.tilt_deg)
+    for _ in range(int(cfg.tilt_rounds)):
+        e1, e2 = best.basis()
+        improved = False
+        for axis in (e1, e2):
+            for sgn in (-1.0, 1.0):
+                cand = best.tilted(axis, sgn * delta)
+                c = consistency_cost(fr_f, MosaicGrid(cand, ext, n_f), cfg.tau, min_views)
+                if c < best_cost:
+                    best, best_cost, improved = cand, c, True
+        if not improved:
+            delta *= 0.5
+    med = float(np.median(costs_c))
+    contrast = (med - min(float(np.min(costs_c)), best_cost)) / max(med, 1e-9)
+    return PlaneFit(best, contrast, [(float(h), float(c)) for h, c in zip(hs_f, costs_f,
+                                                                         strict=True)])
+
+
+@dataclass
+class DeskModel:
+    """The desk mosaic: median colour [n, n, C] per grid cell and the views that saw it."""
+
+    grid: MosaicGrid
+    colour: np.ndarray  # [n, n, C] float32
+    count: np.ndarray  # [n, n] int
+
+    @staticmethod
+    def build(frames: Frames, grid: MosaicGrid, exclude: list[np.ndarray] | None,
+              min_views: int) -> DeskModel:
+        S, ok = sample_views(frames, grid.points(), exclude)
+        med, cnt = masked_median(S, ok)
+        cnt = np.where(cnt >= min_views, cnt, 0)
+        return DeskModel(grid, med, cnt)
+
+    def difference(self, frames: Frames, i: int, radius_px: int) -> np.ndarray:
+        """Desk difference of frame i: float32 [H, W], NaN where the desk model is unknown.
+
+        ``D(u) = max_c max(0, I_c(u) - max_N M_c, min_N M_c - I_c(u))``: the distance of the
+        pixel's colour to the min/max envelope of the desk colours ``M`` that its ray meets,
+        over a (2 radius_px + 1)^2 neighbourhood ``N`` (tolerates small misregistration).
+        """
+        C = camera_centers(frames.R[i:i + 1], frames.t_mm[i:i + 1])[0]
+        pts, hit = intersect_plane(C, frames.rays(i), self.grid.plane)
+        cell = self.grid.to_cell(pts).astype(np.float32)
+        M = self.colour
+        known = (self.count > 0).astype(np.float32)
+        mx, my = np.ascontiguousarray(cell[..., 0]), np.ascontiguousarray(cell[..., 1])
+        Mi = _as_hwc(cv2.remap(M, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE))
+        Ki = cv2.remap(known, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT,
+                       borderValue=0)
+        I = frames.images[i]
+        if radius_px > 0:
+            k = np.ones((2 * radius_px + 1, 2 * radius_px + 1), np.uint8)
+            hi, lo = _as_hwc(cv2.dilate(Mi, k)), _as_hwc(cv2.erode(Mi, k))
+            Ki = cv2.erode(Ki, k)
+        else:
+            hi = lo = Mi
+        D = np.maximum(np.maximum(I - hi, lo - I), 0.0).max(-1)
+        unknown = ~hit | (Ki < 0.999)
+        if frames.valid is not None:
+            unknown |= ~frames.valid[i]
+        return np.where(unknown, np.nan, D).astype(np.float32)

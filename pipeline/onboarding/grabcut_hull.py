@@ -1,0 +1,320 @@
+"""Weight-free onboarding masks: desk model + visual hull + GrabCut, iterated.
+
+From images, intrinsics and object poses alone (no CAD, no network):
+
+1. Geometry: the up direction from the camera axes (``geometry.estimate_up``); the field
+   half-width at the object's distance bounds the object's size.
+2. Desk: the plane under the object by a photo-consistency sweep, and its mosaic (median desk
+   colour seen from all frames); per frame, the desk difference ``D`` (``desk.DeskModel``).
+3. Seeds: ``D > seed.tau`` (opened, holes filled) in every frame.
+4. Visual hull from the seeds (coarse grid around the origin, then fine), nothing below the
+   desk; its silhouette in each frame is a multi-view-consistent prior.
+5. GrabCut per frame (``cv2.GC_INIT_WITH_MASK``) on a crop around the silhouette: sure
+   background outside the dilated silhouette, probable foreground inside it, probable
+   background where the pixel matches the desk model, sure foreground in the eroded
+   silhouette where it clearly does not. The desk model is rebuilt without the current
+   silhouettes (so the object does not pollute it), the hull is re-carved from the GrabCut
+   masks, and the loop repeats ``iterations`` times.
+
+Work happens at a working resolution (``work_max_side``) and GrabCut at ``grabcut.max_side``
+per crop; the masks come back at the full resolution of the ideal cameras.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from pipeline.bop.camera import Camera
+from pipeline.onboarding.desk import (
+    DeskModel,
+    Frames,
+    MosaicGrid,
+    fit_desk_plane,
+    frames_from_images,
+)
+from pipeline.onboarding.geometry import (
+    Plane,
+    camera_centers,
+    estimate_up,
+    field_half_width_mm,
+    project_points,
+    scaled_camera,
+)
+from pipeline.onboarding.hull import VoxelHull, carve, silhouette
+from pipeline.onboarding.sequence import OnboardingSequence
+
+
+class NoObjectFoundError(RuntimeError):
+    """No voxel survived carving: the seeds disagree across frames (message says what to try)."""
+
+
+@dataclass
+class MaskEstimate:
+    """Masks of one sequence: V bool [H, W] in the ideal cameras, plus diagnostics."""
+
+    masks: list[np.ndarray]
+    info: dict = field(default_factory=dict)
+    prompts: list[dict] | None = None  # per frame box/point (for prompting a segmenter)
+
+
+def _odd_kernel(r: int) -> np.ndarray:
+    return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+
+
+def fill_holes(mask: np.ndarray) -> np.ndarray:
+    """bool [H, W]: the mask with every background region not touching the border filled."""
+    m = np.pad(mask.astype(np.uint8), 1)
+    ff = m.copy()
+    cv2.floodFill(ff, np.zeros((m.shape[0] + 2, m.shape[1] + 2), np.uint8), (0, 0), 1)
+    return (mask | (ff[1:-1, 1:-1] == 0))
+
+
+def keep_components(mask: np.ndarray, prior: np.ndarray, min_frac: float) -> np.ndarray:
+    """Keep connected components that overlap ``prior`` and have >= min_frac of the largest."""
+    n, lab, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+    if n <= 2:
+        return mask
+    areas = stats[1:, cv2.CC_STAT_AREA]
+    over = np.bincount(lab[prior & mask], minlength=n)[1:]
+    ok = (over > 0) & (areas >= min_frac * areas.max())
+    return np.isin(lab, np.flatnonzero(ok) + 1)
+
+
+def working_frames(seq: OnboardingSequence, max_side: int) -> tuple[Frames, list[float]]:
+    """The sequence shrunk so that its longest image side is <= max_side; per-frame scales."""
+    ims, cams, vals, scales = [], [], [], []
+    for i, (im, cam) in enumerate(zip(seq.images, seq.cameras, strict=True)):
+        s = min(1.0, max_side / max(cam.width, cam.height))
+        c = scaled_camera(cam, s)
+        ims.append(cv2.resize(im, c.size, interpolation=cv2.INTER_AREA) if s < 1 else im)
+        cams.append(c)
+        scales.append(s)
+        if seq.valid is not None:
+            vals.append(cv2.resize(seq.valid[i].astype(np.uint8), c.size,
+                                   interpolation=cv2.INTER_NEAREST) > 0)
+    return frames_from_images(ims, cams, seq.R, seq.t_mm, vals or None), scales
+
+
+def farthest_views(R: np.ndarray, t_mm: np.ndarray, k: int) -> list[int]:
+    """Up to k frame indices spread over viewing directions (farthest point sampling)."""
+    C = camera_centers(R, t_mm)
+    d = C / np.linalg.norm(C, axis=1, keepdims=True)
+    if len(d) <= k:
+        return list(range(len(d)))
+    pick = [0]
+    dist = np.linalg.norm(d - d[0], axis=1)
+    while len(pick) < k:
+        j = int(np.argmax(dist))
+        pick.append(j)
+        dist = np.minimum(dist, np.linalg.norm(d - d[j], axis=1))
+    return sorted(pick)
+
+
+def _crop_maps(x0: float, y0: float, w: float, h: float, gw: int, gh: int, s: float
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """Maps from a (gw x gh) resampling of the full-res crop to working-resolution pixels.
+
+    Crop pixel (i, j) is full-res ``u = (i + 0.5) w / gw - 0.5 + x0``, which is working-res
+    ``(u + 0.5) s - 0.5`` (pixel-centre aligned resizes).
+    """
+    i = (np.arange(gw, dtype=np.float64) + 0.5) * w / gw - 0.5 + x0
+    j = (np.arange(gh, dtype=np.float64) + 0.5) * h / gh - 0.5 + y0
+    mx = np.broadcast_to(((i + 0.5) * s - 0.5)[None, :], (gh, gw)).astype(np.float32)
+    my = np.broadcast_to(((j + 0.5) * s - 0.5)[:, None], (gh, gw)).astype(np.float32)
+    return np.ascontiguousarray(mx), np.ascontiguousarray(my)
+
+
+def grabcut_frame(image: np.ndarray, sil_w: np.ndarray, D_w: np.ndarray, s: float,
+                  valid: np.ndarray | None, cfg, seed: int) -> tuple[np.ndarray, list[int]]:
+    """GrabCut one full-resolution frame, seeded by a working-resolution prior.
+
+    Args:
+        image: uint8 [H, W(, 3)] full resolution; valid: bool [H, W] or None.
+        sil_w: bool [h, w] hull silhouette at working resolution (scale ``s`` of the image).
+        D_w: float32 [h, w] desk difference (NaN: unknown).
+        cfg: ``onboard_masks.grabcut`` (max_side, crop_margin, bg_margin_px, fg_erode_px,
+            tau_desk, tau_object, iterations, min_component_frac, fill_holes).
+    Returns:
+        bool [H, W] mask and the crop box [x0, y0, w, h] (full-res pixels).
+    """
+    H, W = image.shape[:2]
+    out = np.zeros((H, W), bool)
+    ys, xs = np.nonzero(sil_w)
+    if len(xs) == 0:
+        return out, [0, 0, 0, 0]
+    bx0, bx1 = (xs.min() - 0.5 + 0.5) / s - 0.5, (xs.max() + 1.0) / s - 0.5
+    by0, by1 = (ys.min()) / s - 0.5, (ys.max() + 1.0) / s - 0.5
+    m = cfg.crop_margin * max(bx1 - bx0, by1 - by0) + 2.0 / s
+    x0, y0 = int(max(0, np.floor(bx0 - m))), int(max(0, np.floor(by0 - m)))
+    x1, y1 = int(min(W, np.ceil(bx1 + m) + 1)), int(min(H, np.ceil(by1 + m) + 1))
+    w, h = x1 - x0, y1 - y0
+    g = min(1.0, cfg.max_side / max(w, h))
+    gw, gh = max(8, round(w * g)), max(8, round(h * g))
+    crop = image[y0:y1, x0:x1]
+    img = cv2.resize(crop, (gw, gh), interpolation=cv2.INTER_AREA) if (gw, gh) != (w, h) else crop
+    if img.ndim == 2:
+        img = np.repeat(img[:, :, None], 3, axis=2)
+    img = np.ascontiguousarray(img)
+    mx, my = _crop_maps(x0, y0, w, h, gw, gh, s)
+    sil = cv2.remap(sil_w.astype(np.float32), mx, my, cv2.INTER_LINEAR,
+                    borderMode=cv2.BORDER_CONSTANT, borderValue=0) > 0.5
+    D = cv2.remap(np.nan_to_num(D_w, nan=-1.0), mx, my, cv2.INTER_NEAREST,
+                  borderMode=cv2.BORDER_CONSTANT, borderValue=-1.0)
+    known = D >= 0
+    lab = np.full((gh, gw), cv2.GC_BGD, np.uint8)
+    lab[cv2.dilate(sil.astype(np.uint8), _odd_kernel(int(cfg.bg_margin_px))) > 0] = cv2.GC_PR_BGD
+    lab[sil] = cv2.GC_PR_FGD
+    lab[sil & known & (D < cfg.tau_desk)] = cv2.GC_PR_BGD
+    core = cv2.erode(sil.astype(np.uint8), _odd_kernel(int(cfg.fg_erode_px))) > 0
+    lab[core & known & (D > cfg.tau_object)] = cv2.GC_FGD
+    if valid is not None:
+        vc = cv2.resize(valid[y0:y1, x0:x1].astype(np.uint8), (gw, gh),
+                        interpolation=cv2.INTER_NEAREST) > 0
+        lab[~vc] = cv2.GC_BGD
+    fgl = (lab == cv2.GC_FGD) | (lab == cv2.GC_PR_FGD)
+    if not fgl.any():
+        return out, [x0, y0, w, h]
+    if fgl.all():
+        lab[0, :] = lab[-1, :] = lab[:, 0] = lab[:, -1] = cv2.GC_PR_BGD
+    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
+    cv2.setRNGSeed(int(seed))
+    cv2.grabCut(img, lab, None, bgd, fgd, int(cfg.iterations), cv2.GC_INIT_WITH_MASK)
+    fg = (lab == cv2.GC_FGD) | (lab == cv2.GC_PR_FGD)
+    fg = keep_components(fg, sil, cfg.min_component_frac)
+    if cfg.fill_holes:
+        fg = fill_holes(fg)
+    if (gw, gh) != (w, h):
+        fg = cv2.resize(fg.astype(np.float32), (w, h), interpolation=cv2.INTER_LINEAR) > 0.5
+    out[y0:y1, x0:x1] = fg
+    return out, [x0, y0, w, h]
+
+
+def _to_working(mask: np.ndarray, cam: Camera) -> np.ndarray:
+    if mask.shape == (cam.height, cam.width):
+        return mask
+    return cv2.resize(mask.astype(np.float32), cam.size, interpolation=cv2.INTER_AREA) > 0.5
+
+
+def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEstimate:
+    """Estimate the object mask of every frame (see the module docstring).
+
+    Args:
+        cfg: the ``onboard_masks`` config node (method grabcut_hull).
+    Raises:
+        NoObjectFoundError: when carving keeps no voxel.
+    """
+    t0 = time.perf_counter()
+    info: dict = {}
+    fr, scales = working_frames(seq, int(cfg.work_max_side))
+    V = len(fr.images)
+    up = estimate_up(fr.R, fr.t_mm, cfg.up_min_spread)
+    half = field_half_width_mm(fr.cameras, fr.t_mm)
+    # ---- desk plane and model
+    sweep = fr.subset(farthest_views(fr.R, fr.t_mm, int(cfg.desk.n_views)))
+    fit = fit_desk_plane(sweep, up, half, cfg.desk)
+    plane_ok = fit.contrast >= cfg.desk.min_contrast
+    hull_plane = fit.plane if plane_ok else None
+    info.update(up=up.round(5).tolist(), plane_n=fit.plane.n.round(5).tolist(),
+                plane_h_mm=round(fit.plane.h, 3), plane_contrast=round(fit.contrast, 4),
+                plane_used=bool(plane_ok), field_half_mm=round(half, 2))
+    grid = MosaicGrid(fit.plane, cfg.desk.mosaic_extent * half, int(cfg.desk.cells_mosaic))
+    desk = DeskModel.build(fr, grid, None, int(cfg.desk.min_views))
+    D = [desk.difference(fr, i, int(cfg.desk.envelope_px)) for i in range(V)]
+    info["t_desk_s"] = round(time.perf_counter() - t0, 3)
+    e1, e2 = fit.plane.basis()
+    basis = np.stack([e1, e2, fit.plane.n])  # desk frame: the grid's third axis points up
+    k_ex = _odd_kernel(int(cfg.desk.exclude_dilate_px))
+    extrude = bool(cfg.extrude_to_desk) and plane_ok
+
+    def prior_sils(h: VoxelHull) -> list[np.ndarray]:
+        hx = h.extruded() if extrude else h
+        return [silhouette(hx, fr.cameras[i], fr.R[i], fr.t_mm[i]) for i in range(V)]
+
+    def desk_differences(sils: list[np.ndarray] | None) -> list[np.ndarray]:
+        excl = None if sils is None else [cv2.dilate(s.astype(np.uint8), k_ex) > 0 for s in sils]
+        desk = DeskModel.build(fr, grid, excl, int(cfg.desk.min_views))
+        return [desk.difference(fr, i, int(cfg.desk.envelope_px)) for i in range(V)]
+
+    # ---- seeds and first hull; later seed rounds leave the current object out of the mosaic
+    k_open = _odd_kernel(int(cfg.seed.open_px))
+    ext = cfg.hull.coarse_extent * half
+    lo, hi = -np.full(3, ext), np.full(3, ext)
+    if plane_ok:
+        lo[2] = fit.plane.h
+    sils = None
+    for _ in range(int(cfg.seed.rounds)):
+        D = desk_differences(sils)
+        seeds = []
+        for d in D:
+            m = np.nan_to_num(d, nan=0.0) > cfg.seed.tau
+            m = cv2.morphologyEx(m.astype(np.uint8), cv2.MORPH_OPEN, k_open) > 0
+            seeds.append(fill_holes(m))
+        hull = _carve_twice(lo, hi, seeds, fr, hull_plane, basis, cfg)
+        sils = prior_sils(hull)
+    info["t_seed_hull_s"] = round(time.perf_counter() - t0, 3)
+    # ---- GrabCut / hull iterations
+    masks: list[np.ndarray] = []
+    n_it = int(cfg.iterations)
+    for it in range(n_it):
+        D = desk_differences(sils)
+        masks = []
+        for i in range(V):
+            m, _ = grabcut_frame(seq.images[i], sils[i], D[i], scales[i],
+                                 None if seq.valid is None else seq.valid[i], cfg.grabcut,
+                                 seed + 7919 * i + it)
+            masks.append(m)
+        if it + 1 < n_it:
+            lo, hi = hull.bounds()
+            pad = cfg.hull.refine_pad * hull.voxel_mm
+            lo, hi = lo - pad, hi + pad
+            if plane_ok:
+                lo[2] = fit.plane.h
+            hull = _carve_twice(lo, hi, [_to_working(m, c) for m, c in
+                                         zip(masks, fr.cameras, strict=True)],
+                                fr, hull_plane, basis, cfg, coarse=False)
+            sils = prior_sils(hull)
+        info[f"t_iter{it}_s"] = round(time.perf_counter() - t0, 3)
+    info.update(n_voxels=int(hull.n), voxel_mm=round(hull.voxel_mm, 4),
+                seconds=round(time.perf_counter() - t0, 3))
+    prompts = []
+    for i in range(V):
+        C = seq.cameras[i]
+        uv, ok, _ = project_points(C, seq.R[i], seq.t_mm[i], np.zeros((1, 3)))
+        ys, xs = np.nonzero(masks[i])
+        box = ([int(xs.min()), int(ys.min()), int(xs.max()), int(ys.max())] if len(xs)
+               else None)
+        prompts.append({"box_xyxy": box, "origin_uv": uv[0].tolist() if ok[0] else None})
+    return MaskEstimate(masks, info, prompts)
+
+
+def _carve_twice(lo: np.ndarray, hi: np.ndarray, masks: list[np.ndarray], fr: Frames,
+                 plane: Plane | None, basis: np.ndarray, cfg, coarse: bool = True) -> VoxelHull:
+    """Coarse grid over [lo, hi], then a fine grid over the kept voxels (GaussianObject).
+
+    Boxes are in the desk frame (``basis`` rows); with a plane, the fine box reaches down to
+    the desk so that the hull can be extruded onto it.
+    """
+    hc = cfg.hull
+    if coarse:
+        h0 = carve(lo, hi, int(hc.coarse_n), masks, fr.cameras, fr.R, fr.t_mm, plane, hc,
+                   fr.valid, basis)
+        if h0.n == 0:
+            raise NoObjectFoundError(
+                "visual hull is empty: the seed masks disagree across frames (check that the "
+                "poses in scene_gt.json are model-to-camera in mm, or lower "
+                "onboard_masks.seed.tau / raise onboard_masks.hull.miss_frac)")
+        lo, hi = h0.bounds()
+        pad = hc.refine_pad * h0.voxel_mm
+        lo, hi = lo - pad, hi + pad
+        if plane is not None:
+            lo[2] = plane.h
+    h1 = carve(lo, hi, int(hc.fine_n), masks, fr.cameras, fr.R, fr.t_mm, plane, hc, fr.valid,
+               basis)
+    if h1.n == 0:
+        raise NoObjectFoundError("visual hull is empty after refinement (raise "
+                                 "onboard_masks.hull.miss_frac or tol_px)")
+    return h1

@@ -1,0 +1,224 @@
+"""Visual hull by voxel carving, and its silhouettes.
+
+A voxel (centre ``x``, edge ``s``) is kept when, among the ``n_seen`` frames that see it (its
+centre projects inside the image and on valid pixels), it falls inside the mask of at least
+``n_seen - max(min_miss, floor(miss_frac * n_seen))`` frames (GaussianObject keeps voxels inside
+>= n-1 of n masks). "Inside" is tested against the distance to the mask: the voxel's projected
+footprint, a disc of radius ``r = sqrt(3)/2 * s * f / z + tol_px``, must touch the mask, so thin
+parts survive a coarse grid. Voxels below the desk plane are never object.
+
+Carving runs twice (GaussianObject): a coarse grid over a box around the object origin, then a
+fine grid over the kept voxels' bounding box.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from pipeline.bop.camera import Camera
+from pipeline.onboarding.geometry import Plane, project_points
+
+
+@dataclass
+class VoxelHull:
+    """Kept voxels of a regular grid of edge ``voxel_mm``, axes the rows of ``basis``.
+
+    Voxel ``(i, j, k)`` has object-frame centre ``grid_min + (i, j, k) * voxel_mm @ basis``;
+    with ``basis = [e1, e2, n]`` (the desk frame) the third axis points up.
+    """
+
+    centers: np.ndarray  # [N, 3] object frame, mm
+    voxel_mm: float
+    grid_min: np.ndarray  # [3] object-frame centre of voxel (0, 0, 0)
+    basis: np.ndarray  # [3, 3] rows: the grid axes (orthonormal)
+    occupied: np.ndarray  # bool [nx, ny, nz]
+
+    @property
+    def n(self) -> int:
+        return len(self.centers)
+
+    def _centers_of(self, idx: np.ndarray) -> np.ndarray:
+        return self.grid_min + (idx * self.voxel_mm) @ self.basis
+
+    def surface(self) -> np.ndarray:
+        """Centres [M, 3] of kept voxels with at least one empty 6-neighbour."""
+        o = np.pad(self.occupied, 1)
+        inner = o[1:-1, 1:-1, 1:-1]
+        full = (o[:-2, 1:-1, 1:-1] & o[2:, 1:-1, 1:-1] & o[1:-1, :-2, 1:-1] & o[1:-1, 2:, 1:-1]
+                & o[1:-1, 1:-1, :-2] & o[1:-1, 1:-1, 2:])
+        return self._centers_of(np.argwhere(inner & ~full))
+
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Bounds (lo [3], hi [3]) of the kept voxels' outer faces, in grid-axis coordinates."""
+        c = self.centers @ self.basis.T
+        return c.min(0) - self.voxel_mm / 2, c.max(0) + self.voxel_mm / 2
+
+    def extruded(self) -> VoxelHull:
+        """Every voxel below a kept one (along the third axis) kept too: the hull "standing"
+        on the bottom of its grid (with the desk basis: the object resting on the desk)."""
+        occ = np.flip(np.logical_or.accumulate(np.flip(self.occupied, 2), axis=2), 2)
+        return VoxelHull(self._centers_of(np.argwhere(occ)), self.voxel_mm, self.grid_min,
+                         self.basis, occ)
+
+
+def grid_centers(lo: np.ndarray, hi: np.ndarray, n_max: int, basis: np.ndarray
+                 ) -> tuple[np.ndarray, float, np.ndarray]:
+    """Cubic voxels over the box [lo, hi] (grid-axis coordinates), ``n_max`` on its longest side.
+
+    Returns object-frame centres [nx, ny, nz, 3], the voxel edge (mm) and the centre of voxel
+    (0, 0, 0) in the object frame.
+    """
+    size = np.maximum(hi - lo, 1e-6)
+    s = float(size.max() / n_max)
+    shape = [int(max(1, np.ceil(v / s))) for v in size]
+    mid = (lo + hi) / 2
+    g0 = mid - (np.array(shape) - 1) / 2 * s  # grid-axis coordinates
+    ii = np.stack(np.meshgrid(*[np.arange(k) for k in shape], indexing="ij"), -1)
+    return (g0 + ii * s) @ basis, s, g0 @ basis
+
+
+def mask_distances(masks: list[np.ndarray]) -> list[np.ndarray]:
+    """Per mask, float32 [H, W] Euclidean distance (px) to the nearest mask pixel (0 inside)."""
+    out = []
+    for m in masks:
+        if not m.any():
+            out.append(np.full(m.shape, np.float32(1e9)))
+            continue
+        out.append(cv2.distanceTransform((~m).astype(np.uint8), cv2.DIST_L2, cv2.DIST_MASK_PRECISE))
+    return out
+
+
+def carve_votes(pts: np.ndarray, voxel_mm: float, dists: list[np.ndarray], cams: list[Camera],
+                R: np.ndarray, t_mm: np.ndarray, tol_px: float,
+                valid: list[np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Per voxel centre [N, 3]: (n_seen [N], n_inside [N]) over the frames (vectorised)."""
+    seen = np.zeros(len(pts), np.int32)
+    ins = np.zeros(len(pts), np.int32)
+    for i, (d, cam) in enumerate(zip(dists, cams, strict=True)):
+        uv, ok, z = project_points(cam, R[i], t_mm[i], pts)
+        ui = np.clip(np.rint(uv[:, 0]).astype(np.int64), 0, cam.width - 1)
+        vi = np.clip(np.rint(uv[:, 1]).astype(np.int64), 0, cam.height - 1)
+        if valid is not None:
+            ok &= valid[i][vi, ui]
+        f = 0.5 * (cam.fx + cam.fy)
+        r = np.sqrt(3.0) / 2 * voxel_mm * f / np.maximum(z, 1e-6) + tol_px
+        seen += ok
+        ins += ok & (d[vi, ui] <= r)
+    return seen, ins
+
+
+def keep_rule(seen: np.ndarray, ins: np.ndarray, min_seen: int, miss_frac: float,
+              min_miss: int) -> np.ndarray:
+    """bool [N]: seen by >= min_seen frames and outside at most the allowed number of masks."""
+    allowed = np.maximum(min_miss, np.floor(miss_frac * seen)).astype(np.int32)
+    return (seen >= min_seen) & (seen - ins <= allowed)
+
+
+def carve_reference(pts: np.ndarray, voxel_mm: float, masks: list[np.ndarray],
+                    cams: list[Camera], R: np.ndarray, t_mm: np.ndarray, tol_px: float
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """Slow reference of ``carve_votes``: per voxel and frame, brute-force distance to the mask."""
+    seen = np.zeros(len(pts), np.int32)
+    ins = np.zeros(len(pts), np.int32)
+    for i, (m, cam) in enumerate(zip(masks, cams, strict=True)):
+        mv, mu = np.nonzero(m)
+        f = 0.5 * (cam.fx + cam.fy)
+        for j, p in enumerate(pts):
+            uv, ok, z = project_points(cam, R[i], t_mm[i], p[None])
+            if not ok[0]:
+                continue
+            u, v = int(np.clip(np.rint(uv[0, 0]), 0, cam.width - 1)), int(
+                np.clip(np.rint(uv[0, 1]), 0, cam.height - 1))
+            seen[j] += 1
+            r = np.sqrt(3.0) / 2 * voxel_mm * f / max(z[0], 1e-6) + tol_px
+            if len(mu) and np.sqrt(((mu - u) ** 2 + (mv - v) ** 2).min()) <= r:
+                ins[j] += 1
+    return seen, ins
+
+
+def carve(lo: np.ndarray, hi: np.ndarray, n_max: int, masks: list[np.ndarray],
+          cams: list[Camera], R: np.ndarray, t_mm: np.ndarray, plane: Plane | None, cfg,
+          valid: list[np.ndarray] | None = None, basis: np.ndarray | None = None
+          ) -> VoxelHull:
+    """Carve a grid over [lo, hi] (grid-axis coordinates; ``n_max`` voxels on its longest side).
+
+    Args:
+        masks: V bool [H, W] in the frames' cameras ``cams``.
+        plane: the desk; voxels whose centre is below ``n . x < h - below_tol * s`` go.
+        cfg: ``onboard_masks.hull`` (tol_px, min_seen, miss_frac, min_miss, below_tol).
+        basis: [3, 3] grid axes as rows (default identity: the object frame's axes).
+    """
+    basis = np.eye(3) if basis is None else np.asarray(basis, float)
+    G, s, g0 = grid_centers(np.asarray(lo, float), np.asarray(hi, float), n_max, basis)
+    shape = G.shape[:3]
+    pts = G.reshape(-1, 3)
+    pre = np.ones(len(pts), bool)
+    if plane is not None:
+        pre = pts @ plane.n >= plane.h - cfg.below_tol * s
+    seen, ins = carve_votes(pts[pre], s, mask_distances(masks), cams, R, t_mm, cfg.tol_px, valid)
+    keep = np.zeros(len(pts), bool)
+    keep[np.flatnonzero(pre)] = keep_rule(seen, ins, int(cfg.min_seen), cfg.miss_frac,
+                                          int(cfg.min_miss))
+    return VoxelHull(pts[keep], s, g0, basis, keep.reshape(shape))
+
+
+def silhouette(hull: VoxelHull, cam: Camera, R: np.ndarray, t_mm: np.ndarray) -> np.ndarray:
+    """bool [H, W]: pixels covered by the projected hull (fast).
+
+    Each surface voxel covers the bounding box of its 8 projected corners (a slight
+    over-estimate of the projected cube); the boxes are rasterised at once with a summed-area
+    table: +1 / -1 at the box corners, then a 2-D cumulative sum.
+    """
+    H, W = cam.height, cam.width
+    surf = hull.surface()
+    if len(surf) == 0:
+        return np.zeros((H, W), bool)
+    offs = (np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1], indexing="ij")).reshape(3, -1).T
+            * hull.voxel_mm / 2) @ hull.basis
+    corners = (surf[:, None, :] + offs[None]).reshape(-1, 3)
+    Xc = corners @ R.T + t_mm
+    uv, ok = cam.project(Xc)
+    if cam.model == "pinhole":
+        ok &= Xc[:, 2] > 1e-6
+    uv = uv.reshape(-1, 8, 2)
+    ok = ok.reshape(-1, 8).all(1)
+    u0 = np.floor(uv[..., 0].min(1) + 0.5)
+    u1 = np.floor(uv[..., 0].max(1) + 0.5)
+    v0 = np.floor(uv[..., 1].min(1) + 0.5)
+    v1 = np.floor(uv[..., 1].max(1) + 0.5)
+    ok &= (u1 >= 0) & (u0 <= W - 1) & (v1 >= 0) & (v0 <= H - 1)
+    u0, u1 = np.clip(u0[ok], 0, W - 1).astype(np.int64), np.clip(u1[ok], 0, W - 1).astype(np.int64)
+    v0, v1 = np.clip(v0[ok], 0, H - 1).astype(np.int64), np.clip(v1[ok], 0, H - 1).astype(np.int64)
+    acc = np.zeros((H + 1, W + 1), np.int32)
+    np.add.at(acc, (v0, u0), 1)
+    np.add.at(acc, (v0, u1 + 1), -1)
+    np.add.at(acc, (v1 + 1, u0), -1)
+    np.add.at(acc, (v1 + 1, u1 + 1), 1)
+    return np.cumsum(np.cumsum(acc, 0), 1)[:H, :W] > 0
+
+
+def silhouette_reference(hull: VoxelHull, cam: Camera, R: np.ndarray, t_mm: np.ndarray
+                         ) -> np.ndarray:
+    """Slow reference of ``silhouette``: every surface voxel's corner box filled one by one."""
+    H, W = cam.height, cam.width
+    out = np.zeros((H, W), bool)
+    offs = (np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1], indexing="ij")).reshape(3, -1).T
+            * hull.voxel_mm / 2) @ hull.basis
+    for c in hull.surface():
+        Xc = (c[None] + offs) @ R.T + t_mm
+        uv, ok = cam.project(Xc)
+        if cam.model == "pinhole":
+            ok &= Xc[:, 2] > 1e-6
+        if not ok.all():
+            continue
+        u0, u1 = np.floor(uv[:, 0].min() + 0.5), np.floor(uv[:, 0].max() + 0.5)
+        v0, v1 = np.floor(uv[:, 1].min() + 0.5), np.floor(uv[:, 1].max() + 0.5)
+        if u1 < 0 or v1 < 0 or u0 > W - 1 or v0 > H - 1:
+            continue
+        u0, u1 = int(max(u0, 0)), int(min(u1, W - 1))
+        v0, v1 = int(max(v0, 0)), int(min(v1, H - 1))
+        out[v0:v1 + 1, u0:u1 + 1] = True
+    return out
