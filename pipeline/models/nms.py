@@ -24,11 +24,18 @@ def box_iou_xyxy(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
 
 
 def nms(boxes: torch.Tensor, scores: torch.Tensor, iou_thr: float,
-        labels: torch.Tensor | None = None) -> torch.Tensor:
+        labels: torch.Tensor | None = None, max_keep: int | None = None,
+        matrix_max: int = 1024) -> torch.Tensor:
     """Greedy NMS; with ``labels`` boxes only suppress boxes of the same label.
+
+    Up to ``matrix_max`` boxes the full IoU matrix is computed once and the greedy pass runs
+    over it; above, the pass computes the IoU of each kept box with the boxes still alive and
+    stops after ``max_keep`` kept boxes (greedy NMS's first k survivors do not depend on the
+    rest, so this equals truncating the full result).
 
     Args:
         boxes: [N, 4] xyxy.  scores: [N].  labels: [N] int or None (class-agnostic).
+        max_keep: return at most this many (None = all).
     Returns:
         kept indices [K] (int64, on ``boxes.device``), by descending score.
     """
@@ -37,16 +44,29 @@ def nms(boxes: torch.Tensor, scores: torch.Tensor, iou_thr: float,
         return torch.zeros(0, dtype=torch.long, device=boxes.device)
     order = torch.sort(scores, descending=True, stable=True).indices
     b = boxes[order].float()
-    over = box_iou_xyxy(b, b) > iou_thr  # [N, N]
-    if labels is not None:
-        lab = labels[order]
-        over &= lab[:, None] == lab[None, :]
-    over = over.cpu().numpy()
-    keep = np.ones(n, dtype=bool)
-    for i in range(n):  # O(N) Python steps over a precomputed matrix
-        if keep[i]:
-            keep[i + 1:] &= ~over[i, i + 1:]
-    return order[torch.from_numpy(keep).to(order.device)]
+    lab = labels[order] if labels is not None else None
+    limit = n if max_keep is None else int(max_keep)
+    if n <= matrix_max:
+        over = box_iou_xyxy(b, b) > iou_thr  # [N, N]
+        if lab is not None:
+            over &= lab[:, None] == lab[None, :]
+        over = over.cpu().numpy()
+        keep = np.ones(n, dtype=bool)
+        for i in range(n):  # O(N) Python steps over a precomputed matrix
+            if keep[i]:
+                keep[i + 1:] &= ~over[i, i + 1:]
+        return order[torch.from_numpy(keep).to(order.device)][:limit]
+    kept: list[torch.Tensor] = []
+    alive = torch.arange(n, device=boxes.device)
+    while alive.numel() > 0 and len(kept) < limit:
+        i = alive[:1]
+        kept.append(i)
+        rest = alive[1:]
+        sup = box_iou_xyxy(b[i], b[rest])[0] > iou_thr
+        if lab is not None:
+            sup &= lab[rest] == lab[i]
+        alive = rest[~sup]
+    return order[torch.cat(kept)]
 
 
 def nms_reference(boxes: np.ndarray, scores: np.ndarray, iou_thr: float,

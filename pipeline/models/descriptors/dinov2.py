@@ -13,10 +13,13 @@ checkpoint read with ``torch.load(weights_only=True, mmap=True)`` and assigned w
 
 - ``mask_token`` is dropped (used only by DINOv2's masked-image training; timm has no slot);
 - ViT-g: ``mlp.w12`` -> ``mlp.fc1``, ``mlp.w3`` -> ``mlp.fc2`` (same tensors, timm's names);
-- ``pos_embed``'s 37 x 37 patch grid is resampled once, bicubically (timm
-  ``resample_abs_pos_embed``, antialiased), to the grid of ``crop_size`` (16 x 16 at 224),
-  the class-token embedding kept as is. DINOv2's own hub model interpolates at every forward
-  the same way (bicubic; it adds a 0.1 offset to the scale factor, a sub-pixel difference).
+- ``pos_embed``'s 37 x 37 patch grid is resampled once, bicubically without antialiasing
+  (timm ``resample_abs_pos_embed``), to the grid of ``crop_size`` (16 x 16 at 224), the
+  class-token embedding kept as is. DINOv2's own hub model interpolates at every forward the
+  same way (bicubic, no antialias; it passes a scale factor with a 0.1 offset instead of the
+  output size, a sub-pixel difference).
+
+Tensors are cast to float32 after loading (a half-precision copy of the checkpoint loads too).
 
 Outputs: ``forward_features`` (final LayerNorm applied); CLS = token 0, patches = tokens 1..P
 (16 x 16 = 256 at 224, row-major), both L2-normalised. Input normalisation: ImageNet
@@ -64,7 +67,7 @@ def convert_official_state_dict(state: dict, model) -> dict:
         if n_old != grid[0] * grid[1]:
             out["pos_embed"] = resample_abs_pos_embed(
                 pe.float(), new_size=list(grid), num_prefix_tokens=1, interpolation="bicubic",
-                antialias=True, verbose=False)
+                antialias=False, verbose=False)
     return out
 
 
@@ -95,7 +98,7 @@ def load_dinov2(name: str, checkpoint: str, crop_size: int = 224, device: str = 
             if t.is_meta]
     if left:
         raise RuntimeError(f"{name}: tensors not initialised by {path}: {left}")
-    return model.to(device).eval()
+    return model.float().to(device).eval()
 
 
 class Dinov2Descriptor(Descriptor):

@@ -52,7 +52,7 @@ def load_sam(model_type: str, checkpoint: str, device: str = "cpu",
     left = [n for n, t in list(sam.named_parameters()) + list(sam.named_buffers()) if t.is_meta]
     if left:
         raise RuntimeError(f"SAM {model_type}: tensors not initialised by {path}: {left}")
-    return sam.to(device).eval()
+    return sam.float().to(device).eval()
 
 
 class SamSegmenter(Segmenter):

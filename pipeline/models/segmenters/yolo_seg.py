@@ -94,7 +94,7 @@ def decode(
     pred, score = pred[sel], score[sel]
     xy, wh = pred[:, 0:2], pred[:, 2:4]
     boxes = torch.cat([xy - wh / 2, xy + wh / 2], dim=1)  # letterbox pixels
-    keep = nms(boxes, score, iou)[:max_det]
+    keep = nms(boxes, score, iou, max_keep=max_det)
     boxes, score, coef = boxes[keep], score[keep], pred[keep, 4 + nc:]
     H, W = lb.height, lb.width
     # un-letterbox the boxes
