@@ -376,7 +376,7 @@ def write_image(path: str | Path, image: np.ndarray, jpg_quality: int = 95) -> P
     if img.ndim == 3:
         img = cv2.cvtColor(img, cv2.COLOR_RGB2BGR)
     params = ([cv2.IMWRITE_JPEG_QUALITY, int(jpg_quality)]
-              if path.suffix.lower() in (".jpg", ".jpeg") else [cv2.IMWRITE_PNG_COMPRESSION, 3])
+              if path.suffix.lower() in (".jpg", ".jpeg") else [cv2.IMWRITE_PNG_COMPRESSION, 1])
 
     def _w(tmp: Path) -> None:
         ok, buf = cv2.imencode(path.suffix, img, params)
@@ -421,7 +421,7 @@ def write_depth(path: str | Path, depth_mm: np.ndarray, depth_scale: float) -> P
     q = np.where((q > 65535) | ~np.isfinite(q), 0, q).astype(np.uint16)
 
     def _w(tmp: Path) -> None:
-        ok, buf = cv2.imencode(".png", q, [cv2.IMWRITE_PNG_COMPRESSION, 3])
+        ok, buf = cv2.imencode(".png", q, [cv2.IMWRITE_PNG_COMPRESSION, 1])
         if not ok:
             raise OSError(f"could not encode {path}")
         tmp.write_bytes(buf.tobytes())

@@ -3,7 +3,7 @@
 Every pixel's ray comes from the camera itself (``Camera.pixel_rays`` / ``Fisheye624``), so a
 pinhole, an equidistant or a distorted FISHEYE624 image is rendered exactly: no rasterisation
 approximation, no undistortion step. Rays are intersected with Intel Embree (``embreex``
-through ``trimesh.ray.ray_pyembree``): one BVH per mesh, built once in the model frame and
+directly): one BVH per mesh, built once in the model frame and
 reused for every pose (the rays are moved into the model frame instead of the mesh into the
 camera frame), and each mesh only gets the rays of the cone around its bounding sphere.
 
@@ -46,6 +46,7 @@ class TexturedMesh:
     texture: np.ndarray | None = None  # [Ht, Wt, 3] uint8 RGB
     vertex_colors: np.ndarray | None = None  # [V, 3] uint8 RGB (used when no texture)
     name: str = ""
+    texture_filter: str = "bilinear"  # or "nearest" (cheaper; large tiled planes)
     _cache: dict[str, Any] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
@@ -84,22 +85,26 @@ class TexturedMesh:
             self._cache["bs"] = (c, float(np.linalg.norm(self.vertices - c, axis=1).max()))
         return self._cache["bs"]
 
-    def intersector(self):
-        """Embree intersector of this mesh in the model frame (built once)."""
-        if "isect" not in self._cache:
-            import trimesh
-            from trimesh.ray.ray_pyembree import RayMeshIntersector
+    def embree_scene(self):
+        """Embree scene of this mesh in the model frame, re-centred at the bounding-sphere
+        centre for float32 precision (built once, reused for every pose)."""
+        if "embree" not in self._cache:
+            from embreex import rtcore_scene
+            from embreex.mesh_construction import TriangleMesh
 
-            tm = trimesh.Trimesh(self.vertices, self.faces, process=False, validate=False)
-            self._cache["isect"] = RayMeshIntersector(tm, scale_to_box=True)
-        return self._cache["isect"]
+            c, _ = self.bounding_sphere
+            scene = rtcore_scene.EmbreeScene()
+            TriangleMesh(scene=scene, vertices=(self.vertices - c).astype(np.float32),
+                         indices=self.faces.astype(np.int32))
+            self._cache["embree"] = scene
+        return self._cache["embree"]
 
     def albedo(self, face_idx: np.ndarray, bary: np.ndarray) -> np.ndarray:
         """Base colour in [0, 1], float32 [N, 3], at barycentric coords bary [N, 3] of faces [N]."""
         f = self.faces[face_idx]  # [N, 3]
         if self.uv is not None:
             uv = np.einsum("nk,nkc->nc", bary, self.uv[f])
-            return sample_texture(self.texture, uv)
+            return sample_texture(self.texture, uv, self.texture_filter)
         if self.vertex_colors is not None:
             c = np.einsum("nk,nkc->nc", bary, self.vertex_colors[f].astype(np.float64))
             return (c / 255.0).astype(np.float32)
@@ -147,8 +152,8 @@ class TexturedMesh:
         return atomic_write(path, lambda tmp: tmp.write_bytes(data))
 
 
-def sample_texture(texture: np.ndarray, uv: np.ndarray) -> np.ndarray:
-    """Bilinear texture lookup with wrap-around.
+def sample_texture(texture: np.ndarray, uv: np.ndarray, filter: str = "bilinear") -> np.ndarray:
+    """Texture lookup with wrap-around (bilinear, or nearest texel).
 
     Args:
         texture: [Ht, Wt, 3] uint8.
@@ -160,14 +165,23 @@ def sample_texture(texture: np.ndarray, uv: np.ndarray) -> np.ndarray:
     h, w = texture.shape[:2]
     x = np.mod(uv[:, 0], 1.0) * w - 0.5
     y = np.mod(1.0 - uv[:, 1], 1.0) * h - 0.5
+    if filter == "nearest":
+        xi = np.mod(np.round(x).astype(np.int64), w)
+        yi = np.mod(np.round(y).astype(np.int64), h)
+        return texture[yi, xi].astype(np.float32) * np.float32(1 / 255.0)
     x0, y0 = np.floor(x).astype(np.int64), np.floor(y).astype(np.int64)
-    fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+    fx = (x - x0).astype(np.float32)[:, None]
+    fy = (y - y0).astype(np.float32)[:, None]
     x0m, x1m = np.mod(x0, w), np.mod(x0 + 1, w)
     y0m, y1m = np.mod(y0, h), np.mod(y0 + 1, h)
-    t = texture.astype(np.float32)
-    c = ((t[y0m, x0m] * (1 - fx) + t[y0m, x1m] * fx) * (1 - fy)
-         + (t[y1m, x0m] * (1 - fx) + t[y1m, x1m] * fx) * fy)
-    return (c / 255.0).astype(np.float32)
+    t = texture  # gather uint8 texels first: converting a 2048^2 atlas per call is slow
+
+    def g(yy: np.ndarray, xx: np.ndarray) -> np.ndarray:
+        return t[yy, xx].astype(np.float32)
+
+    c = ((g(y0m, x0m) * (1 - fx) + g(y0m, x1m) * fx) * (1 - fy)
+         + (g(y1m, x0m) * (1 - fx) + g(y1m, x1m) * fx) * fy)
+    return c * np.float32(1 / 255.0)
 
 
 # ---- loading ----------------------------------------------------------------------------
@@ -314,7 +328,11 @@ class RayHits:
     ray_idx: np.ndarray  # [K] int64, index into the rays that were cast
     face_idx: np.ndarray  # [K] int64
     dist_mm: np.ndarray  # [K] float64, distance along the (unit) ray
-    points_model: np.ndarray  # [K, 3] hit points in the model frame
+    bary: np.ndarray  # [K, 3] barycentric coordinates of the hit in its face
+
+    def subset(self, keep: np.ndarray) -> RayHits:
+        return RayHits(self.ray_idx[keep], self.face_idx[keep], self.dist_mm[keep],
+                       self.bary[keep])
 
 
 def cast_mesh(mesh: TexturedMesh, R: np.ndarray, t_mm: np.ndarray, rays: np.ndarray,
@@ -322,7 +340,8 @@ def cast_mesh(mesh: TexturedMesh, R: np.ndarray, t_mm: np.ndarray, rays: np.ndar
     """Intersect camera rays (origin at the camera centre) with ``mesh`` posed by (R, t).
 
     In the model frame the camera centre is ``o = -R^T t`` and a ray ``d`` becomes ``R^T d``;
-    distances along unit rays are preserved by the rotation.
+    distances along unit rays are preserved by the rotation. Embree returns the nearest hit's
+    face, distance and barycentrics (u, v): p = (1 - u - v) a + u b + v c.
 
     Args:
         rays: [N, 3] unit rays, camera frame.
@@ -331,21 +350,19 @@ def cast_mesh(mesh: TexturedMesh, R: np.ndarray, t_mm: np.ndarray, rays: np.ndar
     R = np.asarray(R, dtype=np.float64).reshape(3, 3)
     t = np.asarray(t_mm, dtype=np.float64).reshape(3)
     idx = np.arange(len(rays)) if candidates is None else np.flatnonzero(candidates)
-    empty = RayHits(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0), np.zeros((0, 3)))
     if len(idx) == 0:
-        return empty
-    o = -R.T @ t
-    d_m = rays[idx] @ R  # = (R^T d^T)^T
-    origins = np.broadcast_to(o, d_m.shape)
-    tri, ray, loc = mesh.intersector().intersects_id(
-        origins, d_m, multiple_hits=False, return_locations=True)
-    if len(tri) == 0:
-        return empty
-    tri, ray = np.asarray(tri, np.int64), np.asarray(ray, np.int64)
-    loc = np.asarray(loc, np.float64)
-    dist = np.einsum("nc,nc->n", loc - o, d_m[ray])
-    keep = dist > 0
-    return RayHits(idx[ray[keep]], tri[keep], dist[keep], loc[keep])
+        return RayHits(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0),
+                       np.zeros((0, 3)))
+    c, _ = mesh.bounding_sphere
+    o = -R.T @ t - c
+    d_m = (rays[idx] @ R).astype(np.float32)  # = (R^T d^T)^T
+    origins = np.ascontiguousarray(np.broadcast_to(o.astype(np.float32), d_m.shape))
+    res = mesh.embree_scene().run(origins, np.ascontiguousarray(d_m), output=1)
+    hit = res["geomID"] >= 0
+    u, v = res["u"][hit].astype(np.float64), res["v"][hit].astype(np.float64)
+    bary = np.stack([1.0 - u - v, u, v], axis=1)
+    return RayHits(idx[hit], res["primID"][hit].astype(np.int64),
+                   res["tfar"][hit].astype(np.float64), bary)
 
 
 def sphere_cone_candidates(mesh: TexturedMesh, R: np.ndarray, t_mm: np.ndarray,
@@ -376,24 +393,22 @@ DEFAULT_LIGHT: dict[str, Any] = {"direction": (0.0, 0.0, -1.0), "ambient": 0.35,
 def _shade(mesh: TexturedMesh, R: np.ndarray, hits: RayHits, rays: np.ndarray,
            light: dict[str, Any]) -> np.ndarray:
     """Lambert + ambient colours [K, 3] float32 in [0, 1] of the given hits."""
-    import trimesh
-
-    tri = mesh.vertices[mesh.faces[hits.face_idx]]  # [K, 3, 3]
-    bary = trimesh.triangles.points_to_barycentric(tri, hits.points_model)
-    bary = np.clip(bary, 0.0, 1.0)
-    bary /= np.maximum(bary.sum(1, keepdims=True), 1e-12)
+    bary = np.clip(hits.bary, 0.0, 1.0)
     alb = mesh.albedo(hits.face_idx, bary)
-    n_m = np.einsum("nk,nkc->nc", bary, mesh.vertex_normals[mesh.faces[hits.face_idx]])
-    n_c = n_m @ np.asarray(R, dtype=np.float64).T
-    n_c /= np.maximum(np.linalg.norm(n_c, axis=1, keepdims=True), 1e-12)
-    d = rays[hits.ray_idx]
-    flip = np.einsum("nc,nc->n", n_c, d) > 0
-    n_c[flip] *= -1
-    ldir = np.asarray(light.get("direction", DEFAULT_LIGHT["direction"]), dtype=np.float64)
+    vn = mesh.vertex_normals[mesh.faces[hits.face_idx]].astype(np.float32)  # [K, 3, 3]
+    b32 = bary.astype(np.float32)
+    n_m = vn[:, 0] * b32[:, :1] + vn[:, 1] * b32[:, 1:2] + vn[:, 2] * b32[:, 2:]
+    n_c = n_m @ np.asarray(R, dtype=np.float32).T
+    d = rays[hits.ray_idx].astype(np.float32)
+    ldir = np.asarray(light.get("direction", DEFAULT_LIGHT["direction"]), dtype=np.float32)
     ldir = ldir / np.linalg.norm(ldir)
-    lam = np.clip(n_c @ ldir, 0.0, None)
-    inten = float(light.get("ambient", 0.35)) + float(light.get("diffuse", 0.65)) * lam
-    col = alb * inten[:, None].astype(np.float32)
+    # two-sided: n . l with n turned towards the camera (n . d < 0); |n| normalised after
+    nd = np.einsum("nc,nc->n", n_c, d)
+    nl = n_c @ ldir
+    nl = np.where(nd > 0, -nl, nl) / np.maximum(np.linalg.norm(n_c, axis=1), 1e-12)
+    lam = np.clip(nl, 0.0, None)
+    inten = np.float32(light.get("ambient", 0.35)) + np.float32(light.get("diffuse", 0.65)) * lam
+    col = alb * inten[:, None]
     tint = light.get("color")
     if tint is not None:
         col = col * np.asarray(tint, dtype=np.float32).reshape(1, 3)
@@ -448,7 +463,7 @@ def render_meshes(
             win = owner[h.ray_idx] == k
             if not np.any(win):
                 continue
-            sub = RayHits(h.ray_idx[win], h.face_idx[win], h.dist_mm[win], h.points_model[win])
+            sub = h.subset(win)
             rgb[sub.ray_idx] = _shade(mesh, R, sub, rays, light)
     out = np.clip(np.round(rgb * 255.0), 0, 255).astype(np.uint8)
     return MeshRender(out.reshape(camera.height, camera.width, 3),

@@ -1,0 +1,62 @@
+# Built-in synthetic HANDAL-like dataset: graspable tools and kitchen objects in pinhole RGB (JPEG).
+# Build: python -m stages.data dataset=synth_handal [dataset.synth.size=large]
+name: synth_handal
+kind: synthetic
+root: ${bop_root}/${.name}
+split: test
+modalities: null
+image_ext: jpg
+color: rgb
+camera_model: pinhole
+targets_file: test_targets_bop24.json
+onboarding_split: onboarding_static
+onboarding_modalities: null
+synth:
+  name: ${..name}
+  split: ${..split}
+  onboarding_split: ${..onboarding_split}
+  seed: 2
+  size: demo              # demo | large: picks an entry of `sizes` merged over this block
+  shared_objects_dir: ../shared/objects   # relative to the repository root
+  objects:
+    - {name: hammer, kind: hammer}
+    - {name: screwdriver, kind: screwdriver}
+    - {name: screwdriver_lookalike, lookalike_of: screwdriver}
+    - {name: mug, kind: mug}
+    - {name: spatula, kind: spatula}
+    - {name: measuring_cup, kind: mug, params: {radius_mm: 38, height_mm: 70}}
+  depth_scale: 0.1        # depth PNG value * depth_scale = mm
+  jpg_quality: 95
+  ignore_visib_fract: 0.1         # scene_gt_coco `ignore` below this visib_fract (BOP toolkit)
+  targets_min_visib_fract: 0.1    # test_targets_bop19.json lists objects at least this visible
+  lighting: {elevation_deg: [25, 85], ambient: [0.25, 0.5], diffuse: [0.5, 0.8], tint: 0.1}
+  onboarding:
+    frames: 24            # per sequence (_up and _down each)
+    image_ext: jpg
+    write_depth: true
+    fill: 0.75            # bounding-sphere diameter / image width
+    elevation_deg: [20, 60]
+    camera: {model: pinhole, width: 320, height: 320, fov_deg: 45, color: rgb}
+  test:
+    scenes: 2
+    images_per_scene: 5
+    empty_images_per_scene: 1     # the last image(s) of a scene hold no dataset object
+    objects_per_image: [3, 5]
+    duplicate_prob: 0.25          # chance per chosen object of a second instance
+    distractors: [2, 4]
+    occluder_prob: 0.6            # hand-held occluder in front of one object
+    lying_prob: 0.3
+    upside_down_prob: 0.1
+    spread_mm: 230                # objects lie in a disc of this radius on the table
+    elevation_deg: [30, 70]
+    distance_mm: [650, 850]
+    look_jitter_mm: 60
+    image_ext: jpg
+    write_depth: true
+    cameras:                      # cycled over scenes
+      - {model: pinhole, width: 640, height: 480, fov_deg: 52, color: rgb}
+  sizes:
+    demo: {}
+    large:
+      onboarding: {frames: 48}
+      test: {scenes: 6, images_per_scene: 10, empty_images_per_scene: 1}

@@ -1,0 +1,72 @@
+# Built-in synthetic HOT3D-like dataset: the four real HOT3D scans (puzzle toy, mouse, keyboard,
+# cellphone) plus procedural mugs, seen by FISHEYE624 cameras with small distortion, written
+# with HOT3D's per-modality files: a Quest3-like gray scene (gray1, 16 parameters) and an
+# Aria-like RGB scene (rgb, 15 parameters); gray Quest3-like onboarding.
+# Build: python -m stages.data dataset=synth_hot3d [dataset.synth.size=large]
+name: synth_hot3d
+kind: synthetic
+root: ${bop_root}/${.name}
+split: test
+modalities: [rgb, gray1]          # per scene: the first whose scene_camera_<m>.json exists
+image_ext: jpg
+color: gray                       # onboarding is gray: models get gray (RGB tests converted)
+camera_model: equidistant         # FISHEYE624 images are undistorted to ideal equidistant
+targets_file: test_targets_bop24.json
+onboarding_split: onboarding_static
+onboarding_modalities: [gray1]
+synth:
+  name: ${..name}
+  split: ${..split}
+  onboarding_split: ${..onboarding_split}
+  seed: 3
+  size: demo              # demo | large: picks an entry of `sizes` merged over this block
+  shared_objects_dir: ../shared/objects   # relative to the repository root
+  objects:
+    - {name: puzzle_toy, scan: hot3d/106957734975303.glb}
+    - {name: mouse, scan: hot3d/265826671143948.glb}
+    - {name: keyboard, scan: hot3d/37787722328019.glb}
+    - {name: cellphone, scan: hot3d/5462893327580.glb}
+    - {name: mug_white, kind: mug}
+    - {name: mug_white_lookalike, lookalike_of: mug_white}
+  depth_scale: 0.1
+  jpg_quality: 95
+  ignore_visib_fract: 0.1
+  targets_min_visib_fract: 0.1
+  lighting: {elevation_deg: [25, 85], ambient: [0.25, 0.5], diffuse: [0.5, 0.8], tint: 0.1}
+  onboarding:
+    frames: 24
+    image_ext: jpg
+    write_depth: false            # HOT3D ships no depth
+    fill: 0.7
+    elevation_deg: [20, 60]
+    camera: {modality: gray1, color: gray, model: fisheye624, width: 320, height: 320,
+             fov_deg: 90, k: [0.02, -0.01, 0.003, -0.0005, 0.0, 0.0], p: [2.0e-4, -1.0e-4],
+             s: [3.0e-4, -1.0e-4, 2.0e-4, -1.0e-4], fy_ratio: 1.002}
+  test:
+    scenes: 2
+    images_per_scene: 5
+    empty_images_per_scene: 1
+    objects_per_image: [3, 5]
+    duplicate_prob: 0.0           # HOT3D holds one instance per object
+    distractors: [2, 4]
+    occluder_prob: 0.7
+    lying_prob: 0.2
+    upside_down_prob: 0.1
+    spread_mm: 200
+    elevation_deg: [35, 75]
+    distance_mm: [420, 560]
+    look_jitter_mm: 50
+    image_ext: jpg
+    write_depth: false
+    cameras:                      # cycled over scenes: Quest3-like gray, Aria-like RGB
+      - {modality: gray1, color: gray, model: fisheye624, width: 512, height: 512, fov_deg: 110,
+         k: [0.02, -0.01, 0.003, -0.0005, 0.0, 0.0], p: [2.0e-4, -1.0e-4],
+         s: [3.0e-4, -1.0e-4, 2.0e-4, -1.0e-4], fy_ratio: 1.002}
+      - {modality: rgb, color: rgb, model: fisheye624, aria: true, width: 512, height: 512,
+         fov_deg: 120, k: [0.03, -0.012, 0.004, -0.0006, 0.0, 0.0], p: [-1.5e-4, 2.0e-4],
+         s: [-2.0e-4, 1.0e-4, 1.0e-4, -2.0e-4]}
+  sizes:
+    demo: {}
+    large:
+      onboarding: {frames: 48}
+      test: {scenes: 6, images_per_scene: 10, empty_images_per_scene: 1}

@@ -1,0 +1,1 @@
+"""Reports: dataset summaries (``dataset_summary``), score tables and plots."""

@@ -1,0 +1,137 @@
+"""Ground truth of a rendered view, computed the way the BOP toolkit does.
+
+For target instance k of a view (``bop_toolkit`` ``calc_gt_masks.py`` / ``calc_gt_info.py`` /
+``calc_gt_coco.py``):
+
+- ``mask``: the amodal silhouette (the object rendered alone) clipped to the image;
+- ``mask_visib``: the pixels where k is the nearest surface;
+- ``px_count_all``: silhouette pixels in a render on a canvas 3x the image size (the image in
+  its middle), so truncation by the image border lowers ``visib_fract``; only the rays inside
+  the object's projected box on that canvas are cast;
+- ``px_count_valid``: silhouette pixels inside the image with a depth value (all of them here:
+  the synthetic depth is complete);
+- ``px_count_visib`` = |mask_visib|, ``visib_fract = px_count_visib / px_count_all``;
+- ``bbox_obj`` from the big render (not clipped, may start at negative coordinates),
+  ``bbox_visib`` from mask_visib; BOP boxes ``[x_min, y_min, x_max - x_min, y_max - y_min]``.
+
+COCO records (``scene_gt_coco.json``): category = obj_id, ``bbox`` = tight +1 box of the
+amodal ``mask`` PNG, ``area`` and compressed RLE ``segmentation`` from ``mask_visib``,
+``iscrowd`` 0, ``ignore`` = visib_fract < ``ignore_visib_fract`` (0.1); instances with an
+empty visible mask are left out.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from pipeline.bop.io import bbox_from_mask
+from pipeline.render.raycast import (
+    AnyCamera,
+    MeshRender,
+    TexturedMesh,
+    projected_box,
+    render_silhouette,
+)
+
+
+@dataclass
+class InstanceGt:
+    mask: np.ndarray  # bool [H, W] amodal, clipped to the image
+    mask_visib: np.ndarray  # bool [H, W]
+    info: dict[str, Any]  # scene_gt_info record
+
+
+def instance_gt(
+    mesh: TexturedMesh, R: np.ndarray, t_mm: np.ndarray, camera: AnyCamera,
+    render: MeshRender, index: int, pad_px: int = 3,
+) -> InstanceGt:
+    """GT of item ``index`` of a ``render_meshes(..., return_amodal=True)`` output."""
+    if render.amodal is None:
+        raise ValueError("instance_gt needs render_meshes(..., return_amodal=True)")
+    W, H = camera.width, camera.height
+    amodal = render.amodal[index]
+    visib = render.instance == index
+    n_in = int(amodal.sum())
+    big = camera.enlarged(W, H)
+    box = projected_box(mesh, R, t_mm, big, pad_px)
+    if box is None:
+        box = (0, 0, big.width, big.height)
+    x0, y0, x1, y1 = box
+    inside = x0 >= W and y0 >= H and x1 <= 2 * W and y1 <= 2 * H
+    if inside:  # the whole silhouette projects into the image: the big render adds nothing
+        px_all, bbox_obj = n_in, bbox_from_mask(amodal)
+    else:
+        sil = render_silhouette(mesh, R, t_mm, big, box)
+        # the image's own pixels come from the main render (same rays), the rest from `sil`
+        ix0, iy0 = max(x0, W), max(y0, H)
+        ix1, iy1 = min(x1, 2 * W), min(y1, 2 * H)
+        if ix1 > ix0 and iy1 > iy0:
+            sil[iy0 - y0 : iy1 - y0, ix0 - x0 : ix1 - x0] = amodal[iy0 - H : iy1 - H,
+                                                                   ix0 - W : ix1 - W]
+        px_all = int(sil.sum())
+        bbox_obj = bbox_from_mask(sil, offset=(W - x0, H - y0))
+    n_vis = int(visib.sum())
+    info = {"bbox_obj": bbox_obj, "bbox_visib": bbox_from_mask(visib), "px_count_all": px_all,
+            "px_count_valid": n_in, "px_count_visib": n_vis,
+            "visib_fract": float(n_vis / px_all) if px_all > 0 else 0.0}
+    return InstanceGt(amodal, visib, info)
+
+
+def coco_bbox(mask: np.ndarray) -> list[int] | None:
+    """Tight box ``[x, y, w, h]`` with ``w = x_max - x_min + 1`` (the BOP evaluation box)."""
+    ys, xs = np.nonzero(mask)
+    if len(xs) == 0:
+        return None
+    return [int(xs.min()), int(ys.min()), int(xs.max() - xs.min() + 1),
+            int(ys.max() - ys.min() + 1)]
+
+
+def mask_to_rle(mask: np.ndarray) -> dict[str, Any]:
+    """pycocotools compressed RLE ``{"size": [H, W], "counts": str}``."""
+    from pycocotools import mask as mask_utils
+
+    rle = mask_utils.encode(np.asfortranarray(mask.astype(np.uint8)))
+    return {"size": [int(rle["size"][0]), int(rle["size"][1])],
+            "counts": rle["counts"].decode("ascii")}
+
+
+def scene_coco(
+    dataset_name: str, obj_ids: Sequence[int], images: Sequence[dict[str, Any]],
+    ignore_visib_fract: float = 0.1,
+) -> dict[str, Any]:
+    """``scene_gt_coco.json`` of one scene.
+
+    Args:
+        images: per image ``{"im_id", "file_name", "width", "height", "instances": [
+            {"obj_id", "mask" bool [H, W], "mask_visib" bool [H, W], "visib_fract"}]}``.
+    """
+    coco_images, anns = [], []
+    ann_id = 0
+    for im in images:
+        coco_images.append({"id": int(im["im_id"]), "file_name": im["file_name"],
+                            "width": int(im["width"]), "height": int(im["height"]),
+                            "date_captured": "", "license": 1, "coco_url": "", "flickr_url": ""})
+        for inst in im["instances"]:
+            area = int(inst["mask_visib"].sum())
+            box = coco_bbox(inst["mask"])
+            if area < 1 or box is None:
+                continue
+            anns.append({"id": ann_id, "image_id": int(im["im_id"]),
+                         "category_id": int(inst["obj_id"]), "iscrowd": 0, "area": area,
+                         "bbox": box, "segmentation": mask_to_rle(inst["mask_visib"]),
+                         "width": int(im["width"]), "height": int(im["height"]),
+                         "ignore": bool(inst["visib_fract"] < ignore_visib_fract)})
+            ann_id += 1
+    return {
+        "info": {"description": dataset_name, "url": "", "version": "1.0", "year": 2026,
+                 "contributor": "pipeline.synth", "date_created": ""},
+        "licenses": [{"id": 1, "name": "MIT", "url": ""}],
+        "categories": [{"id": int(o), "name": str(int(o)), "supercategory": dataset_name}
+                       for o in sorted(obj_ids)],
+        "images": coco_images,
+        "annotations": anns,
+    }
