@@ -1,4 +1,4 @@
-"""Back-ends from config: Hydra ``_target_`` instantiation of ``cfg.segmentor`` / ``descriptor``.
+"""Back-ends from config: ``_target_`` instantiation of ``cfg.segmentor`` / ``cfg.descriptor``.
 
 Config keys that are not constructor arguments (``name``, ``_target_``) are handled here; every
 other key of the group is passed to the constructor, so a threshold in the YAML always reaches
@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from hydra.utils import instantiate
+from hydra.utils import get_class
 from omegaconf import DictConfig, OmegaConf
 
 _META_KEYS = ("name",)
@@ -23,7 +23,10 @@ def _instantiate(group: DictConfig, what: str, **extra: Any) -> Any:
     for k in _META_KEYS:
         d.pop(k, None)
     d.update(extra)
-    return instantiate(d, _convert_="all")
+    # resolve `_target_` as Hydra does, but call it directly so that the back-end's own errors
+    # (a missing checkpoint, a bad threshold) reach the user unwrapped
+    cls = get_class(d.pop("_target_"))
+    return cls(**d)
 
 
 def build_segmenter(cfg_segmentor: DictConfig, device: str = "cpu") -> Any:

@@ -15,8 +15,13 @@ import numpy as np
 import pytest
 
 from pipeline.bop import io
+from pipeline.config import CONF_DIR
 
 W, H = 320, 240
+# config groups of conf/config.yaml's defaults whose files other stages have not written yet
+# (removed from the composition so these tests do not depend on them)
+ABSENT_GROUPS = [f"~{g}" for g in ("score",)
+                 if not (CONF_DIR / g / "default.yaml").is_file()]
 
 
 def draw_object(obj_id: int, canvas: np.ndarray, cx: int, cy: int, s: float, angle: float = 0.0):

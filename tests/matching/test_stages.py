@@ -8,12 +8,12 @@ import numpy as np
 import pandas as pd
 
 from pipeline.models.masks import box_iou_xywh
-from tests.matching.conftest import SCENE
+from tests.matching.conftest import ABSENT_GROUPS, SCENE
 
 
 def _overrides(t: dict, *extra: str) -> list[str]:
     return [f"outputs_root={t['outputs']}", f"dataset.root={t['root']}", "dataset.name=tiny",
-            "engine.progress=false", "descriptor=classical", *extra]
+            "engine.progress=false", "descriptor=classical", *ABSENT_GROUPS, *extra]
 
 
 def _gt_boxes(t: dict) -> dict:

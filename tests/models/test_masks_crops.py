@@ -1,0 +1,61 @@
+"""RLE, tight boxes (+1 convention), box IoU, crops, valid patches."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from pipeline.models.crops import make_crops, to_model_image
+from pipeline.models.descriptors.base import valid_patches
+from pipeline.models.masks import box_iou_xywh, masks_to_boxes_xywh, rle_decode, rle_encode
+
+
+def test_rle_roundtrip_and_boxes():
+    m = np.zeros((3, 40, 50), bool)
+    m[0, 5:9, 10:30] = True
+    m[1, 0, 0] = True
+    b = masks_to_boxes_xywh(m)
+    np.testing.assert_array_equal(b, [[10, 5, 20, 4], [0, 0, 1, 1], [0, 0, 0, 0]])
+    for k in range(3):
+        r = rle_encode(m[k])
+        assert r["size"] == [40, 50] and isinstance(r["counts"], str)
+        np.testing.assert_array_equal(rle_decode(r["counts"], 40, 50), m[k])
+
+
+def test_box_iou():
+    a = np.array([[0, 0, 10, 10]])
+    b = np.array([[5, 0, 10, 10], [20, 20, 1, 1], [0, 0, 10, 10]])
+    np.testing.assert_allclose(box_iou_xywh(a, b), [[50 / 150, 0.0, 1.0]])
+
+
+def test_crop_masked_resized_centred():
+    img = np.full((100, 120, 3), 200, np.uint8)
+    masks = np.zeros((1, 100, 120), bool)
+    masks[0, 10:30, 20:100] = True  # 80 x 20 box
+    img[10:30, 20:100] = (255, 0, 0)
+    img[0:5, 0:5] = 10  # outside the mask: must not appear
+    crops, cm = make_crops(img, masks, masks_to_boxes_xywh(masks), size=224)
+    assert crops.shape == (1, 3, 224, 224) and cm.shape == (1, 224, 224)
+    ys, xs = np.nonzero(cm[0])
+    assert (xs.min(), xs.max()) == (0, 223)  # longest side fills the crop
+    assert ys.max() - ys.min() + 1 == 56 and ys.min() == (224 - 56) // 2  # centred
+    np.testing.assert_allclose(crops[0, :, 112, 112], [1.0, 0.0, 0.0], atol=1e-6)
+    assert crops[0][:, ~cm[0]].max() == 0.0  # padding and background are black
+
+
+def test_gray_conversion():
+    rgb = np.zeros((4, 4, 3), np.uint8)
+    rgb[..., 1] = 100
+    g = to_model_image(rgb, "gray")
+    assert g.shape == (4, 4, 3) and (g[..., 0] == g[..., 2]).all() and g[0, 0, 0] == 59
+    assert to_model_image(rgb[..., 1], "rgb").shape == (4, 4, 3)
+    with pytest.raises(ValueError, match="dataset.color"):
+        to_model_image(rgb, "bgr")
+
+
+def test_valid_patches():
+    m = torch.zeros(1, 28, 28, dtype=torch.bool)
+    m[0, :14, :8] = True  # 8 / 14 of patch (0, 0) covered -> > 0.5
+    m[0, 14:, 14:20] = True  # 6 / 14 of patch (1, 1) -> not valid
+    assert valid_patches(m, 14, 0.5).tolist() == [[True, False, False, False]]
