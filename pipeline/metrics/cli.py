@@ -39,7 +39,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--modalities", default=None,
                    help="comma-separated per-modality file suffixes to try per scene "
                         "(HOT3D: rgb,gray1)")
-    p.add_argument("--evaluator", choices=EVALUATORS, default="faster")
+    p.add_argument("--evaluator", choices=EVALUATORS, default="numpy")
     p.add_argument("--visib-gt-min", type=float, default=0.1,
                    help="GT with visib_fract below this is ignored (default: %(default)s)")
     p.add_argument("--time-tolerance-s", type=float, default=0.001)

@@ -44,7 +44,7 @@ import numpy as np
 from pycocotools.coco import COCO as PyCOCO
 from pycocotools.cocoeval import COCOeval as PyCOCOeval
 
-EVALUATORS = ("pycocotools", "faster")
+EVALUATORS = ("numpy", "faster", "pycocotools")
 
 # pycocotools' defaults, built the way pycocotools builds them (np.linspace, not arange), so
 # that the IoU thresholds compare bit-equal to the stock ones (summarize() finds AP50/AP75
@@ -158,10 +158,36 @@ def coco_iou_thresholds(values: Sequence[float] | None) -> np.ndarray:
     return thr
 
 
+@dataclass
+class Detections:
+    """Detections as flat arrays, in record order (= COCO detection id order)."""
+
+    image_id: np.ndarray  # int64 [D]
+    category_id: np.ndarray  # int64 [D]
+    bbox: np.ndarray  # float64 [D, 4] x, y, w, h
+    score: np.ndarray  # float64 [D]
+
+    @staticmethod
+    def from_dicts(dets: Sequence[dict]) -> Detections:
+        return Detections(
+            np.array([d["image_id"] for d in dets], np.int64).reshape(-1),
+            np.array([d["category_id"] for d in dets], np.int64).reshape(-1),
+            np.array([d["bbox"] for d in dets], np.float64).reshape(-1, 4),
+            np.array([d["score"] for d in dets], np.float64).reshape(-1))
+
+    def to_dicts(self) -> list[dict]:
+        return [{"image_id": i, "category_id": c, "bbox": b, "score": s} for i, c, b, s in
+                zip(self.image_id.tolist(), self.category_id.tolist(), self.bbox.tolist(),
+                    self.score.tolist(), strict=True)]
+
+    def __len__(self) -> int:
+        return int(self.score.size)
+
+
 def evaluate_bbox(
     gt: dict,
-    dets: list[dict],
-    evaluator: str = "faster",
+    dets: list[dict] | Detections,
+    evaluator: str = "numpy",
     iou_thrs: Sequence[float] | None = None,
     max_dets: Sequence[int] = (1, 10, 100),
 ) -> CocoEvalArrays:
@@ -169,17 +195,41 @@ def evaluate_bbox(
 
     Args:
         gt: COCO GT dict (``images``, ``annotations`` with ``ignore``/``iscrowd``/``area``/
-            ``bbox``, ``categories``); its annotation dicts are modified by the evaluator.
-        dets: non-empty list of ``{image_id, category_id, bbox [4], score}`` whose image ids are
-            all in ``gt``; modified in place by ``loadRes`` (``id``, ``area``, ``iscrowd``).
-        evaluator: ``pycocotools`` (reference) or ``faster``.
+            ``bbox``, ``categories``); the COCO evaluators modify its annotation dicts.
+        dets: non-empty detections ``{image_id, category_id, bbox [4], score}`` whose image ids
+            are all in ``gt`` (dicts are modified in place by ``loadRes``).
+        evaluator: ``numpy`` (``fast_eval``), ``faster`` (faster-coco-eval) or
+            ``pycocotools`` (the reference).
         iou_thrs: IoU thresholds [T]; None: COCO's 0.50:0.05:0.95.
         max_dets: [M] detections kept per image and category (sorted by score).
     """
-    if not dets:
+    if len(dets) == 0:
         raise ValueError("evaluate_bbox needs at least one detection (the toolkit scores -1)")
     if len(max_dets) != 3:
         raise ValueError(f"score.max_dets must have three values like [1, 10, 100], got {max_dets}")
+    if evaluator not in EVALUATORS:
+        raise ValueError(f"unknown evaluator {evaluator!r}: choose one of {EVALUATORS} "
+                         "(score.evaluator)")
+    if evaluator == "numpy":
+        from pipeline.metrics.fast_eval import evaluate_bbox_arrays
+
+        d = dets if isinstance(dets, Detections) else Detections.from_dicts(dets)
+        anns = gt["annotations"]
+        if any(a.get("iscrowd", 0) for a in anns):
+            raise ValueError("the numpy evaluator does not support crowd GT (BOP has none); "
+                             "use score.evaluator=pycocotools")
+        return evaluate_bbox_arrays(
+            np.array([a["image_id"] for a in anns], np.int64),
+            np.array([a["category_id"] for a in anns], np.int64),
+            np.array([a["bbox"] for a in anns], np.float64).reshape(-1, 4),
+            np.array([a["area"] for a in anns], np.float64),
+            np.array([bool(a["ignore"]) if "ignore" in a else False for a in anns], bool),
+            d.image_id, d.category_id, d.bbox, d.score,
+            img_ids=[im["id"] for im in gt["images"]],
+            cat_ids=[c["id"] for c in gt["categories"]],
+            iou_thrs=iou_thrs, max_dets=max_dets)
+    if isinstance(dets, Detections):
+        dets = dets.to_dicts()
     coco_gt = make_coco(gt, evaluator)
     quiet = contextlib.redirect_stdout(io.StringIO())
     with quiet:

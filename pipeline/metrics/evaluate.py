@@ -33,7 +33,7 @@ def score_results_file(
     results_path: str | Path,
     targets_filename: str = "test_targets_bop24.json",
     visib_gt_min: float = 0.1,
-    evaluator: str = "faster",
+    evaluator: str = "numpy",
     iou_thresholds: Sequence[float] | None = None,
     max_dets: Sequence[int] = (1, 10, 100),
     time_tolerance_s: float = 0.001,

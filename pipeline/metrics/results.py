@@ -199,3 +199,83 @@ def average_time_per_image(times: dict[tuple[int, int], float], available: bool)
 def _short(r: Any, limit: int = 160) -> str:
     s = json.dumps(r, default=str) if isinstance(r, (dict, list)) else repr(r)
     return s if len(s) <= limit else s[: limit - 3] + "..."
+
+
+@dataclass
+class ResultsTable:
+    """Validated records as flat arrays, in file order."""
+
+    scene_id: np.ndarray  # int64 [N]
+    image_id: np.ndarray  # int64 [N]
+    category_id: np.ndarray  # int64 [N]
+    score: np.ndarray  # float64 [N]
+    bbox: np.ndarray  # float64 [N, 4]; NaN rows where the bbox is empty
+    has_bbox: np.ndarray  # bool [N]
+    times: dict[tuple[int, int], float]  # per image, first record's time, first-seen order
+    times_available: bool
+
+    def __len__(self) -> int:
+        return int(self.score.size)
+
+
+_NUM_TYPES = frozenset((int, float))
+
+
+def read_results_table(records: Any, source: str = "results",
+                       time_tolerance_s: float = 0.001) -> ResultsTable:
+    """``validate_results``' rules, checked on whole columns; the records as arrays.
+
+    The fast path checks types with ``type(x) is ...`` over columns and finiteness, box
+    sizes and per-image times with numpy. When anything fails it runs ``validate_results``
+    (the per-record reference), which raises with the first bad records.
+    """
+    if not isinstance(records, list) or not records:
+        validate_results(records, source, time_tolerance_s)
+    try:
+        scene = [r["scene_id"] for r in records]
+        image = [r["image_id"] for r in records]
+        cat = [r["category_id"] for r in records]
+        score = [r["score"] for r in records]
+        bbs = [r["bbox"] for r in records]
+        tms = [r.get("time", -1.0) for r in records]
+    except (KeyError, TypeError, AttributeError, IndexError):
+        validate_results(records, source, time_tolerance_s)
+        raise  # pragma: no cover - validate_results raises first
+    # exact types (no bool, no str...) column by column; anything else (also float
+    # subclasses such as numpy scalars) goes through the per-record reference, which raises
+    # on a bad record and otherwise lets the conversion below proceed
+    ok = (set(map(type, scene)) | set(map(type, image)) | set(map(type, cat))) == {int}
+    ok = ok and set(map(type, score)) == {float} and set(map(type, bbs)) == {list}
+    ok = ok and set(map(type, tms)) <= _NUM_TYPES
+    ok = ok and set(map(type, (v for b in bbs for v in b))) <= _NUM_TYPES
+    if not ok:
+        validate_results(records, source, time_tolerance_s)
+    lens = np.fromiter(map(len, bbs), np.int64, len(bbs))
+    has = lens == 4
+    box = np.full((len(bbs), 4), np.nan)
+    sc = np.asarray(score, np.float64)
+    tm = np.asarray(tms, np.float64)
+    good = bool(np.all(has | (lens == 0)))
+    if good and has.any():
+        box[has] = np.asarray([b for b in bbs if b], np.float64)
+        good = bool(np.all(np.isfinite(box[has])) and np.all(box[has][:, 2:] >= 0))
+    if not (good and np.isfinite(sc).all() and np.isfinite(tm).all()):
+        validate_results(records, source, time_tolerance_s)
+        raise ResultsFormatError(f"{source}: malformed records")  # pragma: no cover
+    s_arr = np.asarray(scene, np.int64)
+    i_arr = np.asarray(image, np.int64)
+    # per-image times: first record of each (scene, image) in file order, as the toolkit
+    n = len(records)
+    order = np.lexsort((np.arange(n), i_arr, s_arr))
+    ks, ki = s_arr[order], i_arr[order]
+    new = np.r_[True, (ks[1:] != ks[:-1]) | (ki[1:] != ki[:-1])]
+    group = np.cumsum(new) - 1
+    first_rec = order[new]  # [n_images] record index of each image's first record
+    t0 = tm[first_rec][group]  # [n] in sorted order
+    if np.any(np.abs(t0 - tm[order]) > time_tolerance_s):
+        validate_results(records, source, time_tolerance_s)
+        raise ResultsFormatError(f"{source}: inconsistent times")  # pragma: no cover
+    seen = np.sort(first_rec)
+    times = {(int(s_arr[j]), int(i_arr[j])): float(tm[j]) for j in seen.tolist()}
+    return ResultsTable(s_arr, i_arr, np.asarray(cat, np.int64), sc, box, has, times,
+                        bool(np.all(tm >= 0)))

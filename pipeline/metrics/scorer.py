@@ -38,8 +38,8 @@ from typing import Any
 
 import numpy as np
 
-from pipeline.metrics.cocoeval_bop import CocoEvalArrays, evaluate_bbox, summarize
-from pipeline.metrics.results import average_time_per_image, validate_results
+from pipeline.metrics.cocoeval_bop import CocoEvalArrays, Detections, evaluate_bbox, summarize
+from pipeline.metrics.results import average_time_per_image, read_results_table
 
 log = logging.getLogger(__name__)
 
@@ -75,7 +75,7 @@ class DetectionScores:
     n_dropped_not_target: int  # records of images outside the targets
     n_dropped_empty_bbox: int
     n_unknown_category: int  # scored detections whose category is no object of the dataset
-    evaluator: str = "faster"
+    evaluator: str = "numpy"
     extra: dict[str, Any] = field(default_factory=dict)
 
     def bop_dict(self) -> dict[str, float]:
@@ -107,7 +107,7 @@ def _pr_curves(arr: CocoEvalArrays) -> tuple[np.ndarray, np.ndarray]:
 def score_results(
     gt: dict,
     records: list[dict],
-    evaluator: str = "faster",
+    evaluator: str = "numpy",
     iou_thresholds: Sequence[float] | None = None,
     max_dets: Sequence[int] = (1, 10, 100),
     time_tolerance_s: float = 0.001,
@@ -119,37 +119,37 @@ def score_results(
         gt: COCO GT dict from ``pipeline.metrics.gt.build_coco_gt`` (images carry
             ``scene_id``/``im_id``); it is copied, not modified.
         records: parsed BOP results (list of dicts); not modified.
-        evaluator: ``faster`` (faster-coco-eval, C++) or ``pycocotools`` (reference).
+        evaluator: ``numpy`` (``fast_eval``), ``faster`` (faster-coco-eval, C++) or
+            ``pycocotools`` (the reference).
         source: the file name, for error messages.
     """
-    times, times_ok = validate_results(records, source, time_tolerance_s)
+    table = read_results_table(records, source, time_tolerance_s)
     img_of = {(im["scene_id"], im["im_id"]): im["id"] for im in gt["images"]}
     cat_ids = {c["id"] for c in gt["categories"]}
-    scene_order: dict[int, int] = {}
+    scene_rank: dict[int, int] = {}
     for im in gt["images"]:
-        scene_order.setdefault(im["scene_id"], len(scene_order))
-    per_scene: list[list[dict]] = [[] for _ in scene_order]
-    n_not_target = n_empty = n_unknown = 0
-    for r in records:
-        if not r["bbox"]:
-            n_empty += 1
-            continue
-        image_id = img_of.get((r["scene_id"], r["image_id"]))
-        if image_id is None:
-            n_not_target += 1
-            continue
-        if r["category_id"] not in cat_ids:
-            n_unknown += 1
-        per_scene[scene_order[r["scene_id"]]].append(
-            {"image_id": image_id, "category_id": r["category_id"],
-             "bbox": [float(v) for v in r["bbox"]], "score": r["score"]})
-    dets = [d for scene in per_scene for d in scene]
+        scene_rank.setdefault(im["scene_id"], len(scene_rank))
+    n_empty = int(np.count_nonzero(~table.has_bbox))
+    image_id = np.fromiter((img_of.get(k, -1) for k in zip(table.scene_id.tolist(),
+                                                            table.image_id.tolist(),
+                                                            strict=True)),
+                           np.int64, len(table))
+    on_target = image_id >= 0
+    n_not_target = int(np.count_nonzero(~on_target & table.has_bbox))
+    keep = np.flatnonzero(on_target & table.has_bbox)
+    rank_of_image = np.zeros(max(img_of.values(), default=0) + 1, np.int64)
+    for im in gt["images"]:
+        rank_of_image[im["id"]] = scene_rank[im["scene_id"]]
+    # scenes in the targets' order, file order inside a scene: the toolkit's merged order
+    keep = keep[np.lexsort((keep, rank_of_image[image_id[keep]]))]
+    dets = Detections(image_id=image_id[keep], category_id=table.category_id[keep],
+                      bbox=table.bbox[keep], score=table.score[keep])
     if n_not_target:
         log.info("%s: %d records are on images outside the targets and are not scored",
                  source, n_not_target)
-    n_det_per_cat: dict[int, int] = {}
-    for d in dets:
-        n_det_per_cat[d["category_id"]] = n_det_per_cat.get(d["category_id"], 0) + 1
+    cats, counts = np.unique(dets.category_id, return_counts=True)
+    n_det_per_cat = dict(zip(cats.tolist(), counts.tolist(), strict=True))
+    n_unknown = int(sum(n for c, n in n_det_per_cat.items() if c not in cat_ids))
     gt_counts = {c: [0, 0] for c in cat_ids}
     for a in gt["annotations"]:
         if a["category_id"] in gt_counts:
@@ -186,6 +186,6 @@ def score_results(
     p50, pmean = _pr_curves(arr)
     return DetectionScores(
         stats={k: float(v) for k, v in zip(BOP_STATS, stats_vec, strict=True)},
-        average_time_per_image=average_time_per_image(times, times_ok),
+        average_time_per_image=average_time_per_image(table.times, table.times_available),
         per_object=per_object, recall_thresholds=arr.rec_thrs.copy(),
         precision_iou50=p50, precision_mean=pmean, **common)

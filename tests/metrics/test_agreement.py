@@ -75,7 +75,7 @@ def plain_pycocotools_stats(gt: dict, recs: list[dict]) -> np.ndarray:
 
 
 @pytest.mark.parametrize("seed", range(6))
-@pytest.mark.parametrize("evaluator", ["pycocotools", "faster"])
+@pytest.mark.parametrize("evaluator", ["pycocotools", "faster", "numpy"])
 def test_matches_plain_pycocotools_when_nothing_is_ignored(seed, evaluator):
     gt, recs = random_case(seed, p_ignore=0.0)
     ref = plain_pycocotools_stats(gt, recs)
@@ -86,10 +86,11 @@ def test_matches_plain_pycocotools_when_nothing_is_ignored(seed, evaluator):
 
 
 @pytest.mark.parametrize("seed", range(6))
-def test_faster_equals_reference_with_ignored_gt(seed):
+@pytest.mark.parametrize("fast", ["faster", "numpy"])
+def test_fast_evaluators_equal_reference_with_ignored_gt(seed, fast):
     gt, recs = random_case(100 + seed, p_ignore=0.3)
     a = score_results(gt, recs, "pycocotools")
-    b = score_results(gt, recs, "faster")
+    b = score_results(gt, recs, fast)
     for k in BOP_STATS:
         assert b.stats[k] == pytest.approx(a.stats[k], abs=1e-12), k
     np.testing.assert_allclose([o.AP for o in b.per_object], [o.AP for o in a.per_object],
@@ -134,7 +135,7 @@ def test_stock_faster_coco_eval_drops_the_ignore_flag_and_ours_keeps_it():
           "categories": [{"id": 1, "name": "1"}]}
     dets = [{"image_id": 1, "category_id": 1, "bbox": [0, 0, 50, 50], "score": 0.9}]
     assert _stock_faster_ap(gt, dets) == pytest.approx(51 / 101)
-    for evaluator in ("faster", "pycocotools"):
+    for evaluator in ("faster", "pycocotools", "numpy"):
         arr = evaluate_bbox(copy.deepcopy(gt), copy.deepcopy(dets), evaluator)
         assert summarize(arr)[0] == pytest.approx(1.0)
 
@@ -144,3 +145,57 @@ def test_evaluating_twice_on_one_coco_object_keeps_flags():
     first = score_results(gt, recs, "faster").stats["AP"]
     assert score_results(gt, recs, "pycocotools").stats["AP"] == pytest.approx(first, abs=1e-12)
     assert all("ignore" in a for a in gt["annotations"])  # the input is not modified
+
+
+def tie_heavy_case(seed: int):
+    """Few distinct boxes and scores: equal IoUs between GT, equal scores, many duplicates."""
+    rng = np.random.default_rng(seed)
+    boxes = [[0, 0, 40, 40], [10, 0, 40, 40], [0, 10, 40, 40], [100, 100, 20, 20],
+             [100, 100, 20, 20], [5, 5, 30, 30], [200, 50, 60, 10]]
+    images, anns, dets = [], [], []
+    for i in range(12):
+        images.append({"id": i + 1, "width": 640, "height": 480})
+        for _ in range(int(rng.integers(0, 7))):
+            b = boxes[int(rng.integers(len(boxes)))]
+            anns.append({"id": len(anns) + 1, "image_id": i + 1,
+                         "category_id": int(rng.integers(1, 3)), "bbox": [float(v) for v in b],
+                         "area": float(rng.choice([500, 1500, 5000, 12000])), "iscrowd": 0,
+                         "ignore": bool(rng.random() < 0.3)})
+        for _ in range(int(rng.integers(0, 12))):
+            b = boxes[int(rng.integers(len(boxes)))]
+            dets.append({"image_id": i + 1, "category_id": int(rng.integers(1, 4)),
+                         "bbox": [float(v) for v in b], "score": float(rng.choice([.2, .5, .9]))})
+    gt = {"images": images, "annotations": anns,
+          "categories": [{"id": c, "name": str(c)} for c in (1, 2, 3)]}
+    return gt, dets
+
+
+@pytest.mark.parametrize("seed", range(8))
+@pytest.mark.parametrize("max_dets, iou_thrs", [((1, 10, 100), None),
+                                                ((1, 2, 3), None),
+                                                ((2, 4, 100), [0.3, 0.5, 0.75, 0.9])])
+def test_numpy_arrays_equal_pycocotools_arrays(seed, max_dets, iou_thrs):
+    if seed % 2:
+        gt, dets = tie_heavy_case(seed)
+    else:
+        gt, recs = random_case(200 + seed, 0.25)
+        dets = [{"image_id": 1 + r["image_id"], "category_id": r["category_id"],
+                 "bbox": r["bbox"], "score": r["score"]} for r in recs]
+    ref = evaluate_bbox(copy.deepcopy(gt), copy.deepcopy(dets), "pycocotools", iou_thrs,
+                        max_dets)
+    ours = evaluate_bbox(copy.deepcopy(gt), copy.deepcopy(dets), "numpy", iou_thrs, max_dets)
+    np.testing.assert_array_equal(ours.precision, ref.precision)
+    np.testing.assert_array_equal(ours.recall, ref.recall)
+    np.testing.assert_array_equal(summarize(ours), ref.stats)
+    assert (ref.precision > 0).any()
+
+
+def test_numpy_evaluator_without_gt_or_with_unknown_categories():
+    gt = {"images": [{"id": 1}, {"id": 2}], "annotations": [],
+          "categories": [{"id": 1, "name": "1"}]}
+    dets = [{"image_id": 1, "category_id": 1, "bbox": [0.0, 0.0, 5.0, 5.0], "score": 0.5},
+            {"image_id": 2, "category_id": 7, "bbox": [0.0, 0.0, 5.0, 5.0], "score": 0.5}]
+    ref = evaluate_bbox(copy.deepcopy(gt), copy.deepcopy(dets), "pycocotools")
+    ours = evaluate_bbox(copy.deepcopy(gt), copy.deepcopy(dets), "numpy")
+    np.testing.assert_array_equal(ours.precision, ref.precision)
+    assert (ours.precision == -1).all()

@@ -13,7 +13,7 @@ import pytest
 
 from pipeline.metrics.scorer import score_results
 
-EVALUATORS = ["pycocotools", "faster"]
+EVALUATORS = ["pycocotools", "faster", "numpy"]
 
 
 def gt_dict(images, anns, cat_ids=(1, 2, 3)):

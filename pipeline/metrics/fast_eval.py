@@ -1,0 +1,241 @@
+"""Vectorised COCOeval (bbox) with BOP ignore semantics: the same numbers, in numpy.
+
+pycocotools' ``evaluateImg``/``accumulate`` loop in Python over every (image, category, area
+range) and every detection; faster-coco-eval moves them to C++ but still walks Python dicts
+for every annotation. This module computes the same ``precision [T, R, K, A, M]`` and
+``recall [T, K, A, M]`` from flat arrays. ``cocoeval_bop.BopCOCOeval`` (pycocotools) is its
+reference: the tests compare the arrays on random cases with ties, duplicates, ignored GT,
+area ranges and small ``maxDets``.
+
+The maths, per pair (image i, category k) with GT ``g`` and detections ``d``:
+- Detections sorted by score, descending, ties in record order (stable mergesort), the first
+  ``maxDets[-1]`` kept; GT in annotation order.
+- IoU of boxes ``[x, y, w, h]`` exactly as pycocotools' ``bbIou`` (float64):
+  ``iw = min(xd + wd, xg + wg) - max(xd, xg)`` (0 if <= 0), same for ``ih``,
+  ``IoU = iw ih / (wd hd + wg hg - iw ih)``. (Crowd GT is not supported: BOP has none.)
+- GT ignored in area range ``a`` when ``ignore`` or its ``area`` is outside ``a``.
+- Greedy matching, for each IoU threshold t and area range a, detections in rank order: a
+  detection takes, among the GT of its pair not yet matched with ``IoU >= min(t, 1 - 1e-10)``,
+  a non-ignored one if there is any, else an ignored one; within that class the highest IoU,
+  and among equal IoUs the one latest in annotation order (pycocotools' loop replaces its
+  candidate on ``>=``). Implemented rank by rank, vectorised over all pairs and all (t, a):
+  a pair's GT are touched only by its own detections, so the pairs are independent.
+- A detection matched to an ignored GT is ignored; an unmatched one is ignored when its box
+  area ``w h`` is outside the area range; the rest are TP (matched) or FP.
+- Accumulation per (k, a, maxDet m): the category's detections of rank < m from all images,
+  in image order then rank order, stably sorted by score; ``TP_n``, ``FP_n`` cumulative
+  sums; ``recall_n = TP_n / npig`` (``npig`` = non-ignored GT of k in a),
+  ``precision_n = TP_n / (TP_n + FP_n + eps)`` made non-increasing from the right;
+  ``precision[t, r, k, a, m]`` = that envelope at the first n with ``recall_n >= r_thr`` (0
+  if none); ``recall[t, k, a, m]`` = the last recall. Categories without any GT or detection,
+  or with ``npig = 0``, stay -1.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from pipeline.metrics.cocoeval_bop import (
+    AREA_LABELS,
+    COCO_REC_THRS,
+    CocoEvalArrays,
+    coco_iou_thresholds,
+)
+
+AREA_RANGES = np.array([[0, 1e5**2], [0, 32**2], [32**2, 96**2], [96**2, 1e5**2]], float)
+
+
+def _group_starts(keys: np.ndarray) -> np.ndarray:
+    """Start index of each run of equal values in a sorted 1-D array."""
+    if keys.size == 0:
+        return np.zeros(0, np.int64)
+    return np.flatnonzero(np.r_[True, keys[1:] != keys[:-1]])
+
+
+def _index_of(values: np.ndarray, table: np.ndarray) -> np.ndarray:
+    """Position of each value in the sorted unique ``table``, -1 where it is absent."""
+    if table.size == 0:
+        return -np.ones(values.shape, np.int64)
+    pos = np.minimum(np.searchsorted(table, values), table.size - 1)
+    return np.where(table[pos] == values, pos, -1)
+
+
+def box_iou_pairs(d: np.ndarray, g: np.ndarray) -> np.ndarray:
+    """IoU of row-matched boxes ``d [E, 4]``, ``g [E, 4]`` (``[x, y, w, h]``), as bbIou."""
+    iw = np.minimum(d[:, 2] + d[:, 0], g[:, 2] + g[:, 0]) - np.maximum(d[:, 0], g[:, 0])
+    ih = np.minimum(d[:, 3] + d[:, 1], g[:, 3] + g[:, 1]) - np.maximum(d[:, 1], g[:, 1])
+    inter = iw * ih
+    union = d[:, 2] * d[:, 3] + g[:, 2] * g[:, 3] - inter
+    with np.errstate(divide="ignore", invalid="ignore"):
+        iou = inter / union
+    return np.where((iw > 0) & (ih > 0), iou, 0.0)
+
+
+def evaluate_bbox_arrays(
+    gt_img: np.ndarray,  # int [G] image id
+    gt_cat: np.ndarray,  # int [G] category id
+    gt_box: np.ndarray,  # float64 [G, 4] x, y, w, h
+    gt_area: np.ndarray,  # float64 [G] (visible-mask pixels for BOP)
+    gt_ignore: np.ndarray,  # bool [G]
+    dt_img: np.ndarray,  # int [D]
+    dt_cat: np.ndarray,  # int [D]
+    dt_box: np.ndarray,  # float64 [D, 4]
+    dt_score: np.ndarray,  # float64 [D]; record order = detection id order
+    img_ids: Sequence[int],  # [I] evaluated images
+    cat_ids: Sequence[int],  # [K] evaluated categories
+    iou_thrs: Sequence[float] | None = None,
+    max_dets: Sequence[int] = (1, 10, 100),
+) -> CocoEvalArrays:
+    """COCOeval bbox ``evaluate()`` + ``accumulate()`` (BOP ignore rule) on flat arrays."""
+    thr = coco_iou_thresholds(iou_thrs)
+    thr_eff = np.minimum(thr, 1 - 1e-10)
+    rec_thrs = COCO_REC_THRS
+    max_dets = sorted(int(m) for m in max_dets)
+    img_ids = np.unique(np.asarray(img_ids, np.int64))
+    cat_ids = np.unique(np.asarray(cat_ids, np.int64))
+    T, R, K, A, M = thr.size, rec_thrs.size, cat_ids.size, len(AREA_RANGES), len(max_dets)
+    precision = -np.ones((T, R, K, A, M))
+    recall = -np.ones((T, K, A, M))
+    n_img = img_ids.size
+
+
+    # ---- GT, grouped by pair (k, image), annotation order inside a pair -------------------
+    gk = _index_of(np.asarray(gt_cat, np.int64), cat_ids)
+    gi = _index_of(np.asarray(gt_img, np.int64), img_ids)
+    keep = (gk >= 0) & (gi >= 0)
+    g_idx = np.flatnonzero(keep)
+    g_pair = gk[g_idx] * n_img + gi[g_idx]
+    g_order = g_idx[np.argsort(g_pair, kind="stable")]
+    g_pair = gk[g_order] * n_img + gi[g_order]
+    g_box = np.asarray(gt_box, np.float64).reshape(-1, 4)[g_order]
+    g_area = np.asarray(gt_area, np.float64)[g_order]
+    g_k = gk[g_order]
+    lo, hi = AREA_RANGES[:, 0], AREA_RANGES[:, 1]
+    g_ig = (np.asarray(gt_ignore, bool)[g_order][None, :]
+            | (g_area[None, :] < lo[:, None]) | (g_area[None, :] > hi[:, None]))  # [A, G]
+    n_gt = g_order.size
+    g_pstart = _group_starts(g_pair)
+    g_pkeys = g_pair[g_pstart]
+    g_pcount = np.diff(np.r_[g_pstart, n_gt])
+
+    # ---- detections, grouped by pair, score-sorted (stable), top maxDets[-1] -------------
+    dk = _index_of(np.asarray(dt_cat, np.int64), cat_ids)
+    di = _index_of(np.asarray(dt_img, np.int64), img_ids)
+    d_idx = np.flatnonzero((dk >= 0) & (di >= 0))
+    score = np.asarray(dt_score, np.float64)
+    d_pair_all = dk[d_idx] * n_img + di[d_idx]
+    o = np.lexsort((d_idx, -score[d_idx], d_pair_all))
+    d_idx = d_idx[o]
+    d_pair = d_pair_all[o]
+    d_pstart = _group_starts(d_pair)
+    d_pcount = np.diff(np.r_[d_pstart, d_idx.size])
+    d_rank = np.arange(d_idx.size) - np.repeat(d_pstart, d_pcount)
+    top = d_rank < max_dets[-1]
+    d_idx, d_pair, d_rank = d_idx[top], d_pair[top], d_rank[top]
+    d_box = np.asarray(dt_box, np.float64).reshape(-1, 4)[d_idx]
+    d_score = score[d_idx]
+    d_k = d_pair // n_img
+    d_area = d_box[:, 2] * d_box[:, 3]
+    n_dt = d_idx.size
+
+    # ---- candidate (detection, GT) entries of the same pair -------------------------------
+    gp = _index_of(d_pair, g_pkeys)  # the detection's pair among the GT pairs, -1: no GT
+    cnt = np.where(gp >= 0, g_pcount[gp] if n_gt else 0, 0)
+    e_det = np.repeat(np.arange(n_dt), cnt)
+    first = np.repeat(np.where(gp >= 0, g_pstart[gp] if n_gt else 0, 0), cnt)
+    e_off = np.arange(e_det.size) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+    e_gt = first + e_off
+    e_iou = box_iou_pairs(d_box[e_det], g_box[e_gt])
+    is_m = np.zeros((T, A, n_dt), bool)  # matched, per IoU threshold and area range
+    m_ig = np.zeros((T, A, n_dt), bool)  # ... to a GT ignored in that area range
+
+    # ---- pairs with one GT: the first detection (by rank) with IoU >= t takes it, in every
+    # area range (with one candidate, the ignore class cannot change the choice)
+    one = cnt[e_det] == 1
+    e1_det, e1_gt, e1_iou = e_det[one], e_gt[one], e_iou[one]  # sorted by pair, then rank
+    if e1_det.size:
+        starts = _group_starts(d_pair[e1_det])
+        hit = e1_iou[:, None] >= thr_eff[None, :]  # [E1, T]
+        pos = np.where(hit, np.arange(e1_det.size)[:, None], e1_det.size)
+        first_hit = np.minimum.reduceat(pos, starts, axis=0)  # [P1, T]
+        p_i, t_i = np.nonzero(first_hit < e1_det.size)
+        ent = first_hit[p_i, t_i]
+        is_m[t_i, :, e1_det[ent]] = True
+        m_ig[t_i, :, e1_det[ent]] = g_ig[:, e1_gt[ent]].T
+
+    # ---- pairs with several GT: greedy matching rank by rank, vectorised over pairs, t, a
+    many = ~one
+    e_det, e_gt, e_iou, e_off = e_det[many], e_gt[many], e_iou[many], e_off[many]
+    eo = np.lexsort((e_off, e_det, d_rank[e_det]))  # by rank, detection, GT annotation order
+    e_det, e_gt, e_iou = e_det[eo], e_gt[eo], e_iou[eo]
+    e_rank = d_rank[e_det]
+    matched_gt = np.zeros((T, A, n_gt), bool)
+    r_bounds = np.searchsorted(e_rank, np.arange(max_dets[-1] + 1))
+    for r in range(max_dets[-1]):
+        s, e = r_bounds[r], r_bounds[r + 1]
+        if s == e:
+            continue
+        det_r, gt_r, iou_r = e_det[s:e], e_gt[s:e], e_iou[s:e]
+        starts = _group_starts(det_r)
+        dets = det_r[starts]
+        seg = np.repeat(np.arange(starts.size), np.diff(np.r_[starts, det_r.size]))
+        ign = g_ig[:, gt_r][None, :, :]  # [1, A, E]
+        ok = ~matched_gt[:, :, gt_r] & (iou_r[None, None, :] >= thr_eff[:, None, None])
+        has_reg = np.logical_or.reduceat(ok & ~ign, starts, axis=2)  # [T, A, Nd]
+        elig = ok & (ign != has_reg[:, :, seg])
+        val = np.where(elig, iou_r[None, None, :], -1.0)
+        best = np.maximum.reduceat(val, starts, axis=2)
+        win = elig & (val == best[:, :, seg])
+        pos = np.where(win, np.arange(det_r.size)[None, None, :], -1)
+        m = np.maximum.reduceat(pos, starts, axis=2)  # [T, A, Nd] entry index or -1
+        t_i, a_i, j = np.nonzero(m >= 0)
+        g_sel = gt_r[m[t_i, a_i, j]]
+        matched_gt[t_i, a_i, g_sel] = True
+        is_m[t_i, a_i, dets[j]] = True
+        m_ig[t_i, a_i, dets[j]] = g_ig[a_i, g_sel]
+
+    d_out = ((d_area[None, :] < lo[:, None]) | (d_area[None, :] > hi[:, None]))[None]  # [1,A,D]
+    tps_all = is_m & ~m_ig
+    fps_all = ~is_m & ~d_out
+
+    # ---- accumulate per (k, a, maxDet) ----------------------------------------------------
+    npig_all = np.zeros((K, A), np.int64)
+    np.add.at(npig_all, g_k, (~g_ig).T.astype(np.int64))
+    present = np.zeros(K, bool)
+    present[g_k] = True
+    present[d_k] = True
+    d_kstart = np.searchsorted(d_k, np.arange(K + 1))  # detections are grouped by k
+    eps = np.spacing(1)
+    for k in range(K):
+        if not present[k]:
+            continue
+        ks, ke = d_kstart[k], d_kstart[k + 1]
+        for mi, md in enumerate(max_dets):
+            sel = np.arange(ks, ke)[d_rank[ks:ke] < md]
+            order = sel[np.argsort(-d_score[sel], kind="mergesort")]
+            for a in range(A):
+                npig = npig_all[k, a]
+                if npig == 0:
+                    continue
+                tps = tps_all[:, a, order]
+                fps = fps_all[:, a, order]
+                tp_sum = np.cumsum(tps, axis=1).astype(np.float64)
+                fp_sum = np.cumsum(fps, axis=1).astype(np.float64)
+                nd = order.size
+                for t in range(T):
+                    tp, fp = tp_sum[t], fp_sum[t]
+                    rc = tp / npig
+                    pr = tp / (fp + tp + eps)
+                    recall[t, k, a, mi] = rc[-1] if nd else 0
+                    q = np.zeros(R)
+                    if nd:
+                        pr = np.maximum.accumulate(pr[::-1])[::-1]
+                        inds = np.searchsorted(rc, rec_thrs, side="left")
+                        valid = inds < nd
+                        q[valid] = pr[inds[valid]]
+                    precision[t, :, k, a, mi] = q
+    return CocoEvalArrays(precision=precision, recall=recall, iou_thrs=thr, rec_thrs=rec_thrs,
+                          cat_ids=[int(c) for c in cat_ids], area_labels=list(AREA_LABELS),
+                          max_dets=max_dets)
