@@ -20,7 +20,7 @@ from typing import Any
 from pipeline.metrics.gt import build_coco_gt
 from pipeline.metrics.results import load_results_json
 from pipeline.metrics.scorer import DetectionScores, score_results
-from pipeline.utils.files import write_json, write_text
+from pipeline.utils.files import FileFormatError, read_json, write_json, write_text
 
 log = logging.getLogger(__name__)
 
@@ -116,3 +116,34 @@ def format_report(scores: DetectionScores, title: str = "") -> str:
         lines.append("per object AP: " + ", ".join(f"{o.obj_id}:{pct(o.AP).strip()}"
                                                    for o in objs))
     return "\n".join(lines)
+
+
+def collect_pipeline_failures(dataset_dir: str | Path,
+                              selectors: Mapping[str, Sequence[str]] | None = None
+                              ) -> dict[str, int]:
+    """Sum ``n_failed`` per stage over the ``report.json`` files under ``dataset_dir``.
+
+    ``selectors`` keeps only the reports of this run where a folder names a variant: e.g.
+    ``{"proposals": ["classical"], "results": ["gfreedet-classical"]}`` skips
+    ``proposals/sam/report.json``. A report under ``<top>/<a>/<b>/`` is kept when every
+    folder level below ``<top>`` that a selector lists matches (``descriptors`` takes
+    ``[descriptor, source]``). Reports under ``scores/`` (this stage's own) are skipped.
+    """
+    root = Path(dataset_dir)
+    selectors = selectors or {}
+    out: dict[str, int] = {}
+    for p in sorted(root.glob("**/report.json")):
+        parts = p.relative_to(root).parts[:-1]
+        if not parts or parts[0] == "scores":
+            continue
+        want = list(selectors.get(parts[0], []))
+        if any(i + 1 < len(parts) and parts[i + 1] != w for i, w in enumerate(want)):
+            continue
+        try:
+            rep = read_json(p, "stage report")
+            stage, n = str(rep.get("stage", parts[0])), int(rep.get("n_failed", 0))
+        except (FileFormatError, AttributeError, TypeError, ValueError) as e:
+            log.warning("ignoring unreadable stage report %s: %s", p, e)
+            continue
+        out[stage] = out.get(stage, 0) + n
+    return out

@@ -1,0 +1,209 @@
+"""Leaderboard across datasets x segmenters, beside the paper's rows (Markdown and HTML).
+
+Our rows come from every ``outputs/<ds>/scores/<run>/scores.json`` present (written by the
+score stage, with a ``meta`` object naming dataset, method, segmenter and template source).
+Rows are grouped by (data family, method, segmenter, template source, descriptor); the
+family is ``synthetic`` for the built-in ``synth_<name>`` datasets and ``real`` otherwise, and
+``<name>`` picks the column (``hot3d``, ``hopev2``, ``handal``; other datasets get their own
+columns). AP is in percent (BOP's AP x 100). ``AP H3`` = mean of the three BOP-H3 APs, shown
+only where all three datasets of one family are present. ``s / image`` = mean of the
+datasets' ``average_time_per_image`` (those that have one). ``failed units`` = sum of
+``pipeline_failures`` (work units the earlier stages recorded as failed).
+
+The paper's rows are read from the table of section 5 of REFERENCE.md (BOP 2024 test
+leaderboard, RTX 3090): those numbers are on the private BOP test splits, ours on the local
+data, so the two are side by side, not the same benchmark.
+"""
+
+from __future__ import annotations
+
+import html
+import logging
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from pipeline.utils.files import FileFormatError, read_json, write_text
+
+log = logging.getLogger(__name__)
+
+H3 = ("hot3d", "hopev2", "handal")
+H3_LABELS = {"hot3d": "HOT3D", "hopev2": "HOPEv2", "handal": "HANDAL"}
+SYNTH_PREFIX = "synth_"
+
+
+@dataclass
+class LeaderRow:
+    method: str
+    segmentor: str
+    onboarding: str  # template source: static (Gaussians) | CAD
+    data: str  # "paper: ..." | "synthetic" | "real"
+    ap: dict[str, float | None] = field(default_factory=dict)  # column -> AP (%)
+    ap_h3: float | None = None
+    time_s: float | None = None
+    failures: int | None = None
+    descriptor: str = ""
+    paper: bool = False
+
+
+def _num(cell: str) -> float | None:
+    cell = cell.strip()
+    try:
+        return float(cell)
+    except ValueError:
+        return None
+
+
+def load_paper_rows(reference_md: str | Path) -> list[LeaderRow]:
+    """Rows of the table in section 5 ("Numbers to beat") of REFERENCE.md."""
+    path = Path(reference_md)
+    if not path.is_file():
+        raise FileFormatError(f"REFERENCE.md not found: {path} (set score.reference_md)")
+    lines = path.read_text().splitlines()
+    start = next((i for i, s in enumerate(lines) if re.match(r"^##\s*5\b", s)), None)
+    if start is None:
+        raise FileFormatError(f"{path}: no section '## 5.' with the leaderboard table")
+    rows: list[LeaderRow] = []
+    header: list[str] | None = None
+    for s in lines[start + 1:]:
+        if s.startswith("## "):
+            break
+        if not s.startswith("|"):
+            if header is not None and rows:
+                break
+            continue
+        cells = [c.strip() for c in s.strip().strip("|").split("|")]
+        if header is None:
+            header = [c.lower() for c in cells]
+            continue
+        if set("".join(cells)) <= set("-: "):
+            continue
+        col = {h: c for h, c in zip(header, cells, strict=False)}
+        rows.append(LeaderRow(
+            method=col.get("method", "?"), segmentor=col.get("seg.", "?"),
+            onboarding=col.get("onboarding", "?"), data="paper: BOP'24 test, RTX 3090",
+            ap={d: _num(col.get(f"ap {H3_LABELS[d].lower()}", "-")) for d in H3},
+            ap_h3=_num(col.get("ap h3", "-")), time_s=_num(col.get("s / image", "-")),
+            paper=True))
+    if not rows:
+        raise FileFormatError(f"{path}: section 5 holds no table rows")
+    return rows
+
+
+def dataset_column(name: str) -> tuple[str, str]:
+    """(family, column) of a dataset name: ``synth_hot3d`` -> (synthetic, hot3d)."""
+    if name.startswith(SYNTH_PREFIX):
+        return "synthetic", name[len(SYNTH_PREFIX):]
+    return "real", name
+
+
+def collect_rows(outputs_root: str | Path) -> list[LeaderRow]:
+    """Our rows from ``<outputs_root>/*/scores/*/scores.json`` (unreadable files skipped)."""
+    groups: dict[tuple, dict[str, Any]] = {}
+    for p in sorted(Path(outputs_root).glob("*/scores/*/scores.json")):
+        try:
+            s = read_json(p, "scores file")
+            meta = s.get("meta", {})
+            ds = str(meta.get("dataset", p.parents[2].name))
+            ap = float(s["AP"])
+            t = float(s.get("average_time_per_image", -1.0))
+        except (FileFormatError, KeyError, TypeError, ValueError, AttributeError) as e:
+            log.warning("leaderboard: skipping %s: %s", p, e)
+            continue
+        family, col = dataset_column(ds)
+        key = (family, str(meta.get("method", "?")), str(meta.get("segmentor", p.parent.name)),
+               str(meta.get("source", "?")), str(meta.get("descriptor", "")))
+        g = groups.setdefault(key, {"ap": {}, "times": [], "failures": 0})
+        g["ap"][col] = 100.0 * ap if ap >= 0 else None
+        if t >= 0:
+            g["times"].append(t)
+        g["failures"] += int(sum((s.get("pipeline_failures") or {}).values()))
+    rows = []
+    for (family, method, seg, source, desc), g in groups.items():
+        h3 = [g["ap"].get(d) for d in H3]
+        rows.append(LeaderRow(
+            method=method, segmentor=seg, onboarding=source, data=family, ap=g["ap"],
+            ap_h3=sum(h3) / 3 if all(v is not None for v in h3) else None,
+            time_s=sum(g["times"]) / len(g["times"]) if g["times"] else None,
+            failures=g["failures"], descriptor=desc))
+    rows.sort(key=lambda r: (r.data, r.method, r.segmentor, r.onboarding, r.descriptor))
+    return rows
+
+
+def _columns(rows: list[LeaderRow]) -> list[str]:
+    extra = sorted({c for r in rows for c in r.ap if c not in H3})
+    return [*H3, *extra]
+
+
+def _cells(r: LeaderRow, cols: list[str]) -> list[str]:
+    f = lambda v, d=1: "-" if v is None else f"{v:.{d}f}"  # noqa: E731
+    return ([r.method, r.segmentor, r.onboarding, r.descriptor or "-", r.data]
+            + [f(r.ap.get(c)) for c in cols] + [f(r.ap_h3), f(r.time_s, 3),
+                                                "-" if r.failures is None else str(r.failures)])
+
+
+def _header(cols: list[str]) -> list[str]:
+    return (["method", "seg.", "onboarding", "descriptor", "data"]
+            + [f"AP {H3_LABELS.get(c, c)}" for c in cols] + ["AP H3", "s / image",
+                                                              "failed units"])
+
+
+def render_markdown(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "") -> str:
+    cols = _columns(ours)
+    lines = ["# Leaderboard: 2D detection of unseen objects (BOP AP, %)", ""]
+    lines += ["| " + " | ".join(_header(cols)) + " |",
+              "|" + "---|" * len(_header(cols))]
+    for r in [*paper, *ours]:
+        lines.append("| " + " | ".join(_cells(r, cols)) + " |")
+    lines += ["", "Paper rows: BOP 2024 leaderboard as reported in the GFreeDet paper (private "
+              "test splits, RTX 3090). Our rows: local data (synthetic = the built-in synth_* "
+              "datasets; real = the configured local splits), scored like the BOP toolkit's "
+              "eval_bop22_coco.py. AP H3 = mean over HOT3D, HOPEv2, HANDAL (only where all "
+              "three are present); s / image = mean of the datasets' average time per image."]
+    if note:
+        lines += ["", note]
+    return "\n".join(lines) + "\n"
+
+
+_CSS = ("body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
+        "td,th{border:1px solid #ccc;padding:4px 8px;text-align:right}"
+        "td:nth-child(-n+5),th:nth-child(-n+5){text-align:left}"
+        "tr.paper{color:#555;background:#f6f6f6}")
+
+
+def render_html(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "") -> str:
+    cols = _columns(ours)
+    e = html.escape
+    head = "".join(f"<th>{e(h)}</th>" for h in _header(cols))
+    body = "\n".join(
+        f"<tr class=\"{'paper' if r.paper else 'ours'}\">"
+        + "".join(f"<td>{e(c)}</td>" for c in _cells(r, cols)) + "</tr>"
+        for r in [*paper, *ours])
+    foot = ("<p>Grey rows: BOP 2024 leaderboard as reported in the GFreeDet paper (private test "
+            "splits, RTX 3090). Other rows: local data, scored like the BOP toolkit. AP in %; "
+            "AP H3 only where all three BOP-H3 datasets of a family are present.</p>")
+    if note:
+        foot += f"<p>{e(note)}</p>"
+    return ("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>GFreeDet pipeline "
+            f"leaderboard</title><style>{_CSS}</style></head><body>\n<h1>Leaderboard: 2D "
+            "detection of unseen objects (BOP AP, %)</h1>\n"
+            f"<table><thead><tr>{head}</tr></thead><tbody>\n{body}\n</tbody></table>\n{foot}\n"
+            "</body></html>\n")
+
+
+def write_leaderboard(outputs_root: str | Path, reference_md: str | Path | None
+                      ) -> tuple[Path, Path]:
+    """Re-render ``<outputs_root>/leaderboard.md`` and ``.html`` from every scores file."""
+    root = Path(outputs_root)
+    ours = collect_rows(root)
+    note = ""
+    paper: list[LeaderRow] = []
+    if reference_md is not None:
+        try:
+            paper = load_paper_rows(reference_md)
+        except FileFormatError as e:
+            note = f"Paper rows unavailable: {e}"
+            log.warning("leaderboard: %s", note)
+    return (write_text(root / "leaderboard.md", render_markdown(ours, paper, note)),
+            write_text(root / "leaderboard.html", render_html(ours, paper, note)))

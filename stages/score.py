@@ -1,0 +1,98 @@
+"""Stage ``score``: BOP results JSON + dataset GT -> BOP scores, per-object AP, PR curves,
+and the leaderboard across every scored dataset x segmenter.
+
+    python -m stages.score dataset=synth_hopev2 segmentor=classical
+
+Reads ``outputs/<ds>/results/<method>_<ds>-test.json`` (``method`` as the match stage names
+it: ``gfreedet-<seg>``, ``cnos-<seg>`` for CAD templates) and the GT of
+``cfg.dataset.root`` (split, modalities, targets file of the dataset config). Writes
+``outputs/<ds>/scores/<run>/`` with ``run = <seg>`` (static templates) or ``<seg>-<source>``:
+``scores.json`` (BOP field names; ``pipeline_failures`` = failed work units per stage from the
+dataset's ``report.json`` files), ``per_object_ap.csv``, ``pr_curve.csv``,
+``per_object_ap.png``, ``pr_curve.png``, ``report.json``; then re-renders
+``outputs/leaderboard.{md,html}`` and prints a short AP report.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+from pathlib import Path
+
+from pipeline.bop.dataset import BopDataset
+from pipeline.config import CONF_DIR, dataset_out_dir, load_config
+from pipeline.engine import run_units
+from pipeline.matching.run import method_name
+from pipeline.metrics.evaluate import (
+    collect_pipeline_failures,
+    format_report,
+    score_results_file,
+    write_scores,
+)
+from pipeline.report.leaderboard import write_leaderboard
+from pipeline.report.plots import plot_per_object_ap, plot_pr_curve
+from pipeline.utils.files import write_json
+
+log = logging.getLogger("stages.score")
+
+
+def run_name(seg: str, source: str) -> str:
+    """Folder of one scored run under ``scores/``: ``<seg>``, or ``<seg>-<source>``."""
+    return seg if source == "static" else f"{seg}-{source}"
+
+
+def main(argv: list[str]) -> int:
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    cfg = load_config(argv)
+    sc = cfg.score
+    root = dataset_out_dir(cfg)
+    seg, source, ds_name = cfg.segmentor.name, cfg.onboarding.source, cfg.dataset.name
+    method = method_name(cfg)
+    results_path = root / "results" / f"{method}_{ds_name}-test.json"
+    out = root / "scores" / run_name(seg, source)
+    state: dict = {}
+
+    def work(_key: str) -> None:
+        ds = BopDataset.from_config(cfg.dataset)
+        scores = score_results_file(
+            ds, results_path, cfg.dataset.targets_file, float(sc.visib_gt_min), str(sc.evaluator),
+            list(sc.iou_thresholds), list(sc.max_dets), float(sc.time_tolerance_s),
+            undistort=bool(sc.undistort_gt))
+        failures = collect_pipeline_failures(root, {
+            "proposals": [seg], "results": [method], "templates": [source],
+            "descriptors": [cfg.descriptor.name, source]})
+        meta = {"dataset": ds_name, "method": method, "segmentor": seg, "source": source,
+                "descriptor": cfg.descriptor.name, "split": cfg.dataset.split,
+                "targets": cfg.dataset.targets_file, "results_file": str(results_path)}
+        write_scores(out, scores, meta, failures)
+        if sc.plots:
+            title = f"{method} on {ds_name}"
+            plot_per_object_ap([o.obj_id for o in scores.per_object],
+                               [o.AP for o in scores.per_object],
+                               [o.AP50 for o in scores.per_object], out / "per_object_ap.png",
+                               f"per-object AP: {title}")
+            plot_pr_curve(scores.recall_thresholds, scores.precision_iou50,
+                          scores.precision_mean, out / "pr_curve.png", f"PR: {title}")
+        state["scores"], state["failures"] = scores, failures
+
+    report = run_units("score", [f"{ds_name}/{run_name(seg, source)}"], work,
+                       fail_fast=bool(cfg.engine.fail_fast), progress=False)
+    write_json(out / "report.json", report.to_dict())
+    ref = Path(sc.reference_md)
+    if not ref.is_absolute():
+        ref = CONF_DIR.parent / ref
+    md, html = write_leaderboard(cfg.outputs_root, ref)
+    if "scores" not in state:
+        for f in report.failed:
+            print(f"score {f.key} failed: {f.error}: {f.message}", file=sys.stderr)
+        return 1
+    print(format_report(state["scores"], f"{method} on {ds_name}"))
+    if any(state["failures"].values()):
+        print("failed work units of earlier stages: " + ", ".join(
+            f"{k} {v}" for k, v in state["failures"].items() if v))
+    print(f"scores: {out / 'scores.json'} | leaderboard: {md} , {html}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
