@@ -27,6 +27,7 @@ synth:
     - {name: measuring_cup, kind: mug, params: {radius_mm: 38, height_mm: 70}}
   depth_scale: 0.1        # depth PNG value * depth_scale = mm
   jpg_quality: 95
+  image_scale: 1.0       # scales every camera's image size (focal lengths follow the FOV)
   ignore_visib_fract: 0.1         # scene_gt_coco `ignore` below this visib_fract (BOP toolkit)
   targets_min_visib_fract: 0.1    # test_targets_bop19.json lists objects at least this visible
   lighting: {elevation_deg: [25, 85], ambient: [0.25, 0.5], diffuse: [0.5, 0.8], tint: 0.1}
@@ -60,3 +61,7 @@ synth:
     large:
       onboarding: {frames: 48}
       test: {scenes: 6, images_per_scene: 10, empty_images_per_scene: 1}
+    tiny:                         # seconds: for tests
+      image_scale: 0.25
+      onboarding: {frames: 3}
+      test: {scenes: 2, images_per_scene: 2, empty_images_per_scene: 1}

@@ -30,6 +30,7 @@ synth:
     - {name: mug_white_lookalike, lookalike_of: mug_white}
   depth_scale: 0.1
   jpg_quality: 95
+  image_scale: 1.0       # scales every camera's image size (focal lengths follow the FOV)
   ignore_visib_fract: 0.1
   targets_min_visib_fract: 0.1
   lighting: {elevation_deg: [25, 85], ambient: [0.25, 0.5], diffuse: [0.5, 0.8], tint: 0.1}
@@ -70,3 +71,7 @@ synth:
     large:
       onboarding: {frames: 48}
       test: {scenes: 6, images_per_scene: 10, empty_images_per_scene: 1}
+    tiny:                         # seconds: for tests
+      image_scale: 0.25
+      onboarding: {frames: 3}
+      test: {scenes: 2, images_per_scene: 2, empty_images_per_scene: 1}

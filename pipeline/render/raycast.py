@@ -192,8 +192,10 @@ def _from_trimesh(geom, name: str) -> TexturedMesh:
     if getattr(vis, "kind", None) == "texture" and getattr(vis, "uv", None) is not None:
         mat = vis.material
         img = getattr(mat, "baseColorTexture", None) or getattr(mat, "image", None)
+        # glTF PBR: colour = baseColorFactor * texture. A SimpleMaterial's `diffuse` is a
+        # trimesh default (not from the file) when a texture is present: ignored then.
         factor = getattr(mat, "baseColorFactor", None)
-        if factor is None:
+        if factor is None and img is None:
             factor = getattr(mat, "diffuse", None)
         fac = (np.ones(3) if factor is None
                else np.asarray(factor, dtype=np.float64).reshape(-1)[:3] / 255.0)
@@ -203,10 +205,11 @@ def _from_trimesh(geom, name: str) -> TexturedMesh:
                                 name=name)
         col = np.clip(np.round(fac * 255), 0, 255).astype(np.uint8)
         return TexturedMesh(v, f, vertex_colors=np.tile(col, (len(v), 1)), name=name)
-    try:
+    vc = None
+    if getattr(vis, "kind", None) in ("vertex", "face"):
+        vc = np.asarray(vis.vertex_colors)[:, :3]
+    elif hasattr(vis, "to_color"):
         vc = np.asarray(vis.to_color().vertex_colors)[:, :3]
-    except Exception:
-        vc = None
     return TexturedMesh(v, f, vertex_colors=vc, name=name)
 
 

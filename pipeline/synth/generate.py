@@ -173,13 +173,14 @@ def write_models(root: Path, objects: Sequence[SynthObject]) -> None:
 
 
 # ---- cameras and poses -------------------------------------------------------------------
-def make_camera(c: Mapping[str, Any]) -> Camera | Fisheye624:
+def make_camera(c: Mapping[str, Any], image_scale: float = 1.0) -> Camera | Fisheye624:
     """``{model: pinhole|fisheye624, width, height, fov_deg, aria, k, p, s}`` -> raw camera.
 
     Focal length from the horizontal field of view: pinhole ``f = W/2 / tan(fov/2)``,
-    fisheye (equidistant) ``f = W/2 / (fov/2)``.
+    fisheye (equidistant) ``f = W/2 / (fov/2)``; ``image_scale`` scales width and height.
     """
-    W, H = int(c["width"]), int(c["height"])
+    W = max(8, int(round(int(c["width"]) * image_scale)))
+    H = max(8, int(round(int(c["height"]) * image_scale)))
     half = np.deg2rad(float(c["fov_deg"])) / 2
     cx, cy = (W - 1) / 2 + float(c.get("dx_px", 0.0)), (H - 1) / 2 + float(c.get("dy_px", 0.0))
     if c["model"] == "pinhole":
@@ -349,7 +350,7 @@ def onboarding_views(o: SynthObject, side: str, s: Mapping[str, Any]) -> list[Vi
     """Static onboarding: object on a desk (upside down for ``down``), orbiting camera."""
     oc = s["onboarding"]
     rng = _rng(int(s["seed"]), f"onboarding-{side}", o.obj_id)
-    cam = make_camera(oc["camera"])
+    cam = make_camera(oc["camera"], float(s.get("image_scale", 1.0)))
     R_m2w = (_rot_x(np.pi) if side == "down" else np.eye(3)) @ o.R_up
     R_m2w = _rot_z(rng.uniform(0, 2 * np.pi)) @ R_m2w
     t_m2w = _rest_on_table(o.mesh, R_m2w, np.zeros(2))
@@ -428,7 +429,7 @@ def test_views(scene_id: int, objects: Sequence[SynthObject], s: Mapping[str, An
     """The views of one test scene (each image its own arrangement, like HOT3D's moving
     objects; the camera pose is stored as cam_R_w2c / cam_t_w2c)."""
     tc = s["test"]
-    cam = make_camera(cam_cfg)
+    cam = make_camera(cam_cfg, float(s.get("image_scale", 1.0)))
     n_img = int(tc["images_per_scene"])
     n_empty = int(tc["empty_images_per_scene"])
     views = []

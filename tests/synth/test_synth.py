@@ -1,0 +1,177 @@
+"""Built-in synthetic datasets: build the three flavours at the `tiny` size, read them back
+through ``pipeline.bop`` and check GT, layout, determinism and resuming."""
+
+import hashlib
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from omegaconf import OmegaConf
+
+from pipeline.bop.camera import Camera, Fisheye624
+from pipeline.bop.dataset import BopDataset
+from pipeline.render.raycast import load_textured_mesh
+from pipeline.synth.generate import build_dataset, resolve_size
+from pipeline.synth.verify import verify_dataset
+
+CONF = Path(__file__).resolve().parents[2] / "conf" / "dataset"
+FLAVOURS = ("synth_hopev2", "synth_handal", "synth_hot3d")
+
+
+def dataset_cfg(name: str, bop_root: Path, size: str = "tiny"):
+    cfg = OmegaConf.create({"bop_root": str(bop_root), "dataset": OmegaConf.load(CONF /
+                                                                                  f"{name}.yaml")})
+    cfg.dataset.synth.size = size
+    OmegaConf.resolve(cfg)
+    return cfg.dataset
+
+
+def tree_digest(root: Path) -> dict[str, str]:
+    return {str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(root.rglob("*")) if p.is_file()}
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    base = tmp_path_factory.mktemp("bop")
+    out = {}
+    for name in FLAVOURS:
+        d = dataset_cfg(name, base)
+        rep = build_dataset(d.synth, d.root, fail_fast=True, progress=False)
+        assert rep.ok
+        out[name] = (d, BopDataset.from_config(d), rep)
+    return out
+
+
+@pytest.mark.parametrize("name", FLAVOURS)
+def test_gt_read_back_and_reprojects(built, name):
+    d, ds, _ = built[name]
+    stats = verify_dataset(ds)
+    n_obj = len(d.synth.objects)
+    assert ds.obj_ids() == list(range(1, n_obj + 1))
+    assert stats["reprojected"] == stats["instances"] > 2 * n_obj * 3 * 0.5
+
+
+@pytest.mark.parametrize("name", FLAVOURS)
+def test_layout_targets_and_coco(built, name):
+    d, ds, _ = built[name]
+    s = resolve_size(d.synth)
+    root = Path(d.root)
+    objs = json.loads((root / "objects.json").read_text())
+    assert [o["obj_id"] for o in objs] == ds.obj_ids()
+    info = ds.models_info()
+    for o in ds.obj_ids():
+        v = load_textured_mesh(ds.model_path(o)).vertices
+        assert info[o]["size_x"] == pytest.approx(np.ptp(v[:, 0]), abs=1e-3)
+        assert 20 < info[o]["diameter"] < 600  # millimetres
+        for side in ("up", "down"):
+            onb = ds.onboarding(o, side)
+            assert len(onb.image_ids()) == s["onboarding"]["frames"] and onb.has_masks()
+            g = onb.gt(0)
+            assert [x.obj_id for x in g] == [o]
+            assert g[0].info["visib_fract"] > 0.9
+    # targets: bop24 lists every image, bop19 the >= 10 % visible objects with their counts
+    t24 = ds.targets()
+    all_imgs = [(sid, im) for sid in ds.scene_ids() for im in ds.image_ids(sid)]
+    assert [(t["scene_id"], t["im_id"]) for t in t24] == all_imgs
+    t19 = ds.targets("test_targets_bop19.json")
+    for t in t19:
+        n = sum(g.obj_id == t["obj_id"] and g.info["visib_fract"] >= 0.1
+                for g in ds.gt(t["scene_id"], t["im_id"]))
+        assert n == t["inst_count"] > 0
+    # an image without any dataset object
+    assert any(not ds.gt(sid, im) for sid, im in all_imgs)
+    # COCO GT: +1 boxes of the amodal mask, area / RLE of mask_visib, ignore below 0.1
+    from pycocotools import mask as mask_utils
+
+    for sid in ds.scene_ids():
+        sc = ds.scene(sid)
+        coco = json.loads(sc.file("scene_gt_coco").read_text())
+        anns = iter(coco["annotations"])
+        assert {c["id"] for c in coco["categories"]} == set(ds.obj_ids())
+        for im in ds.image_ids(sid):
+            for g in ds.gt(sid, im):
+                if g.info["px_count_visib"] == 0:
+                    continue
+                a = next(anns)
+                assert a["image_id"] == im and a["category_id"] == g.obj_id
+                m = ds.read_mask(sid, im, g.gt_id, visib=False, undistort=False)
+                ys, xs = np.nonzero(m)
+                assert a["bbox"] == [xs.min(), ys.min(), xs.max() - xs.min() + 1,
+                                     ys.max() - ys.min() + 1]
+                mv = ds.read_mask(sid, im, g.gt_id, visib=True, undistort=False)
+                rle = dict(a["segmentation"], counts=a["segmentation"]["counts"].encode())
+                assert np.array_equal(mask_utils.decode(rle).astype(bool), mv)
+                assert a["area"] == mv.sum() and a["ignore"] == (g.info["visib_fract"] < 0.1)
+        assert next(anns, None) is None
+
+
+def test_lookalikes_share_shape_not_label(built):
+    _, ds, _ = built["synth_hopev2"]
+    objs = {o["name"]: o["obj_id"] for o in json.loads((ds.root / "objects.json").read_text())}
+    a = load_textured_mesh(ds.model_path(objs["cereal_box"]))
+    b = load_textured_mesh(ds.model_path(objs["cereal_box_lookalike"]))
+    np.testing.assert_array_equal(a.vertices, b.vertices)
+    diff = np.abs(a.texture.astype(int) - b.texture.astype(int))
+    assert diff.mean() > 3  # another label ...
+    assert np.abs(a.texture.reshape(-1, 3).mean(0) - b.texture.reshape(-1, 3).mean(0)).max() < 40
+
+
+def test_hot3d_modalities_and_cameras(built):
+    d, ds, _ = built["synth_hot3d"]
+    assert [ds.scene_modality(s) for s in ds.scene_ids()] == ["gray1", "rgb"]
+    s1, s2 = ds.scene(1), ds.scene(2)
+    for sc, n_params in ((s1, 16), (s2, 15)):
+        for stem in ("scene_camera", "scene_gt", "scene_gt_info", "scene_gt_coco"):
+            assert sc.file(stem).is_file()
+        raw = json.loads(sc.scene_camera_path.read_text())["0"]
+        cm = raw["cam_model"]
+        assert cm["projection_model_type"] == "FISHEYE624" and "cam_K" not in raw
+        assert len(cm["projection_params"]) == n_params
+        assert any(abs(x) > 0 for x in cm["projection_params"][-12:])  # real distortion
+        assert len(raw["cam_R_w2c"]) == 9 and len(raw["cam_t_w2c"]) == 3
+        cam = sc.camera(0)
+        assert isinstance(cam, Fisheye624)
+        ideal = sc.ideal_camera(0)
+        assert isinstance(ideal, Camera) and ideal.model == "equidistant"
+    assert ds.read_image(1, 0).ndim == 2 and ds.read_image(2, 0).ndim == 3
+    onb = ds.onboarding(1, "up")
+    assert onb.modality == "gray1" and onb.read_image(0).ndim == 2
+    # undistorted GT masks stay binary and keep (almost) all of their pixels
+    for sid in ds.scene_ids():
+        for im in ds.image_ids(sid):
+            for g in ds.gt(sid, im):
+                raw_m = ds.read_mask(sid, im, g.gt_id, undistort=False)
+                und = ds.read_mask(sid, im, g.gt_id)
+                if raw_m.sum() > 50:
+                    assert abs(int(und.sum()) - int(raw_m.sum())) < 0.2 * raw_m.sum()
+
+
+def test_deterministic_and_resumable(built, tmp_path):
+    d0, ds0, _ = built["synth_hopev2"]
+    d = dataset_cfg("synth_hopev2", tmp_path)
+    build_dataset(d.synth, d.root, fail_fast=True, progress=False)
+    ref = tree_digest(Path(d0.root))
+    assert tree_digest(Path(d.root)) == ref
+    # an interrupted build: one scene and one onboarding sequence unfinished
+    root = Path(d.root)
+    (root / "test" / "000002" / "scene_gt_coco.json").unlink()
+    (root / "test" / "000002" / "scene_gt_info.json").unlink()
+    (root / "onboarding_static" / "obj_000003_down" / "scene_gt_info.json").unlink()
+    rep = build_dataset(d.synth, d.root, fail_fast=True, progress=False)
+    assert sorted(rep.done) == ["onboarding/obj_000003_down", "targets", "test/000002"]
+    assert tree_digest(root) == ref
+
+
+def test_sizes_resolve():
+    d = dataset_cfg("synth_hopev2", Path("/tmp/unused"), size="large")
+    s = resolve_size(d.synth)
+    demo = resolve_size(dataset_cfg("synth_hopev2", Path("/tmp/unused"), size="demo").synth)
+    assert s["test"]["scenes"] * s["test"]["images_per_scene"] >= 5 * (
+        demo["test"]["scenes"] * demo["test"]["images_per_scene"])
+    assert s["test"]["objects_per_image"] == demo["test"]["objects_per_image"]  # merged
+    bad = OmegaConf.to_container(d.synth)
+    bad["size"] = "huge"
+    with pytest.raises(ValueError, match="huge"):
+        resolve_size(bad)
