@@ -66,18 +66,23 @@ def plot_pr_curve(
     plt = _pyplot()
     r = np.asarray(recall, float)
     fig, ax = plt.subplots(figsize=(4.2, 3.4), dpi=100)
+    drawn = 0
     for p, label, style in ((precision_iou50, "IoU 0.50", "-"),
                             (precision_mean, "IoU .50:.95", "--")):
         p = np.asarray(p, float)
         if np.all(p < 0):
             continue
         ax.plot(r, np.where(p < 0, np.nan, p), style, label=label)
+        drawn += 1
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1.02)
     ax.set_xlabel("recall")
     ax.set_ylabel("precision")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    if drawn:
+        ax.legend(fontsize=8)
+    else:
+        ax.text(0.5, 0.5, "no object with GT", ha="center", va="center", transform=ax.transAxes)
     ax.set_title(title or "precision-recall", fontsize=9)
     fig.tight_layout()
     out = atomic_write(path, lambda tmp: fig.savefig(tmp, format="png"))

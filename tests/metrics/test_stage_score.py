@@ -1,0 +1,65 @@
+"""``python -m stages.score`` on the conftest's tiny BOP dataset, end to end."""
+
+from __future__ import annotations
+
+import json
+
+import cv2
+import pytest
+
+from pipeline.utils.files import write_json
+from stages import score as stage
+
+
+def det(scene, im, cat, bb, score, time=0.5):
+    return {"scene_id": scene, "image_id": im, "category_id": cat, "bbox": bb,
+            "score": score, "time": time}
+
+
+@pytest.fixture()
+def run(bop_root, tmp_path):
+    out = tmp_path / "outputs"
+    ref = tmp_path / "REFERENCE.md"
+    ref.write_text("## 5. Numbers\n| method | seg. | onboarding | AP HOT3D | AP HOPEv2 | "
+                   "AP HANDAL | AP H3 | s / image |\n|---|---|---|---|---|---|---|---|\n"
+                   "| GFreeDet | SAM | static | 30.9 | 38.4 | 26.4 | 31.9 | 2.136 |\n")
+    args = ["dataset=synth_hopev2", "segmentor=classical", f"outputs_root={out}",
+            f"dataset.root={bop_root}", "dataset.name=tiny", f"score.reference_md={ref}"]
+    return out, args
+
+
+def test_score_stage(run, capsys):
+    out, args = run
+    recs = [det(1, 0, 1, [20.0, 10.0, 40.0, 20.0], 0.9), det(2, 7, 2, [10.0, 30.0, 60.0, 30.0],
+                                                              0.8, 0.25),
+            det(1, 1, 2, [0.0, 0.0, 5.0, 5.0], 0.85, 0.75)]  # FP above object 2's TP
+    write_json(out / "tiny" / "results" / "gfreedet-classical_tiny-test.json", recs)
+    write_json(out / "tiny" / "proposals" / "classical" / "report.json",
+               {"stage": "propose", "n_failed": 2})
+    write_json(out / "tiny" / "proposals" / "sam" / "report.json",  # another segmenter
+               {"stage": "propose", "n_failed": 5})
+    write_json(out / "tiny" / "results" / "gfreedet-classical" / "report.json",
+               {"stage": "match", "n_failed": 1})
+    assert stage.main(args) == 0
+    d = out / "tiny" / "scores" / "classical"
+    s = json.loads((d / "scores.json").read_text())
+    assert s["AP"] == pytest.approx((1.0 + 0.5) / 2)  # object 2: FP then TP -> 1/2
+    assert s["pipeline_failures"] == {"propose": 2, "match": 1}
+    assert s["meta"]["segmentor"] == "classical" and s["meta"]["source"] == "static"
+    assert s["average_time_per_image"] == pytest.approx(0.5)
+    for f in ("per_object_ap.png", "pr_curve.png"):
+        assert cv2.imread(str(d / f)) is not None
+    assert (d / "pr_curve.csv").read_text().startswith("recall,precision_iou50,")
+    md = (out / "leaderboard.md").read_text()
+    assert "| GFreeDet | SAM | static |" in md and "| gfreedet-classical | classical |" in md
+    assert (out / "leaderboard.html").is_file()
+    printed = capsys.readouterr().out
+    assert "AP  75.0" in printed and "propose 2" in printed
+
+
+def test_score_stage_missing_results_fails_cleanly(run, capsys):
+    out, args = run
+    assert stage.main(args) == 1
+    rep = json.loads((out / "tiny" / "scores" / "classical" / "report.json").read_text())
+    assert rep["n_failed"] == 1 and "results file not found" in rep["failed"][0]["message"]
+    assert "results file not found" in capsys.readouterr().err

@@ -1,0 +1,106 @@
+"""Leaderboard: paper rows from REFERENCE.md, our rows from scores files, AP_H3 rules."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from pipeline.report.leaderboard import (
+    collect_rows,
+    dataset_column,
+    load_paper_rows,
+    render_html,
+    render_markdown,
+    write_leaderboard,
+)
+from pipeline.utils.files import FileFormatError, write_json
+
+REFERENCE = """# Reference
+
+## 4. Data layout
+| not | this |
+|---|---|
+| 1 | 2 |
+
+## 5. Numbers to beat (BOP 2024 leaderboard as reported in the paper; RTX 3090)
+| method | seg. | onboarding | AP HOT3D | AP HOPEv2 | AP HANDAL | AP H3 | s / image |
+|---|---|---|---|---|---|---|---|
+| CNOS | FastSAM | CAD | 35.0 | 31.3 | 24.6 | 30.3 | 0.332 |
+| GFreeDet | SAM | static | 30.9 | 38.4 | 26.4 | 31.9 | 2.136 |
+| CNOS | SAM | static | - | 34.5 | - | - | - |
+
+The paper's own verdict: ...
+"""
+
+
+def write_scores(root: Path, ds: str, run: str, ap: float, t: float, seg="classical",
+                 source="static", failures=None):
+    write_json(root / ds / "scores" / run / "scores.json",
+               {"AP": ap, "AP50": ap, "average_time_per_image": t,
+                "pipeline_failures": failures or {},
+                "meta": {"dataset": ds, "method": f"gfreedet-{seg}", "segmentor": seg,
+                         "source": source, "descriptor": "classical"}})
+
+
+def test_paper_rows(tmp_path):
+    p = tmp_path / "REFERENCE.md"
+    p.write_text(REFERENCE)
+    rows = load_paper_rows(p)
+    assert [(r.method, r.segmentor, r.onboarding) for r in rows] == [
+        ("CNOS", "FastSAM", "CAD"), ("GFreeDet", "SAM", "static"), ("CNOS", "SAM", "static")]
+    assert rows[0].ap == {"hot3d": 35.0, "hopev2": 31.3, "handal": 24.6}
+    assert rows[0].ap_h3 == 30.3 and rows[0].time_s == 0.332
+    assert rows[2].ap["hot3d"] is None and rows[2].time_s is None
+    with pytest.raises(FileFormatError, match="not found"):
+        load_paper_rows(tmp_path / "none.md")
+
+
+def test_paper_rows_of_the_shared_reference_when_present():
+    p = Path(__file__).resolve().parents[2].parent / "shared" / "REFERENCE.md"
+    if not p.is_file():
+        pytest.skip(f"{p} not in this checkout")
+    rows = load_paper_rows(p)
+    assert any(r.method == "GFreeDet" and r.segmentor == "FastSAM" for r in rows)
+
+
+def test_our_rows_and_ap_h3_only_when_a_family_is_complete(tmp_path):
+    write_scores(tmp_path, "synth_hot3d", "classical", 0.30, 0.5, failures={"propose": 1})
+    write_scores(tmp_path, "synth_hopev2", "classical", 0.40, 0.7)
+    write_scores(tmp_path, "synth_handal", "classical", 0.20, -1.0, failures={"match": 2})
+    write_scores(tmp_path, "hopev2", "classical", 0.25, 1.0)  # real family: incomplete
+    write_scores(tmp_path, "synth_hopev2", "classical-cad", 0.5, 0.2, source="cad")
+    (tmp_path / "broken" / "scores" / "x").mkdir(parents=True)
+    (tmp_path / "broken" / "scores" / "x" / "scores.json").write_text("{")
+    rows = collect_rows(tmp_path)
+    by = {(r.data, r.onboarding): r for r in rows}
+    syn = by[("synthetic", "static")]
+    assert syn.ap == pytest.approx({"hot3d": 30.0, "hopev2": 40.0, "handal": 20.0})
+    assert syn.ap_h3 == pytest.approx(30.0)
+    assert syn.time_s == pytest.approx(0.6)  # mean over datasets with a time
+    assert syn.failures == 3
+    assert by[("real", "static")].ap_h3 is None
+    assert by[("synthetic", "cad")].ap_h3 is None
+    md = render_markdown(rows, [])
+    assert "| gfreedet-classical | classical | static | classical | synthetic | 30.0 | 40.0 | " \
+           "20.0 | 30.0 | 0.600 | 3 |" in md
+    html = render_html(rows, [])
+    assert html.count("<tr class=\"ours\">") == 3 and "<th>AP H3</th>" in html
+
+
+def test_dataset_column():
+    assert dataset_column("synth_hot3d") == ("synthetic", "hot3d")
+    assert dataset_column("handal") == ("real", "handal")
+    assert dataset_column("lmo") == ("real", "lmo")
+
+
+def test_write_leaderboard_with_and_without_reference(tmp_path):
+    write_scores(tmp_path, "synth_hopev2", "classical", 0.40, 0.7)
+    ref = tmp_path / "REFERENCE.md"
+    ref.write_text(REFERENCE)
+    md, html = write_leaderboard(tmp_path, ref)
+    text = md.read_text()
+    assert "| CNOS | FastSAM | CAD | - | paper: BOP'24 test, RTX 3090 | 35.0 |" in text
+    assert "gfreedet-classical" in text and html.read_text().startswith("<!DOCTYPE html>")
+    md, _ = write_leaderboard(tmp_path, tmp_path / "missing.md")
+    assert "Paper rows unavailable" in md.read_text()
