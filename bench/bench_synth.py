@@ -1,0 +1,106 @@
+"""Benchmark: build the synthetic datasets at the demo and large sizes, time and verify them.
+
+    python bench/bench_synth.py [--sizes demo large] [--flavours synth_hopev2 ...] [--keep]
+
+For each (flavour, size): a clean build into a temporary BOP root (wall and CPU seconds),
+then ``pipeline.synth.verify.verify_dataset`` (GT recomputed from the masks, every pose
+reprojected onto its mask) and the summary counts. Prints a table and writes
+``bench/results/bench_synth.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+from omegaconf import OmegaConf  # noqa: E402
+
+from pipeline.bop.dataset import BopDataset  # noqa: E402
+from pipeline.report.dataset_summary import summarize_dataset  # noqa: E402
+from pipeline.synth.generate import build_dataset  # noqa: E402
+from pipeline.synth.verify import verify_dataset  # noqa: E402
+from pipeline.utils.files import write_json  # noqa: E402
+
+FLAVOURS = ("synth_hopev2", "synth_handal", "synth_hot3d")
+
+
+def dataset_cfg(name: str, bop_root: Path, size: str):
+    cfg = OmegaConf.create({"bop_root": str(bop_root),
+                            "dataset": OmegaConf.load(REPO / "conf" / "dataset" / f"{name}.yaml")})
+    cfg.dataset.synth.size = size
+    OmegaConf.resolve(cfg)
+    return cfg.dataset
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", nargs="+", default=["demo", "large"])
+    ap.add_argument("--flavours", nargs="+", default=list(FLAVOURS))
+    ap.add_argument("--keep", action="store_true", help="keep the built datasets")
+    args = ap.parse_args()
+    rows = []
+    tmp = Path(tempfile.mkdtemp(prefix="bench_synth_"))
+    try:
+        for size in args.sizes:
+            for name in args.flavours:
+                d = dataset_cfg(name, tmp / size, size)
+                w0, c0 = time.perf_counter(), time.process_time()
+                rep = build_dataset(d.synth, d.root, fail_fast=True, progress=False)
+                wall, cpu = time.perf_counter() - w0, time.process_time() - c0
+                ds = BopDataset.from_config(d)
+                v0 = time.perf_counter()
+                stats = verify_dataset(ds)
+                s = summarize_dataset(ds)
+                rows.append({
+                    "flavour": name, "size": size, "build_wall_s": round(wall, 2),
+                    "build_cpu_s": round(cpu, 2), "units": len(rep.done),
+                    "verify_s": round(time.perf_counter() - v0, 2), "objects": s["objects"],
+                    "onboarding_frames": s["onboarding_frames"], "test_images": s["test_images"],
+                    "images_without_objects": s["images_without_objects"],
+                    "instances": s["instances"], "visib_below_0.1": s["instances_visib_below_0.1"],
+                    "truncated": stats["truncated"], "verified_instances": stats["instances"],
+                    "visib_hist": s["visib_hist"]["counts"],
+                })
+                print(f"{name:13s} {size:5s} wall {wall:7.1f} s  cpu {cpu:7.1f} s  "
+                      f"{s['onboarding_frames']:5d} onboarding  {s['test_images']:4d} test "
+                      f"images  {s['instances']:5d} instances  verified", flush=True)
+    finally:
+        if args.keep:
+            print(f"datasets kept under {tmp}")
+        else:
+            shutil.rmtree(tmp, ignore_errors=True)
+    totals = {}
+    for size in args.sizes:
+        sel = [r for r in rows if r["size"] == size]
+        totals[size] = {"build_wall_s": round(sum(r["build_wall_s"] for r in sel), 2),
+                        "build_cpu_s": round(sum(r["build_cpu_s"] for r in sel), 2)}
+    print("\n| flavour | size | build wall s | build CPU s | onboarding frames | test images |"
+          " instances | <10% visible | truncated |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['flavour']} | {r['size']} | {r['build_wall_s']} | {r['build_cpu_s']} | "
+              f"{r['onboarding_frames']} | {r['test_images']} | {r['instances']} | "
+              f"{r['visib_below_0.1']} | {r['truncated']} |")
+    for size, t in totals.items():
+        print(f"| all three | {size} | {t['build_wall_s']} | {t['build_cpu_s']} | | | | | |")
+    out = REPO / "bench" / "results" / "bench_synth.json"
+    write_json(out, {"rows": rows, "totals": totals, "cpu_count": os.cpu_count(),
+                     "omp_num_threads": os.environ.get("OMP_NUM_THREADS"),
+                     "load_avg_1min": os.getloadavg()[0], "python": platform.python_version(),
+                     "time": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())})
+    print(f"written {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
