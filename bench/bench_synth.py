@@ -11,7 +11,6 @@ reprojected onto its mask) and the summary counts. Prints a table and writes
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import platform
 import shutil
