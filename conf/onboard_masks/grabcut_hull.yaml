@@ -13,11 +13,13 @@ desk:
   coarse_step_cells: 0.5  # coarse sweep step, in coarse mosaic cells
   n_fine: 9             # fine sweep steps within +-1 coarse step
   sweep_extent: 1.0     # swept plane patch half-size, in field half-widths
+  sweep_cell_px: 2.0    # ... capped so that a coarse cell spans at most this many working px
   sweep_min_view_frac: 0.75  # a patch point counts when this fraction of sweep frames see it
   cells_coarse: 64      # patch cells per side, coarse sweep
   cells_fine: 128       # patch cells per side, fine sweep and tilt refinement
   tilt_deg: 2.0         # first normal tilt step; halved when no tilt improves
   tilt_rounds: 3
+  tilt_min_gain: 0.03    # a tilt must lower the cost by this fraction to be taken
   tau: 40.0             # residual truncation of the consistency cost (grey levels)
   min_views: 3          # a plane point counts when at least this many frames see it
   min_contrast: 0.15    # sweep contrast below this: desk untextured, plane not used to carve
@@ -27,7 +29,11 @@ desk:
   exclude_dilate_px: 3  # current silhouettes, dilated by this, are left out of the mosaic
 seed:
   rounds: 2             # seed/hull rounds (later ones leave the hull out of the mosaic)
-  tau: 30.0             # desk difference (grey levels) above which a pixel seeds the object
+  tau: 30.0             # desk difference (grey levels) above which a pixel differs ...
+  window_px: 7         # ... in this fraction of a window_px box (working px):
+  min_frac: 0.3         # seed where the fraction of such pixels reaches min_frac
+  miss_frac: 0.5        # hull of all seed rounds but the last: allowed misses (soft hull)
+  unknown_is_object: true  # pixels without desk model (beyond it, off the desk) may be object
   open_px: 1            # morphological opening radius of the seeds (working px)
 hull:
   coarse_extent: 1.0    # coarse grid: cube of +-coarse_extent field half-widths

@@ -48,6 +48,13 @@ class Frames:
             self._rays[i] = object_rays(self.cameras[i], self.R[i])
         return self._rays[i]
 
+    def luminance(self) -> Frames:
+        """The frames as one channel (mean of the colour channels)."""
+        if self.images[0].shape[2] == 1:
+            return self
+        return Frames([im.mean(2, keepdims=True) for im in self.images], self.cameras, self.R,
+                      self.t_mm, self.valid)
+
     def resized(self, scale: float) -> Frames:
         """All frames resized by ``scale`` (area averaging when shrinking)."""
         if abs(scale - 1.0) < 1e-9:
@@ -179,35 +186,56 @@ def masked_median_reference(S: np.ndarray, ok: np.ndarray) -> np.ndarray:
     return out.reshape(S.shape[1:])
 
 
-def _robust_spread(S: np.ndarray, ok: np.ndarray, tau: float, min_views: int) -> float:
-    """mean_p mean_v min(max_c |S_v - med_v S|, tau) over points seen by >= min_views frames."""
-    med, cnt = masked_median(S, ok)
-    r = np.minimum(np.abs(S - med[None]).max(-1), tau)
-    r = np.where(ok, r, 0.0)
+def _robust_spread(S: np.ndarray, ok: np.ndarray, tau: float, min_views: int) -> np.ndarray:
+    """Per plane, mean_p mean_v min(max_c |S_v - c_p|, tau) over points seen >= min_views times.
+
+    Args:
+        S: [V, P, n, n, C] samples of P planes; ok: [V, P, n, n].
+    Returns:
+        [P] spreads. ``c_p`` is the mean of the valid samples (a median resists occlusions
+        better, but the normalisation by the shifted baseline cancels most of their effect and
+        the mean is several times cheaper).
+    """
+    cnt = ok.sum(0)  # [P, n, n]
+    mean = (S * ok[..., None]).sum(0) / np.maximum(cnt, 1)[..., None]
+    r = np.where(ok, np.minimum(np.abs(S - mean[None]).max(-1), tau), 0.0)
     use = cnt >= min_views
-    if not use.any():
-        return float(tau)
-    return float((r.sum(0)[use] / cnt[use]).mean())
+    per_point = r.sum(0) / np.maximum(cnt, 1)
+    tot = np.where(use, per_point, 0.0).sum((1, 2))
+    n_use = use.sum((1, 2))
+    return np.where(n_use > 0, tot / np.maximum(n_use, 1), tau)
 
 
-def consistency_cost(frames: Frames, grid: MosaicGrid, tau: float, min_views: int) -> float:
-    """Normalised photo-inconsistency of a plane (see the module docstring); lower is better.
+def consistency_costs(frames: Frames, grids: list[MosaicGrid], tau: float, min_views: int
+                      ) -> np.ndarray:
+    """Normalised photo-inconsistency [P] of P planes (module docstring); lower is better.
 
     The raw spread depends on the texture's contrast in the sampled region, which changes
     with the plane. It is divided by the spread of the same samples with each frame's grid
-    shifted by a different offset (uncorrelated samples): ~1 for a wrong plane, << 1 at the
-    desk whatever its contrast.
+    shifted by a different offset (uncorrelated samples): ~1 for a wrong plane, < 1 at the
+    desk whatever its contrast. All grids must have the same ``n_cells``.
     """
-    S, ok = sample_views(frames, grid.points())
+    n = grids[0].n_cells
+    pts = np.stack([g.points() for g in grids])  # [P, n, n, 3]
+    S, ok = sample_views(frames, pts)  # [V, P, n, n, C], [V, P, n, n]
+    # lighting changes between frames: a gain per frame, plane and channel (mean over the patch)
+    okf = ok[..., None].astype(np.float32)
+    mean_v = (S * okf).sum((2, 3)) / np.maximum(okf.sum((2, 3)), 1)  # [V, P, C]
+    ref = mean_v.mean(0, keepdims=True)
+    S = S * (ref / np.maximum(mean_v, 1.0))[:, :, None, None, :]
     raw = _robust_spread(S, ok, tau, min_views)
-    n = grid.n_cells
     Ss, oks = np.empty_like(S), np.empty_like(ok)
     for v in range(len(S)):
         sh = ((v * (n // 3 + 1)) % n, (v * (n // 5 + 1)) % n)
-        Ss[v] = np.roll(S[v], sh, axis=(0, 1))
-        oks[v] = np.roll(ok[v], sh, axis=(0, 1))
+        Ss[v] = np.roll(S[v], sh, axis=(1, 2))
+        oks[v] = np.roll(ok[v], sh, axis=(1, 2))
     base = _robust_spread(Ss, oks, tau, min_views)
-    return raw / max(base, 1e-6)
+    return raw / np.maximum(base, 1e-6)
+
+
+def consistency_cost(frames: Frames, grid: MosaicGrid, tau: float, min_views: int) -> float:
+    """``consistency_costs`` of one plane."""
+    return float(consistency_costs(frames, [grid], tau, min_views)[0])
 
 
 @dataclass
@@ -225,10 +253,13 @@ def fit_desk_plane(frames: Frames, up: np.ndarray, half_mm: float, cfg) -> Plane
         up: [3] initial normal (``geometry.estimate_up``).
         half_mm: half-size of the object's neighbourhood (field half-width at its distance).
         cfg: ``onboard_masks.desk`` (sweep_extent, sweep_min_view_frac, sweep_below,
-            sweep_above, coarse_step_cells, n_fine, cells_coarse, cells_fine, tau, min_views,
-            tilt_deg, tilt_rounds).
+            sweep_above, sweep_cell_px, coarse_step_cells, n_fine, cells_coarse, cells_fine,
+            tau, min_views, tilt_deg, tilt_rounds, tilt_min_gain).
     """
-    ext = cfg.sweep_extent * half_mm
+    f = float(np.median([0.5 * (c.fx + c.fy) for c in frames.cameras]))
+    px_mm = float(np.median(np.linalg.norm(frames.t_mm, axis=1))) / f  # one px at the object
+    # the patch: sweep_extent field half-widths, but coarse cells of at most sweep_cell_px px
+    ext = min(cfg.sweep_extent * half_mm, 0.5 * int(cfg.cells_coarse) * cfg.sweep_cell_px * px_mm)
     min_views = max(int(cfg.min_views), int(np.ceil(cfg.sweep_min_view_frac * len(frames.R))))
     C = camera_centers(frames.R, frames.t_mm)
     h_max = min(cfg.sweep_above * half_mm, float((C @ up).min()) - 1e-3 * half_mm)
@@ -239,34 +270,30 @@ def fit_desk_plane(frames: Frames, up: np.ndarray, half_mm: float, cfg) -> Plane
 
     def level(cells: int) -> Frames:
         # shrink images so one cell spans about one pixel (no aliasing in the samples)
-        f = np.median([c.fx for c in frames.cameras])
-        dist = float(np.median(np.linalg.norm(frames.t_mm, axis=1)))
-        px_per_cell = (2 * ext / cells) * f / dist
+        px_per_cell = (2 * ext / cells) / px_mm
         return frames.resized(min(1.0, 1.0 / px_per_cell)) if px_per_cell > 1.5 else frames
 
     fr_c = level(int(cfg.cells_coarse))
-    costs_c = [consistency_cost(fr_c, MosaicGrid(Plane(up, float(h)), ext, int(cfg.cells_coarse)),
-                                cfg.tau, min_views) for h in hs]
+    n_c, n_f = int(cfg.cells_coarse), int(cfg.cells_fine)
+    costs_c = consistency_costs(fr_c, [MosaicGrid(Plane(up, float(h)), ext, n_c) for h in hs],
+                                cfg.tau, min_views)
     k = int(np.argmin(costs_c))
     step = hs[1] - hs[0] if len(hs) > 1 else half_mm
     hs_f = np.linspace(hs[k] - step, min(hs[k] + step, h_max), int(cfg.n_fine))
-    fr_f = level(int(cfg.cells_fine))
-    n_f = int(cfg.cells_fine)
-    costs_f = [consistency_cost(fr_f, MosaicGrid(Plane(up, float(h)), ext, n_f), cfg.tau,
-                                min_views) for h in hs_f]
+    fr_f = level(n_f)
+    costs_f = consistency_costs(fr_f, [MosaicGrid(Plane(up, float(h)), ext, n_f) for h in hs_f],
+                                cfg.tau, min_views)
     kf = int(np.argmin(costs_f))
     best, best_cost = Plane(up, float(hs_f[kf])), float(costs_f[kf])
     delta = np.deg2rad(cfg.tilt_deg)
     for _ in range(int(cfg.tilt_rounds)):
         e1, e2 = best.basis()
-        improved = False
-        for axis in (e1, e2):
-            for sgn in (-1.0, 1.0):
-                cand = best.tilted(axis, sgn * delta)
-                c = consistency_cost(fr_f, MosaicGrid(cand, ext, n_f), cfg.tau, min_views)
-                if c < best_cost:
-                    best, best_cost, improved = cand, c, True
-        if not improved:
+        cands = [best.tilted(axis, sgn * delta) for axis in (e1, e2) for sgn in (-1.0, 1.0)]
+        c = consistency_costs(fr_f, [MosaicGrid(p, ext, n_f) for p in cands], cfg.tau, min_views)
+        j = int(np.argmin(c))
+        if c[j] < best_cost * (1.0 - cfg.tilt_min_gain):
+            best, best_cost = cands[j], float(c[j])
+        else:
             delta *= 0.5
     med = float(np.median(costs_c))
     contrast = (med - min(float(np.min(costs_c)), best_cost)) / max(med, 1e-9)
@@ -281,14 +308,30 @@ class DeskModel:
     grid: MosaicGrid
     colour: np.ndarray  # [n, n, C] float32
     count: np.ndarray  # [n, n] int
+    gain: np.ndarray  # [V, C] per frame and channel: frame colour = gain * desk colour
 
     @staticmethod
     def build(frames: Frames, grid: MosaicGrid, exclude: list[np.ndarray] | None,
-              min_views: int) -> DeskModel:
-        S, ok = sample_views(frames, grid.points(), exclude)
-        med, cnt = masked_median(S, ok)
+              min_views: int, gain_rounds: int = 2) -> DeskModel:
+        """Median mosaic over the frames, with a per-frame, per-channel gain (lighting).
+
+        Alternates ``M = med_v(S_v / g_v)`` and ``g_v = med_p(S_v(p) / M(p))`` (over cells
+        that ``min_views`` frames see and that are not dark), starting from ``g = 1``.
+        """
+        S, ok = sample_views(frames, grid.points(), exclude)  # [V, n, n, C]
+        g = np.ones((S.shape[0], S.shape[-1]), np.float32)
+        for r in range(gain_rounds + 1):
+            med, cnt = masked_median(S / g[:, None, None, :], ok)
+            if r == gain_rounds:
+                break
+            use = ok & (cnt >= min_views)[None] & (med.min(-1) > 8.0)[None]
+            ratio = S / np.maximum(med, 1.0)[None]
+            for v in range(len(S)):
+                if use[v].sum() >= 16:
+                    g[v] = np.median(ratio[v][use[v]], axis=0)
+            g /= np.median(g, axis=0, keepdims=True)
         cnt = np.where(cnt >= min_views, cnt, 0)
-        return DeskModel(grid, med, cnt)
+        return DeskModel(grid, med, cnt, g)
 
     def difference(self, frames: Frames, i: int, radius_px: int) -> np.ndarray:
         """Desk difference of frame i: float32 [H, W], NaN where the desk model is unknown.
@@ -306,7 +349,7 @@ class DeskModel:
         Mi = _as_hwc(cv2.remap(M, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE))
         Ki = cv2.remap(known, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT,
                        borderValue=0)
-        I = frames.images[i]
+        I = frames.images[i] / self.gain[i][None, None, :]
         if radius_px > 0:
             k = np.ones((2 * radius_px + 1, 2 * radius_px + 1), np.uint8)
             hi, lo = _as_hwc(cv2.dilate(Mi, k)), _as_hwc(cv2.erode(Mi, k))

@@ -84,6 +84,23 @@ def keep_components(mask: np.ndarray, prior: np.ndarray, min_frac: float) -> np.
     return np.isin(lab, np.flatnonzero(ok) + 1)
 
 
+def seed_mask(D: np.ndarray, cfg, k_open: np.ndarray) -> np.ndarray:
+    """bool [H, W] object seed from a desk difference map D [H, W] (NaN: unknown).
+
+    A pixel is "different" when ``D > tau``; the seed is where the fraction of different
+    pixels in a ``window_px`` box reaches ``min_frac`` (textured objects whose grey level
+    matches the desk differ only in places), opened by ``k_open``, holes filled.
+    """
+    diff = (np.nan_to_num(D, nan=0.0) > cfg.tau).astype(np.float32)
+    if cfg.unknown_is_object:  # no desk model there: no evidence against the object
+        diff[np.isnan(D)] = 1.0
+    w = int(cfg.window_px)
+    frac = cv2.boxFilter(diff, -1, (w, w), borderType=cv2.BORDER_CONSTANT) if w > 1 else diff
+    m = (frac >= cfg.min_frac).astype(np.uint8)
+    m = cv2.morphologyEx(m, cv2.MORPH_OPEN, k_open) > 0
+    return fill_holes(m)
+
+
 def working_frames(seq: OnboardingSequence, max_side: int) -> tuple[Frames, list[float]]:
     """The sequence shrunk so that its longest image side is <= max_side; per-frame scales."""
     ims, cams, vals, scales = [], [], [], []
@@ -246,14 +263,12 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
     if plane_ok:
         lo[2] = fit.plane.h
     sils = None
-    for _ in range(int(cfg.seed.rounds)):
+    for r in range(int(cfg.seed.rounds)):
         D = desk_differences(sils)
-        seeds = []
-        for d in D:
-            m = np.nan_to_num(d, nan=0.0) > cfg.seed.tau
-            m = cv2.morphologyEx(m.astype(np.uint8), cv2.MORPH_OPEN, k_open) > 0
-            seeds.append(fill_holes(m))
-        hull = _carve_twice(lo, hi, seeds, fr, hull_plane, basis, cfg)
+        seeds = [seed_mask(d, cfg.seed, k_open) for d in D]
+        # seeds miss parts of the object: early rounds carve leniently (a soft hull)
+        miss = cfg.seed.miss_frac if r + 1 < int(cfg.seed.rounds) else cfg.hull.miss_frac
+        hull = _carve_twice(lo, hi, seeds, fr, hull_plane, basis, cfg, miss_frac=miss)
         sils = prior_sils(hull)
     info["t_seed_hull_s"] = round(time.perf_counter() - t0, 3)
     # ---- GrabCut / hull iterations
@@ -291,14 +306,24 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
     return MaskEstimate(masks, info, prompts)
 
 
+class _Cfg(dict):
+    """Attribute access to a plain dict (a config node with one value overridden)."""
+
+    __getattr__ = dict.__getitem__
+
+
 def _carve_twice(lo: np.ndarray, hi: np.ndarray, masks: list[np.ndarray], fr: Frames,
-                 plane: Plane | None, basis: np.ndarray, cfg, coarse: bool = True) -> VoxelHull:
+                 plane: Plane | None, basis: np.ndarray, cfg, coarse: bool = True,
+                 miss_frac: float | None = None) -> VoxelHull:
     """Coarse grid over [lo, hi], then a fine grid over the kept voxels (GaussianObject).
 
     Boxes are in the desk frame (``basis`` rows); with a plane, the fine box reaches down to
     the desk so that the hull can be extruded onto it.
     """
-    hc = cfg.hull
+    hc = dict(cfg.hull)
+    if miss_frac is not None:
+        hc["miss_frac"] = float(miss_frac)
+    hc = _Cfg(hc)
     if coarse:
         h0 = carve(lo, hi, int(hc.coarse_n), masks, fr.cameras, fr.R, fr.t_mm, plane, hc,
                    fr.valid, basis)

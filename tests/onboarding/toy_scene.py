@@ -27,7 +27,7 @@ def _texture(p2: np.ndarray, rng_params: np.ndarray, base: np.ndarray, amp: floa
     val = np.zeros((len(p2), 3))
     for fx, fy, ph, c in rng_params:
         val += np.sin(p2[:, 0] * fx + p2[:, 1] * fy + ph)[:, None] * np.array(
-            [np.cos(c), np.cos(c + 2.1), np.cos(c + 4.2)])[None]
+            [0.8 + np.cos(c), 0.8 + np.cos(c + 2.1), 0.8 + np.cos(c + 4.2)])[None]
     chk = ((np.floor(p2[:, 0] / 9.0) + np.floor(p2[:, 1] / 9.0)) % 2)[:, None]
     return np.clip(base[None] + amp * val / len(rng_params) + 25 * chk, 0, 255)
 

@@ -1,0 +1,169 @@
+"""Onboarding masks of one sequence, by the configured method, with IoU against shipped GT.
+
+Methods (``cfg.onboard_masks.method``):
+- ``grabcut_hull``: weight-free (``pipeline.onboarding.grabcut_hull``);
+- ``sam``: SAM prompted from the poses (``pipeline.onboarding.sam_prompted``);
+- ``gt``: the dataset's shipped ``mask_visib`` (an error when it ships none).
+
+Outputs of a sequence ``obj_XXXXXX_<side>`` under the stage folder: ``NNNNNN.png`` per frame
+(uint8 0 / 255, ideal-camera pixels) and ``iou.json`` (per-frame IoU vs GT where GT exists,
+plus the method's diagnostics). ``iou.json`` is written last: its presence marks the unit done.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from pipeline.bop import io
+from pipeline.bop.dataset import BopDataset
+from pipeline.onboarding.grabcut_hull import MaskEstimate, estimate_grabcut_hull
+from pipeline.onboarding.sequence import (
+    SIDES,
+    OnboardingSequence,
+    load_sequence,
+    sequence_key,
+)
+from pipeline.utils.files import FileFormatError, read_json, write_json
+
+METHODS: tuple[str, ...] = ("grabcut_hull", "sam", "gt")
+
+
+class NoShippedMasksError(FileFormatError):
+    """``onboard_masks=gt`` on a dataset without onboarding ``mask_visib``."""
+
+
+def mask_iou(a: np.ndarray, b: np.ndarray) -> float:
+    """IoU of two bool [H, W] masks (1.0 when both are empty)."""
+    a, b = np.asarray(a, bool), np.asarray(b, bool)
+    if a.shape != b.shape:
+        raise ValueError(f"mask shapes differ: {a.shape} vs {b.shape}")
+    union = np.logical_or(a, b).sum()
+    return 1.0 if union == 0 else float(np.logical_and(a, b).sum() / union)
+
+
+def estimate_masks(seq: OnboardingSequence, cfg, device: str = "cpu", seed: int = 0,
+                   state: dict | None = None) -> MaskEstimate:
+    """Masks of every frame of ``seq`` by ``cfg.method`` (``cfg`` = the onboard_masks node).
+
+    Args:
+        state: a dict kept across calls (the SAM predictor is loaded once into it).
+    """
+    method = str(cfg.method)
+    if method == "grabcut_hull":
+        return estimate_grabcut_hull(seq, cfg, seed=seed)
+    if method == "sam":
+        from pipeline.onboarding.sam_prompted import estimate_sam, load_predictor
+
+        state = {} if state is None else state
+        if "sam" not in state:
+            state["sam"] = load_predictor(cfg, device)
+        return estimate_sam(seq, cfg, device, seed, predictor=state["sam"])
+    if method == "gt":
+        if seq.gt_masks is None:
+            raise NoShippedMasksError(
+                f"onboard_masks=gt: sequence {seq.key} ships no mask_visib/ (only some datasets, "
+                "e.g. HOPE, do); use onboard_masks=grabcut_hull (weight-free) or onboard_masks=sam")
+        return MaskEstimate([m.copy() for m in seq.gt_masks], {"method": "gt"})
+    raise ValueError(f"onboard_masks.method={method!r}: expected one of {METHODS}")
+
+
+def sequence_keys(ds: BopDataset) -> list[str]:
+    """``obj_XXXXXX_<side>`` of every onboarding sequence folder of the dataset, sorted."""
+    d = ds.root / ds.onboarding_split
+    if not d.is_dir():
+        raise FileFormatError(f"onboarding folder not found: {d} (the dataset ships no static "
+                              "onboarding sequences)")
+    keys = []
+    for p in sorted(d.iterdir()):
+        parts = p.name.split("_")
+        if p.is_dir() and len(parts) == 3 and parts[0] == "obj" and parts[1].isdigit() and (
+                parts[2] in SIDES):
+            keys.append(sequence_key(int(parts[1]), parts[2]))
+    return keys
+
+
+def run_sequence(ds: BopDataset, obj_id: int, side: str, cfg, out_dir: str | Path,
+                 device: str = "cpu", seed: int = 0, state: dict | None = None) -> dict:
+    """Estimate and write the masks of one sequence; returns the ``iou.json`` record."""
+    seq_dir = Path(out_dir) / sequence_key(obj_id, side)
+    t0 = time.perf_counter()
+    seq = load_sequence(ds.onboarding(obj_id, side), obj_id, side, with_gt=True,
+                        max_frames=cfg.get("max_frames"))
+    t_load = time.perf_counter() - t0
+    est = estimate_masks(seq, cfg, device, seed, state)
+    t_est = time.perf_counter() - t0 - t_load
+    for im_id, m in zip(seq.im_ids, est.masks, strict=True):
+        io.write_mask(seq_dir / f"{im_id:06d}.png", m)
+    rec: dict = {"sequence": seq.key, "obj_id": obj_id, "side": side, "method": str(cfg.method),
+                 "n_frames": len(seq), "im_ids": seq.im_ids, "has_gt": seq.gt_masks is not None,
+                 "seconds_load": round(t_load, 3), "seconds": round(t_est, 3)}
+    if seq.gt_masks is not None:
+        ious = [mask_iou(m, g) for m, g in zip(est.masks, seq.gt_masks, strict=True)]
+        rec.update(iou=[round(v, 6) for v in ious], mean_iou=float(np.mean(ious)),
+                   min_iou=float(np.min(ious)))
+    rec["info"] = _jsonable(est.info)
+    write_json(seq_dir / "iou.json", rec)
+    return rec
+
+
+def _jsonable(x):
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, np.generic):
+        return x.item()
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    return x
+
+
+def summarize(out_dir: str | Path, keys: list[str]) -> dict:
+    """``metrics.json`` content: mean / min IoU per object and overall over sequences with GT.
+
+    Per object, the frames of both sides count equally; ``overall.mean_iou`` is the mean of
+    the per-sequence means, ``overall.mean_iou_frames`` the mean over all frames.
+    """
+    per_seq, per_obj, frames = {}, {}, []
+    secs = []
+    for k in keys:
+        p = Path(out_dir) / k / "iou.json"
+        if not p.is_file():
+            continue
+        r = read_json(p, "onboarding mask record")
+        secs.append(float(r["seconds"]))
+        if not r.get("has_gt"):
+            per_seq[k] = {"has_gt": False, "seconds": r["seconds"]}
+            continue
+        per_seq[k] = {"mean_iou": round(r["mean_iou"], 6), "min_iou": round(r["min_iou"], 6),
+                      "n_frames": r["n_frames"], "seconds": r["seconds"]}
+        per_obj.setdefault(str(r["obj_id"]), []).extend(r["iou"])
+        frames.extend(r["iou"])
+    objects = {o: {"mean_iou": round(float(np.mean(v)), 6), "min_iou": round(float(np.min(v)), 6),
+                   "n_frames": len(v)}
+               for o, v in sorted(per_obj.items(), key=lambda kv: int(kv[0]))}
+    seq_means = [v["mean_iou"] for v in per_seq.values() if "mean_iou" in v]
+    overall = {"n_sequences": len(per_seq), "n_sequences_with_gt": len(seq_means),
+               "mean_iou": round(float(np.mean(seq_means)), 6) if seq_means else None,
+               "min_iou": round(float(np.min(frames)), 6) if frames else None,
+               "mean_iou_frames": round(float(np.mean(frames)), 6) if frames else None,
+               "mean_seconds_per_sequence": round(float(np.mean(secs)), 3) if secs else None}
+    return {"overall": overall, "objects": objects, "sequences": per_seq}
+
+
+def format_table(metrics: dict) -> str:
+    """A small plain-text table of ``summarize``'s output."""
+    lines = [f"{'sequence':<18} {'mean IoU':>9} {'min IoU':>9} {'s':>7}"]
+    for k, v in metrics["sequences"].items():
+        if "mean_iou" in v:
+            lines.append(f"{k:<18} {v['mean_iou']:>9.4f} {v['min_iou']:>9.4f} {v['seconds']:>7.2f}")
+        else:
+            lines.append(f"{k:<18} {'(no GT)':>9} {'':>9} {v['seconds']:>7.2f}")
+    o = metrics["overall"]
+    if o["mean_iou"] is not None:
+        lines.append(f"{'overall':<18} {o['mean_iou']:>9.4f} {o['min_iou']:>9.4f} "
+                     f"{o['mean_seconds_per_sequence']:>7.2f}")
+    return "\n".join(lines)

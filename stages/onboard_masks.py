@@ -1,0 +1,61 @@
+"""Stage ``onboard_masks``: object masks of every static onboarding frame.
+
+    python -m stages.onboard_masks dataset=synth_hopev2 [onboard_masks=grabcut_hull|sam|gt]
+
+Reads each ``onboarding_static/obj_XXXXXX_<side>`` through ``BopDataset`` (images, intrinsics
+and object poses only; never the models), estimates the masks with ``cfg.onboard_masks`` and
+writes ``outputs/<ds>/onboarding_masks/obj_XXXXXX_<side>/NNNNNN.png`` + ``iou.json`` (one work
+unit per sequence, resumable), then ``metrics.json`` (IoU vs the shipped masks where they exist)
+and ``report.json``.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+
+from omegaconf import OmegaConf
+
+from pipeline.bop.dataset import BopDataset
+from pipeline.config import dataset_out_dir, load_config
+from pipeline.engine import run_units
+from pipeline.engine.state import open_stage_dir
+from pipeline.onboarding.masks import format_table, run_sequence, sequence_keys, summarize
+from pipeline.onboarding.sequence import parse_sequence_key
+from pipeline.utils.files import write_json
+
+log = logging.getLogger("stages.onboard_masks")
+
+
+def main(argv: list[str]) -> int:
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    cfg = load_config(argv)
+    ds = BopDataset.from_config(cfg.dataset)
+    out = open_stage_dir(dataset_out_dir(cfg) / "onboarding_masks",
+                         {"dataset": OmegaConf.to_container(cfg.dataset),
+                          "onboard_masks": OmegaConf.to_container(cfg.onboard_masks),
+                          "seed": int(cfg.seed)})
+    keys = sequence_keys(ds)
+    state: dict = {}
+
+    def work(key: str) -> None:
+        obj_id, side = parse_sequence_key(key)
+        run_sequence(ds, obj_id, side, cfg.onboard_masks, out, str(cfg.device), int(cfg.seed),
+                     state)
+
+    report = run_units("onboard_masks", keys, work,
+                       is_done=lambda k: (out / k / "iou.json").is_file(),
+                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+    metrics = summarize(out, keys)
+    metrics["method"] = str(cfg.onboard_masks.method)
+    metrics["n_failed"] = len(report.failed)
+    write_json(out / "metrics.json", metrics)
+    write_json(out / "report.json", report.to_dict())
+    print(format_table(metrics))
+    log.info("onboard_masks %s (%s): %d sequences done, %d resumed, %d failed", cfg.dataset.name,
+             cfg.onboard_masks.method, len(report.done), len(report.resumed), len(report.failed))
+    return 0 if report.ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
