@@ -57,7 +57,7 @@ class TemplateBank:
             torch.from_numpy(np.ascontiguousarray(patches)).to(dev, patch_dtype),
             torch.from_numpy(np.ascontiguousarray(valid, bool)).to(dev),
             torch.from_numpy(index).to(dev), torch.from_numpy(count).to(dev),
-            torch.from_numpy(np.asarray(template_ids, np.int64)).to(dev))
+            torch.from_numpy(np.array(template_ids, np.int64)).to(dev))
 
 
 @dataclass

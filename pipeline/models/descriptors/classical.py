@@ -42,11 +42,15 @@ def rgb_to_hsv(rgb: torch.Tensor) -> torch.Tensor:
     return torch.stack([h, s, mx], dim=1)
 
 
-def _one_hot(x: torch.Tensor, bins: int, weight: torch.Tensor) -> torch.Tensor:
-    """x [B, H, W] in [0, 1] -> weighted one-hot [B, bins, H, W]."""
-    idx = (x * bins).long().clamp(0, bins - 1)
-    oh = F.one_hot(idx, bins).permute(0, 3, 1, 2).float()
-    return oh * weight[:, None]
+def _cell_hist(x: torch.Tensor, bins: int, weight: torch.Tensor, cell: torch.Tensor,
+               n_cells: int) -> torch.Tensor:
+    """Weighted histograms per cell: x, weight [B, H, W] (x in [0, 1]), cell [H * W] int64
+    (the cell of each pixel) -> [B, n_cells, bins] (scatter-add, no one-hot tensor)."""
+    b = x.shape[0]
+    idx = (x * bins).long().clamp(0, bins - 1).reshape(b, -1) + cell[None] * bins
+    out = torch.zeros(b, n_cells * bins, device=x.device, dtype=torch.float32)
+    out.scatter_add_(1, idx, weight.reshape(b, -1).float())
+    return out.view(b, n_cells, bins)
 
 
 def _hellinger(h: torch.Tensor) -> torch.Tensor:
@@ -108,27 +112,32 @@ class ClassicalDescriptor(Descriptor):
         self.dim = n_col + layout * layout * n_col + layout * layout * self.orient_bins
         sob = torch.tensor([[-1.0, 0.0, 1.0], [-2.0, 0.0, 2.0], [-1.0, 0.0, 1.0]])
         self._sobel = torch.stack([sob, sob.T])[:, None].to(self.device)  # [2, 1, 3, 3]
+        self._cell: torch.Tensor | None = None  # [S * S] cell index of each pixel
 
     def _cells(self, crops: torch.Tensor, masks: torch.Tensor):
         """Per-cell histograms: colour [B, g, g, n_col] (3 blocks), gradient [B, g, g, o]."""
         m = masks.float()
+        b, g = crops.shape[0], self.grid
+        if self._cell is None or self._cell.numel() != crops.shape[2] * crops.shape[3]:
+            ys, xs = torch.meshgrid(torch.arange(crops.shape[2]), torch.arange(crops.shape[3]),
+                                    indexing="ij")
+            self._cell = ((ys // self.patch_size) * g + xs // self.patch_size).flatten().to(
+                crops.device)
+        cell, nc = self._cell, g * g
         hsv = rgb_to_hsv(crops)
         hb, sb, vb = self.bins
         col = torch.cat([
-            _one_hot(hsv[:, 0], hb, hsv[:, 1] * m),
-            _one_hot(hsv[:, 1], sb, m),
-            _one_hot(hsv[:, 2], vb, m),
-        ], dim=1)
+            _cell_hist(hsv[:, 0], hb, hsv[:, 1] * m, cell, nc),
+            _cell_hist(hsv[:, 1], sb, m, cell, nc),
+            _cell_hist(hsv[:, 2], vb, m, cell, nc),
+        ], dim=2).view(b, g, g, -1)
         gray = (0.299 * crops[:, 0] + 0.587 * crops[:, 1] + 0.114 * crops[:, 2])[:, None]
-        g = F.conv2d(F.pad(gray, (1, 1, 1, 1), mode="replicate"), self._sobel)
-        mag = torch.sqrt(g[:, 0] ** 2 + g[:, 1] ** 2)
-        ang = torch.atan2(g[:, 1], g[:, 0]) % math.pi / math.pi
+        gr = F.conv2d(F.pad(gray, (1, 1, 1, 1), mode="replicate"), self._sobel)
+        mag = torch.sqrt(gr[:, 0] ** 2 + gr[:, 1] ** 2)
+        ang = torch.atan2(gr[:, 1], gr[:, 0]) % math.pi / math.pi
         # only gradients strictly inside the mask: the mask border is not object texture
         inner = -F.max_pool2d(-m[:, None], 3, stride=1, padding=1)[:, 0]
-        grad = _one_hot(ang, self.orient_bins, mag * inner)
-        p = self.patch_size
-        col = F.avg_pool2d(col, p, p, divisor_override=1).permute(0, 2, 3, 1)
-        grad = F.avg_pool2d(grad, p, p, divisor_override=1).permute(0, 2, 3, 1)
+        grad = _cell_hist(ang, self.orient_bins, mag * inner, cell, nc).view(b, g, g, -1)
         return col, grad
 
     def _split_hellinger(self, col: torch.Tensor) -> torch.Tensor:

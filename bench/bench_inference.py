@@ -1,0 +1,216 @@
+"""Inference timings per image: proposals, crops, descriptors, matching (paper-size models).
+
+    python bench/bench_inference.py [--device cuda] [--ckpt-dir DIR] [--fastsam-onnx FILE]
+                                    [--proposals 150] [--objects 28] [--templates 162]
+
+Without real checkpoints the networks are randomly initialised in the exact architectures
+(official-format state dicts written to a temp folder and read by the real loaders): timings of
+SAM ViT-H and DINOv2 ViT-L are then representative (the compute does not depend on the
+weights), except SAM's post-filter mask count (random weights pass no quality threshold, so
+the AMG's thresholds are set to 0 here). Without ``--fastsam-onnx`` only FastSAM's decoding
+(NMS, masks at image size) is timed, on a YOLOv8-seg-shaped test graph. Parts that need CUDA
+are skipped on the CPU with the reason. Prints a table; writes bench/results/bench_inference.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from pipeline.matching.detect import select_detections  # noqa: E402
+from pipeline.matching.scoring import TemplateBank, score_proposals  # noqa: E402
+from pipeline.models.crops import make_crops  # noqa: E402
+from pipeline.models.descriptors.classical import ClassicalDescriptor  # noqa: E402
+from pipeline.models.masks import masks_to_boxes_xywh  # noqa: E402
+from pipeline.models.segmenters.base import ImageContext  # noqa: E402
+from pipeline.models.segmenters.classical import ClassicalSegmenter  # noqa: E402
+
+
+def timeit(fn, device: str, repeat: int = 5, warmup: int = 1) -> float:
+    """Median seconds of ``fn()`` over ``repeat`` runs after ``warmup`` runs."""
+    for _ in range(warmup):
+        fn()
+    ts = []
+    for _ in range(repeat):
+        if device == "cuda":
+            torch.cuda.synchronize()
+        t0 = time.perf_counter()
+        fn()
+        if device == "cuda":
+            torch.cuda.synchronize()
+        ts.append(time.perf_counter() - t0)
+    return float(np.median(ts))
+
+
+def synthetic_image(h: int, w: int, n: int, seed: int = 0):
+    """A textured image and ``n`` random elliptical proposal masks."""
+    import cv2
+
+    rng = np.random.default_rng(seed)
+    img = cv2.GaussianBlur(rng.integers(0, 255, (h, w, 3)).astype(np.uint8), (0, 0), 4)
+    masks = np.zeros((n, h, w), bool)
+    for i in range(n):
+        m = np.zeros((h, w), np.uint8)
+        c = (int(rng.integers(0, w)), int(rng.integers(0, h)))
+        ax = (int(rng.integers(20, w // 6)), int(rng.integers(20, h // 6)))
+        cv2.ellipse(m, c, ax, float(rng.uniform(0, 180)), 0, 360, 1, -1)
+        masks[i] = m > 0
+    return img, masks
+
+
+def random_bank(n_obj: int, n_tmpl: int, dim: int, patches: int, device: str) -> TemplateBank:
+    g = torch.Generator().manual_seed(0)
+    t = n_obj * n_tmpl
+    cls = torch.nn.functional.normalize(torch.randn(t, dim, generator=g), dim=-1)
+    pat = torch.nn.functional.normalize(torch.randn(t, patches, dim, generator=g), dim=-1)
+    valid = torch.rand(t, patches, generator=g) > 0.4
+    obj = np.repeat(np.arange(1, n_obj + 1), n_tmpl)
+    return TemplateBank.build(obj, np.arange(t), cls.numpy(), pat.half().numpy(), valid.numpy(),
+                              device=device)
+
+
+def main(argv: list[str]) -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
+    ap.add_argument("--ckpt-dir", default=None, help="folder with the official checkpoints")
+    ap.add_argument("--fastsam-onnx", default=None)
+    ap.add_argument("--proposals", type=int, default=150)
+    ap.add_argument("--objects", type=int, default=28)
+    ap.add_argument("--templates", type=int, default=162)
+    ap.add_argument("--height", type=int, default=1080)
+    ap.add_argument("--width", type=int, default=1920)
+    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "bench_inference.json"))
+    args = ap.parse_args(argv)
+    dev = args.device
+    cuda = dev == "cuda" and torch.cuda.is_available()
+    rows: list[dict] = []
+
+    def add(part: str, model: str, seconds: float | None, note: str = "") -> None:
+        rows.append({"part": part, "model": model, "device": dev if seconds is not None else "-",
+                     "ms_per_image": None if seconds is None else round(1000 * seconds, 2),
+                     "note": note})
+
+    img, masks = synthetic_image(args.height, args.width, args.proposals)
+    boxes = masks_to_boxes_xywh(masks)
+    # --- weight-free path (CPU, the demo's back-ends) -------------------------------------
+    small = np.ascontiguousarray(img[::2, ::2][:480, :640])
+    seg = ClassicalSegmenter()
+    add("proposals", "classical", timeit(lambda: seg.propose(small, ImageContext(0, 0)), "cpu",
+                                         args.repeat), "640x480, CPU")
+    add("crops", f"make_crops x{args.proposals}",
+        timeit(lambda: make_crops(img, masks, boxes, 224), "cpu", args.repeat),
+        f"{args.width}x{args.height}, CPU (cv2)")
+    crops, cmasks = make_crops(img, masks, boxes, 224)
+    cdesc = ClassicalDescriptor(device="cpu")
+    add("descriptor", f"classical x{args.proposals}",
+        timeit(lambda: cdesc.describe(crops, cmasks), "cpu", args.repeat), "CPU")
+
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        ckpt = Path(args.ckpt_dir) if args.ckpt_dir else None
+        # --- DINOv2 ViT-L/14 + matching ----------------------------------------------------
+        for name, dim in (("dinov2_vits14", 384), ("dinov2_vitl14", 1024)):
+            if not cuda and name == "dinov2_vitl14":
+                add("descriptor", name, None, "skipped: needs CUDA (ViT-L on the CPU is minutes)")
+                continue
+            from pipeline.models.descriptors.dinov2 import Dinov2Descriptor
+            from tests.models.test_dinov2 import random_state
+
+            path = ckpt / f"{name}_pretrain.pth" if ckpt else tmp / f"{name}_pretrain.pth"
+            note = "official weights"
+            if not path.is_file():
+                torch.save(random_state(name), path)
+                note = "random weights, exact architecture"
+            desc = Dinov2Descriptor(str(path), model=name, batch_size=args.proposals,
+                                    device=dev if cuda else "cpu")
+            ct = torch.from_numpy(crops).to(desc.device)
+            mt = torch.from_numpy(cmasks).to(desc.device)
+            add("descriptor", f"{name} x{args.proposals} (bf16)" if cuda else name,
+                timeit(lambda d=desc, c=ct, m=mt: d.describe(c, m), dev if cuda else "cpu",
+                       args.repeat), note)
+            cls, pat, val = desc.describe(ct, mt)
+            bank = random_bank(args.objects, args.templates, dim, pat.shape[1],
+                               dev if cuda else "cpu")
+            bx = torch.from_numpy(boxes).to(bank.cls.device)
+
+            def match(c=cls, p=pat, v=val, b=bank, bx=bx):
+                ms = score_proposals(c, p, v, b, top_k=5)
+                return select_detections(bx, ms.score, ms.obj_id, 0.15, 0.25, 100)
+
+            add("matching", f"{args.objects} obj x {args.templates} tmpl, D={dim}",
+                timeit(match, dev if cuda else "cpu", args.repeat), "scores + NMS")
+            del desc
+        # --- SAM ViT-H ---------------------------------------------------------------------
+        if cuda:
+            from pipeline.models.segmenters.sam import SamSegmenter
+            from tests.models.test_sam import official_state
+
+            path = ckpt / "sam_vit_h_4b8939.pth" if ckpt else tmp / "sam_vit_h_4b8939.pth"
+            note = "official weights"
+            if not path.is_file():
+                torch.save(official_state("vit_h"), path)
+                note = "random weights (AMG thresholds 0)"
+            kw = {} if note == "official weights" else dict(pred_iou_thresh=0.0,
+                                                            stability_score_thresh=0.0)
+            sam = SamSegmenter(str(path), model_type="vit_h", device="cuda", **kw)
+            add("proposals", "SAM ViT-H AMG 32x32 @640w",
+                timeit(lambda: sam.propose(img, ImageContext(0, 0)), "cuda", 3), note)
+            del sam
+            torch.cuda.empty_cache()
+        else:
+            add("proposals", "SAM ViT-H AMG", None, "skipped: needs CUDA")
+        # --- FastSAM -----------------------------------------------------------------------
+        from pipeline.models.segmenters.fastsam import FastSamSegmenter
+        from pipeline.models.segmenters.yolo_seg import decode
+
+        onnx_path = args.fastsam_onnx
+        note = "FastSAM-x ONNX"
+        if not onnx_path:
+            from tests.models.conftest import build_yolov8_seg_onnx
+
+            onnx_path = str(build_yolov8_seg_onnx(tmp / "fastsam_like.onnx"))
+            note = "test graph: decoding cost only"
+        try:
+            fs = FastSamSegmenter(onnx_path, device="cuda" if cuda else "cpu", conf=0.25,
+                                  max_det=200)
+        except RuntimeError as e:  # no onnxruntime-gpu
+            add("proposals", "FastSAM", None, f"skipped: {e}")
+        else:
+            out0, out1, lb = fs.raw(img)
+            tdev = "cuda" if cuda else "cpu"
+            o0, o1 = torch.from_numpy(out0).to(tdev), torch.from_numpy(out1).to(tdev)
+            add("proposals", "FastSAM decode (NMS + 200 masks)",
+                timeit(lambda: decode(o0, o1, lb, conf=0.25, iou=0.9, max_det=200), tdev,
+                       args.repeat), note)
+            add("proposals", "FastSAM propose (graph + decode + to CPU)",
+                timeit(lambda: fs.propose(img, ImageContext(0, 0)), tdev, args.repeat), note)
+
+    print(f"\nInference timings per image ({args.width}x{args.height}, {args.proposals} proposals"
+          f", device {dev}{', ' + torch.cuda.get_device_name() if cuda else ''})")
+    print(f"{'part':<11} {'model':<44} {'ms/image':>10}  note")
+    for r in rows:
+        ms = "-" if r["ms_per_image"] is None else f"{r['ms_per_image']:.2f}"
+        print(f"{r['part']:<11} {r['model']:<44} {ms:>10}  {r['note']}")
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({"device": dev, "gpu": torch.cuda.get_device_name() if cuda
+                               else None, "host": platform.node(), "args": vars(args),
+                               "rows": rows}, indent=2) + "\n")
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
