@@ -1,8 +1,8 @@
 # Weight-free colour + gradient histogram descriptors (global and 16 x 16 patches)
 name: classical
 _target_: pipeline.models.descriptors.classical.ClassicalDescriptor
-crop_size: 224
-patch_size: 14
+crop_size: 112               # 16 x 16 cells of 7 px (half the ViT crop: 4x cheaper, same grid)
+patch_size: 7
 hue_bins: 12
 sat_bins: 4
 value_bins: 8

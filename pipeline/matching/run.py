@@ -17,7 +17,7 @@ import torch
 
 from pipeline.matching.detect import Detections, select_detections
 from pipeline.matching.scoring import TemplateBank, score_proposals
-from pipeline.models.crops import make_crops
+from pipeline.models.crops import make_crops, make_crops_torch
 from pipeline.models.descriptors.base import Descriptor
 from pipeline.models.descriptors.store import decode_arrays
 from pipeline.models.segmenters.base import Proposals
@@ -55,16 +55,28 @@ def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
         return ImageMatch(det, time.perf_counter() - t0, 0)
     cls_l, pat_l, val_l = [], [], []
     step = int(mcfg.proposal_batch)
+    backend = str(mcfg.get("crop_backend", "auto"))
+    if backend not in ("auto", "cv2", "torch"):
+        raise ValueError(f"matching.crop_backend={backend!r}: expected auto, cv2 or torch")
+    on_device = backend == "torch" or (backend == "auto" and dev.type == "cuda")
+    if on_device:
+        img_t = torch.from_numpy(image).to(dev)
+        masks_t = torch.from_numpy(props.masks).to(dev)
     for i0 in range(0, n, step):
-        crops, cmasks = make_crops(image, props.masks[i0:i0 + step],
-                                   props.boxes_xywh[i0:i0 + step], descriptor.crop_size)
+        if on_device:
+            crops, cmasks = make_crops_torch(img_t, masks_t[i0:i0 + step],
+                                             props.boxes_xywh[i0:i0 + step],
+                                             descriptor.crop_size)
+        else:
+            crops, cmasks = make_crops(image, props.masks[i0:i0 + step],
+                                       props.boxes_xywh[i0:i0 + step], descriptor.crop_size)
         c, p, v = descriptor.describe(crops, cmasks)
         cls_l.append(c)
         pat_l.append(p)
         val_l.append(v)
     ms = score_proposals(torch.cat(cls_l), torch.cat(pat_l), torch.cat(val_l), bank,
                          top_k=int(mcfg.top_k), visible_ratio=bool(mcfg.visible_ratio))
-    boxes = torch.from_numpy(props.boxes_xywh).to(dev)
+    boxes = torch.from_numpy(np.array(props.boxes_xywh, np.float32)).to(dev)
     det = select_detections(boxes, ms.score, ms.obj_id, float(mcfg.score_threshold),
                             float(mcfg.nms_iou), int(mcfg.max_dets))
     _sync(dev)

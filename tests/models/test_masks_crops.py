@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import torch
 
-from pipeline.models.crops import make_crops, to_model_image
+from pipeline.models.crops import make_crops, make_crops_torch, to_model_image
 from pipeline.models.descriptors.base import valid_patches
 from pipeline.models.masks import box_iou_xywh, masks_to_boxes_xywh, rle_decode, rle_encode
 
@@ -59,3 +59,21 @@ def test_valid_patches():
     m[0, :14, :8] = True  # 8 / 14 of patch (0, 0) covered -> > 0.5
     m[0, 14:, 14:20] = True  # 6 / 14 of patch (1, 1) -> not valid
     assert valid_patches(m, 14, 0.5).tolist() == [[True, False, False, False]]
+
+
+def test_torch_crops_match_cv2_reference():
+    rng = np.random.default_rng(3)
+    import cv2
+
+    img = cv2.GaussianBlur(rng.integers(0, 255, (90, 130, 3)).astype(np.uint8), (0, 0), 1.5)
+    masks = np.zeros((4, 90, 130), bool)
+    cv2.ellipse(masks[0].view(np.uint8), (40, 30), (25, 12), 20, 0, 360, 1, -1)
+    masks[1, 50:89, 100:129] = True  # at the image border
+    masks[2, 10, 10:12] = True  # tiny: upscaled a lot
+    cv2.circle(masks[3].view(np.uint8), (70, 60), 28, 1, -1)
+    boxes = masks_to_boxes_xywh(masks)
+    ref_c, ref_m = make_crops(img, masks, boxes, 64)
+    got_c, got_m = make_crops_torch(torch.from_numpy(img), torch.from_numpy(masks), boxes, 64)
+    assert got_c.shape == (4, 3, 64, 64) and got_m.shape == (4, 64, 64)
+    assert np.abs(got_c.numpy() - ref_c).max() <= 2.5 / 255
+    assert (got_m.numpy() != ref_m).mean() < 0.01
