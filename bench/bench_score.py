@@ -86,13 +86,15 @@ def subset(gt: dict, recs: list[dict], n_images: int):
             [r for r in recs if (r["scene_id"], r["image_id"]) in keep])
 
 
-def timed_score(gt: dict, path: Path, evaluator: str) -> tuple[float, float, dict]:
-    t0 = time.perf_counter()
+def timed_score(gt: dict, path: Path, evaluator: str) -> dict:
+    """Wall and CPU seconds of loading the results JSON and of ``score_results``."""
+    t0, c0 = time.perf_counter(), time.process_time()
     recs = load_results_json(path)
     t1 = time.perf_counter()
     s = score_results(gt, recs, evaluator)
-    t2 = time.perf_counter()
-    return t1 - t0, t2 - t1, s.stats
+    t2, c2 = time.perf_counter(), time.process_time()
+    return {"load_s": t1 - t0, "score_s": t2 - t1, "total_s": t2 - t0, "cpu_s": c2 - c0,
+            "AP": s.stats["AP"], "stats": s.stats}
 
 
 def main() -> int:
@@ -120,30 +122,32 @@ def main() -> int:
         small = Path(tmp) / "bench-method_benchref-test.json"
         small.write_text(json.dumps(recs_ref))
         del recs, recs_ref
-        for ev in [e for e in args.evaluators.split(",") if e]:
-            load_s, score_s, stats = timed_score(gt, full, ev)
+        fast = [e for e in args.evaluators.split(",") if e]
+        for ev in fast:
+            r = timed_score(gt, full, ev)
+            r.pop("stats")
             rows.append({"evaluator": ev, "images": args.images,
-                         "detections": args.images * args.dets, "load_s": load_s,
-                         "score_s": score_s, "total_s": load_s + score_s, "AP": stats["AP"]})
+                         "detections": args.images * args.dets, **r})
         ref_stats = {}
-        for ev in ["pycocotools", *[e for e in args.evaluators.split(",") if e]]:
-            load_s, score_s, stats = timed_score(gt_ref, small, ev)
-            ref_stats[ev] = stats
-            rows.append({"evaluator": ev, "images": n_ref, "detections": n_ref * args.dets,
-                         "load_s": load_s, "score_s": score_s, "total_s": load_s + score_s,
-                         "AP": stats["AP"],
+        for ev in ["pycocotools", *fast]:
+            r = timed_score(gt_ref, small, ev)
+            ref_stats[ev] = r.pop("stats")
+            rows.append({"evaluator": ev, "images": n_ref, "detections": n_ref * args.dets, **r,
                          "max_abs_diff_vs_pycocotools": max(
-                             abs(stats[k] - ref_stats["pycocotools"][k]) for k in BOP_STATS)})
+                             abs(ref_stats[ev][k] - ref_stats["pycocotools"][k])
+                             for k in BOP_STATS)})
     print(f"synthetic case: {args.images} images x {args.dets} detections, {args.gt} GT per "
           f"image, {args.cats} objects (generated in {gen_s:.1f} s); "
           f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}, "
           f"{os.cpu_count()} CPUs")
+    print(f"load average (1 min) at the end: {os.getloadavg()[0]:.1f}: wall seconds grow with "
+          "the other processes' load, CPU seconds do not")
     print(f"{'evaluator':<12} {'images':>7} {'detections':>11} {'load s':>8} {'score s':>8} "
-          f"{'total s':>8} {'AP':>8} {'|d| vs ref':>11}")
+          f"{'wall s':>8} {'CPU s':>8} {'AP':>8} {'|d| vs ref':>11}")
     for r in rows:
         d = r.get("max_abs_diff_vs_pycocotools")
         print(f"{r['evaluator']:<12} {r['images']:>7} {r['detections']:>11} {r['load_s']:>8.2f} "
-              f"{r['score_s']:>8.2f} {r['total_s']:>8.2f} {r['AP']:>8.5f} "
+              f"{r['score_s']:>8.2f} {r['total_s']:>8.2f} {r['cpu_s']:>8.2f} {r['AP']:>8.5f} "
               f"{'' if d is None else f'{d:.1e}':>11}")
     write_json(args.out, {"args": {k: str(v) for k, v in vars(args).items()},
                           "machine": {"cpus": os.cpu_count(), "python": platform.python_version(),

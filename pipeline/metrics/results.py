@@ -47,6 +47,11 @@ import numpy as np
 
 from pipeline.utils.files import FileFormatError
 
+try:  # 3-5x faster than json on large results files; a dependency of dvc
+    import orjson as _orjson
+except ImportError:  # pragma: no cover - depends on the environment
+    _orjson = None
+
 MAX_REPORTED = 10  # bad records listed in an error message
 
 
@@ -93,10 +98,16 @@ def load_results_json(path: str | Path) -> Any:
         raise ResultsFormatError(f"results file not found: {path}")
     try:
         if path.name.endswith(".gz"):
-            with gzip.open(path, "rt", encoding="utf8") as f:
-                return json.load(f)
-        with open(path, encoding="utf8") as f:
-            return json.load(f)
+            with gzip.open(path, "rb") as f:
+                data = f.read()
+        else:
+            data = path.read_bytes()
+        if _orjson is not None:
+            try:
+                return _orjson.loads(data)
+            except _orjson.JSONDecodeError:
+                pass  # the standard parser gives the error (or accepts NaN, as the toolkit)
+        return json.loads(data.decode("utf8"))
     except json.JSONDecodeError as e:
         raise ResultsFormatError(f"results file {path} is not valid JSON: {e.msg} at line "
                                  f"{e.lineno}, column {e.colno}") from e
