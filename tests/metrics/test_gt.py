@@ -104,3 +104,37 @@ def test_cli_malformed_results_exit_2(bop_root, tmp_path, capsys):
                      "--out", str(tmp_path / "s.json")]) == 2
     err = capsys.readouterr().err
     assert "record 0: score must be a float" in err and str(res) in err
+
+
+class FakeFisheyeDataset:
+    """Duck-typed dataset recording how masks are read (HOT3D: undistorted by default)."""
+
+    def __init__(self):
+        self.calls = []
+
+    def image_ids(self, scene_id):
+        return [0]
+
+    def gt(self, scene_id, im_id):
+        from types import SimpleNamespace
+
+        return [SimpleNamespace(gt_id=0, obj_id=4, info={"visib_fract": 0.9})]
+
+    def read_mask(self, scene_id, im_id, gt_id, visib=True, undistort=True):
+        self.calls.append((visib, undistort))
+        return rect(0, 8, 0, 8) if undistort else rect(0, 4, 0, 4)
+
+    def obj_ids(self):
+        raise FileFormatError("no models_info.json")
+
+
+def test_gt_masks_are_read_in_the_ideal_camera_unless_told():
+    ds = FakeFisheyeDataset()
+    gt = build_coco_gt(ds, [{"scene_id": 1, "im_id": 0}])
+    assert ds.calls == [(True, True), (False, True)]
+    assert gt["annotations"][0]["bbox"] == [0, 0, 8, 8]
+    assert [c["id"] for c in gt["categories"]] == [4]  # no models_info: the GT's object ids
+    ds = FakeFisheyeDataset()
+    gt = build_coco_gt(ds, [{"scene_id": 1, "im_id": 0}], undistort=False)
+    assert ds.calls == [(True, False), (False, False)]
+    assert gt["annotations"][0]["bbox"] == [0, 0, 4, 4]
