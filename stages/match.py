@@ -34,9 +34,8 @@ from pipeline.models import build_descriptor
 from pipeline.models.crops import to_model_image
 from pipeline.models.descriptors.store import read_templates
 from pipeline.models.masks import rle_encode
-from pipeline.models.segmenters.store import iter_images, read_proposals
+from pipeline.models.segmenters.store import iter_images, read_proposals, targets_by_scene
 from pipeline.utils.files import read_json, write_json
-from stages.propose import targets_by_scene
 
 log = logging.getLogger("stages.match")
 
@@ -52,13 +51,16 @@ def main(argv: list[str]) -> int:
     mcfg = {k: v for k, v in OmegaConf.to_container(cfg.matching).items() if k != "fixed_time"}
     tmpl_path = root / "descriptors" / cfg.descriptor.name / source / "templates.parquet"
     prop_dir = root / "proposals" / seg
+    scenes = targets_by_scene(ds, cfg.dataset.targets_file)
+    # the folder remembers the config and its inputs' times: re-made proposals or templates
+    # are matched again instead of resumed from stale parts
     work_dir = open_stage_dir(root / "results" / method, {
         "dataset": OmegaConf.to_container(cfg.dataset),
         "segmentor": OmegaConf.to_container(cfg.segmentor),
         "descriptor": OmegaConf.to_container(cfg.descriptor), "matching": mcfg,
         "source": source,
-        "inputs": {"templates": tmpl_path.stat().st_mtime_ns if tmpl_path.is_file() else None}})
-    scenes = targets_by_scene(ds, cfg.dataset.targets_file)
+        "inputs": {p.name: p.stat().st_mtime_ns if p.is_file() else None
+                   for p in [tmpl_path, *(prop_dir / f"scene_{s:06d}.parquet" for s in scenes)]}})
     state: dict = {}
 
     def setup() -> None:

@@ -13,7 +13,6 @@ from __future__ import annotations
 import logging
 import sys
 import time
-from collections import defaultdict
 
 from omegaconf import OmegaConf
 
@@ -24,18 +23,10 @@ from pipeline.engine.state import open_stage_dir
 from pipeline.models import build_segmenter
 from pipeline.models.crops import to_model_image
 from pipeline.models.segmenters.base import ImageContext
-from pipeline.models.segmenters.store import proposal_rows, write_proposals
+from pipeline.models.segmenters.store import proposal_rows, targets_by_scene, write_proposals
 from pipeline.utils.files import write_json
 
 log = logging.getLogger("stages.propose")
-
-
-def targets_by_scene(ds: BopDataset, targets_file: str) -> dict[int, list[int]]:
-    """``{scene_id: sorted unique im_ids}`` of the targets file."""
-    by: dict[int, set[int]] = defaultdict(set)
-    for t in ds.targets(targets_file):
-        by[int(t["scene_id"])].add(int(t["im_id"]))
-    return {s: sorted(v) for s, v in sorted(by.items())}
 
 
 def main(argv: list[str]) -> int:

@@ -8,6 +8,7 @@ is one row with ``proposal_id = -1`` (empty RLE), so a re-run knows it was done.
 
 from __future__ import annotations
 
+from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -80,3 +81,12 @@ def iter_images(df: pd.DataFrame):
             boxes = g[["bbox_x", "bbox_y", "bbox_w", "bbox_h"]].to_numpy(np.float32)
             props = Proposals(masks, boxes, g["score"].to_numpy(np.float32))
         yield ImageProposals(int(sid), int(iid), props, t)
+
+
+def targets_by_scene(dataset, targets_file: str) -> dict[int, list[int]]:
+    """``{scene_id: sorted unique im_ids}`` of a ``BopDataset``'s targets file (the images the
+    inference stages process; bop19 targets list an image once per object, bop24 once)."""
+    by: dict[int, set[int]] = defaultdict(set)
+    for t in dataset.targets(targets_file):
+        by[int(t["scene_id"])].add(int(t["im_id"]))
+    return {s: sorted(v) for s, v in sorted(by.items())}
