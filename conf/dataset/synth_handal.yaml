@@ -46,6 +46,8 @@ synth:
     duplicate_prob: 0.25          # chance per chosen object of a second instance
     distractors: [2, 4]
     occluder_prob: 0.6            # hand-held occluder in front of one object
+    occluder_fraction: [0.15, 0.35]   # its place on the way from the object to the camera
+    occluder_scale: 0.5           # size relative to table distractors
     lying_prob: 0.3
     upside_down_prob: 0.1
     spread_mm: 230                # objects lie in a disc of this radius on the table

@@ -51,6 +51,8 @@ synth:
     duplicate_prob: 0.0           # HOT3D holds one instance per object
     distractors: [2, 4]
     occluder_prob: 0.7
+    occluder_fraction: [0.15, 0.35]   # its place on the way from the object to the camera
+    occluder_scale: 0.5           # size relative to table distractors
     lying_prob: 0.2
     upside_down_prob: 0.1
     spread_mm: 200

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +28,7 @@ import cv2
 import numpy as np
 
 from pipeline.bop import io
-from pipeline.bop.camera import Camera, Fisheye624, undistort_image
+from pipeline.bop.camera import Camera, Fisheye624
 from pipeline.utils.files import FileFormatError
 
 IMAGE_DIRS: tuple[str, ...] = ("rgb", "gray")
@@ -54,6 +54,17 @@ class GtInstance:
     def valid_pose(self) -> bool:
         """False for HOT3D's placeholder poses (all -1) of objects not seen by a stream."""
         return not (np.all(self.R == -1) and np.all(self.t_mm == -1))
+
+
+@lru_cache(maxsize=8)
+def undistort_maps(src: Fisheye624, dst: Camera) -> tuple[np.ndarray, np.ndarray]:
+    """cv2.remap maps (float32 [H, W] each) of ``undistort_image(., src, dst)``, cached: a
+    stream's camera is the same for all its images, and the maps cost a full unprojection."""
+    rays = dst.pixel_rays().reshape(-1, 3)
+    uv, valid = src.project(rays)
+    uv[~valid] = -1e6
+    return (uv[:, 0].reshape(dst.height, dst.width).astype(np.float32),
+            uv[:, 1].reshape(dst.height, dst.width).astype(np.float32))
 
 
 class BopScene:
@@ -172,7 +183,9 @@ class BopScene:
                          interpolation: int) -> np.ndarray:
         cam = self.camera(im_id)
         if undistort and isinstance(cam, Fisheye624):
-            return undistort_image(img, cam, cam.ideal_equidistant(), interpolation)
+            map_x, map_y = undistort_maps(cam, cam.ideal_equidistant())
+            return cv2.remap(img, map_x, map_y, interpolation, borderMode=cv2.BORDER_CONSTANT,
+                             borderValue=0)
         return img
 
     def read_image(self, im_id: int, undistort: bool = True) -> np.ndarray:

@@ -397,10 +397,10 @@ def onboarding_done(root: Path, o_id: int, side: str, s: Mapping[str, Any]) -> b
 
 
 # ---- test scenes ---------------------------------------------------------------------------
-def _distractor(rng: np.random.Generator, name: str) -> TexturedMesh:
+def _distractor(rng: np.random.Generator, name: str, scale: float = 1.0) -> TexturedMesh:
     kind = str(rng.choice(list(proc.DISTRACTOR_KINDS)))
     tex = proc.pattern_texture(rng, 256)
-    return proc.make_object(kind, proc.random_object_params(kind, rng), tex, name)
+    return proc.make_object(kind, proc.random_object_params(kind, rng, scale), tex, name)
 
 
 def _place(rng: np.random.Generator, radii: Sequence[float], spread: float,
@@ -472,9 +472,9 @@ def test_views(scene_id: int, objects: Sequence[SynthObject], s: Mapping[str, An
         # hand-held occluders floating between the camera and a target (HOT3D-like)
         if targets and rng.random() < float(tc["occluder_prob"]):
             o, R_m2w, t_m2w = targets[int(rng.integers(0, len(targets)))]
-            frac = float(rng.uniform(0.3, 0.6))
+            frac = float(rng.uniform(*tc["occluder_fraction"]))  # of the way to the camera
             p = t_m2w + frac * (eye - t_m2w) + rng.normal(0, 15.0, 3)
-            occ = _distractor(rng, "occluder")
+            occ = _distractor(rng, "occluder", float(tc["occluder_scale"]))
             others.append((occ, _rot_z(rng.uniform(0, 6.3)) @ _rot_x(rng.uniform(0, 6.3)), p))
         table = _plane(2500.0, int(rng.integers(0, 2**31)), float(rng.uniform(3, 10)))
         others.append((table, np.eye(3), np.zeros(3)))

@@ -204,3 +204,17 @@ def test_dataset_errors(tmp_path):
     info.write_text(json.dumps(d))
     with pytest.raises(FileFormatError, match="has 0 records but"):
         BopDataset(root, "val").gt(1, 0)
+
+
+def test_cached_undistortion_equals_undistort_image(tmp_path):
+    from pipeline.bop.camera import undistort_image
+
+    root = tmp_path / "ds"
+    fe = Fisheye624.from_params(FE16, 128, 128)
+    _write_scene(root / "test" / "000001", "gray1", fe, n=1)
+    img = np.random.default_rng(3).integers(0, 255, (128, 128), dtype=np.uint8)
+    io.write_image(root / "test" / "000001" / "gray1" / "000000.png", img)
+    ds = BopDataset(root, "test", modalities=["gray1"])
+    np.testing.assert_array_equal(ds.read_image(1, 0), undistort_image(img, fe,
+                                                                       fe.ideal_equidistant()))
+    np.testing.assert_array_equal(ds.read_image(1, 0, undistort=False), img)

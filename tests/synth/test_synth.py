@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from omegaconf import OmegaConf
 
+from pipeline.bop import io
 from pipeline.bop.camera import Camera, Fisheye624
 from pipeline.bop.dataset import BopDataset
 from pipeline.render.raycast import load_textured_mesh
@@ -175,3 +176,30 @@ def test_sizes_resolve():
     bad["size"] = "huge"
     with pytest.raises(ValueError, match="huge"):
         resolve_size(bad)
+
+
+def test_verifier_catches_broken_gt(built, tmp_path):
+    import shutil
+
+    d0, _, _ = built["synth_hopev2"]
+    root = tmp_path / "copy"
+    shutil.copytree(d0.root, root)
+    ds = BopDataset(root, "test")
+    sid, im, g = next((s, i, g) for s in ds.scene_ids() for i in ds.image_ids(s)
+                      for g in ds.gt(s, i) if g.info["px_count_visib"] > 20)
+    # 1. a mask_visib pixel too many: counts and boxes no longer match
+    mv = ds.read_mask(sid, im, g.gt_id)
+    ys, xs = np.nonzero(~mv)
+    mv[ys[0], xs[0]] = True
+    io.write_mask(ds.scene(sid).mask_path(im, g.gt_id, True), mv)
+    with pytest.raises(AssertionError, match="px_count_visib"):
+        verify_dataset(BopDataset(root, "test"), onboarding=False)
+    shutil.rmtree(root)
+    shutil.copytree(d0.root, root)
+    # 2. a wrong pose: it no longer reprojects onto its mask
+    p = root / "test" / f"{sid:06d}" / "scene_gt.json"
+    gt = json.loads(p.read_text())
+    gt[str(im)][g.gt_id]["cam_t_m2c"][0] += 60.0
+    p.write_text(json.dumps(gt))
+    with pytest.raises(AssertionError, match="reproject|outside the projected"):
+        verify_dataset(BopDataset(root, "test"), onboarding=False)
