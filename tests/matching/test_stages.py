@@ -66,7 +66,13 @@ def test_results_byte_identical_with_fixed_time_and_resume(tiny_bop):
         _run_all(tiny_bop, "oracle", "matching.fixed_time=0.5")
     first = path.read_bytes()
     # a changed matching config discards the stage folder and recomputes
-    assert match.main([*ov, "matching.top_k=3"]) == 0
+    assert match.main([*ov, "matching.write_segmentation=true"]) == 0
+    from pipeline.models.masks import rle_decode
+
+    for r in json.loads(path.read_text()):
+        m = rle_decode(r["segmentation"]["counts"], *r["segmentation"]["size"])
+        ys, xs = np.nonzero(m)
+        assert [xs.min(), ys.min(), xs.max() - xs.min() + 1, ys.max() - ys.min() + 1] == r["bbox"]
     assert match.main(ov) == 0
     assert path.read_bytes() == first
     rep = json.loads((path.parent / "gfreedet-oracle" / "report.json").read_text())
