@@ -2,7 +2,8 @@
 
     python bench/bench_synth.py [--sizes demo large] [--flavours synth_hopev2 ...] [--keep]
 
-For each (flavour, size): a clean build into a temporary BOP root (wall and CPU seconds),
+For each (flavour, size): a clean build into a temporary BOP root (wall seconds, and CPU
+seconds of this process plus its worker processes: on a loaded machine CPU is the fair figure),
 then ``pipeline.synth.verify.verify_dataset`` (GT recomputed from the masks, every pose
 reprojected onto its mask) and the summary counts. Prints a table and writes
 ``bench/results/bench_synth.json``.
@@ -41,11 +42,20 @@ def dataset_cfg(name: str, bop_root: Path, size: str):
     return cfg.dataset
 
 
+def _children_cpu() -> float:
+    import resource
+
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", nargs="+", default=["demo", "large"])
     ap.add_argument("--flavours", nargs="+", default=list(FLAVOURS))
     ap.add_argument("--keep", action="store_true", help="keep the built datasets")
+    ap.add_argument("--workers", type=int, default=None,
+                    help="processes per build (default: the config's synth.workers)")
     args = ap.parse_args()
     rows = []
     tmp = Path(tempfile.mkdtemp(prefix="bench_synth_"))
@@ -53,15 +63,19 @@ def main() -> int:
         for size in args.sizes:
             for name in args.flavours:
                 d = dataset_cfg(name, tmp / size, size)
-                w0, c0 = time.perf_counter(), time.process_time()
-                rep = build_dataset(d.synth, d.root, fail_fast=True, progress=False)
-                wall, cpu = time.perf_counter() - w0, time.process_time() - c0
+                workers = args.workers if args.workers is not None else int(d.synth.workers)
+                w0, c0, k0 = time.perf_counter(), time.process_time(), _children_cpu()
+                rep = build_dataset(d.synth, d.root, fail_fast=True, progress=False,
+                                    workers=workers)
+                wall = time.perf_counter() - w0
+                cpu = time.process_time() - c0 + _children_cpu() - k0
                 ds = BopDataset.from_config(d)
                 v0 = time.perf_counter()
                 stats = verify_dataset(ds)
                 s = summarize_dataset(ds)
                 rows.append({
-                    "flavour": name, "size": size, "build_wall_s": round(wall, 2),
+                    "flavour": name, "size": size, "workers": workers,
+                    "build_wall_s": round(wall, 2),
                     "build_cpu_s": round(cpu, 2), "units": len(rep.done),
                     "verify_s": round(time.perf_counter() - v0, 2), "objects": s["objects"],
                     "onboarding_frames": s["onboarding_frames"], "test_images": s["test_images"],

@@ -32,9 +32,10 @@ GENERATOR_VERSION = 2  # bump when the generator's output changes for the same c
 
 
 def synth_hash(synth_cfg) -> str:
-    blob = json.dumps({"v": GENERATOR_VERSION, "synth": OmegaConf.to_container(synth_cfg,
-                                                                               resolve=True)},
-                      sort_keys=True)
+    """Hash of everything that changes the output (``workers`` does not)."""
+    synth = OmegaConf.to_container(synth_cfg, resolve=True)
+    synth.pop("workers", None)
+    blob = json.dumps({"v": GENERATOR_VERSION, "synth": synth}, sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
@@ -68,7 +69,8 @@ def main(argv: list[str]) -> int:
         write_json(building, {"synth_hash": h})
         t0 = time.perf_counter()
         report = build_dataset(d.synth, root, fail_fast=bool(cfg.engine.fail_fast),
-                               progress=bool(cfg.engine.progress))
+                               progress=bool(cfg.engine.progress),
+                               workers=int(d.synth.get("workers", 1)))
         write_json(root / "report.json", report.to_dict())
         if not report.ok:
             log.error("%s: %d work units failed (see %s)", root, len(report.failed),

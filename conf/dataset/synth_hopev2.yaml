@@ -16,7 +16,8 @@ synth:
   split: ${..split}
   onboarding_split: ${..onboarding_split}
   seed: 1
-  size: demo              # demo | large: picks an entry of `sizes` merged over this block
+  size: demo              # demo | large | tiny: the entry of `sizes` merged over this block
+  workers: 2              # processes rendering onboarding / test units (output unchanged)
   shared_objects_dir: ../shared/objects   # relative to the repository root
   objects:
     - {name: bbq_sauce, scan: hope/obj_000002.ply, up: +z}

@@ -19,7 +19,8 @@ synth:
   split: ${..split}
   onboarding_split: ${..onboarding_split}
   seed: 3
-  size: demo              # demo | large: picks an entry of `sizes` merged over this block
+  size: demo              # demo | large | tiny: the entry of `sizes` merged over this block
+  workers: 2              # processes rendering onboarding / test units (output unchanged)
   shared_objects_dir: ../shared/objects   # relative to the repository root
   objects:
     - {name: puzzle_toy, scan: hot3d/106957734975303.glb}

@@ -528,35 +528,36 @@ def write_targets(root: Path, s: Mapping[str, Any], n_scenes: int) -> None:
 
 
 # ---- the whole dataset ---------------------------------------------------------------------
-def build_dataset(synth_cfg: Mapping[str, Any], root: str | Path, fail_fast: bool = False,
-                  progress: bool = True) -> RunReport:
-    """Build (or resume building) a synthetic dataset at ``root``; returns the run report.
+class _Build:
+    """The work units of one dataset build (picklable state: resolved config and root)."""
 
-    ``synth_cfg`` is the dataset config's ``synth`` block plus ``name``, ``split`` and
-    ``onboarding_split`` (see ``conf/dataset/synth_*.yaml``).
-    """
-    s = resolve_size(synth_cfg)
-    root = Path(root)
-    objects = build_objects(s)
-    n_scenes = int(s["test"]["scenes"])
-    keys = ["models"]
-    keys += [f"onboarding/obj_{o.obj_id:06d}_{side}" for o in objects for side in ("up", "down")]
-    keys += [f"test/{sid:06d}" for sid in range(1, n_scenes + 1)]
-    keys += ["targets"]
-    by_id = {o.obj_id: o for o in objects}
+    def __init__(self, s: Mapping[str, Any], root: Path) -> None:
+        self.s, self.root = s, root
+        self.objects = build_objects(s)
+        self.by_id = {o.obj_id: o for o in self.objects}
+        self.n_scenes = int(s["test"]["scenes"])
 
-    def work(key: str) -> None:
+    def keys(self) -> list[str]:
+        keys = ["models"]
+        keys += [f"onboarding/obj_{o.obj_id:06d}_{side}" for o in self.objects
+                 for side in ("up", "down")]
+        keys += [f"test/{sid:06d}" for sid in range(1, self.n_scenes + 1)]
+        return keys + ["targets"]
+
+    def work(self, key: str) -> None:
+        s, root = self.s, self.root
         if key == "models":
-            write_models(root, objects)
+            write_models(root, self.objects)
         elif key.startswith("onboarding/"):
             _, oid, side = key.split("/")[1].split("_")
-            build_onboarding(root, by_id[int(oid)], side, s)
+            build_onboarding(root, self.by_id[int(oid)], side, s)
         elif key.startswith("test/"):
-            build_test_scene(root, int(key.split("/")[1]), objects, s)
+            build_test_scene(root, int(key.split("/")[1]), self.objects, s)
         else:
-            write_targets(root, s, n_scenes)
+            write_targets(root, s, self.n_scenes)
 
-    def done(key: str) -> bool:
+    def done(self, key: str) -> bool:
+        s, root = self.s, self.root
         if key == "models":
             return (root / "objects.json").is_file() and (root / "models" /
                                                           "models_info.json").is_file()
@@ -567,5 +568,54 @@ def build_dataset(synth_cfg: Mapping[str, Any], root: str | Path, fail_fast: boo
             return test_scene_done(root, int(key.split("/")[1]), s)
         return False  # targets: cheap, always rewritten from the scenes on disk
 
-    return run_units(f"data:{s['name']}", keys, work, done, fail_fast=fail_fast,
-                     progress=progress)
+
+_WORKER: dict[str, Any] = {}  # per worker process: its _Build
+
+
+def _init_worker(s: Mapping[str, Any], root: str, fail_fast: bool) -> None:
+    _WORKER.update(build=_Build(s, Path(root)), fail_fast=fail_fast)
+
+
+def _run_one(key: str) -> RunReport:
+    b = _WORKER["build"]
+    return run_units(f"data:{b.s['name']}", [key], b.work, b.done,
+                     fail_fast=_WORKER["fail_fast"], progress=False)
+
+
+def build_dataset(synth_cfg: Mapping[str, Any], root: str | Path, fail_fast: bool = False,
+                  progress: bool = True, workers: int = 1) -> RunReport:
+    """Build (or resume building) a synthetic dataset at ``root``; returns the run report.
+
+    ``synth_cfg`` is the dataset config's ``synth`` block plus ``name``, ``split`` and
+    ``onboarding_split`` (see ``conf/dataset/synth_*.yaml``). ``workers > 1`` renders the
+    onboarding and test units in that many fresh (spawned) processes; the bytes are the same,
+    every unit draws from its own seeded generator.
+    """
+    s = resolve_size(synth_cfg)
+    root = Path(root)
+    b = _Build(s, root)
+    keys = b.keys()
+    stage = f"data:{s['name']}"
+    if workers <= 1:
+        return run_units(stage, keys, b.work, b.done, fail_fast=fail_fast, progress=progress)
+    import multiprocessing as mp
+    import time
+
+    t0 = time.perf_counter()
+    first = run_units(stage, keys[:1], b.work, b.done, fail_fast=fail_fast, progress=False)
+    # spawn, not fork: Embree's thread pool does not survive a fork
+    with mp.get_context("spawn").Pool(int(workers), _init_worker,
+                                      (s, str(root), fail_fast)) as pool:
+        parts = list(pool.imap_unordered(_run_one, keys[1:-1]))
+    last = run_units(stage, keys[-1:], b.work, b.done, fail_fast=fail_fast, progress=False)
+    report = RunReport(stage=stage)
+    order = {k: i for i, k in enumerate(keys)}
+    for r in [first, *parts, last]:
+        report.done += r.done
+        report.resumed += r.resumed
+        report.failed += r.failed
+    report.done.sort(key=order.get)
+    report.resumed.sort(key=order.get)
+    report.failed.sort(key=lambda f: order.get(f.key, 0))
+    report.seconds = time.perf_counter() - t0
+    return report

@@ -8,7 +8,7 @@ from stages import data as stage
 
 def test_data_stage_builds_summarises_and_skips(tmp_path, capsys):
     args = ["dataset=synth_handal", "dataset.synth.size=tiny", f"outputs_root={tmp_path}",
-            "engine.progress=false"]
+            "engine.progress=false", "dataset.synth.workers=1"]
     assert stage.main(args) == 0
     root = tmp_path / "bop" / "synth_handal"
     marker = json.loads((root / ".complete.json").read_text())

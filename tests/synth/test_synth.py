@@ -203,3 +203,11 @@ def test_verifier_catches_broken_gt(built, tmp_path):
     p.write_text(json.dumps(gt))
     with pytest.raises(AssertionError, match="reproject|outside the projected"):
         verify_dataset(BopDataset(root, "test"), onboarding=False)
+
+
+def test_parallel_build_gives_the_same_bytes(built, tmp_path):
+    d0, _, _ = built["synth_hot3d"]
+    d = dataset_cfg("synth_hot3d", tmp_path)
+    rep = build_dataset(d.synth, d.root, fail_fast=True, progress=False, workers=2)
+    assert rep.ok and rep.done[0] == "models" and rep.done[-1] == "targets"
+    assert tree_digest(Path(d.root)) == tree_digest(Path(d0.root))
