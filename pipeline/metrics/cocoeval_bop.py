@@ -18,7 +18,7 @@ matched to an ignored GT is ignored (neither TP nor FP); ignored GTs do not coun
 recall denominator ``npig``. A second detection on the same ignored instance is therefore a
 false positive.
 
-Two implementations:
+Three implementations:
 - ``BopCOCOeval``: a subclass of stock ``pycocotools.cocoeval.COCOeval`` whose ``_prepare``
   restores the annotation's own ``ignore`` flag after the stock overwrite. Pure Python: the
   reference (oracle) of the tests.
@@ -28,8 +28,13 @@ Two implementations:
   evaluates, so restoring the flag after the Python ``_prepare`` is honoured: tested against
   ``BopCOCOeval`` on hand-built and random cases with ignored GT).
 
+- ``numpy`` (``pipeline.metrics.fast_eval``): the same evaluate + accumulate on flat arrays,
+  bit-equal to ``BopCOCOeval`` in the tests; on 10k images x 100 detections it takes ~3x
+  less CPU than faster-coco-eval and ~14x less than pycocotools
+  (``bench/bench_score.py``); the default (``score.evaluator``).
+
 ``make_coco`` builds a COCO API object from an in-memory dict (stock ``COCO()`` takes only a
-file path) and ``evaluate_bbox`` runs either evaluator and returns the accumulated arrays.
+file path) and ``evaluate_bbox`` runs any evaluator and returns the accumulated arrays.
 """
 
 from __future__ import annotations
