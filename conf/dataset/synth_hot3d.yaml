@@ -23,10 +23,10 @@ synth:
   workers: 2              # processes rendering onboarding / test units (output unchanged)
   shared_objects_dir: ../shared/objects   # relative to the repository root
   objects:
-    - {name: puzzle_toy, scan: hot3d/106957734975303.glb}
-    - {name: mouse, scan: hot3d/265826671143948.glb}
-    - {name: keyboard, scan: hot3d/37787722328019.glb}
-    - {name: cellphone, scan: hot3d/5462893327580.glb}
+    - {name: puzzle_toy, scan: hot3d/106957734975303.glb, up: +y}   # glTF: +y is up
+    - {name: mouse, scan: hot3d/265826671143948.glb, up: +y}
+    - {name: keyboard, scan: hot3d/37787722328019.glb, up: +y}
+    - {name: cellphone, scan: hot3d/5462893327580.glb, up: +y}
     - {name: mug_white, kind: mug}
     - {name: mug_white_lookalike, lookalike_of: mug_white}
   depth_scale: 0.1
