@@ -424,7 +424,6 @@ def render_meshes(
     light: dict[str, Any] | None = None,
     background: Sequence[int] | np.ndarray = (0, 0, 0),
     return_amodal: bool = False,
-    shade: bool = True,
 ) -> MeshRender:
     """Render posed meshes with one camera, exactly per pixel.
 
@@ -435,7 +434,6 @@ def render_meshes(
             "color": optional [3] tint}``; default a head light.
         background: RGB of pixels hitting nothing, or an [H, W, 3] uint8 image.
         return_amodal: also return each item's silhouette as if alone (BOP ``mask/``).
-        shade: False skips colours (rgb stays the background; faster for GT-only renders).
     """
     light = DEFAULT_LIGHT if light is None else light
     rays = camera_rays(camera)
@@ -460,14 +458,13 @@ def render_meshes(
         rgb = bg.reshape(n, 3).astype(np.float32) / 255.0
     else:
         rgb = np.tile(bg.reshape(1, 3).astype(np.float32) / 255.0, (n, 1))
-    if shade:
-        for k, (mesh, R, _t) in enumerate(items):
-            h = all_hits[k]
-            win = owner[h.ray_idx] == k
-            if not np.any(win):
-                continue
-            sub = h.subset(win)
-            rgb[sub.ray_idx] = _shade(mesh, R, sub, rays, light)
+    for k, (mesh, R, _t) in enumerate(items):
+        h = all_hits[k]
+        win = owner[h.ray_idx] == k
+        if not np.any(win):
+            continue
+        sub = h.subset(win)
+        rgb[sub.ray_idx] = _shade(mesh, R, sub, rays, light)
     out = np.clip(np.round(rgb * 255.0), 0, 255).astype(np.uint8)
     return MeshRender(out.reshape(camera.height, camera.width, 3),
                       depth.reshape(camera.height, camera.width),
