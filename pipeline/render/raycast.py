@@ -2,10 +2,11 @@
 
 Every pixel's ray comes from the camera itself (``Camera.pixel_rays`` / ``Fisheye624``), so a
 pinhole, an equidistant or a distorted FISHEYE624 image is rendered exactly: no rasterisation
-approximation, no undistortion step. Rays are intersected with Intel Embree (``embreex``
-directly): one BVH per mesh, built once in the model frame and
-reused for every pose (the rays are moved into the model frame instead of the mesh into the
-camera frame), and each mesh only gets the rays of the cone around its bounding sphere.
+approximation, no undistortion step. Rays are intersected with Intel Embree (``embreex``):
+one BVH per mesh, built once in the model frame and reused for every pose (the rays are moved
+into the model frame instead of the mesh into the camera frame), and each mesh only gets the
+rays of the cone around its bounding sphere. Embree's float32 hits agree with the float64
+reference up to rays grazing an edge.
 
 Shading (Lambert + ambient, two-sided), per pixel with ray ``d`` hitting mesh point ``p``:
 
