@@ -56,9 +56,9 @@ synth:
     occluder_scale: 0.5           # size relative to table distractors
     lying_prob: 0.2
     upside_down_prob: 0.1
-    spread_mm: 200
+    spread_mm: 170
     elevation_deg: [35, 75]
-    distance_mm: [420, 560]
+    distance_mm: [330, 460]
     look_jitter_mm: 50
     image_ext: jpg
     write_depth: false
