@@ -207,3 +207,25 @@ def write_leaderboard(outputs_root: str | Path, reference_md: str | Path | None
             log.warning("leaderboard: %s", note)
     return (write_text(root / "leaderboard.md", render_markdown(ours, paper, note)),
             write_text(root / "leaderboard.html", render_html(ours, paper, note)))
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m pipeline.report.leaderboard [--outputs-root outputs] [--reference-md P]``."""
+    import argparse
+
+    repo = Path(__file__).resolve().parents[2]
+    ap = argparse.ArgumentParser(description="Re-render outputs/leaderboard.{md,html} from "
+                                             "every outputs/*/scores/*/scores.json")
+    ap.add_argument("--outputs-root", type=Path, default=Path("outputs"))
+    ap.add_argument("--reference-md", type=Path, default=repo.parent / "shared" / "REFERENCE.md")
+    args = ap.parse_args(argv)
+    md, page = write_leaderboard(args.outputs_root, args.reference_md)
+    print(md.read_text(), end="")
+    print(f"wrote {md} and {page}")
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.exit(main())

@@ -104,3 +104,14 @@ def test_write_leaderboard_with_and_without_reference(tmp_path):
     assert "gfreedet-classical" in text and html.read_text().startswith("<!DOCTYPE html>")
     md, _ = write_leaderboard(tmp_path, tmp_path / "missing.md")
     assert "Paper rows unavailable" in md.read_text()
+
+
+def test_leaderboard_command(tmp_path, capsys):
+    from pipeline.report.leaderboard import main
+
+    write_scores(tmp_path, "synth_hopev2", "classical", 0.40, 0.7)
+    ref = tmp_path / "REFERENCE.md"
+    ref.write_text(REFERENCE)
+    assert main(["--outputs-root", str(tmp_path), "--reference-md", str(ref)]) == 0
+    assert "| GFreeDet | SAM | static |" in capsys.readouterr().out
+    assert (tmp_path / "leaderboard.html").is_file()
