@@ -8,21 +8,21 @@ extrude_to_desk: true   # the hull stands on the desk: voxels under kept ones ar
 up_min_spread: 0.02     # camera x-axes spread below which `up` falls back to mean camera up
 desk:
   n_views: 12           # frames used by the plane sweep (farthest viewing directions)
-  sweep_below: 1.0      # sweep h from -sweep_below * field half-width ...
+  sweep_below: 2.0      # sweep h from -sweep_below * field half-width ...
   sweep_above: 0.1      # ... to +sweep_above * field half-width (object origin at 0)
-  coarse_step_cells: 0.5  # coarse sweep step, in coarse mosaic cells
-  n_fine: 9             # fine sweep steps within +-1 coarse step
   sweep_extent: 1.0     # swept plane patch half-size, in field half-widths
-  sweep_cell_px: 2.0    # ... capped so that a coarse cell spans at most this many working px
-  sweep_min_view_frac: 0.75  # a patch point counts when this fraction of sweep frames see it
-  cells_coarse: 64      # patch cells per side, coarse sweep
-  cells_fine: 128       # patch cells per side, fine sweep and tilt refinement
+  cells_coarse: 32      # patch cells per side, coarse sweep (a wide basin)
+  coarse_step_cells: 0.5  # coarse sweep step, in coarse patch cells
+  cells_fine: [64, 128] # finer sweep levels (patch cells per side); the last one tilts too
+  span_steps: 2.0       # a finer level sweeps +-span_steps steps of the previous level ...
+  n_fine: 9             # ... in this many planes
+  ncc_window: 5         # ZNCC window (patch cells) of the consistency cost
+  ncc_min_std: 4.0      # windows with a flatter desk (grey levels) do not count
   tilt_deg: 2.0         # first normal tilt step; halved when no tilt improves
   tilt_rounds: 3
-  tilt_min_gain: 0.03    # a tilt must lower the cost by this fraction to be taken
-  tau: 40.0             # residual truncation of the consistency cost (grey levels)
-  min_views: 3          # a plane point counts when at least this many frames see it
+  tilt_min_gain: 0.03   # a tilt must lower the cost by this fraction to be taken
   min_contrast: 0.15    # sweep contrast below this: desk untextured, plane not used to carve
+  min_views: 3          # a mosaic cell needs this many frames that see it
   mosaic_extent: 1.5    # desk mosaic half-size, in field half-widths
   cells_mosaic: 192     # desk mosaic cells per side
   envelope_px: 1        # desk difference tolerates this misregistration (working px)
@@ -33,7 +33,6 @@ seed:
   window_px: 7         # ... in this fraction of a window_px box (working px):
   min_frac: 0.3         # seed where the fraction of such pixels reaches min_frac
   miss_frac: 0.5        # hull of all seed rounds but the last: allowed misses (soft hull)
-  unknown_is_object: true  # pixels without desk model (beyond it, off the desk) may be object
   open_px: 1            # morphological opening radius of the seeds (working px)
 hull:
   coarse_extent: 1.0    # coarse grid: cube of +-coarse_extent field half-widths

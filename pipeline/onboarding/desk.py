@@ -4,10 +4,8 @@ The object stands still on a desk while the camera orbits it. Desk points are on
 ``{n . x = h}`` (object frame), so a grid of plane points ``p`` projects into every frame and,
 at the right plane, all frames see the same desk colour there (Lambertian desk; views where the
 object hides ``p`` are outliers). The sweep scores a plane by the robust spread of those
-samples,
-
-    cost(n, h) = mean_p  mean_v min(|I_v(pi_v(p)) - med_v I_v(pi_v(p))|, tau),
-
+samples: one minus the mean windowed ZNCC between each frame's samples ``I_v(pi_v(p))`` and
+their per-point median (invariant to each frame's lighting gain; untextured windows left out),
 minimised over ``h`` (coarse, then fine) and small tilts of ``n``. The per-point median is the
 desk *mosaic* (the desk seen from above without the object); a frame's desk-difference map is
 then ``|I(u) - mosaic(ray(u) meets the plane)|``: large on the object, small on the desk.
@@ -186,56 +184,51 @@ def masked_median_reference(S: np.ndarray, ok: np.ndarray) -> np.ndarray:
     return out.reshape(S.shape[1:])
 
 
-def _robust_spread(S: np.ndarray, ok: np.ndarray, tau: float, min_views: int) -> np.ndarray:
-    """Per plane, mean_p mean_v min(max_c |S_v - c_p|, tau) over points seen >= min_views times.
+def _box(x: np.ndarray, w: int) -> np.ndarray:
+    """Mean over w x w windows of the first two axes of [n, n, K] (K <= 512)."""
+    return cv2.boxFilter(x, -1, (w, w), borderType=cv2.BORDER_REFLECT).reshape(x.shape)
+
+
+def ncc_cost(S: np.ndarray, ok: np.ndarray, window: int, min_std: float) -> float:
+    """1 - mean windowed ZNCC between each frame's samples and the per-point median.
 
     Args:
-        S: [V, P, n, n, C] samples of P planes; ok: [V, P, n, n].
-    Returns:
-        [P] spreads. ``c_p`` is the mean of the valid samples (a median resists occlusions
-        better, but the normalisation by the shifted baseline cancels most of their effect and
-        the mean is several times cheaper).
+        S: [V, n, n, C] samples of one plane's grid; ok: [V, n, n].
+        window: window size in cells; min_std: windows whose reference standard deviation is
+            below this (untextured desk) do not count.
+    ZNCC is invariant to per-frame gain and offset (lighting); uniform regions, which match
+    at any plane, are left out by ``min_std``; occluded samples lower the score at every plane
+    alike.
     """
-    cnt = ok.sum(0)  # [P, n, n]
-    mean = (S * ok[..., None]).sum(0) / np.maximum(cnt, 1)[..., None]
-    r = np.where(ok, np.minimum(np.abs(S - mean[None]).max(-1), tau), 0.0)
-    use = cnt >= min_views
-    per_point = r.sum(0) / np.maximum(cnt, 1)
-    tot = np.where(use, per_point, 0.0).sum((1, 2))
-    n_use = use.sum((1, 2))
-    return np.where(n_use > 0, tot / np.maximum(n_use, 1), tau)
+    V, n, _, C = S.shape
+    ref, _ = masked_median(S, ok)  # [n, n, C]
+    X = np.moveaxis(S, 0, 2).reshape(n, n, V * C)  # channel index v * C + c
+    Rr = np.tile(ref, (1, 1, V))
+    mx, mr = _box(X, window), _box(Rr, window)
+    vx = _box(X * X, window) - mx * mx
+    vr = _box(Rr * Rr, window) - mr * mr
+    cov = _box(X * Rr, window) - mx * mr
+    okw = _box(np.repeat(np.moveaxis(ok, 0, 2).astype(np.float32), C, axis=2), window) > 0.999
+    use = okw & (vr > min_std ** 2) & (vx > 1e-3)
+    if not use.any():
+        return 1.0
+    ncc = cov / np.sqrt(np.maximum(vx * vr, 1e-6))
+    return float(1.0 - ncc[use].mean())
 
 
-def consistency_costs(frames: Frames, grids: list[MosaicGrid], tau: float, min_views: int
+def consistency_costs(frames: Frames, grids: list[MosaicGrid], window: int, min_std: float
                       ) -> np.ndarray:
-    """Normalised photo-inconsistency [P] of P planes (module docstring); lower is better.
-
-    The raw spread depends on the texture's contrast in the sampled region, which changes
-    with the plane. It is divided by the spread of the same samples with each frame's grid
-    shifted by a different offset (uncorrelated samples): ~1 for a wrong plane, < 1 at the
-    desk whatever its contrast. All grids must have the same ``n_cells``.
-    """
-    n = grids[0].n_cells
-    pts = np.stack([g.points() for g in grids])  # [P, n, n, 3]
-    S, ok = sample_views(frames, pts)  # [V, P, n, n, C], [V, P, n, n]
-    # lighting changes between frames: a gain per frame, plane and channel (mean over the patch)
-    okf = ok[..., None].astype(np.float32)
-    mean_v = (S * okf).sum((2, 3)) / np.maximum(okf.sum((2, 3)), 1)  # [V, P, C]
-    ref = mean_v.mean(0, keepdims=True)
-    S = S * (ref / np.maximum(mean_v, 1.0))[:, :, None, None, :]
-    raw = _robust_spread(S, ok, tau, min_views)
-    Ss, oks = np.empty_like(S), np.empty_like(ok)
-    for v in range(len(S)):
-        sh = ((v * (n // 3 + 1)) % n, (v * (n // 5 + 1)) % n)
-        Ss[v] = np.roll(S[v], sh, axis=(1, 2))
-        oks[v] = np.roll(ok[v], sh, axis=(1, 2))
-    base = _robust_spread(Ss, oks, tau, min_views)
-    return raw / np.maximum(base, 1e-6)
+    """Photo-inconsistency [P] of P planes (``ncc_cost`` of each); lower is better."""
+    out = np.empty(len(grids))
+    for p, g in enumerate(grids):
+        S, ok = sample_views(frames, g.points())
+        out[p] = ncc_cost(S, ok, window, min_std)
+    return out
 
 
-def consistency_cost(frames: Frames, grid: MosaicGrid, tau: float, min_views: int) -> float:
+def consistency_cost(frames: Frames, grid: MosaicGrid, window: int, min_std: float) -> float:
     """``consistency_costs`` of one plane."""
-    return float(consistency_costs(frames, [grid], tau, min_views)[0])
+    return float(consistency_costs(frames, [grid], window, min_std)[0])
 
 
 @dataclass
@@ -252,15 +245,14 @@ def fit_desk_plane(frames: Frames, up: np.ndarray, half_mm: float, cfg) -> Plane
         frames: the sweep views at working resolution.
         up: [3] initial normal (``geometry.estimate_up``).
         half_mm: half-size of the object's neighbourhood (field half-width at its distance).
-        cfg: ``onboard_masks.desk`` (sweep_extent, sweep_min_view_frac, sweep_below,
-            sweep_above, sweep_cell_px, coarse_step_cells, n_fine, cells_coarse, cells_fine,
-            tau, min_views, tilt_deg, tilt_rounds, tilt_min_gain).
+        cfg: ``onboard_masks.desk`` (sweep_extent, sweep_below, sweep_above,
+            coarse_step_cells, cells_fine (list), span_steps, n_fine, cells_coarse, ncc_window,
+            ncc_min_std,
+            tilt_deg, tilt_rounds, tilt_min_gain).
     """
     f = float(np.median([0.5 * (c.fx + c.fy) for c in frames.cameras]))
     px_mm = float(np.median(np.linalg.norm(frames.t_mm, axis=1))) / f  # one px at the object
-    # the patch: sweep_extent field half-widths, but coarse cells of at most sweep_cell_px px
-    ext = min(cfg.sweep_extent * half_mm, 0.5 * int(cfg.cells_coarse) * cfg.sweep_cell_px * px_mm)
-    min_views = max(int(cfg.min_views), int(np.ceil(cfg.sweep_min_view_frac * len(frames.R))))
+    ext = cfg.sweep_extent * half_mm
     C = camera_centers(frames.R, frames.t_mm)
     h_max = min(cfg.sweep_above * half_mm, float((C @ up).min()) - 1e-3 * half_mm)
     # steps of coarse_step_cells coarse cells: the cost's basin is about one cell wide
@@ -274,22 +266,33 @@ def fit_desk_plane(frames: Frames, up: np.ndarray, half_mm: float, cfg) -> Plane
         return frames.resized(min(1.0, 1.0 / px_per_cell)) if px_per_cell > 1.5 else frames
 
     fr_c = level(int(cfg.cells_coarse))
-    n_c, n_f = int(cfg.cells_coarse), int(cfg.cells_fine)
-    costs_c = consistency_costs(fr_c, [MosaicGrid(Plane(up, float(h)), ext, n_c) for h in hs],
-                                cfg.tau, min_views)
+    costs_c = consistency_costs(
+        fr_c, [MosaicGrid(Plane(up, float(h)), ext, int(cfg.cells_coarse)) for h in hs],
+        cfg.ncc_window, cfg.ncc_min_std)
     k = int(np.argmin(costs_c))
-    step = hs[1] - hs[0] if len(hs) > 1 else half_mm
-    hs_f = np.linspace(hs[k] - step, min(hs[k] + step, h_max), int(cfg.n_fine))
+    # finer levels: +-span_steps of the previous step around its best, n_fine planes each
+    h_best, step = float(hs[k]), (hs[1] - hs[0] if len(hs) > 1 else half_mm)
+    costs_f: np.ndarray = costs_c
+    hs_f = hs
+    n_f = int(cfg.cells_coarse)
+    for n_f in [int(v) for v in cfg.cells_fine]:
+        span = cfg.span_steps * step
+        hs_f = np.linspace(h_best - span, min(h_best + span, h_max), int(cfg.n_fine))
+        fr_f = level(n_f)
+        costs_f = consistency_costs(
+            fr_f, [MosaicGrid(Plane(up, float(h)), ext, n_f) for h in hs_f], cfg.ncc_window,
+            cfg.ncc_min_std)
+        kf = int(np.argmin(costs_f))
+        h_best, step = float(hs_f[kf]), hs_f[1] - hs_f[0]
     fr_f = level(n_f)
-    costs_f = consistency_costs(fr_f, [MosaicGrid(Plane(up, float(h)), ext, n_f) for h in hs_f],
-                                cfg.tau, min_views)
     kf = int(np.argmin(costs_f))
     best, best_cost = Plane(up, float(hs_f[kf])), float(costs_f[kf])
     delta = np.deg2rad(cfg.tilt_deg)
     for _ in range(int(cfg.tilt_rounds)):
         e1, e2 = best.basis()
         cands = [best.tilted(axis, sgn * delta) for axis in (e1, e2) for sgn in (-1.0, 1.0)]
-        c = consistency_costs(fr_f, [MosaicGrid(p, ext, n_f) for p in cands], cfg.tau, min_views)
+        c = consistency_costs(fr_f, [MosaicGrid(p, ext, n_f) for p in cands], cfg.ncc_window,
+                              cfg.ncc_min_std)
         j = int(np.argmin(c))
         if c[j] < best_cost * (1.0 - cfg.tilt_min_gain):
             best, best_cost = cands[j], float(c[j])

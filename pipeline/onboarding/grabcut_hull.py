@@ -92,8 +92,6 @@ def seed_mask(D: np.ndarray, cfg, k_open: np.ndarray) -> np.ndarray:
     matches the desk differ only in places), opened by ``k_open``, holes filled.
     """
     diff = (np.nan_to_num(D, nan=0.0) > cfg.tau).astype(np.float32)
-    if cfg.unknown_is_object:  # no desk model there: no evidence against the object
-        diff[np.isnan(D)] = 1.0
     w = int(cfg.window_px)
     frac = cv2.boxFilter(diff, -1, (w, w), borderType=cv2.BORDER_CONSTANT) if w > 1 else diff
     m = (frac >= cfg.min_frac).astype(np.uint8)
@@ -268,7 +266,11 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
         seeds = [seed_mask(d, cfg.seed, k_open) for d in D]
         # seeds miss parts of the object: early rounds carve leniently (a soft hull)
         miss = cfg.seed.miss_frac if r + 1 < int(cfg.seed.rounds) else cfg.hull.miss_frac
-        hull = _carve_twice(lo, hi, seeds, fr, hull_plane, basis, cfg, miss_frac=miss)
+        # pixels without a desk model (beyond it, off the desk) give no evidence: no vote
+        known = [~np.isnan(d) if fr.valid is None else (~np.isnan(d) & fr.valid[i])
+                 for i, d in enumerate(D)]
+        hull = _carve_twice(lo, hi, seeds, fr, hull_plane, basis, cfg, miss_frac=miss,
+                            valid=known)
         sils = prior_sils(hull)
     info["t_seed_hull_s"] = round(time.perf_counter() - t0, 3)
     # ---- GrabCut / hull iterations
@@ -314,7 +316,8 @@ class _Cfg(dict):
 
 def _carve_twice(lo: np.ndarray, hi: np.ndarray, masks: list[np.ndarray], fr: Frames,
                  plane: Plane | None, basis: np.ndarray, cfg, coarse: bool = True,
-                 miss_frac: float | None = None) -> VoxelHull:
+                 miss_frac: float | None = None, valid: list[np.ndarray] | None = None
+                 ) -> VoxelHull:
     """Coarse grid over [lo, hi], then a fine grid over the kept voxels (GaussianObject).
 
     Boxes are in the desk frame (``basis`` rows); with a plane, the fine box reaches down to
@@ -324,9 +327,10 @@ def _carve_twice(lo: np.ndarray, hi: np.ndarray, masks: list[np.ndarray], fr: Fr
     if miss_frac is not None:
         hc["miss_frac"] = float(miss_frac)
     hc = _Cfg(hc)
+    valid = fr.valid if valid is None else valid
     if coarse:
         h0 = carve(lo, hi, int(hc.coarse_n), masks, fr.cameras, fr.R, fr.t_mm, plane, hc,
-                   fr.valid, basis)
+                   valid, basis)
         if h0.n == 0:
             raise NoObjectFoundError(
                 "visual hull is empty: the seed masks disagree across frames (check that the "
@@ -337,7 +341,7 @@ def _carve_twice(lo: np.ndarray, hi: np.ndarray, masks: list[np.ndarray], fr: Fr
         lo, hi = lo - pad, hi + pad
         if plane is not None:
             lo[2] = plane.h
-    h1 = carve(lo, hi, int(hc.fine_n), masks, fr.cameras, fr.R, fr.t_mm, plane, hc, fr.valid,
+    h1 = carve(lo, hi, int(hc.fine_n), masks, fr.cameras, fr.R, fr.t_mm, plane, hc, valid,
                basis)
     if h1.n == 0:
         raise NoObjectFoundError("visual hull is empty after refinement (raise "
