@@ -1,0 +1,53 @@
+"""Onboard one object of a BOP dataset: load its crops, fit its Gaussians, evaluate, save."""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+
+from pipeline.config import dataset_out_dir
+from pipeline.gaussians.fit import (
+    evaluate_views,
+    fit_gaussians,
+    load_onboarding_views,
+    split_holdout,
+)
+from pipeline.gaussians.model import Gaussians, write_ply
+from pipeline.utils.files import write_json
+
+
+def _finite(x: float) -> float | None:
+    return None if x is None or not math.isfinite(x) else round(float(x), 4)
+
+
+def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians, dict]:
+    """Fit ``obj_id`` with ``cfg.onboarding`` / ``cfg.renderer`` on ``cfg.device``; write
+    ``obj_XXXXXX.ply`` and ``obj_XXXXXX.json`` (metrics) into ``out_dir``."""
+    t0 = time.perf_counter()
+    onb = cfg.onboarding
+    bg = np.asarray(list(onb.background), dtype=np.float32)
+    views = load_onboarding_views(dataset, obj_id, onb,
+                                  dataset_out_dir(cfg) / "onboarding_masks", bg)
+    train, test = split_holdout(views, int(onb.holdout_every))
+    gray = str(cfg.dataset.get("color", "rgb")) == "gray"
+    t_load = time.perf_counter() - t0
+    g, stats = fit_gaussians(train, onb, cfg.renderer, str(cfg.device), int(cfg.seed) + obj_id,
+                             gray=gray)
+    ev = evaluate_views(g, test, onb, cfg.renderer, str(cfg.device), gray=gray)
+    name = f"obj_{obj_id:06d}"
+    write_ply(Path(out_dir) / f"{name}.ply", g)
+    metrics = {"obj_id": obj_id, "psnr_masked": _finite(ev["psnr_masked"]),
+               "iou": _finite(ev["iou"]), "psnr_min": _finite(ev.get("psnr_min")),
+               "iou_min": _finite(ev.get("iou_min")), "n_train": len(train),
+               "n_heldout": len(test), "n_gaussians": g.n, "n_init": stats["n_init"],
+               "skipped_steps": stats["skipped_steps"], "load_seconds": round(t_load, 3),
+               "hull_seconds": stats["hull_seconds"], "fit_seconds": stats["fit_seconds"],
+               "total_seconds": round(time.perf_counter() - t0, 3),
+               "iterations": stats["iterations"], "masks": str(onb.masks),
+               "device": str(cfg.device), "backend": str(cfg.renderer.backend),
+               "densify": stats["densify"]}
+    write_json(Path(out_dir) / f"{name}.json", metrics)
+    return g, metrics

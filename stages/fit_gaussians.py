@@ -1,0 +1,71 @@
+"""Stage ``fit_gaussians``: one Gaussian object per object from its static onboarding frames.
+
+    python -m stages.fit_gaussians dataset=synth_hopev2 onboarding=static_demo renderer=torch \
+        device=cpu
+
+Writes ``outputs/<ds>/gaussians/obj_XXXXXX.ply`` (3DGS layout) and ``obj_XXXXXX.json`` (fit
+metrics: held-out masked PSNR, alpha IoU, seconds, Gaussian count) per object, then
+``metrics.json`` (all objects) and ``report.json``. Work units = objects; an object whose
+``.json`` exists is skipped (resume). ``onboarding=cad`` needs no fit: the stage does nothing.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+
+from omegaconf import OmegaConf
+
+from pipeline.config import dataset_out_dir, load_config
+from pipeline.engine import run_units
+from pipeline.engine.state import open_stage_dir
+from pipeline.gaussians.onboard import onboard_object
+from pipeline.utils.files import read_json, write_json
+
+log = logging.getLogger("stages.fit_gaussians")
+
+
+def main(argv: list[str]) -> int:
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    cfg = load_config(argv)
+    if cfg.onboarding.source != "static":
+        log.info("onboarding.source=%s: no Gaussian fit needed", cfg.onboarding.source)
+        return 0
+    from pipeline.bop.dataset import BopDataset
+
+    ds = BopDataset.from_config(cfg.dataset)
+    out = open_stage_dir(dataset_out_dir(cfg) / "gaussians",
+                         {"onboarding": OmegaConf.to_container(cfg.onboarding),
+                          "renderer": cfg.renderer.backend, "seed": cfg.seed,
+                          "dataset": cfg.dataset.name})
+    keys = [f"obj_{o:06d}" for o in ds.obj_ids()]
+
+    def work(key: str) -> None:
+        onboard_object(ds, int(key[4:]), cfg, out)
+
+    report = run_units("fit_gaussians", keys, work,
+                       is_done=lambda k: (out / f"{k}.json").is_file()
+                       and (out / f"{k}.ply").is_file(),
+                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+    per_obj = {k: read_json(out / f"{k}.json") for k in keys if (out / f"{k}.json").is_file()}
+    vals = list(per_obj.values())
+
+    def mean(name: str) -> float | None:
+        xs = [v[name] for v in vals if v.get(name) is not None]
+        return round(sum(xs) / len(xs), 4) if xs else None
+
+    write_json(out / "metrics.json", {
+        "n_objects": len(vals), "psnr_masked_mean": mean("psnr_masked"),
+        "iou_mean": mean("iou"), "fit_seconds_mean": mean("fit_seconds"),
+        "n_gaussians_mean": mean("n_gaussians"),
+        "objects": {k: {m: v.get(m) for m in ("psnr_masked", "iou", "fit_seconds",
+                                                "n_gaussians", "n_train", "n_heldout")}
+                    for k, v in per_obj.items()}})
+    write_json(out / "report.json", report.to_dict())
+    log.info("fit_gaussians %s: %d objects, mean held-out PSNR %s dB, IoU %s, %d failed",
+             cfg.dataset.name, len(vals), mean("psnr_masked"), mean("iou"), len(report.failed))
+    return 0 if report.ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
