@@ -124,7 +124,7 @@ def summarize_from(ev) -> float:
     return float(p[p > -1].mean())
 
 
-def test_stock_faster_coco_eval_drops_the_ignore_flag_and_ours_keeps_it():
+def test_stock_evaluators_drop_the_ignore_flag_and_ours_keep_it():
     # one visible GT detected, one ignored GT missed: BOP AP 1, stock (ignore lost) 51/101
     gt = {"images": [{"id": 1, "width": 640, "height": 480}],
           "annotations": [
@@ -135,6 +135,11 @@ def test_stock_faster_coco_eval_drops_the_ignore_flag_and_ours_keeps_it():
           "categories": [{"id": 1, "name": "1"}]}
     dets = [{"image_id": 1, "category_id": 1, "bbox": [0, 0, 50, 50], "score": 0.9}]
     assert _stock_faster_ap(gt, dets) == pytest.approx(51 / 101)
+    stock = plain_pycocotools_stats(
+        {**gt, "images": [{**gt["images"][0], "scene_id": 0, "im_id": 0}]},
+        [{"scene_id": 0, "image_id": 0, **{k: v for k, v in d.items() if k != "image_id"}}
+         for d in dets])
+    assert stock[0] == pytest.approx(51 / 101)  # stock pycocotools: ignore := iscrowd = 0
     for evaluator in ("faster", "pycocotools", "numpy"):
         arr = evaluate_bbox(copy.deepcopy(gt), copy.deepcopy(dets), evaluator)
         assert summarize(arr)[0] == pytest.approx(1.0)

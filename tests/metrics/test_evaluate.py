@@ -1,0 +1,62 @@
+"""Score artifacts and the failed-unit counts gathered from earlier stages' reports."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from pipeline.metrics.evaluate import (
+    collect_pipeline_failures,
+    format_report,
+    per_object_csv,
+    pr_curve_csv,
+    scores_json,
+)
+from pipeline.metrics.scorer import score_results
+from pipeline.utils.files import write_json
+
+
+def test_collect_pipeline_failures_keeps_this_runs_reports(tmp_path):
+    rep = lambda stage, n: {"stage": stage, "n_failed": n, "n_done": 3}  # noqa: E731
+    write_json(tmp_path / "onboarding_masks" / "report.json", rep("onboard_masks", 1))
+    write_json(tmp_path / "gaussians" / "report.json", rep("fit_gaussians", 2))
+    write_json(tmp_path / "templates" / "static" / "report.json", rep("render_templates", 4))
+    write_json(tmp_path / "templates" / "cad" / "report.json", rep("render_templates", 40))
+    write_json(tmp_path / "descriptors" / "dinov2" / "static" / "report.json",
+               rep("describe_templates", 8))
+    write_json(tmp_path / "descriptors" / "classical" / "static" / "report.json",
+               rep("describe_templates", 80))
+    write_json(tmp_path / "proposals" / "sam" / "report.json", rep("propose", 16))
+    write_json(tmp_path / "scores" / "sam" / "report.json", rep("score", 100))
+    (tmp_path / "results" / "x").mkdir(parents=True)
+    (tmp_path / "results" / "x" / "report.json").write_text("not json")
+    got = collect_pipeline_failures(tmp_path, {"proposals": ["sam"], "templates": ["static"],
+                                               "descriptors": ["dinov2", "static"],
+                                               "results": ["x"]})
+    assert got == {"onboard_masks": 1, "fit_gaussians": 2, "render_templates": 4,
+                   "describe_templates": 8, "propose": 16}
+    assert collect_pipeline_failures(tmp_path / "none") == {}
+
+
+def test_artifacts_text():
+    gt = {"images": [{"id": 1, "scene_id": 1, "im_id": 0}],
+          "annotations": [{"id": 1, "image_id": 1, "category_id": 1, "bbox": [0, 0, 10, 10],
+                           "area": 100, "iscrowd": 0, "ignore": False}],
+          "categories": [{"id": 1, "name": "1"}, {"id": 2, "name": "2"}]}
+    s = score_results(gt, [{"scene_id": 1, "image_id": 0, "category_id": 1, "score": 0.5,
+                            "bbox": [0.0, 0.0, 10.0, 10.0], "time": 0.2}])
+    d = scores_json(s, {"dataset": "d"}, {"propose": 0})
+    assert list(d)[:13] == ["AP", "AP50", "AP75", "AP_small", "AP_medium", "AP_large", "AR1",
+                            "AR10", "AR100", "AR_small", "AR_medium", "AR_large",
+                            "average_time_per_image"]
+    assert d["AP"] == pytest.approx(1.0) and d["pipeline_failures"] == {"propose": 0}
+    json.dumps(d, allow_nan=False)
+    assert per_object_csv(s).splitlines()[1:] == [
+        "1,1.000000,1.000000,1.000000,1.000000,1,0,1", "2,-1.000000,-1.000000,-1.000000,"
+        "-1.000000,0,0,0"]
+    pr = pr_curve_csv(s).splitlines()
+    assert pr[1] == "0.00,1.000000,1.000000" and pr[-1] == "1.00,1.000000,1.000000"
+    text = format_report(s, "x")
+    assert "AP 100.0" in text and "time/image 0.200 s" in text
+    assert s.average_time_per_image == pytest.approx(0.2)
