@@ -9,7 +9,9 @@ it: ``gfreedet-<seg>``, ``cnos-<seg>`` for CAD templates) and the GT of
 ``outputs/<ds>/scores/<run>/`` with ``run = <seg>`` (static templates) or ``<seg>-<source>``:
 ``scores.json`` (BOP field names; ``pipeline_failures`` = failed work units per stage from the
 dataset's ``report.json`` files), ``per_object_ap.csv``, ``pr_curve.csv``,
-``per_object_ap.png``, ``pr_curve.png``, ``report.json``; then re-renders
+``per_object_ap.png``, ``pr_curve.png``, ``report.json``. The COCO GT of the targets is kept
+in ``scores/gt_cache/`` (keyed by the settings and the annotation files' stamps) so that
+scoring the next segmenter does not re-read every mask. Then re-renders
 ``outputs/leaderboard.{md,html}`` and prints a short AP report.
 """
 
@@ -57,7 +59,8 @@ def main(argv: list[str]) -> int:
         scores = score_results_file(
             ds, results_path, cfg.dataset.targets_file, float(sc.visib_gt_min), str(sc.evaluator),
             list(sc.iou_thresholds), list(sc.max_dets), float(sc.time_tolerance_s),
-            undistort=bool(sc.undistort_gt))
+            undistort=bool(sc.undistort_gt),
+            gt_cache_dir=root / "scores" / "gt_cache" if sc.gt_cache else None)
         failures = collect_pipeline_failures(root, {
             "proposals": [seg], "results": [method], "templates": [source],
             "descriptors": [cfg.descriptor.name, source]})

@@ -7,4 +7,5 @@ evaluator: numpy         # numpy (vectorised, default) | faster (faster-coco-eva
 time_tolerance_s: 0.001  # records of one image must agree on `time` within this (BOP: 1 ms)
 undistort_gt: true       # GT masks in the ideal camera (HOT3D fisheye), where the pipeline predicts
 plots: true              # per_object_ap.png, pr_curve.png
+gt_cache: true           # keep the COCO GT in outputs/<ds>/scores/gt_cache/ (keyed by settings + file stamps)
 reference_md: ../shared/REFERENCE.md   # paper rows of the leaderboard (section 5); relative to the repo root

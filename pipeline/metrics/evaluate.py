@@ -10,7 +10,9 @@ field names at the top level, the toolkit's ``scores_bop22_coco_bbox.json`` cont
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
+import json
 import logging
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict
@@ -28,6 +30,39 @@ PER_OBJECT_COLUMNS = ("obj_id", "AP", "AP50", "AP75", "AR100", "n_gt", "n_gt_ign
 PR_COLUMNS = ("recall", "precision_iou50", "precision_mean")
 
 
+def _gt_digest(dataset: Any, targets: list[dict], visib_gt_min: float, undistort: bool) -> str:
+    """Key of a cached GT: the settings, the targets, and the annotation files' stamps.
+
+    Stamps are (name, size, mtime) of each target scene's JSON files and of its mask
+    folders (a folder's mtime changes when a file in it is replaced: writes are renames).
+    """
+    h = hashlib.sha256()
+    h.update(json.dumps([str(Path(dataset.root).resolve()), dataset.split, dataset.modalities,
+                         visib_gt_min, undistort, targets], default=str).encode())
+    for sid in sorted({int(t["scene_id"]) for t in targets}):
+        d = Path(dataset.split_dir) / f"{sid:06d}"
+        for p in sorted(d.glob("scene_*.json")) + sorted(d.glob("mask*")):
+            st = p.stat()
+            h.update(f"{p.name}:{st.st_size}:{st.st_mtime_ns};".encode())
+    return h.hexdigest()[:20]
+
+
+def load_coco_gt(dataset: Any, targets: list[dict], visib_gt_min: float = 0.1,
+                 undistort: bool = True, cache_dir: str | Path | None = None) -> dict:
+    """``build_coco_gt`` (boxes and areas, no RLE), cached under ``cache_dir`` when given."""
+    if cache_dir is None:
+        return build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort)
+    path = Path(cache_dir) / f"gt_{_gt_digest(dataset, targets, visib_gt_min, undistort)}.json"
+    if path.is_file():
+        try:
+            return read_json(path, "cached COCO GT")
+        except FileFormatError as e:
+            log.warning("rebuilding the GT: %s", e)
+    gt = build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort)
+    write_json(path, gt, indent=None)
+    return gt
+
+
 def score_results_file(
     dataset: Any,
     results_path: str | Path,
@@ -38,11 +73,12 @@ def score_results_file(
     max_dets: Sequence[int] = (1, 10, 100),
     time_tolerance_s: float = 0.001,
     undistort: bool = True,
+    gt_cache_dir: str | Path | None = None,
 ) -> DetectionScores:
     """Score a BOP results JSON against a ``BopDataset`` (its targets file, its GT masks)."""
     records = load_results_json(results_path)
     targets = dataset.targets(targets_filename)
-    gt = build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort)
+    gt = load_coco_gt(dataset, targets, visib_gt_min, undistort, gt_cache_dir)
     return score_results(gt, records, evaluator, iou_thresholds, max_dets, time_tolerance_s,
                          source=str(results_path))
 

@@ -138,3 +138,29 @@ def test_gt_masks_are_read_in_the_ideal_camera_unless_told():
     gt = build_coco_gt(ds, [{"scene_id": 1, "im_id": 0}], undistort=False)
     assert ds.calls == [(True, False), (False, False)]
     assert gt["annotations"][0]["bbox"] == [0, 0, 4, 4]
+
+
+def test_gt_cache_hit_and_invalidation(bop_root, tmp_path):
+    import os
+    import time
+
+    import cv2
+
+    from pipeline.metrics.evaluate import load_coco_gt
+
+    ds = BopDataset(bop_root)
+    cache = tmp_path / "cache"
+    gt = load_coco_gt(ds, ds.targets(), cache_dir=cache)
+    assert gt == build_coco_gt(ds, ds.targets(), with_rle=False)
+    (f,) = cache.iterdir()
+    assert load_coco_gt(ds, ds.targets(), cache_dir=cache) == gt  # from the cache
+    assert len(list(cache.iterdir())) == 1
+    assert load_coco_gt(ds, ds.targets(), visib_gt_min=0.01, cache_dir=cache) != gt
+    # a mask replaced (write + rename, as every writer here does) gives a new key
+    time.sleep(0.01)
+    mdir = bop_root / "test" / "000001" / "mask"
+    tmp = mdir / "tmp.png"
+    cv2.imwrite(str(tmp), rect(10, 40, 20, 60).astype(np.uint8) * 255)
+    os.replace(tmp, mdir / "000000_000000.png")
+    gt2 = load_coco_gt(ds, ds.targets(), cache_dir=cache)
+    assert gt2["annotations"][1]["bbox"] == [20, 10, 40, 30] and f.is_file()
