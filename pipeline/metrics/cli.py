@@ -56,6 +56,10 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     try:
         name = parse_result_filename(args.results)
+        if name.dataset != args.dataset_root.resolve().name:
+            logging.getLogger("gfreedet-score").warning(
+                "the results file names dataset %r but the dataset root is %s", name.dataset,
+                args.dataset_root)
         split = args.split or (name.split + (f"_{name.split_type}" if name.split_type else ""))
         mods = [m for m in args.modalities.split(",") if m] if args.modalities else None
         dataset = BopDataset(args.dataset_root, split=split, modalities=mods)

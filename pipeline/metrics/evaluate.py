@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from pipeline.metrics.gt import build_coco_gt
-from pipeline.metrics.results import load_results_json
+from pipeline.metrics.results import load_results_json, parse_result_filename
 from pipeline.metrics.scorer import DetectionScores, score_results
 from pipeline.utils.files import FileFormatError, read_json, write_json, write_text
 
@@ -75,7 +75,11 @@ def score_results_file(
     undistort: bool = True,
     gt_cache_dir: str | Path | None = None,
 ) -> DetectionScores:
-    """Score a BOP results JSON against a ``BopDataset`` (its targets file, its GT masks)."""
+    """Score a BOP results JSON against a ``BopDataset`` (its targets file, its GT masks).
+
+    The file name must follow BOP's ``METHOD_DATASET-SPLIT[-TYPE].json`` (checked first).
+    """
+    parse_result_filename(results_path)
     records = load_results_json(results_path)
     targets = dataset.targets(targets_filename)
     gt = load_coco_gt(dataset, targets, visib_gt_min, undistort, gt_cache_dir)

@@ -164,3 +164,10 @@ def test_gt_cache_hit_and_invalidation(bop_root, tmp_path):
     os.replace(tmp, mdir / "000000_000000.png")
     gt2 = load_coco_gt(ds, ds.targets(), cache_dir=cache)
     assert gt2["annotations"][1]["bbox"] == [20, 10, 40, 30] and f.is_file()
+
+
+def test_cli_rejects_a_bad_file_name(bop_root, tmp_path, capsys):
+    res = tmp_path / "results.json"
+    res.write_text("[]")
+    assert cli.main(["--dataset-root", str(bop_root), "--results", str(res)]) == 2
+    assert "METHOD_DATASET-SPLIT" in capsys.readouterr().err
