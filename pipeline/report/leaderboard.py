@@ -131,6 +131,31 @@ def collect_rows(outputs_root: str | Path) -> list[LeaderRow]:
     return rows
 
 
+DETAIL_HEADER = ("dataset", "method", "seg.", "onboarding", "AP", "AP50", "AP75", "AR100",
+                 "s / image", "images", "detections", "failed units")
+
+
+def collect_details(outputs_root: str | Path) -> list[list[str]]:
+    """One table row per scores file: the dataset's BOP numbers (AP in %), counts, failures."""
+    rows = []
+    pct = lambda v: "-" if v is None or v < 0 else f"{100 * v:.1f}"  # noqa: E731
+    for p in sorted(Path(outputs_root).glob("*/scores/*/scores.json")):
+        try:
+            s = read_json(p, "scores file")
+            meta, counts = s.get("meta", {}), s.get("counts", {})
+            t = float(s.get("average_time_per_image", -1.0))
+            fails = s.get("pipeline_failures") or {}
+            rows.append([str(meta.get("dataset", p.parents[2].name)), str(meta.get("method", "?")),
+                         str(meta.get("segmentor", p.parent.name)), str(meta.get("source", "?")),
+                         pct(s["AP"]), pct(s.get("AP50")), pct(s.get("AP75")),
+                         pct(s.get("AR100")), "-" if t < 0 else f"{t:.3f}",
+                         str(counts.get("n_images", "-")), str(counts.get("n_scored", "-")),
+                         ", ".join(f"{k} {v}" for k, v in fails.items() if v) or "0"])
+        except (FileFormatError, KeyError, TypeError, ValueError, AttributeError) as e:
+            log.warning("leaderboard: skipping %s: %s", p, e)
+    return rows
+
+
 def _columns(rows: list[LeaderRow]) -> list[str]:
     extra = sorted({c for r in rows for c in r.ap if c not in H3})
     return [*H3, *extra]
@@ -149,7 +174,8 @@ def _header(cols: list[str]) -> list[str]:
                                                               "failed units"])
 
 
-def render_markdown(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "") -> str:
+def render_markdown(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "",
+                    details: list[list[str]] | None = None) -> str:
     cols = _columns(ours)
     lines = ["# Leaderboard: 2D detection of unseen objects (BOP AP, %)", ""]
     lines += ["| " + " | ".join(_header(cols)) + " |",
@@ -163,6 +189,10 @@ def render_markdown(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "
               "three are present); s / image = mean of the datasets' average time per image."]
     if note:
         lines += ["", note]
+    if details:
+        lines += ["", "## Per dataset", "", "| " + " | ".join(DETAIL_HEADER) + " |",
+                  "|" + "---|" * len(DETAIL_HEADER)]
+        lines += ["| " + " | ".join(r) + " |" for r in details]
     return "\n".join(lines) + "\n"
 
 
@@ -172,7 +202,8 @@ _CSS = ("body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
         "tr.paper{color:#555;background:#f6f6f6}")
 
 
-def render_html(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "") -> str:
+def render_html(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "",
+                details: list[list[str]] | None = None) -> str:
     cols = _columns(ours)
     e = html.escape
     head = "".join(f"<th>{e(h)}</th>" for h in _header(cols))
@@ -185,6 +216,11 @@ def render_html(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "") -
             "AP H3 only where all three BOP-H3 datasets of a family are present.</p>")
     if note:
         foot += f"<p>{e(note)}</p>"
+    if details:
+        foot += ("\n<h2>Per dataset</h2>\n<table><thead><tr>"
+                 + "".join(f"<th>{e(h)}</th>" for h in DETAIL_HEADER) + "</tr></thead><tbody>\n"
+                 + "\n".join("<tr>" + "".join(f"<td>{e(c)}</td>" for c in r) + "</tr>"
+                              for r in details) + "\n</tbody></table>")
     return ("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>GFreeDet pipeline "
             f"leaderboard</title><style>{_CSS}</style></head><body>\n<h1>Leaderboard: 2D "
             "detection of unseen objects (BOP AP, %)</h1>\n"
@@ -205,8 +241,9 @@ def write_leaderboard(outputs_root: str | Path, reference_md: str | Path | None
         except FileFormatError as e:
             note = f"Paper rows unavailable: {e}"
             log.warning("leaderboard: %s", note)
-    return (write_text(root / "leaderboard.md", render_markdown(ours, paper, note)),
-            write_text(root / "leaderboard.html", render_html(ours, paper, note)))
+    details = collect_details(root)
+    return (write_text(root / "leaderboard.md", render_markdown(ours, paper, note, details)),
+            write_text(root / "leaderboard.html", render_html(ours, paper, note, details)))
 
 
 def main(argv: list[str] | None = None) -> int:

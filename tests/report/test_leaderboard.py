@@ -102,6 +102,9 @@ def test_write_leaderboard_with_and_without_reference(tmp_path):
     text = md.read_text()
     assert "| CNOS | FastSAM | CAD | - | paper: BOP'24 test, RTX 3090 | 35.0 |" in text
     assert "gfreedet-classical" in text and html.read_text().startswith("<!DOCTYPE html>")
+    assert "## Per dataset" in text
+    assert "| synth_hopev2 | gfreedet-classical | classical | static | 40.0 | 40.0 | - | - | " \
+           "0.700 | - | - | 0 |" in text
     md, _ = write_leaderboard(tmp_path, tmp_path / "missing.md")
     assert "Paper rows unavailable" in md.read_text()
 
