@@ -33,8 +33,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Sequence
-from dataclasses import dataclass, field
-from typing import Any
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -76,7 +75,6 @@ class DetectionScores:
     n_dropped_empty_bbox: int
     n_unknown_category: int  # scored detections whose category is no object of the dataset
     evaluator: str = "numpy"
-    extra: dict[str, Any] = field(default_factory=dict)
 
     def bop_dict(self) -> dict[str, float]:
         """The toolkit's ``scores_bop22_coco_bbox.json`` content."""
