@@ -20,7 +20,7 @@ lr:
   quats: 2.0e-3
   scales: 1.0e-2
   opacities: 5.0e-2
-  sh0: 1.0e-2
-  shN: 5.0e-4
+  sh0: 5.0e-2
+  shN: 2.5e-3
 densify:
   max_gaussians: 6000

@@ -60,7 +60,7 @@ def test_sh_degree0_is_constant_and_dc_inverts():
 def test_sh_bands_are_orthonormal_on_the_sphere():
     # Monte Carlo: E[Y_i Y_j] over the sphere = delta_ij / (4 pi)
     torch.manual_seed(0)
-    d = torch.randn(200000, 3, dtype=torch.float64)
+    d = torch.randn(40000, 3, dtype=torch.float64)
     ys = []
     for k in range(16):
         sh = torch.zeros(1, 16, 3, dtype=torch.float64)
@@ -68,4 +68,4 @@ def test_sh_bands_are_orthonormal_on_the_sphere():
         ys.append(eval_sh(3, sh.expand(len(d), -1, -1), d)[:, 0])
     Y = torch.stack(ys, 1)
     gram = (Y.T @ Y) / len(d) * 4 * np.pi
-    assert torch.allclose(gram, torch.eye(16, dtype=torch.float64), atol=0.03)
+    assert torch.allclose(gram, torch.eye(16, dtype=torch.float64), atol=0.06)

@@ -1,0 +1,144 @@
+"""Fitting on tiny synthetic objects (views rendered by the torch rasterizer): pinhole and
+equidistant fisheye paths, visual hull, densification, the NaN guard and the crops."""
+
+import numpy as np
+import pytest
+import torch
+
+from pipeline.bop.camera import Camera
+from pipeline.config import load_config
+from pipeline.gaussians.fit import (
+    OnboardingView,
+    evaluate_views,
+    fit_gaussians,
+    init_gaussians,
+    make_crop,
+    rotation_fps,
+    split_holdout,
+    visual_hull,
+)
+from pipeline.gaussians.rasterize import rasterize
+from tests.gaussians.helpers import box_object, look_at
+
+
+@pytest.fixture(scope="module")
+def cfg():
+    c = load_config(["onboarding=static_demo", "renderer=torch"])
+    c.onboarding.crop_size = 40
+    c.onboarding.hull_coarse_res = 16
+    c.onboarding.hull_res = 24
+    c.onboarding.init_max_points = 800
+    c.onboarding.iterations = 60
+    return c
+
+
+def _views(model: str, n: int = 16, size: int = 40) -> list[OnboardingView]:
+    gt = box_object(1200)
+    rng = np.random.default_rng(0)
+    f = size * 2.6  # the box fills about 60% of the crop, as a real zoomed crop
+    cam = Camera(model, f, f, (size - 1) / 2, (size - 1) / 2, size, size)
+    views = []
+    for i in range(n):
+        T = look_at(rng.normal(size=3), 300.0)
+        out = rasterize(gt, torch.tensor(T, dtype=torch.float32)[None], cam, 1, torch.zeros(3))
+        m = out.alpha[0, ..., 0].numpy() > 0.5
+        img = np.where(m[..., None], out.rgb[0].numpy(), 0).astype(np.float32)
+        views.append(OnboardingView(img, m, cam, T, "up" if i < n // 2 else "down", i))
+    return views
+
+
+def test_configs_compose_with_every_key():
+    for name in ("static", "static_demo", "cad"):
+        c = load_config([f"onboarding={name}"])
+        assert c.onboarding.masks in ("estimated", "gt")
+        assert c.onboarding.sh_degree >= 0 and c.onboarding.loss.l1 == 0.8
+    paper = load_config(["onboarding=static"]).onboarding
+    assert (paper.iterations, paper.opacity_reset_every, paper.densify_until) == (10000, 1000, 6000)
+    assert (paper.crop_size, paper.sh_degree, paper.hull_views, paper.hull_res) == (256, 2, 8, 64)
+    assert load_config(["onboarding=cad"]).onboarding.source == "cad"
+    assert load_config(["renderer=gsplat"]).renderer.backend == "gsplat"
+
+
+@pytest.mark.parametrize("model", ["pinhole", "equidistant"])
+def test_fit_recovers_held_out_views(cfg, model):
+    views = _views(model)
+    train, test = split_holdout(views, 4)
+    assert len(test) == 4 and not {v.im_id for v in test} & {v.im_id for v in train}
+    rng = np.random.default_rng(0)
+    init = init_gaussians(*visual_hull(train, cfg.onboarding, rng), cfg.onboarding)
+    before = evaluate_views(init, test, cfg.onboarding, cfg.renderer, "cpu")
+    g, stats = fit_gaussians(train, cfg.onboarding, cfg.renderer, "cpu", seed=0, init=init)
+    after = evaluate_views(g, test, cfg.onboarding, cfg.renderer, "cpu")
+    assert stats["skipped_steps"] == 0 and g.n == init.n
+    # 60 steps on 40 px crops: a smoke test of the whole path (the thresholds of the paper are
+    # checked by bench/bench_onboarding.py)
+    assert after["psnr_masked"] > before["psnr_masked"] + 0.5, (before, after)
+    assert after["iou"] > max(before["iou"], 0.88), (before, after)
+
+
+def test_visual_hull_bounds_the_object(cfg):
+    views = _views("pinhole", n=12)
+    pts, cols, voxel = visual_hull(views, cfg.onboarding, np.random.default_rng(0))
+    half = np.array([30.0, 20.0, 40.0])
+    assert len(pts) > 100 and voxel > 0
+    # a hull contains the object and, from 12 views, is not much larger than its box
+    assert (np.abs(pts) <= half + 8 * voxel).all()
+    assert (np.abs(pts).max(0) >= half - 2 * voxel).all()
+    assert cols.min() >= 0 and cols.max() <= 1
+
+
+def test_densification_and_opacity_reset_keep_the_optimiser_consistent(cfg):
+    onb = cfg.onboarding.copy()
+    onb.iterations, onb.densify_until, onb.opacity_reset_every = 40, 35, 30
+    onb.densify.start, onb.densify.every, onb.densify.grow_grad2d = 10, 10, 1e-7
+    views = _views("pinhole", n=8)
+    g, stats = fit_gaussians(views, onb, cfg.renderer, "cpu", seed=1)
+    assert [d["step"] for d in stats["densify"]] == [10, 20, 30]
+    first = stats["densify"][0]
+    assert first["clone"] + first["split"] > 0 and first["n_after"] > first["n_before"] - \
+        first["prune"]
+    assert g.n == stats["densify"][-1]["n_after"]
+    assert all(torch.isfinite(t).all() for t in g.tensors().values())
+
+
+def test_non_finite_steps_are_skipped_then_fail_clearly(cfg, monkeypatch):
+    import pipeline.gaussians.fit as fit_mod
+
+    onb = cfg.onboarding.copy()
+    onb.iterations, onb.max_bad_steps = 30, 3
+    monkeypatch.setattr(fit_mod, "ssim", lambda a, b: torch.tensor(float("nan")))
+    with pytest.raises(FloatingPointError, match="non-finite"):
+        fit_gaussians(_views("pinhole", n=6), onb, cfg.renderer, "cpu", seed=0)
+
+
+def test_rotation_fps_spreads_views():
+    rng = np.random.default_rng(0)
+    Rs = [np.eye(3)] * 5  # five identical rotations, then a few distinct ones
+    for _ in range(5):
+        q = rng.normal(size=4)
+        q /= np.linalg.norm(q)
+        w, x, y, z = q
+        Rs.append(np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]]))
+    idx = rotation_fps(np.stack(Rs), 6)
+    assert len(set(idx)) == 6 and sum(i < 5 for i in idx) == 1
+    assert rotation_fps(np.stack(Rs[:3]), 8) == [0, 1, 2]
+
+
+@pytest.mark.parametrize("model", ["pinhole", "equidistant"])
+def test_crop_camera_projects_like_the_full_camera(model):
+    cam = Camera(model, 300.0, 310.0, 159.5, 119.5, 320, 240)
+    mask = np.zeros((240, 320), bool)
+    mask[100:150, 200:260] = True
+    img = np.zeros((240, 320, 3), np.uint8)
+    img[mask] = 200
+    crop, cmask, ccam = make_crop(img, mask, cam, 64, 1.2, np.zeros(3))
+    assert crop.shape == (64, 64, 3) and ccam.model == model
+    pts = np.array([[10.0, 5.0, 400.0], [-3.0, 2.0, 350.0]])
+    uv, _ = cam.project(pts)
+    uvc, _ = ccam.project(pts)
+    x0 = 230 - 36  # box centre 229.5 -> round(229.5 - 36)
+    s = 64 / 72
+    assert np.allclose(uvc[:, 0], (uv[:, 0] - x0 + 0.5) * s - 0.5, atol=1e-6)
+    assert cmask.sum() > 0.4 * 64 * 64 and (crop[~cmask] == 0).all()
