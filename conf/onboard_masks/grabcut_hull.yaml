@@ -23,8 +23,8 @@ desk:
   tilt_min_gain: 0.03   # a tilt must lower the cost by this fraction to be taken
   min_contrast: 0.15    # sweep contrast below this: desk untextured, plane not used to carve
   min_views: 3          # a mosaic cell needs this many frames that see it
-  mosaic_extent: 1.5    # desk mosaic half-size, in field half-widths
-  cells_mosaic: 192     # desk mosaic cells per side
+  mosaic_extents: [1.5]  # desk mosaics (near first, then farther ones): half-sizes in field half-widths
+  cells_mosaic: 192     # cells per side of each desk mosaic
   envelope_px: 1        # desk difference tolerates this misregistration (working px)
   exclude_dilate_px: 3  # current silhouettes, dilated by this, are left out of the mosaic
 seed:
@@ -32,7 +32,7 @@ seed:
   tau: 30.0             # desk difference (grey levels) above which a pixel differs ...
   window_px: 7         # ... in this fraction of a window_px box (working px):
   min_frac: 0.3         # seed where the fraction of such pixels reaches min_frac
-  miss_frac: 0.5        # hull of all seed rounds but the last: allowed misses (soft hull)
+  miss_frac: 0.5        # seed hulls: allowed misses (a soft hull; GrabCut rounds use hull.*)
   open_px: 1            # morphological opening radius of the seeds (working px)
 hull:
   coarse_extent: 1.0    # coarse grid: cube of +-coarse_extent field half-widths

@@ -236,9 +236,10 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
     info.update(up=up.round(5).tolist(), plane_n=fit.plane.n.round(5).tolist(),
                 plane_h_mm=round(fit.plane.h, 3), plane_contrast=round(fit.contrast, 4),
                 plane_used=bool(plane_ok), field_half_mm=round(half, 2))
-    grid = MosaicGrid(fit.plane, cfg.desk.mosaic_extent * half, int(cfg.desk.cells_mosaic))
-    desk = DeskModel.build(fr, grid, None, int(cfg.desk.min_views))
-    D = [desk.difference(fr, i, int(cfg.desk.envelope_px)) for i in range(V)]
+    # near (fine) and far (coarse) desk mosaics: rays passing over a tall object meet the
+    # desk far behind it
+    grids = [MosaicGrid(fit.plane, e * half, int(cfg.desk.cells_mosaic))
+             for e in cfg.desk.mosaic_extents]
     info["t_desk_s"] = round(time.perf_counter() - t0, 3)
     e1, e2 = fit.plane.basis()
     basis = np.stack([e1, e2, fit.plane.n])  # desk frame: the grid's third axis points up
@@ -251,8 +252,15 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
 
     def desk_differences(sils: list[np.ndarray] | None) -> list[np.ndarray]:
         excl = None if sils is None else [cv2.dilate(s.astype(np.uint8), k_ex) > 0 for s in sils]
-        desk = DeskModel.build(fr, grid, excl, int(cfg.desk.min_views))
-        return [desk.difference(fr, i, int(cfg.desk.envelope_px)) for i in range(V)]
+        out = [np.full((c.height, c.width), np.nan, np.float32) for c in fr.cameras]
+        for grid in grids:
+            desk = DeskModel.build(fr, grid, excl, int(cfg.desk.min_views))
+            for i in range(V):
+                todo = np.isnan(out[i])
+                if todo.any():
+                    d = desk.difference(fr, i, int(cfg.desk.envelope_px))
+                    out[i][todo] = d[todo]
+        return out
 
     # ---- seeds and first hull; later seed rounds leave the current object out of the mosaic
     k_open = _odd_kernel(int(cfg.seed.open_px))
@@ -261,11 +269,11 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
     if plane_ok:
         lo[2] = fit.plane.h
     sils = None
-    for r in range(int(cfg.seed.rounds)):
+    for _ in range(int(cfg.seed.rounds)):
         D = desk_differences(sils)
         seeds = [seed_mask(d, cfg.seed, k_open) for d in D]
-        # seeds miss parts of the object: early rounds carve leniently (a soft hull)
-        miss = cfg.seed.miss_frac if r + 1 < int(cfg.seed.rounds) else cfg.hull.miss_frac
+        # seeds miss parts of the object (desk-coloured parts): carve leniently (a soft hull)
+        miss = cfg.seed.miss_frac
         # pixels without a desk model (beyond it, off the desk) give no evidence: no vote
         known = [~np.isnan(d) if fr.valid is None else (~np.isnan(d) & fr.valid[i])
                  for i, d in enumerate(D)]

@@ -28,7 +28,7 @@ def _texture(p2: np.ndarray, rng_params: np.ndarray, base: np.ndarray, amp: floa
     for fx, fy, ph, c in rng_params:
         val += np.sin(p2[:, 0] * fx + p2[:, 1] * fy + ph)[:, None] * np.array(
             [0.8 + np.cos(c), 0.8 + np.cos(c + 2.1), 0.8 + np.cos(c + 4.2)])[None]
-    chk = ((np.floor(p2[:, 0] / 9.0) + np.floor(p2[:, 1] / 9.0)) % 2)[:, None]
+    chk = ((np.floor(p2[:, 0] / 30.0) + np.floor(p2[:, 1] / 30.0)) % 2)[:, None]
     return np.clip(base[None] + amp * val / len(rng_params) + 25 * chk, 0, 255)
 
 
@@ -55,7 +55,7 @@ def render_sequence(n_frames: int = 12, width: int = 160, height: int = 120,
     target = t_o2w + R_o2w @ (-offset)
     f = 0.9 * width if camera_model == "pinhole" else 0.45 * width
     cam = Camera(camera_model, f, f, (width - 1) / 2, (height - 1) / 2, width, height)
-    desk_par = np.stack([rng.uniform(0.05, 0.3, 6), rng.uniform(0.05, 0.3, 6),
+    desk_par = np.stack([rng.uniform(0.03, 0.15, 6), rng.uniform(0.03, 0.15, 6),
                          rng.uniform(0, 6, 6), rng.uniform(0, 6, 6)], 1)
     obj_par = np.stack([rng.uniform(0.1, 0.5, 5), rng.uniform(0.1, 0.5, 5),
                         rng.uniform(0, 6, 5), rng.uniform(0, 6, 5)], 1)

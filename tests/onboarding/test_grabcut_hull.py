@@ -1,0 +1,72 @@
+"""The weight-free method on the toy ray-cast sequence: accuracy, determinism, errors."""
+
+import numpy as np
+import pytest
+from omegaconf import OmegaConf
+
+from pipeline.config import CONF_DIR
+from pipeline.onboarding.grabcut_hull import (
+    NoObjectFoundError,
+    estimate_grabcut_hull,
+    fill_holes,
+    keep_components,
+)
+from pipeline.onboarding.masks import mask_iou
+from tests.onboarding.toy_scene import render_sequence
+
+CFG = OmegaConf.load(CONF_DIR / "onboard_masks" / "grabcut_hull.yaml")
+
+
+@pytest.fixture(scope="module")
+def toy_up():
+    seq, gts = render_sequence(n_frames=10, width=96, height=80, seed=1)
+    return seq, gts, estimate_grabcut_hull(seq, CFG, seed=0)
+
+
+def test_toy_masks_match_gt(toy_up):
+    seq, gts, est = toy_up
+    assert len(est.masks) == len(seq) and est.masks[0].shape == gts[0].shape
+    ious = [mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]
+    assert np.mean(ious) >= 0.95 and np.min(ious) >= 0.85, ious
+    # the desk plane was found: the toy box's lowest face is 50 mm below the origin
+    assert est.info["plane_used"] and abs(est.info["plane_h_mm"] + 50.0) < 3.0
+    # prompts for a segmenter: a box around the mask and the projected origin
+    p = est.prompts[0]
+    assert p["box_xyxy"] is not None and len(p["origin_uv"]) == 2
+
+
+def test_deterministic(toy_up):
+    seq, _, est = toy_up
+    again = estimate_grabcut_hull(seq, CFG, seed=0)
+    for a, b in zip(est.masks, again.masks, strict=True):
+        np.testing.assert_array_equal(a, b)
+
+
+def test_upside_down_box():
+    seq, gts = render_sequence(n_frames=10, width=96, height=80, seed=2, side="down")
+    est = estimate_grabcut_hull(seq, CFG, seed=0)
+    assert np.mean([mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]) >= 0.95
+
+
+def test_wrong_poses_raise_a_clear_error():
+    seq, _ = render_sequence(n_frames=8, width=64, height=48, seed=1)
+    rng = np.random.default_rng(0)
+    seq.t_mm = seq.t_mm + rng.normal(0, 150.0, seq.t_mm.shape)  # poses that do not agree
+    seq.R = seq.R[rng.permutation(len(seq))]
+    with pytest.raises(NoObjectFoundError, match="model-to-camera"):
+        estimate_grabcut_hull(seq, CFG, seed=0)
+
+
+def test_mask_helpers():
+    m = np.zeros((9, 9), bool)
+    m[1:8, 1:8] = True
+    m[3:6, 3:6] = False  # a hole
+    assert fill_holes(m)[4, 4] and not fill_holes(m)[0, 0]
+    two = np.zeros((9, 9), bool)
+    two[0:2, 0:2] = True
+    two[5:9, 5:9] = True
+    prior = np.zeros_like(two)
+    prior[6, 6] = True
+    kept = keep_components(two, prior, 0.1)
+    assert kept[6, 6] and not kept[0, 0]
+    assert mask_iou(m, m) == 1.0 and mask_iou(np.zeros_like(m), np.zeros_like(m)) == 1.0

@@ -1,0 +1,99 @@
+"""``python -m stages.onboard_masks`` on a tiny BOP folder: outputs, metrics, resume, gt."""
+
+import json
+
+import numpy as np
+import pytest
+from omegaconf import OmegaConf
+
+from pipeline.bop import io
+from pipeline.bop.dataset import BopDataset
+from pipeline.onboarding.masks import NoShippedMasksError, estimate_masks, sequence_keys
+from pipeline.onboarding.sequence import load_sequence, parse_sequence_key, sequence_key
+from stages import onboard_masks as stage
+from tests.onboarding.toy_scene import render_sequence, write_bop_sequence
+
+
+@pytest.fixture(scope="module")
+def bop_root(tmp_path_factory):
+    root = tmp_path_factory.mktemp("bop")
+    seq, _ = render_sequence(n_frames=8, width=96, height=80, seed=1)
+    write_bop_sequence(seq, root, with_masks=True)
+    seq2, _ = render_sequence(n_frames=8, width=96, height=80, seed=2, side="down")
+    seq2.obj_id = 2
+    write_bop_sequence(seq2, root, with_masks=False)  # a dataset part without shipped masks
+    return root
+
+
+def _args(root, out, *extra):
+    return ["dataset=synth_hopev2", f"dataset.root={root}", f"outputs_root={out}",
+            "engine.progress=false", *extra]
+
+
+def test_keys_and_loading(bop_root):
+    ds = BopDataset(bop_root)
+    assert sequence_keys(ds) == ["obj_000001_up", "obj_000002_down"]
+    assert parse_sequence_key("obj_000002_down") == (2, "down")
+    assert sequence_key(2, "down") == "obj_000002_down"
+    with pytest.raises(ValueError, match="obj_XXXXXX"):
+        parse_sequence_key("obj_2_sideways")
+    seq = load_sequence(ds.onboarding(1, "up"), 1, "up", max_frames=4)
+    assert len(seq) == 4 and seq.gt_masks is not None and seq.valid is None
+    assert seq.images[0].shape == (80, 96, 3)
+    assert load_sequence(ds.onboarding(2, "down"), 2, "down").gt_masks is None
+
+
+def test_stage_writes_masks_metrics_and_resumes(bop_root, tmp_path, capsys):
+    out = tmp_path / "out"
+    assert stage.main(_args(bop_root, out)) == 0
+    d = out / "synth_hopev2" / "onboarding_masks"
+    for key, n in (("obj_000001_up", 8), ("obj_000002_down", 8)):
+        pngs = sorted((d / key).glob("*.png"))
+        assert len(pngs) == n
+        m = io.read_mask(pngs[0])
+        assert m.shape == (80, 96) and m.any()
+    rec = json.loads((d / "obj_000001_up" / "iou.json").read_text())
+    assert rec["has_gt"] and len(rec["iou"]) == 8 and rec["mean_iou"] >= 0.9
+    assert not json.loads((d / "obj_000002_down" / "iou.json").read_text())["has_gt"]
+    metrics = json.loads((d / "metrics.json").read_text())
+    assert metrics["overall"]["n_sequences_with_gt"] == 1
+    assert metrics["objects"]["1"]["mean_iou"] == pytest.approx(rec["mean_iou"], abs=1e-6)
+    assert "2" not in metrics["objects"]
+    assert "obj_000001_up" in capsys.readouterr().out  # the table
+    report = json.loads((d / "report.json").read_text())
+    assert report["n_done"] == 2 and report["n_failed"] == 0
+    # resume: nothing redone
+    assert stage.main(_args(bop_root, out)) == 0
+    report = json.loads((d / "report.json").read_text())
+    assert report["n_resumed"] == 2 and report["n_done"] == 0
+
+
+def test_gt_method_uses_shipped_masks_and_fails_clearly_without(bop_root, tmp_path):
+    out = tmp_path / "out"
+    assert stage.main(_args(bop_root, out, "onboard_masks=gt")) == 1  # obj 2 ships none
+    d = out / "synth_hopev2" / "onboarding_masks"
+    rec = json.loads((d / "obj_000001_up" / "iou.json").read_text())
+    assert rec["method"] == "gt" and rec["mean_iou"] == 1.0
+    report = json.loads((d / "report.json").read_text())
+    assert [f["key"] for f in report["failed"]] == ["obj_000002_down"]
+    assert report["failed"][0]["error"] == "NoShippedMasksError"
+    ds = BopDataset(bop_root)
+    seq = load_sequence(ds.onboarding(2, "down"), 2, "down")
+    with pytest.raises(NoShippedMasksError, match="onboard_masks=grabcut_hull"):
+        estimate_masks(seq, OmegaConf.create({"method": "gt"}))
+
+
+def test_unknown_method():
+    with pytest.raises(ValueError, match="expected one of"):
+        estimate_masks(None, OmegaConf.create({"method": "magic"}))  # type: ignore[arg-type]
+
+
+def test_masks_are_binary_png(bop_root, tmp_path):
+    # the written PNG holds 0 / 255 only
+    out = tmp_path / "out"
+    stage.main(_args(bop_root, out, "onboard_masks=gt"))
+    import cv2
+
+    png = out / "synth_hopev2" / "onboarding_masks" / "obj_000001_up" / "000000.png"
+    vals = np.unique(cv2.imread(str(png), cv2.IMREAD_UNCHANGED))
+    assert set(vals.tolist()) <= {0, 255}
