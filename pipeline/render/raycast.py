@@ -86,6 +86,32 @@ class TexturedMesh:
             self._cache["bs"] = (c, float(np.linalg.norm(self.vertices - c, axis=1).max()))
         return self._cache["bs"]
 
+    def outline_points(self, max_step_frac: float = 0.02) -> np.ndarray:
+        """[P, 3] the vertices plus points along every edge longer than ``max_step_frac`` x the
+        bounding radius, spaced at most that far apart (cached).
+
+        Under a fisheye projection straight edges bow outwards; the image of a triangle is
+        bounded by the images of its edges, so these points bound the projected silhouette up
+        to a sub-pixel chord error (pinhole: the vertices alone are exact).
+        """
+        key = f"outline{max_step_frac}"
+        if key not in self._cache:
+            _, radius = self.bounding_sphere
+            step = max_step_frac * max(radius, 1e-9)
+            e = np.concatenate([self.faces[:, [0, 1]], self.faces[:, [1, 2]],
+                                self.faces[:, [2, 0]]])
+            e = np.unique(np.sort(e, axis=1), axis=0)
+            a, b = self.vertices[e[:, 0]], self.vertices[e[:, 1]]
+            n = np.ceil(np.linalg.norm(b - a, axis=1) / step).astype(np.int64)
+            long_ = n > 1
+            a, b, n = a[long_], b[long_], n[long_]
+            rep = np.repeat(np.arange(len(n)), n - 1)
+            k = np.arange(len(rep)) - np.repeat(np.cumsum(n - 1) - (n - 1), n - 1) + 1
+            t = (k / n[rep])[:, None]
+            pts = a[rep] * (1 - t) + b[rep] * t
+            self._cache[key] = np.concatenate([self.vertices, pts], 0)
+        return self._cache[key]
+
     def embree_scene(self):
         """Embree scene of this mesh in the model frame, re-centred at the bounding-sphere
         centre for float32 precision (built once, reused for every pose)."""
@@ -489,10 +515,13 @@ def render_silhouette(mesh: TexturedMesh, R: np.ndarray, t_mm: np.ndarray, camer
 
 def projected_box(mesh: TexturedMesh, R: np.ndarray, t_mm: np.ndarray, camera: AnyCamera,
                   pad_px: int = 2) -> tuple[int, int, int, int] | None:
-    """Integer box (x0, y0, x1, y1) around the projected vertices, padded, clipped to the
-    image; None when a vertex is behind the camera (the box would be unbounded)."""
-    pts = mesh.vertices @ np.asarray(R, dtype=np.float64).T + np.asarray(t_mm).reshape(1, 3)
-    if isinstance(camera, Camera) and camera.model == "pinhole" and np.any(pts[:, 2] <= 1e-6):
+    """Integer box (x0, y0, x1, y1) around the projected mesh (vertices; for fisheye cameras
+    also points along long edges, which bow outwards), padded, clipped to the image; None when
+    a vertex is behind a pinhole camera (the box would be unbounded)."""
+    pinhole = isinstance(camera, Camera) and camera.model == "pinhole"
+    src = mesh.vertices if pinhole else mesh.outline_points()
+    pts = src @ np.asarray(R, dtype=np.float64).T + np.asarray(t_mm).reshape(1, 3)
+    if pinhole and np.any(pts[:, 2] <= 1e-6):
         return None
     uv, ok = camera.project(pts)
     if not np.all(ok) or not np.all(np.isfinite(uv)):

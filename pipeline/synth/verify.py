@@ -9,7 +9,8 @@ every ``scene_gt`` pose reprojects onto its mask:
   equality and ``bbox_obj == box(mask)`` when ``bbox_obj`` lies inside the image;
 - reprojection: the model's vertices projected with the image's raw camera and the GT pose
   fall (within ``tol_px``) on the amodal mask for at least ``min_on_mask`` of those that land
-  inside the image, and the model's projected box covers the mask's box.
+  inside the image, and the model's projected outline (vertices and points along long edges,
+  which bow under a fisheye projection) boxes the mask.
 
 Raises ``AssertionError`` listing the first failures; returns counts for reports.
 """
@@ -26,8 +27,9 @@ from pipeline.bop.io import bbox_from_mask
 from pipeline.render.raycast import load_textured_mesh
 
 
-def _check_scene(scene: BopScene, verts: dict[int, np.ndarray], where: str, tol_px: int,
-                 min_on_mask: float, errors: list[str], stats: dict[str, int]) -> None:
+def _check_scene(scene: BopScene, verts: dict[int, np.ndarray],
+                 outlines: dict[int, np.ndarray], where: str, tol_px: int, min_on_mask: float,
+                 errors: list[str], stats: dict[str, int]) -> None:
     for im in scene.image_ids():
         cam = scene.camera(im)
         for g in scene.gt(im):
@@ -80,8 +82,10 @@ def _check_scene(scene: BopScene, verts: dict[int, np.ndarray], where: str, tol_
                 errors.append(f"{tag}: only {frac:.3f} of the projected vertices fall on the "
                               f"mask (pose does not reproject onto it)")
             mb = bbox_from_mask(m)
-            u0, v0 = uv[ok].min(0) - tol_px - 1
-            u1, v1 = uv[ok].max(0) + tol_px + 1
+            # the silhouette's box lies within the projected outline (long fisheye edges bow)
+            uvo, oko = cam.project(outlines[g.obj_id] @ g.R.T + g.t_mm)
+            u0, v0 = uvo[oko].min(0) - tol_px - 1
+            u1, v1 = uvo[oko].max(0) + tol_px + 1
             if mb[0] < u0 or mb[1] < v0 or mb[0] + mb[2] > u1 or mb[1] + mb[3] > v1:
                 errors.append(f"{tag}: mask box {mb} is outside the projected model box "
                               f"{[u0, v0, u1, v1]}")
@@ -91,16 +95,19 @@ def _check_scene(scene: BopScene, verts: dict[int, np.ndarray], where: str, tol_
 def verify_dataset(ds: BopDataset, tol_px: int = 1, min_on_mask: float = 0.995,
                    onboarding: bool = True, max_errors: int = 20) -> dict[str, Any]:
     """Check test scenes (and onboarding sequences) of ``ds``; see the module docstring."""
-    verts = {o: load_textured_mesh(ds.model_path(o)).vertices for o in ds.obj_ids()}
+    meshes = {o: load_textured_mesh(ds.model_path(o)) for o in ds.obj_ids()}
+    verts = {o: m.vertices for o, m in meshes.items()}
+    outlines = {o: m.outline_points() for o, m in meshes.items()}
     errors: list[str] = []
     stats = {"instances": 0, "untruncated": 0, "truncated": 0, "reprojected": 0}
     for sid in ds.scene_ids():
-        _check_scene(ds.scene(sid), verts, f"scene {sid}", tol_px, min_on_mask, errors, stats)
+        _check_scene(ds.scene(sid), verts, outlines, f"scene {sid}", tol_px, min_on_mask,
+                     errors, stats)
     if onboarding:
         for o in ds.obj_ids():
             for side in ("up", "down"):
-                _check_scene(ds.onboarding(o, side), verts, f"onboarding obj {o} {side}",
-                             tol_px, min_on_mask, errors, stats)
+                _check_scene(ds.onboarding(o, side), verts, outlines,
+                             f"onboarding obj {o} {side}", tol_px, min_on_mask, errors, stats)
     if errors:
         raise AssertionError(f"{len(errors)} GT inconsistencies in {ds.root}:\n" +
                              "\n".join(errors[:max_errors]))

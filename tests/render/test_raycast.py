@@ -129,3 +129,23 @@ def test_missing_mesh_file(tmp_path):
 
     with pytest.raises(FileFormatError, match="mesh file not found"):
         load_textured_mesh(tmp_path / "nope.glb")
+
+
+def test_projected_box_bounds_long_edges_under_fisheye():
+    """A 400 mm slab (two triangles per face) close to a wide fisheye: its edges bow outwards
+    between the vertices, and the box must still hold the whole silhouette."""
+    slab = proc.make_object("box", {"size_mm": [400, 120, 10]},
+                            np.full((8, 8, 3), 128, np.uint8), "slab")
+    cam = Camera("equidistant", 60.0, 60.0, 63.5, 63.5, 128, 128)
+    R = cv2.Rodrigues(np.array([0.3, 0.2, 0.1]))[0]
+    t = np.array([30.0, 120.0, 160.0])
+    full = render_silhouette(slab, R, t, cam)
+    x0, y0, x1, y1 = projected_box(slab, R, t, cam, pad_px=1)
+    inside = np.zeros_like(full)
+    inside[y0:y1, x0:x1] = True
+    assert full.sum() > 500 and not np.any(full & ~inside)
+    # the vertices alone would miss part of it: the outline points matter here
+    uv, _ = cam.project(slab.vertices @ R.T + t)
+    ys, xs = np.nonzero(full)
+    assert xs.max() > uv[:, 0].max() + 1 or ys.max() > uv[:, 1].max() + 1 or \
+        xs.min() < uv[:, 0].min() - 1 or ys.min() < uv[:, 1].min() - 1
