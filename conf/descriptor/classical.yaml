@@ -11,5 +11,8 @@ layout: 4                    # spatial grid of the global layout / HOG blocks
 w_colour: 1.0
 w_layout: 1.0
 w_hog: 1.0
+w_shape: 0.0                 # silhouette block (mask occupancy grid), 0 = off: on synth CAD+oracle
+                             # it gave hopev2 +6.0 AP, hot3d -5.0 AP (28 GT each): no clear gain
+shape_grid: 8
 valid_thresh: 0.5
 batch_size: 32

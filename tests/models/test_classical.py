@@ -50,7 +50,7 @@ def test_size_filter_cnos_rule():
 
 
 def test_classical_descriptor_matches_loop_reference():
-    desc = ClassicalDescriptor(crop_size=28, patch_size=14, layout=2)
+    desc = ClassicalDescriptor(crop_size=28, patch_size=14, layout=2, shape_grid=4)
     rng = np.random.default_rng(1)
     crop = rng.random((3, 28, 28)).astype(np.float32)
     mask = np.zeros((28, 28), bool)

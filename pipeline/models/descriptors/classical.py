@@ -11,8 +11,10 @@ Only pixels inside the crop mask count. Histograms are summed per cell: the patc
 of cell c is ``[colour_c, grad_c]``, each block L1-normalised then square-rooted (Hellinger
 map, so that cosine similarity = Bhattacharyya coefficient per block), the whole L2-normalised.
 The global descriptor concatenates the object's colour histogram, a ``layout x layout``
-spatial colour layout and a ``layout x layout`` HOG (per-region gradient histograms), each
-block Hellinger-mapped and weighted by ``w_colour / w_layout / w_hog``, then L2-normalised.
+spatial colour layout, a ``layout x layout`` HOG (per-region gradient histograms) and the
+silhouette (the crop mask's occupancy on a ``shape_grid x shape_grid`` grid; crops keep the
+aspect ratio, so this encodes the outline), each block Hellinger-mapped (the silhouette:
+L2-normalised) and weighted by ``w_colour / w_layout / w_hog / w_shape``, then L2-normalised.
 All vectors are non-negative, so cosines lie in [0, 1]; gray images (saturation 0) reduce
 the colour part to the value histogram.
 """
@@ -73,6 +75,8 @@ class ClassicalDescriptor(Descriptor):
         w_colour: float = 1.0,
         w_layout: float = 1.0,
         w_hog: float = 1.0,
+        w_shape: float = 0.0,
+        shape_grid: int = 8,
         valid_thresh: float = 0.5,
         batch_size: int = 32,
         device: str = "cpu",
@@ -89,6 +93,8 @@ class ClassicalDescriptor(Descriptor):
             w_colour: weight of the global colour histogram block.
             w_layout: weight of the global spatial colour layout block.
             w_hog: weight of the global HOG block.
+            w_shape: weight of the global silhouette block (0 = off).
+            shape_grid: side of the silhouette occupancy grid (divides crop_size).
             valid_thresh: a patch is valid when the crop mask covers more than this of it.
             batch_size: crops per batch (memory).
             device: ``cpu`` or ``cuda``.
@@ -103,13 +109,19 @@ class ClassicalDescriptor(Descriptor):
         self.bins = (int(hue_bins), int(sat_bins), int(value_bins))
         self.orient_bins = int(orient_bins)
         self.layout = int(layout)
+        if crop_size % shape_grid:
+            raise ValueError(f"descriptor.shape_grid={shape_grid} must divide "
+                             f"descriptor.crop_size={crop_size}")
         self.weights = (float(w_colour), float(w_layout), float(w_hog))
+        self.w_shape = float(w_shape)
+        self.shape_grid = int(shape_grid)
         self.valid_thresh = float(valid_thresh)
         self.batch_size = int(batch_size)
         self.device = torch.device(device)
         n_col = sum(self.bins)
         self.patch_dim = n_col + self.orient_bins
-        self.dim = n_col + layout * layout * n_col + layout * layout * self.orient_bins
+        self.dim = (n_col + layout * layout * n_col + layout * layout * self.orient_bins
+                    + self.shape_grid**2)
         sob = torch.tensor([[-1.0, 0.0, 1.0], [-2.0, 0.0, 2.0], [-1.0, 0.0, 1.0]])
         self._sobel = torch.stack([sob, sob.T])[:, None].to(self.device)  # [2, 1, 3, 3]
         self._cell: torch.Tensor | None = None  # [S * S] cell index of each pixel
@@ -165,6 +177,8 @@ class ClassicalDescriptor(Descriptor):
                 wc * self._split_hellinger(col.sum(dim=(1, 2))) / math.sqrt(3),
                 wl * self._split_hellinger(col_l).reshape(b, -1) / math.sqrt(3 * n_lay),
                 wh * _hellinger(grad_l).reshape(b, -1) / math.sqrt(n_lay),
+                self.w_shape * F.normalize(F.adaptive_avg_pool2d(
+                    m.float()[:, None], self.shape_grid).flatten(1), dim=-1),
             ], dim=-1)
             outs_c.append(F.normalize(glob, dim=-1))
         if not outs_c:
