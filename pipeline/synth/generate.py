@@ -24,6 +24,8 @@ config gives the same bytes, whichever units are rebuilt.
 from __future__ import annotations
 
 import logging
+import multiprocessing as mp
+import time
 import zlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -424,7 +426,7 @@ def _place(rng: np.random.Generator, radii: Sequence[float], spread: float,
     return pos
 
 
-def test_views(scene_id: int, objects: Sequence[SynthObject], s: Mapping[str, Any],
+def scene_views(scene_id: int, objects: Sequence[SynthObject], s: Mapping[str, Any],
                cam_cfg: Mapping[str, Any]) -> list[ViewSpec]:
     """The views of one test scene (each image its own arrangement, like HOT3D's moving
     objects; the camera pose is stored as cam_R_w2c / cam_t_w2c)."""
@@ -494,13 +496,13 @@ def build_test_scene(root: Path, scene_id: int, objects: Sequence[SynthObject],
     cc = _scene_cam_cfg(s, scene_id)
     w = SceneWriter(root / s["split"] / f"{scene_id:06d}", cc, str(s["test"]["image_ext"]),
                     bool(s["test"]["write_depth"]), float(s["depth_scale"]), int(s["jpg_quality"]))
-    for i, v in enumerate(test_views(scene_id, objects, s, cc)):
+    for i, v in enumerate(scene_views(scene_id, objects, s, cc)):
         w.add(i, v)
     w.finish(s["name"], [o.obj_id for o in objects], coco=True,
              ignore_visib_fract=float(s["ignore_visib_fract"]))
 
 
-def test_scene_done(root: Path, scene_id: int, s: Mapping[str, Any]) -> bool:
+def scene_done(root: Path, scene_id: int, s: Mapping[str, Any]) -> bool:
     mod = _scene_cam_cfg(s, scene_id).get("modality")
     name = f"scene_gt_coco_{mod}.json" if mod else "scene_gt_coco.json"
     return (root / s["split"] / f"{scene_id:06d}" / name).is_file()
@@ -565,7 +567,7 @@ class _Build:
             _, oid, side = key.split("/")[1].split("_")
             return onboarding_done(root, int(oid), side, s)
         if key.startswith("test/"):
-            return test_scene_done(root, int(key.split("/")[1]), s)
+            return scene_done(root, int(key.split("/")[1]), s)
         return False  # targets: cheap, always rewritten from the scenes on disk
 
 
@@ -598,9 +600,6 @@ def build_dataset(synth_cfg: Mapping[str, Any], root: str | Path, fail_fast: boo
     stage = f"data:{s['name']}"
     if workers <= 1:
         return run_units(stage, keys, b.work, b.done, fail_fast=fail_fast, progress=progress)
-    import multiprocessing as mp
-    import time
-
     t0 = time.perf_counter()
     first = run_units(stage, keys[:1], b.work, b.done, fail_fast=fail_fast, progress=False)
     # spawn, not fork: Embree's thread pool does not survive a fork
