@@ -1,0 +1,102 @@
+"""Benchmark: onboarding-mask IoU vs GT and seconds per sequence on the synthetic datasets.
+
+    python bench/bench_onboard_masks.py [--datasets synth_hopev2 synth_handal synth_hot3d]
+        [--max-sequences N] [--threads 2] [hydra overrides, e.g. onboard_masks=sam]
+
+Runs the configured method (default the weight-free ``grabcut_hull``) on every onboarding
+sequence of each dataset (built with ``python -m stages.data dataset=<ds>``; a missing dataset
+is skipped with the reason), prints a table per dataset and writes
+``bench/results/onboard_masks.json``. The target (issue 4): mean IoU >= 0.90 on each dataset,
+<= 5 s per sequence at demo size on 2 cores.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--datasets", nargs="+",
+                    default=["synth_hopev2", "synth_handal", "synth_hot3d"])
+    ap.add_argument("--max-sequences", type=int, default=None)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "onboard_masks.json"))
+    args, overrides = ap.parse_known_args()
+    for v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(v, str(args.threads))
+    import cv2
+    import numpy as np
+
+    from pipeline.bop.dataset import BopDataset
+    from pipeline.config import load_config
+    from pipeline.onboarding.masks import estimate_masks, mask_iou, sequence_keys
+    from pipeline.onboarding.sequence import load_sequence, parse_sequence_key
+
+    cv2.setNumThreads(args.threads)
+    os.chdir(ROOT)
+    results: dict = {"threads": args.threads, "overrides": overrides, "datasets": {}}
+    for name in args.datasets:
+        cfg = load_config([f"dataset={name}", *overrides])
+        try:
+            ds = BopDataset.from_config(cfg.dataset)
+            keys = sequence_keys(ds)
+        except Exception as e:  # a dataset not built here is skipped, with the reason
+            print(f"{name}: skipped ({type(e).__name__}: {e})")
+            results["datasets"][name] = {"skipped": str(e)}
+            continue
+        keys = keys[: args.max_sequences] if args.max_sequences else keys
+        rows, state = [], {}
+        print(f"\n{name} ({cfg.onboard_masks.method})")
+        print(f"{'sequence':<18} {'frames':>6} {'mean IoU':>9} {'min IoU':>9} {'s':>7}")
+        for key in keys:
+            obj_id, side = parse_sequence_key(key)
+            seq = load_sequence(ds.onboarding(obj_id, side), obj_id, side,
+                                max_frames=cfg.onboard_masks.get("max_frames"))
+            t0 = time.perf_counter()
+            try:
+                est = estimate_masks(seq, cfg.onboard_masks, str(cfg.device), int(cfg.seed), state)
+            except Exception as e:
+                dt = time.perf_counter() - t0
+                print(f"{key:<18} {len(seq):>6} {'FAILED':>9} {'':>9} {dt:>7.2f}  {e}")
+                rows.append({"sequence": key, "failed": f"{type(e).__name__}: {e}",
+                             "seconds": dt, "mean_iou": 0.0, "min_iou": 0.0})
+                continue
+            dt = time.perf_counter() - t0
+            ious = ([mask_iou(m, g) for m, g in zip(est.masks, seq.gt_masks, strict=True)]
+                    if seq.gt_masks is not None else [])
+            row = {"sequence": key, "frames": len(seq), "seconds": round(dt, 3),
+                   "mean_iou": float(np.mean(ious)) if ious else None,
+                   "min_iou": float(np.min(ious)) if ious else None,
+                   "plane_contrast": est.info.get("plane_contrast")}
+            rows.append(row)
+            mi = f"{row['mean_iou']:>9.4f} {row['min_iou']:>9.4f}" if ious else f"{'(no GT)':>19}"
+            print(f"{key:<18} {len(seq):>6} {mi} {dt:>7.2f}", flush=True)
+        scored = [r for r in rows if r["mean_iou"] is not None]
+        summ = {"n_sequences": len(rows), "n_failed": sum("failed" in r for r in rows),
+                "mean_iou": float(np.mean([r["mean_iou"] for r in scored])) if scored else None,
+                "min_sequence_iou": float(np.min([r["mean_iou"] for r in scored]))
+                if scored else None,
+                "seconds_per_sequence": float(np.mean([r["seconds"] for r in rows]))
+                if rows else None,
+                "target_mean_iou": 0.90, "sequences": rows}
+        results["datasets"][name] = summ
+        if scored:
+            print(f"{'mean':<18} {'':>6} {summ['mean_iou']:>9.4f} {summ['min_sequence_iou']:>9.4f} "
+                  f"{summ['seconds_per_sequence']:>7.2f}")
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
+    print(f"\nwrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
