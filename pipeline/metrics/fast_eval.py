@@ -100,7 +100,6 @@ def evaluate_bbox_arrays(
     recall = -np.ones((T, K, A, M))
     n_img = img_ids.size
 
-
     # ---- GT, grouped by pair (k, image), annotation order inside a pair -------------------
     gk = _index_of(np.asarray(gt_cat, np.int64), cat_ids)
     gi = _index_of(np.asarray(gt_img, np.int64), img_ids)
