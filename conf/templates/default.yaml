@@ -8,7 +8,7 @@ up: [0.0, 0.0, 1.0]      # object-frame up: image "up" points along it (see view
 depth_scale_mm: 0.1      # depth PNG units
 mask_alpha_threshold: 0.5
 min_opacity_extent: 0.05 # Gaussians above this opacity define the bounding sphere
-batch: 18                # templates rendered per rasterize call
+batch: 4                 # templates rendered per rasterize call (memory: pairs x views)
 contact_sheet:
   n_objects: 4
   template_ids: [0, 20, 40, 80, 120, 161]

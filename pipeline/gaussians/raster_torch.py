@@ -321,51 +321,59 @@ def composite_sparse(
     """
     C, N, D = features.shape
     dev, dt = features.device, features.dtype
+    sel = torch.index_select  # much faster than advanced indexing on the CPU
     with torch.no_grad():
         radii = proj.radii.reshape(C * N, 2).float()
         gid = torch.nonzero(radii.amax(-1) > 0)[:, 0]
-        m = proj.means2d.detach().reshape(C * N, 2)[gid]
-        r = radii[gid]
-        xa = torch.ceil(m[:, 0] - r[:, 0]).clamp_min(0).long()
-        xb = torch.floor(m[:, 0] + r[:, 0]).clamp_max(width - 1).long()
-        ya = torch.ceil(m[:, 1] - r[:, 1]).clamp_min(0).long()
-        yb = torch.floor(m[:, 1] + r[:, 1]).clamp_max(height - 1).long()
+        m = sel(proj.means2d.detach().reshape(C * N, 2), 0, gid)
+        r = sel(radii, 0, gid)
+        xa = torch.ceil(m[:, 0] - r[:, 0]).clamp_min(0)
+        xb = torch.floor(m[:, 0] + r[:, 0]).clamp_max(width - 1)
+        ya = torch.ceil(m[:, 1] - r[:, 1]).clamp_min(0)
+        yb = torch.floor(m[:, 1] + r[:, 1]).clamp_max(height - 1)
         wx = (xb - xa + 1).clamp_min(0)
-        counts = wx * (yb - ya + 1).clamp_min(0)
+        counts = (wx * (yb - ya + 1).clamp_min(0)).long()
         rep = torch.repeat_interleave(torch.arange(gid.numel(), device=dev), counts)
-        local = torch.arange(rep.numel(), device=dev) - (torch.cumsum(counts, 0) - counts)[rep]
-        px = xa[rep] + local % wx[rep]
-        py = ya[rep] + local // wx[rep]
-        g = gid[rep]
-        conic = proj.conics.detach().reshape(C * N, 3)[g]
-        dx, dy = m[rep, 0] - px, m[rep, 1] - py
+        local = (torch.arange(rep.numel(), device=dev)
+                 - sel(torch.cumsum(counts, 0) - counts, 0, rep)).to(dt)
+        wx_r = sel(wx, 0, rep)
+        ly = torch.floor(local / wx_r)
+        px = sel(xa, 0, rep) + (local - ly * wx_r)
+        py = sel(ya, 0, rep) + ly
+        g = sel(gid, 0, rep)
+        conic = sel(proj.conics.detach().reshape(C * N, 3), 0, g)
+        mg = sel(m, 0, rep)
+        dx, dy = mg[:, 0] - px, mg[:, 1] - py
         sig = 0.5 * (conic[:, 0] * dx * dx + conic[:, 2] * dy * dy) + conic[:, 1] * dx * dy
-        op = proj.opacities.detach()[g % N]
-        ok = (sig >= 0) & ((op * torch.exp(-sig)).clamp_max(ALPHA_MAX) >= ALPHA_MIN)
-        g, px, py = g[ok], px[ok], py[ok]
-        pix = (g // N) * (height * width) + py * width + px
+        gn = g % N
+        op = sel(proj.opacities.detach(), 0, gn)
+        ok = torch.nonzero((sig >= 0) & ((op * torch.exp(-sig)).clamp_max(ALPHA_MAX)
+                                         >= ALPHA_MIN))[:, 0]
+        g, gn, px, py = sel(g, 0, ok), sel(gn, 0, ok), sel(px, 0, ok), sel(py, 0, ok)
+        pix = (g // N) * (height * width) + py.long() * width + px.long()
         rank = torch.empty(C * N, dtype=torch.long, device=dev)
         rank[torch.argsort(proj.depths.detach().reshape(C * N), stable=True)] = torch.arange(
             C * N, device=dev)
-        key = pix * (C * N) + rank[g]
+        key = pix * (C * N) + sel(rank, 0, g)
         if C * height * width * C * N < 2**31:  # int32 sorts about twice as fast on the CPU
             key = key.int()
         order = torch.argsort(key)
-        g, pix, px, py = g[order], pix[order], px[order].to(dt), py[order].to(dt)
+        g, gn, pix = sel(g, 0, order), sel(gn, 0, order), sel(pix, 0, order)
+        px, py = sel(px, 0, order), sel(py, 0, order)
         _, seg_counts = torch.unique_consecutive(pix, return_counts=True)
         seg_start = torch.repeat_interleave(torch.cumsum(seg_counts, 0) - seg_counts, seg_counts)
-    mean = proj.means2d.reshape(C * N, 2)[g]
-    cn = proj.conics.reshape(C * N, 3)[g]
+    mean = sel(proj.means2d.reshape(C * N, 2), 0, g)
+    cn = sel(proj.conics.reshape(C * N, 3), 0, g)
     dx, dy = mean[:, 0] - px, mean[:, 1] - py
     sigma = 0.5 * (cn[:, 0] * dx * dx + cn[:, 2] * dy * dy) + cn[:, 1] * dx * dy
-    alpha = (proj.opacities[g % N] * torch.exp(-sigma)).clamp_max(ALPHA_MAX)
+    alpha = (sel(proj.opacities, 0, gn) * torch.exp(-sigma)).clamp_max(ALPHA_MAX)
     log1m = torch.log1p(-alpha).double()
     csum = torch.cumsum(log1m, 0) - log1m                                # exclusive, global
-    trans = torch.exp(csum - csum[seg_start]).to(dt)                     # per-pixel exclusive T
+    trans = torch.exp(csum - sel(csum, 0, seg_start)).to(dt)            # per-pixel exclusive T
     with torch.no_grad():
         keep = (trans * (1.0 - alpha)) > T_MIN
     w = alpha * trans * keep
-    feat = features.reshape(C * N, D)[g]
+    feat = sel(features.reshape(C * N, D), 0, g)
     out_f = features.new_zeros(C * height * width, D).index_add(0, pix, w[:, None] * feat)
     out_a = features.new_zeros(C * height * width).index_add(0, pix, w)
     return out_f.reshape(C, height, width, D), out_a.reshape(C, height, width, 1)
