@@ -40,7 +40,8 @@ hull:
   fine_n: 64            # voxels along the refined box's longest side
   refine_pad: 1.0       # refined box = kept voxels' bounds padded by this many voxels
   tol_px: 1.0           # extra tolerance (working px) of the inside-mask test
-  min_seen: 3           # a voxel needs this many frames that see it
+  min_seen: 3           # a voxel needs this many frames that see it (on known pixels) ...
+  min_seen_frac: 0.0    # ... and this fraction of the frames it projects into
   miss_frac: 0.1        # allowed misses = max(min_miss, floor(miss_frac * n_seen))
   min_miss: 1
   below_tol: 0.5        # keep voxels down to this many voxel sizes below the desk plane

@@ -322,6 +322,11 @@ class DeskModel:
         that ``min_views`` frames see and that are not dark), starting from ``g = 1``.
         """
         S, ok = sample_views(frames, grid.points(), exclude)  # [V, n, n, C]
+        if exclude is not None:
+            # cells that the exclusion hides from too many frames keep all their samples
+            S_all, ok_all = sample_views(frames, grid.points(), None)
+            few = ok.sum(0) < min_views
+            ok = np.where(few[None], ok_all, ok)
         g = np.ones((S.shape[0], S.shape[-1]), np.float32)
         for r in range(gain_rounds + 1):
             med, cnt = masked_median(S / g[:, None, None, :], ok)

@@ -94,27 +94,40 @@ def mask_distances(masks: list[np.ndarray]) -> list[np.ndarray]:
 def carve_votes(pts: np.ndarray, voxel_mm: float, dists: list[np.ndarray], cams: list[Camera],
                 R: np.ndarray, t_mm: np.ndarray, tol_px: float,
                 valid: list[np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Per voxel centre [N, 3]: (n_seen [N], n_inside [N]) over the frames (vectorised)."""
+    """Per voxel centre [N, 3]: (n_seen [N], n_inside [N]) over the frames (vectorised).
+
+    With ``valid`` (per frame bool [H, W]), ``n_seen`` counts the frames where the centre lands
+    on a valid pixel; ``carve_votes.n_image`` (set on return) the frames where it lands inside
+    the image at all.
+    """
     seen = np.zeros(len(pts), np.int32)
     ins = np.zeros(len(pts), np.int32)
+    n_img = np.zeros(len(pts), np.int32)
     for i, (d, cam) in enumerate(zip(dists, cams, strict=True)):
         uv, ok, z = project_points(cam, R[i], t_mm[i], pts)
         ui = np.clip(np.rint(uv[:, 0]).astype(np.int64), 0, cam.width - 1)
         vi = np.clip(np.rint(uv[:, 1]).astype(np.int64), 0, cam.height - 1)
+        n_img += ok
         if valid is not None:
             ok &= valid[i][vi, ui]
         f = 0.5 * (cam.fx + cam.fy)
         r = np.sqrt(3.0) / 2 * voxel_mm * f / np.maximum(z, 1e-6) + tol_px
         seen += ok
         ins += ok & (d[vi, ui] <= r)
+    carve_votes.n_image = n_img
     return seen, ins
 
 
 def keep_rule(seen: np.ndarray, ins: np.ndarray, min_seen: int, miss_frac: float,
-              min_miss: int) -> np.ndarray:
-    """bool [N]: seen by >= min_seen frames and outside at most the allowed number of masks."""
+              min_miss: int, n_image: np.ndarray | None = None, min_seen_frac: float = 0.0
+              ) -> np.ndarray:
+    """bool [N]: seen by >= max(min_seen, min_seen_frac * n_image) frames and outside at most
+    ``max(min_miss, floor(miss_frac * seen))`` of their masks."""
     allowed = np.maximum(min_miss, np.floor(miss_frac * seen)).astype(np.int32)
-    return (seen >= min_seen) & (seen - ins <= allowed)
+    need = np.full(len(seen), float(min_seen))
+    if n_image is not None:
+        need = np.maximum(need, min_seen_frac * n_image)
+    return (seen >= need) & (seen - ins <= allowed)
 
 
 def carve_reference(pts: np.ndarray, voxel_mm: float, masks: list[np.ndarray],
@@ -148,7 +161,8 @@ def carve(lo: np.ndarray, hi: np.ndarray, n_max: int, masks: list[np.ndarray],
     Args:
         masks: V bool [H, W] in the frames' cameras ``cams``.
         plane: the desk; voxels whose centre is below ``n . x < h - below_tol * s`` go.
-        cfg: ``onboard_masks.hull`` (tol_px, min_seen, miss_frac, min_miss, below_tol).
+        cfg: ``onboard_masks.hull`` (tol_px, min_seen, min_seen_frac, miss_frac, min_miss,
+            below_tol).
         basis: [3, 3] grid axes as rows (default identity: the object frame's axes).
     """
     basis = np.eye(3) if basis is None else np.asarray(basis, float)
@@ -161,7 +175,8 @@ def carve(lo: np.ndarray, hi: np.ndarray, n_max: int, masks: list[np.ndarray],
     seen, ins = carve_votes(pts[pre], s, mask_distances(masks), cams, R, t_mm, cfg.tol_px, valid)
     keep = np.zeros(len(pts), bool)
     keep[np.flatnonzero(pre)] = keep_rule(seen, ins, int(cfg.min_seen), cfg.miss_frac,
-                                          int(cfg.min_miss))
+                                          int(cfg.min_miss), carve_votes.n_image,
+                                          float(cfg.min_seen_frac))
     return VoxelHull(pts[keep], s, g0, basis, keep.reshape(shape))
 
 

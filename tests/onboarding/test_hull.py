@@ -17,8 +17,8 @@ from pipeline.onboarding.hull import (
 )
 from tests.onboarding.toy_scene import render_sequence
 
-HULL_CFG = OmegaConf.create({"tol_px": 1.0, "min_seen": 3, "miss_frac": 0.1, "min_miss": 1,
-                             "below_tol": 0.5})
+HULL_CFG = OmegaConf.create({"tol_px": 1.0, "min_seen": 3, "min_seen_frac": 0.5,
+                             "miss_frac": 0.1, "min_miss": 1, "below_tol": 0.5})
 
 
 def _seq():
