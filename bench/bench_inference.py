@@ -101,6 +101,8 @@ def main(argv: list[str]) -> int:
         rows.append({"part": part, "model": model, "device": dev if seconds is not None else "-",
                      "ms_per_image": None if seconds is None else round(1000 * seconds, 2),
                      "note": note})
+        ms = "-" if seconds is None else f"{1000 * seconds:.2f}"
+        print(f"  {part:<11} {model:<44} {ms:>10}  {note}", flush=True)  # progress
 
     img, masks = synthetic_image(args.height, args.width, args.proposals)
     boxes = masks_to_boxes_xywh(masks)
