@@ -44,6 +44,7 @@ hull:
   min_seen_frac: 0.0    # ... and this fraction of the frames it projects into
   miss_frac: 0.1        # allowed misses = max(min_miss, floor(miss_frac * n_seen))
   min_miss: 1
+  min_component_frac: 0.2  # keep voxel blobs of >= this fraction of the largest (0: all)
   below_tol: 0.5        # keep voxels down to this many voxel sizes below the desk plane
 grabcut:
   max_side: 200         # GrabCut crop resolution (longest side, px)

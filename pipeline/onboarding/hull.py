@@ -162,7 +162,7 @@ def carve(lo: np.ndarray, hi: np.ndarray, n_max: int, masks: list[np.ndarray],
         masks: V bool [H, W] in the frames' cameras ``cams``.
         plane: the desk; voxels whose centre is below ``n . x < h - below_tol * s`` go.
         cfg: ``onboard_masks.hull`` (tol_px, min_seen, min_seen_frac, miss_frac, min_miss,
-            below_tol).
+            below_tol, min_component_frac).
         basis: [3, 3] grid axes as rows (default identity: the object frame's axes).
     """
     basis = np.eye(3) if basis is None else np.asarray(basis, float)
@@ -177,7 +177,23 @@ def carve(lo: np.ndarray, hi: np.ndarray, n_max: int, masks: list[np.ndarray],
     keep[np.flatnonzero(pre)] = keep_rule(seen, ins, int(cfg.min_seen), cfg.miss_frac,
                                           int(cfg.min_miss), carve_votes.n_image,
                                           float(cfg.min_seen_frac))
-    return VoxelHull(pts[keep], s, g0, basis, keep.reshape(shape))
+    occ = keep.reshape(shape)
+    if cfg.min_component_frac > 0 and occ.any():
+        occ = largest_components(occ, float(cfg.min_component_frac))
+    return VoxelHull(pts[occ.reshape(-1)], s, g0, basis, occ)
+
+
+def largest_components(occ: np.ndarray, min_frac: float) -> np.ndarray:
+    """bool [nx, ny, nz]: the 26-connected components of ``occ`` with at least ``min_frac``
+    of the largest one's voxels (the object is one blob; carving leaves stray islands)."""
+    from scipy import ndimage
+
+    lab, n = ndimage.label(occ, structure=np.ones((3, 3, 3), bool))
+    if n <= 1:
+        return occ
+    sizes = np.bincount(lab.reshape(-1))[1:]
+    keep = np.flatnonzero(sizes >= min_frac * sizes.max()) + 1
+    return np.isin(lab, keep)
 
 
 def silhouette(hull: VoxelHull, cam: Camera, R: np.ndarray, t_mm: np.ndarray) -> np.ndarray:

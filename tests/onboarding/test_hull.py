@@ -11,6 +11,7 @@ from pipeline.onboarding.hull import (
     carve,
     carve_reference,
     carve_votes,
+    largest_components,
     mask_distances,
     silhouette,
     silhouette_reference,
@@ -18,7 +19,8 @@ from pipeline.onboarding.hull import (
 from tests.onboarding.toy_scene import render_sequence
 
 HULL_CFG = OmegaConf.create({"tol_px": 1.0, "min_seen": 3, "min_seen_frac": 0.5,
-                             "miss_frac": 0.1, "min_miss": 1, "below_tol": 0.5})
+                             "miss_frac": 0.1, "min_miss": 1, "below_tol": 0.5,
+                             "min_component_frac": 0.2})
 
 
 def _seq():
@@ -49,6 +51,14 @@ def test_hull_contains_object_and_silhouette_matches_reference():
         np.testing.assert_array_equal(fast, slow)
         # the hull covers the true silhouette (a hull is a superset of the object)
         assert (fast & gts[i]).sum() >= 0.97 * gts[i].sum()
+
+
+def test_largest_components():
+    occ = np.zeros((8, 8, 8), bool)
+    occ[1:4, 1:4, 1:4] = True  # 27 voxels
+    occ[6, 6, 6] = True  # a stray voxel
+    kept = largest_components(occ, 0.2)
+    assert kept.sum() == 27 and not kept[6, 6, 6]
 
 
 def test_extrusion_fills_columns_down():
