@@ -28,7 +28,7 @@ from pipeline.synth.generate import build_dataset
 from pipeline.utils.files import write_json
 
 log = logging.getLogger("stages.data")
-GENERATOR_VERSION = 3  # bump when the generator's output changes for the same config
+GENERATOR_VERSION = 4  # bump when the generator's output changes for the same config
 
 
 def synth_hash(synth_cfg) -> str:

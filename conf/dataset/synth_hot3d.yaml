@@ -54,6 +54,9 @@ synth:
     occluder_prob: 0.7
     occluder_fraction: [0.15, 0.35]   # its place on the way from the object to the camera
     occluder_scale: 0.5           # size relative to table distractors
+    hidden_per_scene: 1           # images per scene with a target hidden behind an occluder
+    hidden_occluder_fraction: 0.5
+    hidden_occluder_scale: 1.0
     lying_prob: 0.2
     upside_down_prob: 0.1
     spread_mm: 170

@@ -471,12 +471,20 @@ def scene_views(scene_id: int, objects: Sequence[SynthObject], s: Mapping[str, A
         eye = look + dist * np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az),
                                       np.sin(el)])
         R_w2c, t_w2c = look_at(eye, look)
-        # hand-held occluders floating between the camera and a target (HOT3D-like)
-        if targets and rng.random() < float(tc["occluder_prob"]):
+        # hand-held occluders floating between the camera and a target (HOT3D-like); in the
+        # first `hidden_per_scene` images one sits right on the line of sight of a target,
+        # so that some instances are less than 10 % visible (BOP's `ignore` case)
+        hide = bool(targets) and i < int(tc["hidden_per_scene"])
+        if targets and (hide or rng.random() < float(tc["occluder_prob"])):
             o, R_m2w, t_m2w = targets[int(rng.integers(0, len(targets)))]
-            frac = float(rng.uniform(*tc["occluder_fraction"]))  # of the way to the camera
-            p = t_m2w + frac * (eye - t_m2w) + rng.normal(0, 15.0, 3)
-            occ = _distractor(rng, "occluder", float(tc["occluder_scale"]))
+            if hide:
+                frac, jitter = float(tc["hidden_occluder_fraction"]), 0.0
+                scale = float(tc["hidden_occluder_scale"])
+            else:
+                frac = float(rng.uniform(*tc["occluder_fraction"]))  # of the way to the camera
+                jitter, scale = 15.0, float(tc["occluder_scale"])
+            p = t_m2w + frac * (eye - t_m2w) + rng.normal(0, 1.0, 3) * jitter
+            occ = _distractor(rng, "occluder", scale)
             others.append((occ, _rot_z(rng.uniform(0, 6.3)) @ _rot_x(rng.uniform(0, 6.3)), p))
         table = _plane(2500.0, int(rng.integers(0, 2**31)), float(rng.uniform(3, 10)))
         others.append((table, np.eye(3), np.zeros(3)))
