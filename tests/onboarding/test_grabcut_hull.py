@@ -58,7 +58,8 @@ def test_inconsistent_poses_are_reported():
     except NoObjectFoundError as e:
         assert "model-to-camera" in str(e)
     else:  # no consistent desk plane: the diagnostics say so
-        assert not est.info["plane_used"] and est.info["plane_contrast"] < 0.15
+        assert not est.info["plane_used"]
+        assert est.info["plane_contrast"] < CFG.desk.min_contrast
 
 
 def test_mask_helpers():
