@@ -3,7 +3,7 @@
 method: grabcut_hull
 max_frames: null        # keep at most this many frames per sequence, evenly spaced (null: all)
 iterations: 2           # GrabCut -> re-carve rounds
-work_max_side: 320      # working resolution (longest image side, px) for desk and hull
+work_max_side: 240      # working resolution (longest image side, px) for desk and hull
 extrude_to_desk: true   # the hull stands on the desk: voxels under kept ones are object too
 up_min_spread: 0.02     # camera x-axes spread below which `up` falls back to mean camera up
 desk:
@@ -47,12 +47,12 @@ hull:
   min_component_frac: 0.2  # keep voxel blobs of >= this fraction of the largest (0: all)
   below_tol: 0.5        # keep voxels down to this many voxel sizes below the desk plane
 grabcut:
-  max_side: 200         # GrabCut crop resolution (longest side, px)
+  max_side: 160         # GrabCut crop resolution (longest side, px)
   crop_margin: 0.15     # crop = silhouette box + this fraction of its longest side
   bg_margin_px: 6       # sure background beyond the silhouette dilated by this (crop px)
   fg_erode_px: 4        # sure foreground within the silhouette eroded by this (crop px) ...
   tau_object: 40.0      # ... where the desk difference exceeds this
   tau_desk: 12.0        # inside the silhouette, desk difference below this: probable background
-  iterations: 3         # cv2.grabCut iterations
+  iterations: 2         # cv2.grabCut iterations
   min_component_frac: 0.1  # drop components smaller than this fraction of the largest
   fill_holes: true

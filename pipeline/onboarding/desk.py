@@ -120,19 +120,20 @@ class MosaicGrid:
                          (d @ e2 + self.half_mm) / self.cell_mm - 0.5], axis=-1)
 
 
-def sample_views(frames: Frames, pts: np.ndarray, exclude: list[np.ndarray] | None = None
-                 ) -> tuple[np.ndarray, np.ndarray]:
+def sample_views(frames: Frames, pts: np.ndarray, exclude: list[np.ndarray] | None = None,
+                 with_unexcluded: bool = False):
     """Colours of object-frame points [..., 3] in every frame (bilinear).
 
     Args:
         exclude: V bool [H, W] per frame; samples landing on True are invalid (e.g. the
             current object estimate, so that the object does not pollute the desk model).
     Returns:
-        samples [V, ..., C] float32 and ok [V, ...] bool.
+        samples [V, ..., C] float32 and ok [V, ...] bool; with ``with_unexcluded`` also the
+        validity [V, ...] ignoring ``exclude``.
     """
     shape = pts.shape[:-1]
     flat = pts.reshape(-1, 3)
-    S, OK = [], []
+    S, OK, OK0 = [], [], []
     for i, (im, cam) in enumerate(zip(frames.images, frames.cameras, strict=True)):
         uv, inside, _ = project_points(cam, frames.R[i], frames.t_mm[i], flat)
         mx, my = _as_map(uv[:, 0]), _as_map(uv[:, 1])  # cv2.remap maps must be < 32767 long
@@ -140,16 +141,24 @@ def sample_views(frames: Frames, pts: np.ndarray, exclude: list[np.ndarray] | No
         s = _as_hwc(cv2.remap(im, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE))
         s = s.reshape(-1, s.shape[-1])[:n]
         ok = inside.copy()
-        bad = None if frames.valid is None else ~frames.valid[i]
+        if frames.valid is not None:
+            ok &= _lookup(~frames.valid[i], mx, my, n) == 0
+        ok0 = ok.copy()
         if exclude is not None:
-            bad = exclude[i] if bad is None else (bad | exclude[i])
-        if bad is not None:
-            b = cv2.remap(bad.astype(np.uint8), mx, my, cv2.INTER_NEAREST,
-                          borderMode=cv2.BORDER_CONSTANT, borderValue=1)
-            ok &= b.reshape(-1)[:n] == 0
+            ok &= _lookup(exclude[i], mx, my, n) == 0
         S.append(s.reshape(*shape, -1))
         OK.append(ok.reshape(shape))
+        OK0.append(ok0.reshape(shape))
+    if with_unexcluded:
+        return np.stack(S), np.stack(OK), np.stack(OK0)
     return np.stack(S), np.stack(OK)
+
+
+def _lookup(mask: np.ndarray, mx: np.ndarray, my: np.ndarray, n: int) -> np.ndarray:
+    """uint8 [n]: nearest-pixel values of a bool mask at remap maps (1 outside the image)."""
+    b = cv2.remap(mask.astype(np.uint8), mx, my, cv2.INTER_NEAREST,
+                  borderMode=cv2.BORDER_CONSTANT, borderValue=1)
+    return b.reshape(-1)[:n]
 
 
 def masked_median(S: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -321,10 +330,9 @@ class DeskModel:
         Alternates ``M = med_v(S_v / g_v)`` and ``g_v = med_p(S_v(p) / M(p))`` (over cells
         that ``min_views`` frames see and that are not dark), starting from ``g = 1``.
         """
-        S, ok = sample_views(frames, grid.points(), exclude)  # [V, n, n, C]
+        S, ok, ok_all = sample_views(frames, grid.points(), exclude, with_unexcluded=True)
         if exclude is not None:
             # cells that the exclusion hides from too many frames keep all their samples
-            S_all, ok_all = sample_views(frames, grid.points(), None)
             few = ok.sum(0) < min_views
             ok = np.where(few[None], ok_all, ok)
         g = np.ones((S.shape[0], S.shape[-1]), np.float32)
