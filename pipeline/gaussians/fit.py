@@ -469,11 +469,11 @@ def fit_gaussians(
                 + onb.loss.ssim * (1 - ssim(pred, gt))
                 + onb.loss.silhouette * F.binary_cross_entropy(a, masks[i]))
         tr.opt.zero_grad(set_to_none=True)
-        ok = bool(torch.isfinite(loss))
-        if ok:
-            loss.backward()
-            ok = all(p.grad is None or bool(torch.isfinite(p.grad).all())
-                     for p in tr.params.values())
+        loss.backward()
+        # one device sync per step: loss and every gradient finite
+        checks = [torch.isfinite(loss)] + [torch.isfinite(p.grad).all()
+                                          for p in tr.params.values() if p.grad is not None]
+        ok = bool(torch.stack(checks).all())
         if not ok:
             skipped += 1
             consecutive += 1
@@ -487,11 +487,13 @@ def fit_gaussians(
         consecutive = 0
         with torch.no_grad():
             if means2d.grad is not None and step < onb.densify_until:
-                g2 = means2d.grad[0] * torch.tensor([v.camera.width / 2, v.camera.height / 2],
-                                                    device=device)
-                vis = out.meta["radii"][0] > 0
-                tr.grad2d[vis] += g2.norm(dim=-1)[vis]
-                tr.count[vis] += 1
+                # NDC-scaled view-space gradient, as 3DGS / gsplat accumulate it
+                g2 = means2d.grad[0].clone()
+                g2[:, 0] *= v.camera.width / 2
+                g2[:, 1] *= v.camera.height / 2
+                vis = (out.meta["radii"][0] > 0).float()
+                tr.grad2d += g2.norm(dim=-1) * vis
+                tr.count += vis
         tr.opt.step()
         d = onb.densify
         if (d.start <= step < onb.densify_until and step % d.every == 0 and step > 0):
