@@ -81,10 +81,12 @@ def main(argv: list[str]) -> int:
     report = run_units("score", [f"{ds_name}/{run_name(seg, source)}"], work,
                        fail_fast=bool(cfg.engine.fail_fast), progress=False)
     write_json(out / "report.json", report.to_dict())
-    ref = Path(sc.reference_md)
-    if not ref.is_absolute():
-        ref = CONF_DIR.parent / ref
-    md, html = write_leaderboard(cfg.outputs_root, ref)
+    md = html = None
+    if sc.write_leaderboard:
+        ref = Path(sc.reference_md)
+        if not ref.is_absolute():
+            ref = CONF_DIR.parent / ref
+        md, html = write_leaderboard(cfg.outputs_root, ref)
     if "scores" not in state:
         for f in report.failed:
             print(f"score {f.key} failed: {f.error}: {f.message}", file=sys.stderr)
@@ -93,7 +95,7 @@ def main(argv: list[str]) -> int:
     if any(state["failures"].values()):
         print("failed work units of earlier stages: " + ", ".join(
             f"{k} {v}" for k, v in state["failures"].items() if v))
-    print(f"scores: {out / 'scores.json'} | leaderboard: {md} , {html}")
+    print(f"scores: {out / 'scores.json'}" + (f" | leaderboard: {md} , {html}" if md else ""))
     return 0
 
 

@@ -8,4 +8,5 @@ time_tolerance_s: 0.001  # records of one image must agree on `time` within this
 undistort_gt: true       # GT masks in the ideal camera (HOT3D fisheye), where the pipeline predicts
 plots: true              # per_object_ap.png, pr_curve.png
 gt_cache: true           # keep the COCO GT in outputs/<ds>/scores/gt_cache/ (keyed by settings + file stamps)
-reference_md: ../shared/REFERENCE.md   # paper rows of the leaderboard (section 5); relative to the repo root
+reference_md: docs/PAPER_NUMBERS.md  # paper rows of the leaderboard (its section 5 table); relative to the repo root
+write_leaderboard: true  # re-render outputs/leaderboard.{md,html} (the DVC DAG has a stage of its own for it)

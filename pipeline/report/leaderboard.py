@@ -254,7 +254,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="Re-render outputs/leaderboard.{md,html} from "
                                              "every outputs/*/scores/*/scores.json")
     ap.add_argument("--outputs-root", type=Path, default=Path("outputs"))
-    ap.add_argument("--reference-md", type=Path, default=repo.parent / "shared" / "REFERENCE.md")
+    ap.add_argument("--reference-md", type=Path, default=repo / "docs" / "PAPER_NUMBERS.md")
     args = ap.parse_args(argv)
     md, page = write_leaderboard(args.outputs_root, args.reference_md)
     print(md.read_text(), end="")

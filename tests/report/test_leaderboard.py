@@ -56,12 +56,12 @@ def test_paper_rows(tmp_path):
         load_paper_rows(tmp_path / "none.md")
 
 
-def test_paper_rows_of_the_shared_reference_when_present():
-    p = Path(__file__).resolve().parents[2].parent / "shared" / "REFERENCE.md"
-    if not p.is_file():
-        pytest.skip(f"{p} not in this checkout")
+def test_paper_rows_of_the_bundled_reference():
+    p = Path(__file__).resolve().parents[2] / "docs" / "PAPER_NUMBERS.md"
     rows = load_paper_rows(p)
-    assert any(r.method == "GFreeDet" and r.segmentor == "FastSAM" for r in rows)
+    assert len(rows) == 6
+    g = next(r for r in rows if r.method == "GFreeDet" and r.segmentor == "FastSAM")
+    assert g.ap_h3 == 31.9 and g.time_s == 0.278
 
 
 def test_our_rows_and_ap_h3_only_when_a_family_is_complete(tmp_path):
