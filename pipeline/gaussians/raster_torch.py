@@ -322,6 +322,8 @@ def composite_sparse(
     C, N, D = features.shape
     dev, dt = features.device, features.dtype
     sel = torch.index_select  # much faster than advanced indexing on the CPU
+    need_grad = torch.is_grad_enabled() and any(
+        t.requires_grad for t in (proj.means2d, proj.conics, proj.opacities, features))
     with torch.no_grad():
         radii = proj.radii.reshape(C * N, 2).float()
         gid = torch.nonzero(radii.amax(-1) > 0)[:, 0]
@@ -349,6 +351,8 @@ def composite_sparse(
         op = sel(proj.opacities.detach(), 0, gn)
         ok = torch.nonzero((sig >= 0) & ((op * torch.exp(-sig)).clamp_max(ALPHA_MAX)
                                          >= ALPHA_MIN))[:, 0]
+        if not need_grad:  # keep pass 1's Gaussian values, no second gather
+            sig, op = sel(sig, 0, ok), sel(op, 0, ok)
         g, gn, px, py = sel(g, 0, ok), sel(gn, 0, ok), sel(px, 0, ok), sel(py, 0, ok)
         pix = (g // N) * (height * width) + py.long() * width + px.long()
         rank = torch.empty(C * N, dtype=torch.long, device=dev)
@@ -359,14 +363,17 @@ def composite_sparse(
             key = key.int()
         order = torch.argsort(key)
         g, gn, pix = sel(g, 0, order), sel(gn, 0, order), sel(pix, 0, order)
-        px, py = sel(px, 0, order), sel(py, 0, order)
         _, seg_counts = torch.unique_consecutive(pix, return_counts=True)
         seg_start = torch.repeat_interleave(torch.cumsum(seg_counts, 0) - seg_counts, seg_counts)
-    mean = sel(proj.means2d.reshape(C * N, 2), 0, g)
-    cn = sel(proj.conics.reshape(C * N, 3), 0, g)
-    dx, dy = mean[:, 0] - px, mean[:, 1] - py
-    sigma = 0.5 * (cn[:, 0] * dx * dx + cn[:, 2] * dy * dy) + cn[:, 1] * dx * dy
-    alpha = (sel(proj.opacities, 0, gn) * torch.exp(-sigma)).clamp_max(ALPHA_MAX)
+    if need_grad:
+        px, py = sel(px, 0, order), sel(py, 0, order)
+        mean = sel(proj.means2d.reshape(C * N, 2), 0, g)
+        cn = sel(proj.conics.reshape(C * N, 3), 0, g)
+        dx, dy = mean[:, 0] - px, mean[:, 1] - py
+        sigma = 0.5 * (cn[:, 0] * dx * dx + cn[:, 2] * dy * dy) + cn[:, 1] * dx * dy
+        alpha = (sel(proj.opacities, 0, gn) * torch.exp(-sigma)).clamp_max(ALPHA_MAX)
+    else:
+        alpha = (sel(op, 0, order) * torch.exp(-sel(sig, 0, order))).clamp_max(ALPHA_MAX)
     log1m = torch.log1p(-alpha).double()
     csum = torch.cumsum(log1m, 0) - log1m                                # exclusive, global
     trans = torch.exp(csum - sel(csum, 0, seg_start)).to(dt)            # per-pixel exclusive T

@@ -136,3 +136,14 @@ def test_gsplat_matches_torch_on_gpu(model):
     b = rasterize(g, vm, CAMS[model], 2, bg, backend="gsplat")
     mse = ((a.rgb - b.rgb) ** 2).mean().item()
     assert 10 * math.log10(1 / max(mse, 1e-12)) >= 40
+
+
+def test_sparse_no_grad_path_equals_grad_path():
+    g = random_gaussians(200, seed=7, spread=25.0)
+    cam, vm, bg = CAMS["equidistant"], _viewmats(), torch.tensor([0.5, 0.5, 0.5])
+    with torch.no_grad():
+        a = rasterize(g, vm, cam, 2, bg)
+    g.means.requires_grad_(True)
+    b = rasterize(g, vm, cam, 2, bg)
+    assert torch.allclose(a.rgb, b.rgb.detach(), atol=1e-6)
+    assert torch.allclose(a.alpha, b.alpha.detach(), atol=1e-6)
