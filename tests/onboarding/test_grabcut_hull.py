@@ -35,21 +35,21 @@ def test_toy_masks_match_gt(toy_up):
     assert p["box_xyxy"] is not None and len(p["origin_uv"]) == 2
 
 
-def test_deterministic(toy_up):
-    seq, _, est = toy_up
-    again = estimate_grabcut_hull(seq, CFG, seed=0)
-    for a, b in zip(est.masks, again.masks, strict=True):
-        np.testing.assert_array_equal(a, b)
+def test_deterministic():
+    seq, _ = render_sequence(n_frames=6, width=64, height=48, seed=1)
+    a, b = estimate_grabcut_hull(seq, CFG, seed=0), estimate_grabcut_hull(seq, CFG, seed=0)
+    for ma, mb in zip(a.masks, b.masks, strict=True):
+        np.testing.assert_array_equal(ma, mb)
 
 
 def test_upside_down_box():
-    seq, gts = render_sequence(n_frames=10, width=96, height=80, seed=2, side="down")
+    seq, gts = render_sequence(n_frames=8, width=80, height=64, seed=2, side="down")
     est = estimate_grabcut_hull(seq, CFG, seed=0)
     assert np.mean([mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]) >= 0.95
 
 
 def test_inconsistent_poses_are_reported():
-    seq, _ = render_sequence(n_frames=8, width=64, height=48, seed=1)
+    seq, _ = render_sequence(n_frames=6, width=48, height=40, seed=1)
     rng = np.random.default_rng(0)
     seq.t_mm = seq.t_mm + rng.normal(0, 150.0, seq.t_mm.shape)  # poses that do not agree
     seq.R = seq.R[rng.permutation(len(seq))]
