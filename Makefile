@@ -31,7 +31,7 @@ $(TEST_VENV)/.installed: pyproject.toml
 
 demo: $(VENV)/.installed
 	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" dvc repro
-	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" python -m stages.report
+	@cat outputs/leaderboard.md
 
 test: $(TEST_VENV)/.installed
 	$(TEST_VENV)/bin/ruff check .
