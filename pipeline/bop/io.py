@@ -348,14 +348,43 @@ def _diameter(v: np.ndarray) -> float:
 
 
 # ---- images, masks, depth ----------------------------------------------------------------
-def read_image(path: str | Path) -> np.ndarray:
-    """Read an 8-bit image: ``uint8 [H, W, 3]`` RGB, or ``[H, W]`` for single-channel files."""
-    path = Path(path)
+PNG_END = b"IEND\xaeB`\x82"  # the IEND chunk type + its CRC: the last 8 bytes of a PNG
+JPEG_END = b"\xff\xd9"       # end-of-image marker
+
+
+def _decode(path: Path, flags: int, what: str) -> np.ndarray:
+    """Decode an image file with OpenCV, refusing truncated PNG / JPEG files.
+
+    OpenCV returns None for most damage, but a PNG cut just before its IEND chunk (or a JPEG
+    before its end marker) can still decode into a partial picture, so the end of the data is
+    checked as well.
+    """
     if not path.is_file():
-        raise FileFormatError(f"image not found: {path}")
-    img = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+        raise FileFormatError(f"{what} not found: {path}")
+    data = np.fromfile(str(path), dtype=np.uint8)
+    if data.size == 0:
+        raise FileFormatError(f"{what} {path} is empty (0 bytes): re-create or re-download it")
+    img = cv2.imdecode(data, flags)
     if img is None:
-        raise FileFormatError(f"image {path} could not be decoded (corrupt or not an image)")
+        raise FileFormatError(f"{what} {path} could not be decoded (corrupt, truncated or not "
+                              f"an image, {data.size} bytes): re-create or re-download it")
+    tail = data[-32:].tobytes()
+    suffix = path.suffix.lower()
+    if (suffix == ".png" and PNG_END not in tail) or (
+            suffix in (".jpg", ".jpeg") and JPEG_END not in tail):
+        raise FileFormatError(f"{what} {path} is truncated (no {suffix[1:].upper()} end "
+                              f"marker in its last bytes, {data.size} bytes): re-create or "
+                              "re-download it")
+    return img
+
+
+def read_image(path: str | Path) -> np.ndarray:
+    """Read an 8-bit image: ``uint8 [H, W, 3]`` RGB, or ``[H, W]`` for single-channel files.
+
+    Raises ``FileFormatError`` naming the path for a missing, empty, truncated or corrupt file.
+    """
+    path = Path(path)
+    img = _decode(path, cv2.IMREAD_UNCHANGED, "image")
     if img.dtype != np.uint8:
         raise FileFormatError(f"image {path} is {img.dtype}, expected 8-bit")
     if img.ndim == 3:
@@ -389,13 +418,7 @@ def write_image(path: str | Path, image: np.ndarray, jpg_quality: int = 95) -> P
 
 def read_mask(path: str | Path) -> np.ndarray:
     """Read a BOP mask PNG as ``bool [H, W]`` (non-zero = object)."""
-    path = Path(path)
-    if not path.is_file():
-        raise FileFormatError(f"mask not found: {path}")
-    m = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
-    if m is None:
-        raise FileFormatError(f"mask {path} could not be decoded")
-    return m > 0
+    return _decode(Path(path), cv2.IMREAD_GRAYSCALE, "mask") > 0
 
 
 def write_mask(path: str | Path, mask: np.ndarray) -> Path:
@@ -406,10 +429,8 @@ def write_mask(path: str | Path, mask: np.ndarray) -> Path:
 def read_depth(path: str | Path, depth_scale: float) -> np.ndarray:
     """Read a 16-bit BOP depth PNG as ``float32 [H, W]`` mm (``value * depth_scale``; 0 = none)."""
     path = Path(path)
-    if not path.is_file():
-        raise FileFormatError(f"depth image not found: {path}")
-    d = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-    if d is None or d.ndim != 2:
+    d = _decode(path, cv2.IMREAD_UNCHANGED, "depth image")
+    if d.ndim != 2:
         raise FileFormatError(f"depth image {path} is not a single-channel image")
     return d.astype(np.float32) * np.float32(depth_scale)
 

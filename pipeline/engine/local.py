@@ -6,20 +6,32 @@ image for inference). ``run_units`` skips units whose ``is_done(key)`` says they
 key, error type and message instead of aborting the run. The caller writes the report
 (``RunReport.to_dict``) next to the stage's outputs, so counts of skipped and failed units
 reach the final AP report.
+
+Sub-unit faults: a unit may finish with some of its items left out (one corrupt image of a
+scene). The unit's ``work`` calls ``skip_item(item, error)`` for each; the entry (unit key,
+item, error type, message) lands in ``RunReport.skipped``. With ``record_dir`` given, each
+skip is also written at once to ``<record_dir>/.skipped/<unit key>.json`` (atomic), i.e.
+before the unit's own outputs exist, so a resumed unit reports the items its first run
+skipped, and a unit killed mid-run starts from a clean record when redone.
 """
 
 from __future__ import annotations
 
+import contextvars
 import logging
 import time
 import traceback
 from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass, field
+from pathlib import Path
 from typing import Any
 
 from tqdm import tqdm
 
+from pipeline.utils.files import FileFormatError, read_json, write_json
+
 log = logging.getLogger(__name__)
+SKIP_DIR = ".skipped"
 
 
 @dataclass
@@ -30,16 +42,33 @@ class UnitFailure:
 
 
 @dataclass
+class SkippedItem:
+    """One item (e.g. an image) that a finished unit left out, and why."""
+
+    unit: str     # the unit's key, e.g. "scene_000001"
+    item: str     # what was left out, e.g. "im_000003"
+    error: str    # exception class name (or a short reason code)
+    message: str  # what and where (the path), what to do
+
+
+@dataclass
 class RunReport:
     stage: str
     done: list[str] = field(default_factory=list)
     resumed: list[str] = field(default_factory=list)  # finished by an earlier run, not redone
     failed: list[UnitFailure] = field(default_factory=list)
+    skipped: list[SkippedItem] = field(default_factory=list)  # items left out of finished units
     seconds: float = 0.0
 
     @property
     def ok(self) -> bool:
         return not self.failed
+
+    def skipped_by_reason(self) -> dict[str, int]:
+        out: dict[str, int] = {}
+        for s in self.skipped:
+            out[s.error] = out.get(s.error, 0) + 1
+        return dict(sorted(out.items()))
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -47,11 +76,67 @@ class RunReport:
             "n_done": len(self.done),
             "n_resumed": len(self.resumed),
             "n_failed": len(self.failed),
+            "n_skipped": len(self.skipped),
             "done": self.done,
             "resumed": self.resumed,
             "failed": [asdict(f) for f in self.failed],
+            "skipped": [asdict(s) for s in self.skipped],
+            "skipped_by_reason": self.skipped_by_reason(),
             "seconds": round(self.seconds, 3),
         }
+
+
+@dataclass
+class _UnitContext:
+    stage: str
+    key: str
+    items: list[SkippedItem]
+    record: Path | None
+
+
+_CURRENT: contextvars.ContextVar[_UnitContext | None] = contextvars.ContextVar(
+    "pipeline_engine_unit", default=None)
+
+
+def skip_item(item: str, error: BaseException | str, message: str | None = None) -> SkippedItem:
+    """Record that the running unit leaves ``item`` out (call it from a unit's ``work``).
+
+    ``error`` is the exception that made the item fail (its class name and message are
+    recorded) or a short reason code with ``message``. Logged as a warning; outside
+    ``run_units`` it raises ``RuntimeError`` (a skip nobody records would be lost).
+    """
+    ctx = _CURRENT.get()
+    if ctx is None:
+        raise RuntimeError(f"skip_item({item!r}) called outside run_units: nothing would "
+                           "record it")
+    if isinstance(error, BaseException):
+        name, msg = type(error).__name__, message or str(error) or repr(error)
+    else:
+        name, msg = str(error), message or str(error)
+    s = SkippedItem(ctx.key, str(item), name, msg)
+    ctx.items.append(s)
+    log.warning("%s: unit %s: %s skipped: %s: %s", ctx.stage, ctx.key, item, name, msg)
+    if ctx.record is not None:
+        write_json(ctx.record, [asdict(x) for x in ctx.items])
+    return s
+
+
+def _record_path(record_dir: str | Path | None, key: str) -> Path | None:
+    if record_dir is None:
+        return None
+    safe = "".join(c if c.isalnum() or c in "-_." else "_" for c in key)
+    return Path(record_dir) / SKIP_DIR / f"{safe}.json"
+
+
+def _load_skips(path: Path | None, key: str) -> list[SkippedItem]:
+    if path is None or not path.is_file():
+        return []
+    try:
+        return [SkippedItem(**d) for d in read_json(path, "skipped-items record")]
+    except (FileFormatError, TypeError) as e:
+        log.warning("unit %s: unreadable skipped-items record %s (%s): its skips are not "
+                    "counted", key, path, e)
+        return []
 
 
 def run_units(
@@ -61,23 +146,33 @@ def run_units(
     is_done: Callable[[str], bool] | None = None,
     fail_fast: bool = False,
     progress: bool = True,
+    record_dir: str | Path | None = None,
 ) -> RunReport:
-    """Run ``work(key)`` for every key not already done; collect failures.
+    """Run ``work(key)`` for every key not already done; collect failures and skipped items.
 
     Args:
         stage: stage name, for logs and the report.
         keys: work-unit keys, in a deterministic order.
-        work: does one unit and writes its outputs atomically; raises on failure.
+        work: does one unit and writes its outputs atomically; raises on failure; calls
+            ``skip_item`` for items it leaves out.
         is_done: True when the unit's outputs already exist (resume); None: never.
         fail_fast: re-raise the first failure (for debugging) instead of recording it.
+        record_dir: the stage's output folder: skipped items persist under ``.skipped/``
+            there (resumed units report them again). None: kept in memory only.
     """
     keys = list(keys)
     report = RunReport(stage=stage)
     t0 = time.perf_counter()
     for key in tqdm(keys, desc=stage, disable=not progress, leave=False):
+        rec = _record_path(record_dir, key)
         if is_done is not None and is_done(key):
             report.resumed.append(key)
+            report.skipped += _load_skips(rec, key)
             continue
+        if rec is not None and rec.exists():
+            rec.unlink()  # left by a run killed inside this unit: the unit is redone
+        ctx = _UnitContext(stage, key, [], rec)
+        token = _CURRENT.set(ctx)
         try:
             work(key)
         except KeyboardInterrupt:
@@ -89,10 +184,18 @@ def run_units(
             log.error("%s: unit %s failed: %s: %s", stage, key, type(e).__name__, msg)
             log.debug("%s", traceback.format_exc())
             report.failed.append(UnitFailure(key, type(e).__name__, msg))
+            if rec is not None and rec.exists():
+                rec.unlink()  # the whole unit failed: its items are not counted twice
         else:
             report.done.append(key)
+            report.skipped += ctx.items
+        finally:
+            _CURRENT.reset(token)
     report.seconds = time.perf_counter() - t0
     if report.failed:
         log.warning("%s: %d of %d units failed (see the stage report)", stage,
                     len(report.failed), len(keys))
+    if report.skipped:
+        log.warning("%s: %d items skipped inside finished units (see the stage report)",
+                    stage, len(report.skipped))
     return report
