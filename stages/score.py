@@ -7,8 +7,9 @@ Reads ``outputs/<ds>/results/<method>_<ds>-test.json`` (``method`` as the match 
 it: ``gfreedet-<seg>``, ``cnos-<seg>`` for CAD templates) and the GT of
 ``cfg.dataset.root`` (split, modalities, targets file of the dataset config). Writes
 ``outputs/<ds>/scores/<run>/`` with ``run = <seg>`` (static templates) or ``<seg>-<source>``:
-``scores.json`` (BOP field names; ``pipeline_failures`` = failed work units per stage from the
-dataset's ``report.json`` files), ``per_object_ap.csv``, ``pr_curve.csv``,
+``scores.json`` (BOP field names; ``pipeline_failures`` = failed work units + skipped items
+(images a finished unit left out) per stage from the dataset's ``report.json`` files,
+``pipeline_problems`` the same split by kind and reason), ``per_object_ap.csv``, ``pr_curve.csv``,
 ``per_object_ap.png``, ``pr_curve.png``, ``report.json``. The COCO GT of the targets is kept
 in ``scores/gt_cache/`` (keyed by the settings and the annotation files' stamps) so that
 scoring the next segmenter does not re-read every mask. Then re-renders
@@ -26,7 +27,7 @@ from pipeline.config import CONF_DIR, dataset_out_dir, load_config
 from pipeline.engine import run_units
 from pipeline.matching.run import method_name
 from pipeline.metrics.evaluate import (
-    collect_pipeline_failures,
+    collect_pipeline_problems,
     format_report,
     score_results_file,
     write_scores,
@@ -61,13 +62,14 @@ def main(argv: list[str]) -> int:
             list(sc.iou_thresholds), list(sc.max_dets), float(sc.time_tolerance_s),
             undistort=bool(sc.undistort_gt),
             gt_cache_dir=root / "scores" / "gt_cache" if sc.gt_cache else None)
-        failures = collect_pipeline_failures(root, {
+        problems = collect_pipeline_problems(root, {
             "proposals": [seg], "results": [method], "templates": [source],
             "descriptors": [cfg.descriptor.name, source]})
+        failures = {k: v["failed_units"] + v["skipped_items"] for k, v in problems.items()}
         meta = {"dataset": ds_name, "method": method, "segmentor": seg, "source": source,
                 "descriptor": cfg.descriptor.name, "split": cfg.dataset.split,
                 "targets": cfg.dataset.targets_file, "results_file": str(results_path)}
-        write_scores(out, scores, meta, failures)
+        write_scores(out, scores, meta, failures, pipeline_problems=problems)
         if sc.plots:
             title = f"{method} on {ds_name}"
             plot_per_object_ap([o.obj_id for o in scores.per_object],
@@ -93,7 +95,7 @@ def main(argv: list[str]) -> int:
         return 1
     print(format_report(state["scores"], f"{method} on {ds_name}"))
     if any(state["failures"].values()):
-        print("failed work units of earlier stages: " + ", ".join(
+        print("failed units / skipped items of earlier stages: " + ", ".join(
             f"{k} {v}" for k, v in state["failures"].items() if v))
     print(f"scores: {out / 'scores.json'}" + (f" | leaderboard: {md} , {html}" if md else ""))
     return 0

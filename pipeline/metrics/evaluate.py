@@ -48,17 +48,20 @@ def _gt_digest(dataset: Any, targets: list[dict], visib_gt_min: float, undistort
 
 
 def load_coco_gt(dataset: Any, targets: list[dict], visib_gt_min: float = 0.1,
-                 undistort: bool = True, cache_dir: str | Path | None = None) -> dict:
+                 undistort: bool = True, cache_dir: str | Path | None = None,
+                 targets_source: str = "targets file") -> dict:
     """``build_coco_gt`` (boxes and areas, no RLE), cached under ``cache_dir`` when given."""
     if cache_dir is None:
-        return build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort)
+        return build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort,
+                             targets_source=targets_source)
     path = Path(cache_dir) / f"gt_{_gt_digest(dataset, targets, visib_gt_min, undistort)}.json"
     if path.is_file():
         try:
             return read_json(path, "cached COCO GT")
         except FileFormatError as e:
             log.warning("rebuilding the GT: %s", e)
-    gt = build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort)
+    gt = build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort,
+                       targets_source=targets_source)
     write_json(path, gt, indent=None)
     return gt
 
@@ -82,14 +85,22 @@ def score_results_file(
     parse_result_filename(results_path)
     records = load_results_json(results_path)
     targets = dataset.targets(targets_filename)
-    gt = load_coco_gt(dataset, targets, visib_gt_min, undistort, gt_cache_dir)
+    gt = load_coco_gt(dataset, targets, visib_gt_min, undistort, gt_cache_dir,
+                      targets_source=str(Path(dataset.root) / targets_filename))
     return score_results(gt, records, evaluator, iou_thresholds, max_dets, time_tolerance_s,
                          source=str(results_path))
 
 
 def scores_json(scores: DetectionScores, meta: Mapping[str, Any] | None = None,
-                pipeline_failures: Mapping[str, int] | None = None) -> dict[str, Any]:
-    """``scores.json`` content: BOP fields at the top level, then counts and metadata."""
+                pipeline_failures: Mapping[str, int] | None = None,
+                pipeline_problems: Mapping[str, Mapping[str, Any]] | None = None
+                ) -> dict[str, Any]:
+    """``scores.json`` content: BOP fields at the top level, then counts and metadata.
+
+    ``pipeline_failures``: per stage, failed units + skipped items (images a finished unit
+    left out: absent from the results, so their GT counts as missed); ``pipeline_problems``:
+    the same split into ``failed_units`` / ``skipped_items`` / ``skipped_by_reason``.
+    """
     out: dict[str, Any] = scores.bop_dict()
     out["counts"] = {
         "n_images": scores.n_images, "n_records": scores.n_records,
@@ -97,10 +108,15 @@ def scores_json(scores: DetectionScores, meta: Mapping[str, Any] | None = None,
         "n_dropped_empty_bbox": scores.n_dropped_empty_bbox,
         "n_unknown_category": scores.n_unknown_category,
         "n_objects_with_gt": sum(1 for o in scores.per_object if o.n_gt > 0),
+        "n_gt_unknown_object": sum(int(u["n"]) for u in scores.unknown_objects),
     }
+    if scores.unknown_objects:
+        out["unknown_objects"] = [dict(u) for u in scores.unknown_objects]
     out["evaluator"] = scores.evaluator
     if pipeline_failures is not None:
         out["pipeline_failures"] = {k: int(v) for k, v in pipeline_failures.items()}
+    if pipeline_problems is not None:
+        out["pipeline_problems"] = {k: dict(v) for k, v in pipeline_problems.items()}
     if meta:
         out["meta"] = dict(meta)
     return out
@@ -128,12 +144,14 @@ def pr_curve_csv(scores: DetectionScores) -> str:
 def write_scores(out_dir: str | Path, scores: DetectionScores,
                  meta: Mapping[str, Any] | None = None,
                  pipeline_failures: Mapping[str, int] | None = None,
-                 scores_name: str = "scores.json") -> dict[str, Path]:
+                 scores_name: str = "scores.json",
+                 pipeline_problems: Mapping[str, Mapping[str, Any]] | None = None
+                 ) -> dict[str, Path]:
     """Write ``scores.json``, ``per_object_ap.csv``, ``pr_curve.csv`` atomically."""
     out_dir = Path(out_dir)
     return {
         "scores": write_json(out_dir / scores_name,
-                             scores_json(scores, meta, pipeline_failures)),
+                             scores_json(scores, meta, pipeline_failures, pipeline_problems)),
         "per_object": write_text(out_dir / "per_object_ap.csv", per_object_csv(scores)),
         "pr_curve": write_text(out_dir / "pr_curve.csv", pr_curve_csv(scores)),
     }
@@ -158,20 +176,23 @@ def format_report(scores: DetectionScores, title: str = "") -> str:
     return "\n".join(lines)
 
 
-def collect_pipeline_failures(dataset_dir: str | Path,
+def collect_pipeline_problems(dataset_dir: str | Path,
                               selectors: Mapping[str, Sequence[str]] | None = None
-                              ) -> dict[str, int]:
-    """Sum ``n_failed`` per stage over the ``report.json`` files under ``dataset_dir``.
+                              ) -> dict[str, dict[str, Any]]:
+    """Per stage: failed units, skipped items and their reasons, from the ``report.json``
+    files under ``dataset_dir``.
 
-    ``selectors`` keeps only the reports of this run where a folder names a variant: e.g.
-    ``{"proposals": ["classical"], "results": ["gfreedet-classical"]}`` skips
+    Returns ``{stage: {"failed_units": n, "skipped_items": m, "skipped_by_reason":
+    {error: count}}}``. ``selectors`` keeps only the reports of this run where a folder names
+    a variant: e.g. ``{"proposals": ["classical"], "results": ["gfreedet-classical"]}`` skips
     ``proposals/sam/report.json``. A report under ``<top>/<a>/<b>/`` is kept when every
     folder level below ``<top>`` that a selector lists matches (``descriptors`` takes
     ``[descriptor, source]``). Reports under ``scores/`` (this stage's own) are skipped.
+    Reports written before sub-unit skips existed (no ``n_skipped``) count 0 skipped.
     """
     root = Path(dataset_dir)
     selectors = selectors or {}
-    out: dict[str, int] = {}
+    out: dict[str, dict[str, Any]] = {}
     for p in sorted(root.glob("**/report.json")):
         parts = p.relative_to(root).parts[:-1]
         if not parts or parts[0] == "scores":
@@ -182,8 +203,26 @@ def collect_pipeline_failures(dataset_dir: str | Path,
         try:
             rep = read_json(p, "stage report")
             stage, n = str(rep.get("stage", parts[0])), int(rep.get("n_failed", 0))
+            n_skip = int(rep.get("n_skipped", 0))
+            reasons = {str(k): int(v) for k, v in (rep.get("skipped_by_reason") or {}).items()}
         except (FileFormatError, AttributeError, TypeError, ValueError) as e:
             log.warning("ignoring unreadable stage report %s: %s", p, e)
             continue
-        out[stage] = out.get(stage, 0) + n
+        d = out.setdefault(stage, {"failed_units": 0, "skipped_items": 0,
+                                   "skipped_by_reason": {}})
+        d["failed_units"] += n
+        d["skipped_items"] += n_skip
+        for k, v in reasons.items():
+            d["skipped_by_reason"][k] = d["skipped_by_reason"].get(k, 0) + v
+    for d in out.values():
+        d["skipped_by_reason"] = dict(sorted(d["skipped_by_reason"].items()))
     return out
+
+
+def collect_pipeline_failures(dataset_dir: str | Path,
+                              selectors: Mapping[str, Sequence[str]] | None = None
+                              ) -> dict[str, int]:
+    """Per stage: failed work units + items skipped inside finished units (e.g. corrupt
+    images), summed over the ``report.json`` files (``collect_pipeline_problems``)."""
+    return {k: v["failed_units"] + v["skipped_items"]
+            for k, v in collect_pipeline_problems(dataset_dir, selectors).items()}

@@ -18,6 +18,9 @@ Rules, and where they come from (bop_toolkit ``scripts/calc_gt_coco.py`` with
   penalised (``cocoeval_bop`` keeps the flag, as the BOP fork of cocoapi does).
 - Categories: every object id of the dataset (``models_info.json``; else, as the pipeline's
   reader does, the onboarding folder names), ``{"id": obj_id, "name": str(obj_id)}``.
+  A GT instance (or a bop19 target record) naming an object id the dataset does not define
+  is left out with a warning naming the file and the id (COCOeval would drop it silently);
+  ``unknown_objects`` in the returned dict counts them per file and id.
 - Image ids: the toolkit evaluates scene by scene files merged in the order of the scenes'
   first appearance in the targets file, each scene's image ids offset past the previous
   ones. Ids here are dense (1, 2, ...) in the same order -- scenes by first appearance in the
@@ -111,7 +114,7 @@ def annotation_from_masks(
 
 def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
                   visib_gt_min: float = 0.1, with_rle: bool = True,
-                  undistort: bool = True) -> dict:
+                  undistort: bool = True, targets_source: str = "targets file") -> dict:
     """COCO GT dict of the target images of a ``pipeline.bop.dataset.BopDataset``.
 
     Args:
@@ -120,14 +123,35 @@ def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
         visib_gt_min: instances with ``visib_fract`` below it get ``ignore = True``.
         with_rle: store the visible mask's RLE (not needed for bbox scoring; the toolkit does).
         undistort: read masks in the ideal camera (see the module docstring).
+        targets_source: the targets file's path, for messages.
     Returns:
         ``{"images": [{id, scene_id, im_id, width, height}], "annotations": [...],
-        "categories": [{id, name}]}``.
+        "categories": [{id, name}], "unknown_objects": [{file, obj_id, n}]}``.
     """
     images: list[dict] = []
     annotations: list[dict] = []
     gt_obj_ids: set[int] = set()
     known: dict[int, set[int]] = {}
+    try:
+        obj_ids: list[int] | None = [int(o) for o in dataset.obj_ids()]
+    except FileFormatError as e:
+        log.warning("%s; using the object ids present in the GT as categories", e)
+        obj_ids = None
+    defined = set(obj_ids) if obj_ids is not None else None
+    unknown: dict[tuple[str, int], int] = {}
+
+    def _unknown(where: str, obj_id: int) -> None:
+        if (where, obj_id) not in unknown:
+            log.warning("%s names object id %d, which the dataset does not define (models/"
+                        "models_info.json or onboarding folders of %s): left out of the GT",
+                        where, obj_id, getattr(dataset, "root", "?"))
+        unknown[(where, obj_id)] = unknown.get((where, obj_id), 0) + 1
+
+    targets = list(targets)
+    if defined is not None:
+        for t in targets:
+            if "obj_id" in t and int(t["obj_id"]) not in defined:
+                _unknown(str(targets_source), int(t["obj_id"]))
     for image_id, (scene_id, im_id) in enumerate(target_images(targets), start=1):
         if scene_id not in known:
             known[scene_id] = set(dataset.image_ids(scene_id))
@@ -137,6 +161,9 @@ def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
                                   f"{getattr(dataset, 'split', '?')}); check the targets file")
         size: tuple[int, int] | None = None
         for inst in dataset.gt(scene_id, im_id):
+            if defined is not None and int(inst.obj_id) not in defined:
+                _unknown(_gt_file(dataset, scene_id), int(inst.obj_id))
+                continue
             if inst.info is None or "visib_fract" not in inst.info:
                 raise FileFormatError(
                     f"scene {scene_id} image {im_id} gt {inst.gt_id}: no visib_fract (the "
@@ -160,13 +187,20 @@ def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
             size = (int(cam.width), int(cam.height))
         images.append({"id": image_id, "scene_id": scene_id, "im_id": im_id,
                        "width": int(size[0]), "height": int(size[1])})
-    try:
-        obj_ids = [int(o) for o in dataset.obj_ids()]
-    except FileFormatError as e:
-        log.warning("%s; using the object ids present in the GT as categories", e)
+    if obj_ids is None:
         obj_ids = sorted(gt_obj_ids)
     return {
         "images": images,
         "annotations": annotations,
         "categories": [{"id": o, "name": str(o), "supercategory": "bop"} for o in obj_ids],
+        "unknown_objects": [{"file": f, "obj_id": o, "n": n}
+                            for (f, o), n in sorted(unknown.items())],
     }
+
+
+def _gt_file(dataset: Any, scene_id: int) -> str:
+    """The scene_gt file of a scene, for messages (any dataset object: best effort)."""
+    try:
+        return str(dataset.scene(scene_id).file("scene_gt"))
+    except Exception:  # a duck-typed dataset without scene(): name the scene instead
+        return f"scene_gt of scene {scene_id}"

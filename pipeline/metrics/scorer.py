@@ -33,7 +33,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -75,6 +75,9 @@ class DetectionScores:
     n_dropped_empty_bbox: int
     n_unknown_category: int  # scored detections whose category is no object of the dataset
     evaluator: str = "numpy"
+    # GT instances / bop19 targets naming an object id the dataset does not define (left out
+    # of the GT): [{file, obj_id, n}]
+    unknown_objects: list = field(default_factory=list)
 
     def bop_dict(self) -> dict[str, float]:
         """The toolkit's ``scores_bop22_coco_bbox.json`` content."""
@@ -154,7 +157,8 @@ def score_results(
             gt_counts[a["category_id"]][1 if a.get("ignore", 0) else 0] += 1
     common = dict(n_images=len(gt["images"]), n_records=len(records), n_scored=len(dets),
                   n_dropped_not_target=n_not_target, n_dropped_empty_bbox=n_empty,
-                  n_unknown_category=n_unknown, evaluator=evaluator)
+                  n_unknown_category=n_unknown, evaluator=evaluator,
+                  unknown_objects=list(gt.get("unknown_objects", [])))
     if not dets:
         log.warning("%s: no detection on the target images: every score is -1 (as the BOP "
                     "toolkit reports it)", source)

@@ -7,8 +7,9 @@ family is ``synthetic`` for the built-in ``synth_<name>`` datasets and ``real`` 
 ``<name>`` picks the column (``hot3d``, ``hopev2``, ``handal``; other datasets get their own
 columns). AP is in percent (BOP's AP x 100). ``AP H3`` = mean of the three BOP-H3 APs, shown
 only where all three datasets of one family are present. ``s / image`` = mean of the
-datasets' ``average_time_per_image`` (those that have one). ``failed units`` = sum of
-``pipeline_failures`` (work units the earlier stages recorded as failed).
+datasets' ``average_time_per_image`` (those that have one). ``failures`` = sum of
+``pipeline_failures`` (work units the earlier stages recorded as failed, plus the items, e.g.
+images, that finished units skipped; the GT of a skipped image counts as missed).
 
 The paper's rows are read from the table of section 5 of REFERENCE.md (BOP 2024 test
 leaderboard, RTX 3090): those numbers are on the private BOP test splits, ours on the local
@@ -132,7 +133,7 @@ def collect_rows(outputs_root: str | Path) -> list[LeaderRow]:
 
 
 DETAIL_HEADER = ("dataset", "method", "seg.", "onboarding", "AP", "AP50", "AP75", "AR100",
-                 "s / image", "images", "detections", "failed units")
+                 "s / image", "images", "detections", "failures")
 
 
 def collect_details(outputs_root: str | Path) -> list[list[str]]:
@@ -171,7 +172,7 @@ def _cells(r: LeaderRow, cols: list[str]) -> list[str]:
 def _header(cols: list[str]) -> list[str]:
     return (["method", "seg.", "onboarding", "descriptor", "data"]
             + [f"AP {H3_LABELS.get(c, c)}" for c in cols] + ["AP H3", "s / image",
-                                                              "failed units"])
+                                                              "failures"])
 
 
 def render_markdown(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "",
