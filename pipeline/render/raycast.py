@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 
 from pipeline.bop.camera import Camera, Fisheye624
-from pipeline.utils.files import FileFormatError, atomic_write
+from pipeline.utils.files import FileFormatError, atomic_write, safe_join
 
 AnyCamera = Camera | Fisheye624
 GLTF_TO_MM = 1000.0  # glTF scenes are in metres (glTF 2.0 spec); BOP models in millimetres
@@ -277,6 +277,42 @@ def _vertex_albedo(p: TexturedMesh) -> np.ndarray:
     return np.full((len(p.vertices), 3), 178, dtype=np.uint8)
 
 
+def referenced_files(path: str | Path) -> list[Path]:
+    """Files a mesh file names (PLY ``comment TextureFile``, OBJ ``mtllib``, glTF ``uri``),
+    resolved; ``FileFormatError`` for a name that leads outside the mesh's folder.
+
+    A dataset's model files are user input: a texture name like ``../../x`` must not make the
+    loader read (or silently substitute) a file elsewhere.
+    """
+    import json
+
+    path = Path(path)
+    names: list[str] = []
+    suffix = path.suffix.lower()
+    if suffix in (".ply", ".obj"):
+        with open(path, "rb") as f:
+            head = f.read(1 << 16)
+        if suffix == ".ply":
+            head = head.split(b"end_header", 1)[0]
+        for line in head.decode("latin-1").splitlines():
+            parts = line.strip().split(None, 2)
+            if suffix == ".ply" and len(parts) == 3 and parts[:2] == ["comment", "TextureFile"]:
+                names.append(parts[2])
+            elif suffix == ".obj" and len(parts) >= 2 and parts[0] == "mtllib":
+                names.append(line.strip().split(None, 1)[1])
+    elif suffix == ".gltf":
+        try:
+            doc = json.loads(path.read_text())
+        except (json.JSONDecodeError, UnicodeDecodeError) as e:
+            raise FileFormatError(f"glTF file {path} is not valid JSON: {e}") from e
+        for key in ("buffers", "images"):
+            for item in doc.get(key, []) if isinstance(doc, dict) else []:
+                uri = item.get("uri") if isinstance(item, dict) else None
+                if isinstance(uri, str) and not uri.startswith("data:"):
+                    names.append(uri)
+    return [safe_join(path.parent, n, f"file named by mesh {path}") for n in names]
+
+
 def load_textured_mesh(path: str | Path, unit_scale: float | None = None) -> TexturedMesh:
     """Load a GLB / glTF (base-colour texture, node transforms applied) or PLY / OBJ model.
 
@@ -285,12 +321,15 @@ def load_textured_mesh(path: str | Path, unit_scale: float | None = None) -> Tex
             (metres by the spec) and 1 for everything else (BOP models are in mm).
     """
     import trimesh
+    from trimesh.resolvers import FilePathResolver
 
     path = Path(path)
     if not path.is_file():
         raise FileFormatError(f"mesh file not found: {path}")
+    referenced_files(path)  # refuses names that leave the mesh's folder
     try:
-        loaded = trimesh.load(str(path), process=False)
+        loaded = trimesh.load(str(path), process=False,
+                              resolver=FilePathResolver(str(path), allow_anywhere=False))
     except Exception as e:
         raise FileFormatError(f"mesh {path} could not be loaded: {type(e).__name__}: {e}") from e
     is_gltf = path.suffix.lower() in (".glb", ".gltf")

@@ -42,7 +42,7 @@ from pipeline.engine import RunReport, run_units
 from pipeline.render.raycast import TexturedMesh, load_textured_mesh, render_meshes
 from pipeline.synth import procedural as proc
 from pipeline.synth.gt import instance_gt, scene_coco
-from pipeline.utils.files import write_json
+from pipeline.utils.files import safe_join, write_json
 
 log = logging.getLogger(__name__)
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -137,7 +137,7 @@ def build_objects(s: Mapping[str, Any]) -> list[SynthObject]:
     for i, e in enumerate(s["objects"], start=1):
         name = str(e["name"])
         if "scan" in e:
-            p = shared / e["scan"]
+            p = safe_join(shared, str(e["scan"]), f"scan of object {name!r}")
             mesh = _load_scan(str(p))
             out.append(SynthObject(i, name, "scan", Path(e["scan"]).name, mesh,
                                    _up_rotation(mesh.vertices, str(e.get("up", "auto")))))

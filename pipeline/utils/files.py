@@ -68,3 +68,21 @@ def read_json(path: str | Path, what: str = "JSON file") -> Any:
                               f"column {e.colno}") from e
     except UnicodeDecodeError as e:
         raise FileFormatError(f"{what} {path} is not UTF-8 text: {e}") from e
+
+
+def safe_join(root: str | Path, name: str | Path, what: str = "path") -> Path:
+    """``root / name`` resolved, refused unless it stays inside ``root``.
+
+    For every path read from a dataset or artifact file (a mesh's texture file, a scan path
+    of an object list): an absolute name, ``..`` parts or a symlink that lead outside
+    ``root`` raise ``FileFormatError`` naming both, instead of reading an arbitrary file.
+    """
+    base = Path(root).resolve()
+    text = str(name)
+    if not text.strip() or "\x00" in text:
+        raise FileFormatError(f"{what} {text!r} (under {base}) is empty or not a valid name")
+    p = (base / text.strip()).resolve()
+    if not p.is_relative_to(base):
+        raise FileFormatError(f"{what} {text!r} resolves to {p}, outside {base}: refused (paths "
+                              f"in dataset files must stay inside their folder)")
+    return p
