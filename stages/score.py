@@ -44,6 +44,13 @@ def run_name(seg: str, source: str) -> str:
     return seg if source == "static" else f"{seg}-{source}"
 
 
+def _reasons(errors: list[dict]) -> dict[str, int]:
+    out: dict[str, int] = {}
+    for e in errors:
+        out[e["error"]] = out.get(e["error"], 0) + 1
+    return dict(sorted(out.items()))
+
+
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
@@ -61,10 +68,14 @@ def main(argv: list[str]) -> int:
             ds, results_path, cfg.dataset.targets_file, float(sc.visib_gt_min), str(sc.evaluator),
             list(sc.iou_thresholds), list(sc.max_dets), float(sc.time_tolerance_s),
             undistort=bool(sc.undistort_gt),
-            gt_cache_dir=root / "scores" / "gt_cache" if sc.gt_cache else None)
+            gt_cache_dir=root / "scores" / "gt_cache" if sc.gt_cache else None,
+            skip_broken_gt=bool(sc.get("skip_broken_gt", True)))
         problems = collect_pipeline_problems(root, {
             "proposals": [seg], "results": [method], "templates": [source],
             "descriptors": [cfg.descriptor.name, source]})
+        if scores.gt_errors:  # target images whose GT files are broken: not scored
+            problems["score"] = {"failed_units": 0, "skipped_items": len(scores.gt_errors),
+                                 "skipped_by_reason": _reasons(scores.gt_errors)}
         failures = {k: v["failed_units"] + v["skipped_items"] for k, v in problems.items()}
         meta = {"dataset": ds_name, "method": method, "segmentor": seg, "source": source,
                 "descriptor": cfg.descriptor.name, "split": cfg.dataset.split,

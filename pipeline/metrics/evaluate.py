@@ -49,11 +49,15 @@ def _gt_digest(dataset: Any, targets: list[dict], visib_gt_min: float, undistort
 
 def load_coco_gt(dataset: Any, targets: list[dict], visib_gt_min: float = 0.1,
                  undistort: bool = True, cache_dir: str | Path | None = None,
-                 targets_source: str = "targets file") -> dict:
-    """``build_coco_gt`` (boxes and areas, no RLE), cached under ``cache_dir`` when given."""
+                 targets_source: str = "targets file", skip_broken: bool = False) -> dict:
+    """``build_coco_gt`` (boxes and areas, no RLE), cached under ``cache_dir`` when given.
+
+    A GT with ``gt_errors`` (``skip_broken``) is not cached: the broken files are re-read
+    (and re-reported) next time.
+    """
     if cache_dir is None:
         return build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort,
-                             targets_source=targets_source)
+                             targets_source=targets_source, skip_broken=skip_broken)
     path = Path(cache_dir) / f"gt_{_gt_digest(dataset, targets, visib_gt_min, undistort)}.json"
     if path.is_file():
         try:
@@ -61,8 +65,9 @@ def load_coco_gt(dataset: Any, targets: list[dict], visib_gt_min: float = 0.1,
         except FileFormatError as e:
             log.warning("rebuilding the GT: %s", e)
     gt = build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort,
-                       targets_source=targets_source)
-    write_json(path, gt, indent=None)
+                       targets_source=targets_source, skip_broken=skip_broken)
+    if not gt.get("gt_errors"):
+        write_json(path, gt, indent=None)
     return gt
 
 
@@ -77,16 +82,20 @@ def score_results_file(
     time_tolerance_s: float = 0.001,
     undistort: bool = True,
     gt_cache_dir: str | Path | None = None,
+    skip_broken_gt: bool = False,
 ) -> DetectionScores:
     """Score a BOP results JSON against a ``BopDataset`` (its targets file, its GT masks).
 
     The file name must follow BOP's ``METHOD_DATASET-SPLIT[-TYPE].json`` (checked first).
+    ``skip_broken_gt``: target images with missing / malformed GT files are left out and
+    listed (``DetectionScores.gt_errors``) instead of failing the scoring.
     """
     parse_result_filename(results_path)
     records = load_results_json(results_path)
     targets = dataset.targets(targets_filename)
     gt = load_coco_gt(dataset, targets, visib_gt_min, undistort, gt_cache_dir,
-                      targets_source=str(Path(dataset.root) / targets_filename))
+                      targets_source=str(Path(dataset.root) / targets_filename),
+                      skip_broken=skip_broken_gt)
     return score_results(gt, records, evaluator, iou_thresholds, max_dets, time_tolerance_s,
                          source=str(results_path))
 
@@ -110,8 +119,11 @@ def scores_json(scores: DetectionScores, meta: Mapping[str, Any] | None = None,
         "n_objects_with_gt": sum(1 for o in scores.per_object if o.n_gt > 0),
         "n_gt_unknown_object": sum(int(u["n"]) for u in scores.unknown_objects),
     }
+    out["counts"]["n_images_gt_error"] = len(scores.gt_errors)
     if scores.unknown_objects:
         out["unknown_objects"] = [dict(u) for u in scores.unknown_objects]
+    if scores.gt_errors:
+        out["gt_errors"] = [dict(e) for e in scores.gt_errors]
     out["evaluator"] = scores.evaluator
     if pipeline_failures is not None:
         out["pipeline_failures"] = {k: int(v) for k, v in pipeline_failures.items()}

@@ -21,6 +21,11 @@ Rules, and where they come from (bop_toolkit ``scripts/calc_gt_coco.py`` with
   A GT instance (or a bop19 target record) naming an object id the dataset does not define
   is left out with a warning naming the file and the id (COCOeval would drop it silently);
   ``unknown_objects`` in the returned dict counts them per file and id.
+- With ``skip_broken`` (the score stage's ``score.skip_broken_gt``), a target image whose
+  annotation files are missing or malformed (``FileFormatError``: a bad ``scene_gt.json`` of
+  one scene, an unreadable GT mask) is left out of the GT (its
+  detections then count as off-target) and listed in ``gt_errors`` with the message, so the
+  other scenes are still scored and the report says what is missing.
 - Image ids: the toolkit evaluates scene by scene files merged in the order of the scenes'
   first appearance in the targets file, each scene's image ids offset past the previous
   ones. Ids here are dense (1, 2, ...) in the same order -- scenes by first appearance in the
@@ -114,7 +119,8 @@ def annotation_from_masks(
 
 def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
                   visib_gt_min: float = 0.1, with_rle: bool = True,
-                  undistort: bool = True, targets_source: str = "targets file") -> dict:
+                  undistort: bool = True, targets_source: str = "targets file",
+                  skip_broken: bool = False) -> dict:
     """COCO GT dict of the target images of a ``pipeline.bop.dataset.BopDataset``.
 
     Args:
@@ -124,6 +130,8 @@ def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
         with_rle: store the visible mask's RLE (not needed for bbox scoring; the toolkit does).
         undistort: read masks in the ideal camera (see the module docstring).
         targets_source: the targets file's path, for messages.
+        skip_broken: leave out (and list in ``gt_errors``) a target image whose files are
+            missing or malformed, instead of raising ``FileFormatError``.
     Returns:
         ``{"images": [{id, scene_id, im_id, width, height}], "annotations": [...],
         "categories": [{id, name}], "unknown_objects": [{file, obj_id, n}]}``.
@@ -139,6 +147,7 @@ def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
         obj_ids = None
     defined = set(obj_ids) if obj_ids is not None else None
     unknown: dict[tuple[str, int], int] = {}
+    errors: list[dict] = []
 
     def _unknown(where: str, obj_id: int) -> None:
         if (where, obj_id) not in unknown:
@@ -152,39 +161,22 @@ def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
         for t in targets:
             if "obj_id" in t and int(t["obj_id"]) not in defined:
                 _unknown(str(targets_source), int(t["obj_id"]))
-    for image_id, (scene_id, im_id) in enumerate(target_images(targets), start=1):
-        if scene_id not in known:
-            known[scene_id] = set(dataset.image_ids(scene_id))
-        if im_id not in known[scene_id]:
-            raise FileFormatError(f"target image {im_id} of scene {scene_id} is not in the "
-                                  f"dataset at {getattr(dataset, 'root', '?')} (split "
-                                  f"{getattr(dataset, 'split', '?')}); check the targets file")
-        size: tuple[int, int] | None = None
-        for inst in dataset.gt(scene_id, im_id):
-            if defined is not None and int(inst.obj_id) not in defined:
-                _unknown(_gt_file(dataset, scene_id), int(inst.obj_id))
-                continue
-            if inst.info is None or "visib_fract" not in inst.info:
-                raise FileFormatError(
-                    f"scene {scene_id} image {im_id} gt {inst.gt_id}: no visib_fract (the "
-                    "scene_gt_info file is missing or incomplete); scoring needs it to mark "
-                    "low-visibility instances as ignored")
-            m_vis = dataset.read_mask(scene_id, im_id, inst.gt_id, visib=True, undistort=undistort)
-            size = (m_vis.shape[1], m_vis.shape[0])
-            if not m_vis.any():
-                continue
-            m_full = dataset.read_mask(scene_id, im_id, inst.gt_id, visib=False,
-                                       undistort=undistort)
-            ann = annotation_from_masks(len(annotations) + 1, image_id, inst.obj_id, m_vis,
-                                        m_full, float(inst.info["visib_fract"]), visib_gt_min,
-                                        with_rle)
-            if ann is not None:
-                annotations.append(ann)
-                gt_obj_ids.add(int(inst.obj_id))
-        if size is None:
-            cam = dataset.ideal_camera(scene_id, im_id) if undistort else \
-                dataset.camera(scene_id, im_id)
-            size = (int(cam.width), int(cam.height))
+    image_id = 0
+    for scene_id, im_id in target_images(targets):
+        try:
+            anns, size = _image_annotations(dataset, scene_id, im_id, known, defined,
+                                            visib_gt_min, with_rle, undistort, _unknown)
+        except FileFormatError as e:  # one broken file: that image (or scene) is left out
+            if not skip_broken:
+                raise
+            log.error("GT of scene %d image %d left out of the scoring: %s", scene_id, im_id, e)
+            errors.append({"scene_id": int(scene_id), "im_id": int(im_id),
+                           "error": type(e).__name__, "message": str(e)})
+            continue
+        image_id += 1
+        for ann in anns:
+            annotations.append(annotation_from_masks(len(annotations) + 1, image_id, *ann))
+            gt_obj_ids.add(int(ann[0]))
         images.append({"id": image_id, "scene_id": scene_id, "im_id": im_id,
                        "width": int(size[0]), "height": int(size[1])})
     if obj_ids is None:
@@ -195,7 +187,50 @@ def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
         "categories": [{"id": o, "name": str(o), "supercategory": "bop"} for o in obj_ids],
         "unknown_objects": [{"file": f, "obj_id": o, "n": n}
                             for (f, o), n in sorted(unknown.items())],
+        "gt_errors": errors,
     }
+
+
+def _image_annotations(dataset: Any, scene_id: int, im_id: int, known: dict[int, set[int]],
+                       defined: set[int] | None, visib_gt_min: float, with_rle: bool,
+                       undistort: bool, unknown) -> tuple[list[tuple], tuple[int, int]]:
+    """Arguments of ``annotation_from_masks`` (after the ids) for one target image, and its
+    (width, height); raises ``FileFormatError`` for a missing or malformed file."""
+    if scene_id not in known:
+        known[scene_id] = set(dataset.image_ids(scene_id))
+    if im_id not in known[scene_id]:
+        raise FileFormatError(f"target image {im_id} of scene {scene_id} is not in the "
+                              f"dataset at {getattr(dataset, 'root', '?')} (split "
+                              f"{getattr(dataset, 'split', '?')}); check the targets file")
+    size: tuple[int, int] | None = None
+    out = []
+    for inst in dataset.gt(scene_id, im_id):
+        if defined is not None and int(inst.obj_id) not in defined:
+            unknown(_gt_file(dataset, scene_id), int(inst.obj_id))
+            continue
+        if inst.info is None or "visib_fract" not in inst.info:
+            raise FileFormatError(
+                f"scene {scene_id} image {im_id} gt {inst.gt_id}: no visib_fract (the "
+                "scene_gt_info file is missing or incomplete); scoring needs it to mark "
+                "low-visibility instances as ignored")
+        m_vis = dataset.read_mask(scene_id, im_id, inst.gt_id, visib=True, undistort=undistort)
+        size = (m_vis.shape[1], m_vis.shape[0])
+        if not m_vis.any():
+            continue
+        m_full = dataset.read_mask(scene_id, im_id, inst.gt_id, visib=False, undistort=undistort)
+        if area_ok(m_vis, m_full):
+            out.append((int(inst.obj_id), m_vis, m_full, float(inst.info["visib_fract"]),
+                        visib_gt_min, with_rle))
+    if size is None:
+        cam = dataset.ideal_camera(scene_id, im_id) if undistort else \
+            dataset.camera(scene_id, im_id)
+        size = (int(cam.width), int(cam.height))
+    return out, size
+
+
+def area_ok(mask_visib: np.ndarray, mask_amodal: np.ndarray) -> bool:
+    """The toolkit keeps an instance whose visible and amodal masks are both non-empty."""
+    return bool(mask_visib.any()) and bool(mask_amodal.any())
 
 
 def _gt_file(dataset: Any, scene_id: int) -> str:

@@ -78,6 +78,9 @@ class DetectionScores:
     # GT instances / bop19 targets naming an object id the dataset does not define (left out
     # of the GT): [{file, obj_id, n}]
     unknown_objects: list = field(default_factory=list)
+    # target images left out because their GT files are broken: [{scene_id, im_id, error,
+    # message}]
+    gt_errors: list = field(default_factory=list)
 
     def bop_dict(self) -> dict[str, float]:
         """The toolkit's ``scores_bop22_coco_bbox.json`` content."""
@@ -158,7 +161,8 @@ def score_results(
     common = dict(n_images=len(gt["images"]), n_records=len(records), n_scored=len(dets),
                   n_dropped_not_target=n_not_target, n_dropped_empty_bbox=n_empty,
                   n_unknown_category=n_unknown, evaluator=evaluator,
-                  unknown_objects=list(gt.get("unknown_objects", [])))
+                  unknown_objects=list(gt.get("unknown_objects", [])),
+                  gt_errors=list(gt.get("gt_errors", [])))
     if not dets:
         log.warning("%s: no detection on the target images: every score is -1 (as the BOP "
                     "toolkit reports it)", source)
