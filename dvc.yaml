@@ -49,10 +49,12 @@ stages:
   fit_gaussians:
     matrix:
       ds: ${datasets}
-    cmd: python -m stages.fit_gaussians dataset=${item.ds} onboarding=static_demo
+    # fits on the onboarding masks the dataset ships (as HOPE's do): the weight-free estimate of
+    # onboard_masks is reported beside them but is not yet good enough on HOT3D-like gray
+    # fisheye frames (README); `onboarding.masks=estimated` fits on it instead.
+    cmd: python -m stages.fit_gaussians dataset=${item.ds} onboarding=static_demo onboarding.masks=gt
     deps:
       - outputs/bop/${item.ds}
-      - outputs/${item.ds}/onboarding_masks
       - stages/fit_gaussians.py
       - pipeline/gaussians
     params:
