@@ -8,6 +8,9 @@
 # Template sources: `static` = Gaussian objects fitted on the static onboarding videos
 # (GFreeDet, results `gfreedet-<seg>`), `cad` = the dataset's CAD mesh (the CNOS baseline,
 # results `cnos-<seg>`); their scores land in scores/<seg>/ and scores/<seg>-cad/.
+# Results carry time -1 (BOP's "not recorded", matching.fixed_time) so that two runs give
+# byte-identical results and scores; the measured times are in results/<method>/report.json,
+# which the leaderboard's "s / image" column reads.
 vars:
   - datasets: [synth_hopev2, synth_handal, synth_hot3d]
   - segmentors: [classical, oracle]
@@ -133,7 +136,7 @@ stages:
       source: ${sources}
     cmd: >-
       python -m stages.match dataset=${item.ds} segmentor=${item.seg} descriptor=classical
-      onboarding=${item.source.onboarding}
+      onboarding=${item.source.onboarding} matching.fixed_time=-1
     deps:
       - outputs/${item.ds}/proposals/${item.seg}
       - outputs/${item.ds}/descriptors/classical/${item.source.name}

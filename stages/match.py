@@ -12,7 +12,9 @@ Work units = scenes (kept under ``results/<method>/``, resumable), with ``report
 Every record of one image carries time = segmenter seconds + matching seconds of that image.
 Records are sorted (scene, image, -score, category, box); everything but ``time`` is
 deterministic, and ``matching.fixed_time=<s>`` writes that time on every record instead, which
-makes the file byte-identical across runs.
+makes the file (and its scores) byte-identical across runs; ``-1`` is BOP's "time not recorded"
+(average time -1). The DVC DAG does that; the measured mean time per image stays in
+``report.json`` (``mean_time_s_images_with_detections``), where the leaderboard reads it.
 """
 
 from __future__ import annotations
@@ -107,7 +109,9 @@ def main(argv: list[str]) -> int:
         for r in p["records"]:
             times[(r["scene_id"], r["image_id"])] = r["time"]
         records += p["records"]
-    if cfg.matching.fixed_time is not None:
+    if cfg.matching.fixed_time is not None:  # measured times stay in report.json
+        log.info("match %s: writing time %s on every record (matching.fixed_time); measured "
+                 "times are in %s", method, cfg.matching.fixed_time, work_dir / "report.json")
         for r in records:
             r["time"] = float(cfg.matching.fixed_time)
     records = sort_records(records)
@@ -116,7 +120,8 @@ def main(argv: list[str]) -> int:
     rep.update({"method": method, "results": str(results_path), "n_images": n_images,
                 "n_detections": len(records),
                 "mean_time_s_images_with_detections": float(np.mean(list(times.values())))
-                if times else None})
+                if times else None,
+                "fixed_time": cfg.matching.fixed_time})
     write_json(work_dir / "report.json", rep)
     log.info("match %s: %d images, %d detections -> %s (%d scene failures)", method, n_images,
              len(records), results_path, len(report.failed))

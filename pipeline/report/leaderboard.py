@@ -7,7 +7,9 @@ family is ``synthetic`` for the built-in ``synth_<name>`` datasets and ``real`` 
 ``<name>`` picks the column (``hot3d``, ``hopev2``, ``handal``; other datasets get their own
 columns). AP is in percent (BOP's AP x 100). ``AP H3`` = mean of the three BOP-H3 APs, shown
 only where all three datasets of one family are present. ``s / image`` = mean of the
-datasets' ``average_time_per_image`` (those that have one). ``failures`` = sum of
+datasets' ``average_time_per_image`` (those that have one; where the results carry no time,
+e.g. the DAG's deterministic ``matching.fixed_time=-1``, the match stage's measured mean from
+``results/<method>/report.json`` beside the results file). ``failures`` = sum of
 ``pipeline_failures`` (work units the earlier stages recorded as failed, plus the items, e.g.
 images, that finished units skipped; the GT of a skipped image counts as missed).
 
@@ -99,6 +101,24 @@ def dataset_column(name: str) -> tuple[str, str]:
     return "real", name
 
 
+def scores_time(s: dict[str, Any], path: Path) -> float:
+    """Time per image of the scores file ``path`` (``outputs/<ds>/scores/<run>/scores.json``):
+    its ``average_time_per_image``, else (-1: the results carry no time) the match stage's
+    measured mean in ``outputs/<ds>/results/<method>/report.json``; -1 when neither is known."""
+    t = float(s.get("average_time_per_image", -1.0))
+    method = (s.get("meta") or {}).get("method")
+    if t >= 0 or not method:
+        return t
+    rep = path.parents[2] / "results" / str(method) / "report.json"
+    if not rep.is_file():
+        return -1.0
+    try:
+        m = read_json(rep, "match report").get("mean_time_s_images_with_detections")
+        return float(m) if m is not None else -1.0
+    except (FileFormatError, TypeError, ValueError, AttributeError):
+        return -1.0
+
+
 def collect_rows(outputs_root: str | Path) -> list[LeaderRow]:
     """Our rows from ``<outputs_root>/*/scores/*/scores.json`` (unreadable files skipped)."""
     groups: dict[tuple, dict[str, Any]] = {}
@@ -108,7 +128,7 @@ def collect_rows(outputs_root: str | Path) -> list[LeaderRow]:
             meta = s.get("meta", {})
             ds = str(meta.get("dataset", p.parents[2].name))
             ap = float(s["AP"])
-            t = float(s.get("average_time_per_image", -1.0))
+            t = scores_time(s, p)
         except (FileFormatError, KeyError, TypeError, ValueError, AttributeError) as e:
             log.warning("leaderboard: skipping %s: %s", p, e)
             continue
@@ -144,7 +164,7 @@ def collect_details(outputs_root: str | Path) -> list[list[str]]:
         try:
             s = read_json(p, "scores file")
             meta, counts = s.get("meta", {}), s.get("counts", {})
-            t = float(s.get("average_time_per_image", -1.0))
+            t = scores_time(s, p)
             fails = s.get("pipeline_failures") or {}
             rows.append([str(meta.get("dataset", p.parents[2].name)), str(meta.get("method", "?")),
                          str(meta.get("segmentor", p.parent.name)), str(meta.get("source", "?")),

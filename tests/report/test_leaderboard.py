@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from pipeline.report.leaderboard import (
+    collect_details,
     collect_rows,
     dataset_column,
     load_paper_rows,
@@ -86,6 +87,18 @@ def test_our_rows_and_ap_h3_only_when_a_family_is_complete(tmp_path):
            "20.0 | 30.0 | 0.600 | 3 |" in md
     html = render_html(rows, [])
     assert html.count("<tr class=\"ours\">") == 3 and "<th>AP H3</th>" in html
+
+
+def test_time_falls_back_to_the_match_report_when_results_carry_none(tmp_path):
+    # the DAG writes time -1 (deterministic results); the measured time is in the match report
+    write_scores(tmp_path, "synth_hopev2", "classical", 0.40, -1.0)
+    write_scores(tmp_path, "synth_hot3d", "classical", 0.30, -1.0)
+    write_json(tmp_path / "synth_hopev2" / "results" / "gfreedet-classical" / "report.json",
+               {"mean_time_s_images_with_detections": 0.25, "fixed_time": -1.0})
+    (row,) = collect_rows(tmp_path)
+    assert row.time_s == pytest.approx(0.25)  # hot3d has neither: left out of the mean
+    details = {r[0]: r for r in collect_details(tmp_path)}
+    assert details["synth_hopev2"][8] == "0.250" and details["synth_hot3d"][8] == "-"
 
 
 def test_dataset_column():
