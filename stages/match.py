@@ -15,6 +15,13 @@ deterministic, and ``matching.fixed_time=<s>`` writes that time on every record 
 makes the file (and its scores) byte-identical across runs; ``-1`` is BOP's "time not recorded"
 (average time -1). The DVC DAG does that; the measured mean time per image stays in
 ``report.json`` (``mean_time_s_images_with_detections``), where the leaderboard reads it.
+
+Faults: a test image that cannot be read again for its crops (missing, empty, truncated,
+undecodable) is left out of its scene (``skip_item``, item ``scene_NNNNNN/im_NNNNNN``); a bad
+scene-level file fails the scene. Scenes whose propose unit failed and images the propose
+stage skipped are left out without being counted again (the propose report counts them):
+``report.json`` lists them under ``left_out_upstream``. Images without proposals give no
+record (their GT counts as missed) and are not read.
 """
 
 from __future__ import annotations
@@ -28,7 +35,7 @@ from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import run_units
+from pipeline.engine import failed_units, run_units, skip_item, skipped_items
 from pipeline.engine.state import open_stage_dir
 from pipeline.matching.detect import bop_records, sort_records
 from pipeline.matching.run import bank_from_table, match_image, method_name
@@ -36,8 +43,13 @@ from pipeline.models import build_descriptor
 from pipeline.models.crops import to_model_image
 from pipeline.models.descriptors.store import read_templates
 from pipeline.models.masks import rle_encode
-from pipeline.models.segmenters.store import iter_images, read_proposals, targets_by_scene
-from pipeline.utils.files import read_json, write_json
+from pipeline.models.segmenters.store import (
+    image_item,
+    iter_images,
+    read_proposals,
+    targets_by_scene,
+)
+from pipeline.utils.files import FileFormatError, read_json, write_json
 
 log = logging.getLogger("stages.match")
 
@@ -79,18 +91,26 @@ def main(argv: list[str]) -> int:
         sid = int(key.split("_")[1])
         wanted = set(scenes[sid])
         df = read_proposals(prop_dir / f"{key}.parquet")
+        ds.open_scene(sid)  # a bad scene-level file fails the whole scene
         seen, recs = set(), []
         for ip in iter_images(df):
             if ip.im_id not in wanted:
                 continue
             seen.add(ip.im_id)
-            img = to_model_image(ds.read_image(sid, ip.im_id), cfg.dataset.color)
+            if len(ip.proposals) == 0:  # nothing to describe: no record, the image is done
+                continue
+            try:
+                img = to_model_image(ds.read_image(sid, ip.im_id), cfg.dataset.color)
+            except FileFormatError as e:  # this image's file: left out, the scene goes on
+                skip_item(image_item(sid, ip.im_id), e)
+                continue
             m = match_image(img, ip.proposals, state["desc"], state["bank"], cfg.matching)
             segs = None
             if cfg.matching.write_segmentation:
                 segs = [rle_encode(ip.proposals.masks[i]) for i in m.detections.proposal_index]
             recs += bop_records(sid, ip.im_id, m.detections, ip.time_s + m.seconds, segs)
-        missing = sorted(wanted - seen)
+        upstream = {s.item for s in skipped_items(prop_dir, key)}  # propose counted those
+        missing = sorted(i for i in wanted - seen if image_item(sid, i) not in upstream)
         if missing:
             raise ValueError(f"{prop_dir / (key + '.parquet')} has no proposals for images "
                              f"{missing[:10]}: re-run stages.propose")
@@ -98,7 +118,13 @@ def main(argv: list[str]) -> int:
                    indent=None)
 
     keys = [f"scene_{s:06d}" for s in scenes]
-    report = run_units("match", keys, work, is_done=lambda k: part(k).is_file(),
+    # scenes the propose stage failed (and counted): left out here, not failed a second time
+    prop_failed = {k: v for k, v in failed_units(prop_dir / "report.json").items()
+                   if k in keys and not (prop_dir / f"{k}.parquet").is_file()}
+    for k, why in prop_failed.items():
+        log.warning("match: %s left out: its propose unit failed (%s)", k, why)
+    report = run_units("match", [k for k in keys if k not in prop_failed], work,
+                       is_done=lambda k: part(k).is_file(), record_dir=work_dir,
                        fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
     records, times, n_images = [], {}, 0
     for k in keys:
@@ -121,7 +147,10 @@ def main(argv: list[str]) -> int:
                 "n_detections": len(records),
                 "mean_time_s_images_with_detections": float(np.mean(list(times.values())))
                 if times else None,
-                "fixed_time": cfg.matching.fixed_time})
+                "fixed_time": cfg.matching.fixed_time,
+                "left_out_upstream": {
+                    "units": prop_failed,
+                    "items": [s.item for k in keys for s in skipped_items(prop_dir, k)]}})
     write_json(work_dir / "report.json", rep)
     log.info("match %s: %d images, %d detections -> %s (%d scene failures)", method, n_images,
              len(records), results_path, len(report.failed))

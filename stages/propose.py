@@ -6,6 +6,14 @@ Reads the images of ``<root>/<targets_file>`` (``cfg.dataset``) through ``BopDat
 (undistorted to the ideal camera; gray datasets get gray repeated to 3 channels), runs
 ``cfg.segmentor`` and writes ``outputs/<ds>/proposals/<seg>/scene_NNNNNN.parquet`` (one work
 unit per scene, resumable) and ``report.json``. On CUDA one untimed warm-up call runs first.
+
+Faults: a missing or malformed scene-level file (``scene_camera.json``, the image folder, the
+GT files for the oracle) fails that scene's unit, naming the file; a missing, empty, truncated
+or undecodable image (or an oracle GT mask) is left out of its scene (``skip_item``, item
+``scene_NNNNNN/im_NNNNNN``, the message names the file) while the rest of the scene is
+proposed. Both land in ``report.json`` and in the scores' ``pipeline_failures``; the match
+stage leaves such images out without counting them again. An image with no proposal is one
+``proposal_id = -1`` row.
 """
 
 from __future__ import annotations
@@ -18,13 +26,18 @@ from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import run_units
+from pipeline.engine import run_units, skip_item
 from pipeline.engine.state import open_stage_dir
 from pipeline.models import build_segmenter
 from pipeline.models.crops import to_model_image
 from pipeline.models.segmenters.base import ImageContext
-from pipeline.models.segmenters.store import proposal_rows, targets_by_scene, write_proposals
-from pipeline.utils.files import write_json
+from pipeline.models.segmenters.store import (
+    image_item,
+    proposal_rows,
+    targets_by_scene,
+    write_proposals,
+)
+from pipeline.utils.files import FileFormatError, write_json
 
 log = logging.getLogger("stages.propose")
 
@@ -45,8 +58,11 @@ def main(argv: list[str]) -> int:
             state["seg"] = build_segmenter(cfg.segmentor, cfg.device)
             if str(cfg.device).startswith("cuda") and scenes:
                 s0 = next(iter(scenes))
-                img = to_model_image(ds.read_image(s0, scenes[s0][0]), cfg.dataset.color)
-                state["seg"].propose(img, ImageContext(s0, scenes[s0][0], ds))  # warm-up
+                try:  # untimed warm-up; a bad first image is the unit's to report
+                    img = to_model_image(ds.read_image(s0, scenes[s0][0]), cfg.dataset.color)
+                    state["seg"].propose(img, ImageContext(s0, scenes[s0][0], ds))
+                except FileFormatError as e:
+                    log.warning("no CUDA warm-up: %s", e)
         return state["seg"]
 
     def path(key: str):
@@ -55,20 +71,27 @@ def main(argv: list[str]) -> int:
     def work(key: str) -> None:
         sid = int(key.split("_")[1])
         seg = segmenter()
+        ds.open_scene(sid, gt=seg.reads_gt)  # a bad scene-level file fails the whole scene
         rows = []
         for im_id in scenes[sid]:
-            img = to_model_image(ds.read_image(sid, im_id), cfg.dataset.color)
-            t0 = time.perf_counter()
-            props = seg.propose(img, ImageContext(sid, im_id, ds))
+            try:
+                img = to_model_image(ds.read_image(sid, im_id), cfg.dataset.color)
+                t0 = time.perf_counter()
+                props = seg.propose(img, ImageContext(sid, im_id, ds))
+            except FileFormatError as e:  # this image's file: left out, the scene goes on
+                skip_item(image_item(sid, im_id), e)
+                continue
             rows += proposal_rows(sid, im_id, props, time.perf_counter() - t0)
         write_proposals(path(key), rows)
 
     keys = [f"scene_{s:06d}" for s in scenes]
     report = run_units("propose", keys, work, is_done=lambda k: path(k).is_file(),
-                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress),
+                       record_dir=out)
     write_json(out / "report.json", report.to_dict())
-    log.info("propose %s/%s: %d scenes done, %d resumed, %d failed", cfg.dataset.name, seg_name,
-             len(report.done), len(report.resumed), len(report.failed))
+    log.info("propose %s/%s: %d scenes done, %d resumed, %d failed, %d images skipped",
+             cfg.dataset.name, seg_name, len(report.done), len(report.resumed),
+             len(report.failed), len(report.skipped))
     return 0 if report.ok else 1
 
 

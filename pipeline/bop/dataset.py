@@ -137,8 +137,15 @@ class BopScene:
 
     @cached_property
     def _size(self) -> tuple[int, int]:
-        """(width, height) of this scene's images, from its first image file."""
-        return io.image_size(self.image_path(self.image_ids()[0]))
+        """(width, height) of this scene's images, from the header of its first readable image
+        file (one missing or corrupt image must not make every image of the scene unusable)."""
+        first: FileFormatError | None = None
+        for im_id in self.image_ids():
+            try:
+                return io.image_size(self.image_path(im_id))
+            except FileFormatError as e:
+                first = first or e
+        raise first or FileFormatError(f"{self.scene_camera_path} lists no image")
 
     def camera(self, im_id: int) -> Camera | Fisheye624:
         """The raw camera of an image: ``Camera`` (cam_K) or ``Fisheye624`` (cam_model)."""
@@ -181,6 +188,8 @@ class BopScene:
     # ---- pixels ----------------------------------------------------------------------
     def _maybe_undistort(self, im_id: int, img: np.ndarray, undistort: bool,
                          interpolation: int) -> np.ndarray:
+        if not undistort or "cam_K" in self._entry(im_id):  # pinhole: nothing to undistort
+            return img
         cam = self.camera(im_id)
         if undistort and isinstance(cam, Fisheye624):
             map_x, map_y = undistort_maps(cam, cam.ideal_equidistant())
@@ -269,6 +278,17 @@ class BopDataset:
             self._scenes[scene_id] = BopScene(d, self._pick_modality(d, self.modalities),
                                               self.image_ext)
         return self._scenes[scene_id]
+
+    def open_scene(self, scene_id: int, gt: bool = False) -> BopScene:
+        """The scene, its scene-level files read now: ``scene_camera``, the image folder and,
+        with ``gt``, ``scene_gt`` / ``scene_gt_info``. A missing or malformed one raises
+        ``FileFormatError`` naming it here, once for the whole scene, instead of on each of
+        its images (where a stage would take it for a bad image)."""
+        sc = self.scene(scene_id)
+        _ = sc.scene_camera, sc.image_dir
+        if gt:
+            _ = sc.scene_gt, sc.scene_gt_info
+        return sc
 
     def scene_modality(self, scene_id: int) -> str | None:
         return self.scene(scene_id).modality

@@ -1,7 +1,15 @@
 """Execution of work units: resumable, fault-isolating, local or distributed."""
 
 from pipeline.engine.batching import BatchOOMError, run_batched
-from pipeline.engine.local import RunReport, SkippedItem, UnitFailure, run_units, skip_item
+from pipeline.engine.local import (
+    RunReport,
+    SkippedItem,
+    UnitFailure,
+    failed_units,
+    run_units,
+    skip_item,
+    skipped_items,
+)
 
-__all__ = ["BatchOOMError", "RunReport", "SkippedItem", "UnitFailure", "run_batched",
-           "run_units", "skip_item"]
+__all__ = ["BatchOOMError", "RunReport", "SkippedItem", "UnitFailure", "failed_units",
+           "run_batched", "run_units", "skip_item", "skipped_items"]

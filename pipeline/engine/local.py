@@ -13,6 +13,11 @@ item, error type, message) lands in ``RunReport.skipped``. With ``record_dir`` g
 skip is also written at once to ``<record_dir>/.skipped/<unit key>.json`` (atomic), i.e.
 before the unit's own outputs exist, so a resumed unit reports the items its first run
 skipped, and a unit killed mid-run starts from a clean record when redone.
+
+Downstream stages read what an upstream stage left out through ``skipped_items`` (the items a
+finished unit skipped) and ``failed_units`` (the failures in its ``report.json``): an input
+missing for a reason the upstream stage already counted is left out again (and listed in the
+downstream report) rather than failed and counted a second time.
 """
 
 from __future__ import annotations
@@ -137,6 +142,26 @@ def _load_skips(path: Path | None, key: str) -> list[SkippedItem]:
         log.warning("unit %s: unreadable skipped-items record %s (%s): its skips are not "
                     "counted", key, path, e)
         return []
+
+
+def skipped_items(record_dir: str | Path, key: str) -> list[SkippedItem]:
+    """The items unit ``key`` of the stage writing into ``record_dir`` skipped (``[]`` when
+    none, or when the unit never finished)."""
+    return _load_skips(_record_path(record_dir, key), key)
+
+
+def failed_units(report_path: str | Path) -> dict[str, str]:
+    """``{unit key: "Error: message"}`` of the failures a stage's ``report.json`` records;
+    ``{}`` when the report is missing or unreadable (then nothing counted them)."""
+    p = Path(report_path)
+    if not p.is_file():
+        return {}
+    try:
+        rep = read_json(p, "stage report")
+        return {str(f["key"]): f"{f['error']}: {f['message']}" for f in rep.get("failed", [])}
+    except (FileFormatError, AttributeError, KeyError, TypeError) as e:
+        log.warning("unreadable stage report %s (%s): its failures are not known here", p, e)
+        return {}
 
 
 def run_units(

@@ -2,18 +2,25 @@
 and their classical descriptors (weight-free, seconds on the CPU).
 
 Tests that damage files work on a copy (``fresh_copy``): the dataset root and the template
-descriptors are copied into the test's own ``outputs_root``.
+descriptors are copied into the test's own ``outputs_root``. ``infer`` runs propose, match
+and score (CAD templates, classical back-ends) through the stages' ``main``; ``baseline`` is
+that chain on an undamaged copy, for comparisons.
 """
 
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
+from typing import Any
 
 import pytest
 
 DS = "synth_hopev2"
 TEMPLATE_OVERRIDES = ["templates.level=0", "templates.size=64"]  # 42 views, small: fast
+# inference on CAD templates; results with time -1 are byte-identical across runs
+INFER = ["onboarding=cad", "matching.fixed_time=-1", "score.plots=false",
+         "score.write_leaderboard=false"]
 
 
 def overrides(outputs_root: Path, *extra: str) -> list[str]:
@@ -42,3 +49,38 @@ def fresh_copy(tiny: dict, dest: Path, with_descriptors: bool = True) -> dict:
     if with_descriptors:
         shutil.copytree(tiny["out"] / DS / "descriptors", dest / DS / "descriptors")
     return {"out": dest, "root": root}
+
+
+def load(path: Path) -> Any:
+    return json.loads(Path(path).read_text())
+
+
+def infer(out: Path, *extra: str, stages=("propose", "match", "score")) -> dict[str, Any]:
+    """Run ``stages`` on the dataset under ``out`` (``INFER`` + ``extra`` overrides); returns
+    each stage's exit code, its report, and ``scores`` (scores.json) / ``results`` (the BOP
+    results records) where written."""
+    import importlib
+
+    ds = out / DS
+    paths = {"propose": ds / "proposals" / "classical" / "report.json",
+             "match": ds / "results" / "cnos-classical" / "report.json",
+             "score": ds / "scores" / "classical-cad" / "report.json"}
+    got: dict[str, Any] = {}
+    for name in stages:
+        rc = importlib.import_module(f"stages.{name}").main(overrides(out, *INFER, *extra))
+        got[name] = {"rc": rc, "report": load(paths[name]) if paths[name].is_file() else None}
+    sc = ds / "scores" / "classical-cad" / "scores.json"
+    res = ds / "results" / f"cnos-classical_{DS}-test.json"
+    got["scores"] = load(sc) if sc.is_file() else None
+    got["results"] = load(res) if res.is_file() else None
+    return got
+
+
+@pytest.fixture(scope="session")
+def baseline(tiny, tmp_path_factory) -> dict[str, Any]:
+    """``infer`` on an undamaged copy of the tiny dataset."""
+    d = fresh_copy(tiny, tmp_path_factory.mktemp("faults_baseline"))
+    got = infer(d["out"])
+    assert all(got[s]["rc"] == 0 for s in ("propose", "match", "score"))
+    got["dir"] = d
+    return got

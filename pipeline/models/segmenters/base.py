@@ -74,6 +74,7 @@ class Segmenter(ABC):
     """A class-agnostic proposal generator. Subclasses list every threshold in ``__init__``."""
 
     name: str = "segmenter"
+    reads_gt: bool = False  # reads the scene's GT files through ImageContext.dataset (oracle)
 
     @abstractmethod
     def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:

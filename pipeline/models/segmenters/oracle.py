@@ -17,6 +17,7 @@ from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter, 
 
 class OracleSegmenter(Segmenter):
     name = "oracle"
+    reads_gt = True
 
     def __init__(
         self,

@@ -83,6 +83,11 @@ def iter_images(df: pd.DataFrame):
         yield ImageProposals(int(sid), int(iid), props, t)
 
 
+def image_item(scene_id: int, im_id: int) -> str:
+    """How the inference stages name one test image in their reports (``skip_item``)."""
+    return f"scene_{int(scene_id):06d}/im_{int(im_id):06d}"
+
+
 def targets_by_scene(dataset, targets_file: str) -> dict[int, list[int]]:
     """``{scene_id: sorted unique im_ids}`` of a ``BopDataset``'s targets file (the images the
     inference stages process; bop19 targets list an image once per object, bop24 once)."""
