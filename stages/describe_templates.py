@@ -71,7 +71,7 @@ def main(argv: list[str]) -> int:
     log.info("describe_templates %s/%s/%s: %d objects, %d templates, %d failed",
              cfg.dataset.name, cfg.descriptor.name, source, len(tables), rep["n_templates"],
              len(report.failed))
-    return 0 if report.ok and tables else 1
+    return report.exit_code(bool(cfg.engine.get("strict", False))) if tables else 1
 
 
 if __name__ == "__main__":

@@ -64,7 +64,7 @@ def main(argv: list[str]) -> int:
     write_json(out / "report.json", report.to_dict())
     log.info("fit_gaussians %s: %d objects, mean held-out PSNR %s dB, IoU %s, %d failed",
              cfg.dataset.name, len(vals), mean("psnr_masked"), mean("iou"), len(report.failed))
-    return 0 if report.ok else 1
+    return report.exit_code(bool(cfg.engine.get("strict", False)))
 
 
 if __name__ == "__main__":

@@ -54,7 +54,7 @@ def main(argv: list[str]) -> int:
     print(format_table(metrics))
     log.info("onboard_masks %s (%s): %d sequences done, %d resumed, %d failed", cfg.dataset.name,
              cfg.onboard_masks.method, len(report.done), len(report.resumed), len(report.failed))
-    return 0 if report.ok else 1
+    return report.exit_code(bool(cfg.engine.get("strict", False)))
 
 
 if __name__ == "__main__":

@@ -69,6 +69,15 @@ class RunReport:
     def ok(self) -> bool:
         return not self.failed
 
+    def exit_code(self, strict: bool = False) -> int:
+        """The stage's exit status: 0 when no unit failed; with failures, 1 when ``strict``
+        (``engine.strict``) or when no unit finished at all (nothing for later stages),
+        else 0, so that a DAG run goes on with the rest (the failures stay in report.json
+        and are counted in the scores)."""
+        if not self.failed:
+            return 0
+        return 1 if strict or not (self.done or self.resumed) else 0
+
     def skipped_by_reason(self) -> dict[str, int]:
         out: dict[str, int] = {}
         for s in self.skipped:

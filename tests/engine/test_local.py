@@ -43,3 +43,14 @@ def test_fail_fast_reraises():
 
     with pytest.raises(RuntimeError, match="boom"):
         run_units("demo", ["a"], work, fail_fast=True, progress=False)
+
+
+def test_exit_code_fails_the_stage_only_when_strict_or_nothing_finished():
+    from pipeline.engine.local import RunReport, UnitFailure
+
+    fail = UnitFailure("b", "ValueError", "bad")
+    assert RunReport("s", done=["a"]).exit_code() == 0
+    assert RunReport("s", done=["a"], failed=[fail]).exit_code() == 0  # the DAG goes on
+    assert RunReport("s", resumed=["a"], failed=[fail]).exit_code() == 0
+    assert RunReport("s", done=["a"], failed=[fail]).exit_code(strict=True) == 1
+    assert RunReport("s", failed=[fail]).exit_code() == 1  # nothing for later stages
