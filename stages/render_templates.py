@@ -9,6 +9,10 @@
 (work units = objects, resumable on ``poses.json``), ``report.json``, and
 ``outputs/<ds>/templates/contact_sheet.png``: Gaussian beside CAD templates for a few objects
 (whichever sources exist).
+
+An object whose Gaussian fit failed (``gaussians/report.json``, counted there) is left out
+here and listed under ``left_out_upstream`` instead of failing a second time; a missing
+``.ply`` the fit stage does not account for fails the object's unit.
 """
 
 from __future__ import annotations
@@ -22,7 +26,7 @@ import cv2
 from omegaconf import OmegaConf
 
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import run_units
+from pipeline.engine import failed_units, run_units
 from pipeline.engine.state import open_stage_dir
 from pipeline.render.templates import (
     contact_sheet,
@@ -71,6 +75,12 @@ def main(argv: list[str]) -> int:
         dep["renderer"] = cfg.renderer.backend
     out = open_stage_dir(tdir / source, dep)
     keys = [f"obj_{o:06d}" for o in ds.obj_ids()]
+    left_out: dict[str, str] = {}
+    if source == "static":  # objects the fit stage failed (and counted): not rendered
+        left_out = {k: v for k, v in failed_units(gdir / "report.json").items()
+                    if k in keys and not (gdir / f"{k}.ply").is_file()}
+        for k, why in left_out.items():
+            log.warning("render_templates: %s left out: its Gaussian fit failed (%s)", k, why)
     seconds: dict[str, float] = {}
 
     def work(key: str) -> None:
@@ -97,11 +107,12 @@ def main(argv: list[str]) -> int:
                         {"obj_id": int(key[4:]), "source": source,
                          "render_seconds": seconds[key]})
 
-    report = run_units("render_templates", keys, work,
+    report = run_units("render_templates", [k for k in keys if k not in left_out], work,
                        is_done=lambda k: (out / k / "poses.json").is_file(),
                        fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
     rep = report.to_dict()
     rep["render_seconds"] = seconds
+    rep["left_out_upstream"] = {"units": left_out}
     write_json(out / "report.json", rep)
     sheet = write_contact_sheet(tdir, tcfg)
     log.info("render_templates %s/%s: %d objects, %d failed, contact sheet %s",

@@ -72,7 +72,8 @@ def main(argv: list[str]) -> int:
             skip_broken_gt=bool(sc.get("skip_broken_gt", True)))
         problems = collect_pipeline_problems(root, {
             "proposals": [seg], "results": [method], "templates": [source],
-            "descriptors": [cfg.descriptor.name, source]})
+            "descriptors": [cfg.descriptor.name, source]},
+            exclude=() if source == "static" else ("gaussians", "onboarding_masks"))
         if scores.gt_errors:  # target images whose GT files are broken: not scored
             problems["score"] = {"failed_units": 0, "skipped_items": len(scores.gt_errors),
                                  "skipped_by_reason": _reasons(scores.gt_errors)}

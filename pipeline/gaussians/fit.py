@@ -105,8 +105,10 @@ def load_onboarding_views(
     from pipeline.utils.files import FileFormatError
 
     views = []
+    seen: list[str] = []  # per sequence: its folder, frames and frames with too small a mask
     for side in onb.sides:
         scene = dataset.onboarding(obj_id, side)
+        n_small = 0
         for im_id in scene.image_ids():
             gts = [g for g in scene.gt(im_id) if int(g.obj_id) == int(obj_id)]
             if not gts:
@@ -126,6 +128,7 @@ def load_onboarding_views(
             else:
                 raise ValueError(f"onboarding.masks must be 'gt' or 'estimated', got {onb.masks!r}")
             if mask.sum() < onb.min_mask_px:
+                n_small += 1
                 continue
             image = scene.read_image(im_id)
             T = np.eye(4)
@@ -134,9 +137,13 @@ def load_onboarding_views(
             img, msk, cam = make_crop(image, mask, _scene_camera(scene, im_id), onb.crop_size,
                                       onb.crop_pad, background)
             views.append(OnboardingView(img, msk, cam, T, side, int(im_id)))
+        n = len(scene.image_ids())
+        seen.append(f"{scene.dir}: " + ("no frames" if n == 0 else
+                                         f"{n_small} of {n} frames with a smaller mask"))
     if not views:
         raise ValueError(f"object {obj_id}: no onboarding frame with a mask of >= "
-                         f"{onb.min_mask_px} px")
+                         f"{onb.min_mask_px} px ({'; '.join(seen)}; masks: {onb.masks}): "
+                         "nothing to fit; check the sequences and their masks")
     return views
 
 

@@ -189,7 +189,8 @@ def format_report(scores: DetectionScores, title: str = "") -> str:
 
 
 def collect_pipeline_problems(dataset_dir: str | Path,
-                              selectors: Mapping[str, Sequence[str]] | None = None
+                              selectors: Mapping[str, Sequence[str]] | None = None,
+                              exclude: Sequence[str] = ()
                               ) -> dict[str, dict[str, Any]]:
     """Per stage: failed units, skipped items and their reasons, from the ``report.json``
     files under ``dataset_dir``.
@@ -199,7 +200,9 @@ def collect_pipeline_problems(dataset_dir: str | Path,
     a variant: e.g. ``{"proposals": ["classical"], "results": ["gfreedet-classical"]}`` skips
     ``proposals/sam/report.json``. A report under ``<top>/<a>/<b>/`` is kept when every
     folder level below ``<top>`` that a selector lists matches (``descriptors`` takes
-    ``[descriptor, source]``). Reports under ``scores/`` (this stage's own) are skipped.
+    ``[descriptor, source]``). Reports under ``scores/`` (this stage's own) and under the
+    top folders named in ``exclude`` (stages this run does not use, e.g. ``gaussians`` for
+    CAD templates) are skipped.
     Reports written before sub-unit skips existed (no ``n_skipped``) count 0 skipped.
     """
     root = Path(dataset_dir)
@@ -207,7 +210,7 @@ def collect_pipeline_problems(dataset_dir: str | Path,
     out: dict[str, dict[str, Any]] = {}
     for p in sorted(root.glob("**/report.json")):
         parts = p.relative_to(root).parts[:-1]
-        if not parts or parts[0] == "scores":
+        if not parts or parts[0] == "scores" or parts[0] in exclude:
             continue
         want = list(selectors.get(parts[0], []))
         if any(i + 1 < len(parts) and parts[i + 1] != w for i, w in enumerate(want)):

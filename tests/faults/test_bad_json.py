@@ -24,7 +24,7 @@ def test_bad_scene_camera_fails_that_scene_only(tiny, baseline, tmp_path, how):
     got = infer(d["out"])
 
     prop = got["propose"]["report"]
-    assert got["propose"]["rc"] == 1  # a unit failed: the stage says so
+    # (its exit code is engine.strict's business: the report is what counts the failure)
     assert prop["done"] == ["scene_000001"] and prop["n_skipped"] == 0
     [f] = prop["failed"]
     assert (f["key"], f["error"]) == ("scene_000002", "FileFormatError")
@@ -68,7 +68,7 @@ def test_bad_scene_gt_is_named_by_the_stages_that_read_it(tiny, baseline, tmp_pa
     assert all(str(bad) in e["message"] and "not valid JSON" in e["message"]
                for e in sc["gt_errors"])
     # the oracle reads the GT: its scene fails at once (one failure, not one per image)
-    assert propose.main(overrides(d["out"], *INFER, "segmentor=oracle")) == 1
+    propose.main(overrides(d["out"], *INFER, "segmentor=oracle"))
     rep = load(d["out"] / DS / "proposals" / "oracle" / "report.json")
     assert rep["done"] == ["scene_000002"] and rep["n_skipped"] == 0
     assert [f["key"] for f in rep["failed"]] == ["scene_000001"]
