@@ -53,6 +53,22 @@ def timeit(fn, device: str, repeat: int = 5, warmup: int = 1) -> float:
     return float(np.median(ts))
 
 
+def matmul_rate_bf16(device: str, n: int = 8192, repeat: int = 10) -> float:
+    """The card's measured dense bf16 matrix rate (FLOP/s): median of ``n``^3 matmuls."""
+    a = torch.randn(n, n, device=device, dtype=torch.bfloat16)
+    b = torch.randn(n, n, device=device, dtype=torch.bfloat16)
+    return 2.0 * n ** 3 / timeit(lambda: a @ b, device, repeat, warmup=3)
+
+
+def count_flops(fn) -> int:
+    """FLOPs of ``fn()`` as torch's FlopCounterMode counts them (matmuls, convs, attention)."""
+    from torch.utils.flop_counter import FlopCounterMode
+
+    with FlopCounterMode(display=False) as fc:
+        fn()
+    return int(fc.get_total_flops())
+
+
 def synthetic_image(h: int, w: int, n: int, seed: int = 0):
     """A textured image and ``n`` random elliptical proposal masks."""
     import cv2
@@ -97,12 +113,22 @@ def main(argv: list[str]) -> int:
     cuda = dev == "cuda" and torch.cuda.is_available()
     rows: list[dict] = []
 
-    def add(part: str, model: str, seconds: float | None, note: str = "") -> None:
+    rate = matmul_rate_bf16("cuda") if cuda else None  # FLOP/s, for the FLOP floors
+    if rate:
+        print(f"measured bf16 matmul rate: {rate / 1e12:.0f} TFLOP/s", flush=True)
+
+    def add(part: str, model: str, seconds: float | None, note: str = "",
+            flops: int | None = None) -> None:
+        floor = flops / rate if flops and rate else None
         rows.append({"part": part, "model": model, "device": dev if seconds is not None else "-",
                      "ms_per_image": None if seconds is None else round(1000 * seconds, 2),
-                     "note": note})
+                     "gflop": None if flops is None else round(flops / 1e9, 1),
+                     "floor_ms": None if floor is None else round(1000 * floor, 2),
+                     "x_floor": None if floor is None or seconds is None
+                     else round(seconds / floor, 2), "note": note})
         ms = "-" if seconds is None else f"{1000 * seconds:.2f}"
-        print(f"  {part:<11} {model:<44} {ms:>10}  {note}", flush=True)  # progress
+        fl = "" if floor is None else f"  floor {1000 * floor:.2f} ms ({seconds / floor:.2f}x)"
+        print(f"  {part:<11} {model:<44} {ms:>10}  {note}{fl}", flush=True)  # progress
 
     img, masks = synthetic_image(args.height, args.width, args.proposals)
     boxes = masks_to_boxes_xywh(masks)
@@ -123,9 +149,10 @@ def main(argv: list[str]) -> int:
         tmp = Path(tmp)
         ckpt = Path(args.ckpt_dir) if args.ckpt_dir else None
         # --- DINOv2 ViT-L/14 + matching ----------------------------------------------------
-        for name, dim in (("dinov2_vits14", 384), ("dinov2_vitl14", 1024)):
-            if not cuda and name == "dinov2_vitl14":
-                add("descriptor", name, None, "skipped: needs CUDA (ViT-L on the CPU is minutes)")
+        for name, dim in (("dinov2_vits14", 384), ("dinov2_vitb14", 768),
+                          ("dinov2_vitl14", 1024)):
+            if not cuda and name != "dinov2_vits14":
+                add("descriptor", name, None, "skipped: needs CUDA (minutes on a CPU)")
                 continue
             from pipeline.models.descriptors.dinov2 import Dinov2Descriptor
             from tests.models.test_dinov2 import random_state
@@ -139,9 +166,10 @@ def main(argv: list[str]) -> int:
                                     device=dev if cuda else "cpu")
             ct = torch.from_numpy(crops).to(desc.device)
             mt = torch.from_numpy(cmasks).to(desc.device)
+            flops = count_flops(lambda d=desc, c=ct, m=mt: d.describe(c[:1], m[:1]))
             add("descriptor", f"{name} x{args.proposals} (bf16)" if cuda else name,
                 timeit(lambda d=desc, c=ct, m=mt: d.describe(c, m), dev if cuda else "cpu",
-                       args.repeat), note)
+                       args.repeat), note, flops=flops * len(ct))
             cls, pat, val = desc.describe(ct, mt)
             bank = random_bank(args.objects, args.templates, dim, pat.shape[1],
                                dev if cuda else "cpu")
@@ -201,14 +229,18 @@ def main(argv: list[str]) -> int:
 
     print(f"\nInference timings per image ({args.width}x{args.height}, {args.proposals} proposals"
           f", device {dev}{', ' + torch.cuda.get_device_name() if cuda else ''})")
-    print(f"{'part':<11} {'model':<44} {'ms/image':>10}  note")
+    print(f"{'part':<11} {'model':<44} {'ms/image':>10} {'GFLOP':>8} {'floor ms':>9} "
+          f"{'x floor':>8}  note")
+    f = lambda v: "-" if v is None else f"{v:.2f}"  # noqa: E731
     for r in rows:
-        ms = "-" if r["ms_per_image"] is None else f"{r['ms_per_image']:.2f}"
-        print(f"{r['part']:<11} {r['model']:<44} {ms:>10}  {r['note']}")
+        print(f"{r['part']:<11} {r['model']:<44} {f(r['ms_per_image']):>10} "
+              f"{f(r['gflop']):>8} {f(r['floor_ms']):>9} {f(r['x_floor']):>8}  {r['note']}")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"device": dev, "gpu": torch.cuda.get_device_name() if cuda
-                               else None, "host": platform.node(), "args": vars(args),
+                               else None, "bf16_matmul_tflops": None if rate is None
+                               else round(rate / 1e12, 1), "host": platform.node(),
+                               "args": vars(args),
                                "rows": rows}, indent=2) + "\n")
     print(f"wrote {out}")
     return 0
