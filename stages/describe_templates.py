@@ -7,7 +7,8 @@ Reads ``outputs/<ds>/templates/<source>/obj_XXXXXX/`` (``source = cfg.onboarding
 writes ``outputs/<ds>/descriptors/<descriptor>/<source>/templates.parquet`` (work units =
 objects, kept under ``parts/`` so an interrupted run resumes) and ``report.json``. The folder
 remembers the config and the templates' ``poses.json`` times, so re-rendered templates are
-re-described.
+re-described. An object whose rendering failed (``templates/<source>/report.json``, counted
+there) is left out and listed under ``left_out_upstream``, not failed a second time.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import pandas as pd
 from omegaconf import OmegaConf
 
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import run_units
+from pipeline.engine import failed_units, run_units
 from pipeline.engine.state import open_stage_dir
 from pipeline.models import build_descriptor
 from pipeline.models.describe import describe_object_templates, template_objects
@@ -56,6 +57,12 @@ def main(argv: list[str]) -> int:
         write_templates(parts / f"{key}.parquet", rows)
 
     keys = [f"obj_{o:06d}" for o in objs]
+    # a folder the render stage failed to finish (and counted): left out here
+    left_out = {k: v for k, v in failed_units(tdir / "report.json").items()
+                if k in keys and not (tdir / k / "poses.json").is_file()}
+    for k, why in left_out.items():
+        log.warning("describe_templates: %s left out: its rendering failed (%s)", k, why)
+    keys = [k for k in keys if k not in left_out]
     report = run_units("describe_templates", keys, work,
                        is_done=lambda k: (parts / f"{k}.parquet").is_file(),
                        fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
@@ -67,6 +74,7 @@ def main(argv: list[str]) -> int:
     rep = report.to_dict()
     rep["templates_skipped_empty_mask"] = skipped
     rep["n_templates"] = int(sum(len(t) for t in tables))
+    rep["left_out_upstream"] = {"units": left_out}
     write_json(out / "report.json", rep)
     log.info("describe_templates %s/%s/%s: %d objects, %d templates, %d failed",
              cfg.dataset.name, cfg.descriptor.name, source, len(tables), rep["n_templates"],
