@@ -155,7 +155,7 @@ def main(argv: list[str]) -> int:
     log.info("match %s: %d images, %d detections -> %s (%d scene failures)", method, n_images,
              len(records), results_path, len(report.failed))
     print(json.dumps({k: rep[k] for k in ("method", "n_images", "n_detections")}))
-    return 0 if report.ok else 1
+    return report.exit_code(bool(cfg.engine.get("strict", False)))
 
 
 if __name__ == "__main__":

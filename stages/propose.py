@@ -92,7 +92,7 @@ def main(argv: list[str]) -> int:
     log.info("propose %s/%s: %d scenes done, %d resumed, %d failed, %d images skipped",
              cfg.dataset.name, seg_name, len(report.done), len(report.resumed),
              len(report.failed), len(report.skipped))
-    return 0 if report.ok else 1
+    return report.exit_code(bool(cfg.engine.get("strict", False)))
 
 
 if __name__ == "__main__":

@@ -118,7 +118,7 @@ def main(argv: list[str]) -> int:
     log.info("render_templates %s/%s: %d objects, %d failed, contact sheet %s",
              cfg.dataset.name, source, len(report.done) + len(report.resumed),
              len(report.failed), sheet)
-    return 0 if report.ok else 1
+    return report.exit_code(bool(cfg.engine.get("strict", False)))
 
 
 if __name__ == "__main__":
