@@ -55,7 +55,8 @@ def main(argv: list[str]) -> int:
         return round(sum(xs) / len(xs), 4) if xs else None
 
     write_json(out / "metrics.json", {
-        "n_objects": len(vals), "psnr_masked_mean": mean("psnr_masked"),
+        "n_objects": len(vals), "masks": str(cfg.onboarding.masks),
+        "psnr_masked_mean": mean("psnr_masked"),
         "iou_mean": mean("iou"), "fit_seconds_mean": mean("fit_seconds"),
         "n_gaussians_mean": mean("n_gaussians"),
         "objects": {k: {m: v.get(m) for m in ("psnr_masked", "iou", "fit_seconds",

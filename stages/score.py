@@ -34,7 +34,7 @@ from pipeline.metrics.evaluate import (
 )
 from pipeline.report.leaderboard import write_leaderboard
 from pipeline.report.plots import plot_per_object_ap, plot_pr_curve
-from pipeline.utils.files import write_json
+from pipeline.utils.files import FileFormatError, read_json, write_json
 
 log = logging.getLogger("stages.score")
 
@@ -49,6 +49,21 @@ def _reasons(errors: list[dict]) -> dict[str, int]:
     for e in errors:
         out[e["error"]] = out.get(e["error"], 0) + 1
     return dict(sorted(out.items()))
+
+
+def _not_used_upstream(root: Path, source: str) -> tuple[str, ...]:
+    """Upstream stage folders whose failures did not reach these results: the Gaussian fit and
+    the onboarding masks for CAD templates; the estimated masks when the fit used the
+    dataset's shipped ones (``masks`` of ``gaussians/metrics.json``)."""
+    if source != "static":
+        return ("gaussians", "onboarding_masks")
+    fit = root / "gaussians" / "metrics.json"
+    try:
+        masks = read_json(fit, "fit metrics").get("masks", "estimated") if fit.is_file() \
+            else "estimated"
+    except FileFormatError:
+        masks = "estimated"
+    return () if masks == "estimated" else ("onboarding_masks",)
 
 
 def main(argv: list[str]) -> int:
@@ -73,7 +88,7 @@ def main(argv: list[str]) -> int:
         problems = collect_pipeline_problems(root, {
             "proposals": [seg], "results": [method], "templates": [source],
             "descriptors": [cfg.descriptor.name, source]},
-            exclude=() if source == "static" else ("gaussians", "onboarding_masks"))
+            exclude=_not_used_upstream(root, source))
         if scores.gt_errors:  # target images whose GT files are broken: not scored
             problems["score"] = {"failed_units": 0, "skipped_items": len(scores.gt_errors),
                                  "skipped_by_reason": _reasons(scores.gt_errors)}

@@ -63,3 +63,15 @@ def test_score_stage_missing_results_fails_cleanly(run, capsys):
     rep = json.loads((out / "tiny" / "scores" / "classical" / "report.json").read_text())
     assert rep["n_failed"] == 1 and "results file not found" in rep["failed"][0]["message"]
     assert "results file not found" in capsys.readouterr().err
+
+
+def test_failures_of_stages_the_results_did_not_use_are_not_counted(tmp_path):
+    from pipeline.utils.files import write_json
+    from stages.score import _not_used_upstream
+
+    assert _not_used_upstream(tmp_path, "cad") == ("gaussians", "onboarding_masks")
+    assert _not_used_upstream(tmp_path, "static") == ()  # no fit metrics: assume estimated
+    write_json(tmp_path / "gaussians" / "metrics.json", {"masks": "gt"})
+    assert _not_used_upstream(tmp_path, "static") == ("onboarding_masks",)
+    write_json(tmp_path / "gaussians" / "metrics.json", {"masks": "estimated"})
+    assert _not_used_upstream(tmp_path, "static") == ()
