@@ -104,7 +104,8 @@ def main(argv: list[str]) -> int:
             except FileFormatError as e:  # this image's file: left out, the scene goes on
                 skip_item(image_item(sid, ip.im_id), e)
                 continue
-            m = match_image(img, ip.proposals, state["desc"], state["bank"], cfg.matching)
+            m = match_image(img, ip.proposals, state["desc"], state["bank"], cfg.matching,
+                            what=f"scene {sid} image {ip.im_id}")
             segs = None
             if cfg.matching.write_segmentation:
                 segs = [rle_encode(ip.proposals.masks[i]) for i in m.detections.proposal_index]

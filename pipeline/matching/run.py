@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 import torch
 
+from pipeline.engine.batching import run_batched
 from pipeline.matching.detect import Detections, select_detections
 from pipeline.matching.scoring import TemplateBank, score_proposals
 from pipeline.models.crops import make_crops, make_crops_torch
@@ -43,8 +44,9 @@ def _sync(device: torch.device) -> None:
 
 
 def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
-                bank: TemplateBank, mcfg) -> ImageMatch:
-    """Detections of one image (``image`` uint8 [H, W, 3], already colour-converted)."""
+                bank: TemplateBank, mcfg, what: str = "an image") -> ImageMatch:
+    """Detections of one image (``image`` uint8 [H, W, 3], already colour-converted);
+    ``what`` names the image in error messages."""
     dev = bank.cls.device
     _sync(dev)
     t0 = time.perf_counter()
@@ -62,15 +64,18 @@ def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
     if on_device:
         img_t = torch.from_numpy(image).to(dev)
         masks_t = torch.from_numpy(props.masks).to(dev)
-    for i0 in range(0, n, step):
+
+    def describe(i0: int, i1: int):
         if on_device:
-            crops, cmasks = make_crops_torch(img_t, masks_t[i0:i0 + step],
-                                             props.boxes_xywh[i0:i0 + step],
+            crops, cmasks = make_crops_torch(img_t, masks_t[i0:i1], props.boxes_xywh[i0:i1],
                                              descriptor.crop_size)
         else:
-            crops, cmasks = make_crops(image, props.masks[i0:i0 + step],
-                                       props.boxes_xywh[i0:i0 + step], descriptor.crop_size)
-        c, p, v = descriptor.describe(crops, cmasks)
+            crops, cmasks = make_crops(image, props.masks[i0:i1], props.boxes_xywh[i0:i1],
+                                       descriptor.crop_size)
+        return descriptor.describe(crops, cmasks)
+
+    # out of GPU memory: the proposal batch is halved and retried (pipeline.engine.batching)
+    for c, p, v in run_batched(describe, n, step, f"descriptor over {n} proposals of {what}"):
         cls_l.append(c)
         pat_l.append(p)
         val_l.append(v)

@@ -11,8 +11,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import torch
 
 from pipeline.bop import io
+from pipeline.engine.batching import run_batched
 from pipeline.models.crops import make_crops, to_model_image
 from pipeline.models.descriptors.base import Descriptor
 from pipeline.models.descriptors.store import template_rows
@@ -61,7 +63,12 @@ def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Desc
             keep.append(t)
         if not keep:
             continue
-        cls, patches, valid = descriptor.describe(np.stack(crops), np.stack(cmasks))
+        crops_a, cmasks_a = np.stack(crops), np.stack(cmasks)
+        # out of GPU memory: halve the batch and retry (pipeline.engine.batching)
+        parts = run_batched(lambda a, b, c=crops_a, m=cmasks_a: descriptor.describe(c[a:b],
+                                                                                     m[a:b]),
+                            len(keep), len(keep), f"descriptor over templates of obj {obj_id}")
+        cls, patches, valid = (torch.cat([q[k] for q in parts]) for k in range(3))
         rows += template_rows(
             obj_id, [int(t["template_id"]) for t in keep],
             [np.asarray(t["R"], np.float64) for t in keep],
