@@ -352,6 +352,8 @@ def _carve_twice(lo: np.ndarray, hi: np.ndarray, masks: list[np.ndarray], fr: Fr
     h1 = carve(lo, hi, int(hc.fine_n), masks, fr.cameras, fr.R, fr.t_mm, plane, hc, valid,
                basis)
     if h1.n == 0:
-        raise NoObjectFoundError("visual hull is empty after refinement (raise "
-                                 "onboard_masks.hull.miss_frac or tol_px)")
+        raise NoObjectFoundError(
+            "visual hull is empty after refinement: the refined masks disagree across frames "
+            "(check that the poses in scene_gt.json are model-to-camera in mm, or raise "
+            "onboard_masks.hull.miss_frac or tol_px)")
     return h1

@@ -70,7 +70,10 @@ def test_stage_writes_masks_metrics_and_resumes(bop_root, tmp_path, capsys):
 
 def test_gt_method_uses_shipped_masks_and_fails_clearly_without(bop_root, tmp_path):
     out = tmp_path / "out"
-    assert stage.main(_args(bop_root, out, "onboard_masks=gt")) == 1  # obj 2 ships none
+    # obj 2 ships none: its units fail, obj 1's finish, so the stage goes on (exit 0) ...
+    assert stage.main(_args(bop_root, out, "onboard_masks=gt")) == 0
+    # ... unless engine.strict (resumes obj 1, fails obj 2 again)
+    assert stage.main(_args(bop_root, out, "onboard_masks=gt", "engine.strict=true")) == 1
     d = out / "synth_hopev2" / "onboarding_masks"
     rec = json.loads((d / "obj_000001_up" / "iou.json").read_text())
     assert rec["method"] == "gt" and rec["mean_iou"] == 1.0
