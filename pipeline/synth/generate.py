@@ -614,6 +614,8 @@ def build_dataset(synth_cfg: Mapping[str, Any], root: str | Path, fail_fast: boo
     with mp.get_context("spawn").Pool(int(workers), _init_worker,
                                       (s, str(root), fail_fast)) as pool:
         parts = list(pool.imap_unordered(_run_one, keys[1:-1]))
+        pool.close()  # a clean shutdown (the context's terminate() leaks a semaphore)
+        pool.join()
     last = run_units(stage, keys[-1:], b.work, b.done, fail_fast=fail_fast, progress=False)
     report = RunReport(stage=stage)
     order = {k: i for i, k in enumerate(keys)}
