@@ -1,6 +1,9 @@
-"""FastSAM: letterbox, YOLOv8-seg decoding (hand-made outputs), ONNX Runtime end to end."""
+"""FastSAM: letterbox, YOLOv8-seg decoding (hand-made outputs), ONNX Runtime end to end, the
+torch runtime (onnx2torch) against ONNX Runtime, the ``auto`` runtime choice."""
 
 from __future__ import annotations
+
+import sys
 
 import numpy as np
 import pytest
@@ -105,4 +108,189 @@ def test_fastsam_errors(tmp_path):
 
         if "CUDAExecutionProvider" in ort.get_available_providers():
             pytest.skip("CUDA provider present: the missing-provider error cannot be shown")
-        FastSamSegmenter(str(ok), imgsz=320, device="cuda")
+        FastSamSegmenter(str(ok), imgsz=320, device="cuda", runtime="onnxruntime")
+    with pytest.raises(ValueError, match="segmentor.runtime"):
+        FastSamSegmenter(str(ok), imgsz=320, runtime="tensorrt")
+    with pytest.raises(RuntimeError, match="outputs"):  # the torch runtime checks the same
+        FastSamSegmenter(str(bad), imgsz=320, runtime="torch")
+    with pytest.raises(ValueError, match="imgsz 320"):
+        FastSamSegmenter(str(ok), imgsz=640, runtime="torch")
+    with pytest.raises(ValueError, match="autocast"):
+        FastSamSegmenter(str(ok), imgsz=320, runtime="torch", autocast="int8")
+
+
+def _images():
+    rng = np.random.default_rng(1)
+    blocks = rng.integers(0, 255, (30, 40, 3))
+    tall = rng.integers(0, 255, (21, 16, 3))  # portrait: padding left and right
+    return [rng.integers(0, 255, (300, 400, 3)).astype(np.uint8),
+            np.kron(blocks, np.ones((10, 10, 1))).astype(np.uint8),
+            np.kron(tall, np.ones((30, 30, 1))).astype(np.uint8)]
+
+
+def _assert_same_raw(a, b):
+    # float32 sums in another order: output0 reaches 640 (letterbox pixels), hence rtol too
+    np.testing.assert_allclose(a[0], b[0], atol=1e-4, rtol=1e-5)
+    np.testing.assert_allclose(a[1], b[1], atol=1e-4, rtol=1e-5)
+    assert a[2] == b[2]
+
+
+def _assert_same_proposals(p, q):
+    assert len(p) == len(q) > 0
+    assert np.array_equal(p.masks, q.masks)
+    np.testing.assert_allclose(p.boxes_xywh, q.boxes_xywh, atol=1e-3)
+    np.testing.assert_allclose(p.scores, q.scores, atol=1e-5)
+
+
+def test_fastsam_torch_runtime_matches_onnxruntime(fastsam_like_onnx):
+    from pipeline.models.segmenters.fastsam import FastSamSegmenter
+
+    kw = dict(conf=0.5, iou=0.9, max_det=50)
+    ort_seg = FastSamSegmenter(str(fastsam_like_onnx), runtime="onnxruntime",
+                               intra_op_threads=1, **kw)
+    torch_seg = FastSamSegmenter(str(fastsam_like_onnx), runtime="torch", **kw)
+    assert (ort_seg.runtime, torch_seg.runtime) == ("onnxruntime", "torch")
+    for img in _images():
+        a, b = ort_seg.raw(img), torch_seg.raw(img)
+        assert a[0].dtype == b[0].dtype == np.float32 and a[0].shape == b[0].shape
+        _assert_same_raw(a, b)
+        _assert_same_proposals(ort_seg.propose(img, ImageContext(1, 0)),
+                               torch_seg.propose(img, ImageContext(1, 0)))
+    gray = _images()[0][..., 0]
+    _assert_same_proposals(ort_seg.propose(gray, ImageContext(1, 0)),
+                           torch_seg.propose(gray, ImageContext(1, 0)))
+
+
+def _yolo_ops_onnx(path):
+    """A small graph with the operators of ultralytics' YOLOv8-seg export that the test graph
+    of conftest lacks (SiLU as Sigmoid * x, C2f Split, SPPF MaxPool, nearest Resize, the proto
+    ConvTranspose, DFL Reshape / Transpose / Softmax, Slice, Sub, Div), FastSAM's I/O names."""
+    import onnx
+    from onnx import TensorProto, helper, numpy_helper
+
+    rng = np.random.default_rng(3)
+    inits = []
+
+    def const(name, arr, dtype=np.float32):
+        inits.append(numpy_helper.from_array(np.asarray(arr, dtype), name))
+
+    const("w1", rng.normal(0, 0.5, (16, 3, 3, 3)))
+    const("b1", rng.normal(0, 0.1, (16,)))
+    const("w2", rng.normal(0, 0.3, (8, 8, 3, 3)))
+    const("split", [8, 8], np.int64)
+    const("scales", [1, 1, 2, 2])
+    const("wt", rng.normal(0, 0.3, (24, 8, 2, 2)))
+    const("shape", [1, 4, 6, 1024], np.int64)
+    const("st", [0], np.int64)
+    const("en", [3], np.int64)
+    const("ax", [1], np.int64)
+    const("two", [2.0])
+    n = helper.make_node
+    nodes = [
+        n("Conv", ["images", "w1", "b1"], ["c1"], kernel_shape=[3, 3], strides=[2, 2],
+          pads=[1, 1, 1, 1]),
+        n("Sigmoid", ["c1"], ["s1"]), n("Mul", ["c1", "s1"], ["a1"]),  # SiLU, [1, 16, 32, 32]
+        n("Split", ["a1", "split"], ["h0", "h1"], axis=1),
+        n("Conv", ["h1", "w2"], ["c2"], kernel_shape=[3, 3], strides=[2, 2], pads=[1, 1, 1, 1]),
+        n("MaxPool", ["c2"], ["m2"], kernel_shape=[5, 5], strides=[1, 1], pads=[2, 2, 2, 2]),
+        n("Resize", ["m2", "", "scales"], ["u2"], mode="nearest",
+          coordinate_transformation_mode="asymmetric", nearest_mode="floor"),
+        n("Concat", ["h0", "u2", "h1"], ["cat"], axis=1),  # [1, 24, 32, 32]
+        n("ConvTranspose", ["cat", "wt"], ["output1"], kernel_shape=[2, 2], strides=[2, 2]),
+        n("Reshape", ["cat", "shape"], ["r"]),  # [1, 4, 6, 1024]
+        n("Transpose", ["r"], ["t"], perm=[0, 2, 1, 3]),  # [1, 6, 4, 1024]
+        n("Softmax", ["t"], ["sm"], axis=1),
+        n("Slice", ["sm", "st", "en", "ax"], ["sl"]),  # [1, 3, 4, 1024]
+        n("Sub", ["sl", "two"], ["d"]), n("Div", ["d", "two"], ["output0"]),
+    ]
+    graph = helper.make_graph(
+        nodes, "yolov8_ops",
+        [helper.make_tensor_value_info("images", TensorProto.FLOAT, [1, 3, 64, 64])],
+        [helper.make_tensor_value_info("output0", TensorProto.FLOAT, [1, 3, 4, 1024]),
+         helper.make_tensor_value_info("output1", TensorProto.FLOAT, [1, 8, 64, 64])],
+        inits)
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+    model.ir_version = 8
+    onnx.checker.check_model(model)
+    onnx.save(model, str(path))
+    return path
+
+
+def test_torch_graph_yolov8_operators(tmp_path):
+    import onnxruntime as ort
+
+    from pipeline.models.segmenters.fastsam import TorchGraph
+
+    path = _yolo_ops_onnx(tmp_path / "ops.onnx")
+    x = np.random.default_rng(0).random((1, 3, 64, 64), dtype=np.float32)
+    ref = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"]).run(
+        ["output0", "output1"], {"images": x})
+    g = TorchGraph(str(path))
+    assert g.input_shape == [1, 3, 64, 64]
+    out = g(x)
+    for o, r in zip(out, ref, strict=True):
+        assert o.dtype == torch.float32 and tuple(o.shape) == r.shape
+        np.testing.assert_allclose(o.numpy(), r, atol=1e-4, rtol=1e-5)
+
+
+def test_fastsam_runtime_auto(monkeypatch, fastsam_like_onnx):
+    import onnxruntime as ort
+
+    from pipeline.models.segmenters import fastsam
+
+    monkeypatch.setattr(ort, "get_available_providers", lambda: ["CPUExecutionProvider"])
+    assert not fastsam.ort_has_cuda()
+    assert fastsam.choose_runtime("auto", "cuda") == "torch"
+    assert fastsam.choose_runtime("auto", "cuda:1") == "torch"
+    assert fastsam.choose_runtime("auto", "cpu") == "onnxruntime"
+    assert fastsam.choose_runtime("onnxruntime", "cuda") == "onnxruntime"  # fails on load
+    assert fastsam.choose_runtime("torch", "cpu") == "torch"
+    monkeypatch.setattr(ort, "get_available_providers",
+                        lambda: ["CUDAExecutionProvider", "CPUExecutionProvider"])
+    assert fastsam.ort_has_cuda()
+    assert fastsam.choose_runtime("auto", "cuda") == "onnxruntime"
+    assert fastsam.choose_runtime("auto", "cpu") == "onnxruntime"
+    assert fastsam.choose_runtime("torch", "cuda") == "torch"
+    with pytest.raises(ValueError, match="segmentor.runtime='tensorrt'"):
+        fastsam.choose_runtime("tensorrt", "cpu")
+    # the config's default is auto; on the CPU that is ONNX Runtime
+    from pipeline.config import load_config
+
+    cfg = load_config(["segmentor=fastsam"])
+    assert cfg.segmentor.runtime == "auto" and cfg.segmentor.autocast is None
+    assert fastsam.FastSamSegmenter(str(fastsam_like_onnx)).runtime == "onnxruntime"
+
+
+def test_fastsam_torch_runtime_needs_onnx2torch(monkeypatch, fastsam_like_onnx):
+    from pipeline.models.segmenters.fastsam import FastSamSegmenter
+
+    monkeypatch.setitem(sys.modules, "onnx2torch", None)  # import fails as if not installed
+    with pytest.raises(ImportError, match=r"onnx2torch.*models extra"):
+        FastSamSegmenter(str(fastsam_like_onnx), runtime="torch")
+    with pytest.warns(UserWarning, match="runtime=torch only"):  # ORT is unaffected
+        FastSamSegmenter(str(fastsam_like_onnx), runtime="onnxruntime", autocast="bf16")
+
+
+@pytest.mark.gpu
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
+def test_fastsam_torch_runtime_cuda_matches_cpu_onnxruntime(fastsam_like_onnx):
+    from pipeline.models.segmenters.fastsam import FastSamSegmenter
+
+    kw = dict(conf=0.5, iou=0.9, max_det=50)
+    ref = FastSamSegmenter(str(fastsam_like_onnx), runtime="onnxruntime", device="cpu", **kw)
+    seg = FastSamSegmenter(str(fastsam_like_onnx), runtime="torch", device="cuda", **kw)
+    assert next(seg.graph.module.parameters()).is_cuda
+    for img in _images():
+        a, b = ref.raw(img), seg.raw(img)
+        # cuDNN may use TF32: allow for it in the 640-pixel box channels
+        np.testing.assert_allclose(a[0], b[0], atol=2e-2, rtol=1e-3)
+        np.testing.assert_allclose(a[1], b[1], atol=2e-2, rtol=1e-3)
+        p, q = ref.propose(img, ImageContext(1, 0)), seg.propose(img, ImageContext(1, 0))
+        assert len(p) == len(q) > 0
+        assert (p.masks != q.masks).mean() < 1e-3
+        np.testing.assert_allclose(p.scores, q.scores, atol=1e-3)
+    # bf16 autocast runs and gives float32 outputs of the same shape
+    amp = FastSamSegmenter(str(fastsam_like_onnx), runtime="torch", device="cuda",
+                           autocast="bf16", **kw)
+    out0, out1, _ = amp.raw(_images()[0])
+    assert out0.dtype == np.float32 and out0.shape == (1, 37, 8400)

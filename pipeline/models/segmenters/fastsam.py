@@ -1,18 +1,30 @@
-"""``fastsam``: FastSAM (a YOLOv8-seg network) exported to ONNX, run by ONNX Runtime.
+"""``fastsam``: FastSAM (a YOLOv8-seg network) exported to ONNX, run by ONNX Runtime or torch.
 
 The pipeline never imports ultralytics and never unpickles its checkpoints: FastSAM-x.pt is
 exported once to ONNX (``scripts/export_fastsam_onnx.py``, docs/CHECKPOINTS.md) and this
-back-end reads the ``.onnx`` file with ``onnxruntime.InferenceSession``. Pre/post-processing
-(letterbox, confidence filter, NMS, mask assembly and upsampling) lives in
-``pipeline.models.segmenters.yolo_seg``. The configured confidence is used as given (CNOS's
-wrapper silently replaced it; we do not).
+back-end reads the ``.onnx`` file (protobuf). Pre/post-processing (letterbox, confidence
+filter, NMS, mask assembly and upsampling) lives in ``pipeline.models.segmenters.yolo_seg``.
+The configured confidence is used as given (CNOS's wrapper silently replaced it; we do not).
 
-Providers: ``device=cuda`` asks for ``CUDAExecutionProvider`` (needs onnxruntime-gpu) and
-fails with a clear message when it is not available; ``device=cpu`` uses the CPU provider.
+Runtimes (``runtime``), both giving the graph's raw ``output0`` / ``output1``:
+
+- ``onnxruntime``: ``onnxruntime.InferenceSession``. ``device=cuda`` asks for
+  ``CUDAExecutionProvider`` (needs onnxruntime-gpu) and fails with a clear message when it is
+  not available; ``device=cpu`` uses the CPU provider.
+- ``torch``: the same graph read with ``onnx.load`` and converted to a ``torch.fx``
+  module by ``onnx2torch`` (the ``models`` extra), run on any torch device under
+  ``torch.inference_mode()``; on CUDA optionally under bf16 / fp16 autocast (``autocast``,
+  default off; outputs are returned as float32).
+- ``auto`` (default): ``torch`` when ``device`` is CUDA and onnxruntime has no
+  ``CUDAExecutionProvider``, else ``onnxruntime``.
+
 Post-processing runs in torch on the same device.
 """
 
 from __future__ import annotations
+
+import contextlib
+import warnings
 
 import numpy as np
 
@@ -22,6 +34,37 @@ from pipeline.models.segmenters.yolo_seg import decode, letterbox, to_input
 
 INPUT_NAME = "images"
 OUTPUT_NAMES = ("output0", "output1")
+RUNTIMES = ("onnxruntime", "torch", "auto")
+AUTOCAST_DTYPES = {"bf16": "bfloat16", "bfloat16": "bfloat16", "fp16": "float16",
+                   "float16": "float16"}
+
+
+def ort_has_cuda() -> bool:
+    """Whether the installed onnxruntime offers ``CUDAExecutionProvider`` (onnxruntime-gpu)."""
+    import onnxruntime as ort
+
+    return "CUDAExecutionProvider" in ort.get_available_providers()
+
+
+def choose_runtime(runtime: str, device: str) -> str:
+    """``onnxruntime`` or ``torch`` for config ``segmentor.runtime`` on ``device``.
+
+    ``auto``: ``torch`` when ``device`` is CUDA and onnxruntime has no CUDA provider, else
+    ``onnxruntime``.
+    """
+    if runtime not in RUNTIMES:
+        raise ValueError(f"segmentor.runtime={runtime!r}: expected one of {RUNTIMES}")
+    if runtime != "auto":
+        return runtime
+    return "torch" if device.startswith("cuda") and not ort_has_cuda() else "onnxruntime"
+
+
+def check_io(path: str, inputs: list[str], outputs: list[str]) -> None:
+    """Raise unless the graph has FastSAM's input ``images`` and outputs ``output0, output1``."""
+    if inputs != [INPUT_NAME] or tuple(outputs[:2]) != OUTPUT_NAMES:
+        raise RuntimeError(f"{path}: expected a YOLOv8-seg export with input {INPUT_NAME!r} and "
+                           f"outputs {OUTPUT_NAMES}, got inputs {inputs} outputs {outputs}; "
+                           "re-export with scripts/export_fastsam_onnx.py")
 
 
 def make_session(path: str, device: str = "cpu", intra_op_threads: int = 0):
@@ -34,7 +77,8 @@ def make_session(path: str, device: str = "cpu", intra_op_threads: int = 0):
             raise RuntimeError(
                 f"segmentor=fastsam with device={device}: onnxruntime has no "
                 f"CUDAExecutionProvider (available: {avail}). Install onnxruntime-gpu matching "
-                "your CUDA, or run with device=cpu.")
+                "your CUDA, use segmentor.runtime=torch (or auto: onnx2torch, the models "
+                "extra), or run with device=cpu.")
         providers = ["CUDAExecutionProvider", "CPUExecutionProvider"]
     else:
         providers = ["CPUExecutionProvider"]
@@ -42,13 +86,65 @@ def make_session(path: str, device: str = "cpu", intra_op_threads: int = 0):
     if intra_op_threads:
         opts.intra_op_num_threads = int(intra_op_threads)
     sess = ort.InferenceSession(str(path), sess_options=opts, providers=providers)
-    ins = [i.name for i in sess.get_inputs()]
-    outs = [o.name for o in sess.get_outputs()]
-    if ins != [INPUT_NAME] or tuple(outs[:2]) != OUTPUT_NAMES:
-        raise RuntimeError(f"{path}: expected a YOLOv8-seg export with input {INPUT_NAME!r} and "
-                           f"outputs {OUTPUT_NAMES}, got inputs {ins} outputs {outs}; re-export "
-                           "with scripts/export_fastsam_onnx.py")
+    check_io(path, [i.name for i in sess.get_inputs()], [o.name for o in sess.get_outputs()])
     return sess
+
+
+class TorchGraph:
+    """The ONNX graph converted by ``onnx2torch``: ``x [1, 3, S, S] -> (output0, output1)``.
+
+    The file is parsed as protobuf (``onnx.load``), never unpickled. ``input_shape`` is the
+    graph input's declared shape (ints, or the name of a dynamic axis).
+    """
+
+    def __init__(self, path: str, device: str = "cpu", autocast: str | None = None) -> None:
+        import torch
+
+        try:
+            import onnx
+            import onnx2torch
+        except ImportError as e:
+            raise ImportError(
+                f"segmentor.runtime=torch needs the onnx2torch package ({e.name} is missing): "
+                "install the models extra, pip install '.[models]', or "
+                "pip install 'onnx2torch>=1.5,<2'") from e
+        if device.startswith("cuda") and not torch.cuda.is_available():
+            raise RuntimeError(f"segmentor=fastsam runtime=torch with device={device}: torch "
+                               "sees no CUDA device; run with device=cpu")
+        proto = onnx.load(str(path))
+        init_names = {t.name for t in proto.graph.initializer}
+        inputs = [i for i in proto.graph.input if i.name not in init_names]
+        outputs = [o.name for o in proto.graph.output]
+        check_io(path, [i.name for i in inputs], outputs)
+        self.input_shape = [d.dim_value if d.HasField("dim_value") else d.dim_param
+                            for d in inputs[0].type.tensor_type.shape.dim]
+        self.n_outputs = len(outputs)
+        self.device = torch.device(device)
+        self.module = onnx2torch.convert(proto).to(self.device).eval()
+        del proto
+        self.autocast = None
+        if autocast:
+            if autocast not in AUTOCAST_DTYPES:
+                raise ValueError(f"segmentor.autocast={autocast!r}: expected null or one of "
+                                 f"{sorted(AUTOCAST_DTYPES)}")
+            if self.device.type == "cuda":
+                self.autocast = getattr(torch, AUTOCAST_DTYPES[autocast])
+            else:
+                warnings.warn(f"segmentor.autocast={autocast} applies on CUDA only; running "
+                              f"the graph in float32 on {device}", stacklevel=2)
+
+    def __call__(self, x: np.ndarray):
+        """Raw ``(output0, output1)`` as float32 tensors on ``self.device``."""
+        import torch
+
+        xt = torch.from_numpy(x).to(self.device)
+        amp = (torch.autocast(self.device.type, dtype=self.autocast) if self.autocast
+               else contextlib.nullcontext())
+        with torch.inference_mode(), amp:
+            out = self.module(xt)
+        if self.n_outputs == 1 or isinstance(out, torch.Tensor):
+            out = [out]
+        return out[0].float(), out[1].float()
 
 
 class FastSamSegmenter(Segmenter):
@@ -68,6 +164,8 @@ class FastSamSegmenter(Segmenter):
         intra_op_threads: int = 0,
         min_box_frac: float = 0.05,
         min_mask_frac: float = 3e-4,
+        runtime: str = "auto",
+        autocast: str | None = None,
         device: str = "cpu",
     ) -> None:
         """
@@ -81,14 +179,26 @@ class FastSamSegmenter(Segmenter):
             mask_threshold: a pixel is in the mask when sigmoid(logit) exceeds this.
             num_masks: mask coefficients per anchor (YOLOv8-seg: 32).
             letterbox_fill: grey value of the letterbox padding (ultralytics 114).
-            intra_op_threads: ONNX Runtime CPU threads (0 = its default).
+            intra_op_threads: ONNX Runtime CPU threads (0 = its default; runtime onnxruntime).
             min_box_frac: CNOS box filter, box area fraction must exceed min_box_frac ** 2.
             min_mask_frac: CNOS mask filter, mask area fraction must exceed this.
+            runtime: ``onnxruntime``, ``torch`` (onnx2torch) or ``auto`` (module docstring).
+            autocast: ``None`` (float32), ``bf16`` or ``fp16``: CUDA autocast of the torch
+                runtime (ignored with a warning elsewhere).
             device: ``cpu`` or ``cuda``.
         """
         path = require_checkpoint(checkpoint, "segmentor.checkpoint", model_name)
-        self.session = make_session(str(path), device, intra_op_threads)
-        shape = self.session.get_inputs()[0].shape
+        self.runtime = choose_runtime(runtime, device)
+        self.device = device if device.startswith("cuda") else "cpu"
+        if self.runtime == "torch":
+            self.graph = TorchGraph(str(path), self.device, autocast)
+            shape = self.graph.input_shape
+        else:
+            if autocast:
+                warnings.warn(f"segmentor.autocast={autocast} applies to runtime=torch only; "
+                              "ignored by onnxruntime", stacklevel=2)
+            self.session = make_session(str(path), device, intra_op_threads)
+            shape = self.session.get_inputs()[0].shape
         if len(shape) == 4 and isinstance(shape[2], int) and shape[2] != imgsz:
             raise ValueError(f"{path} was exported at imgsz {shape[2]}, config segmentor.imgsz="
                              f"{imgsz}: set segmentor.imgsz={shape[2]} or re-export")
@@ -101,22 +211,32 @@ class FastSamSegmenter(Segmenter):
         self.letterbox_fill = int(letterbox_fill)
         self.min_box_frac = float(min_box_frac)
         self.min_mask_frac = float(min_mask_frac)
-        self.device = "cuda" if device.startswith("cuda") else "cpu"
 
-    def raw(self, image: np.ndarray):
-        """Letterbox + graph: (output0 [1, 37, A], output1 [1, 32, S/4, S/4], Letterbox)."""
+    def _graph(self, image: np.ndarray):
+        """Letterbox + graph: output0, output1 as torch tensors on ``self.device``, Letterbox."""
+        import torch
+
         if image.ndim == 2:
             image = np.repeat(image[..., None], 3, axis=2)
         lb_img, lb = letterbox(image, self.imgsz, self.letterbox_fill)
-        out0, out1 = self.session.run(list(OUTPUT_NAMES), {INPUT_NAME: to_input(lb_img)})[:2]
+        x = to_input(lb_img)
+        if self.runtime == "torch":
+            out0, out1 = self.graph(x)
+        else:
+            out0, out1 = self.session.run(list(OUTPUT_NAMES), {INPUT_NAME: x})[:2]
+            out0 = torch.from_numpy(out0).to(self.device)
+            out1 = torch.from_numpy(out1).to(self.device)
         return out0, out1, lb
 
-    def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:
-        import torch
+    def raw(self, image: np.ndarray):
+        """Letterbox + graph: (output0 [1, 37, A], output1 [1, 32, S/4, S/4], Letterbox), numpy
+        float32, the same from either runtime."""
+        out0, out1, lb = self._graph(image)
+        return out0.cpu().numpy(), out1.cpu().numpy(), lb
 
-        out0, out1, lb = self.raw(image)
-        det = decode(torch.from_numpy(out0).to(self.device), torch.from_numpy(out1).to(self.device),
-                     lb, conf=self.conf, iou=self.iou, max_det=self.max_det,
+    def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:
+        out0, out1, lb = self._graph(image)
+        det = decode(out0, out1, lb, conf=self.conf, iou=self.iou, max_det=self.max_det,
                      mask_threshold=self.mask_threshold, num_masks=self.num_masks)
         masks = det.masks.cpu().numpy()
         props = Proposals.from_masks(masks, det.scores.cpu().numpy())
