@@ -8,8 +8,10 @@ Without real checkpoints the networks are randomly initialised in the exact arch
 SAM ViT-H and DINOv2 ViT-L are then representative (the compute does not depend on the
 weights), except SAM's post-filter mask count (random weights pass no quality threshold, so
 the AMG's thresholds are set to 0 here). Without ``--fastsam-onnx`` only FastSAM's decoding
-(NMS, masks at image size) is timed, on a YOLOv8-seg-shaped test graph. Parts that need CUDA
-are skipped on the CPU with the reason. Prints a table; writes bench/results/bench_inference.json.
+(NMS, masks at image size) is timed, on a YOLOv8-seg-shaped test graph; FastSAM runs on ONNX
+Runtime on the CPU and through onnx2torch (``segmentor.runtime=torch``) on CUDA. Parts that
+need CUDA are skipped on the CPU with the reason. Prints a table; writes
+bench/results/bench_inference.json.
 """
 
 from __future__ import annotations
@@ -212,10 +214,12 @@ def main(argv: list[str]) -> int:
 
             onnx_path = str(build_yolov8_seg_onnx(tmp / "fastsam_like.onnx"))
             note = "test graph: decoding cost only"
+        runtime = "torch" if cuda else "onnxruntime"  # CUDA: onnx2torch, no onnxruntime-gpu
+        note = f"{note}, runtime {runtime}"
         try:
             fs = FastSamSegmenter(onnx_path, device="cuda" if cuda else "cpu", conf=0.25,
-                                  max_det=200)
-        except RuntimeError as e:  # no onnxruntime-gpu
+                                  max_det=200, runtime=runtime)
+        except (RuntimeError, ImportError) as e:  # no onnx2torch
             add("proposals", "FastSAM", None, f"skipped: {e}")
         else:
             out0, out1, lb = fs.raw(img)
