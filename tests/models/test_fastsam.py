@@ -273,22 +273,22 @@ def test_fastsam_torch_runtime_needs_onnx2torch(monkeypatch, fastsam_like_onnx):
 
 @pytest.mark.gpu
 @pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
-def test_fastsam_torch_runtime_cuda_matches_cpu_onnxruntime(fastsam_like_onnx):
+def test_fastsam_torch_runtime_cuda_matches_cpu_onnxruntime(fastsam_like_onnx, monkeypatch):
     from pipeline.models.segmenters.fastsam import FastSamSegmenter
 
+    monkeypatch.setattr(torch.backends.cudnn, "allow_tf32", False)  # compare float32 to float32
     kw = dict(conf=0.5, iou=0.9, max_det=50)
     ref = FastSamSegmenter(str(fastsam_like_onnx), runtime="onnxruntime", device="cpu", **kw)
     seg = FastSamSegmenter(str(fastsam_like_onnx), runtime="torch", device="cuda", **kw)
     assert next(seg.graph.module.parameters()).is_cuda
     for img in _images():
         a, b = ref.raw(img), seg.raw(img)
-        # cuDNN may use TF32: allow for it in the 640-pixel box channels
-        np.testing.assert_allclose(a[0], b[0], atol=2e-2, rtol=1e-3)
-        np.testing.assert_allclose(a[1], b[1], atol=2e-2, rtol=1e-3)
+        np.testing.assert_allclose(a[0], b[0], atol=1e-3, rtol=1e-5)
+        np.testing.assert_allclose(a[1], b[1], atol=1e-3, rtol=1e-5)
         p, q = ref.propose(img, ImageContext(1, 0)), seg.propose(img, ImageContext(1, 0))
         assert len(p) == len(q) > 0
-        assert (p.masks != q.masks).mean() < 1e-3
-        np.testing.assert_allclose(p.scores, q.scores, atol=1e-3)
+        assert (p.masks != q.masks).mean() < 1e-4  # a logit at the threshold may flip
+        np.testing.assert_allclose(p.scores, q.scores, atol=1e-4)
     # bf16 autocast runs and gives float32 outputs of the same shape
     amp = FastSamSegmenter(str(fastsam_like_onnx), runtime="torch", device="cuda",
                            autocast="bf16", **kw)
