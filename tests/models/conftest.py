@@ -18,7 +18,6 @@ import pytest
 
 def build_yolov8_seg_onnx(path: Path, size: int = 640, seed: int = 0,
                           output_names=("output0", "output1")) -> Path:
-    import onnx
     from onnx import TensorProto, helper, numpy_helper
 
     rng = np.random.default_rng(seed)
@@ -59,6 +58,14 @@ def build_yolov8_seg_onnx(path: Path, size: int = 640, seed: int = 0,
          helper.make_tensor_value_info(output_names[1], TensorProto.FLOAT,
                                        [1, 32, size // 4, size // 4])],
         inits)
+    return save_onnx_graph(graph, path)
+
+
+def save_onnx_graph(graph, path: Path) -> Path:
+    """Opset-17 model of ``graph``, checked and saved to ``path`` (returned)."""
+    import onnx
+    from onnx import helper
+
     model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
     model.ir_version = 8
     onnx.checker.check_model(model)

@@ -165,8 +165,9 @@ def _yolo_ops_onnx(path):
     """A small graph with the operators of ultralytics' YOLOv8-seg export that the test graph
     of conftest lacks (SiLU as Sigmoid * x, C2f Split, SPPF MaxPool, nearest Resize, the proto
     ConvTranspose, DFL Reshape / Transpose / Softmax, Slice, Sub, Div), FastSAM's I/O names."""
-    import onnx
     from onnx import TensorProto, helper, numpy_helper
+
+    from tests.models.conftest import save_onnx_graph
 
     rng = np.random.default_rng(3)
     inits = []
@@ -209,11 +210,7 @@ def _yolo_ops_onnx(path):
         [helper.make_tensor_value_info("output0", TensorProto.FLOAT, [1, 3, 4, 1024]),
          helper.make_tensor_value_info("output1", TensorProto.FLOAT, [1, 8, 64, 64])],
         inits)
-    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
-    model.ir_version = 8
-    onnx.checker.check_model(model)
-    onnx.save(model, str(path))
-    return path
+    return save_onnx_graph(graph, path)
 
 
 def test_torch_graph_yolov8_operators(tmp_path):
