@@ -46,6 +46,8 @@ hull:
   min_miss: 1
   min_component_frac: 0.2  # keep voxel blobs of >= this fraction of the largest (0: all)
   below_tol: 0.5        # keep voxels down to this many voxel sizes below the desk plane
+  min_agree_iou: 0.1    # re-carved hull empty, or its silhouettes' mean IoU with the GrabCut
+                        # masks it came from < this: the masks disagree, keep the previous hull
 grabcut:
   max_side: 160         # GrabCut crop resolution (longest side, px)
   crop_margin: 0.15     # crop = silhouette box + this fraction of its longest side
@@ -56,3 +58,5 @@ grabcut:
   iterations: 2         # cv2.grabCut iterations
   min_component_frac: 0.1  # drop components smaller than this fraction of the largest
   fill_holes: true
+  min_sil_iou: 0.0      # last round: GrabCut mask with IoU < this vs the hull silhouette
+                        # collapsed or flipped: keep the silhouette for that frame (0: off)

@@ -14,7 +14,9 @@ From images, intrinsics and object poses alone (no CAD, no network):
    background where the pixel matches the desk model, sure foreground in the eroded
    silhouette where it clearly does not. The desk model is rebuilt without the current
    silhouettes (so the object does not pollute it), the hull is re-carved from the GrabCut
-   masks, and the loop repeats ``iterations`` times.
+   masks, and the loop repeats ``iterations`` times. A re-carve that comes out empty, or whose
+   silhouettes barely overlap the masks it came from (``hull.min_agree_iou``: GrabCut
+   collapsed), keeps the previous hull instead.
 
 Work happens at a working resolution (``work_max_side``) and GrabCut at ``grabcut.max_side``
 per crop; the masks come back at the full resolution of the ideal cameras.
@@ -208,6 +210,18 @@ def grabcut_frame(image: np.ndarray, sil_w: np.ndarray, D_w: np.ndarray, s: floa
     return out, [x0, y0, w, h]
 
 
+def _to_full(mask_w: np.ndarray, cam: Camera) -> np.ndarray:
+    """bool [H, W]: a working-resolution mask brought to the full resolution of ``cam``."""
+    if mask_w.shape == (cam.height, cam.width):
+        return mask_w.copy()
+    return cv2.resize(mask_w.astype(np.float32), cam.size, interpolation=cv2.INTER_LINEAR) > 0.5
+
+
+def _iou(a: np.ndarray, b: np.ndarray) -> float:
+    u = int((a | b).sum())
+    return int((a & b).sum()) / u if u else 1.0
+
+
 def _to_working(mask: np.ndarray, cam: Camera) -> np.ndarray:
     if mask.shape == (cam.height, cam.width):
         return mask
@@ -269,6 +283,7 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
     if plane_ok:
         lo[2] = fit.plane.h
     sils = None
+    hull = None
     for _ in range(int(cfg.seed.rounds)):
         D = desk_differences(sils)
         seeds = [seed_mask(d, cfg.seed, k_open) for d in D]
@@ -277,13 +292,22 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
         # pixels without a desk model (beyond it, off the desk) give no evidence: no vote
         known = [~np.isnan(d) if fr.valid is None else (~np.isnan(d) & fr.valid[i])
                  for i, d in enumerate(D)]
-        hull = _carve_twice(lo, hi, seeds, fr, hull_plane, basis, cfg, miss_frac=miss,
-                            valid=known)
+        try:
+            hull = _carve_twice(lo, hi, seeds, fr, hull_plane, basis, cfg, miss_frac=miss,
+                                valid=known)
+        except NoObjectFoundError:
+            if hull is None:
+                raise
+            info["seed_hull_kept"] = True  # a later round's seeds disagree: keep the last hull
+            break
         sils = prior_sils(hull)
     info["t_seed_hull_s"] = round(time.perf_counter() - t0, 3)
     # ---- GrabCut / hull iterations
     masks: list[np.ndarray] = []
     n_it = int(cfg.iterations)
+    min_sil_iou = float(cfg.grabcut.get("min_sil_iou", 0.0))
+    min_agree = float(cfg.hull.get("min_agree_iou", 0.0))
+    n_kept_sil = 0
     for it in range(n_it):
         D = desk_differences(sils)
         masks = []
@@ -291,6 +315,11 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
             m, _ = grabcut_frame(seq.images[i], sils[i], D[i], scales[i],
                                  None if seq.valid is None else seq.valid[i], cfg.grabcut,
                                  seed + 7919 * i + it)
+            if min_sil_iou > 0 and it + 1 == n_it:  # (earlier rounds: the carve decides)
+                sf = _to_full(sils[i], seq.cameras[i])
+                if _iou(m, sf) < min_sil_iou:  # GrabCut collapsed or flipped: keep the prior
+                    m = sf
+                    n_kept_sil += 1
             masks.append(m)
         if it + 1 < n_it:
             lo, hi = hull.bounds()
@@ -298,12 +327,22 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
             lo, hi = lo - pad, hi + pad
             if plane_ok:
                 lo[2] = fit.plane.h
-            hull = _carve_twice(lo, hi, [_to_working(m, c) for m, c in
-                                         zip(masks, fr.cameras, strict=True)],
-                                fr, hull_plane, basis, cfg, coarse=False)
-            sils = prior_sils(hull)
+            masks_w = [_to_working(m, c) for m, c in zip(masks, fr.cameras, strict=True)]
+            try:
+                new_hull = _carve_twice(lo, hi, masks_w, fr, hull_plane, basis, cfg,
+                                        coarse=False)
+                new_sils = prior_sils(new_hull)
+                agree = float(np.mean([_iou(a, b) for a, b in
+                                       zip(new_sils, masks_w, strict=True)]))
+            except NoObjectFoundError:
+                new_hull, agree = None, 0.0
+            info.setdefault("hull_mask_iou", []).append(round(agree, 3))
+            if new_hull is not None and agree >= min_agree:
+                hull, sils = new_hull, new_sils
+            else:  # the GrabCut masks disagree (the hull collapsed): keep the previous hull
+                info["hull_kept"] = info.get("hull_kept", 0) + 1
         info[f"t_iter{it}_s"] = round(time.perf_counter() - t0, 3)
-    info.update(n_voxels=int(hull.n), voxel_mm=round(hull.voxel_mm, 4),
+    info.update(n_kept_sil=n_kept_sil, n_voxels=int(hull.n), voxel_mm=round(hull.voxel_mm, 4),
                 seconds=round(time.perf_counter() - t0, 3))
     prompts = []
     for i in range(V):

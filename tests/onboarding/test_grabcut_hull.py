@@ -57,9 +57,10 @@ def test_inconsistent_poses_are_reported():
         est = estimate_grabcut_hull(seq, CFG, seed=0)
     except NoObjectFoundError as e:
         assert "model-to-camera" in str(e)
-    else:  # no consistent desk plane: the diagnostics say so
-        assert not est.info["plane_used"]
-        assert est.info["plane_contrast"] < CFG.desk.min_contrast
+    else:  # the diagnostics say so: no consistent desk plane, or masks that disagree with
+        # the hull (which was then kept instead of re-carved)
+        assert (not est.info["plane_used"]
+                and est.info["plane_contrast"] < CFG.desk.min_contrast) or est.info.get("hull_kept")
 
 
 def test_mask_helpers():
@@ -75,3 +76,18 @@ def test_mask_helpers():
     kept = keep_components(two, prior, 0.1)
     assert kept[6, 6] and not kept[0, 0]
     assert mask_iou(m, m) == 1.0 and mask_iou(np.zeros_like(m), np.zeros_like(m)) == 1.0
+
+
+def test_collapsed_grabcut_keeps_hull(monkeypatch):
+    """GrabCut masks that collapse (here: empty) neither empty the hull nor the masks."""
+    import pipeline.onboarding.grabcut_hull as gh
+
+    seq, gts = render_sequence(n_frames=6, width=64, height=48, seed=1)
+    monkeypatch.setattr(gh, "grabcut_frame",
+                        lambda image, *a, **k: (np.zeros(image.shape[:2], bool), [0, 0, 0, 0]))
+    cfg = OmegaConf.merge(CFG, {"grabcut": {"min_sil_iou": 0.3}})  # (off by default)
+    est = estimate_grabcut_hull(seq, cfg, seed=0)
+    assert est.info["hull_kept"] == CFG.iterations - 1 and est.info["n_kept_sil"] == len(seq)
+    # the masks are the (loose) seed hull's silhouettes
+    assert all(m.any() for m in est.masks)
+    assert np.mean([mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]) >= 0.2
