@@ -30,6 +30,7 @@ import torch.nn.functional as F
 from pipeline.bop.camera import Camera
 from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
 from pipeline.gaussians.rasterize import raster_options, rasterize
+from pipeline.models.masks import mask_iou
 
 log = logging.getLogger(__name__)
 
@@ -295,11 +296,6 @@ def masked_psnr(pred: np.ndarray, gt: np.ndarray, mask: np.ndarray) -> float:
         return float("nan")
     mse = float(((pred[mask] - gt[mask]) ** 2).mean())
     return 10.0 * math.log10(1.0 / max(mse, 1e-12))
-
-
-def mask_iou(a: np.ndarray, b: np.ndarray) -> float:
-    union = np.logical_or(a, b).sum()
-    return float(np.logical_and(a, b).sum() / union) if union else 1.0
 
 
 # ---- optimisation ----------------------------------------------------------------------

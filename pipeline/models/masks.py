@@ -1,4 +1,4 @@
-"""Mask utilities: compressed RLE (pycocotools), tight boxes, box IoU.
+"""Mask utilities: compressed RLE (pycocotools), tight boxes, box and mask IoU.
 
 Box convention everywhere in the pipeline: ``[x, y, w, h]`` in pixels with ``x = min column``,
 ``y = min row``, ``w = max column - min column + 1``, ``h = max row - min row + 1`` (the BOP
@@ -66,3 +66,12 @@ def box_iou_xywh(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     inter = iw * ih
     union = (a[:, 2] * a[:, 3])[:, None] + (b[:, 2] * b[:, 3])[None] - inter
     return np.where(union > 0, inter / np.maximum(union, 1e-12), 0.0)
+
+
+def mask_iou(a: np.ndarray, b: np.ndarray) -> float:
+    """IoU of two bool [H, W] masks (1.0 when both are empty)."""
+    a, b = np.asarray(a, bool), np.asarray(b, bool)
+    if a.shape != b.shape:
+        raise ValueError(f"mask shapes differ: {a.shape} vs {b.shape}")
+    union = np.logical_or(a, b).sum()
+    return 1.0 if union == 0 else float(np.logical_and(a, b).sum() / union)

@@ -31,6 +31,7 @@ import cv2
 import numpy as np
 
 from pipeline.bop.camera import Camera
+from pipeline.models.masks import mask_iou
 from pipeline.onboarding.desk import (
     DeskModel,
     Frames,
@@ -217,11 +218,6 @@ def _to_full(mask_w: np.ndarray, cam: Camera) -> np.ndarray:
     return cv2.resize(mask_w.astype(np.float32), cam.size, interpolation=cv2.INTER_LINEAR) > 0.5
 
 
-def _iou(a: np.ndarray, b: np.ndarray) -> float:
-    u = int((a | b).sum())
-    return int((a & b).sum()) / u if u else 1.0
-
-
 def _to_working(mask: np.ndarray, cam: Camera) -> np.ndarray:
     if mask.shape == (cam.height, cam.width):
         return mask
@@ -317,7 +313,7 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
                                  seed + 7919 * i + it)
             if min_sil_iou > 0 and it + 1 == n_it:  # (earlier rounds: the carve decides)
                 sf = _to_full(sils[i], seq.cameras[i])
-                if _iou(m, sf) < min_sil_iou:  # GrabCut collapsed or flipped: keep the prior
+                if mask_iou(m, sf) < min_sil_iou:  # GrabCut collapsed or flipped: keep the prior
                     m = sf
                     n_kept_sil += 1
             masks.append(m)
@@ -332,7 +328,7 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
                 new_hull = _carve_twice(lo, hi, masks_w, fr, hull_plane, basis, cfg,
                                         coarse=False)
                 new_sils = prior_sils(new_hull)
-                agree = float(np.mean([_iou(a, b) for a, b in
+                agree = float(np.mean([mask_iou(a, b) for a, b in
                                        zip(new_sils, masks_w, strict=True)]))
             except NoObjectFoundError:
                 new_hull, agree = None, 0.0

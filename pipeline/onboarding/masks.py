@@ -19,6 +19,7 @@ import numpy as np
 
 from pipeline.bop import io
 from pipeline.bop.dataset import BopDataset
+from pipeline.models.masks import mask_iou  # noqa: F401  (re-exported: the stage's IoU)
 from pipeline.onboarding.grabcut_hull import MaskEstimate, estimate_grabcut_hull
 from pipeline.onboarding.sequence import (
     SIDES,
@@ -33,15 +34,6 @@ METHODS: tuple[str, ...] = ("grabcut_hull", "sam", "gt")
 
 class NoShippedMasksError(FileFormatError):
     """``onboard_masks=gt`` on a dataset without onboarding ``mask_visib``."""
-
-
-def mask_iou(a: np.ndarray, b: np.ndarray) -> float:
-    """IoU of two bool [H, W] masks (1.0 when both are empty)."""
-    a, b = np.asarray(a, bool), np.asarray(b, bool)
-    if a.shape != b.shape:
-        raise ValueError(f"mask shapes differ: {a.shape} vs {b.shape}")
-    union = np.logical_or(a, b).sum()
-    return 1.0 if union == 0 else float(np.logical_and(a, b).sum() / union)
 
 
 def estimate_masks(seq: OnboardingSequence, cfg, device: str = "cpu", seed: int = 0,
