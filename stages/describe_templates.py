@@ -20,7 +20,7 @@ import pandas as pd
 from omegaconf import OmegaConf
 
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import failed_units, run_units
+from pipeline.engine import left_out_upstream, run_units
 from pipeline.engine.state import open_stage_dir
 from pipeline.models import build_descriptor
 from pipeline.models.describe import describe_object_templates, template_objects
@@ -58,10 +58,8 @@ def main(argv: list[str]) -> int:
 
     keys = [f"obj_{o:06d}" for o in objs]
     # a folder the render stage failed to finish (and counted): left out here
-    left_out = {k: v for k, v in failed_units(tdir / "report.json").items()
-                if k in keys and not (tdir / k / "poses.json").is_file()}
-    for k, why in left_out.items():
-        log.warning("describe_templates: %s left out: its rendering failed (%s)", k, why)
+    left_out = left_out_upstream("describe_templates", keys, tdir / "report.json",
+                                 lambda k: (tdir / k / "poses.json").is_file(), "rendering")
     keys = [k for k in keys if k not in left_out]
     report = run_units("describe_templates", keys, work,
                        is_done=lambda k: (parts / f"{k}.parquet").is_file(),

@@ -35,7 +35,7 @@ from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import failed_units, run_units, skip_item, skipped_items
+from pipeline.engine import left_out_upstream, run_units, skip_item, skipped_items
 from pipeline.engine.state import open_stage_dir
 from pipeline.matching.detect import bop_records, sort_records
 from pipeline.matching.run import bank_from_table, match_image, method_name
@@ -120,10 +120,9 @@ def main(argv: list[str]) -> int:
 
     keys = [f"scene_{s:06d}" for s in scenes]
     # scenes the propose stage failed (and counted): left out here, not failed a second time
-    prop_failed = {k: v for k, v in failed_units(prop_dir / "report.json").items()
-                   if k in keys and not (prop_dir / f"{k}.parquet").is_file()}
-    for k, why in prop_failed.items():
-        log.warning("match: %s left out: its propose unit failed (%s)", k, why)
+    prop_failed = left_out_upstream("match", keys, prop_dir / "report.json",
+                                    lambda k: (prop_dir / f"{k}.parquet").is_file(),
+                                    "propose unit")
     report = run_units("match", [k for k in keys if k not in prop_failed], work,
                        is_done=lambda k: part(k).is_file(), record_dir=work_dir,
                        fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))

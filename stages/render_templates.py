@@ -26,7 +26,7 @@ import cv2
 from omegaconf import OmegaConf
 
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import failed_units, run_units
+from pipeline.engine import left_out_upstream, run_units
 from pipeline.engine.state import open_stage_dir
 from pipeline.render.templates import (
     contact_sheet,
@@ -77,10 +77,8 @@ def main(argv: list[str]) -> int:
     keys = [f"obj_{o:06d}" for o in ds.obj_ids()]
     left_out: dict[str, str] = {}
     if source == "static":  # objects the fit stage failed (and counted): not rendered
-        left_out = {k: v for k, v in failed_units(gdir / "report.json").items()
-                    if k in keys and not (gdir / f"{k}.ply").is_file()}
-        for k, why in left_out.items():
-            log.warning("render_templates: %s left out: its Gaussian fit failed (%s)", k, why)
+        left_out = left_out_upstream("render_templates", keys, gdir / "report.json",
+                                     lambda k: (gdir / f"{k}.ply").is_file(), "Gaussian fit")
     seconds: dict[str, float] = {}
 
     def work(key: str) -> None:

@@ -6,10 +6,11 @@ from pipeline.engine.local import (
     SkippedItem,
     UnitFailure,
     failed_units,
+    left_out_upstream,
     run_units,
     skip_item,
     skipped_items,
 )
 
 __all__ = ["BatchOOMError", "RunReport", "SkippedItem", "UnitFailure", "failed_units",
-           "run_batched", "run_units", "skip_item", "skipped_items"]
+           "left_out_upstream", "run_batched", "run_units", "skip_item", "skipped_items"]

@@ -173,6 +173,20 @@ def failed_units(report_path: str | Path) -> dict[str, str]:
         return {}
 
 
+def left_out_upstream(stage: str, keys: Iterable[str], report_path: str | Path,
+                      has_output: Callable[[str], bool], upstream: str) -> dict[str, str]:
+    """``{key: why}`` of the units of ``keys`` that the upstream stage (``upstream``, whose
+    ``report.json`` is ``report_path``) failed, and counted, and whose output is missing
+    (``has_output(key)`` false): ``stage`` leaves them out instead of failing them a second
+    time, and lists them under ``left_out_upstream`` in its report. Each is logged."""
+    wanted = set(keys)
+    out = {k: v for k, v in failed_units(report_path).items()
+           if k in wanted and not has_output(k)}
+    for k, why in out.items():
+        log.warning("%s: %s left out: its %s failed (%s)", stage, k, upstream, why)
+    return out
+
+
 def run_units(
     stage: str,
     keys: Iterable[str],
