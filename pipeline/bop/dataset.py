@@ -191,7 +191,7 @@ class BopScene:
         if not undistort or "cam_K" in self._entry(im_id):  # pinhole: nothing to undistort
             return img
         cam = self.camera(im_id)
-        if undistort and isinstance(cam, Fisheye624):
+        if isinstance(cam, Fisheye624):
             map_x, map_y = undistort_maps(cam, cam.ideal_equidistant())
             return cv2.remap(img, map_x, map_y, interpolation, borderMode=cv2.BORDER_CONSTANT,
                              borderValue=0)
