@@ -27,6 +27,12 @@ desk:
   cells_mosaic: 192     # cells per side of each desk mosaic
   envelope_px: 1        # desk difference tolerates this misregistration (working px)
   exclude_dilate_px: 3  # current silhouettes, dilated by this, are left out of the mosaic
+  front_cos: 0.0        # a mosaic cell takes the frames of its own side of the object only
+                        # (camera and cell azimuths about the origin within acos(front_cos);
+                        # null: every frame); the far side sees the object in front of it
+  front_min_r: 0.0      # cells within this many field half-widths of the origin: every frame
+  hidden_unknown: true  # cells the current silhouettes hide from all but < min_views frames
+                        # (under the object) are unknown, not filled with the object's colour
 seed:
   rounds: 2             # seed/hull rounds (later ones leave the hull out of the mosaic)
   tau: 30.0             # desk difference (grey levels) above which a pixel differs ...
@@ -41,6 +47,7 @@ hull:
   refine_pad: 1.0       # refined box = kept voxels' bounds padded by this many voxels
   tol_px: 1.0           # extra tolerance (working px) of the inside-mask test
   min_seen: 3           # a voxel needs this many frames that see it (on known pixels) ...
+  min_seen_share: 0.375 # ... and this share of the sequence's frames (9 of 24) ...
   min_seen_frac: 0.0    # ... and this fraction of the frames it projects into
   miss_frac: 0.1        # allowed misses = max(min_miss, floor(miss_frac * n_seen))
   min_miss: 1
@@ -60,3 +67,14 @@ grabcut:
   fill_holes: true
   min_sil_iou: 0.0      # last round: GrabCut mask with IoU < this vs the hull silhouette
                         # collapsed or flipped: keep the silhouette for that frame (0: off)
+footprint:              # flat objects (pipeline/onboarding/footprint.py): GrabCut on the desk mosaic
+  enabled: true
+  extent: 1.0           # mosaic half-size, in field half-widths
+  cells: 128            # mosaic cells per side
+  core_px: 2.0          # sure object within this many cells of the origin's foot ...
+  pr_fg_radius: 0.5     # ... probable object within this fraction of the mosaic half-size
+  rim: 0.1              # sure desk on the outer rim (fraction of the half-size) and unseen cells
+  iterations: 5         # cv2.grabCut iterations
+  min_cells: 16         # a smaller footprint is no footprint
+  min_hull_cover: 0.08   # take the slab when the seed hull stands on less of the footprint
+  height: 0.05          # slab height, in field half-widths (the GrabCut rounds then refine it)

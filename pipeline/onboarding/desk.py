@@ -313,6 +313,29 @@ def fit_desk_plane(frames: Frames, up: np.ndarray, half_mm: float, cfg) -> Plane
                                                                          strict=True)])
 
 
+def front_views(frames: Frames, pts: np.ndarray, plane: Plane, cos_min: float,
+                min_r_mm: float = 0.0) -> np.ndarray:
+    """bool [V, ...]: the frames on the same side of the object as each desk point [..., 3].
+
+    A desk point beside the object is hidden by it from the cameras across the object (about
+    half the orbit for points near a tall object), so a median over all frames takes the
+    object's colour there. Seen along the plane normal, the cameras whose direction from the
+    object origin makes an angle with the point's direction whose cosine is >= ``cos_min``
+    look at the point from its own side, past nothing. Points within ``min_r_mm`` of the
+    origin's foot (under the object) keep every frame.
+    """
+    C = camera_centers(frames.R, frames.t_mm)  # [V, 3]
+    n = plane.n
+    ch = C - np.outer(C @ n, n)
+    ch /= np.maximum(np.linalg.norm(ch, axis=1, keepdims=True), 1e-9)
+    d = pts - plane.foot
+    d = d - (d @ n)[..., None] * n
+    r = np.linalg.norm(d, axis=-1)
+    d = d / np.maximum(r, 1e-9)[..., None]
+    cos = np.einsum("vk,...k->v...", ch, d)
+    return (cos >= cos_min) | (r <= min_r_mm)[None]
+
+
 @dataclass
 class DeskModel:
     """The desk mosaic: median colour [n, n, C] per grid cell and the views that saw it."""
@@ -324,17 +347,24 @@ class DeskModel:
 
     @staticmethod
     def build(frames: Frames, grid: MosaicGrid, exclude: list[np.ndarray] | None,
-              min_views: int, gain_rounds: int = 2) -> DeskModel:
+              min_views: int, gain_rounds: int = 2, front_cos: float | None = None,
+              front_min_r_mm: float = 0.0, hidden_unknown: bool = False) -> DeskModel:
         """Median mosaic over the frames, with a per-frame, per-channel gain (lighting).
 
         Alternates ``M = med_v(S_v / g_v)`` and ``g_v = med_p(S_v(p) / M(p))`` (over cells
         that ``min_views`` frames see and that are not dark), starting from ``g = 1``.
+        With ``front_cos``, a cell only takes the views of its own side (``front_views``)
+        where ``min_views`` of them see it.
         """
-        S, ok, ok_all = sample_views(frames, grid.points(), exclude, with_unexcluded=True)
-        if exclude is not None:
+        pts = grid.points()
+        S, ok, ok_all = sample_views(frames, pts, exclude, with_unexcluded=True)
+        if exclude is not None and not hidden_unknown:
             # cells that the exclusion hides from too many frames keep all their samples
             few = ok.sum(0) < min_views
             ok = np.where(few[None], ok_all, ok)
+        if front_cos is not None:
+            okf = ok & front_views(frames, pts, grid.plane, front_cos, front_min_r_mm)
+            ok = np.where((okf.sum(0) >= min_views)[None], okf, ok)
         g = np.ones((S.shape[0], S.shape[-1]), np.float32)
         for r in range(gain_rounds + 1):
             med, cnt = masked_median(S / g[:, None, None, :], ok)

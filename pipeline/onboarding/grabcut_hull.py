@@ -39,6 +39,7 @@ from pipeline.onboarding.desk import (
     fit_desk_plane,
     frames_from_images,
 )
+from pipeline.onboarding.footprint import flat_prior
 from pipeline.onboarding.geometry import (
     Plane,
     camera_centers,
@@ -260,11 +261,17 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
         hx = h.extruded() if extrude else h
         return [silhouette(hx, fr.cameras[i], fr.R[i], fr.t_mm[i]) for i in range(V)]
 
+    front_cos = cfg.desk.get("front_cos", None)
+    front_min_r = float(cfg.desk.get("front_min_r", 0.0)) * half
+    hidden_unknown = bool(cfg.desk.get("hidden_unknown", False))
+
     def desk_differences(sils: list[np.ndarray] | None) -> list[np.ndarray]:
         excl = None if sils is None else [cv2.dilate(s.astype(np.uint8), k_ex) > 0 for s in sils]
         out = [np.full((c.height, c.width), np.nan, np.float32) for c in fr.cameras]
         for grid in grids:
-            desk = DeskModel.build(fr, grid, excl, int(cfg.desk.min_views))
+            desk = DeskModel.build(fr, grid, excl, int(cfg.desk.min_views),
+                                   front_cos=front_cos, front_min_r_mm=front_min_r,
+                                   hidden_unknown=hidden_unknown)
             for i in range(V):
                 todo = np.isnan(out[i])
                 if todo.any():
@@ -279,7 +286,8 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
     if plane_ok:
         lo[2] = fit.plane.h
     sils = None
-    hull = None
+    hull: VoxelHull | None = None
+    seed_error: NoObjectFoundError | None = None
     for _ in range(int(cfg.seed.rounds)):
         D = desk_differences(sils)
         seeds = [seed_mask(d, cfg.seed, k_open) for d in D]
@@ -291,12 +299,22 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
         try:
             hull = _carve_twice(lo, hi, seeds, fr, hull_plane, basis, cfg, miss_frac=miss,
                                 valid=known)
-        except NoObjectFoundError:
+        except NoObjectFoundError as e:
             if hull is None:
-                raise
+                seed_error = e  # (a flat object's footprint may still be found below)
+                break
             info["seed_hull_kept"] = True  # a later round's seeds disagree: keep the last hull
             break
         sils = prior_sils(hull)
+    # ---- a flat object is part of the desk to the desk model: its footprint in the mosaic
+    fcfg = cfg.get("footprint", None)
+    if fcfg is not None and fcfg.get("enabled", False) and plane_ok:
+        slab, finfo = flat_prior(fr, fit.plane, half, hull, fcfg, front_cos, seed)
+        info.update(finfo)
+        if slab is not None:
+            hull, sils = slab, prior_sils(slab)
+    if hull is None:
+        raise seed_error
     info["t_seed_hull_s"] = round(time.perf_counter() - t0, 3)
     # ---- GrabCut / hull iterations
     masks: list[np.ndarray] = []
@@ -369,6 +387,9 @@ def _carve_twice(lo: np.ndarray, hi: np.ndarray, masks: list[np.ndarray], fr: Fr
     hc = dict(cfg.hull)
     if miss_frac is not None:
         hc["miss_frac"] = float(miss_frac)
+    # a voxel seen by a handful of frames only is not carved by the others: ask for a share
+    hc["min_seen"] = max(int(hc["min_seen"]),
+                         int(np.floor(float(hc.get("min_seen_share", 0.0)) * len(masks))))
     hc = _Cfg(hc)
     valid = fr.valid if valid is None else valid
     if coarse:

@@ -34,12 +34,20 @@ def _texture(p2: np.ndarray, rng_params: np.ndarray, base: np.ndarray, amp: floa
 
 def render_sequence(n_frames: int = 12, width: int = 160, height: int = 120,
                     shape: str = "box", camera_model: str = "pinhole", gray: bool = False,
-                    side: str = "up", seed: int = 0, desk_amp: float = 90.0
-                    ) -> tuple[OnboardingSequence, list[np.ndarray]]:
-    """Render one sequence; returns it (with GT masks) and the per-frame depth of the object."""
+                    side: str = "up", seed: int = 0, desk_amp: float = 90.0,
+                    half_mm: tuple[float, float, float] | None = None,
+                    offset_mm: tuple[float, float, float] = (6.0, -4.0, 10.0),
+                    obj_amp: float = 110.0) -> tuple[OnboardingSequence, list[np.ndarray]]:
+    """Render one sequence; returns it (with GT masks) and the per-frame depth of the object.
+
+    ``half_mm``: the shape's half-sizes (default a 60 x 44 x 80 mm box or a 50 x 90 mm
+    cylinder); ``offset_mm``: where the shape's centre is from the object origin (negated);
+    ``obj_amp``: the object texture's contrast (0: one colour, shading only).
+    """
     rng = np.random.default_rng(seed)
-    half = np.array([30.0, 22.0, 40.0]) if shape == "box" else np.array([25.0, 25.0, 45.0])
-    offset = np.array([6.0, -4.0, 10.0])  # object origin is not the shape's centre
+    half = (np.asarray(half_mm, float) if half_mm is not None else
+            np.array([30.0, 22.0, 40.0]) if shape == "box" else np.array([25.0, 25.0, 45.0]))
+    offset = np.asarray(offset_mm, float)  # object origin is not the shape's centre
     # object -> world rotation: a random yaw, a flip for 'down', a random roll about z_obj
     R_o2w = _rot([0, 0, 1], rng.uniform(0, 2 * np.pi)) @ (
         _rot([1, 0, 0], np.pi) if side == "down" else np.eye(3)) @ _rot([0, 0, 1], 0.7)
@@ -94,7 +102,7 @@ def render_sequence(n_frames: int = 12, width: int = 160, height: int = 120,
         po = o[None] + s_obj[obj, None] * d[obj]
         uvo = np.stack([po[:, 0] + 1.3 * po[:, 2], po[:, 1] - 0.7 * po[:, 2]], 1)
         shade = 0.55 + 0.45 * np.abs((nrm[obj] @ R_o2w.T) @ light)
-        col[obj] = _texture(uvo, obj_par, obj_base, 110.0) * shade[:, None]
+        col[obj] = _texture(uvo, obj_par, obj_base, obj_amp) * shade[:, None]
         img = col.reshape(height, width, 3).astype(np.uint8)
         if gray:
             img = cv2.cvtColor(img, cv2.COLOR_RGB2GRAY)

@@ -1,0 +1,111 @@
+"""The desk mosaic's view selection (own-side frames, hidden cells); flat-object footprints."""
+
+import numpy as np
+import pytest
+from omegaconf import OmegaConf
+
+from pipeline.config import CONF_DIR
+from pipeline.onboarding.desk import DeskModel, Frames, MosaicGrid, front_views
+from pipeline.onboarding.footprint import footprint_slab, hull_footprint_cells
+from pipeline.onboarding.geometry import Plane
+from pipeline.onboarding.grabcut_hull import (
+    NoObjectFoundError,
+    estimate_grabcut_hull,
+    working_frames,
+)
+from pipeline.onboarding.masks import mask_iou
+from tests.onboarding.toy_scene import render_sequence
+
+CFG = OmegaConf.load(CONF_DIR / "onboard_masks" / "grabcut_hull.yaml")
+
+
+def _cameras_at(centres: np.ndarray) -> Frames:
+    """Frames whose cameras sit at the given object-frame centres (only R, t matter here)."""
+    R = np.repeat(np.eye(3)[None], len(centres), axis=0)
+    return Frames([], [], R, -centres)  # C = -R^T t = centres
+
+
+def test_front_views_pick_the_cells_own_side():
+    plane = Plane(np.array([0.0, 0.0, 1.0]), -50.0)
+    fr = _cameras_at(np.array([[300.0, 0, 200], [-300.0, 0, 200], [0, 300.0, 200]]))
+    pts = np.array([[100.0, 0, -50], [-100.0, 0, -50], [0, -100.0, -50], [1.0, 0, -50]])
+    f = front_views(fr, pts, plane, cos_min=0.0)
+    # +x cell: seen from the +x camera, the +y one is at 90 deg (cos 0: kept), not from -x
+    np.testing.assert_array_equal(f[:, 0], [True, False, True])
+    np.testing.assert_array_equal(f[:, 1], [False, True, True])
+    np.testing.assert_array_equal(f[:, 2], [True, True, False])  # -y cell: +-x at 90 deg
+    # cells near the origin's foot keep every frame with front_min_r
+    g = front_views(fr, pts, plane, cos_min=0.5, min_r_mm=5.0)
+    assert g[:, 3].all() and not g[:, 1][0]
+
+
+@pytest.fixture(scope="module")
+def toy():
+    seq, gts = render_sequence(n_frames=12, width=96, height=80, seed=1)
+    fr, _ = working_frames(seq, 96)
+    return seq, gts, fr
+
+
+def _desk_error(seq, gts, fr, **kw) -> float:
+    """Fraction of the desk pixels next to the object that the desk model calls different."""
+    import cv2
+
+    from pipeline.onboarding.geometry import field_half_width_mm
+
+    half = field_half_width_mm(fr.cameras, fr.t_mm)
+    est = estimate_grabcut_hull(seq, CFG, seed=0)  # the desk plane the method finds
+    plane = Plane(np.asarray(est.info["plane_n"]), float(est.info["plane_h_mm"]))
+    model = DeskModel.build(fr, MosaicGrid(plane, 1.5 * half, 128), None, 3, **kw)
+    bad, n = 0, 0
+    for i, g in enumerate(gts):
+        ring = (cv2.dilate(g.astype(np.uint8), np.ones((15, 15), np.uint8)) > 0) & ~g
+        d = model.difference(fr, i, 1)
+        k = ring & ~np.isnan(d)
+        bad += int((d[k] > CFG.seed.tau).sum())
+        n += int(k.sum())
+    return bad / max(n, 1)
+
+
+def test_own_side_frames_keep_the_object_out_of_the_desk_mosaic(toy):
+    seq, gts, fr = toy
+    all_frames = _desk_error(seq, gts, fr, front_cos=None)
+    own_side = _desk_error(seq, gts, fr, front_cos=0.0)
+    assert own_side < 0.5 * all_frames, (own_side, all_frames)
+
+
+def test_hidden_cells_are_unknown(toy):
+    seq, gts, fr = toy
+    est = estimate_grabcut_hull(seq, CFG, seed=0)
+    plane = Plane(np.asarray(est.info["plane_n"]), float(est.info["plane_h_mm"]))
+    grid = MosaicGrid(plane, 100.0, 64)
+    excl = [g.copy() for g in gts]  # the object itself hides the cells under it
+    filled = DeskModel.build(fr, grid, excl, 3, hidden_unknown=False)
+    hidden = DeskModel.build(fr, grid, excl, 3, hidden_unknown=True)
+    assert (hidden.count == 0).sum() > (filled.count == 0).sum()
+    # the cell under the origin is hidden from every frame
+    c = grid.n_cells // 2
+    assert hidden.count[c, c] == 0 and filled.count[c, c] > 0
+
+
+def test_footprint_slab_stands_on_its_cells():
+    plane = Plane(np.array([0.0, 0.0, 1.0]), -10.0)
+    grid = MosaicGrid(plane, 40.0, 16)
+    fp = np.zeros((16, 16), bool)
+    fp[5:9, 3:12] = True  # rows along e2, columns along e1
+    slab = footprint_slab(grid, fp, height_mm=12.0)
+    assert slab.occupied.shape[2] == 2 and slab.n == 2 * fp.sum()
+    assert np.allclose((slab.centers @ plane.n).min(), plane.h + 0.5 * grid.cell_mm)
+    np.testing.assert_array_equal(hull_footprint_cells(slab, grid), fp)
+
+
+@pytest.mark.parametrize("half_mm", [(40.0, 30.0, 3.0), (45.0, 25.0, 5.0)])
+def test_flat_object_found_by_its_footprint(half_mm):
+    # one colour, a few mm tall: to the desk model it is desk texture, no seed comes out
+    seq, gts = render_sequence(n_frames=10, width=96, height=80, seed=3, half_mm=half_mm,
+                               offset_mm=(4.0, -3.0, 0.0), obj_amp=0.0)
+    off = OmegaConf.merge(CFG, {"footprint": {"enabled": False}})
+    with pytest.raises(NoObjectFoundError):
+        estimate_grabcut_hull(seq, off, seed=0)
+    est = estimate_grabcut_hull(seq, CFG, seed=0)
+    assert est.info["footprint_used"]
+    assert np.mean([mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]) >= 0.95
