@@ -76,5 +76,7 @@ footprint:              # flat objects (pipeline/onboarding/footprint.py): GrabC
   rim: 0.1              # sure desk on the outer rim (fraction of the half-size) and unseen cells
   iterations: 5         # cv2.grabCut iterations
   min_cells: 16         # a smaller footprint is no footprint
-  min_hull_cover: 0.08   # take the slab when the seed hull stands on less of the footprint
+  min_hull_cover: 0.08  # start from the slab when the seed hull stands on less of the footprint
+  retry_below_agree: 0.5  # seed hull's masks agree less with their re-carve (mean IoU): try
+                        # again from slab + seed hull, keep the more consistent of the two
   height: 0.05          # slab height, in field half-widths (the GrabCut rounds then refine it)

@@ -7,7 +7,10 @@ then an orthographic top view of desk *and* object, with the object around the f
 origin. GrabCut on the mosaic, seeded by a core around that foot (probable object within
 ``pr_fg_radius``, sure desk on the mosaic's rim and where no frame sees the desk), cuts the
 footprint out; a slab of that footprint ``height`` tall, standing on the desk, is the prior
-that the GrabCut rounds of ``grabcut_hull`` start from in place of the seed hull.
+that the GrabCut rounds of ``grabcut_hull`` start from in place of the seed hull when that
+stands on little of the footprint (``min_hull_cover``), or, joined with the seed hull, when
+the masks from the seed hull disagree across frames (``retry_below_agree``: a low object of
+the desk's colour, whose seeds cover parts of it only); the more consistent run is kept.
 """
 
 from __future__ import annotations
@@ -80,11 +83,9 @@ def hull_footprint_cells(hull: VoxelHull, grid: MosaicGrid) -> np.ndarray:
 
 def flat_prior(fr: Frames, plane: Plane, half_mm: float, hull: VoxelHull | None, cfg,
                front_cos: float | None, seed: int = 0) -> tuple[VoxelHull | None, dict]:
-    """The footprint slab when the seed hull missed a flat object, else None; diagnostics.
-
-    The slab is taken when there is no seed hull, or when the seed hull stands on less than
-    ``cfg.min_hull_cover`` of the mosaic footprint (the seeds found a fragment of it).
-    """
+    """The footprint slab (None when no footprint is found) and diagnostics: the footprint's
+    size and ``hull_cover``, the share of it that the seed hull stands on (a flat object's
+    seeds find a fragment of it at most)."""
     grid = MosaicGrid(plane, float(cfg.extent) * half_mm, int(cfg.cells))
     model = DeskModel.build(fr, grid, None, 3, front_cos=front_cos)
     fp = mosaic_footprint(model, cfg, seed)
@@ -95,7 +96,4 @@ def flat_prior(fr: Frames, plane: Plane, half_mm: float, hull: VoxelHull | None,
         under = hull_footprint_cells(hull, grid)
         cover = float((under & fp).sum() / fp.sum())
         info["hull_cover"] = round(cover, 3)
-        if cover >= float(cfg.min_hull_cover):
-            return None, info
-    info["footprint_used"] = True
     return footprint_slab(grid, fp, float(cfg.height) * half_mm), info

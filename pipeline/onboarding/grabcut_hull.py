@@ -17,6 +17,11 @@ From images, intrinsics and object poses alone (no CAD, no network):
    masks, and the loop repeats ``iterations`` times. A re-carve that comes out empty, or whose
    silhouettes barely overlap the masks it came from (``hull.min_agree_iou``: GrabCut
    collapsed), keeps the previous hull instead.
+6. Flat and low objects (``footprint``): to the desk model a flat object is desk texture, so
+   its seeds are empty or fragments. Its footprint, cut out of the desk mosaic around the
+   origin's foot, gives a slab prior (``pipeline.onboarding.footprint``) that step 5 starts
+   from instead of, or, when the seed hull's masks disagree with their re-carve, besides the
+   seed hull; the run whose masks agree best with their re-carved hull is kept.
 
 Work happens at a working resolution (``work_max_side``) and GrabCut at ``grabcut.max_side``
 per crop; the masks come back at the full resolution of the ideal cameras.
@@ -308,55 +313,84 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
         sils = prior_sils(hull)
     # ---- a flat object is part of the desk to the desk model: its footprint in the mosaic
     fcfg = cfg.get("footprint", None)
+    slab = None
     if fcfg is not None and fcfg.get("enabled", False) and plane_ok:
         slab, finfo = flat_prior(fr, fit.plane, half, hull, fcfg, front_cos, seed)
         info.update(finfo)
-        if slab is not None:
-            hull, sils = slab, prior_sils(slab)
-    if hull is None:
-        raise seed_error
     info["t_seed_hull_s"] = round(time.perf_counter() - t0, 3)
-    # ---- GrabCut / hull iterations
-    masks: list[np.ndarray] = []
     n_it = int(cfg.iterations)
     min_sil_iou = float(cfg.grabcut.get("min_sil_iou", 0.0))
     min_agree = float(cfg.hull.get("min_agree_iou", 0.0))
-    n_kept_sil = 0
-    for it in range(n_it):
-        D = desk_differences(sils)
-        masks = []
-        for i in range(V):
-            m, _ = grabcut_frame(seq.images[i], sils[i], D[i], scales[i],
-                                 None if seq.valid is None else seq.valid[i], cfg.grabcut,
-                                 seed + 7919 * i + it)
-            if min_sil_iou > 0 and it + 1 == n_it:  # (earlier rounds: the carve decides)
-                sf = _to_full(sils[i], seq.cameras[i])
-                if mask_iou(m, sf) < min_sil_iou:  # GrabCut collapsed or flipped: keep the prior
-                    m = sf
-                    n_kept_sil += 1
-            masks.append(m)
-        if it + 1 < n_it:
-            lo, hi = hull.bounds()
-            pad = cfg.hull.refine_pad * hull.voxel_mm
-            lo, hi = lo - pad, hi + pad
-            if plane_ok:
-                lo[2] = fit.plane.h
-            masks_w = [_to_working(m, c) for m, c in zip(masks, fr.cameras, strict=True)]
-            try:
-                new_hull = _carve_twice(lo, hi, masks_w, fr, hull_plane, basis, cfg,
-                                        coarse=False)
-                new_sils = prior_sils(new_hull)
-                agree = float(np.mean([mask_iou(a, b) for a, b in
-                                       zip(new_sils, masks_w, strict=True)]))
-            except NoObjectFoundError:
-                new_hull, agree = None, 0.0
-            info.setdefault("hull_mask_iou", []).append(round(agree, 3))
-            if new_hull is not None and agree >= min_agree:
-                hull, sils = new_hull, new_sils
-            else:  # the GrabCut masks disagree (the hull collapsed): keep the previous hull
-                info["hull_kept"] = info.get("hull_kept", 0) + 1
-        info[f"t_iter{it}_s"] = round(time.perf_counter() - t0, 3)
-    info.update(n_kept_sil=n_kept_sil, n_voxels=int(hull.n), voxel_mm=round(hull.voxel_mm, 4),
+
+    def refine(hull: VoxelHull, sils: list[np.ndarray], tag: str,
+               bounds: tuple[np.ndarray, np.ndarray] | None = None
+               ) -> tuple[list, VoxelHull, dict]:
+        """GrabCut every frame from the prior ``sils``, re-carve (within ``bounds``, default
+        the hull's), repeat (module docstring)."""
+        rinfo: dict = {"hull_mask_iou": [], "n_kept_sil": 0}
+        masks: list[np.ndarray] = []
+        for it in range(n_it):
+            D = desk_differences(sils)
+            masks = []
+            for i in range(V):
+                m, _ = grabcut_frame(seq.images[i], sils[i], D[i], scales[i],
+                                     None if seq.valid is None else seq.valid[i], cfg.grabcut,
+                                     seed + 7919 * i + it)
+                if min_sil_iou > 0 and it + 1 == n_it:  # (earlier rounds: the carve decides)
+                    sf = _to_full(sils[i], seq.cameras[i])
+                    if mask_iou(m, sf) < min_sil_iou:  # GrabCut collapsed or flipped
+                        m = sf
+                        rinfo["n_kept_sil"] += 1
+                masks.append(m)
+            if it + 1 < n_it:
+                lo, hi = hull.bounds() if bounds is None else bounds
+                bounds = None
+                pad = cfg.hull.refine_pad * hull.voxel_mm
+                lo, hi = lo - pad, hi + pad
+                if plane_ok:
+                    lo[2] = fit.plane.h
+                masks_w = [_to_working(m, c) for m, c in zip(masks, fr.cameras, strict=True)]
+                try:
+                    new_hull = _carve_twice(lo, hi, masks_w, fr, hull_plane, basis, cfg,
+                                            coarse=False)
+                    new_sils = prior_sils(new_hull)
+                    agree = float(np.mean([mask_iou(a, b) for a, b in
+                                           zip(new_sils, masks_w, strict=True)]))
+                except NoObjectFoundError:
+                    new_hull, agree = None, 0.0
+                rinfo["hull_mask_iou"].append(round(agree, 3))
+                if new_hull is not None and agree >= min_agree:
+                    hull, sils = new_hull, new_sils
+                else:  # the GrabCut masks disagree (the hull collapsed): keep the previous hull
+                    rinfo["hull_kept"] = rinfo.get("hull_kept", 0) + 1
+            rinfo[f"t_{tag}_iter{it}_s"] = round(time.perf_counter() - t0, 3)
+        return masks, hull, rinfo
+
+    def agreement(rinfo: dict) -> float:
+        return rinfo["hull_mask_iou"][0] if rinfo["hull_mask_iou"] else 1.0
+
+    # ---- GrabCut / hull iterations: from the seed hull; from the footprint slab where the seed
+    # hull missed a flat object, or where the seed hull's masks disagree across the frames
+    if hull is None and slab is None:
+        raise seed_error
+    if hull is None or (slab is not None and finfo.get("hull_cover", 1.0) < fcfg.min_hull_cover):
+        masks, hull, rinfo = refine(slab, prior_sils(slab), "slab")
+        info["footprint_used"] = True
+    else:
+        masks, hull, rinfo = refine(hull, sils, "hull")
+        retry = float(fcfg.get("retry_below_agree", 0.0)) if slab is not None else 0.0
+        if agreement(rinfo) < retry:
+            slab_sils = [a | b for a, b in zip(prior_sils(slab), sils, strict=True)]
+            (slo, shi), (hlo, hhi) = slab.bounds(), hull.bounds()
+            m2, h2, r2 = refine(slab, slab_sils, "retry",
+                                (np.minimum(slo, hlo), np.maximum(shi, hhi)))
+            info["seed_hull_mask_iou"] = rinfo["hull_mask_iou"]
+            info["retry_hull_mask_iou"] = r2["hull_mask_iou"]
+            if agreement(r2) > agreement(rinfo):
+                masks, hull, rinfo = m2, h2, r2
+                info["footprint_used"] = True
+    info.update(rinfo)
+    info.update(n_voxels=int(hull.n), voxel_mm=round(hull.voxel_mm, 4),
                 seconds=round(time.perf_counter() - t0, 3))
     prompts = []
     for i in range(V):
