@@ -2,7 +2,7 @@
 # (pipeline/onboarding/grabcut_hull.py; lengths in pixels are at the stated resolutions)
 method: grabcut_hull
 max_frames: null        # keep at most this many frames per sequence, evenly spaced (null: all)
-iterations: 2           # GrabCut -> re-carve rounds
+iterations: 3           # GrabCut -> re-carve rounds
 work_max_side: 240      # working resolution (longest image side, px) for desk and hull
 extrude_to_desk: true   # the hull stands on the desk: voxels under kept ones are object too
 up_min_spread: 0.02     # camera x-axes spread below which `up` falls back to mean camera up
@@ -49,7 +49,7 @@ hull:
   min_seen: 3           # a voxel needs this many frames that see it (on known pixels) ...
   min_seen_share: 0.375 # ... and this share of the sequence's frames (9 of 24) ...
   min_seen_frac: 0.0    # ... and this fraction of the frames it projects into
-  miss_frac: 0.1        # allowed misses = max(min_miss, floor(miss_frac * n_seen))
+  miss_frac: 0.2        # allowed misses = max(min_miss, floor(miss_frac * n_seen))
   min_miss: 1
   min_component_frac: 0.2  # keep voxel blobs of >= this fraction of the largest (0: all)
   below_tol: 0.5        # keep voxels down to this many voxel sizes below the desk plane

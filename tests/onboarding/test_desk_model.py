@@ -116,7 +116,7 @@ def test_retry_from_the_footprint_keeps_the_more_consistent_run(toy):
     always = OmegaConf.merge(CFG, {"footprint": {"retry_below_agree": 1.01}})
     est = estimate_grabcut_hull(seq, always, seed=0)
     first, retry = est.info["seed_hull_mask_iou"], est.info["retry_hull_mask_iou"]
-    assert len(first) == len(retry) == 1
+    assert len(first) == len(retry) == CFG.iterations - 1  # one re-carve per GrabCut round
     assert est.info["hull_mask_iou"][0] == max(first[0], retry[0])
     assert est.info.get("footprint_used", False) == (retry[0] > first[0])
     assert np.mean([mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]) >= 0.9
