@@ -22,6 +22,7 @@ desk:
   tilt_rounds: 3
   tilt_min_gain: 0.03   # a tilt must lower the cost by this fraction to be taken
   min_contrast: 0.08    # sweep contrast below this: desk untextured, plane not used to carve
+  retry_sweep_extent: 2.0  # ... unless a sweep over this wider patch reaches it (null: no retry)
   min_views: 3          # a mosaic cell needs this many frames that see it
   mosaic_extents: [1.5]  # desk mosaics (near first, then farther ones): half-sizes in field half-widths
   cells_mosaic: 192     # cells per side of each desk mosaic

@@ -248,6 +248,19 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
     sweep = fr.subset(farthest_views(fr.R, fr.t_mm, int(cfg.desk.n_views)))
     fit = fit_desk_plane(sweep, up, half, cfg.desk)
     plane_ok = fit.contrast >= cfg.desk.min_contrast
+    wide = cfg.desk.get("retry_sweep_extent", None)
+    if not plane_ok and wide:
+        # little desk texture around the object (large uniform tiles): the object's own
+        # surface wins the sweep; a wider patch takes in more desk. The sweep's cost leans to
+        # planes nearer the cameras (a wide patch alone finds planes above the object), so the
+        # wider sweep is trusted only when it finds the desk lower: the desk is the lowest
+        # surface around the object
+        fit2 = fit_desk_plane(sweep, up, half, _Cfg({**dict(cfg.desk), "sweep_extent": wide}))
+        info.update(plane_contrast_narrow=round(fit.contrast, 4),
+                    plane_h_wide_mm=round(fit2.plane.h, 3))
+        if fit2.contrast >= cfg.desk.min_contrast and fit2.plane.h < fit.plane.h:
+            fit, plane_ok = fit2, True
+            info["plane_sweep_extent"] = float(wide)
     hull_plane = fit.plane if plane_ok else None
     info.update(up=up.round(5).tolist(), plane_n=fit.plane.n.round(5).tolist(),
                 plane_h_mm=round(fit.plane.h, 3), plane_contrast=round(fit.contrast, 4),

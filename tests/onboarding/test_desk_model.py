@@ -120,3 +120,41 @@ def test_retry_from_the_footprint_keeps_the_more_consistent_run(toy):
     assert est.info["hull_mask_iou"][0] == max(first[0], retry[0])
     assert est.info.get("footprint_used", False) == (retry[0] > first[0])
     assert np.mean([mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]) >= 0.9
+
+
+def test_wider_sweep_when_the_desk_plane_is_not_found(toy, monkeypatch):
+    import pipeline.onboarding.grabcut_hull as gh
+    from pipeline.onboarding.desk import PlaneFit
+
+    seq, gts, _ = toy
+    real = gh.fit_desk_plane
+    narrow = real(*_sweep_args(seq, gh))  # the toy's desk: about 50 mm below the origin
+    extents = []
+
+    def fit(frames, up, half, cfg, wide_gives):
+        extents.append(float(cfg.sweep_extent))
+        if cfg.sweep_extent <= 1.0:  # the narrow patch: a plane through the object, no contrast
+            return PlaneFit(Plane(narrow.plane.n, narrow.plane.h + 40.0), 0.01, narrow.costs)
+        return wide_gives
+
+    # the wider sweep finds the desk lower down: taken
+    monkeypatch.setattr(gh, "fit_desk_plane", lambda *a: fit(*a, wide_gives=narrow))
+    est = estimate_grabcut_hull(seq, CFG, seed=0)
+    assert extents == [CFG.desk.sweep_extent, CFG.desk.retry_sweep_extent]
+    assert est.info["plane_used"] and est.info["plane_sweep_extent"] == 2.0
+    assert abs(est.info["plane_h_mm"] - narrow.plane.h) < 1e-3
+    assert np.mean([mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]) >= 0.95
+    # ... a plane above the narrow one is not the desk: not taken, no plane
+    high = PlaneFit(Plane(narrow.plane.n, narrow.plane.h + 60.0), 0.5, narrow.costs)
+    monkeypatch.setattr(gh, "fit_desk_plane", lambda *a: fit(*a, wide_gives=high))
+    est = estimate_grabcut_hull(seq, CFG, seed=0)
+    assert not est.info["plane_used"] and "plane_sweep_extent" not in est.info
+
+
+def _sweep_args(seq, gh):
+    from pipeline.onboarding.geometry import estimate_up, field_half_width_mm
+
+    fr, _ = gh.working_frames(seq, int(CFG.work_max_side))
+    sweep = fr.subset(gh.farthest_views(fr.R, fr.t_mm, int(CFG.desk.n_views)))
+    return (sweep, estimate_up(fr.R, fr.t_mm, CFG.up_min_spread),
+            field_half_width_mm(fr.cameras, fr.t_mm), CFG.desk)
