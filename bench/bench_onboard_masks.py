@@ -6,8 +6,8 @@
 Runs the configured method (default the weight-free ``grabcut_hull``) on every onboarding
 sequence of each dataset (built with ``python -m stages.data dataset=<ds>``; a missing dataset
 is skipped with the reason), prints a table per dataset and writes
-``bench/results/onboard_masks.json``. The target (issue 4): mean IoU >= 0.90 on each dataset,
-<= 5 s per sequence at demo size on 2 cores.
+``bench/results/onboard_masks.json``. The target (issue 4): mean IoU >= 0.90 on each dataset;
+seconds per sequence are reported beside it.
 """
 
 from __future__ import annotations
