@@ -1,4 +1,4 @@
-"""Mask utilities: compressed RLE (pycocotools), tight boxes, box and mask IoU.
+"""Mask utilities: compressed RLE (pycocotools), tight boxes, box and mask IoU, hole filling.
 
 Box convention everywhere in the pipeline: ``[x, y, w, h]`` in pixels with ``x = min column``,
 ``y = min row``, ``w = max column - min column + 1``, ``h = max row - min row + 1`` (the BOP
@@ -7,6 +7,7 @@ toolkit's convention for the COCO GT box of a mask, so a perfect mask gives IoU 
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 from pycocotools import mask as mask_utils
 
@@ -22,6 +23,14 @@ def rle_decode(counts: str, height: int, width: int) -> np.ndarray:
     """Compressed RLE counts -> bool [H, W]."""
     rle = {"size": [int(height), int(width)], "counts": counts.encode("ascii")}
     return mask_utils.decode(rle).astype(bool)
+
+
+def fill_holes(mask: np.ndarray) -> np.ndarray:
+    """bool [H, W]: the mask with every background region not touching the border filled."""
+    m = np.pad(mask.astype(np.uint8), 1)
+    ff = m.copy()
+    cv2.floodFill(ff, np.zeros((m.shape[0] + 2, m.shape[1] + 2), np.uint8), (0, 0), 1)
+    return (mask | (ff[1:-1, 1:-1] == 0))
 
 
 def masks_to_boxes_xywh(masks: np.ndarray) -> np.ndarray:

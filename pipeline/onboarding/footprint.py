@@ -18,6 +18,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from pipeline.models.masks import fill_holes
 from pipeline.onboarding.desk import DeskModel, Frames, MosaicGrid
 from pipeline.onboarding.geometry import Plane
 from pipeline.onboarding.hull import VoxelHull
@@ -46,14 +47,11 @@ def mosaic_footprint(model: DeskModel, cfg, seed: int = 0) -> np.ndarray:
     cv2.setRNGSeed(int(seed))
     cv2.grabCut(img, lab, None, bgd, fgd, int(cfg.iterations), cv2.GC_INIT_WITH_MASK)
     fg = ((lab == cv2.GC_FGD) | (lab == cv2.GC_PR_FGD)).astype(np.uint8)
-    k, comp = cv2.connectedComponents(fg, connectivity=8)
+    _, comp = cv2.connectedComponents(fg, connectivity=8)
     centre = comp[int(round(c)), int(round(c))]
     if centre == 0:
         return np.zeros((n, n), bool)
-    fp = comp == centre
-    from pipeline.onboarding.grabcut_hull import fill_holes  # (no import cycle at load)
-
-    return fill_holes(fp)
+    return fill_holes(comp == centre)
 
 
 def footprint_slab(grid: MosaicGrid, footprint: np.ndarray, height_mm: float) -> VoxelHull:

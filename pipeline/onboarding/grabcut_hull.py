@@ -36,7 +36,7 @@ import cv2
 import numpy as np
 
 from pipeline.bop.camera import Camera
-from pipeline.models.masks import mask_iou
+from pipeline.models.masks import fill_holes, mask_iou
 from pipeline.onboarding.desk import (
     DeskModel,
     Frames,
@@ -72,14 +72,6 @@ class MaskEstimate:
 
 def _odd_kernel(r: int) -> np.ndarray:
     return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
-
-
-def fill_holes(mask: np.ndarray) -> np.ndarray:
-    """bool [H, W]: the mask with every background region not touching the border filled."""
-    m = np.pad(mask.astype(np.uint8), 1)
-    ff = m.copy()
-    cv2.floodFill(ff, np.zeros((m.shape[0] + 2, m.shape[1] + 2), np.uint8), (0, 0), 1)
-    return (mask | (ff[1:-1, 1:-1] == 0))
 
 
 def keep_components(mask: np.ndarray, prior: np.ndarray, min_frac: float) -> np.ndarray:
