@@ -29,7 +29,7 @@ stages:
       - pipeline/bop
       - pipeline/render/raycast.py
       - pipeline/report/dataset_summary.py
-      - ../shared/objects
+      - assets/objects
     params:
       - conf/dataset/${item.ds}.yaml:
     outs:

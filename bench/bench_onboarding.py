@@ -107,7 +107,8 @@ def main() -> int:
     summary = {k: round(float(np.mean([r[k] for r in rows])), 3) for k in
                ("psnr_masked_db", "iou", "fit_s", "templates_s", "total_s")} if rows else {}
     print("mean:", summary)
-    out = ROOT / "bench" / "results" / ("onboarding_demo.json" if args.demo else "onboarding.json")
+    tag = "_demo" if args.demo else ""
+    out = ROOT / "bench" / "results" / f"onboarding{tag}_{args.dataset}.json"
     write_json(out, {"dataset": args.dataset, "settings": base, "masks": args.masks,
                      "device": torch.cuda.get_device_name() if dev == "cuda" else "cpu",
                      "threads": torch.get_num_threads(), "rows": rows, "mean": summary})

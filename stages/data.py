@@ -24,18 +24,26 @@ from omegaconf import OmegaConf
 from pipeline.bop.dataset import BopDataset
 from pipeline.config import load_config
 from pipeline.report.dataset_summary import write_summary
-from pipeline.synth.generate import build_dataset
-from pipeline.utils.files import write_json
+from pipeline.synth.generate import build_dataset, objects_dir, scan_files
+from pipeline.utils.files import FileFormatError, write_json
 
 log = logging.getLogger("stages.data")
 GENERATOR_VERSION = 4  # bump when the generator's output changes for the same config
 
 
 def synth_hash(synth_cfg) -> str:
-    """Hash of everything that changes the output (``workers`` does not)."""
+    """Hash of everything that changes the output: the synth config (``workers`` does not) and
+    the contents of every scanned model file and texture the build reads."""
     synth = OmegaConf.to_container(synth_cfg, resolve=True)
     synth.pop("workers", None)
-    blob = json.dumps({"v": GENERATOR_VERSION, "synth": synth}, sort_keys=True)
+    base = objects_dir(synth)
+    inputs = {}
+    for f in scan_files(synth):
+        rel = f.relative_to(base).as_posix() if f.is_relative_to(base) else str(f)
+        inputs[rel] = hashlib.sha256(f.read_bytes()).hexdigest()
+    synth.pop("objects_dir", None)  # where the models lie does not change the output
+    blob = json.dumps({"v": GENERATOR_VERSION, "synth": synth, "inputs": inputs},
+                      sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
@@ -49,7 +57,11 @@ def main(argv: list[str]) -> int:
                   d.name, d.kind)
         return 2
     root = Path(d.root)
-    h = synth_hash(d.synth)
+    try:
+        h = synth_hash(d.synth)
+    except FileFormatError as e:  # a missing models folder or scan: one line, bad input
+        log.error("%s", e)
+        return 2
     marker = root / ".complete.json"
     done = False
     if marker.is_file():

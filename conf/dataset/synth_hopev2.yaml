@@ -18,7 +18,7 @@ synth:
   seed: 1
   size: demo              # demo | large | tiny: the entry of `sizes` merged over this block
   workers: 2              # processes rendering onboarding / test units (output unchanged)
-  shared_objects_dir: ../shared/objects   # relative to the repository root
+  objects_dir: assets/objects   # scanned models (assets/objects/README.md); relative to the repository root
   objects:
     - {name: bbq_sauce, scan: hope/obj_000002.ply, up: +z}
     - {name: cereal_box, kind: box}

@@ -21,7 +21,7 @@ synth:
   seed: 3
   size: demo              # demo | large | tiny: the entry of `sizes` merged over this block
   workers: 2              # processes rendering onboarding / test units (output unchanged)
-  shared_objects_dir: ../shared/objects   # relative to the repository root
+  objects_dir: assets/objects   # scanned models (assets/objects/README.md); relative to the repository root
   objects:
     - {name: puzzle_toy, scan: hot3d/106957734975303.glb, up: +y}   # glTF: +y is up
     - {name: mouse, scan: hot3d/265826671143948.glb, up: +y}

@@ -39,10 +39,15 @@ import numpy as np
 from pipeline.bop import io
 from pipeline.bop.camera import Camera, Fisheye624
 from pipeline.engine import RunReport, run_units
-from pipeline.render.raycast import TexturedMesh, load_textured_mesh, render_meshes
+from pipeline.render.raycast import (
+    TexturedMesh,
+    load_textured_mesh,
+    referenced_files,
+    render_meshes,
+)
 from pipeline.synth import procedural as proc
 from pipeline.synth.gt import instance_gt, scene_coco
-from pipeline.utils.files import safe_join, write_json
+from pipeline.utils.files import FileFormatError, safe_join, write_json
 
 log = logging.getLogger(__name__)
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -123,15 +128,46 @@ def _load_scan(path: str) -> TexturedMesh:
     return m.transformed(np.eye(3), -c)
 
 
+def objects_dir(s: Mapping[str, Any]) -> Path:
+    """The folder of scanned models (``dataset.synth.objects_dir``, relative to the repository).
+
+    Checked only when an object names a ``scan``; a missing folder is one line naming the
+    setting and the path.
+    """
+    d = Path(str(s["objects_dir"]))
+    d = d if d.is_absolute() else REPO_ROOT / d
+    if any("scan" in e for e in s["objects"]) and not d.is_dir():
+        raise FileFormatError(f"dataset.synth.objects_dir: folder of scanned models not found: "
+                              f"{d}")
+    return d
+
+
+def scan_files(s: Mapping[str, Any]) -> list[Path]:
+    """Every file the build reads from ``objects_dir``: each scan and the textures it names.
+
+    The data stage digests their contents, so that an edited scan or texture rebuilds the
+    dataset (the config alone does not change then).
+    """
+    d = objects_dir(s)
+    files: list[Path] = []
+    for e in s["objects"]:
+        if "scan" in e:
+            p = safe_join(d, str(e["scan"]), f"scan of object {e['name']!r}")
+            if not p.is_file():
+                raise FileFormatError(f"mesh file not found: {p} (object {e['name']!r} of "
+                                      f"dataset.synth.objects)")
+            files += [p, *(f for f in referenced_files(p) if f.is_file())]
+    return sorted(set(files))
+
+
 def build_objects(s: Mapping[str, Any]) -> list[SynthObject]:
     """The dataset objects (ids 1..N in config order) from ``synth.objects``.
 
-    Entries: ``{name, scan: <path under shared_objects_dir>, up}`` or ``{name, kind,
+    Entries: ``{name, scan: <path under objects_dir>, up}`` or ``{name, kind,
     params (optional), lookalike_of (optional: same shape and palette, another label)}``.
     """
     seed = int(s["seed"])
-    shared = Path(s["shared_objects_dir"])
-    shared = shared if shared.is_absolute() else REPO_ROOT / shared
+    shared = objects_dir(s)
     specs: dict[str, dict[str, Any]] = {}
     out = []
     for i, e in enumerate(s["objects"], start=1):

@@ -139,7 +139,7 @@ def test_mesh_texture_outside_its_folder_is_refused(tmp_path: Path):
 def test_synth_scan_path_cannot_leave_the_objects_folder(tmp_path: Path):
     from pipeline.synth.generate import build_objects
 
-    spec = {"seed": 0, "shared_objects_dir": str(tmp_path),
+    spec = {"seed": 0, "objects_dir": str(tmp_path),
             "objects": [{"name": "x", "scan": "../../etc/passwd"}]}
     with pytest.raises(FileFormatError, match="outside"):
         build_objects(spec)

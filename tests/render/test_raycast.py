@@ -18,7 +18,7 @@ from pipeline.render.raycast import (
 )
 from pipeline.synth import procedural as proc
 
-SHARED = Path(__file__).resolve().parents[3] / "shared" / "objects"
+OBJECTS = Path(__file__).resolve().parents[2] / "assets" / "objects"
 
 
 def _objects():
@@ -115,10 +115,8 @@ def test_ply_round_trip(tmp_path):
         b"again.png", b"obj_000001.png")
 
 
-@pytest.mark.skipif(not (SHARED / "hot3d" / "5462893327580.glb").is_file(),
-                    reason="shared HOT3D models not present")
 def test_glb_loads_in_mm_with_texture():
-    m = load_textured_mesh(SHARED / "hot3d" / "5462893327580.glb")
+    m = load_textured_mesh(OBJECTS / "hot3d" / "5462893327580.glb")
     ext = m.vertices.max(0) - m.vertices.min(0)
     assert 140 < ext.max() < 170 and ext.min() < 15  # a phone, in millimetres
     assert m.uv is not None and m.texture.ndim == 3

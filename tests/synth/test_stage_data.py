@@ -33,3 +33,38 @@ def test_data_stage_refuses_real_datasets(tmp_path, caplog):
     assert stage.main(["dataset=hopev2", f"outputs_root={tmp_path}"]) == 2
     assert "real dataset" in caplog.text
     assert not Path(tmp_path, "bop").exists()
+
+
+def test_data_stage_rebuilds_when_a_scan_changes(tmp_path):
+    """The rebuild check digests the scanned models it reads, not only the config."""
+    import shutil
+
+    from pipeline.config import load_config
+    from stages.data import synth_hash
+
+    objects = tmp_path / "objects"
+    shutil.copytree(Path(stage.__file__).resolve().parents[1] / "assets" / "objects", objects)
+    cfg = load_config(["dataset=synth_hopev2", f"dataset.synth.objects_dir={objects}"])
+    h0 = synth_hash(cfg.dataset.synth)
+    assert synth_hash(cfg.dataset.synth) == h0
+    tex = objects / "hope" / "hope_000002.png"  # the texture the PLY names
+    tex.write_bytes(tex.read_bytes() + b"\0")
+    h1 = synth_hash(cfg.dataset.synth)
+    ply = objects / "hope" / "obj_000002.ply"
+    ply.write_bytes(ply.read_bytes() + b"\n")
+    assert len({h0, h1, synth_hash(cfg.dataset.synth)}) == 3
+    # where the models lie is not part of the output
+    moved = tmp_path / "moved"
+    shutil.copytree(objects, moved)
+    cfg2 = load_config(["dataset=synth_hopev2", f"dataset.synth.objects_dir={moved}"])
+    assert synth_hash(cfg2.dataset.synth) == synth_hash(cfg.dataset.synth)
+
+
+def test_data_stage_names_a_missing_objects_folder(tmp_path, caplog):
+    missing = tmp_path / "nowhere"
+    args = ["dataset=synth_hopev2", "dataset.synth.size=tiny", f"outputs_root={tmp_path}",
+            f"dataset.synth.objects_dir={missing}", "engine.progress=false"]
+    assert stage.main(args) == 2
+    msgs = [r.getMessage() for r in caplog.records if r.levelname == "ERROR"]
+    assert len(msgs) == 1 and "dataset.synth.objects_dir" in msgs[0] and str(missing) in msgs[0]
+    assert "Traceback" not in caplog.text
