@@ -15,13 +15,13 @@ import hashlib
 import json
 import logging
 import shutil
-import sys
 import time
 from pathlib import Path
 
 from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
+from pipeline.cli import entry
 from pipeline.config import load_config
 from pipeline.report.dataset_summary import write_summary
 from pipeline.synth.generate import build_dataset, objects_dir, scan_files
@@ -101,4 +101,4 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    entry(__name__, main)

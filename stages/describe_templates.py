@@ -14,11 +14,11 @@ there) is left out and listed under ``left_out_upstream``, not failed a second t
 from __future__ import annotations
 
 import logging
-import sys
 
 import pandas as pd
 from omegaconf import OmegaConf
 
+from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
 from pipeline.engine import left_out_upstream, run_units
 from pipeline.engine.state import open_stage_dir
@@ -81,4 +81,4 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    entry(__name__, main)

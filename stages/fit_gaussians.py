@@ -12,10 +12,10 @@ metrics: held-out masked PSNR, alpha IoU, seconds, Gaussian count) per object, t
 from __future__ import annotations
 
 import logging
-import sys
 
 from omegaconf import OmegaConf
 
+from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
 from pipeline.engine import run_units
 from pipeline.engine.state import open_stage_dir
@@ -69,4 +69,4 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    entry(__name__, main)

@@ -28,12 +28,12 @@ from __future__ import annotations
 
 import json
 import logging
-import sys
 
 import numpy as np
 from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
+from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
 from pipeline.engine import left_out_upstream, run_units, skip_item, skipped_items
 from pipeline.engine.state import open_stage_dir
@@ -159,4 +159,4 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    entry(__name__, main)

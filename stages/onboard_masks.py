@@ -12,11 +12,11 @@ and ``report.json``.
 from __future__ import annotations
 
 import logging
-import sys
 
 from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
+from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
 from pipeline.engine import run_units
 from pipeline.engine.state import open_stage_dir
@@ -58,4 +58,4 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    entry(__name__, main)

@@ -19,12 +19,12 @@ stage leaves such images out without counting them again. An image with no propo
 from __future__ import annotations
 
 import logging
-import sys
 import time
 
 from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
+from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
 from pipeline.engine import run_units, skip_item
 from pipeline.engine.state import open_stage_dir
@@ -96,4 +96,4 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    entry(__name__, main)

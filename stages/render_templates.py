@@ -18,13 +18,13 @@ here and listed under ``left_out_upstream`` instead of failing a second time; a 
 from __future__ import annotations
 
 import logging
-import sys
 import time
 from pathlib import Path
 
 import cv2
 from omegaconf import OmegaConf
 
+from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
 from pipeline.engine import left_out_upstream, run_units
 from pipeline.engine.state import open_stage_dir
@@ -120,4 +120,4 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    entry(__name__, main)

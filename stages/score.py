@@ -23,6 +23,7 @@ import sys
 from pathlib import Path
 
 from pipeline.bop.dataset import BopDataset
+from pipeline.cli import entry
 from pipeline.config import CONF_DIR, dataset_out_dir, load_config
 from pipeline.engine import run_units
 from pipeline.matching.run import method_name
@@ -129,4 +130,4 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    entry(__name__, main)

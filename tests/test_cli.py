@@ -1,0 +1,66 @@
+"""Hydra's own command line on every stage entry point: --help, --cfg, --multirun."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from pipeline.cli import expand_sweeps, run_stage_cli
+
+ROOT = Path(__file__).resolve().parents[1]
+STAGES = sorted(p.stem for p in (ROOT / "stages").glob("*.py") if p.stem != "__init__")
+
+
+def _calls():
+    calls = []
+
+    def main(overrides):
+        calls.append(list(overrides))
+        return 1 if "dataset=synth_handal" in overrides else 0
+
+    return calls, main
+
+
+def test_multirun_runs_every_combination_in_order_and_returns_the_worst(capsys):
+    calls, main = _calls()
+    rc = run_stage_cli(main, "doc", ["--multirun", "dataset=synth_hopev2,synth_handal",
+                                     "segmentor=oracle,classical", "seed=3"])
+    assert rc == 1
+    assert calls == [["dataset=synth_hopev2", "segmentor=oracle", "seed=3"],
+                     ["dataset=synth_hopev2", "segmentor=classical", "seed=3"],
+                     ["dataset=synth_handal", "segmentor=oracle", "seed=3"],
+                     ["dataset=synth_handal", "segmentor=classical", "seed=3"]]
+    assert "[4/4]" in capsys.readouterr().out
+
+
+def test_a_sweep_needs_multirun_and_bad_input_is_one_line(capsys):
+    calls, main = _calls()
+    assert run_stage_cli(main, "doc", ["dataset=a,b"]) == 2
+    assert run_stage_cli(main, "doc", ["--frobnicate"]) == 2
+    assert run_stage_cli(main, "doc", ["--cfg", "job", "dataset=nope"]) == 2
+    assert run_stage_cli(main, "doc", ["dataset=[unclosed"]) == 2
+    err = capsys.readouterr().err
+    assert calls == [] and "Traceback" not in err
+    assert "--multirun" in err and "unknown option --frobnicate" in err
+    assert "dataset/nope" in err and "synth_hot3d" in err  # names the options there are
+
+
+def test_sweep_syntax_of_hydra_expands():
+    assert expand_sweeps(["seed=range(2)", "x=1"]) == [["seed=0", "x=1"], ["seed=1", "x=1"]]
+
+
+def test_cfg_job_prints_the_composed_config(capsys):
+    calls, main = _calls()
+    assert run_stage_cli(main, "doc", ["--cfg", "job", "dataset=synth_hot3d"]) == 0
+    out = capsys.readouterr().out
+    assert calls == [] and "name: synth_hot3d" in out
+
+
+@pytest.mark.parametrize("stage", STAGES)
+def test_every_stage_answers_help(stage):
+    r = subprocess.run([sys.executable, "-m", f"stages.{stage}", "--help"], cwd=ROOT,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert f"stages.{stage}" in r.stdout and "--multirun" in r.stdout
+    assert "Config groups" in r.stdout and "segmentor" in r.stdout
