@@ -1,13 +1,17 @@
 """Inference timings per image: proposals, crops, descriptors, matching (paper-size models).
 
     python bench/bench_inference.py [--device cuda] [--ckpt-dir DIR] [--fastsam-onnx FILE]
+                                    [--fastsam-graph FILE]
                                     [--proposals 150] [--objects 28] [--templates 162]
 
 Without real checkpoints the networks are randomly initialised in the exact architectures
 (official-format state dicts written to a temp folder and read by the real loaders): timings of
 SAM ViT-H and DINOv2 ViT-L are then representative (the compute does not depend on the
 weights), except SAM's post-filter mask count (random weights pass no quality threshold, so
-the AMG's thresholds are set to 0 here). Without ``--fastsam-onnx`` only FastSAM's decoding
+the AMG's thresholds are set to 0 here). ``--fastsam-graph`` takes FastSAM-x's ONNX graph
+without its weights (``scripts/export_fastsam_arch_graph.py`` writes it from the ultralytics
+architecture, 274 kB) and fills every weight with random values (fan-in scaled) before the
+real FastSAM loader reads it. Without either, only FastSAM's decoding
 (NMS, masks at image size) is timed, on a YOLOv8-seg-shaped test graph; FastSAM runs on ONNX
 Runtime on the CPU and through onnx2torch (``segmentor.runtime=torch``) on CUDA. Parts that
 need CUDA are skipped on the CPU with the reason. Prints a table; writes
@@ -87,6 +91,34 @@ def synthetic_image(h: int, w: int, n: int, seed: int = 0):
     return img, masks
 
 
+def random_weights_onnx(graph: Path, out: Path, seed: int = 0) -> Path:
+    """A runnable ONNX model from a graph whose large initializers are external and absent.
+
+    Float weights of rank >= 2 get N(0, 1/fan_in) (fan_in = product of all but the first dim),
+    so that activations stay finite through a deep network; rank-1 floats (biases) get
+    N(0, 0.01). Initializers kept inside the graph (shapes, small constants) are untouched.
+    """
+    import onnx
+    from onnx import numpy_helper
+
+    model = onnx.load(str(graph), load_external_data=False)
+    rng = np.random.default_rng(seed)
+    for t in model.graph.initializer:
+        if t.data_location != onnx.TensorProto.EXTERNAL:
+            continue
+        dtype = onnx.helper.tensor_dtype_to_np_dtype(t.data_type)
+        shape = tuple(t.dims)
+        if not np.issubdtype(dtype, np.floating):
+            raise ValueError(f"{graph}: external non-float initializer {t.name} {dtype}")
+        fan_in = int(np.prod(shape[1:])) if len(shape) >= 2 else 0
+        std = 1.0 / np.sqrt(fan_in) if fan_in else 0.01
+        arr = (rng.standard_normal(shape) * std).astype(dtype)
+        new = numpy_helper.from_array(arr, t.name)
+        t.CopyFrom(new)
+    onnx.save_model(model, str(out))
+    return out
+
+
 def random_bank(n_obj: int, n_tmpl: int, dim: int, patches: int, device: str) -> TemplateBank:
     g = torch.Generator().manual_seed(0)
     t = n_obj * n_tmpl
@@ -103,6 +135,8 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
     ap.add_argument("--ckpt-dir", default=None, help="folder with the official checkpoints")
     ap.add_argument("--fastsam-onnx", default=None)
+    ap.add_argument("--fastsam-graph", default=None,
+                    help="FastSAM-x ONNX graph whose weights are external and absent")
     ap.add_argument("--proposals", type=int, default=150)
     ap.add_argument("--objects", type=int, default=28)
     ap.add_argument("--templates", type=int, default=162)
@@ -209,6 +243,9 @@ def main(argv: list[str]) -> int:
 
         onnx_path = args.fastsam_onnx
         note = "FastSAM-x ONNX"
+        if not onnx_path and args.fastsam_graph:
+            onnx_path = str(random_weights_onnx(Path(args.fastsam_graph), tmp / "fastsam_x.onnx"))
+            note = "FastSAM-x architecture, random weights"
         if not onnx_path:
             from tests.models.conftest import build_yolov8_seg_onnx
 
@@ -217,7 +254,9 @@ def main(argv: list[str]) -> int:
         runtime = "torch" if cuda else "onnxruntime"  # CUDA: onnx2torch, no onnxruntime-gpu
         note = f"{note}, runtime {runtime}"
         try:
-            fs = FastSamSegmenter(onnx_path, device="cuda" if cuda else "cpu", conf=0.25,
+            # random weights score every anchor ~0.01: conf 0 keeps the decode at max_det masks
+            conf = 0.0 if "random weights" in note else 0.25
+            fs = FastSamSegmenter(onnx_path, device="cuda" if cuda else "cpu", conf=conf,
                                   max_det=200, runtime=runtime)
         except (RuntimeError, ImportError) as e:  # no onnx2torch
             add("proposals", "FastSAM", None, f"skipped: {e}")
@@ -226,7 +265,7 @@ def main(argv: list[str]) -> int:
             tdev = "cuda" if cuda else "cpu"
             o0, o1 = torch.from_numpy(out0).to(tdev), torch.from_numpy(out1).to(tdev)
             add("proposals", "FastSAM decode (NMS + 200 masks)",
-                timeit(lambda: decode(o0, o1, lb, conf=0.25, iou=0.9, max_det=200), tdev,
+                timeit(lambda: decode(o0, o1, lb, conf=conf, iou=0.9, max_det=200), tdev,
                        args.repeat), note)
             add("proposals", "FastSAM propose (graph + decode + to CPU)",
                 timeit(lambda: fs.propose(img, ImageContext(0, 0)), tdev, args.repeat), note)

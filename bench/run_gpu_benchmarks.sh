@@ -40,7 +40,10 @@ for job in "${jobs[@]}"; do
       [ -d "outputs/bop/$ds" ] || python3 -m stages.data dataset="$ds" \
         dataset.synth.workers="$(nproc)" || status=1
       python3 bench/bench_onboarding.py --dataset "$ds" --objects "${spec:-0}" || status=1 ;;
-    inference) python3 bench/bench_inference.py || status=1 ;;
+    inference)  # FastSAM-x's weightless graph (scripts/export_fastsam_arch_graph.py) if carried
+      g=.bench_assets/fastsam_x_arch.onnx
+      python3 bench/bench_inference.py ${FASTSAM_GRAPH:+--fastsam-graph "$FASTSAM_GRAPH"} \
+        $( [ -z "${FASTSAM_GRAPH:-}" ] && [ -f $g ] && echo --fastsam-graph $g ) || status=1 ;;
     *) echo "unknown job $job"; status=1 ;;
   esac
   echo "=== $job took $(( $(date +%s) - t0 )) s"
