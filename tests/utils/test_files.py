@@ -27,3 +27,19 @@ def test_read_json_names_the_path(tmp_path: Path):
     bad.write_text('{"a": 1,')
     with pytest.raises(FileFormatError, match=r"bad.json is not valid JSON"):
         read_json(bad)
+
+
+def test_atomic_writes_take_the_users_umask(tmp_path):
+    """mkstemp makes 0600 files: a finished artifact has the mode open() gives it."""
+    import os
+    import stat
+
+    from pipeline.utils.files import FILE_MODE, write_json, write_text
+
+    mask = os.umask(0)
+    os.umask(mask)
+    assert FILE_MODE == 0o666 & ~mask
+    for p in (write_json(tmp_path / "a.json", {"x": 1}), write_text(tmp_path / "b.txt", "x")):
+        plain = tmp_path / ("plain_" + p.name)
+        plain.write_text("x")
+        assert stat.S_IMODE(p.stat().st_mode) == stat.S_IMODE(plain.stat().st_mode)
