@@ -20,12 +20,11 @@ from omegaconf import OmegaConf
 
 from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import left_out_upstream, run_units
+from pipeline.engine import left_out_upstream, run_units, write_report
 from pipeline.engine.state import open_stage_dir
 from pipeline.models import build_descriptor
 from pipeline.models.describe import describe_object_templates, template_objects
 from pipeline.models.descriptors.store import COLUMNS, write_templates
-from pipeline.utils.files import write_json
 
 log = logging.getLogger("stages.describe_templates")
 
@@ -73,7 +72,7 @@ def main(argv: list[str]) -> int:
     rep["templates_skipped_empty_mask"] = skipped
     rep["n_templates"] = int(sum(len(t) for t in tables))
     rep["left_out_upstream"] = {"units": left_out}
-    write_json(out / "report.json", rep)
+    write_report(out / "report.json", rep, report)
     log.info("describe_templates %s/%s/%s: %d objects, %d templates, %d failed",
              cfg.dataset.name, cfg.descriptor.name, source, len(tables), rep["n_templates"],
              len(report.failed))

@@ -17,7 +17,7 @@ from omegaconf import OmegaConf
 
 from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import run_units
+from pipeline.engine import run_units, write_report
 from pipeline.engine.state import open_stage_dir
 from pipeline.gaussians.onboard import onboard_object
 from pipeline.utils.files import read_json, write_json
@@ -62,7 +62,7 @@ def main(argv: list[str]) -> int:
         "objects": {k: {m: v.get(m) for m in ("psnr_masked", "iou", "fit_seconds",
                                                 "n_gaussians", "n_train", "n_heldout")}
                     for k, v in per_obj.items()}})
-    write_json(out / "report.json", report.to_dict())
+    write_report(out / "report.json", report.to_dict(), report)
     log.info("fit_gaussians %s: %d objects, mean held-out PSNR %s dB, IoU %s, %d failed",
              cfg.dataset.name, len(vals), mean("psnr_masked"), mean("iou"), len(report.failed))
     return report.exit_code(bool(cfg.engine.get("strict", False)))

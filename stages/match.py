@@ -35,7 +35,7 @@ from omegaconf import OmegaConf
 from pipeline.bop.dataset import BopDataset
 from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import left_out_upstream, run_units, skip_item, skipped_items
+from pipeline.engine import left_out_upstream, run_units, skip_item, skipped_items, write_report
 from pipeline.engine.state import open_stage_dir
 from pipeline.matching.detect import bop_records, sort_records
 from pipeline.matching.run import bank_from_table, match_image, method_name
@@ -151,7 +151,7 @@ def main(argv: list[str]) -> int:
                 "left_out_upstream": {
                     "units": prop_failed,
                     "items": [s.item for k in keys for s in skipped_items(prop_dir, k)]}})
-    write_json(work_dir / "report.json", rep)
+    write_report(work_dir / "report.json", rep, report)
     log.info("match %s: %d images, %d detections -> %s (%d scene failures)", method, n_images,
              len(records), results_path, len(report.failed))
     print(json.dumps({k: rep[k] for k in ("method", "n_images", "n_detections")}))

@@ -18,7 +18,7 @@ from omegaconf import OmegaConf
 from pipeline.bop.dataset import BopDataset
 from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import run_units
+from pipeline.engine import run_units, write_report
 from pipeline.engine.state import open_stage_dir
 from pipeline.onboarding.masks import format_table, run_sequence, sequence_keys, summarize
 from pipeline.onboarding.sequence import parse_sequence_key
@@ -50,7 +50,7 @@ def main(argv: list[str]) -> int:
     metrics["method"] = str(cfg.onboard_masks.method)
     metrics["n_failed"] = len(report.failed)
     write_json(out / "metrics.json", metrics)
-    write_json(out / "report.json", report.to_dict())
+    write_report(out / "report.json", report.to_dict(), report)
     print(format_table(metrics))
     log.info("onboard_masks %s (%s): %d sequences done, %d resumed, %d failed", cfg.dataset.name,
              cfg.onboard_masks.method, len(report.done), len(report.resumed), len(report.failed))

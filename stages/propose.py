@@ -26,7 +26,7 @@ from omegaconf import OmegaConf
 from pipeline.bop.dataset import BopDataset
 from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import run_units, skip_item
+from pipeline.engine import run_units, skip_item, write_report
 from pipeline.engine.state import open_stage_dir
 from pipeline.models import build_segmenter
 from pipeline.models.crops import to_model_image
@@ -37,7 +37,7 @@ from pipeline.models.segmenters.store import (
     targets_by_scene,
     write_proposals,
 )
-from pipeline.utils.files import FileFormatError, write_json
+from pipeline.utils.files import FileFormatError
 
 log = logging.getLogger("stages.propose")
 
@@ -88,7 +88,7 @@ def main(argv: list[str]) -> int:
     report = run_units("propose", keys, work, is_done=lambda k: path(k).is_file(),
                        fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress),
                        record_dir=out)
-    write_json(out / "report.json", report.to_dict())
+    write_report(out / "report.json", report.to_dict(), report)
     log.info("propose %s/%s: %d scenes done, %d resumed, %d failed, %d images skipped",
              cfg.dataset.name, seg_name, len(report.done), len(report.resumed),
              len(report.failed), len(report.skipped))

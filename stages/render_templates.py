@@ -26,7 +26,7 @@ from omegaconf import OmegaConf
 
 from pipeline.cli import entry
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import left_out_upstream, run_units
+from pipeline.engine import left_out_upstream, run_units, write_report
 from pipeline.engine.state import open_stage_dir
 from pipeline.render.templates import (
     contact_sheet,
@@ -35,7 +35,7 @@ from pipeline.render.templates import (
     render_gaussian_templates,
     write_templates,
 )
-from pipeline.utils.files import FileFormatError, write_bytes, write_json
+from pipeline.utils.files import FileFormatError, write_bytes
 
 log = logging.getLogger("stages.render_templates")
 
@@ -111,7 +111,7 @@ def main(argv: list[str]) -> int:
     rep = report.to_dict()
     rep["render_seconds"] = seconds
     rep["left_out_upstream"] = {"units": left_out}
-    write_json(out / "report.json", rep)
+    write_report(out / "report.json", rep, report)
     sheet = write_contact_sheet(tdir, tcfg)
     log.info("render_templates %s/%s: %d objects, %d failed, contact sheet %s",
              cfg.dataset.name, source, len(report.done) + len(report.resumed),

@@ -25,7 +25,7 @@ from pathlib import Path
 from pipeline.bop.dataset import BopDataset
 from pipeline.cli import entry
 from pipeline.config import CONF_DIR, dataset_out_dir, load_config
-from pipeline.engine import run_units
+from pipeline.engine import run_units, write_report
 from pipeline.matching.run import method_name
 from pipeline.metrics.evaluate import (
     collect_pipeline_problems,
@@ -35,7 +35,7 @@ from pipeline.metrics.evaluate import (
 )
 from pipeline.report.leaderboard import write_leaderboard
 from pipeline.report.plots import plot_per_object_ap, plot_pr_curve
-from pipeline.utils.files import FileFormatError, read_json, write_json
+from pipeline.utils.files import FileFormatError, read_json
 
 log = logging.getLogger("stages.score")
 
@@ -110,7 +110,7 @@ def main(argv: list[str]) -> int:
 
     report = run_units("score", [f"{ds_name}/{run_name(seg, source)}"], work,
                        fail_fast=bool(cfg.engine.fail_fast), progress=False)
-    write_json(out / "report.json", report.to_dict())
+    write_report(out / "report.json", report.to_dict(), report)
     md = html = None
     if sc.write_leaderboard:
         ref = Path(sc.reference_md)

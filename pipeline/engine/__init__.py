@@ -10,7 +10,9 @@ from pipeline.engine.local import (
     run_units,
     skip_item,
     skipped_items,
+    write_report,
 )
 
 __all__ = ["BatchOOMError", "RunReport", "SkippedItem", "UnitFailure", "failed_units",
-           "left_out_upstream", "run_batched", "run_units", "skip_item", "skipped_items"]
+           "left_out_upstream", "run_batched", "run_units", "skip_item", "skipped_items",
+           "write_report"]

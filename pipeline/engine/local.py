@@ -187,6 +187,28 @@ def left_out_upstream(stage: str, keys: Iterable[str], report_path: str | Path,
     return out
 
 
+def write_report(path: str | Path, data: dict[str, Any], report: RunReport) -> Path:
+    """Write a stage's ``report.json``, unless the run changed nothing.
+
+    A run that finished no unit and failed none (everything resumed) leaves an existing report
+    as it is, and so does a report that differs from the existing one only in its wall time
+    (``seconds``): it still describes the run that made the outputs, and a re-run by hand on
+    finished outputs changes no file (``dvc status`` stays clean).
+    """
+    path = Path(path)
+    if path.is_file():
+        if not report.done and not report.failed:
+            return path
+        try:
+            old = read_json(path, "stage report")
+        except FileFormatError:
+            old = None
+        if isinstance(old, dict) and ({k: v for k, v in old.items() if k != "seconds"}
+                                      == {k: v for k, v in data.items() if k != "seconds"}):
+            return path
+    return write_json(path, data)
+
+
 def run_units(
     stage: str,
     keys: Iterable[str],

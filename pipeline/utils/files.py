@@ -43,23 +43,25 @@ def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:
     return path
 
 
-def write_json(path: str | Path, obj: Any, indent: int | None = 2) -> Path:
-    """Write JSON atomically, keys in insertion order, deterministic float formatting."""
-
-    def _w(tmp: Path) -> None:
-        with open(tmp, "w") as f:
-            json.dump(obj, f, indent=indent, allow_nan=False)
-            f.write("\n")
-
-    return atomic_write(path, _w)
+def write_bytes(path: str | Path, data: bytes) -> Path:
+    """Write ``data`` atomically; a file that already holds exactly ``data`` is left alone
+    (same bytes, same mtime), so a re-run that changes nothing changes no file."""
+    path = Path(path)
+    try:
+        if path.stat().st_size == len(data) and path.read_bytes() == data:
+            return path
+    except OSError:
+        pass
+    return atomic_write(path, lambda tmp: tmp.write_bytes(data))
 
 
 def write_text(path: str | Path, text: str) -> Path:
-    return atomic_write(path, lambda tmp: tmp.write_text(text))
+    return write_bytes(path, text.encode())
 
 
-def write_bytes(path: str | Path, data: bytes) -> Path:
-    return atomic_write(path, lambda tmp: tmp.write_bytes(data))
+def write_json(path: str | Path, obj: Any, indent: int | None = 2) -> Path:
+    """Write JSON atomically, keys in insertion order, deterministic float formatting."""
+    return write_text(path, json.dumps(obj, indent=indent, allow_nan=False) + "\n")
 
 
 class FileFormatError(ValueError):
