@@ -25,6 +25,19 @@ from pipeline.utils.files import read_json, write_json
 log = logging.getLogger("stages.fit_gaussians")
 
 
+def make_work(cfg):
+    """``work(key)`` fitting one object (also built in each engine worker)."""
+    from pipeline.bop.dataset import BopDataset
+
+    ds = BopDataset.from_config(cfg.dataset)
+    out = dataset_out_dir(cfg) / "gaussians"
+
+    def work(key: str) -> None:
+        onboard_object(ds, int(key[4:]), cfg, out)
+
+    return work
+
+
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
@@ -35,18 +48,18 @@ def main(argv: list[str]) -> int:
 
     ds = BopDataset.from_config(cfg.dataset)
     out = open_stage_dir(dataset_out_dir(cfg) / "gaussians",
-                         {"onboarding": OmegaConf.to_container(cfg.onboarding),
+                         {"onboarding": {k: v for k, v in
+                                         OmegaConf.to_container(cfg.onboarding).items()
+                                         if k != "log_every"},  # logging only
                           "renderer": cfg.renderer.backend, "seed": cfg.seed,
                           "dataset": cfg.dataset.name})
     keys = [f"obj_{o:06d}" for o in ds.obj_ids()]
-
-    def work(key: str) -> None:
-        onboard_object(ds, int(key[4:]), cfg, out)
-
-    report = run_units("fit_gaussians", keys, work,
+    report = run_units("fit_gaussians", keys, make_work(cfg),
                        is_done=lambda k: (out / f"{k}.json").is_file()
                        and (out / f"{k}.ply").is_file(),
-                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress),
+                       workers=int(cfg.engine.get("workers", 1)),
+                       factory=("stages.fit_gaussians:make_work", argv))
     per_obj = {k: read_json(out / f"{k}.json") for k in keys if (out / f"{k}.json").is_file()}
     vals = list(per_obj.values())
 

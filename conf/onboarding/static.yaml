@@ -19,6 +19,7 @@ init_scale: 0.7         # initial std, in voxels
 init_opacity: 0.1
 # optimisation
 iterations: 10000
+log_every: 1000          # a progress line (step, loss, Gaussians, seconds) every this many steps; 0: none
 sh_degree: 2
 sh_increase_every: 1000  # SH degree raised by one every this many steps
 opacity_reset_every: 1000

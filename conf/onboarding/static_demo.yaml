@@ -10,6 +10,7 @@ hull_res: 40
 init_max_points: 3000
 init_opacity: 0.5
 iterations: 300
+log_every: 100
 sh_degree: 1
 sh_increase_every: 150
 opacity_reset_every: 0   # no reset in a run this short

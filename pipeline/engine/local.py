@@ -26,13 +26,12 @@ import contextvars
 import logging
 import time
 import traceback
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from tqdm import tqdm
-
+from pipeline.engine.progress import Progress
 from pipeline.utils.files import FileFormatError, read_json, write_json
 
 log = logging.getLogger(__name__)
@@ -217,6 +216,8 @@ def run_units(
     fail_fast: bool = False,
     progress: bool = True,
     record_dir: str | Path | None = None,
+    workers: int = 1,
+    factory: tuple[str, Sequence[str]] | None = None,
 ) -> RunReport:
     """Run ``work(key)`` for every key not already done; collect failures and skipped items.
 
@@ -229,15 +230,30 @@ def run_units(
         fail_fast: re-raise the first failure (for debugging) instead of recording it.
         record_dir: the stage's output folder: skipped items persist under ``.skipped/``
             there (resumed units report them again). None: kept in memory only.
+        workers: with ``factory``, run the pending units in that many spawned processes
+            (``pipeline.engine.pool``); the report is the same as a serial run's.
+        factory: ``("module:function", overrides)``: each worker composes the config from
+            ``overrides`` and calls ``function(cfg)`` to get its ``work``.
     """
     keys = list(keys)
+    if workers > 1 and factory is not None:
+        from pipeline.engine.pool import run_units_pool
+
+        pending = [k for k in keys if is_done is None or not is_done(k)]
+        if len(pending) > 1:
+            return run_units_pool(stage, keys, pending, factory, workers, fail_fast=fail_fast,
+                                  progress=progress, record_dir=record_dir,
+                                  load_skips=lambda k: _load_skips(_record_path(record_dir, k),
+                                                                   k))
     report = RunReport(stage=stage)
     t0 = time.perf_counter()
-    for key in tqdm(keys, desc=stage, disable=not progress, leave=False):
+    bar = Progress(stage, len(keys), enabled=progress)
+    for key in keys:
         rec = _record_path(record_dir, key)
         if is_done is not None and is_done(key):
             report.resumed.append(key)
             report.skipped += _load_skips(rec, key)
+            bar.update(key)
             continue
         if rec is not None and rec.exists():
             rec.unlink()  # left by a run killed inside this unit: the unit is redone
@@ -261,6 +277,8 @@ def run_units(
             report.skipped += ctx.items
         finally:
             _CURRENT.reset(token)
+            bar.update(key)
+    bar.close()
     report.seconds = time.perf_counter() - t0
     if report.failed:
         log.warning("%s: %d of %d units failed (see the stage report)", stage,

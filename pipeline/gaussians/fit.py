@@ -433,6 +433,7 @@ def fit_gaussians(
     gray: bool = False,
     init: Gaussians | None = None,
     log_every: int = 0,
+    log_name: str = "fit",
 ) -> tuple[Gaussians, dict]:
     """Optimise Gaussians on the training views; returns them (detached, CPU) and stats
     (steps, skipped non-finite steps, densification counts, seconds)."""
@@ -504,9 +505,9 @@ def fit_gaussians(
         if step > 0 and onb.opacity_reset_every > 0 and step % onb.opacity_reset_every == 0 \
                 and step < onb.densify_until:
             tr.reset_opacity()
-        if log_every and step % log_every == 0:
-            log.info("step %d loss %.4f n %d t %.1fs", step, float(loss.detach()), tr.n,
-                     time.perf_counter() - t0)
+        if log_every and (step % log_every == 0 or step == onb.iterations - 1):
+            log.info("%s: step %d/%d loss %.4f, %d Gaussians, %.1f s", log_name, step + 1,
+                     onb.iterations, float(loss.detach()), tr.n, time.perf_counter() - t0)
     g = tr.gaussians().detach().to("cpu")
     if gray:  # 3 equal channels
         g.sh[:] = g.sh.mean(-1, keepdim=True)

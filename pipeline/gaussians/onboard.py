@@ -35,7 +35,8 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
     gray = str(cfg.dataset.get("color", "rgb")) == "gray"
     t_load = time.perf_counter() - t0
     g, stats = fit_gaussians(train, onb, cfg.renderer, str(cfg.device), int(cfg.seed) + obj_id,
-                             gray=gray)
+                             gray=gray, log_every=int(onb.get("log_every", 0)),
+                             log_name=f"obj_{obj_id:06d}")
     ev = evaluate_views(g, test, onb, cfg.renderer, str(cfg.device), gray=gray)
     name = f"obj_{obj_id:06d}"
     write_ply(Path(out_dir) / f"{name}.ply", g)

@@ -39,6 +39,7 @@ import numpy as np
 from pipeline.bop import io
 from pipeline.bop.camera import Camera, Fisheye624
 from pipeline.engine import RunReport, run_units
+from pipeline.engine.progress import Progress
 from pipeline.render.raycast import (
     TexturedMesh,
     load_textured_mesh,
@@ -649,7 +650,12 @@ def build_dataset(synth_cfg: Mapping[str, Any], root: str | Path, fail_fast: boo
     # spawn, not fork: Embree's thread pool does not survive a fork
     with mp.get_context("spawn").Pool(int(workers), _init_worker,
                                       (s, str(root), fail_fast)) as pool:
-        parts = list(pool.imap_unordered(_run_one, keys[1:-1]))
+        parts = []
+        with Progress(stage, len(keys), enabled=progress) as bar:
+            bar.update(keys[0])
+            for r in pool.imap_unordered(_run_one, keys[1:-1]):
+                parts.append(r)
+                bar.update(", ".join(r.done + r.resumed))
         pool.close()  # a clean shutdown (the context's terminate() leaks a semaphore)
         pool.join()
     last = run_units(stage, keys[-1:], b.work, b.done, fail_fast=fail_fast, progress=False)
