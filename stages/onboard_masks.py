@@ -27,6 +27,20 @@ from pipeline.utils.files import write_json
 log = logging.getLogger("stages.onboard_masks")
 
 
+def make_work(cfg):
+    """``work(key)`` for one onboarding sequence (also built in each engine worker)."""
+    ds = BopDataset.from_config(cfg.dataset)
+    out = dataset_out_dir(cfg) / "onboarding_masks"
+    state: dict = {}
+
+    def work(key: str) -> None:
+        obj_id, side = parse_sequence_key(key)
+        run_sequence(ds, obj_id, side, cfg.onboard_masks, out, str(cfg.device), int(cfg.seed),
+                     state)
+
+    return work
+
+
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
@@ -36,16 +50,11 @@ def main(argv: list[str]) -> int:
                           "onboard_masks": OmegaConf.to_container(cfg.onboard_masks),
                           "seed": int(cfg.seed)})
     keys = sequence_keys(ds)
-    state: dict = {}
-
-    def work(key: str) -> None:
-        obj_id, side = parse_sequence_key(key)
-        run_sequence(ds, obj_id, side, cfg.onboard_masks, out, str(cfg.device), int(cfg.seed),
-                     state)
-
-    report = run_units("onboard_masks", keys, work,
+    report = run_units("onboard_masks", keys, make_work(cfg),
                        is_done=lambda k: (out / k / "iou.json").is_file(),
-                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress),
+                       workers=int(cfg.engine.get("workers", 1)),
+                       factory=("stages.onboard_masks:make_work", argv))
     metrics = summarize(out, keys)
     metrics["method"] = str(cfg.onboard_masks.method)
     metrics["n_failed"] = len(report.failed)

@@ -1,0 +1,53 @@
+"""engine.workers: the per-unit stages run their units in spawned processes with the same
+outputs, byte for byte, and the same report as one process; a failing unit stays isolated."""
+
+import json
+import shutil
+from pathlib import Path
+
+from .conftest import DS, overrides
+
+FIT = ["onboarding=static_demo", "onboarding.iterations=12", "onboarding.log_every=0",
+       "templates.level=0"]
+
+
+def _files(root: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*"))
+            if p.is_file() and p.name != "report.json"}
+
+
+def test_fit_and_masks_with_two_workers_equal_one(tiny, tmp_path):
+    from stages import fit_gaussians, onboard_masks
+
+    got = {}
+    for w in (1, 2):
+        out = tmp_path / f"w{w}"
+        shutil.copytree(tiny["root"], out / "bop" / DS)
+        args = overrides(out, *FIT, f"engine.workers={w}", "onboarding.masks=gt")
+        # the tiny dataset's 3 frames a sequence are too few for a visual hull: every unit
+        # fails, in both runs alike (the factory and the failure path of the workers)
+        onboard_masks.main(args)
+        masks = json.loads((out / DS / "onboarding_masks" / "report.json").read_text())
+        assert fit_gaussians.main(args) == 0
+        rep = json.loads((out / DS / "gaussians" / "report.json").read_text())
+        got[w] = (masks["failed"], _files(out / DS / "gaussians"), rep["done"], rep["failed"])
+    assert got[1][0] == got[2][0] and len(got[2][0]) == 12
+    assert got[1][1].keys() == got[2][1].keys()
+    diff = [k for k in got[1][1] if got[1][1][k] != got[2][1][k] and not k.endswith(".json")]
+    assert not diff, f"Gaussian objects differ between 1 and 2 workers: {diff}"
+    assert got[1][2] == got[2][2] and len(got[2][2]) == 6 and got[2][3] == []
+
+
+def test_a_failing_unit_in_a_worker_is_reported_as_in_one_process(tiny, tmp_path):
+    from stages import fit_gaussians
+
+    out = tmp_path / "bad"
+    shutil.copytree(tiny["root"], out / "bop" / DS)
+    seq = out / "bop" / DS / "onboarding_static" / "obj_000002_up"
+    shutil.rmtree(seq)
+    shutil.rmtree(seq.with_name("obj_000002_down"))
+    assert fit_gaussians.main(overrides(out, *FIT, "engine.workers=2",
+                                        "onboarding.masks=gt")) == 0
+    rep = json.loads((out / DS / "gaussians" / "report.json").read_text())
+    assert [f["key"] for f in rep["failed"]] == ["obj_000002"]
+    assert rep["done"] == [f"obj_{i:06d}" for i in (1, 3, 4, 5, 6)]
