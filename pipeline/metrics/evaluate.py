@@ -134,6 +134,17 @@ def scores_json(scores: DetectionScores, meta: Mapping[str, Any] | None = None,
     return out
 
 
+def headline_metrics(scores: DetectionScores,
+                     pipeline_failures: Mapping[str, int] | None = None) -> dict[str, Any]:
+    """``metrics.json``: the few numbers ``dvc metrics show`` / ``diff`` list per run (AP,
+    AP50, AP75, AR100, seconds per image, pipeline failures); ``scores.json`` keeps the rest."""
+    s = scores.stats
+    return {"AP": round(float(s["AP"]), 6), "AP50": round(float(s["AP50"]), 6),
+            "AP75": round(float(s["AP75"]), 6), "AR100": round(float(s["AR100"]), 6),
+            "s_per_image": round(float(scores.average_time_per_image), 4),
+            "failures": int(sum((pipeline_failures or {}).values()))}
+
+
 def per_object_csv(scores: DetectionScores) -> str:
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=PER_OBJECT_COLUMNS, lineterminator="\n")
@@ -166,6 +177,8 @@ def write_scores(out_dir: str | Path, scores: DetectionScores,
                              scores_json(scores, meta, pipeline_failures, pipeline_problems)),
         "per_object": write_text(out_dir / "per_object_ap.csv", per_object_csv(scores)),
         "pr_curve": write_text(out_dir / "pr_curve.csv", pr_curve_csv(scores)),
+        "metrics": write_json(out_dir / "metrics.json",
+                              headline_metrics(scores, pipeline_failures)),
     }
 
 
