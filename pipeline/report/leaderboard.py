@@ -153,7 +153,18 @@ def collect_rows(outputs_root: str | Path) -> list[LeaderRow]:
 
 
 DETAIL_HEADER = ("dataset", "method", "seg.", "onboarding", "AP", "AP50", "AP75", "AR100",
-                 "s / image", "images", "detections", "failures")
+                 "s / image", "images", "detections", "failures", "plots")
+PLOTS = (("PR curve", "pr_curve.png"), ("per-object AP", "per_object_ap.png"))
+LEGEND = [
+    "gfreedet-<seg>: templates rendered from Gaussian objects fitted on the static onboarding "
+    "videos (model-free, the GFreeDet method); cnos-<seg>: templates rendered from the CAD "
+    "mesh (the CNOS baseline).",
+    "Segmenters: sam / fastsam / sam2 / yoloe = the foundation models; classical = the "
+    "weight-free proposals; oracle = the GT visible masks as proposals, so proposals are "
+    "perfect but the descriptor must still pick the object: an upper bound of the proposal "
+    "stage that isolates matching (a low oracle AP, as on the gray fisheye HOT3D-like data, "
+    "means the descriptor confuses the objects).",
+]
 
 
 def collect_details(outputs_root: str | Path) -> list[list[str]]:
@@ -171,7 +182,8 @@ def collect_details(outputs_root: str | Path) -> list[list[str]]:
                          pct(s["AP"]), pct(s.get("AP50")), pct(s.get("AP75")),
                          pct(s.get("AR100")), "-" if t < 0 else f"{t:.3f}",
                          str(counts.get("n_images", "-")), str(counts.get("n_scored", "-")),
-                         ", ".join(f"{k} {v}" for k, v in fails.items() if v) or "0"])
+                         ", ".join(f"{k} {v}" for k, v in fails.items() if v) or "0",
+                         p.parent.relative_to(outputs_root).as_posix()])
         except (FileFormatError, KeyError, TypeError, ValueError, AttributeError) as e:
             log.warning("leaderboard: skipping %s: %s", p, e)
     return rows
@@ -210,10 +222,13 @@ def render_markdown(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "
               "three are present); s / image = mean of the datasets' average time per image."]
     if note:
         lines += ["", note]
+    lines += ["", *LEGEND]
     if details:
         lines += ["", "## Per dataset", "", "| " + " | ".join(DETAIL_HEADER) + " |",
                   "|" + "---|" * len(DETAIL_HEADER)]
-        lines += ["| " + " | ".join(r) + " |" for r in details]
+        lines += ["| " + " | ".join([*r[:-1], " · ".join(f"[{name}]({r[-1]}/{f})"
+                                                         for name, f in PLOTS)]) + " |"
+                  for r in details]
     return "\n".join(lines) + "\n"
 
 
@@ -237,11 +252,16 @@ def render_html(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "",
             "AP H3 only where all three BOP-H3 datasets of a family are present.</p>")
     if note:
         foot += f"<p>{e(note)}</p>"
+    foot += "".join(f"<p>{e(t)}</p>" for t in LEGEND)
     if details:
+        def links(d: str) -> str:
+            return " · ".join(f'<a href="{e(d)}/{f}">{e(name)}</a>' for name, f in PLOTS)
+
         foot += ("\n<h2>Per dataset</h2>\n<table><thead><tr>"
                  + "".join(f"<th>{e(h)}</th>" for h in DETAIL_HEADER) + "</tr></thead><tbody>\n"
-                 + "\n".join("<tr>" + "".join(f"<td>{e(c)}</td>" for c in r) + "</tr>"
-                              for r in details) + "\n</tbody></table>")
+                 + "\n".join("<tr>" + "".join(f"<td>{e(c)}</td>" for c in r[:-1])
+                              + f"<td>{links(r[-1])}</td></tr>" for r in details)
+                 + "\n</tbody></table>")
     return ("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>GFreeDet pipeline "
             f"leaderboard</title><style>{_CSS}</style></head><body>\n<h1>Leaderboard: 2D "
             "detection of unseen objects (BOP AP, %)</h1>\n"
@@ -278,8 +298,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--reference-md", type=Path, default=repo / "docs" / "PAPER_NUMBERS.md")
     args = ap.parse_args(argv)
     md, page = write_leaderboard(args.outputs_root, args.reference_md)
-    print(md.read_text(), end="")
-    print(f"wrote {md} and {page}")
+    print(f"wrote {md} and {page}")  # make demo prints the table once, at its end
     return 0
 
 

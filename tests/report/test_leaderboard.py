@@ -117,7 +117,7 @@ def test_write_leaderboard_with_and_without_reference(tmp_path):
     assert "gfreedet-classical" in text and html.read_text().startswith("<!DOCTYPE html>")
     assert "## Per dataset" in text
     assert "| synth_hopev2 | gfreedet-classical | classical | static | 40.0 | 40.0 | - | - | " \
-           "0.700 | - | - | 0 |" in text
+           "0.700 | - | - | 0 | [PR curve](synth_hopev2/scores/classical/pr_curve.png)" in text
     md, _ = write_leaderboard(tmp_path, tmp_path / "missing.md")
     assert "Paper rows unavailable" in md.read_text()
 
@@ -129,5 +129,10 @@ def test_leaderboard_command(tmp_path, capsys):
     ref = tmp_path / "REFERENCE.md"
     ref.write_text(REFERENCE)
     assert main(["--outputs-root", str(tmp_path), "--reference-md", str(ref)]) == 0
-    assert "| GFreeDet | SAM | static |" in capsys.readouterr().out
-    assert (tmp_path / "leaderboard.html").is_file()
+    out = capsys.readouterr().out
+    assert "wrote" in out and "| GFreeDet |" not in out  # make demo prints the table, once
+    assert "| GFreeDet | SAM | static |" in (tmp_path / "leaderboard.md").read_text()
+    page = (tmp_path / "leaderboard.html").read_text()
+    # each run links its plots (relative to the page) and the legend says what oracle means
+    assert 'href="synth_hopev2/scores/classical/pr_curve.png"' in page
+    assert "oracle = the GT visible masks" in page
