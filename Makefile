@@ -13,7 +13,7 @@ TEST_TORCH := torch==2.14.1 torchvision==0.29.1
 export OMP_NUM_THREADS ?= 2
 export PYTHONHASHSEED := 0
 
-.PHONY: demo test lint bench clean-outputs
+.PHONY: demo test lint metrics plots clean-outputs
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -29,9 +29,19 @@ $(TEST_VENV)/.installed: pyproject.toml
 	$(TEST_VENV)/bin/pip install -q -e '.[models,dev]'
 	touch $@
 
+# the DAG through pipeline.report.dag_run: a progress line per stage with an ETA, then where
+# the time went; the leaderboard once at the end
 demo: $(VENV)/.installed
-	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" dvc repro
-	@cat outputs/leaderboard.md
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/python -m pipeline.report.dag_run
+	@echo; cat outputs/leaderboard.md; echo "(also outputs/leaderboard.html; make metrics, make plots)"
+
+# the headline numbers of every run (outputs/<ds>/scores/<run>/metrics.json)
+metrics: $(VENV)/.installed
+	@PATH="$(CURDIR)/$(VENV)/bin:$$PATH" dvc metrics show
+
+# PR curves and per-object AP of every run, as one offline page (outputs/plots/index.html)
+plots: $(VENV)/.installed
+	@PATH="$(CURDIR)/$(VENV)/bin:$$PATH" dvc plots show
 
 test: $(TEST_VENV)/.installed
 	$(TEST_VENV)/bin/ruff check .

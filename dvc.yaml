@@ -38,7 +38,7 @@ stages:
   onboard_masks:
     matrix:
       ds: ${datasets}
-    cmd: python -m stages.onboard_masks dataset=${item.ds}
+    cmd: python -m stages.onboard_masks dataset=${item.ds} engine.workers=2
     deps:
       - outputs/bop/${item.ds}
       - stages/onboard_masks.py
@@ -52,12 +52,12 @@ stages:
   fit_gaussians:
     matrix:
       ds: ${datasets}
-    # fits on the onboarding masks the dataset ships (as HOPE's do): the weight-free estimate of
-    # onboard_masks is reported beside them but is not yet good enough on HOT3D-like gray
-    # fisheye frames (README); `onboarding.masks=estimated` fits on it instead.
-    cmd: python -m stages.fit_gaussians dataset=${item.ds} onboarding=static_demo onboarding.masks=gt
+    # fits on the masks onboard_masks estimated from the images and poses alone (model-free;
+    # `onboarding.masks=gt` fits on the masks the dataset ships instead)
+    cmd: python -m stages.fit_gaussians dataset=${item.ds} onboarding=static_demo engine.workers=2
     deps:
       - outputs/bop/${item.ds}
+      - outputs/${item.ds}/onboarding_masks
       - stages/fit_gaussians.py
       - pipeline/gaussians
     params:
@@ -163,8 +163,8 @@ stages:
       - pipeline/report/plots.py
     params:
       - conf/score/default.yaml:
-    metrics:
-      - outputs/${item.ds}/scores/${item.seg}${item.source.run}/scores.json:
+    metrics:  # the headline numbers (dvc metrics show / diff); scores.json holds them all
+      - outputs/${item.ds}/scores/${item.seg}${item.source.run}/metrics.json:
           cache: false
     plots:
       - outputs/${item.ds}/scores/${item.seg}${item.source.run}/pr_curve.csv:
@@ -178,6 +178,8 @@ stages:
           template: bar_horizontal
           cache: false
     outs:
+      - outputs/${item.ds}/scores/${item.seg}${item.source.run}/scores.json:
+          cache: false
       - outputs/${item.ds}/scores/${item.seg}${item.source.run}/pr_curve.png:
           cache: false
       - outputs/${item.ds}/scores/${item.seg}${item.source.run}/per_object_ap.png:
