@@ -2,10 +2,12 @@
 
     python -m stages.match dataset=synth_hopev2 segmentor=classical descriptor=classical
 
-Reads ``outputs/<ds>/proposals/<seg>/scene_NNNNNN.parquet`` and
+Reads ``outputs/<ds>/proposals/<seg>/scene_NNNNNN.parquet`` (masks in the raw pixels of
+the test images, as ``propose`` made them) and
 ``outputs/<ds>/descriptors/<descriptor>/<source>/templates.parquet``, describes every proposal
 (crops of the test image, same colour conversion as ``propose``), scores and selects
-detections (``cfg.matching``) and writes ``outputs/<ds>/results/<method>_<ds>-test.json``
+detections (``cfg.matching``) and writes ``outputs/<ds>/results/<method>_<ds>-<split>.json``,
+boxes and masks in the raw pixels of each image (HOT3D: raw fisheye, where BOP evaluates)
 (``method = matching.method_name`` or ``gfreedet-<seg>`` / ``cnos-<seg>`` for CAD templates).
 Work units = scenes (kept under ``results/<method>/``, resumable), with ``report.json`` there.
 
@@ -38,7 +40,12 @@ from pipeline.config import dataset_out_dir, load_config
 from pipeline.engine import left_out_upstream, run_units, skip_item, skipped_items
 from pipeline.engine.state import open_stage_dir
 from pipeline.matching.detect import bop_records, sort_records
-from pipeline.matching.run import bank_from_table, match_image, method_name
+from pipeline.matching.run import (
+    bank_from_table,
+    match_image,
+    method_name,
+    results_file_name,
+)
 from pipeline.models import build_descriptor
 from pipeline.models.crops import to_model_image
 from pipeline.models.descriptors.store import read_templates
@@ -61,7 +68,7 @@ def main(argv: list[str]) -> int:
     root = dataset_out_dir(cfg)
     seg, source = cfg.segmentor.name, cfg.onboarding.source
     method = method_name(cfg)
-    results_path = root / "results" / f"{method}_{cfg.dataset.name}-test.json"
+    results_path = root / "results" / results_file_name(cfg)
     mcfg = {k: v for k, v in OmegaConf.to_container(cfg.matching).items() if k != "fixed_time"}
     tmpl_path = root / "descriptors" / cfg.descriptor.name / source / "templates.parquet"
     prop_dir = root / "proposals" / seg
@@ -100,7 +107,8 @@ def main(argv: list[str]) -> int:
             if len(ip.proposals) == 0:  # nothing to describe: no record, the image is done
                 continue
             try:
-                img = to_model_image(ds.read_image(sid, ip.im_id), cfg.dataset.color)
+                img = to_model_image(ds.read_image(sid, ip.im_id, undistort=False),
+                                      cfg.dataset.color)
             except FileFormatError as e:  # this image's file: left out, the scene goes on
                 skip_item(image_item(sid, ip.im_id), e)
                 continue

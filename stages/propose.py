@@ -3,7 +3,9 @@
     python -m stages.propose dataset=synth_hopev2 segmentor=classical
 
 Reads the images of ``<root>/<targets_file>`` (``cfg.dataset``) through ``BopDataset``
-(undistorted to the ideal camera; gray datasets get gray repeated to 3 channels), runs
+**raw**, in the pixels of the image files (HOT3D: the raw fisheye stream, as GFreeDet does
+and where the BOP toolkit evaluates, so every box that reaches a results file is a raw-pixel
+box; gray datasets get gray repeated to 3 channels), runs
 ``cfg.segmentor`` and writes ``outputs/<ds>/proposals/<seg>/scene_NNNNNN.parquet`` (one work
 unit per scene, resumable) and ``report.json``. On CUDA one untimed warm-up call runs first.
 
@@ -59,7 +61,8 @@ def main(argv: list[str]) -> int:
             if str(cfg.device).startswith("cuda") and scenes:
                 s0 = next(iter(scenes))
                 try:  # untimed warm-up; a bad first image is the unit's to report
-                    img = to_model_image(ds.read_image(s0, scenes[s0][0]), cfg.dataset.color)
+                    img = to_model_image(ds.read_image(s0, scenes[s0][0], undistort=False),
+                                         cfg.dataset.color)
                     state["seg"].propose(img, ImageContext(s0, scenes[s0][0], ds))
                 except FileFormatError as e:
                     log.warning("no CUDA warm-up: %s", e)
@@ -75,7 +78,8 @@ def main(argv: list[str]) -> int:
         rows = []
         for im_id in scenes[sid]:
             try:
-                img = to_model_image(ds.read_image(sid, im_id), cfg.dataset.color)
+                img = to_model_image(ds.read_image(sid, im_id, undistort=False),
+                                     cfg.dataset.color)
                 t0 = time.perf_counter()
                 props = seg.propose(img, ImageContext(sid, im_id, ds))
             except FileFormatError as e:  # this image's file: left out, the scene goes on

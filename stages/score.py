@@ -3,9 +3,11 @@ and the leaderboard across every scored dataset x segmenter.
 
     python -m stages.score dataset=synth_hopev2 segmentor=classical
 
-Reads ``outputs/<ds>/results/<method>_<ds>-test.json`` (``method`` as the match stage names
+Reads ``outputs/<ds>/results/<method>_<ds>-<split>.json`` (``method`` as the match stage names
 it: ``gfreedet-<seg>``, ``cnos-<seg>`` for CAD templates) and the GT of
-``cfg.dataset.root`` (split, modalities, targets file of the dataset config). Writes
+``cfg.dataset.root`` (split, modalities, targets file of the dataset config), in the raw
+pixels of the mask files as the toolkit reads them. A split without any GT (the test split of
+a real dataset: its GT is private) is said so in one line and skipped (exit 0). Writes
 ``outputs/<ds>/scores/<run>/`` with ``run = <seg>`` (static templates) or ``<seg>-<source>``:
 ``scores.json`` (BOP field names; ``pipeline_failures`` = failed work units + skipped items
 (images a finished unit left out) per stage from the dataset's ``report.json`` files,
@@ -25,7 +27,7 @@ from pathlib import Path
 from pipeline.bop.dataset import BopDataset
 from pipeline.config import CONF_DIR, dataset_out_dir, load_config
 from pipeline.engine import run_units
-from pipeline.matching.run import method_name
+from pipeline.matching.run import method_name, results_file_name
 from pipeline.metrics.evaluate import (
     collect_pipeline_problems,
     format_report,
@@ -73,16 +75,24 @@ def main(argv: list[str]) -> int:
     root = dataset_out_dir(cfg)
     seg, source, ds_name = cfg.segmentor.name, cfg.onboarding.source, cfg.dataset.name
     method = method_name(cfg)
-    results_path = root / "results" / f"{method}_{ds_name}-test.json"
+    results_path = root / "results" / results_file_name(cfg)
     out = root / "scores" / run_name(seg, source)
     state: dict = {}
+    try:
+        gt_less = not BopDataset.from_config(cfg.dataset).has_gt()
+    except FileFormatError:
+        gt_less = False  # the unit below reports the missing folder or file
+    if gt_less:  # a test split of a real dataset: its GT is private to the BOP server
+        print(f"score: {ds_name} split {cfg.dataset.split} has no GT (no scene_gt*.json in any "
+              f"scene): not scored; the results file {results_path} is the product "
+              f"(python -m stages.submission)")
+        return 0
 
     def work(_key: str) -> None:
         ds = BopDataset.from_config(cfg.dataset)
         scores = score_results_file(
             ds, results_path, cfg.dataset.targets_file, float(sc.visib_gt_min), str(sc.evaluator),
             list(sc.iou_thresholds), list(sc.max_dets), float(sc.time_tolerance_s),
-            undistort=bool(sc.undistort_gt),
             gt_cache_dir=root / "scores" / "gt_cache" if sc.gt_cache else None,
             skip_broken_gt=bool(sc.get("skip_broken_gt", True)))
         problems = collect_pipeline_problems(root, {

@@ -1,11 +1,11 @@
 # 2D detection scoring exactly as the BOP toolkit's scripts/eval_bop22_coco.py (ann_type bbox,
 # bbox_type amodal, COCOeval with the BOP fork's ignore flag); rules in pipeline/metrics/*.py.
+# GT is always read in the raw pixels of the mask files (HOT3D: raw fisheye), as the toolkit does.
 visib_gt_min: 0.1        # GT with visib_fract below this: ignore=True, iscrowd=0 (calc_gt_coco.py)
 iou_thresholds: [0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95]  # COCO 0.50:0.05:0.95
 max_dets: [1, 10, 100]   # per image and object id; AP uses the last, AR1/AR10/AR100 each
 evaluator: numpy         # numpy (vectorised, default) | faster (faster-coco-eval) | pycocotools (reference)
 time_tolerance_s: 0.001  # records of one image must agree on `time` within this (BOP: 1 ms)
-undistort_gt: true       # GT masks in the ideal camera (HOT3D fisheye), where the pipeline predicts
 plots: true              # per_object_ap.png, pr_curve.png
 gt_cache: true           # keep the COCO GT in outputs/<ds>/scores/gt_cache/ (keyed by settings + file stamps)
 reference_md: docs/PAPER_NUMBERS.md  # paper rows of the leaderboard (its section 5 table); relative to the repo root

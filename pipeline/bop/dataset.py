@@ -12,8 +12,19 @@ Layout (``docs/BOP_FORMAT.md``)::
 HOT3D stores one set of files per camera stream (modality ``rgb``, ``gray1``, ``gray2``):
 ``scene_camera_gray1.json``, ``gray1/``, ``mask_visib_gray1/`` ...; a scene is read in the
 first modality of ``modalities`` whose ``scene_camera_<m>.json`` exists. Their cameras are
-FISHEYE624; ``read_image`` / ``read_mask`` resample to the ideal equidistant camera
-(``ideal_camera``) unless ``undistort=False``.
+FISHEYE624.
+
+Pixels: the test split (``BopDataset.read_image / read_mask / read_depth``) is read **raw** by
+default, in the pixels of the image file, because that is where the BOP toolkit evaluates
+(HOT3D: raw fisheye) and so where every box of a results file must be. ``BopScene`` (the
+onboarding sequences, which the Gaussian fit reads in an ideal camera) resamples to the ideal
+equidistant camera (``ideal_camera``) by default; ``undistort=`` picks either explicitly.
+
+Real downloads: a split may be spread over several folders (HOT3D ships ``test_quest3/`` and
+``test_aria/`` where the toolkit reads one ``test/``): ``split_folders`` lists them, used when
+``<root>/<split>/`` does not exist; scene ids are the folder names as they are (1288, 3365...).
+``onboarding_split`` may list several folders too (the first that exists is read), and
+``models_dir`` names the CAD folder (``models``; T-LESS ``models_cad``).
 """
 
 from __future__ import annotations
@@ -222,18 +233,23 @@ class BopDataset:
 
     def __init__(self, root: str | Path, split: str = "test",
                  modalities: Sequence[str] | None = None, image_ext: str | None = None,
-                 onboarding_split: str = "onboarding_static",
-                 onboarding_modalities: Sequence[str] | None = None) -> None:
+                 onboarding_split: str | Sequence[str] = "onboarding_static",
+                 onboarding_modalities: Sequence[str] | None = None,
+                 split_folders: Sequence[str] | None = None, models_dir: str = "models") -> None:
         self.root = Path(root)
         self.split = split
         self.modalities = list(modalities) if modalities else None
         self.image_ext = image_ext
-        self.onboarding_split = onboarding_split
+        self.onboarding_splits = ([onboarding_split] if isinstance(onboarding_split, str)
+                                  else list(onboarding_split))
         self.onboarding_modalities = list(onboarding_modalities) if onboarding_modalities else None
+        self.split_folders = list(split_folders) if split_folders else []
+        self.models_dir = str(models_dir or "models")
         if not self.root.is_dir():
             raise FileFormatError(f"BOP dataset root not found: {self.root} (set BOP_ROOT or "
                                   f"dataset.root, or build it with `python -m stages.data`)")
         self._scenes: dict[int, BopScene] = {}
+        self._scene_dirs: dict[int, Path] | None = None
 
     @staticmethod
     def from_config(ds_cfg: Any) -> BopDataset:
@@ -247,17 +263,64 @@ class BopDataset:
                     "set BOP_ROOT (the folder holding the BOP datasets) or dataset.root=<path>")
             raise FileFormatError(f"dataset {g('name')!r}: root {root} not found; {hint}")
         return BopDataset(root, g("split", "test"), g("modalities"), g("image_ext"),
-                          g("onboarding_split", "onboarding_static"), g("onboarding_modalities"))
+                          g("onboarding_split", "onboarding_static"), g("onboarding_modalities"),
+                          g("split_folders"), g("models_dir", "models"))
 
     @property
     def split_dir(self) -> Path:
-        return self.root / self.split
+        """``<root>/<split>``; with ``split_folders`` and no such folder, the first of those
+        that exists (see ``split_dirs`` for all of them)."""
+        return self.split_dirs()[0]
+
+    def split_dirs(self) -> list[Path]:
+        """The folders holding the split's scenes: ``<root>/<split>/`` when it exists, else
+        every existing folder of ``split_folders`` (HOT3D: ``test_quest3/``, ``test_aria/``)."""
+        main = self.root / self.split
+        if main.is_dir() or not self.split_folders:
+            return [main]
+        dirs = [self.root / f for f in self.split_folders if (self.root / f).is_dir()]
+        if not dirs:
+            raise FileFormatError(
+                f"split folder not found: {main}, nor any of {', '.join(self.split_folders)} "
+                f"under {self.root} (dataset.split / dataset.split_folders)")
+        return dirs
+
+    def _scene_dir_map(self) -> dict[int, Path]:
+        if self._scene_dirs is None:
+            found: dict[int, Path] = {}
+            for d in self.split_dirs():
+                if not d.is_dir():
+                    raise FileFormatError(f"split folder not found: {d}")
+                for p in d.iterdir():
+                    if not (p.is_dir() and p.name.isdigit()):
+                        continue
+                    sid = int(p.name)
+                    if sid in found:
+                        raise FileFormatError(f"scene {sid} is in two split folders: "
+                                              f"{found[sid]} and {p}; keep one")
+                    found[sid] = p
+            self._scene_dirs = dict(sorted(found.items()))
+        return self._scene_dirs
 
     def scene_ids(self) -> list[int]:
-        if not self.split_dir.is_dir():
-            raise FileFormatError(f"split folder not found: {self.split_dir}")
-        return sorted(int(p.name) for p in self.split_dir.iterdir()
-                      if p.is_dir() and p.name.isdigit())
+        return list(self._scene_dir_map())
+
+    def scene_dir(self, scene_id: int) -> Path:
+        """The folder of one scene (in whichever split folder holds it)."""
+        d = self._scene_dir_map().get(int(scene_id))
+        if d is None:
+            where = " or ".join(str(p) for p in self.split_dirs())
+            raise FileFormatError(f"scene folder not found: {int(scene_id):06d} in {where}")
+        return d
+
+    def has_gt(self) -> bool:
+        """Whether any scene of the split has its ``scene_gt[_m].json`` (test splits of the
+        real datasets do not: their GT is private to the BOP server)."""
+        for sid in self.scene_ids():
+            sc = self.scene(sid)
+            if sc.file("scene_gt").is_file():
+                return True
+        return False
 
     def _pick_modality(self, scene_dir: Path, modalities: list[str] | None) -> str | None:
         if not modalities:
@@ -272,9 +335,7 @@ class BopDataset:
 
     def scene(self, scene_id: int) -> BopScene:
         if scene_id not in self._scenes:
-            d = self.split_dir / f"{int(scene_id):06d}"
-            if not d.is_dir():
-                raise FileFormatError(f"scene folder not found: {d}")
+            d = self.scene_dir(scene_id)
             self._scenes[scene_id] = BopScene(d, self._pick_modality(d, self.modalities),
                                               self.image_ext)
         return self._scenes[scene_id]
@@ -293,7 +354,7 @@ class BopDataset:
     def scene_modality(self, scene_id: int) -> str | None:
         return self.scene(scene_id).modality
 
-    # delegation, keyed by scene
+    # delegation, keyed by scene; pixels are raw unless ``undistort`` (module docstring)
     def image_ids(self, scene_id: int) -> list[int]:
         return self.scene(scene_id).image_ids()
 
@@ -303,7 +364,7 @@ class BopDataset:
     def ideal_camera(self, scene_id: int, im_id: int) -> Camera:
         return self.scene(scene_id).ideal_camera(im_id)
 
-    def read_image(self, scene_id: int, im_id: int, undistort: bool = True) -> np.ndarray:
+    def read_image(self, scene_id: int, im_id: int, undistort: bool = False) -> np.ndarray:
         return self.scene(scene_id).read_image(im_id, undistort)
 
     def image_path(self, scene_id: int, im_id: int) -> Path:
@@ -313,19 +374,36 @@ class BopDataset:
         return self.scene(scene_id).gt(im_id)
 
     def read_mask(self, scene_id: int, im_id: int, gt_id: int, visib: bool = True,
-                  undistort: bool = True) -> np.ndarray:
+                  undistort: bool = False) -> np.ndarray:
         return self.scene(scene_id).read_mask(im_id, gt_id, visib, undistort)
 
-    def read_depth(self, scene_id: int, im_id: int, undistort: bool = True) -> np.ndarray:
+    def read_depth(self, scene_id: int, im_id: int, undistort: bool = False) -> np.ndarray:
         return self.scene(scene_id).read_depth(im_id, undistort)
 
     # dataset-level files
-    def targets(self, filename: str = "test_targets_bop24.json") -> list[dict]:
-        return io.load_targets(self.root / filename)
+    def targets(self, filename: str | None = "test_targets_bop24.json") -> list[dict]:
+        """Records of the targets file ``<root>/<filename>``; ``None``: every image of the
+        split, ``{scene_id, im_id}`` (a val split ships no targets file)."""
+        if not filename:
+            return [{"scene_id": s, "im_id": i} for s in self.scene_ids()
+                    for i in self.image_ids(s)]
+        p = self.root / filename
+        if not p.is_file():
+            raise FileFormatError(f"test targets file not found: {p} (dataset.targets_file; "
+                                  "set it to null to process every image of the split)")
+        return io.load_targets(p)
 
     def models_info(self) -> dict[int, dict] | None:
-        p = self.root / "models" / "models_info.json"
+        p = self.root / self.models_dir / "models_info.json"
         return io.load_models_info(p) if p.is_file() else None
+
+    @property
+    def onboarding_split(self) -> str:
+        """The onboarding folder read: the first of ``onboarding_split`` that exists."""
+        for f in self.onboarding_splits:
+            if (self.root / f).is_dir():
+                return f
+        return self.onboarding_splits[0]
 
     def obj_ids(self) -> list[int]:
         """Object ids from ``models_info.json``, else from the onboarding folder names."""
@@ -334,16 +412,18 @@ class BopDataset:
             return sorted(info)
         d = self.root / self.onboarding_split
         if not d.is_dir():
-            raise FileFormatError(f"{self.root}: neither models/models_info.json nor "
-                                  f"{self.onboarding_split}/ exists, cannot list the objects")
+            raise FileFormatError(f"{self.root}: neither {self.models_dir}/models_info.json nor "
+                                  f"{' / '.join(self.onboarding_splits)} exists, cannot list "
+                                  "the objects")
         ids = {int(p.name.split("_")[1]) for p in d.iterdir()
                if p.is_dir() and p.name.startswith("obj_") and p.name.count("_") >= 2}
         return sorted(ids)
 
     def model_path(self, obj_id: int) -> Path:
-        p = self.root / "models" / f"obj_{int(obj_id):06d}.ply"
+        p = self.root / self.models_dir / f"obj_{int(obj_id):06d}.ply"
         if not p.is_file():
-            raise FileFormatError(f"object model not found: {p}")
+            raise FileFormatError(f"object model not found: {p} (dataset.models_dir names the "
+                                  "CAD folder)")
         return p
 
     def onboarding(self, obj_id: int, side: str) -> BopScene:

@@ -2,12 +2,17 @@
 
     gfreedet-score --dataset-root DIR --results FILE [--targets test_targets_bop24.json]
                    [--out scores.json] [--split SPLIT] [--modalities rgb,gray1]
+                   [--split-folders test_quest3,test_aria]
                    [--evaluator faster|pycocotools] [--visib-gt-min 0.1]
 
 The split defaults to the one in the results file name (``METHOD_DATASET-SPLIT[-TYPE].json``,
-split folder ``SPLIT[_TYPE]``), as in the BOP toolkit. ``--out`` gets the BOP scores JSON;
-``per_object_ap.csv`` and ``pr_curve.csv`` are written beside it. Exit status 2 on a
-malformed results or dataset file (the message names it).
+split folder ``SPLIT[_TYPE]``), as in the BOP toolkit. GT is computed as the toolkit does,
+in the raw pixels of the mask files (HOT3D: raw fisheye, ``mask_<modality>/``); there is no
+option to score in another frame. ``--targets ''`` scores every image of the split (val
+splits ship no targets file). ``--out`` gets the BOP scores JSON; ``per_object_ap.csv`` and
+``pr_curve.csv`` are written beside it. Exit status 2 on a malformed results or dataset file
+(the message names it), 3 when the split has no GT at all (a test split: the BOP server
+scores it).
 """
 
 from __future__ import annotations
@@ -43,9 +48,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--visib-gt-min", type=float, default=0.1,
                    help="GT with visib_fract below this is ignored (default: %(default)s)")
     p.add_argument("--time-tolerance-s", type=float, default=0.001)
-    p.add_argument("--raw-pixels", action="store_true",
-                   help="score in the raw (distorted) fisheye pixels instead of the ideal "
-                        "camera's (HOT3D)")
+    p.add_argument("--split-folders", default=None,
+                   help="comma-separated folders holding the split's scenes when "
+                        "<root>/<split>/ does not exist (HOT3D downloads: "
+                        "test_quest3,test_aria)")
     return p
 
 
@@ -62,10 +68,17 @@ def main(argv: Sequence[str] | None = None) -> int:
                 args.dataset_root)
         split = args.split or (name.split + (f"_{name.split_type}" if name.split_type else ""))
         mods = [m for m in args.modalities.split(",") if m] if args.modalities else None
-        dataset = BopDataset(args.dataset_root, split=split, modalities=mods)
-        scores = score_results_file(dataset, args.results, args.targets, args.visib_gt_min,
-                                    args.evaluator, time_tolerance_s=args.time_tolerance_s,
-                                    undistort=not args.raw_pixels)
+        folders = [f for f in args.split_folders.split(",") if f] if args.split_folders \
+            else None
+        dataset = BopDataset(args.dataset_root, split=split, modalities=mods,
+                             split_folders=folders)
+        if not dataset.has_gt():
+            print(f"gfreedet-score: {split} of {args.dataset_root} has no GT (no scene_gt*.json:"
+                  " test GT is private to the BOP server); nothing scored", file=sys.stderr)
+            return 3
+        scores = score_results_file(dataset, args.results, args.targets or None,
+                                    args.visib_gt_min, args.evaluator,
+                                    time_tolerance_s=args.time_tolerance_s)
     except FileFormatError as e:
         print(f"gfreedet-score: error: {e}", file=sys.stderr)
         return 2

@@ -30,7 +30,16 @@ PER_OBJECT_COLUMNS = ("obj_id", "AP", "AP50", "AP75", "AR100", "n_gt", "n_gt_ign
 PR_COLUMNS = ("recall", "precision_iou50", "precision_mean")
 
 
-def _gt_digest(dataset: Any, targets: list[dict], visib_gt_min: float, undistort: bool) -> str:
+def _scene_dir(dataset: Any, scene_id: int) -> Path:
+    if hasattr(dataset, "scene_dir"):
+        try:
+            return Path(dataset.scene_dir(scene_id))
+        except FileFormatError:
+            pass
+    return Path(dataset.split_dir) / f"{scene_id:06d}"
+
+
+def _gt_digest(dataset: Any, targets: list[dict], visib_gt_min: float) -> str:
     """Key of a cached GT: the settings, the targets, and the annotation files' stamps.
 
     Stamps are (name, size, mtime) of each target scene's JSON files and of its mask
@@ -38,9 +47,9 @@ def _gt_digest(dataset: Any, targets: list[dict], visib_gt_min: float, undistort
     """
     h = hashlib.sha256()
     h.update(json.dumps([str(Path(dataset.root).resolve()), dataset.split, dataset.modalities,
-                         visib_gt_min, undistort, targets], default=str).encode())
+                         visib_gt_min, "raw", targets], default=str).encode())
     for sid in sorted({int(t["scene_id"]) for t in targets}):
-        d = Path(dataset.split_dir) / f"{sid:06d}"
+        d = _scene_dir(dataset, sid)
         for p in sorted(d.glob("scene_*.json")) + sorted(d.glob("mask*")):
             st = p.stat()
             h.update(f"{p.name}:{st.st_size}:{st.st_mtime_ns};".encode())
@@ -48,7 +57,7 @@ def _gt_digest(dataset: Any, targets: list[dict], visib_gt_min: float, undistort
 
 
 def load_coco_gt(dataset: Any, targets: list[dict], visib_gt_min: float = 0.1,
-                 undistort: bool = True, cache_dir: str | Path | None = None,
+                 cache_dir: str | Path | None = None,
                  targets_source: str = "targets file", skip_broken: bool = False) -> dict:
     """``build_coco_gt`` (boxes and areas, no RLE), cached under ``cache_dir`` when given.
 
@@ -56,15 +65,15 @@ def load_coco_gt(dataset: Any, targets: list[dict], visib_gt_min: float = 0.1,
     (and re-reported) next time.
     """
     if cache_dir is None:
-        return build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort,
+        return build_coco_gt(dataset, targets, visib_gt_min, with_rle=False,
                              targets_source=targets_source, skip_broken=skip_broken)
-    path = Path(cache_dir) / f"gt_{_gt_digest(dataset, targets, visib_gt_min, undistort)}.json"
+    path = Path(cache_dir) / f"gt_{_gt_digest(dataset, targets, visib_gt_min)}.json"
     if path.is_file():
         try:
             return read_json(path, "cached COCO GT")
         except FileFormatError as e:
             log.warning("rebuilding the GT: %s", e)
-    gt = build_coco_gt(dataset, targets, visib_gt_min, with_rle=False, undistort=undistort,
+    gt = build_coco_gt(dataset, targets, visib_gt_min, with_rle=False,
                        targets_source=targets_source, skip_broken=skip_broken)
     if not gt.get("gt_errors"):
         write_json(path, gt, indent=None)
@@ -80,21 +89,23 @@ def score_results_file(
     iou_thresholds: Sequence[float] | None = None,
     max_dets: Sequence[int] = (1, 10, 100),
     time_tolerance_s: float = 0.001,
-    undistort: bool = True,
     gt_cache_dir: str | Path | None = None,
     skip_broken_gt: bool = False,
 ) -> DetectionScores:
     """Score a BOP results JSON against a ``BopDataset`` (its targets file, its GT masks).
 
     The file name must follow BOP's ``METHOD_DATASET-SPLIT[-TYPE].json`` (checked first).
+    GT masks are read raw (``pipeline.metrics.gt``); ``targets_filename=None`` evaluates every
+    image of the split (val splits ship no targets file).
     ``skip_broken_gt``: target images with missing / malformed GT files are left out and
     listed (``DetectionScores.gt_errors``) instead of failing the scoring.
     """
     parse_result_filename(results_path)
     records = load_results_json(results_path)
     targets = dataset.targets(targets_filename)
-    gt = load_coco_gt(dataset, targets, visib_gt_min, undistort, gt_cache_dir,
-                      targets_source=str(Path(dataset.root) / targets_filename),
+    gt = load_coco_gt(dataset, targets, visib_gt_min, gt_cache_dir,
+                      targets_source=str(Path(dataset.root) / targets_filename)
+                      if targets_filename else "every image of the split",
                       skip_broken=skip_broken_gt)
     return score_results(gt, records, evaluator, iou_thresholds, max_dets, time_tolerance_s,
                          source=str(results_path))

@@ -32,11 +32,11 @@ Rules, and where they come from (bop_toolkit ``scripts/calc_gt_coco.py`` with
   targets, images by ``im_id`` -- so ties between equal scores are broken exactly as there.
   Each image record also carries ``scene_id`` and ``im_id``.
 
-HOT3D (FISHEYE624 cameras): masks are read through ``BopDataset.read_mask(...,
-undistort=True)``, i.e. resampled into the ideal equidistant camera (``ideal_camera``),
-because the pipeline predicts boxes in those ideal pixels. The toolkit scores HOT3D in the
-raw fisheye pixels; results of a method that works in raw pixels must be scored with
-``undistort=False``.
+HOT3D (FISHEYE624 cameras): masks are read raw (``BopDataset.read_mask(...,
+undistort=False)``), in the fisheye pixels of the evaluated stream's files
+(``mask_<modality>/``, ``mask_visib_<modality>/``), exactly as the toolkit reads them; nothing
+is resampled and there is no setting that changes the frame. Results must be in those raw
+pixels too (the pipeline proposes on the raw image).
 """
 
 from __future__ import annotations
@@ -119,7 +119,7 @@ def annotation_from_masks(
 
 def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
                   visib_gt_min: float = 0.1, with_rle: bool = True,
-                  undistort: bool = True, targets_source: str = "targets file",
+                  targets_source: str = "targets file",
                   skip_broken: bool = False) -> dict:
     """COCO GT dict of the target images of a ``pipeline.bop.dataset.BopDataset``.
 
@@ -128,7 +128,6 @@ def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
         targets: records with ``scene_id``, ``im_id`` (``dataset.targets(...)``).
         visib_gt_min: instances with ``visib_fract`` below it get ``ignore = True``.
         with_rle: store the visible mask's RLE (not needed for bbox scoring; the toolkit does).
-        undistort: read masks in the ideal camera (see the module docstring).
         targets_source: the targets file's path, for messages.
         skip_broken: leave out (and list in ``gt_errors``) a target image whose files are
             missing or malformed, instead of raising ``FileFormatError``.
@@ -165,7 +164,7 @@ def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
     for scene_id, im_id in target_images(targets):
         try:
             anns, size = _image_annotations(dataset, scene_id, im_id, known, defined,
-                                            visib_gt_min, with_rle, undistort, _unknown)
+                                            visib_gt_min, with_rle, _unknown)
         except FileFormatError as e:  # one broken file: that image (or scene) is left out
             if not skip_broken:
                 raise
@@ -193,7 +192,7 @@ def build_coco_gt(dataset: Any, targets: Iterable[Mapping[str, Any]],
 
 def _image_annotations(dataset: Any, scene_id: int, im_id: int, known: dict[int, set[int]],
                        defined: set[int] | None, visib_gt_min: float, with_rle: bool,
-                       undistort: bool, unknown) -> tuple[list[tuple], tuple[int, int]]:
+                       unknown) -> tuple[list[tuple], tuple[int, int]]:
     """Arguments of ``annotation_from_masks`` (after the ids) for one target image, and its
     (width, height); raises ``FileFormatError`` for a missing or malformed file."""
     if scene_id not in known:
@@ -213,17 +212,16 @@ def _image_annotations(dataset: Any, scene_id: int, im_id: int, known: dict[int,
                 f"scene {scene_id} image {im_id} gt {inst.gt_id}: no visib_fract (the "
                 "scene_gt_info file is missing or incomplete); scoring needs it to mark "
                 "low-visibility instances as ignored")
-        m_vis = dataset.read_mask(scene_id, im_id, inst.gt_id, visib=True, undistort=undistort)
+        m_vis = dataset.read_mask(scene_id, im_id, inst.gt_id, visib=True, undistort=False)
         size = (m_vis.shape[1], m_vis.shape[0])
         if not m_vis.any():
             continue
-        m_full = dataset.read_mask(scene_id, im_id, inst.gt_id, visib=False, undistort=undistort)
+        m_full = dataset.read_mask(scene_id, im_id, inst.gt_id, visib=False, undistort=False)
         if area_ok(m_vis, m_full):
             out.append((int(inst.obj_id), m_vis, m_full, float(inst.info["visib_fract"]),
                         visib_gt_min, with_rle))
     if size is None:
-        cam = dataset.ideal_camera(scene_id, im_id) if undistort else \
-            dataset.camera(scene_id, im_id)
+        cam = dataset.camera(scene_id, im_id)
         size = (int(cam.width), int(cam.height))
     return out, size
 

@@ -174,6 +174,10 @@ def test_dataset_reader_plain_and_modalities(tmp_path):
     assert ds.read_mask(1, 0, 0).sum() == 40
     assert ds.read_mask(2, 0, 0, visib=False, undistort=False).sum() == 40
     assert ds.read_mask(2, 0, 0).dtype == bool
+    # the test split is read raw by default (where results live); undistort on request
+    np.testing.assert_array_equal(ds.read_mask(2, 0, 0, visib=False),
+                                  ds.read_mask(2, 0, 0, visib=False, undistort=False))
+    assert ds.read_image(2, 1).shape == ds.read_image(2, 1, undistort=True).shape
     assert ds.targets() == [{"scene_id": 1, "im_id": 0}]
     assert ds.obj_ids() == [3] and ds.models_info() is None
     onb = ds.onboarding(3, "up")
@@ -215,6 +219,6 @@ def test_cached_undistortion_equals_undistort_image(tmp_path):
     img = np.random.default_rng(3).integers(0, 255, (128, 128), dtype=np.uint8)
     io.write_image(root / "test" / "000001" / "gray1" / "000000.png", img)
     ds = BopDataset(root, "test", modalities=["gray1"])
-    np.testing.assert_array_equal(ds.read_image(1, 0), undistort_image(img, fe,
-                                                                       fe.ideal_equidistant()))
-    np.testing.assert_array_equal(ds.read_image(1, 0, undistort=False), img)
+    np.testing.assert_array_equal(ds.read_image(1, 0, undistort=True),
+                                  undistort_image(img, fe, fe.ideal_equidistant()))
+    np.testing.assert_array_equal(ds.read_image(1, 0), img)  # raw by default

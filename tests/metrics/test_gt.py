@@ -107,7 +107,7 @@ def test_cli_malformed_results_exit_2(bop_root, tmp_path, capsys):
 
 
 class FakeFisheyeDataset:
-    """Duck-typed dataset recording how masks are read (HOT3D: undistorted by default)."""
+    """Duck-typed dataset recording how masks are read (HOT3D: its default would undistort)."""
 
     def __init__(self):
         self.calls = []
@@ -128,16 +128,17 @@ class FakeFisheyeDataset:
         raise FileFormatError("no models_info.json")
 
 
-def test_gt_masks_are_read_in_the_ideal_camera_unless_told():
+def test_gt_masks_are_always_read_raw():
+    """The toolkit scores HOT3D in the raw fisheye pixels: the GT asks for raw masks
+    explicitly, whatever the reader's default, and offers no setting to change that."""
+    import inspect
+
     ds = FakeFisheyeDataset()
     gt = build_coco_gt(ds, [{"scene_id": 1, "im_id": 0}])
-    assert ds.calls == [(True, True), (False, True)]
-    assert gt["annotations"][0]["bbox"] == [0, 0, 8, 8]
-    assert [c["id"] for c in gt["categories"]] == [4]  # no models_info: the GT's object ids
-    ds = FakeFisheyeDataset()
-    gt = build_coco_gt(ds, [{"scene_id": 1, "im_id": 0}], undistort=False)
     assert ds.calls == [(True, False), (False, False)]
     assert gt["annotations"][0]["bbox"] == [0, 0, 4, 4]
+    assert [c["id"] for c in gt["categories"]] == [4]  # no models_info: the GT's object ids
+    assert "undistort" not in inspect.signature(build_coco_gt).parameters
 
 
 def test_gt_cache_hit_and_invalidation(bop_root, tmp_path):

@@ -94,8 +94,8 @@ class _FakeDataset:
         return [SimpleNamespace(gt_id=k, obj_id=1, info={"visib_fract": v})
                 for k, v in enumerate(self.visib)]
 
-    def read_mask(self, scene_id, im_id, gt_id, visib=True):
-        assert visib
+    def read_mask(self, scene_id, im_id, gt_id, visib=True, undistort=False):
+        assert visib and not undistort  # the oracle reads raw pixels, like the test image
         return self.masks[gt_id]
 
 

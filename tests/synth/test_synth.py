@@ -144,7 +144,7 @@ def test_hot3d_modalities_and_cameras(built):
         for im in ds.image_ids(sid):
             for g in ds.gt(sid, im):
                 raw_m = ds.read_mask(sid, im, g.gt_id, undistort=False)
-                und = ds.read_mask(sid, im, g.gt_id)
+                und = ds.read_mask(sid, im, g.gt_id, undistort=True)
                 if raw_m.sum() > 50:
                     assert abs(int(und.sum()) - int(raw_m.sum())) < 0.2 * raw_m.sum()
 

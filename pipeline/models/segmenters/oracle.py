@@ -1,8 +1,9 @@
 """The oracle segmenter: GT visible masks as proposals (an upper bound isolating matching).
 
 It reads ``mask_visib`` of every GT instance of the image through ``ctx.dataset``
-(``pipeline.bop.dataset.BopDataset.read_mask(scene_id, im_id, gt_id, visib=True)``, undistorted
-like the test image). Instances whose visible mask is empty are skipped (the BOP toolkit skips
+(``pipeline.bop.dataset.BopDataset.read_mask(scene_id, im_id, gt_id, visib=True,
+undistort=False)``: raw pixels, like the test image the stages read). Instances whose
+visible mask is empty are skipped (the BOP toolkit skips
 them too); ``min_visib_fract`` can drop barely visible ones. Score = 1 for every proposal.
 The same size filters as the other segmenters apply, so the oracle bounds exactly what a
 perfect segmenter could pass on.
@@ -50,8 +51,8 @@ class OracleSegmenter(Segmenter):
             info = inst.info or {}
             if float(info.get("visib_fract", 1.0)) < self.min_visib_fract:
                 continue
-            m = np.asarray(ctx.dataset.read_mask(ctx.scene_id, ctx.im_id, inst.gt_id, visib=True),
-                           dtype=bool)
+            m = np.asarray(ctx.dataset.read_mask(ctx.scene_id, ctx.im_id, inst.gt_id, visib=True,
+                                                 undistort=False), dtype=bool)
             if m.shape != (H, W):
                 raise ValueError(f"oracle: GT mask of scene {ctx.scene_id} image {ctx.im_id} "
                                  f"gt {inst.gt_id} is {m.shape}, the image is {(H, W)}")
