@@ -1,13 +1,17 @@
-# Real HOPEv2 (BOP-H3): 28 toy groceries, 1920x1080 RGB, pinhole. Test GT is private, so the
-# local split is `val` (with GT). Download from the BOP site; set BOP_ROOT or dataset.root.
+# Real HOPEv2 (BOP-H3): 28 toy groceries, 1920x1080 RGB, pinhole. Unpack under
+# $BOP_ROOT/hopev2/ (README "Real BOP data"). `test/` (scenes 1-47) ships no GT: the results
+# file is the product (`score` says so and skips). Local scoring on `val/` (scenes 1-10, with
+# GT, no targets file): dataset.split=val dataset.targets_file=null.
 name: hopev2
 kind: real
 root: ${oc.env:BOP_ROOT,/data/bop}/hopev2
-split: val
+split: test
+split_folders: null
 modalities: null
-image_ext: png
+image_ext: null                   # png or jpg, whichever the download holds
 color: rgb
 camera_model: pinhole
-targets_file: test_targets_bop24.json   # local val targets: see docs/BOP_FORMAT.md
+targets_file: test_targets_bop24.json
+models_dir: models
 onboarding_split: onboarding_static
 onboarding_modalities: null

@@ -1,17 +1,28 @@
 # Real HOT3D (BOP-H3): 33 objects; Quest3 gray fisheye 1280x1024 (gray1, gray2) and Aria
-# fisheye RGB 1408x1408 (rgb, gray1, gray2), FISHEYE624 cam_model entries, per-modality files.
-# Test GT is private; BOP 2024 ships HOT3D training clips *with* GT, in the split folders
-# train_quest3 / train_aria (scenewise). Local scoring reads train_quest3 by default
-# (dataset.split=train_aria for Aria: rgb first, then gray1). Onboarding is gray Quest3
-# (unconfirmed folder name: check your download; override dataset.onboarding_split).
+# fisheye RGB 1408x1408 (rgb, gray1, gray2), FISHEYE624 cam_model entries, per-modality files,
+# jpg images, no depth. Unpack under $BOP_ROOT/hot3d/ (README "Real BOP data").
+#
+# Scenes: the toolkit reads one `test/` folder holding both devices' scenes (Quest3 1288-1848,
+# Aria 3365-3831); the downloads unpack to `test_quest3/` and `test_aria/`: either works
+# (split_folders is read when <root>/<split>/ does not exist). A scene is read, as the toolkit
+# evaluates it, in the first of `modalities` it has: Aria scenes in `rgb`, Quest3 scenes
+# (which have no rgb) in `gray1`. Everything stays in the raw fisheye pixels of that stream.
+# Test GT is private: the results file is the product (`score` says so and skips). Local
+# scoring on the training clips (with GT): dataset.split=train dataset.targets_file=null.
 name: hot3d
 kind: real
 root: ${oc.env:BOP_ROOT,/data/bop}/hot3d
-split: train_quest3
+split: test
+split_folders: ["${..split}_quest3", "${..split}_aria"]
 modalities: [rgb, gray1]
 image_ext: jpg
-color: gray
-camera_model: equidistant
+color: gray                       # Quest3 is gray: every image goes to the models as gray
+camera_model: equidistant         # templates: ideal equidistant fisheye
 targets_file: test_targets_bop24.json
-onboarding_split: object_ref_quest3_static
-onboarding_modalities: [gray1]
+models_dir: models
+# static onboarding as downloaded (obj_XXXXXX_up / _down); the first folder that exists is read.
+# Quest3 gray streams ship no masks: onboard_masks (grabcut_hull / sam) estimates them and the
+# fit uses them (onboarding.masks=estimated, the default); onboarding.masks=gt stops naming
+# the missing mask folder.
+onboarding_split: [object_ref_quest3_static, object_ref_aria_static]
+onboarding_modalities: [rgb, gray1]

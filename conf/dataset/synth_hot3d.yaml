@@ -1,7 +1,10 @@
 # Built-in synthetic HOT3D-like dataset: the four real HOT3D scans (puzzle toy, mouse, keyboard,
-# cellphone) plus procedural mugs, seen by FISHEYE624 cameras with small distortion, written
-# with HOT3D's per-modality files: a Quest3-like gray scene (gray1, 16 parameters) and an
-# Aria-like RGB scene (rgb, 15 parameters); gray Quest3-like onboarding.
+# cellphone) plus procedural mugs, seen by FISHEYE624 cameras, written with HOT3D's
+# per-modality files: a Quest3-like gray scene (gray1, 16 parameters) and an Aria-like RGB
+# scene (rgb, 15 parameters); gray Quest3-like onboarding (mild distortion). The test cameras'
+# radial distortion (k0 0.25 / 0.30, of the order of real Aria calibrations) moves the raw box
+# of an instance 4.4 px on average from its box in the ideal equidistant camera at demo size
+# (pipeline.synth.verify.raw_vs_ideal_box_shift), so a raw / ideal frame mix-up cannot hide.
 # Build: python -m stages.data dataset=synth_hot3d [dataset.synth.size=large]
 name: synth_hot3d
 kind: synthetic
@@ -10,7 +13,7 @@ split: test
 modalities: [rgb, gray1]          # per scene: the first whose scene_camera_<m>.json exists
 image_ext: jpg
 color: gray                       # onboarding is gray: models get gray (RGB tests converted)
-camera_model: equidistant         # FISHEYE624 images are undistorted to ideal equidistant
+camera_model: equidistant         # templates: ideal equidistant fisheye (test images are read raw)
 targets_file: test_targets_bop24.json
 onboarding_split: onboarding_static
 onboarding_modalities: [gray1]
@@ -67,10 +70,10 @@ synth:
     write_depth: false
     cameras:                      # cycled over scenes: Quest3-like gray, Aria-like RGB
       - {modality: gray1, color: gray, model: fisheye624, width: 512, height: 512, fov_deg: 110,
-         k: [0.02, -0.01, 0.003, -0.0005, 0.0, 0.0], p: [2.0e-4, -1.0e-4],
+         k: [0.25, -0.07, 0.01, -0.001, 0.0, 0.0], p: [2.0e-4, -1.0e-4],
          s: [3.0e-4, -1.0e-4, 2.0e-4, -1.0e-4], fy_ratio: 1.002}
       - {modality: rgb, color: rgb, model: fisheye624, aria: true, width: 512, height: 512,
-         fov_deg: 120, k: [0.03, -0.012, 0.004, -0.0006, 0.0, 0.0], p: [-1.5e-4, 2.0e-4],
+         fov_deg: 120, k: [0.3, -0.09, 0.012, -0.001, 0.0, 0.0], p: [-1.5e-4, 2.0e-4],
          s: [-2.0e-4, 1.0e-4, 1.0e-4, -2.0e-4]}
   sizes:
     demo: {}

@@ -109,6 +109,12 @@ def load_onboarding_views(
     seen: list[str] = []  # per sequence: its folder, frames and frames with too small a mask
     for side in onb.sides:
         scene = dataset.onboarding(obj_id, side)
+        if onb.masks == "gt" and not scene.has_masks(visib=True):
+            # HOT3D's Quest3 gray onboarding streams ship no masks
+            raise FileFormatError(
+                f"onboarding.masks=gt: {scene.folder('mask_visib')} does not exist (this "
+                "download ships no onboarding masks); use onboarding.masks=estimated with the "
+                "masks of `python -m stages.onboard_masks` (onboard_masks=grabcut_hull or sam)")
         n_small = 0
         for im_id in scene.image_ids():
             gts = [g for g in scene.gt(im_id) if int(g.obj_id) == int(obj_id)]

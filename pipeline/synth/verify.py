@@ -112,3 +112,38 @@ def verify_dataset(ds: BopDataset, tol_px: int = 1, min_on_mask: float = 0.995,
         raise AssertionError(f"{len(errors)} GT inconsistencies in {ds.root}:\n" +
                              "\n".join(errors[:max_errors]))
     return stats
+
+
+def raw_vs_ideal_box_shift(ds: BopDataset) -> dict[str, Any]:
+    """How far the raw and the ideal (undistorted) boxes of the same GT instances lie apart.
+
+    For every GT instance with a non-empty amodal mask in a FISHEYE624 scene: the box of the
+    raw ``mask/`` PNG and the box of the same mask resampled into the ideal equidistant camera
+    (``read_mask(..., undistort=True)``), both ``[x0, y0, x1, y1]``; the shift of an instance
+    is the mean absolute difference of the four coordinates. A frame mix-up (results in ideal
+    pixels scored against raw GT, or the reverse) moves every box by about this much, so it
+    must be large enough to show in the AP (``synth_hot3d``: at least 3 px at demo size).
+
+    Returns ``{"instances": n, "mean_px": float, "median_px": float, "max_px": float}``
+    (``mean_px`` 0 when no scene is fisheye).
+    """
+    from pipeline.bop.camera import Fisheye624
+
+    shifts: list[float] = []
+    for sid in ds.scene_ids():
+        sc = ds.scene(sid)
+        for im in sc.image_ids():
+            if not isinstance(sc.camera(im), Fisheye624):
+                continue
+            for g in sc.gt(im):
+                raw = sc.read_mask(im, g.gt_id, visib=False, undistort=False)
+                ideal = sc.read_mask(im, g.gt_id, visib=False, undistort=True)
+                if not raw.any() or not ideal.any():
+                    continue
+                b = [np.asarray(bbox_from_mask(m), np.float64) for m in (raw, ideal)]
+                corners = [np.r_[x[:2], x[:2] + x[2:]] for x in b]
+                shifts.append(float(np.abs(corners[0] - corners[1]).mean()))
+    a = np.asarray(shifts)
+    return {"instances": int(a.size), "mean_px": float(a.mean()) if a.size else 0.0,
+            "median_px": float(np.median(a)) if a.size else 0.0,
+            "max_px": float(a.max()) if a.size else 0.0}
