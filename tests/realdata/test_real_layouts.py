@@ -94,6 +94,15 @@ def test_test_split_without_gt_gives_results_only(layouts, name, tmp_path, capsy
     lines = [ln for ln in capsys.readouterr().out.splitlines() if ln.strip()]
     assert len(lines) == 1 and "has no GT" in lines[0] and str(res) in lines[0]
     assert not (out / name / "scores").exists()
+    # ... and the results file is the product: it passes the server's rules as it is
+    from stages import submission
+
+    assert submission.main(["--method", "cnos-classical", "--datasets", name,
+                            "--outputs-root", str(out), "--bop-root", str(root.parent)]) == 0
+    sub = out / "submission" / "cnos-classical"
+    assert json.loads((sub / f"cnos-classical_{name}-test.json").read_text()) == recs
+    man = json.loads((sub / "manifest.json").read_text())
+    assert man["files"][name]["targets_checked"] and man["files"][name]["config_digest"]
 
 
 def test_hot3d_onboarding_without_masks(layouts, tmp_path):
