@@ -10,8 +10,10 @@ row) with integer coordinates at pixel centres; lengths in millimetres where the
   equidistant angle theta is distorted radially by 6 odd coefficients, then tangential (2) and
   thin-prism (4) terms are added, then scaled by the focal length(s).
 
-``Fisheye624`` is only used to read raw HOT3D images; the pipeline undistorts them to a
-zero-distortion equidistant ``Camera`` (``undistort_image``) and works with ``Camera`` after.
+``Fisheye624`` is the raw camera of HOT3D images. Test images are used raw (proposals,
+results and GT all live in the raw fisheye pixels, as the BOP toolkit evaluates them);
+onboarding frames are undistorted to a zero-distortion equidistant ``Camera``
+(``undistort_image``) for the Gaussian fit, and templates are rendered in such a camera.
 """
 
 from __future__ import annotations

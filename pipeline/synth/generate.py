@@ -14,7 +14,7 @@ when its last file exists, so an interrupted build resumes):
   (objects with visib_fract >= ``targets_min_visib_fract`` per image, with instance counts).
 
 Cameras: ``pinhole`` (``cam_K``) or ``fisheye624`` (HOT3D: ``cam_model`` FISHEYE624 with the
-configured small distortion; Quest3-like 16 parameters, or Aria-like 15 with ``aria: true``),
+configured distortion; Quest3-like 16 parameters, or Aria-like 15 with ``aria: true``),
 images rendered exactly with the raw camera's rays, per-modality files when ``modality`` is set.
 
 Every random draw comes from ``np.random.default_rng([seed, unit tag, index])``: the same

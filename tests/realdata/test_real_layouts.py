@@ -94,6 +94,12 @@ def test_test_split_without_gt_gives_results_only(layouts, name, tmp_path, capsy
     lines = [ln for ln in capsys.readouterr().out.splitlines() if ln.strip()]
     assert len(lines) == 1 and "has no GT" in lines[0] and str(res) in lines[0]
     assert not (out / name / "scores").exists()
+    from pipeline.metrics import cli  # gfreedet-score: the same one line, exit 3
+
+    assert cli.main(["--dataset-root", str(root), "--results", str(res), "--modalities",
+                     "rgb,gray1", "--split-folders", "test_quest3,test_aria",
+                     "--out", str(tmp_path / "s.json")]) == 3
+    assert "has no GT" in capsys.readouterr().err and not (tmp_path / "s.json").exists()
     # ... and the results file is the product: it passes the server's rules as it is
     from stages import submission
 

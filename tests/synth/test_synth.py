@@ -139,14 +139,24 @@ def test_hot3d_modalities_and_cameras(built):
     assert ds.read_image(1, 0).ndim == 2 and ds.read_image(2, 0).ndim == 3
     onb = ds.onboarding(1, "up")
     assert onb.modality == "gray1" and onb.read_image(0).ndim == 2
-    # undistorted GT masks stay binary and keep (almost) all of their pixels
+    # undistorted GT masks stay binary and map back onto the raw ones (the pixel count itself
+    # changes: the distortion is strong, raw pixels cover less angle towards the border)
+    import cv2
+
     for sid in ds.scene_ids():
         for im in ds.image_ids(sid):
+            raw_cam, ideal = ds.camera(sid, im), ds.ideal_camera(sid, im)
+            uv, _ = ideal.project(raw_cam.pixel_rays().reshape(-1, 3))
+            mx = uv[:, 0].reshape(raw_cam.height, raw_cam.width).astype(np.float32)
+            my = uv[:, 1].reshape(raw_cam.height, raw_cam.width).astype(np.float32)
             for g in ds.gt(sid, im):
                 raw_m = ds.read_mask(sid, im, g.gt_id, undistort=False)
                 und = ds.read_mask(sid, im, g.gt_id, undistort=True)
+                assert und.dtype == bool
                 if raw_m.sum() > 50:
-                    assert abs(int(und.sum()) - int(raw_m.sum())) < 0.2 * raw_m.sum()
+                    back = cv2.remap(und.astype(np.uint8), mx, my, cv2.INTER_NEAREST) > 0
+                    iou = (back & raw_m).sum() / (back | raw_m).sum()
+                    assert iou > 0.75, (sid, im, g.gt_id, iou)
 
 
 def test_deterministic_and_resumable(built, tmp_path):
