@@ -43,16 +43,40 @@ def build_parser() -> argparse.ArgumentParser:
                    help="split folder (default: from the results file name)")
     p.add_argument("--modalities", default=None,
                    help="comma-separated per-modality file suffixes to try per scene "
-                        "(HOT3D: rgb,gray1)")
+                        "(default: detected from the scene_camera_<modality>.json files)")
     p.add_argument("--evaluator", choices=EVALUATORS, default="numpy")
     p.add_argument("--visib-gt-min", type=float, default=0.1,
                    help="GT with visib_fract below this is ignored (default: %(default)s)")
     p.add_argument("--time-tolerance-s", type=float, default=0.001)
     p.add_argument("--split-folders", default=None,
                    help="comma-separated folders holding the split's scenes when "
-                        "<root>/<split>/ does not exist (HOT3D downloads: "
-                        "test_quest3,test_aria)")
+                        "<root>/<split>/ does not exist (default: the <split>_* folders, "
+                        "e.g. HOT3D's test_quest3,test_aria)")
     return p
+
+
+STREAM_ORDER = ("rgb", "gray1", "gray2")  # HOT3D: Aria's rgb, then Quest3's gray1
+
+
+def detect_layout(root: Path, split: str) -> tuple[list[str] | None, list[str] | None]:
+    """Per-modality files and per-device split folders of a dataset as downloaded.
+
+    Split folders: ``<root>/<split>_*`` (HOT3D's ``test_quest3``, ``test_aria``) when
+    ``<root>/<split>/`` does not exist. Modalities: the ``X`` of ``scene_camera_X.json`` in the
+    scene folders (HOT3D: ``rgb``, ``gray1``, ``gray2``), in the order the toolkit evaluates
+    them; None where the scenes have plain ``scene_camera.json``.
+    """
+    folders = None
+    if not (root / split).is_dir():
+        found = sorted(p.name for p in root.glob(f"{split}_*") if p.is_dir())
+        folders = found or None
+    mods: set[str] = set()
+    for f in ([split] if folders is None else folders):
+        for scene in sorted((root / f).glob("[0-9]*"))[:50]:
+            mods |= {c.name[len("scene_camera_"):-len(".json")]
+                     for c in scene.glob("scene_camera_*.json")}
+    order = {m: i for i, m in enumerate(STREAM_ORDER)}
+    return (sorted(mods, key=lambda m: (order.get(m, len(order)), m)) or None), folders
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -67,9 +91,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                 "the results file names dataset %r but the dataset root is %s", name.dataset,
                 args.dataset_root)
         split = args.split or (name.split + (f"_{name.split_type}" if name.split_type else ""))
-        mods = [m for m in args.modalities.split(",") if m] if args.modalities else None
+        found_mods, found_folders = detect_layout(args.dataset_root, split)
+        mods = [m for m in args.modalities.split(",") if m] if args.modalities else found_mods
         folders = [f for f in args.split_folders.split(",") if f] if args.split_folders \
-            else None
+            else found_folders
         dataset = BopDataset(args.dataset_root, split=split, modalities=mods,
                              split_folders=folders)
         if not dataset.has_gt():

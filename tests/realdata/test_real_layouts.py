@@ -71,6 +71,14 @@ def test_split_with_gt_runs_and_scores(layouts, name, tmp_path):
     n_images = sum(len(ds.image_ids(sid)) for sid in want)
     assert s["counts"]["n_images"] == n_images and s["counts"]["n_scored"] == len(recs)
     assert 0.0 <= s["AP"] <= 1.0
+    # gfreedet-score as a user types it: split folders and per-modality files are detected
+    from pipeline.metrics import cli
+
+    cli_out = tmp_path / "cli_scores.json"
+    assert cli.main(["--dataset-root", str(root), "--results", str(res), "--targets", "",
+                     "--out", str(cli_out)]) == 0
+    c = json.loads(cli_out.read_text())
+    assert c["AP"] == s["AP"] and c["counts"]["n_images"] == n_images
 
 
 @pytest.mark.parametrize("name", DATASETS)
@@ -96,8 +104,7 @@ def test_test_split_without_gt_gives_results_only(layouts, name, tmp_path, capsy
     assert not (out / name / "scores").exists()
     from pipeline.metrics import cli  # gfreedet-score: the same one line, exit 3
 
-    assert cli.main(["--dataset-root", str(root), "--results", str(res), "--modalities",
-                     "rgb,gray1", "--split-folders", "test_quest3,test_aria",
+    assert cli.main(["--dataset-root", str(root), "--results", str(res),
                      "--out", str(tmp_path / "s.json")]) == 3
     assert "has no GT" in capsys.readouterr().err and not (tmp_path / "s.json").exists()
     # ... and the results file is the product: it passes the server's rules as it is
