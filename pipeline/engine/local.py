@@ -14,6 +14,14 @@ skip is also written at once to ``<record_dir>/.skipped/<unit key>.json`` (atomi
 before the unit's own outputs exist, so a resumed unit reports the items its first run
 skipped, and a unit killed mid-run starts from a clean record when redone.
 
+Inputs: with ``record_dir`` given, every file a unit read (``pipeline.utils.inputs``: the
+dataset's JSON files and images, meshes, upstream artifacts), with a digest of each, is kept
+in ``<record_dir>/.done/<unit key>.json`` once the unit finished. A unit is done only if
+``is_done(key)`` (its outputs exist) *and* that record exists and every file in it is as it
+was: an input that changed since (an image restored after a first run skipped it, a model
+edited) makes the unit redo. ``redo=True`` (``engine.redo``) redoes every unit; deleting one
+``.done/<unit key>.json`` redoes that unit.
+
 Downstream stages read what an upstream stage left out through ``skipped_items`` (the items a
 finished unit skipped) and ``failed_units`` (the failures in its ``report.json``): an input
 missing for a reason the upstream stage already counted is left out again (and listed in the
@@ -34,9 +42,11 @@ from typing import Any
 from tqdm import tqdm
 
 from pipeline.utils.files import FileFormatError, read_json, write_json
+from pipeline.utils.inputs import recording, stale_inputs
 
 log = logging.getLogger(__name__)
 SKIP_DIR = ".skipped"
+DONE_DIR = ".done"
 
 
 @dataclass
@@ -106,6 +116,9 @@ class _UnitContext:
     key: str
     items: list[SkippedItem]
     record: Path | None
+    done_record: Path | None = None
+    inputs: dict | None = None
+    committed: bool = False
 
 
 _CURRENT: contextvars.ContextVar[_UnitContext | None] = contextvars.ContextVar(
@@ -135,11 +148,61 @@ def skip_item(item: str, error: BaseException | str, message: str | None = None)
     return s
 
 
+def _safe_name(key: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in key)
+
+
+def commit_inputs() -> None:
+    """Write the running unit's record of its inputs now (``.done/<key>.json``).
+
+    A unit's ``work`` calls it just before it writes its last output (the one ``is_done``
+    looks for), so that a kill between the two cannot leave finished outputs without their
+    record (which would redo the unit). Without the call, ``run_units`` writes the record
+    once ``work`` returns. Reads after the call are not recorded.
+    """
+    ctx = _CURRENT.get()
+    if ctx is None or ctx.done_record is None or ctx.committed:
+        return
+    write_json(ctx.done_record, {"unit": ctx.key,
+                                 "inputs": dict(sorted((ctx.inputs or {}).items()))})
+    ctx.committed = True
+
+
 def _record_path(record_dir: str | Path | None, key: str) -> Path | None:
     if record_dir is None:
         return None
-    safe = "".join(c if c.isalnum() or c in "-_." else "_" for c in key)
-    return Path(record_dir) / SKIP_DIR / f"{safe}.json"
+    return Path(record_dir) / SKIP_DIR / f"{_safe_name(key)}.json"
+
+
+def done_record_path(record_dir: str | Path, key: str) -> Path:
+    """``<record_dir>/.done/<key>.json``: the inputs unit ``key`` was made from."""
+    return Path(record_dir) / DONE_DIR / f"{_safe_name(key)}.json"
+
+
+def _inputs_unchanged(stage: str, path: Path | None, key: str) -> bool:
+    """True when the unit's done-record exists and none of its inputs changed (logged)."""
+    if path is None:
+        return True
+    if not path.is_file():
+        log.info("%s: %s has outputs but no record of its inputs (%s): redone", stage, key,
+                 path)
+        return False
+    try:
+        rec = read_json(path, "unit inputs record")
+        inputs = rec["inputs"]
+        refreshed: dict[str, dict] = {}
+        changed = stale_inputs(inputs, refreshed)
+    except (FileFormatError, KeyError, TypeError, AttributeError) as e:
+        log.warning("%s: unreadable inputs record %s (%s): %s is redone", stage, path, e, key)
+        return False
+    if changed:
+        more = f" and {len(changed) - 3} more" if len(changed) > 3 else ""
+        log.info("%s: %s is redone: its input %s changed since it was made", stage, key,
+                 ", ".join(changed[:3]) + more)
+        return False
+    if refreshed:  # same content, new mtime (a copy, a checkout): no re-hash next time
+        write_json(path, {**rec, "inputs": {**inputs, **refreshed}})
+    return True
 
 
 def _load_skips(path: Path | None, key: str) -> list[SkippedItem]:
@@ -195,6 +258,7 @@ def run_units(
     fail_fast: bool = False,
     progress: bool = True,
     record_dir: str | Path | None = None,
+    redo: bool = False,
 ) -> RunReport:
     """Run ``work(key)`` for every key not already done; collect failures and skipped items.
 
@@ -206,27 +270,41 @@ def run_units(
         is_done: True when the unit's outputs already exist (resume); None: never.
         fail_fast: re-raise the first failure (for debugging) instead of recording it.
         record_dir: the stage's output folder: skipped items persist under ``.skipped/``
-            there (resumed units report them again). None: kept in memory only.
+            there (resumed units report them again) and the inputs of each finished unit
+            under ``.done/`` (a unit whose inputs changed is redone). None: kept in memory
+            only, and ``is_done`` alone decides.
+        redo: redo every unit, done or not (``engine.redo``).
     """
     keys = list(keys)
     report = RunReport(stage=stage)
     t0 = time.perf_counter()
     for key in tqdm(keys, desc=stage, disable=not progress, leave=False):
         rec = _record_path(record_dir, key)
-        if is_done is not None and is_done(key):
+        done_rec = done_record_path(record_dir, key) if record_dir is not None else None
+        if (not redo and is_done is not None and is_done(key)
+                and _inputs_unchanged(stage, done_rec, key)):
             report.resumed.append(key)
             report.skipped += _load_skips(rec, key)
             continue
         if rec is not None and rec.exists():
             rec.unlink()  # left by a run killed inside this unit: the unit is redone
-        ctx = _UnitContext(stage, key, [], rec)
+        if done_rec is not None and done_rec.exists():
+            done_rec.unlink()  # the unit is redone: done again only once it finishes
+        ctx = _UnitContext(stage, key, [], rec, done_rec)
         token = _CURRENT.set(ctx)
         try:
-            work(key)
+            with recording() as inputs:
+                ctx.inputs = inputs
+                work(key)
+                commit_inputs()
         except KeyboardInterrupt:
             raise
         except Exception as e:  # one bad unit must not kill the run
             if fail_fast:
+                try:  # the stage's main re-raises it as it is (a traceback to debug)
+                    e._pipeline_fail_fast = True
+                except AttributeError:
+                    pass
                 raise
             msg = str(e) or repr(e)
             log.error("%s: unit %s failed: %s: %s", stage, key, type(e).__name__, msg)
@@ -234,6 +312,8 @@ def run_units(
             report.failed.append(UnitFailure(key, type(e).__name__, msg))
             if rec is not None and rec.exists():
                 rec.unlink()  # the whole unit failed: its items are not counted twice
+            if done_rec is not None and done_rec.exists():
+                done_rec.unlink()  # committed, but the unit did not finish
         else:
             report.done.append(key)
             report.skipped += ctx.items

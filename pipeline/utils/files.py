@@ -14,6 +14,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from pipeline.utils.inputs import note_input, note_missing
+
 
 def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:
     """Call ``write(tmp_path)`` then rename tmp_path to ``path`` atomically."""
@@ -59,15 +61,26 @@ def read_json(path: str | Path, what: str = "JSON file") -> Any:
     """Read a JSON file, raising ``FileFormatError`` naming the path on any problem."""
     path = Path(path)
     if not path.is_file():
+        note_missing(path)
         raise FileFormatError(f"{what} not found: {path}")
+    data = path.read_bytes()
+    note_input(path, data)
+    return parse_json_bytes(data, path, what)
+
+
+def parse_json_bytes(data: bytes, path: str | Path, what: str = "JSON file") -> Any:
+    """``json.loads`` of a file's bytes, every failure a ``FileFormatError`` naming the path:
+    invalid JSON, text that is not UTF-8, nesting too deep for the parser (``[[[[...``)."""
     try:
-        with open(path) as f:
-            return json.load(f)
+        return json.loads(data.decode("utf-8"))
     except json.JSONDecodeError as e:
         raise FileFormatError(f"{what} {path} is not valid JSON: {e.msg} at line {e.lineno}, "
                               f"column {e.colno}") from e
     except UnicodeDecodeError as e:
         raise FileFormatError(f"{what} {path} is not UTF-8 text: {e}") from e
+    except RecursionError:
+        raise FileFormatError(f"{what} {path} is nested too deeply to be read (thousands of "
+                              "'[' or '{' levels): not a file this pipeline writes") from None
 
 
 def safe_join(root: str | Path, name: str | Path, what: str = "path") -> Path:

@@ -1,0 +1,130 @@
+"""The input files a work unit read, with a digest of each, so that "done" can mean "made from
+these inputs".
+
+The readers of dataset and artifact files (``read_json``, the image / mask / depth decoders,
+mesh, Gaussian ``.ply`` and parquet readers) call ``note_input(path, data)`` for every file
+they read, and ``note_missing(path)`` for a file they looked for and did not find. While
+``recording()`` is active (``pipeline.engine.run_units`` opens one per unit) the calls are
+collected; outside one they cost nothing.
+
+A digest is ``{"size", "mtime_ns", "sha256"}`` (``{"missing": true}`` for an absent file).
+``stale_inputs(recorded)`` compares a recorded set with the files as they are now: a file is
+unchanged when its size and mtime are the same, or, when only the mtime moved (a copy, a
+``touch``, a checkout), when its sha256 is; so a changed input is always seen and a re-written
+identical one redoes nothing.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import contextvars
+import hashlib
+import os
+from collections.abc import Iterator, Mapping
+from pathlib import Path
+from typing import Any
+
+_CURRENT: contextvars.ContextVar[dict[str, dict[str, Any]] | None] = contextvars.ContextVar(
+    "pipeline_inputs", default=None)
+_CHUNK = 1 << 20
+
+
+def _sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        while chunk := f.read(_CHUNK):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def file_digest(path: str | Path, data: bytes | memoryview | None = None) -> dict[str, Any]:
+    """``{"size", "mtime_ns", "sha256"}`` of a file (``data``: its bytes, already read, so the
+    file is not read a second time); ``{"missing": True}`` when it does not exist."""
+    path = Path(path)
+    try:
+        st = path.stat()
+    except (FileNotFoundError, NotADirectoryError):
+        return {"missing": True}
+    sha = hashlib.sha256(data).hexdigest() if data is not None else _sha256_file(path)
+    return {"size": int(st.st_size), "mtime_ns": int(st.st_mtime_ns), "sha256": sha}
+
+
+def _key(path: str | Path) -> str:
+    return os.path.abspath(os.fspath(path))
+
+
+def note_input(path: str | Path, data: bytes | memoryview | None = None) -> None:
+    """Record that the running unit read ``path`` (``data``: the bytes it read). The first
+    read of a path in a unit is the one recorded."""
+    rec = _CURRENT.get()
+    if rec is None:
+        return
+    k = _key(path)
+    if k not in rec or rec[k].get("missing"):
+        try:
+            rec[k] = file_digest(path, data)
+        except OSError:  # unreadable now: recorded as absent, so it is checked again
+            rec[k] = {"missing": True}
+
+
+def note_missing(path: str | Path) -> None:
+    """Record that the running unit looked for ``path`` and did not find it (it is redone
+    once the file appears)."""
+    rec = _CURRENT.get()
+    if rec is not None:
+        rec.setdefault(_key(path), {"missing": True})
+
+
+@contextlib.contextmanager
+def recording() -> Iterator[dict[str, dict[str, Any]]]:
+    """Collect the inputs read inside the block: ``{absolute path: digest}``."""
+    rec: dict[str, dict[str, Any]] = {}
+    token = _CURRENT.set(rec)
+    try:
+        yield rec
+    finally:
+        _CURRENT.reset(token)
+
+
+@contextlib.contextmanager
+def not_recording() -> Iterator[None]:
+    """Reads inside the block are not a unit's inputs (stage-wide set-up, e.g. a model)."""
+    token = _CURRENT.set(None)
+    try:
+        yield
+    finally:
+        _CURRENT.reset(token)
+
+
+def stale_inputs(recorded: Mapping[str, Mapping[str, Any]],
+                 refreshed: dict[str, dict[str, Any]] | None = None) -> list[str]:
+    """The paths of ``recorded`` whose file changed (appeared, vanished, other content).
+
+    ``refreshed``, when given, receives the digests of files whose content is the same but
+    whose mtime moved, so that the caller can update its record (no re-hash next time).
+    """
+    changed = []
+    for path, old in recorded.items():
+        p = Path(path)
+        if old.get("missing"):
+            if p.exists():
+                changed.append(path)
+            continue
+        try:
+            st = p.stat()
+        except OSError:
+            changed.append(path)
+            continue
+        if st.st_size != old.get("size"):
+            changed.append(path)
+        elif st.st_mtime_ns != old.get("mtime_ns"):
+            try:
+                same = _sha256_file(p) == old.get("sha256")
+            except OSError:
+                same = False
+            if not same:
+                changed.append(path)
+            elif refreshed is not None:
+                refreshed[path] = {"size": int(st.st_size), "mtime_ns": int(st.st_mtime_ns),
+                                   "sha256": old.get("sha256")}
+    return changed
