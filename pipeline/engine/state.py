@@ -5,6 +5,13 @@ heavy stages declare them persistent so that an interrupted run resumes where it
 persisted folder made under a *different* config must not be resumed from, so every stage
 opens its output folder with ``open_stage_dir``: the folder keeps ``.stage_config.json`` (the
 config values its outputs depend on) and is emptied when they change.
+
+Before it looks at the folder, ``open_stage_dir`` locks it (``pipeline.engine.lock``): a
+second run of a stage on the same folder waits ``engine.lock_wait_s`` and then stops with a
+message naming the running one, instead of mixing two configs' outputs. It also sets aside
+``engine.report_reserve_mb`` of disk space in ``.report_reserve`` that ``write_report``
+frees just before writing the stage's ``report.json``, so a run that fills the disk still
+writes its report.
 """
 
 from __future__ import annotations
@@ -12,16 +19,19 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
+import os
 import shutil
 from pathlib import Path
 from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
+from pipeline.engine.lock import LOCK_NAME, lock_dir
 from pipeline.utils.files import write_json
 
 log = logging.getLogger(__name__)
 STAGE_CONFIG = ".stage_config.json"
+RESERVE = ".report_reserve"
 
 
 def config_digest(config: Any) -> str:
@@ -32,9 +42,55 @@ def config_digest(config: Any) -> str:
     return hashlib.sha256(blob).hexdigest()
 
 
-def open_stage_dir(path: str | Path, config: Any) -> Path:
-    """Create ``path`` for outputs that depend on ``config``; empty it if made under another."""
+def _opt(engine: Any, key: str, default: float) -> float:
+    if engine is None:
+        return default
+    v = engine.get(key, default) if hasattr(engine, "get") else getattr(engine, key, default)
+    return float(default if v is None else v)
+
+
+def clear_dir(path: Path) -> None:
+    """Remove everything in ``path`` but its lock file (held by this run)."""
+    for p in path.iterdir():
+        if p.name == LOCK_NAME:
+            continue
+        if p.is_dir() and not p.is_symlink():
+            shutil.rmtree(p)
+        else:
+            p.unlink()
+
+
+def reserve_report_space(path: Path, mb: float) -> None:
+    """``path/.report_reserve``: ``mb`` MB set aside (allocated, not just sparse) for the
+    report; best effort (a file system without ``posix_fallocate`` gets none)."""
+    if mb <= 0:
+        return
+    fd = os.open(path / RESERVE, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        os.posix_fallocate(fd, 0, int(mb * 1e6))
+    except (OSError, AttributeError) as e:
+        log.warning("%s: no disk space set aside for the report (%s)", path, e)
+    finally:
+        os.close(fd)
+
+
+def write_report(path: str | Path, report: Any) -> Path:
+    """Write a stage's ``report.json`` (atomic), first freeing the space ``open_stage_dir``
+    set aside next to it."""
     path = Path(path)
+    (path.parent / RESERVE).unlink(missing_ok=True)
+    return write_json(path, report)
+
+
+def open_stage_dir(path: str | Path, config: Any, engine: Any = None) -> Path:
+    """Lock ``path`` and create it for outputs that depend on ``config``; empty it if made
+    under another.
+
+    ``engine`` (``cfg.engine``): ``lock_wait_s`` (how long to wait for another run's lock;
+    ``StageLockedError`` after that) and ``report_reserve_mb``.
+    """
+    path = Path(path)
+    lock_dir(path, _opt(engine, "lock_wait_s", 0.0))
     digest = config_digest(config)
     marker = path / STAGE_CONFIG
     if marker.exists():
@@ -43,13 +99,15 @@ def open_stage_dir(path: str | Path, config: Any) -> Path:
         except (json.JSONDecodeError, AttributeError):
             old = None
         if old == digest:
+            reserve_report_space(path, _opt(engine, "report_reserve_mb", 0.0))
             return path
         log.warning("%s was made under another config: its outputs are discarded", path)
-        shutil.rmtree(path)
-    elif path.exists() and any(path.iterdir()):
+        clear_dir(path)
+    elif any(p.name not in (LOCK_NAME, RESERVE) for p in path.iterdir()):
         log.warning("%s holds outputs of unknown config: they are discarded", path)
-        shutil.rmtree(path)
+        clear_dir(path)
     path.mkdir(parents=True, exist_ok=True)
+    reserve_report_space(path, _opt(engine, "report_reserve_mb", 0.0))
     if isinstance(config, DictConfig):
         config = OmegaConf.to_container(config, resolve=True)
     write_json(marker, {"digest": digest, "config": config})

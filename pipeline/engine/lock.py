@@ -1,0 +1,160 @@
+"""One run at a time per output folder.
+
+Two runs of one stage writing into the same folder mix their outputs (one scene's proposals
+from one config, the next from another, under a folder whose ``.stage_config.json`` names only
+one of them). A stage therefore locks its output folder before it looks at it: ``lock_dir``
+takes an exclusive ``flock`` on ``<folder>/.stage.lock`` and writes the holder's pid, command
+line and start time into it. A second run finds the lock held and waits up to ``wait_s``
+seconds (``engine.lock_wait_s``) for it, then stops with ``StageLockedError`` naming the
+holder's pid and command.
+
+The kernel drops a ``flock`` when its process dies (SIGKILL included), so a lock file left by
+a dead run is stale by construction: the next run takes it over (and says so, naming the dead
+pid). The lock file is removed when the run releases the lock (``release``, at the end of the
+stage's ``main`` or at exit), so a finished run leaves no trace in its outputs.
+"""
+
+from __future__ import annotations
+
+import atexit
+import errno
+import fcntl
+import json
+import logging
+import os
+import shlex
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+log = logging.getLogger(__name__)
+LOCK_NAME = ".stage.lock"
+_POLL_S = 0.2
+
+
+class StageLockedError(RuntimeError):
+    """Another live run holds the lock of an output folder; the message names it."""
+
+
+@dataclass
+class _Held:
+    fd: int
+    path: Path
+
+
+_HELD: dict[Path, _Held] = {}
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # someone else's process: alive
+        return True
+    return True
+
+
+def _read_holder(path: Path) -> dict:
+    try:
+        info = json.loads(path.read_text() or "{}")
+        return info if isinstance(info, dict) else {}
+    except (OSError, ValueError):
+        return {}
+
+
+def _describe(info: dict) -> str:
+    if not info.get("pid"):
+        return "another run (its pid is not written yet)"
+    return (f"pid {info['pid']} ({info.get('command', '?')}, started "
+            f"{info.get('started', '?')})")
+
+
+def _command() -> str:
+    """This process's command line as typed (``python -m stages.propose ...``)."""
+    try:
+        argv = Path("/proc/self/cmdline").read_bytes().rstrip(b"\0").split(b"\0")
+        args = [a.decode(errors="replace") for a in argv]
+    except OSError:
+        args = list(sys.argv)
+    if args:
+        args[0] = Path(args[0]).name
+    return shlex.join(args) if args else "?"
+
+
+def lock_dir(folder: str | Path, wait_s: float = 0.0, what: str = "") -> Path:
+    """Lock ``folder`` (created if missing) for this process; the lock file's path.
+
+    Re-entrant within a process. Raises ``StageLockedError`` when another live process holds
+    it for longer than ``wait_s`` seconds.
+    """
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    path = (folder / LOCK_NAME).resolve()
+    if path in _HELD:
+        return path
+    deadline = time.monotonic() + max(0.0, float(wait_s))
+    said_waiting = False
+    while True:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError as e:
+            os.close(fd)
+            if e.errno not in (errno.EAGAIN, errno.EACCES, errno.EWOULDBLOCK):
+                raise
+            holder = _read_holder(path)
+            if time.monotonic() >= deadline:
+                raise StageLockedError(
+                    f"{folder} is being written by {_describe(holder)}: a second run would mix "
+                    f"its outputs with that one's; wait for it to finish (or stop it), or pass "
+                    f"engine.lock_wait_s=<seconds> to wait{' (' + what + ')' if what else ''}"
+                ) from None
+            if not said_waiting:
+                log.warning("%s is locked by %s: waiting up to %.0f s", folder,
+                            _describe(holder), wait_s)
+                said_waiting = True
+            time.sleep(_POLL_S)
+            continue
+        try:  # the holder we waited for may have removed the file: lock the one that is there
+            same = os.fstat(fd).st_ino == os.stat(path).st_ino
+        except FileNotFoundError:
+            same = False
+        if not same:
+            os.close(fd)
+            continue
+        break
+    old = _read_holder(path)
+    if old.get("pid") and int(old["pid"]) != os.getpid():
+        state = "dead" if not _pid_alive(int(old["pid"])) else "no longer holding it"
+        log.warning("%s: taking over the stale lock of pid %s (%s; %s)", folder, old["pid"],
+                    old.get("command", "?"), state)
+    info = {"pid": os.getpid(), "command": _command(),
+            "started": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, (json.dumps(info) + "\n").encode(), 0)
+    _HELD[path] = _Held(fd, path)
+    return path
+
+
+def release(folder: str | Path | None = None) -> None:
+    """Release the lock of ``folder`` (every lock this process holds when None)."""
+    paths = list(_HELD) if folder is None else [(Path(folder) / LOCK_NAME).resolve()]
+    for p in paths:
+        h = _HELD.pop(p, None)
+        if h is None:
+            continue
+        try:
+            os.unlink(h.path)  # while still holding it: a waiter then locks a fresh file
+        except FileNotFoundError:
+            pass
+        finally:
+            os.close(h.fd)
+
+
+def holds(folder: str | Path) -> bool:
+    return (Path(folder) / LOCK_NAME).resolve() in _HELD
+
+
+atexit.register(release)
