@@ -11,3 +11,4 @@ camera_model: pinhole
 targets_file: test_targets_bop24.json
 onboarding_split: onboarding_static
 onboarding_modalities: null
+max_image_pixels: 50000000   # an image (or mask) with more pixels is refused from its header, before decoding

@@ -15,3 +15,4 @@ camera_model: equidistant
 targets_file: test_targets_bop24.json
 onboarding_split: object_ref_quest3_static
 onboarding_modalities: [gray1]
+max_image_pixels: 50000000   # an image (or mask) with more pixels is refused from its header, before decoding

@@ -14,6 +14,7 @@ camera_model: equidistant         # FISHEYE624 images are undistorted to ideal e
 targets_file: test_targets_bop24.json
 onboarding_split: onboarding_static
 onboarding_modalities: [gray1]
+max_image_pixels: 50000000   # an image (or mask) with more pixels is refused from its header, before decoding
 synth:
   name: ${..name}
   split: ${..split}

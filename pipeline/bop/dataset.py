@@ -71,10 +71,11 @@ class BopScene:
     """One scene folder (a test scene or an onboarding sequence), in one modality."""
 
     def __init__(self, scene_dir: str | Path, modality: str | None = None,
-                 image_ext: str | None = None) -> None:
+                 image_ext: str | None = None, max_image_pixels: int | None = None) -> None:
         self.dir = Path(scene_dir)
         self.modality = modality
         self.image_ext = image_ext
+        self.max_image_pixels = int(max_image_pixels) if max_image_pixels else None
         if not self.dir.is_dir():
             raise FileFormatError(f"scene folder not found: {self.dir}")
         if not self.scene_camera_path.is_file():
@@ -133,19 +134,31 @@ class BopScene:
         try:
             return self.scene_camera[int(im_id)]
         except KeyError:
-            raise KeyError(f"image {im_id} not in {self.scene_camera_path}") from None
+            raise FileFormatError(f"image {im_id} has no camera entry in "
+                                  f"{self.scene_camera_path}") from None
 
     @cached_property
     def _size(self) -> tuple[int, int]:
-        """(width, height) of this scene's images, from the header of its first readable image
-        file (one missing or corrupt image must not make every image of the scene unusable)."""
+        """(width, height) of this scene's ``cam_K`` images (BOP does not store it): the size
+        most of its image files have (their headers, nothing decoded), ties going to the size
+        whose centre is nearest the principal point. One missing, corrupt or odd-sized image
+        must not make every image of the scene unusable; it is refused on its own
+        (``read_image``)."""
         first: FileFormatError | None = None
+        counts: dict[tuple[int, int], int] = {}
         for im_id in self.image_ids():
             try:
-                return io.image_size(self.image_path(im_id))
+                s = io.image_size(self.image_path(im_id))
             except FileFormatError as e:
                 first = first or e
-        raise first or FileFormatError(f"{self.scene_camera_path} lists no image")
+                continue
+            counts[s] = counts.get(s, 0) + 1
+        if not counts:
+            raise first or FileFormatError(f"{self.scene_camera_path} lists no image")
+        ks = [e["cam_K"] for e in self.scene_camera.values() if "cam_K" in e]
+        cx, cy = (float(ks[0][0, 2]), float(ks[0][1, 2])) if ks else (0.0, 0.0)
+        return max(counts, key=lambda s: (counts[s], -abs((s[0] - 1) / 2 - cx)
+                                          - abs((s[1] - 1) / 2 - cy)))
 
     def camera(self, im_id: int) -> Camera | Fisheye624:
         """The raw camera of an image: ``Camera`` (cam_K) or ``Fisheye624`` (cam_model)."""
@@ -198,14 +211,21 @@ class BopScene:
         return img
 
     def read_image(self, im_id: int, undistort: bool = True) -> np.ndarray:
-        """uint8 ``[H, W, 3]`` RGB or ``[H, W]`` gray, in ``ideal_camera`` when ``undistort``."""
-        img = io.read_image(self.image_path(im_id))
+        """uint8 ``[H, W, 3]`` RGB or ``[H, W]`` gray, in ``ideal_camera`` when ``undistort``.
+
+        ``FileFormatError`` (naming the file) for an image without a camera entry, one whose
+        size disagrees with its camera, one over ``max_image_pixels`` (the last two read from
+        the file's header, before decoding) or a missing / corrupt file."""
+        cam = self.camera(im_id)
+        img = io.read_image(self.image_path(im_id), self.max_image_pixels,
+                            (int(cam.width), int(cam.height)),
+                            f"its camera ({self.scene_camera_path.name} entry {im_id})")
         return self._maybe_undistort(im_id, img, undistort, cv2.INTER_LINEAR)
 
     def read_mask(self, im_id: int, gt_id: int, visib: bool = True,
                   undistort: bool = True) -> np.ndarray:
         """bool ``[H, W]``: ``mask_visib`` (visible part) or ``mask`` (amodal silhouette)."""
-        m = io.read_mask(self.mask_path(im_id, gt_id, visib))
+        m = io.read_mask(self.mask_path(im_id, gt_id, visib), self.max_image_pixels)
         if undistort and isinstance(self.camera(im_id), Fisheye624):
             m = self._maybe_undistort(im_id, m.astype(np.uint8), True, cv2.INTER_NEAREST) > 0
         return m
@@ -213,7 +233,7 @@ class BopScene:
     def read_depth(self, im_id: int, undistort: bool = True) -> np.ndarray:
         """float32 ``[H, W]`` depth in mm (0 = none); nearest resampling when undistorting."""
         d = io.read_depth(io.find_image(self.folder("depth"), im_id, ".png"),
-                          self.depth_scale(im_id))
+                          self.depth_scale(im_id), self.max_image_pixels)
         return self._maybe_undistort(im_id, d, undistort, cv2.INTER_NEAREST)
 
 
@@ -223,8 +243,10 @@ class BopDataset:
     def __init__(self, root: str | Path, split: str = "test",
                  modalities: Sequence[str] | None = None, image_ext: str | None = None,
                  onboarding_split: str = "onboarding_static",
-                 onboarding_modalities: Sequence[str] | None = None) -> None:
+                 onboarding_modalities: Sequence[str] | None = None,
+                 max_image_pixels: int | None = None) -> None:
         self.root = Path(root)
+        self.max_image_pixels = max_image_pixels
         self.split = split
         self.modalities = list(modalities) if modalities else None
         self.image_ext = image_ext
@@ -247,7 +269,8 @@ class BopDataset:
                     "set BOP_ROOT (the folder holding the BOP datasets) or dataset.root=<path>")
             raise FileFormatError(f"dataset {g('name')!r}: root {root} not found; {hint}")
         return BopDataset(root, g("split", "test"), g("modalities"), g("image_ext"),
-                          g("onboarding_split", "onboarding_static"), g("onboarding_modalities"))
+                          g("onboarding_split", "onboarding_static"), g("onboarding_modalities"),
+                          g("max_image_pixels"))
 
     @property
     def split_dir(self) -> Path:
@@ -276,14 +299,16 @@ class BopDataset:
             if not d.is_dir():
                 raise FileFormatError(f"scene folder not found: {d}")
             self._scenes[scene_id] = BopScene(d, self._pick_modality(d, self.modalities),
-                                              self.image_ext)
+                                              self.image_ext, self.max_image_pixels)
         return self._scenes[scene_id]
 
     def open_scene(self, scene_id: int, gt: bool = False) -> BopScene:
         """The scene, its scene-level files read now: ``scene_camera``, the image folder and,
         with ``gt``, ``scene_gt`` / ``scene_gt_info``. A missing or malformed one raises
         ``FileFormatError`` naming it here, once for the whole scene, instead of on each of
-        its images (where a stage would take it for a bad image)."""
+        its images (where a stage would take it for a bad image). The files are read afresh
+        (not from an earlier call's cache), so that a work unit records them as its inputs."""
+        self._scenes.pop(scene_id, None)
         sc = self.scene(scene_id)
         _ = sc.scene_camera, sc.image_dir
         if gt:
@@ -353,4 +378,5 @@ class BopDataset:
         d = self.root / self.onboarding_split / f"obj_{int(obj_id):06d}_{side}"
         if not d.is_dir():
             raise FileFormatError(f"onboarding sequence not found: {d}")
-        return BopScene(d, self._pick_modality(d, self.onboarding_modalities), self.image_ext)
+        return BopScene(d, self._pick_modality(d, self.onboarding_modalities), self.image_ext,
+                        self.max_image_pixels)

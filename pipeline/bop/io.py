@@ -30,6 +30,7 @@ import numpy as np
 
 from pipeline.bop.camera import Camera, Fisheye624
 from pipeline.utils.files import FileFormatError, atomic_write, read_json, write_json
+from pipeline.utils.inputs import note_input, note_missing
 
 IMAGE_EXTS: tuple[str, ...] = (".png", ".jpg", ".jpeg", ".tif")
 
@@ -292,7 +293,9 @@ def load_targets(path: str | Path) -> list[dict[str, int]]:
             raise FileFormatError(f"{path}: record {k} needs scene_id and im_id, got {r!r:.80}")
         try:
             out.append({key: int(v) for key, v in r.items()})
-        except (TypeError, ValueError) as e:
+            if any(not -(2 ** 63) <= v < 2 ** 63 for v in out[-1].values()):
+                raise ValueError("out of the 64-bit range")
+        except (TypeError, ValueError, OverflowError) as e:
             raise FileFormatError(f"{path}: record {k} has a non-integer value: {r!r:.80}") from e
     return out
 
@@ -352,18 +355,55 @@ PNG_END = b"IEND\xaeB`\x82"  # the IEND chunk type + its CRC: the last 8 bytes o
 JPEG_END = b"\xff\xd9"       # end-of-image marker
 
 
-def _decode(path: Path, flags: int, what: str) -> np.ndarray:
+def header_size(data: bytes | np.ndarray) -> tuple[int, int] | None:
+    """(width, height) from the header of PNG or JPEG bytes (nothing decoded); None for
+    other formats or a header that cannot be parsed."""
+    b = bytes(memoryview(data)[: 1 << 16]) if not isinstance(data, bytes) else data[: 1 << 16]
+    if b[:8] == b"\x89PNG\r\n\x1a\n" and len(b) >= 24 and b[12:16] == b"IHDR":
+        return int.from_bytes(b[16:20], "big"), int.from_bytes(b[20:24], "big")
+    if b[:2] != b"\xff\xd8":
+        return None
+    i = 2
+    while i + 4 <= len(b):
+        if b[i] != 0xFF:
+            return None
+        marker = b[i + 1]
+        if marker == 0xFF:  # fill byte
+            i += 1
+            continue
+        if marker in (0x01, *range(0xD0, 0xD8)):  # no length
+            i += 2
+            continue
+        seg = int.from_bytes(b[i + 2:i + 4], "big")
+        if 0xC0 <= marker <= 0xCF and marker not in (0xC4, 0xC8, 0xCC):  # start of frame
+            if i + 9 > len(b):
+                return None
+            return int.from_bytes(b[i + 7:i + 9], "big"), int.from_bytes(b[i + 5:i + 7], "big")
+        i += 2 + seg
+    return None
+
+
+def _decode(path: Path, flags: int, what: str, max_pixels: int | None = None,
+            expect_size: tuple[int, int] | None = None, expect_from: str = "") -> np.ndarray:
     """Decode an image file with OpenCV, refusing truncated PNG / JPEG files.
 
     OpenCV returns None for most damage, but a PNG cut just before its IEND chunk (or a JPEG
     before its end marker) can still decode into a partial picture, so the end of the data is
-    checked as well.
+    checked as well. Before decoding, the size in the PNG / JPEG header is checked against
+    ``max_pixels`` (a 32000 x 32000 PNG is a few MB on disk and 3 GB decoded) and against
+    ``expect_size`` (width, height; ``expect_from`` says where it comes from, e.g. the image's
+    camera), so such files are refused without decoding them.
     """
     if not path.is_file():
+        note_missing(path)
         raise FileFormatError(f"{what} not found: {path}")
     data = np.fromfile(str(path), dtype=np.uint8)
+    note_input(path, data)
     if data.size == 0:
         raise FileFormatError(f"{what} {path} is empty (0 bytes): re-create or re-download it")
+    size = header_size(data)
+    if size is not None:
+        _check_size(path, what, size, max_pixels, expect_size, expect_from)
     img = cv2.imdecode(data, flags)
     if img is None:
         raise FileFormatError(f"{what} {path} could not be decoded (corrupt, truncated or not "
@@ -375,16 +415,35 @@ def _decode(path: Path, flags: int, what: str) -> np.ndarray:
         raise FileFormatError(f"{what} {path} is truncated (no {suffix[1:].upper()} end "
                               f"marker in its last bytes, {data.size} bytes): re-create or "
                               "re-download it")
+    if size is None:  # no header we read: check the decoded size
+        _check_size(path, what, (img.shape[1], img.shape[0]), max_pixels, expect_size,
+                    expect_from)
     return img
 
 
-def read_image(path: str | Path) -> np.ndarray:
+def _check_size(path: Path, what: str, size: tuple[int, int], max_pixels: int | None,
+                expect_size: tuple[int, int] | None, expect_from: str) -> None:
+    w, h = size
+    if max_pixels is not None and w * h > max_pixels:
+        raise FileFormatError(f"{what} {path} is {w}x{h} = {w * h / 1e6:.1f} Mpx, over the "
+                              f"limit of {max_pixels / 1e6:.1f} Mpx (dataset.max_image_pixels): "
+                              "refused before decoding")
+    if expect_size is not None and (w, h) != tuple(expect_size):
+        raise FileFormatError(f"{what} {path} is {w}x{h} but {expect_from or 'its camera'} "
+                              f"says {expect_size[0]}x{expect_size[1]}: re-create or "
+                              "re-download it")
+
+
+def read_image(path: str | Path, max_pixels: int | None = None,
+               expect_size: tuple[int, int] | None = None, expect_from: str = "") -> np.ndarray:
     """Read an 8-bit image: ``uint8 [H, W, 3]`` RGB, or ``[H, W]`` for single-channel files.
 
-    Raises ``FileFormatError`` naming the path for a missing, empty, truncated or corrupt file.
+    Raises ``FileFormatError`` naming the path for a missing, empty, truncated or corrupt
+    file, one over ``max_pixels`` or not of ``expect_size`` (width, height; both checked on the
+    header, before decoding).
     """
     path = Path(path)
-    img = _decode(path, cv2.IMREAD_UNCHANGED, "image")
+    img = _decode(path, cv2.IMREAD_UNCHANGED, "image", max_pixels, expect_size, expect_from)
     if img.dtype != np.uint8:
         raise FileFormatError(f"image {path} is {img.dtype}, expected 8-bit")
     if img.ndim == 3:
@@ -416,9 +475,9 @@ def write_image(path: str | Path, image: np.ndarray, jpg_quality: int = 95) -> P
     return atomic_write(path, _w)
 
 
-def read_mask(path: str | Path) -> np.ndarray:
+def read_mask(path: str | Path, max_pixels: int | None = None) -> np.ndarray:
     """Read a BOP mask PNG as ``bool [H, W]`` (non-zero = object)."""
-    return _decode(Path(path), cv2.IMREAD_GRAYSCALE, "mask") > 0
+    return _decode(Path(path), cv2.IMREAD_GRAYSCALE, "mask", max_pixels) > 0
 
 
 def write_mask(path: str | Path, mask: np.ndarray) -> Path:
@@ -426,10 +485,10 @@ def write_mask(path: str | Path, mask: np.ndarray) -> Path:
     return write_image(path, (np.asarray(mask, dtype=bool).astype(np.uint8) * 255))
 
 
-def read_depth(path: str | Path, depth_scale: float) -> np.ndarray:
+def read_depth(path: str | Path, depth_scale: float, max_pixels: int | None = None) -> np.ndarray:
     """Read a 16-bit BOP depth PNG as ``float32 [H, W]`` mm (``value * depth_scale``; 0 = none)."""
     path = Path(path)
-    d = _decode(path, cv2.IMREAD_UNCHANGED, "depth image")
+    d = _decode(path, cv2.IMREAD_UNCHANGED, "depth image", max_pixels)
     if d.ndim != 2:
         raise FileFormatError(f"depth image {path} is not a single-channel image")
     return d.astype(np.float32) * np.float32(depth_scale)
@@ -456,7 +515,13 @@ def image_size(path: str | Path) -> tuple[int, int]:
 
     path = Path(path)
     if not path.is_file():
+        note_missing(path)
         raise FileFormatError(f"image not found: {path}")
+    note_input(path)
+    with open(path, "rb") as f:
+        size = header_size(f.read(1 << 16))
+    if size is not None:
+        return size
     try:
         with Image.open(path) as im:
             return int(im.size[0]), int(im.size[1])
@@ -472,6 +537,8 @@ def find_image(folder: Path, im_id: int, ext: str | None = None) -> Path:
         p = folder / (stem + e)
         if p.is_file():
             return p
+    for e in exts:
+        note_missing(folder / (stem + e))
     raise FileFormatError(f"image {stem} not found in {folder} (looked for {', '.join(exts)})")
 
 
