@@ -31,6 +31,7 @@ from pipeline.bop.camera import Camera
 from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
 from pipeline.gaussians.rasterize import raster_options, rasterize
 from pipeline.models.masks import mask_iou
+from pipeline.utils.inputs import note_input
 
 log = logging.getLogger(__name__)
 
@@ -121,6 +122,7 @@ def load_onboarding_views(
             elif onb.masks == "estimated":
                 p = Path(masks_dir) / f"obj_{obj_id:06d}_{side}" / f"{im_id:06d}.png"
                 m = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE)
+                note_input(p)
                 if m is None:
                     raise FileFormatError(f"onboarding mask not found: {p} (run "
                                           "`python -m stages.onboard_masks` or set "

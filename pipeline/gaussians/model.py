@@ -26,6 +26,7 @@ import numpy as np
 import torch
 
 from pipeline.utils.files import FileFormatError, atomic_write
+from pipeline.utils.inputs import note_input
 
 SH_C0 = 0.28209479177387814
 SH_C1 = 0.4886025119029199
@@ -183,6 +184,7 @@ def read_ply(path: str | Path) -> Gaussians:
     if not path.is_file():
         raise FileFormatError(f"Gaussian .ply not found: {path}")
     data = path.read_bytes()
+    note_input(path, data)
     end = data.find(b"end_header\n")
     if not data.startswith(b"ply\n") or end < 0:
         raise FileFormatError(f"{path} is not a PLY file (no 'ply' magic / 'end_header')")
@@ -213,6 +215,13 @@ def read_ply(path: str | Path) -> Gaussians:
         raise FileFormatError(f"{path}: truncated ({len(body)} bytes for {n} x {len(names)} "
                               "floats)")
     table = np.frombuffer(body[: 4 * n * len(names)], dtype="<f4").reshape(n, len(names))
+    bad = ~np.isfinite(table)
+    if bad.any():  # a NaN mean or scale renders nothing useful and breaks every box after it
+        per = bad.sum(0)
+        which = ", ".join(f"{names[i]} ({int(per[i])})" for i in np.flatnonzero(per)[:5])
+        raise FileFormatError(f"Gaussian .ply {path}: {int(bad.any(1).sum())} of {n} Gaussians "
+                              f"hold NaN or infinite values (property (count): {which}): "
+                              "refused; re-run stages.fit_gaussians for this object")
     col = {name: i for i, name in enumerate(names)}
 
     def take(keys: list[str]) -> torch.Tensor:

@@ -22,6 +22,7 @@ import torch
 from pipeline.bop.camera import Camera
 from pipeline.render.viewpoints import icosphere, look_at_poses
 from pipeline.utils.files import FileFormatError, read_json, write_bytes, write_json
+from pipeline.utils.inputs import note_input
 
 
 @dataclass
@@ -148,6 +149,7 @@ def read_templates(out_dir: str | Path) -> TemplateSet:
         paths = [out / sub / f"{i:06d}.png" for sub in ("rgb", "depth", "mask")]
         ims = [cv2.imread(str(p), cv2.IMREAD_UNCHANGED) for p in paths]
         for p, im in zip(paths, ims, strict=True):
+            note_input(p)
             if im is None:
                 raise FileFormatError(f"template image missing or unreadable: {p}")
         rgb.append(cv2.cvtColor(ims[0], cv2.COLOR_BGR2RGB))

@@ -16,6 +16,7 @@ import numpy as np
 import pandas as pd
 
 from pipeline.utils.files import FileFormatError, atomic_write
+from pipeline.utils.inputs import note_input
 
 COLUMNS = ("obj_id", "template_id", "R", "t_mm", "cls", "patches", "valid", "dim", "n_patches",
            "patch_dim")
@@ -50,6 +51,7 @@ def read_templates(path: str | Path) -> pd.DataFrame:
     if not path.is_file():
         raise FileFormatError(f"template descriptors not found: {path} "
                               "(run stages.describe_templates first)")
+    note_input(path)
     df = pd.read_parquet(path)
     missing = [c for c in COLUMNS if c not in df.columns]
     if missing:

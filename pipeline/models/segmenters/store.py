@@ -18,6 +18,7 @@ import pandas as pd
 from pipeline.models.masks import rle_decode, rle_encode
 from pipeline.models.segmenters.base import Proposals
 from pipeline.utils.files import FileFormatError, atomic_write
+from pipeline.utils.inputs import note_input
 
 COLUMNS = ("scene_id", "im_id", "proposal_id", "rle_counts", "height", "width", "bbox_x",
            "bbox_y", "bbox_w", "bbox_h", "score", "time_s")
@@ -52,6 +53,7 @@ def read_proposals(path: str | Path) -> pd.DataFrame:
     path = Path(path)
     if not path.is_file():
         raise FileFormatError(f"proposals file not found: {path} (run stages.propose first)")
+    note_input(path)
     df = pd.read_parquet(path)
     missing = [c for c in COLUMNS if c not in df.columns]
     if missing:
