@@ -32,6 +32,7 @@ import numpy as np
 
 from pipeline.bop.camera import Camera, Fisheye624
 from pipeline.utils.files import FileFormatError, atomic_write, safe_join
+from pipeline.utils.inputs import note_input, note_missing
 
 AnyCamera = Camera | Fisheye624
 GLTF_TO_MM = 1000.0  # glTF scenes are in metres (glTF 2.0 spec); BOP models in millimetres
@@ -282,7 +283,9 @@ def referenced_files(path: str | Path) -> list[Path]:
     resolved; ``FileFormatError`` for a name that leads outside the mesh's folder.
 
     A dataset's model files are user input: a texture name like ``../../x`` must not make the
-    loader read (or silently substitute) a file elsewhere.
+    loader read (or silently substitute) a file elsewhere. Keywords are matched as the loader
+    (trimesh) matches them: case-insensitively, ``texturefile`` anywhere in a PLY header line
+    (``comment TextureFile a.png``, ``comment texturefile a.png``), ``mtllib`` in OBJ files.
     """
     import json
 
@@ -295,11 +298,13 @@ def referenced_files(path: str | Path) -> list[Path]:
         if suffix == ".ply":
             head = head.split(b"end_header", 1)[0]
         for line in head.decode("latin-1").splitlines():
-            parts = line.strip().split(None, 2)
-            if suffix == ".ply" and len(parts) == 3 and parts[:2] == ["comment", "TextureFile"]:
-                names.append(parts[2])
-            elif suffix == ".obj" and len(parts) >= 2 and parts[0] == "mtllib":
-                names.append(line.strip().split(None, 1)[1])
+            low = line.lower()
+            if suffix == ".ply" and "texturefile" in low:
+                names.append(line[low.index("texturefile") + len("texturefile"):].strip())
+            elif suffix == ".obj":
+                parts = line.strip().split(None, 1)
+                if len(parts) == 2 and parts[0].lower() == "mtllib":
+                    names.append(parts[1])
     elif suffix == ".gltf":
         try:
             doc = json.loads(path.read_text())
@@ -325,8 +330,10 @@ def load_textured_mesh(path: str | Path, unit_scale: float | None = None) -> Tex
 
     path = Path(path)
     if not path.is_file():
+        note_missing(path)
         raise FileFormatError(f"mesh file not found: {path}")
-    referenced_files(path)  # refuses names that leave the mesh's folder
+    note_input(path)
+    textures = _check_referenced(path)  # refuses names that leave the mesh's folder
     try:
         loaded = trimesh.load(str(path), process=False,
                               resolver=FilePathResolver(str(path), allow_anywhere=False))
@@ -346,10 +353,36 @@ def load_textured_mesh(path: str | Path, unit_scale: float | None = None) -> Tex
         mesh = _merge(parts, path.stem)
     else:
         mesh = _from_trimesh(loaded, path.stem)
+    if textures and mesh.texture is None:  # the loader dropped it: no flat-grey stand-in
+        raise FileFormatError(f"mesh {path}: its texture {textures[0]} could not be applied "
+                              "(no texture coordinates, or the loader could not read it)")
     if scale != 1.0:
         mesh = TexturedMesh(mesh.vertices * scale, mesh.faces, mesh.uv, mesh.texture,
                             mesh.vertex_colors, mesh.name)
     return mesh
+
+
+def _check_referenced(path: Path) -> list[Path]:
+    """The texture images a PLY names (``referenced_files``), each checked to exist and decode
+    (``FileFormatError`` naming it otherwise: a model must not silently render flat grey);
+    other referenced files (OBJ material libraries, glTF buffers) must exist."""
+    from PIL import Image
+
+    files = referenced_files(path)
+    for f in files:
+        if not f.is_file():
+            note_missing(f)
+            raise FileFormatError(f"file {f.name} named by mesh {path} not found: {f}")
+        note_input(f)
+    textures = files if path.suffix.lower() == ".ply" else []
+    for f in textures:
+        try:
+            with Image.open(f) as im:
+                im.verify()
+        except Exception as e:
+            raise FileFormatError(f"texture {f} named by mesh {path} cannot be read: "
+                                  f"{type(e).__name__}: {e}") from e
+    return textures
 
 
 # ---- rays ---------------------------------------------------------------------------------
