@@ -20,16 +20,25 @@ import pandas as pd
 from omegaconf import OmegaConf
 
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import left_out_upstream, run_units
-from pipeline.engine.state import open_stage_dir
+from pipeline.engine import (
+    Finishing,
+    commit_inputs,
+    left_out_upstream,
+    open_stage_dir,
+    run_units,
+    stage_main,
+    unit_options,
+    write_report,
+)
 from pipeline.models import build_descriptor
 from pipeline.models.describe import describe_object_templates, template_objects
 from pipeline.models.descriptors.store import COLUMNS, write_templates
-from pipeline.utils.files import write_json
+from pipeline.utils.inputs import not_recording
 
 log = logging.getLogger("stages.describe_templates")
 
 
+@stage_main("describe_templates")
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
@@ -41,19 +50,21 @@ def main(argv: list[str]) -> int:
     out = open_stage_dir(
         dataset_out_dir(cfg) / "descriptors" / cfg.descriptor.name / source,
         {"descriptor": OmegaConf.to_container(cfg.descriptor), "color": cfg.dataset.color,
-         "source": source, "templates": stamps})
+         "source": source, "templates": stamps}, cfg.engine)
     parts = out / "parts"
     state: dict = {}
     skipped: dict[str, int] = {}
 
     def work(key: str) -> None:
         if "desc" not in state:
-            state["desc"] = build_descriptor(cfg.descriptor, cfg.device)
+            with not_recording():  # the model is the stage's, not one object's input
+                state["desc"] = build_descriptor(cfg.descriptor, cfg.device)
         rows, n_skip = describe_object_templates(tdir / key, int(key[4:]), state["desc"],
                                                  color=cfg.dataset.color)
         if not rows:
             raise ValueError(f"{tdir / key}: no template with a non-empty mask")
         skipped[key] = n_skip
+        commit_inputs()  # before the part is_done looks for
         write_templates(parts / f"{key}.parquet", rows)
 
     keys = [f"obj_{o:06d}" for o in objs]
@@ -62,22 +73,26 @@ def main(argv: list[str]) -> int:
                                  lambda k: (tdir / k / "poses.json").is_file(), "rendering")
     keys = [k for k in keys if k not in left_out]
     report = run_units("describe_templates", keys, work,
-                       is_done=lambda k: (parts / f"{k}.parquet").is_file(),
-                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+                       is_done=lambda k: (parts / f"{k}.parquet").is_file(), record_dir=out,
+                       **unit_options(cfg))
+    fin = Finishing("describe_templates")
     tables = [pd.read_parquet(parts / f"{k}.parquet") for k in keys
               if (parts / f"{k}.parquet").is_file()]
     if tables:
-        write_templates(out / "templates.parquet", pd.concat(tables, ignore_index=True)[
-            list(COLUMNS)])
+        with fin(str(out / "templates.parquet")):
+            write_templates(out / "templates.parquet", pd.concat(tables, ignore_index=True)[
+                list(COLUMNS)])
     rep = report.to_dict()
     rep["templates_skipped_empty_mask"] = skipped
     rep["n_templates"] = int(sum(len(t) for t in tables))
     rep["left_out_upstream"] = {"units": left_out}
-    write_json(out / "report.json", rep)
+    rep.update(fin.report())
+    write_report(out / "report.json", rep)
     log.info("describe_templates %s/%s/%s: %d objects, %d templates, %d failed",
              cfg.dataset.name, cfg.descriptor.name, source, len(tables), rep["n_templates"],
              len(report.failed))
-    return report.exit_code(bool(cfg.engine.get("strict", False))) if tables else 1
+    return fin.exit_code(report.exit_code(bool(cfg.engine.get("strict", False)))
+                         if tables else 1)
 
 
 if __name__ == "__main__":

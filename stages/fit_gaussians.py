@@ -17,14 +17,21 @@ import sys
 from omegaconf import OmegaConf
 
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import run_units
-from pipeline.engine.state import open_stage_dir
+from pipeline.engine import (
+    Finishing,
+    open_stage_dir,
+    run_units,
+    stage_main,
+    unit_options,
+    write_report,
+)
 from pipeline.gaussians.onboard import onboard_object
 from pipeline.utils.files import read_json, write_json
 
 log = logging.getLogger("stages.fit_gaussians")
 
 
+@stage_main("fit_gaussians")
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
@@ -37,7 +44,7 @@ def main(argv: list[str]) -> int:
     out = open_stage_dir(dataset_out_dir(cfg) / "gaussians",
                          {"onboarding": OmegaConf.to_container(cfg.onboarding),
                           "renderer": cfg.renderer.backend, "seed": cfg.seed,
-                          "dataset": cfg.dataset.name})
+                          "dataset": cfg.dataset.name}, cfg.engine)
     keys = [f"obj_{o:06d}" for o in ds.obj_ids()]
 
     def work(key: str) -> None:
@@ -45,8 +52,7 @@ def main(argv: list[str]) -> int:
 
     report = run_units("fit_gaussians", keys, work,
                        is_done=lambda k: (out / f"{k}.json").is_file()
-                       and (out / f"{k}.ply").is_file(),
-                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+                       and (out / f"{k}.ply").is_file(), record_dir=out, **unit_options(cfg))
     per_obj = {k: read_json(out / f"{k}.json") for k in keys if (out / f"{k}.json").is_file()}
     vals = list(per_obj.values())
 
@@ -54,6 +60,18 @@ def main(argv: list[str]) -> int:
         xs = [v[name] for v in vals if v.get(name) is not None]
         return round(sum(xs) / len(xs), 4) if xs else None
 
+    fin = Finishing("fit_gaussians")
+    with fin(str(out / "metrics.json")):
+        write_metrics(out, cfg, vals, per_obj, mean)
+    rep = report.to_dict()
+    rep.update(fin.report())
+    write_report(out / "report.json", rep)
+    log.info("fit_gaussians %s: %d objects, mean held-out PSNR %s dB, IoU %s, %d failed",
+             cfg.dataset.name, len(vals), mean("psnr_masked"), mean("iou"), len(report.failed))
+    return fin.exit_code(report.exit_code(bool(cfg.engine.get("strict", False))))
+
+
+def write_metrics(out, cfg, vals, per_obj, mean) -> None:
     write_json(out / "metrics.json", {
         "n_objects": len(vals), "masks": str(cfg.onboarding.masks),
         "psnr_masked_mean": mean("psnr_masked"),
@@ -62,10 +80,6 @@ def main(argv: list[str]) -> int:
         "objects": {k: {m: v.get(m) for m in ("psnr_masked", "iou", "fit_seconds",
                                                 "n_gaussians", "n_train", "n_heldout")}
                     for k, v in per_obj.items()}})
-    write_json(out / "report.json", report.to_dict())
-    log.info("fit_gaussians %s: %d objects, mean held-out PSNR %s dB, IoU %s, %d failed",
-             cfg.dataset.name, len(vals), mean("psnr_masked"), mean("iou"), len(report.failed))
-    return report.exit_code(bool(cfg.engine.get("strict", False)))
 
 
 if __name__ == "__main__":

@@ -35,8 +35,18 @@ from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import left_out_upstream, run_units, skip_item, skipped_items
-from pipeline.engine.state import open_stage_dir
+from pipeline.engine import (
+    Finishing,
+    commit_inputs,
+    left_out_upstream,
+    open_stage_dir,
+    run_units,
+    skip_item,
+    skipped_items,
+    stage_main,
+    unit_options,
+    write_report,
+)
 from pipeline.matching.detect import bop_records, sort_records
 from pipeline.matching.run import bank_from_table, match_image, method_name
 from pipeline.models import build_descriptor
@@ -50,10 +60,12 @@ from pipeline.models.segmenters.store import (
     targets_by_scene,
 )
 from pipeline.utils.files import FileFormatError, read_json, write_json
+from pipeline.utils.inputs import not_recording
 
 log = logging.getLogger("stages.match")
 
 
+@stage_main("match")
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
@@ -74,14 +86,16 @@ def main(argv: list[str]) -> int:
         "descriptor": OmegaConf.to_container(cfg.descriptor), "matching": mcfg,
         "source": source,
         "inputs": {p.name: p.stat().st_mtime_ns if p.is_file() else None
-                   for p in [tmpl_path, *(prop_dir / f"scene_{s:06d}.parquet" for s in scenes)]}})
+                   for p in [tmpl_path, *(prop_dir / f"scene_{s:06d}.parquet" for s in scenes)]}},
+        cfg.engine)
     state: dict = {}
 
     def setup() -> None:
         if state:
             return
-        state["desc"] = build_descriptor(cfg.descriptor, cfg.device)
-        state["bank"] = bank_from_table(read_templates(tmpl_path), cfg.device)
+        with not_recording():  # stage-wide (in the folder's config above), no scene's input
+            state["desc"] = build_descriptor(cfg.descriptor, cfg.device)
+            state["bank"] = bank_from_table(read_templates(tmpl_path), cfg.device)
 
     def part(key: str):
         return work_dir / f"{key}.json"
@@ -115,6 +129,7 @@ def main(argv: list[str]) -> int:
         if missing:
             raise ValueError(f"{prop_dir / (key + '.parquet')} has no proposals for images "
                              f"{missing[:10]}: re-run stages.propose")
+        commit_inputs()  # before the part is_done looks for
         write_json(part(key), {"scene_id": sid, "n_images": len(seen), "records": recs},
                    indent=None)
 
@@ -125,7 +140,7 @@ def main(argv: list[str]) -> int:
                                     "propose unit")
     report = run_units("match", [k for k in keys if k not in prop_failed], work,
                        is_done=lambda k: part(k).is_file(), record_dir=work_dir,
-                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+                       **unit_options(cfg))
     records, times, n_images = [], {}, 0
     for k in keys:
         if not part(k).is_file():
@@ -135,13 +150,15 @@ def main(argv: list[str]) -> int:
         for r in p["records"]:
             times[(r["scene_id"], r["image_id"])] = r["time"]
         records += p["records"]
+    fin = Finishing("match")
     if cfg.matching.fixed_time is not None:  # measured times stay in report.json
         log.info("match %s: writing time %s on every record (matching.fixed_time); measured "
                  "times are in %s", method, cfg.matching.fixed_time, work_dir / "report.json")
         for r in records:
             r["time"] = float(cfg.matching.fixed_time)
     records = sort_records(records)
-    write_json(results_path, records, indent=None)
+    with fin(str(results_path)):
+        write_json(results_path, records, indent=None)
     rep = report.to_dict()
     rep.update({"method": method, "results": str(results_path), "n_images": n_images,
                 "n_detections": len(records),
@@ -150,12 +167,13 @@ def main(argv: list[str]) -> int:
                 "fixed_time": cfg.matching.fixed_time,
                 "left_out_upstream": {
                     "units": prop_failed,
-                    "items": [s.item for k in keys for s in skipped_items(prop_dir, k)]}})
-    write_json(work_dir / "report.json", rep)
+                    "items": [s.item for k in keys for s in skipped_items(prop_dir, k)]},
+                **fin.report()})
+    write_report(work_dir / "report.json", rep)
     log.info("match %s: %d images, %d detections -> %s (%d scene failures)", method, n_images,
              len(records), results_path, len(report.failed))
     print(json.dumps({k: rep[k] for k in ("method", "n_images", "n_detections")}))
-    return report.exit_code(bool(cfg.engine.get("strict", False)))
+    return fin.exit_code(report.exit_code(bool(cfg.engine.get("strict", False))))
 
 
 if __name__ == "__main__":

@@ -18,8 +18,14 @@ from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import run_units
-from pipeline.engine.state import open_stage_dir
+from pipeline.engine import (
+    Finishing,
+    open_stage_dir,
+    run_units,
+    stage_main,
+    unit_options,
+    write_report,
+)
 from pipeline.onboarding.masks import format_table, run_sequence, sequence_keys, summarize
 from pipeline.onboarding.sequence import parse_sequence_key
 from pipeline.utils.files import write_json
@@ -27,6 +33,7 @@ from pipeline.utils.files import write_json
 log = logging.getLogger("stages.onboard_masks")
 
 
+@stage_main("onboard_masks")
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
@@ -34,7 +41,7 @@ def main(argv: list[str]) -> int:
     out = open_stage_dir(dataset_out_dir(cfg) / "onboarding_masks",
                          {"dataset": OmegaConf.to_container(cfg.dataset),
                           "onboard_masks": OmegaConf.to_container(cfg.onboard_masks),
-                          "seed": int(cfg.seed)})
+                          "seed": int(cfg.seed)}, cfg.engine)
     keys = sequence_keys(ds)
     state: dict = {}
 
@@ -44,17 +51,21 @@ def main(argv: list[str]) -> int:
                      state)
 
     report = run_units("onboard_masks", keys, work,
-                       is_done=lambda k: (out / k / "iou.json").is_file(),
-                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+                       is_done=lambda k: (out / k / "iou.json").is_file(), record_dir=out,
+                       **unit_options(cfg))
     metrics = summarize(out, keys)
     metrics["method"] = str(cfg.onboard_masks.method)
     metrics["n_failed"] = len(report.failed)
-    write_json(out / "metrics.json", metrics)
-    write_json(out / "report.json", report.to_dict())
+    fin = Finishing("onboard_masks")
+    with fin(str(out / "metrics.json")):
+        write_json(out / "metrics.json", metrics)
+    rep = report.to_dict()
+    rep.update(fin.report())
+    write_report(out / "report.json", rep)
     print(format_table(metrics))
     log.info("onboard_masks %s (%s): %d sequences done, %d resumed, %d failed", cfg.dataset.name,
              cfg.onboard_masks.method, len(report.done), len(report.resumed), len(report.failed))
-    return report.exit_code(bool(cfg.engine.get("strict", False)))
+    return fin.exit_code(report.exit_code(bool(cfg.engine.get("strict", False))))
 
 
 if __name__ == "__main__":

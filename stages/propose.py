@@ -26,8 +26,15 @@ from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import run_units, skip_item
-from pipeline.engine.state import open_stage_dir
+from pipeline.engine import (
+    commit_inputs,
+    open_stage_dir,
+    run_units,
+    skip_item,
+    stage_main,
+    unit_options,
+    write_report,
+)
 from pipeline.models import build_segmenter
 from pipeline.models.crops import to_model_image
 from pipeline.models.segmenters.base import ImageContext
@@ -37,11 +44,13 @@ from pipeline.models.segmenters.store import (
     targets_by_scene,
     write_proposals,
 )
-from pipeline.utils.files import FileFormatError, write_json
+from pipeline.utils.files import FileFormatError
+from pipeline.utils.inputs import not_recording
 
 log = logging.getLogger("stages.propose")
 
 
+@stage_main("propose")
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
@@ -49,20 +58,22 @@ def main(argv: list[str]) -> int:
     seg_name = cfg.segmentor.name
     out = open_stage_dir(dataset_out_dir(cfg) / "proposals" / seg_name,
                          {"dataset": OmegaConf.to_container(cfg.dataset),
-                          "segmentor": OmegaConf.to_container(cfg.segmentor)})
+                          "segmentor": OmegaConf.to_container(cfg.segmentor)}, cfg.engine)
     scenes = targets_by_scene(ds, cfg.dataset.targets_file)
     state: dict = {}
 
     def segmenter():
         if "seg" not in state:
-            state["seg"] = build_segmenter(cfg.segmentor, cfg.device)
-            if str(cfg.device).startswith("cuda") and scenes:
-                s0 = next(iter(scenes))
-                try:  # untimed warm-up; a bad first image is the unit's to report
-                    img = to_model_image(ds.read_image(s0, scenes[s0][0]), cfg.dataset.color)
-                    state["seg"].propose(img, ImageContext(s0, scenes[s0][0], ds))
-                except FileFormatError as e:
-                    log.warning("no CUDA warm-up: %s", e)
+            with not_recording():  # the model and its warm-up are no scene's inputs
+                state["seg"] = build_segmenter(cfg.segmentor, cfg.device)
+                if str(cfg.device).startswith("cuda") and scenes:
+                    s0 = next(iter(scenes))
+                    try:  # untimed warm-up; a bad first image is the unit's to report
+                        img = to_model_image(ds.read_image(s0, scenes[s0][0]),
+                                             cfg.dataset.color)
+                        state["seg"].propose(img, ImageContext(s0, scenes[s0][0], ds))
+                    except FileFormatError as e:
+                        log.warning("no CUDA warm-up: %s", e)
         return state["seg"]
 
     def path(key: str):
@@ -82,13 +93,13 @@ def main(argv: list[str]) -> int:
                 skip_item(image_item(sid, im_id), e)
                 continue
             rows += proposal_rows(sid, im_id, props, time.perf_counter() - t0)
+        commit_inputs()  # before the output is_done looks for: a kill between them redoes
         write_proposals(path(key), rows)
 
     keys = [f"scene_{s:06d}" for s in scenes]
     report = run_units("propose", keys, work, is_done=lambda k: path(k).is_file(),
-                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress),
-                       record_dir=out)
-    write_json(out / "report.json", report.to_dict())
+                       record_dir=out, **unit_options(cfg))
+    write_report(out / "report.json", report.to_dict())
     log.info("propose %s/%s: %d scenes done, %d resumed, %d failed, %d images skipped",
              cfg.dataset.name, seg_name, len(report.done), len(report.resumed),
              len(report.failed), len(report.skipped))

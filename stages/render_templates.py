@@ -26,8 +26,16 @@ import cv2
 from omegaconf import OmegaConf
 
 from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import left_out_upstream, run_units
-from pipeline.engine.state import open_stage_dir
+from pipeline.engine import (
+    Finishing,
+    commit_inputs,
+    left_out_upstream,
+    open_stage_dir,
+    run_units,
+    stage_main,
+    unit_options,
+    write_report,
+)
 from pipeline.render.templates import (
     contact_sheet,
     read_templates,
@@ -35,7 +43,7 @@ from pipeline.render.templates import (
     render_gaussian_templates,
     write_templates,
 )
-from pipeline.utils.files import FileFormatError, write_bytes, write_json
+from pipeline.utils.files import FileFormatError, write_bytes
 
 log = logging.getLogger("stages.render_templates")
 
@@ -59,6 +67,7 @@ def write_contact_sheet(tdir: Path, tcfg) -> Path | None:
     return write_bytes(tdir / "contact_sheet.png", buf.tobytes()) if ok else None
 
 
+@stage_main("render_templates")
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
@@ -73,7 +82,7 @@ def main(argv: list[str]) -> int:
     if source == "static":
         dep["gaussians"] = {p.name: p.stat().st_mtime_ns for p in sorted(gdir.glob("*.ply"))}
         dep["renderer"] = cfg.renderer.backend
-    out = open_stage_dir(tdir / source, dep)
+    out = open_stage_dir(tdir / source, dep, cfg.engine)
     keys = [f"obj_{o:06d}" for o in ds.obj_ids()]
     left_out: dict[str, str] = {}
     if source == "static":  # objects the fit stage failed (and counted): not rendered
@@ -101,22 +110,26 @@ def main(argv: list[str]) -> int:
         else:
             raise ValueError(f"onboarding.source must be 'static' or 'cad', got {source!r}")
         seconds[key] = round(time.perf_counter() - t0, 3)
+        commit_inputs()  # before poses.json, the output is_done looks for
         write_templates(out / key, ts, float(tcfg.depth_scale_mm),
                         {"obj_id": int(key[4:]), "source": source,
                          "render_seconds": seconds[key]})
 
     report = run_units("render_templates", [k for k in keys if k not in left_out], work,
-                       is_done=lambda k: (out / k / "poses.json").is_file(),
-                       fail_fast=bool(cfg.engine.fail_fast), progress=bool(cfg.engine.progress))
+                       is_done=lambda k: (out / k / "poses.json").is_file(), record_dir=out,
+                       **unit_options(cfg))
     rep = report.to_dict()
     rep["render_seconds"] = seconds
     rep["left_out_upstream"] = {"units": left_out}
-    write_json(out / "report.json", rep)
-    sheet = write_contact_sheet(tdir, tcfg)
+    fin, sheet = Finishing("render_templates"), None
+    with fin(str(tdir / "contact_sheet.png")):
+        sheet = write_contact_sheet(tdir, tcfg)
+    rep.update(fin.report())
+    write_report(out / "report.json", rep)
     log.info("render_templates %s/%s: %d objects, %d failed, contact sheet %s",
              cfg.dataset.name, source, len(report.done) + len(report.resumed),
              len(report.failed), sheet)
-    return report.exit_code(bool(cfg.engine.get("strict", False)))
+    return fin.exit_code(report.exit_code(bool(cfg.engine.get("strict", False))))
 
 
 if __name__ == "__main__":

@@ -24,7 +24,8 @@ from pathlib import Path
 
 from pipeline.bop.dataset import BopDataset
 from pipeline.config import CONF_DIR, dataset_out_dir, load_config
-from pipeline.engine import run_units
+from pipeline.engine import run_units, stage_main, write_report
+from pipeline.engine.lock import lock_dir
 from pipeline.matching.run import method_name
 from pipeline.metrics.evaluate import (
     collect_pipeline_problems,
@@ -34,7 +35,7 @@ from pipeline.metrics.evaluate import (
 )
 from pipeline.report.leaderboard import write_leaderboard
 from pipeline.report.plots import plot_per_object_ap, plot_pr_curve
-from pipeline.utils.files import FileFormatError, read_json, write_json
+from pipeline.utils.files import FileFormatError, read_json
 
 log = logging.getLogger("stages.score")
 
@@ -66,6 +67,7 @@ def _not_used_upstream(root: Path, source: str) -> tuple[str, ...]:
     return () if masks == "estimated" else ("onboarding_masks",)
 
 
+@stage_main("score")
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
@@ -75,6 +77,7 @@ def main(argv: list[str]) -> int:
     method = method_name(cfg)
     results_path = root / "results" / f"{method}_{ds_name}-test.json"
     out = root / "scores" / run_name(seg, source)
+    lock_dir(out, float(cfg.engine.get("lock_wait_s", 0)))  # one scoring of this run at a time
     state: dict = {}
 
     def work(_key: str) -> None:
@@ -84,7 +87,7 @@ def main(argv: list[str]) -> int:
             list(sc.iou_thresholds), list(sc.max_dets), float(sc.time_tolerance_s),
             undistort=bool(sc.undistort_gt),
             gt_cache_dir=root / "scores" / "gt_cache" if sc.gt_cache else None,
-            skip_broken_gt=bool(sc.get("skip_broken_gt", True)))
+            skip_broken_gt=bool(sc.get("skip_broken_gt", False)))
         problems = collect_pipeline_problems(root, {
             "proposals": [seg], "results": [method], "templates": [source],
             "descriptors": [cfg.descriptor.name, source]},
@@ -109,7 +112,7 @@ def main(argv: list[str]) -> int:
 
     report = run_units("score", [f"{ds_name}/{run_name(seg, source)}"], work,
                        fail_fast=bool(cfg.engine.fail_fast), progress=False)
-    write_json(out / "report.json", report.to_dict())
+    write_report(out / "report.json", report.to_dict())
     md = html = None
     if sc.write_leaderboard:
         ref = Path(sc.reference_md)
@@ -118,7 +121,8 @@ def main(argv: list[str]) -> int:
         md, html = write_leaderboard(cfg.outputs_root, ref)
     if "scores" not in state:
         for f in report.failed:
-            print(f"score {f.key} failed: {f.error}: {f.message}", file=sys.stderr)
+            msg = " | ".join(x.strip() for x in f.message.splitlines() if x.strip())
+            print(f"score {f.key} failed: {f.error}: {msg}", file=sys.stderr)
         return 1
     print(format_report(state["scores"], f"{method} on {ds_name}"))
     if any(state["failures"].values()):
