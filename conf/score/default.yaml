@@ -10,5 +10,6 @@ plots: true              # per_object_ap.png, pr_curve.png
 gt_cache: true           # keep the COCO GT in outputs/<ds>/scores/gt_cache/ (keyed by settings + file stamps)
 reference_md: docs/PAPER_NUMBERS.md  # paper rows of the leaderboard (its section 5 table); relative to the repo root
 write_leaderboard: true  # re-render outputs/leaderboard.{md,html} (the DVC DAG has a stage of its own for it)
-skip_broken_gt: true     # a target image with missing / malformed GT files is left out and listed
-                         # in scores.json gt_errors (false: the scoring fails on it)
+skip_broken_gt: false    # false: target images with missing / malformed GT files stop the scoring
+                         # (one line naming the files: no AP over partial GT); true: they are left
+                         # out, listed in scores.json gt_errors, and the row is marked partial

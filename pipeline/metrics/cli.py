@@ -1,13 +1,16 @@
 """``gfreedet-score``: score any BOP 2D-detection results file against any BOP dataset.
 
     gfreedet-score --dataset-root DIR --results FILE [--targets test_targets_bop24.json]
-                   [--out scores.json] [--split SPLIT] [--modalities rgb,gray1]
-                   [--evaluator faster|pycocotools] [--visib-gt-min 0.1]
+                   [--out scores.json] [--force] [--split SPLIT] [--modalities rgb,gray1]
+                   [--evaluator faster|pycocotools] [--visib-gt-min 0.1] [--skip-broken-gt]
 
 The split defaults to the one in the results file name (``METHOD_DATASET-SPLIT[-TYPE].json``,
 split folder ``SPLIT[_TYPE]``), as in the BOP toolkit. ``--out`` gets the BOP scores JSON;
-``per_object_ap.csv`` and ``pr_curve.csv`` are written beside it. Exit status 2 on a
-malformed results or dataset file (the message names it).
+``per_object_ap.csv`` and ``pr_curve.csv`` are written beside it; existing files are not
+overwritten without ``--force``. Target images whose GT files are broken stop the scoring
+unless ``--skip-broken-gt`` (the scores are then marked partial). Exit status 2 on bad input
+(a malformed results, targets or dataset file, an ``--out`` that exists; the one-line message
+names it), 1 when the run failed otherwise (e.g. the scores could not be written).
 """
 
 from __future__ import annotations
@@ -33,7 +36,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--targets", default="test_targets_bop24.json",
                    help="targets file name inside the dataset root (default: %(default)s)")
     p.add_argument("--out", type=Path, default=Path("scores.json"),
-                   help="scores JSON to write (default: %(default)s)")
+                   help="scores JSON to write, or a folder to write scores.json into "
+                        "(default: %(default)s)")
+    p.add_argument("--force", action="store_true",
+                   help="overwrite --out (and the CSV files beside it) if they exist")
+    p.add_argument("--skip-broken-gt", action="store_true",
+                   help="leave out target images whose GT files are broken and score the rest "
+                        "(scores.json gt_partial; default: refuse)")
+    p.add_argument("--max-image-pixels", type=int, default=50_000_000,
+                   help="refuse GT masks larger than this, from their header "
+                        "(default: %(default)s)")
     p.add_argument("--split", default=None,
                    help="split folder (default: from the results file name)")
     p.add_argument("--modalities", default=None,
@@ -49,12 +61,35 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _outputs(out: Path) -> tuple[Path, list[Path]]:
+    """The scores JSON ``--out`` names, and every file a run writes (it and the CSVs)."""
+    if out.suffix != ".json":
+        if out.exists() and not out.is_dir():
+            raise FileFormatError(f"--out {out} is an existing file, not a folder (nor a "
+                                  ".json name): pass a folder or a NAME.json path")
+        out = out / "scores.json"
+    for parent in out.parents:
+        if parent.exists() and not parent.is_dir():
+            raise FileFormatError(f"--out {out}: {parent} is an existing file, not a folder")
+    return out, [out, out.parent / "per_object_ap.csv", out.parent / "pr_curve.csv"]
+
+
+def _say(msg: str) -> None:
+    line = " | ".join(s.strip() for s in str(msg).splitlines() if s.strip())
+    print(f"gfreedet-score: error: {line}", file=sys.stderr)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     from pipeline.bop.dataset import BopDataset
 
     try:
+        out, files = _outputs(args.out)
+        existing = [str(f) for f in files if f.exists()]
+        if existing and not args.force:
+            raise FileFormatError(f"{', '.join(existing)} already exist(s): pass --force to "
+                                  "overwrite, or another --out")
         name = parse_result_filename(args.results)
         if name.dataset != args.dataset_root.resolve().name:
             logging.getLogger("gfreedet-score").warning(
@@ -62,20 +97,23 @@ def main(argv: Sequence[str] | None = None) -> int:
                 args.dataset_root)
         split = args.split or (name.split + (f"_{name.split_type}" if name.split_type else ""))
         mods = [m for m in args.modalities.split(",") if m] if args.modalities else None
-        dataset = BopDataset(args.dataset_root, split=split, modalities=mods)
+        dataset = BopDataset(args.dataset_root, split=split, modalities=mods,
+                             max_image_pixels=args.max_image_pixels)
         scores = score_results_file(dataset, args.results, args.targets, args.visib_gt_min,
                                     args.evaluator, time_tolerance_s=args.time_tolerance_s,
-                                    undistort=not args.raw_pixels)
+                                    undistort=not args.raw_pixels,
+                                    skip_broken_gt=args.skip_broken_gt)
     except FileFormatError as e:
-        print(f"gfreedet-score: error: {e}", file=sys.stderr)
+        _say(e)
         return 2
-    out = args.out
-    if out.suffix != ".json":
-        out = out / "scores.json"
     meta = {"method": name.method, "dataset": name.dataset, "split": split,
             "results_file": str(args.results), "dataset_root": str(args.dataset_root),
             "targets": args.targets}
-    write_scores(out.parent, scores, meta, scores_name=out.name)
+    try:
+        write_scores(out.parent, scores, meta, scores_name=out.name)
+    except OSError as e:
+        _say(f"writing the scores to {out} failed: {type(e).__name__}: {e}")
+        return 1
     print(format_report(scores, f"{name.method} on {name.dataset}-{split}"))
     print(f"wrote {out}")
     return 0

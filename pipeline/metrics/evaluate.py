@@ -87,17 +87,43 @@ def score_results_file(
     """Score a BOP results JSON against a ``BopDataset`` (its targets file, its GT masks).
 
     The file name must follow BOP's ``METHOD_DATASET-SPLIT[-TYPE].json`` (checked first).
-    ``skip_broken_gt``: target images with missing / malformed GT files are left out and
-    listed (``DetectionScores.gt_errors``) instead of failing the scoring.
+    Target images with missing / malformed GT files: by default the scoring is refused
+    (``PartialGtError``, one line naming the files: an AP over the rest would be another
+    benchmark's, e.g. 100.0 where the whole GT gives 68.8); ``skip_broken_gt`` leaves them
+    out and lists them (``DetectionScores.gt_errors``; ``scores.json`` ``gt_partial`` says
+    which share of the target images was scored).
     """
     parse_result_filename(results_path)
     records = load_results_json(results_path)
     targets = dataset.targets(targets_filename)
     gt = load_coco_gt(dataset, targets, visib_gt_min, undistort, gt_cache_dir,
                       targets_source=str(Path(dataset.root) / targets_filename),
-                      skip_broken=skip_broken_gt)
+                      skip_broken=True)
+    if gt.get("gt_errors") and not skip_broken_gt:
+        raise PartialGtError(partial_gt_message(gt["gt_errors"], len(gt["images"])))
     return score_results(gt, records, evaluator, iou_thresholds, max_dets, time_tolerance_s,
                          source=str(results_path))
+
+
+class PartialGtError(FileFormatError):
+    """GT files of some target images are broken: no headline AP over the rest."""
+
+
+def partial_gt_message(errors: Sequence[Mapping[str, Any]], n_ok: int, limit: int = 3) -> str:
+    """One line: how many target images have broken GT, and the distinct problems (each names
+    its file)."""
+    msgs = list(dict.fromkeys(" ".join(str(e["message"]).split()) for e in errors))
+    more = f"; and {len(msgs) - limit} more" if len(msgs) > limit else ""
+    return (f"the GT of {len(errors)} of {len(errors) + n_ok} target images cannot be read: "
+            + "; ".join(msgs[:limit]) + more + ". No AP is written over partial GT: fix the "
+            "files, or score the rest with score.skip_broken_gt=true (gfreedet-score "
+            "--skip-broken-gt), which marks the scores partial")
+
+
+def gt_share_scored(scores: DetectionScores) -> float:
+    """Share of the target images whose GT was scored (1.0 without ``gt_errors``)."""
+    n = scores.n_images + len(scores.gt_errors)
+    return scores.n_images / n if n else 1.0
 
 
 def scores_json(scores: DetectionScores, meta: Mapping[str, Any] | None = None,
@@ -124,6 +150,10 @@ def scores_json(scores: DetectionScores, meta: Mapping[str, Any] | None = None,
         out["unknown_objects"] = [dict(u) for u in scores.unknown_objects]
     if scores.gt_errors:
         out["gt_errors"] = [dict(e) for e in scores.gt_errors]
+        out["gt_partial"] = {
+            "share_of_target_images_scored": round(gt_share_scored(scores), 6),
+            "n_target_images": scores.n_images + len(scores.gt_errors),
+            "n_target_images_scored": scores.n_images}
     out["evaluator"] = scores.evaluator
     if pipeline_failures is not None:
         out["pipeline_failures"] = {k: int(v) for k, v in pipeline_failures.items()}
@@ -181,6 +211,10 @@ def format_report(scores: DetectionScores, title: str = "") -> str:
              f"AR1 {pct(s['AR1'])} | AR10 {pct(s['AR10'])} | AR100 {pct(s['AR100'])}",
              f"time/image {'n/a' if t < 0 else f'{t:.3f} s'} | images {scores.n_images} | "
              f"detections scored {scores.n_scored} of {scores.n_records}"]
+    if scores.gt_errors:
+        lines.append(f"PARTIAL GT: {len(scores.gt_errors)} target images left out (broken GT "
+                     f"files, see scores.json gt_errors); scored "
+                     f"{100 * gt_share_scored(scores):.1f}% of the target images")
     objs = [o for o in scores.per_object if o.n_gt > 0]
     if objs:
         lines.append("per object AP: " + ", ".join(f"{o.obj_id}:{pct(o.AP).strip()}"

@@ -39,6 +39,7 @@ import gzip
 import json
 import math
 import re
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -111,16 +112,32 @@ def load_results_json(path: str | Path) -> Any:
     except json.JSONDecodeError as e:
         raise ResultsFormatError(f"results file {path} is not valid JSON: {e.msg} at line "
                                  f"{e.lineno}, column {e.colno}") from e
+    except RecursionError:
+        raise ResultsFormatError(f"results file {path} is nested too deeply to be read "
+                                 "(thousands of '[' or '{' levels): not a BOP results "
+                                 "file") from None
+    except (EOFError, zlib.error, gzip.BadGzipFile) as e:
+        raise ResultsFormatError(f"results file {path} is not a complete gzip file "
+                                 f"(truncated or damaged: {e})") from e
     except (OSError, UnicodeDecodeError) as e:
         raise ResultsFormatError(f"results file {path} cannot be read: {e}") from e
 
 
+INT64_MIN, INT64_MAX = -(2 ** 63), 2 ** 63 - 1
+
+
 def _is_int(v: Any) -> bool:
-    return isinstance(v, int) and not isinstance(v, bool)
+    """An id: an ``int`` (not ``bool``) that fits int64, as every BOP id does."""
+    return isinstance(v, int) and not isinstance(v, bool) and INT64_MIN <= v <= INT64_MAX
 
 
 def _is_num(v: Any) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+    if not isinstance(v, (int, float)) or isinstance(v, bool):
+        return False
+    try:
+        return math.isfinite(v)
+    except OverflowError:  # an int beyond the float range
+        return False
 
 
 def _record_problem(r: Any) -> str | None:
@@ -132,7 +149,10 @@ def _record_problem(r: Any) -> str | None:
             return f"{key} key missing"
     for key in ("scene_id", "image_id", "category_id"):
         if not _is_int(r[key]):
-            return f"{key} must be an int, got {r[key]!r}"
+            v = r[key]
+            return (f"{key} {v} is out of range (ids must fit in 64 bits)"
+                    if isinstance(v, int) and not isinstance(v, bool)
+                    else f"{key} must be an int, got {v!r:.40}")
     if not isinstance(r["score"], float):
         return f"score must be a float (write 1.0, not 1), got {r['score']!r}"
     if not math.isfinite(r["score"]):
@@ -259,17 +279,22 @@ def read_results_table(records: Any, source: str = "results",
     ok = ok and set(map(type, score)) == {float} and set(map(type, bbs)) == {list}
     ok = ok and set(map(type, tms)) <= _NUM_TYPES
     ok = ok and set(map(type, (v for b in bbs for v in b))) <= _NUM_TYPES
+    ok = ok and all(INT64_MIN <= min(c) and max(c) <= INT64_MAX for c in (scene, image, cat))
     if not ok:
         validate_results(records, source, time_tolerance_s)
     lens = np.fromiter(map(len, bbs), np.int64, len(bbs))
     has = lens == 4
     box = np.full((len(bbs), 4), np.nan)
-    sc = np.asarray(score, np.float64)
-    tm = np.asarray(tms, np.float64)
-    good = bool(np.all(has | (lens == 0)))
-    if good and has.any():
-        box[has] = np.asarray([b for b in bbs if b], np.float64)
-        good = bool(np.all(np.isfinite(box[has])) and np.all(box[has][:, 2:] >= 0))
+    try:  # an int too large for a float (2**1024) goes to the per-record reference
+        sc = np.asarray(score, np.float64)
+        tm = np.asarray(tms, np.float64)
+        good = bool(np.all(has | (lens == 0)))
+        if good and has.any():
+            box[has] = np.asarray([b for b in bbs if b], np.float64)
+            good = bool(np.all(np.isfinite(box[has])) and np.all(box[has][:, 2:] >= 0))
+    except OverflowError:
+        validate_results(records, source, time_tolerance_s)
+        raise ResultsFormatError(f"{source}: malformed records") from None  # pragma: no cover
     if not (good and np.isfinite(sc).all() and np.isfinite(tm).all()):
         validate_results(records, source, time_tolerance_s)
         raise ResultsFormatError(f"{source}: malformed records")  # pragma: no cover

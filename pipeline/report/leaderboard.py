@@ -11,7 +11,9 @@ datasets' ``average_time_per_image`` (those that have one; where the results car
 e.g. the DAG's deterministic ``matching.fixed_time=-1``, the match stage's measured mean from
 ``results/<method>/report.json`` beside the results file). ``failures`` = sum of
 ``pipeline_failures`` (work units the earlier stages recorded as failed, plus the items, e.g.
-images, that finished units skipped; the GT of a skipped image counts as missed).
+images, that finished units skipped; the GT of a skipped image counts as missed). An AP
+scored over partial GT (``score.skip_broken_gt=true`` with broken GT files: ``gt_partial`` in
+``scores.json``) is marked ``(partial: NN% of target images)``, NN the share scored.
 
 The paper's rows are read from the table of section 5 of REFERENCE.md (BOP 2024 test
 leaderboard, RTX 3090): those numbers are on the private BOP test splits, ours on the local
@@ -48,6 +50,7 @@ class LeaderRow:
     failures: int | None = None
     descriptor: str = ""
     paper: bool = False
+    partial: dict[str, float] = field(default_factory=dict)  # column -> share of targets scored
 
 
 def _num(cell: str) -> float | None:
@@ -129,14 +132,17 @@ def collect_rows(outputs_root: str | Path) -> list[LeaderRow]:
             ds = str(meta.get("dataset", p.parents[2].name))
             ap = float(s["AP"])
             t = scores_time(s, p)
+            share = _partial_share(s)
         except (FileFormatError, KeyError, TypeError, ValueError, AttributeError) as e:
             log.warning("leaderboard: skipping %s: %s", p, e)
             continue
         family, col = dataset_column(ds)
         key = (family, str(meta.get("method", "?")), str(meta.get("segmentor", p.parent.name)),
                str(meta.get("source", "?")), str(meta.get("descriptor", "")))
-        g = groups.setdefault(key, {"ap": {}, "times": [], "failures": 0})
+        g = groups.setdefault(key, {"ap": {}, "times": [], "failures": 0, "partial": {}})
         g["ap"][col] = 100.0 * ap if ap >= 0 else None
+        if share is not None:
+            g["partial"][col] = share
         if t >= 0:
             g["times"].append(t)
         g["failures"] += int(sum((s.get("pipeline_failures") or {}).values()))
@@ -147,13 +153,25 @@ def collect_rows(outputs_root: str | Path) -> list[LeaderRow]:
             method=method, segmentor=seg, onboarding=source, data=family, ap=g["ap"],
             ap_h3=sum(h3) / 3 if all(v is not None for v in h3) else None,
             time_s=sum(g["times"]) / len(g["times"]) if g["times"] else None,
-            failures=g["failures"], descriptor=desc))
+            failures=g["failures"], descriptor=desc, partial=g["partial"]))
     rows.sort(key=lambda r: (r.data, r.method, r.segmentor, r.onboarding, r.descriptor))
     return rows
 
 
 DETAIL_HEADER = ("dataset", "method", "seg.", "onboarding", "AP", "AP50", "AP75", "AR100",
                  "s / image", "images", "detections", "failures")
+
+
+def _partial_share(s: dict[str, Any]) -> float | None:
+    """Share of the target images a scores file was scored on, when its GT was partial."""
+    part = s.get("gt_partial")
+    if not part:
+        return None
+    return float(part["share_of_target_images_scored"])
+
+
+def partial_mark(share: float | None) -> str:
+    return "" if share is None else f" (partial: {100 * share:.0f}% of target images)"
 
 
 def collect_details(outputs_root: str | Path) -> list[list[str]]:
@@ -168,7 +186,8 @@ def collect_details(outputs_root: str | Path) -> list[list[str]]:
             fails = s.get("pipeline_failures") or {}
             rows.append([str(meta.get("dataset", p.parents[2].name)), str(meta.get("method", "?")),
                          str(meta.get("segmentor", p.parent.name)), str(meta.get("source", "?")),
-                         pct(s["AP"]), pct(s.get("AP50")), pct(s.get("AP75")),
+                         pct(s["AP"]) + partial_mark(_partial_share(s)), pct(s.get("AP50")),
+                         pct(s.get("AP75")),
                          pct(s.get("AR100")), "-" if t < 0 else f"{t:.3f}",
                          str(counts.get("n_images", "-")), str(counts.get("n_scored", "-")),
                          ", ".join(f"{k} {v}" for k, v in fails.items() if v) or "0"])
@@ -185,7 +204,9 @@ def _columns(rows: list[LeaderRow]) -> list[str]:
 def _cells(r: LeaderRow, cols: list[str]) -> list[str]:
     f = lambda v, d=1: "-" if v is None else f"{v:.{d}f}"  # noqa: E731
     return ([r.method, r.segmentor, r.onboarding, r.descriptor or "-", r.data]
-            + [f(r.ap.get(c)) for c in cols] + [f(r.ap_h3), f(r.time_s, 3),
+            + [f(r.ap.get(c)) + partial_mark(r.partial.get(c)) for c in cols]
+            + [f(r.ap_h3) + (" (partial)" if r.ap_h3 is not None and set(r.partial) & set(H3)
+                          else ""), f(r.time_s, 3),
                                                 "-" if r.failures is None else str(r.failures)])
 
 

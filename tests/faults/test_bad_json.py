@@ -21,7 +21,7 @@ def test_bad_scene_camera_fails_that_scene_only(tiny, baseline, tmp_path, how):
         bad.write_text(bad.read_text()[:150])  # cut mid-file
     else:
         bad.unlink()
-    got = infer(d["out"])
+    got = infer(d["out"], "score.skip_broken_gt=true")  # scored over the rest: marked partial
 
     prop = got["propose"]["report"]
     # (its exit code is engine.strict's business: the report is what counts the failure)
@@ -57,7 +57,7 @@ def test_bad_scene_gt_is_named_by_the_stages_that_read_it(tiny, baseline, tmp_pa
     d = fresh_copy(tiny, tmp_path)
     bad = d["root"] / "test" / "000001" / "scene_gt.json"
     bad.write_text("{\"0\": [")
-    got = infer(d["out"])
+    got = infer(d["out"], "score.skip_broken_gt=true")
     # the classical segmenter and the matcher never read the GT: nothing changes there
     assert got["propose"]["report"]["n_failed"] == 0 and got["match"]["report"]["n_failed"] == 0
     assert got["results"] == baseline["results"]
