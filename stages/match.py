@@ -94,8 +94,10 @@ def main(argv: list[str]) -> int:
         if state:
             return
         with not_recording():  # stage-wide (in the folder's config above), no scene's input
-            state["desc"] = build_descriptor(cfg.descriptor, cfg.device)
-            state["bank"] = bank_from_table(read_templates(tmpl_path), cfg.device)
+            desc = build_descriptor(cfg.descriptor, cfg.device)
+            bank = bank_from_table(read_templates(tmpl_path), cfg.device)
+        # both or neither: a failed set-up is tried (and reported) again by the next scene
+        state["desc"], state["bank"] = desc, bank
 
     def part(key: str):
         return work_dir / f"{key}.json"
