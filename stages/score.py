@@ -27,7 +27,8 @@ from pathlib import Path
 from pipeline.bop.dataset import BopDataset
 from pipeline.cli import entry
 from pipeline.config import CONF_DIR, dataset_out_dir, load_config
-from pipeline.engine import run_units, write_report
+from pipeline.engine import run_units, stage_main, write_report
+from pipeline.engine.lock import lock_dir
 from pipeline.matching.run import method_name, results_file_name
 from pipeline.metrics.evaluate import (
     collect_pipeline_problems,
@@ -69,6 +70,7 @@ def _not_used_upstream(root: Path, source: str) -> tuple[str, ...]:
     return () if masks == "estimated" else ("onboarding_masks",)
 
 
+@stage_main("score")
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
@@ -78,6 +80,7 @@ def main(argv: list[str]) -> int:
     method = method_name(cfg)
     results_path = root / "results" / results_file_name(cfg)
     out = root / "scores" / run_name(seg, source)
+    lock_dir(out, float(cfg.engine.get("lock_wait_s", 0)))  # one scoring of this run at a time
     state: dict = {}
     try:
         gt_less = not BopDataset.from_config(cfg.dataset).has_gt()
@@ -95,7 +98,7 @@ def main(argv: list[str]) -> int:
             ds, results_path, cfg.dataset.targets_file, float(sc.visib_gt_min), str(sc.evaluator),
             list(sc.iou_thresholds), list(sc.max_dets), float(sc.time_tolerance_s),
             gt_cache_dir=root / "scores" / "gt_cache" if sc.gt_cache else None,
-            skip_broken_gt=bool(sc.get("skip_broken_gt", True)))
+            skip_broken_gt=bool(sc.get("skip_broken_gt", False)))
         problems = collect_pipeline_problems(root, {
             "proposals": [seg], "results": [method], "templates": [source],
             "descriptors": [cfg.descriptor.name, source]},
@@ -129,7 +132,8 @@ def main(argv: list[str]) -> int:
         md, html = write_leaderboard(cfg.outputs_root, ref)
     if "scores" not in state:
         for f in report.failed:
-            print(f"score {f.key} failed: {f.error}: {f.message}", file=sys.stderr)
+            msg = " | ".join(x.strip() for x in f.message.splitlines() if x.strip())
+            print(f"score {f.key} failed: {f.error}: {msg}", file=sys.stderr)
         return 1
     print(format_report(state["scores"], f"{method} on {ds_name}"))
     if any(state["failures"].values()):

@@ -26,3 +26,4 @@ models_dir: models
 # the missing mask folder.
 onboarding_split: [object_ref_quest3_static, object_ref_aria_static]
 onboarding_modalities: [rgb, gray1]
+max_image_pixels: 50000000   # an image (or mask) with more pixels is refused from its header, before decoding

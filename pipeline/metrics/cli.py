@@ -1,18 +1,21 @@
 """``gfreedet-score``: score any BOP 2D-detection results file against any BOP dataset.
 
     gfreedet-score --dataset-root DIR --results FILE [--targets test_targets_bop24.json]
-                   [--out scores.json] [--split SPLIT] [--modalities rgb,gray1]
-                   [--split-folders test_quest3,test_aria]
+                   [--out scores.json] [--force] [--split SPLIT] [--modalities rgb,gray1]
+                   [--split-folders test_quest3,test_aria] [--skip-broken-gt]
                    [--evaluator faster|pycocotools] [--visib-gt-min 0.1]
 
 The split defaults to the one in the results file name (``METHOD_DATASET-SPLIT[-TYPE].json``,
-split folder ``SPLIT[_TYPE]``), as in the BOP toolkit. GT is computed as the toolkit does,
-in the raw pixels of the mask files (HOT3D: raw fisheye, ``mask_<modality>/``); there is no
-option to score in another frame. ``--targets ''`` scores every image of the split (val
-splits ship no targets file). ``--out`` gets the BOP scores JSON; ``per_object_ap.csv`` and
-``pr_curve.csv`` are written beside it. Exit status 2 on a malformed results or dataset file
-(the message names it), 3 when the split has no GT at all (a test split: the BOP server
-scores it).
+split folder ``SPLIT[_TYPE]``), as in the BOP toolkit; HOT3D's per-device folders and
+per-modality files are detected. GT is computed as the toolkit does, in the raw pixels of the
+mask files (HOT3D: raw fisheye, ``mask_<modality>/``); there is no option to score in another
+frame. ``--targets ''`` scores every image of the split (val splits ship no targets file).
+``--out`` gets the BOP scores JSON; ``per_object_ap.csv`` and ``pr_curve.csv`` are written
+beside it; existing files are not overwritten without ``--force``. Target images whose GT files
+are broken stop the scoring unless ``--skip-broken-gt`` (the scores are then marked partial).
+Exit status 2 on bad input (a malformed results, targets or dataset file, an ``--out`` that
+exists; the one-line message names it), 3 when the split has no GT at all (a test split: the
+BOP server scores it), 1 when the run failed otherwise (e.g. the scores could not be written).
 """
 
 from __future__ import annotations
@@ -38,7 +41,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--targets", default="test_targets_bop24.json",
                    help="targets file name inside the dataset root (default: %(default)s)")
     p.add_argument("--out", type=Path, default=Path("scores.json"),
-                   help="scores JSON to write (default: %(default)s)")
+                   help="scores JSON to write, or a folder to write scores.json into "
+                        "(default: %(default)s)")
+    p.add_argument("--force", action="store_true",
+                   help="overwrite --out (and the CSV files beside it) if they exist")
+    p.add_argument("--skip-broken-gt", action="store_true",
+                   help="leave out target images whose GT files are broken and score the rest "
+                        "(scores.json gt_partial; default: refuse)")
+    p.add_argument("--max-image-pixels", type=int, default=50_000_000,
+                   help="refuse GT masks larger than this, from their header "
+                        "(default: %(default)s)")
     p.add_argument("--split", default=None,
                    help="split folder (default: from the results file name)")
     p.add_argument("--modalities", default=None,
@@ -79,12 +91,35 @@ def detect_layout(root: Path, split: str) -> tuple[list[str] | None, list[str] |
     return (sorted(mods, key=lambda m: (order.get(m, len(order)), m)) or None), folders
 
 
+def _outputs(out: Path) -> tuple[Path, list[Path]]:
+    """The scores JSON ``--out`` names, and every file a run writes (it and the CSVs)."""
+    if out.suffix != ".json":
+        if out.exists() and not out.is_dir():
+            raise FileFormatError(f"--out {out} is an existing file, not a folder (nor a "
+                                  ".json name): pass a folder or a NAME.json path")
+        out = out / "scores.json"
+    for parent in out.parents:
+        if parent.exists() and not parent.is_dir():
+            raise FileFormatError(f"--out {out}: {parent} is an existing file, not a folder")
+    return out, [out, out.parent / "per_object_ap.csv", out.parent / "pr_curve.csv"]
+
+
+def _say(msg: str) -> None:
+    line = " | ".join(s.strip() for s in str(msg).splitlines() if s.strip())
+    print(f"gfreedet-score: error: {line}", file=sys.stderr)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     from pipeline.bop.dataset import BopDataset
 
     try:
+        out, files = _outputs(args.out)
+        existing = [str(f) for f in files if f.exists()]
+        if existing and not args.force:
+            raise FileFormatError(f"{', '.join(existing)} already exist(s): pass --force to "
+                                  "overwrite, or another --out")
         name = parse_result_filename(args.results)
         if name.dataset != args.dataset_root.resolve().name:
             logging.getLogger("gfreedet-score").warning(
@@ -96,24 +131,26 @@ def main(argv: Sequence[str] | None = None) -> int:
         folders = [f for f in args.split_folders.split(",") if f] if args.split_folders \
             else found_folders
         dataset = BopDataset(args.dataset_root, split=split, modalities=mods,
-                             split_folders=folders)
+                             split_folders=folders, max_image_pixels=args.max_image_pixels)
         if not dataset.has_gt():
             print(f"gfreedet-score: {split} of {args.dataset_root} has no GT (no scene_gt*.json:"
                   " test GT is private to the BOP server); nothing scored", file=sys.stderr)
             return 3
         scores = score_results_file(dataset, args.results, args.targets or None,
                                     args.visib_gt_min, args.evaluator,
-                                    time_tolerance_s=args.time_tolerance_s)
+                                    time_tolerance_s=args.time_tolerance_s,
+                                    skip_broken_gt=args.skip_broken_gt)
     except FileFormatError as e:
-        print(f"gfreedet-score: error: {e}", file=sys.stderr)
+        _say(e)
         return 2
-    out = args.out
-    if out.suffix != ".json":
-        out = out / "scores.json"
     meta = {"method": name.method, "dataset": name.dataset, "split": split,
             "results_file": str(args.results), "dataset_root": str(args.dataset_root),
             "targets": args.targets}
-    write_scores(out.parent, scores, meta, scores_name=out.name)
+    try:
+        write_scores(out.parent, scores, meta, scores_name=out.name)
+    except OSError as e:
+        _say(f"writing the scores to {out} failed: {type(e).__name__}: {e}")
+        return 1
     print(format_report(scores, f"{name.method} on {name.dataset}-{split}"))
     print(f"wrote {out}")
     return 0
