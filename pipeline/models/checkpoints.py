@@ -22,6 +22,10 @@ class CheckpointInfo:
 
 _DINOV2 = "https://dl.fbaipublicfiles.com/dinov2"
 _SAM = "https://dl.fbaipublicfiles.com/segment_anything"
+_DINOV3 = ("https://ai.meta.com/resources/models-and-libraries/dinov3-downloads/ (the request "
+           "form of https://github.com/facebookresearch/dinov3, README 'Pretrained models')")
+_DINOV3_NOTE = ("the authors' PyTorch file (LVD-1689M web-image ViT), not a Hugging Face "
+                "transformers or timm re-export")
 
 KNOWN_CHECKPOINTS: dict[str, CheckpointInfo] = {
     "sam_vit_h": CheckpointInfo("sam_vit_h_4b8939.pth", f"{_SAM}/sam_vit_h_4b8939.pth"),
@@ -35,6 +39,13 @@ KNOWN_CHECKPOINTS: dict[str, CheckpointInfo] = {
                                     f"{_DINOV2}/dinov2_vitl14/dinov2_vitl14_pretrain.pth"),
     "dinov2_vitg14": CheckpointInfo("dinov2_vitg14_pretrain.pth",
                                     f"{_DINOV2}/dinov2_vitg14/dinov2_vitg14_pretrain.pth"),
+    # DINOv3: Meta's download form mails the URLs (dinov3 README, "Pretrained models")
+    "dinov3_vits16": CheckpointInfo("dinov3_vits16_pretrain_lvd1689m-08c60483.pth", _DINOV3,
+                                    note=_DINOV3_NOTE),
+    "dinov3_vitb16": CheckpointInfo("dinov3_vitb16_pretrain_lvd1689m-73cec8be.pth", _DINOV3,
+                                    note=_DINOV3_NOTE),
+    "dinov3_vitl16": CheckpointInfo("dinov3_vitl16_pretrain_lvd1689m-8aa4cbdd.pth", _DINOV3,
+                                    note=_DINOV3_NOTE),
     "fastsam_x": CheckpointInfo(
         "FastSAM-x.onnx",
         "https://github.com/CASIA-IVA-Lab/FastSAM (FastSAM-x.pt, README 'Model Checkpoints')",

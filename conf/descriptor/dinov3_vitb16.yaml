@@ -1,0 +1,9 @@
+# DINOv3 ViT-B/16 via timm, the authors' weights (docs/CHECKPOINTS.md); dim 768
+name: dinov3_vitb16
+_target_: pipeline.models.descriptors.dinov3.Dinov3Descriptor
+checkpoint: ${oc.env:GFREEDET_CKPT_DIR,checkpoints}/dinov3_vitb16_pretrain_lvd1689m-73cec8be.pth
+model: dinov3_vitb16
+crop_size: 224               # 14 x 14 patches of 16 px (256 -> 16 x 16, DINOv2's grid)
+valid_thresh: 0.5            # valid patch: crop-mask mean over the patch > this (SAM-6D)
+batch_size: 64
+amp_dtype: bfloat16          # CUDA autocast dtype; null = fp32 (the CPU is always fp32)

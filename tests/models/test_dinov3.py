@@ -1,0 +1,221 @@
+"""DINOv3 through timm: random state dicts IN THE AUTHORS' KEY LAYOUT (written from the module
+structure of facebookresearch/dinov3's ``DinoVisionTransformer``, not from timm), saved to a
+file and read back through the real loader; ViT-S/16 forward checked against a plain-torch
+reference implementation of the DINOv3 forward (registers, 2-D RoPE on the patch tokens, the
+masked k bias) computed from the official state dict itself."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import torch
+import torch.nn.functional as F
+
+from pipeline.models.checkpoints import MissingCheckpointError
+from pipeline.models.descriptors.dinov3 import (
+    DINOV3_ARCHS,
+    Dinov3Descriptor,
+    convert_official_state_dict,
+    load_dinov3,
+)
+
+# (D, depth, heads) of the official ViTs; ffn ratio 4, 4 storage tokens, RoPE base 100
+OFFICIAL = {"dinov3_vits16": (384, 12, 6), "dinov3_vitb16": (768, 12, 12),
+            "dinov3_vitl16": (1024, 24, 16)}
+ROPE_BASE = 100.0
+
+
+def official_layout(name: str) -> dict[str, tuple[int, ...]]:
+    """Keys and shapes of ``dinov3_vitX16_pretrain_lvd1689m-*.pth``: ``DinoVisionTransformer``
+    (cls_token, storage_tokens, mask_token, PatchEmbed.proj, RopePositionEmbedding.periods,
+    SelfAttentionBlock: norm1, SelfAttention(qkv = LinearKMaskedBias with its persistent
+    ``bias_mask``, proj), ls1 = LayerScale.gamma, norm2, Mlp(fc1, fc2), ls2; final norm)."""
+    d, depth, heads = OFFICIAL[name]
+    lay = {"cls_token": (1, 1, d), "storage_tokens": (1, 4, d), "mask_token": (1, d),
+           "patch_embed.proj.weight": (d, 3, 16, 16), "patch_embed.proj.bias": (d,),
+           "rope_embed.periods": (d // heads // 4,)}
+    for i in range(depth):
+        p = f"blocks.{i}."
+        lay.update({p + "norm1.weight": (d,), p + "norm1.bias": (d,),
+                    p + "attn.qkv.weight": (3 * d, d), p + "attn.qkv.bias": (3 * d,),
+                    p + "attn.qkv.bias_mask": (3 * d,),
+                    p + "attn.proj.weight": (d, d), p + "attn.proj.bias": (d,),
+                    p + "ls1.gamma": (d,), p + "norm2.weight": (d,), p + "norm2.bias": (d,),
+                    p + "mlp.fc1.weight": (4 * d, d), p + "mlp.fc1.bias": (4 * d,),
+                    p + "mlp.fc2.weight": (d, 4 * d), p + "mlp.fc2.bias": (d,),
+                    p + "ls2.gamma": (d,)})
+    lay.update({"norm.weight": (d,), "norm.bias": (d,)})
+    return lay
+
+
+def official_periods(name: str) -> torch.Tensor:
+    """RopePositionEmbedding's periods, base ** (2 i / (D_head / 2)), stored in bfloat16."""
+    d, _, heads = OFFICIAL[name]
+    dh = d // heads
+    return (ROPE_BASE ** (2 * torch.arange(dh // 4, dtype=torch.float32) / (dh // 2))).to(
+        torch.bfloat16)
+
+
+def random_state(name: str, seed: int = 0, dtype=torch.float32, fill: str = "random") -> dict:
+    g = torch.Generator().manual_seed(seed)
+    out = {}
+    for k, shp in official_layout(name).items():
+        if k.endswith("bias_mask"):  # DINOv3 init_weights: 1 on q and v, 0 on k
+            m = torch.ones(shp, dtype=dtype)
+            m[shp[0] // 3: 2 * shp[0] // 3] = 0
+            out[k] = m
+        elif k == "rope_embed.periods":
+            out[k] = official_periods(name)
+        elif fill == "empty":
+            out[k] = torch.empty(shp, dtype=dtype)
+        elif k.endswith(("norm1.weight", "norm2.weight")) or k == "norm.weight":
+            out[k] = (1 + 0.1 * torch.randn(shp, generator=g)).to(dtype)
+        elif k.endswith("gamma"):
+            out[k] = (0.3 * torch.rand(shp, generator=g)).to(dtype)
+        else:
+            out[k] = (0.05 * torch.randn(shp, generator=g)).to(dtype)
+    return out
+
+
+def _rope_apply(x, sin, cos):
+    x1, x2 = x.chunk(2, dim=-1)
+    return x * cos + torch.cat([-x2, x1], dim=-1) * sin
+
+
+def reference_forward(sd: dict, x: torch.Tensor, heads: int) -> torch.Tensor:
+    """DINOv3 ViT forward in plain torch from the official state dict: tokens
+    [B, 1 + 4 + P, D] after the final LayerNorm (eps 1e-5, exact GELU, no absolute position
+    embedding; RoPE on the patch tokens with 'separate' coordinate normalisation)."""
+    b = x.shape[0]
+    d = sd["cls_token"].shape[-1]
+    dh = d // heads
+    t = F.conv2d(x, sd["patch_embed.proj.weight"], sd["patch_embed.proj.bias"], stride=16)
+    gh, gw = t.shape[-2:]
+    t = t.flatten(2).transpose(1, 2)
+    t = torch.cat([sd["cls_token"].expand(b, -1, -1), sd["storage_tokens"].expand(b, -1, -1),
+                   t], 1)
+    # RopePositionEmbedding.forward(H, W), normalize_coords="separate"
+    ch = torch.arange(0.5, gh) / gh
+    cw = torch.arange(0.5, gw) / gw
+    coords = torch.stack(torch.meshgrid(ch, cw, indexing="ij"), dim=-1).flatten(0, 1)
+    coords = 2.0 * coords - 1.0
+    periods = sd["rope_embed.periods"].float()
+    angles = (2 * math.pi * coords[:, :, None] / periods[None, None, :]).flatten(1, 2).tile(2)
+    sin, cos = torch.sin(angles), torch.cos(angles)  # [P, dh]
+    n = t.shape[1]
+    prefix = n - gh * gw
+    depth = 1 + max(int(k.split(".")[1]) for k in sd if k.startswith("blocks."))
+    for i in range(depth):
+        p = f"blocks.{i}."
+        h = F.layer_norm(t, (d,), sd[p + "norm1.weight"], sd[p + "norm1.bias"], eps=1e-5)
+        bias = sd[p + "attn.qkv.bias"] * sd[p + "attn.qkv.bias_mask"]
+        qkv = F.linear(h, sd[p + "attn.qkv.weight"], bias)
+        q, k, v = qkv.reshape(b, n, 3, heads, dh).permute(2, 0, 3, 1, 4)
+        q = torch.cat([q[:, :, :prefix], _rope_apply(q[:, :, prefix:], sin, cos)], dim=2)
+        k = torch.cat([k[:, :, :prefix], _rope_apply(k[:, :, prefix:], sin, cos)], dim=2)
+        a = ((q @ k.transpose(-2, -1)) * dh ** -0.5).softmax(-1)
+        o = F.linear((a @ v).transpose(1, 2).reshape(b, n, d), sd[p + "attn.proj.weight"],
+                     sd[p + "attn.proj.bias"])
+        t = t + sd[p + "ls1.gamma"] * o
+        h = F.layer_norm(t, (d,), sd[p + "norm2.weight"], sd[p + "norm2.bias"], eps=1e-5)
+        h = F.linear(F.gelu(F.linear(h, sd[p + "mlp.fc1.weight"], sd[p + "mlp.fc1.bias"])),
+                     sd[p + "mlp.fc2.weight"], sd[p + "mlp.fc2.bias"])
+        t = t + sd[p + "ls2.gamma"] * h
+    return F.layer_norm(t, (d,), sd["norm.weight"], sd["norm.bias"], eps=1e-5)
+
+
+def test_vits16_official_file_loads_and_matches_reference_forward(tmp_path):
+    sd = random_state("dinov3_vits16")
+    path = tmp_path / "dinov3_vits16_pretrain_lvd1689m-08c60483.pth"
+    torch.save(sd, path)
+    desc = Dinov3Descriptor(str(path), model="dinov3_vits16", batch_size=2)
+    assert (desc.crop_size, desc.grid, desc.dim) == (224, 14, 384)
+    rng = np.random.default_rng(0)
+    crops = rng.random((3, 3, 224, 224)).astype(np.float32)
+    masks = np.zeros((3, 224, 224), bool)
+    masks[:, 20:120, 30:200] = True
+    cls, patches, valid = desc.describe(crops, masks)
+    assert cls.shape == (3, 384) and patches.shape == (3, 196, 384) and valid.shape == (3, 196)
+    torch.testing.assert_close(cls.norm(dim=-1), torch.ones(3))
+    mean = torch.tensor([0.485, 0.456, 0.406]).view(1, 3, 1, 1)
+    std = torch.tensor([0.229, 0.224, 0.225]).view(1, 3, 1, 1)
+    with torch.no_grad():
+        ref = reference_forward(sd, (torch.from_numpy(crops) - mean) / std, heads=6)
+    torch.testing.assert_close(cls, F.normalize(ref[:, 0], dim=-1), atol=2e-4, rtol=0)
+    torch.testing.assert_close(patches, F.normalize(ref[:, 5:], dim=-1), atol=2e-4, rtol=0)
+    # valid patches of 16 px: rows 20..119 -> patch rows 2..6 fully (32 ... 112), cols 30..199
+    v = valid[0].reshape(14, 14)
+    assert v[2:7, 2:12].all() and not v[0].any() and not v[:, 13].any()
+    # a 256 px crop gives DINOv2's 16 x 16 grid; the RoPE adapts, no weights change
+    d256 = Dinov3Descriptor(str(path), model="dinov3_vits16", crop_size=256)
+    c256 = rng.random((1, 3, 256, 256)).astype(np.float32)
+    cls2, p2, _ = d256.describe(c256, np.ones((1, 256, 256), bool))
+    with torch.no_grad():
+        ref2 = reference_forward(sd, (torch.from_numpy(c256) - mean) / std, heads=6)
+    assert p2.shape == (1, 256, 384)
+    torch.testing.assert_close(p2, F.normalize(ref2[:, 5:], dim=-1), atol=2e-4, rtol=0)
+
+
+def test_vitl16_official_layout_strict_load(tmp_path):
+    # exact ViT-L/16 architecture; half-precision uninitialised tensors (~0.6 GB file)
+    path = tmp_path / "dinov3_vitl16_pretrain_lvd1689m-8aa4cbdd.pth"
+    torch.save(random_state("dinov3_vitl16", dtype=torch.float16, fill="empty"), path)
+    model = load_dinov3("dinov3_vitl16", str(path))
+    assert len(model.blocks) == 24 and model.reg_token.shape == (1, 4, 1024)
+    assert all(p.dtype == torch.float32 for p in model.parameters())
+    torch.testing.assert_close(model.rope.periods, official_periods("dinov3_vitl16").float())
+
+
+@pytest.mark.parametrize("name", sorted(DINOV3_ARCHS))
+def test_every_arch_key_layout_matches_timm(name):
+    """Meta-device check (no memory) that the official layout converts key for key to timm's
+    persistent keys: every official key is used (or documented as dropped) and every timm key
+    is filled."""
+    import timm
+
+    with torch.device("meta"):
+        model = timm.create_model(DINOV3_ARCHS[name][0], pretrained=False, img_size=224,
+                                  num_classes=0)
+    sd = {k: torch.zeros(s) for k, s in official_layout(name).items()}
+    for k in sd:
+        if k.endswith("bias_mask"):
+            sd[k] = torch.ones(sd[k].shape)
+            sd[k][sd[k].shape[0] // 3: 2 * sd[k].shape[0] // 3] = 0
+    conv, periods = convert_official_state_dict(sd)
+    assert "mask_token" not in conv and periods.shape == model.rope.periods.shape
+    assert set(conv) == set(model.state_dict())
+    model.load_state_dict(conv, strict=True, assign=True)
+    for k, v in conv.items():
+        assert tuple(v.shape) == tuple(model.state_dict()[k].shape), k
+
+
+def test_wrong_or_missing_checkpoint(tmp_path):
+    with pytest.raises(MissingCheckpointError, match=r"descriptor.checkpoint.*"
+                       r"dinov3_vitl16_pretrain_lvd1689m-8aa4cbdd.pth.*dinov3"):
+        load_dinov3("dinov3_vitl16", str(tmp_path / "none.pth"))
+    sd = random_state("dinov3_vits16", fill="empty")
+    del sd["blocks.3.ls1.gamma"]
+    torch.save(sd, tmp_path / "broken.pth")
+    with pytest.raises(RuntimeError, match="gamma_1"):
+        load_dinov3("dinov3_vits16", str(tmp_path / "broken.pth"))
+    torch.save(random_state("dinov3_vits16", fill="empty"), tmp_path / "s.pth")
+    with pytest.raises(RuntimeError, match="does not match dinov3_vitb16"):
+        load_dinov3("dinov3_vitb16", str(tmp_path / "s.pth"))
+    sd = random_state("dinov3_vits16", fill="empty")
+    sd["blocks.0.attn.qkv.bias_mask"][:] = 1  # an unmasked k bias: not DINOv3's attention
+    torch.save(sd, tmp_path / "k.pth")
+    with pytest.raises(RuntimeError, match="bias_mask"):
+        load_dinov3("dinov3_vits16", str(tmp_path / "k.pth"))
+    sd = random_state("dinov3_vits16", fill="empty")
+    sd["rope_embed.periods"] = sd["rope_embed.periods"] * 3  # another RoPE base
+    torch.save(sd, tmp_path / "p.pth")
+    with pytest.raises(RuntimeError, match="periods"):
+        load_dinov3("dinov3_vits16", str(tmp_path / "p.pth"))
+    dinov2_like = {"cls_token": torch.zeros(1, 1, 384), "pos_embed": torch.zeros(1, 1370, 384)}
+    torch.save(dinov2_like, tmp_path / "v2.pth")
+    with pytest.raises(RuntimeError, match="storage_tokens"):
+        load_dinov3("dinov3_vits16", str(tmp_path / "v2.pth"))
+    with pytest.raises(ValueError, match="multiple of 16"):
+        Dinov3Descriptor(str(tmp_path / "s.pth"), model="dinov3_vits16", crop_size=224 + 14)
