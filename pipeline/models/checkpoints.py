@@ -24,6 +24,7 @@ _DINOV2 = "https://dl.fbaipublicfiles.com/dinov2"
 _SAM = "https://dl.fbaipublicfiles.com/segment_anything"
 _DINOV3 = ("https://ai.meta.com/resources/models-and-libraries/dinov3-downloads/ (the request "
            "form of https://github.com/facebookresearch/dinov3, README 'Pretrained models')")
+_ULTRA = "https://github.com/ultralytics/assets/releases/download/v8.3.0"
 _DINOV3_NOTE = ("the authors' PyTorch file (LVD-1689M web-image ViT), not a Hugging Face "
                 "transformers or timm re-export")
 
@@ -55,6 +56,11 @@ KNOWN_CHECKPOINTS: dict[str, CheckpointInfo] = {
         "FastSAM-s.onnx",
         "https://github.com/CASIA-IVA-Lab/FastSAM (FastSAM-s.pt, README 'Model Checkpoints')",
         note="export FastSAM-s.pt to ONNX once with scripts/export_fastsam_onnx.py"),
+    **{f"yoloe_11{v}_pf": CheckpointInfo(
+        f"yoloe-11{v}-seg-pf.onnx", f"{_ULTRA}/yoloe-11{v}-seg-pf.pt (YOLOE-11{v.upper()}-PF, "
+        "https://docs.ultralytics.com/models/yoloe/)",
+        note=f"export yoloe-11{v}-seg-pf.pt to ONNX once with scripts/export_yoloe_onnx.py "
+             "(needs ultralytics; see docs/CHECKPOINTS.md)") for v in "sml"},
 }
 
 

@@ -1,11 +1,13 @@
-"""Fixtures for the model back-ends: a YOLOv8-seg-shaped ONNX graph (FastSAM's I/O).
+"""Fixtures for the model back-ends: a YOLOv8-seg-shaped ONNX graph (FastSAM's and YOLOE-seg's
+I/O).
 
 The graph is built with the ``onnx`` helper API (no torch export, no ultralytics): input
 ``images`` float32 [1, 3, S, S]; ``output1`` [1, 32, S/4, S/4] = 1x1 conv of the 4x4-average-
-pooled image; ``output0`` [1, 37, A] = per stride s in (8, 16, 32) a 1x1 conv of the s x s-
-pooled image, flattened row-major and concatenated (A = 8400 at S = 640), mapped by
-sigmoid(z) * a + b so that channels 0-3 look like (cx, cy, w, h) letterbox pixels, channel 4
-like a confidence in (0, 1) and channels 5-36 like signed mask coefficients.
+pooled image; ``output0`` [1, 4 + nc + 32, A] = per stride s in (8, 16, 32) a 1x1 conv of the
+s x s-pooled image, flattened row-major and concatenated (A = 8400 at S = 640), mapped by
+sigmoid(z) * a + b so that channels 0-3 look like (cx, cy, w, h) letterbox pixels, the nc
+channels after them like class confidences in (0, 1) (FastSAM: nc = 1; prompt-free YOLOE-seg:
+nc = 4585, its vocabulary) and the last 32 like signed mask coefficients.
 """
 
 from __future__ import annotations
@@ -17,11 +19,13 @@ import pytest
 
 
 def build_yolov8_seg_onnx(path: Path, size: int = 640, seed: int = 0,
-                          output_names=("output0", "output1")) -> Path:
+                          output_names=("output0", "output1"), nc: int = 1,
+                          cls_scale: float = 3.0, cls_bias: float = 1.0) -> Path:
     from onnx import TensorProto, helper, numpy_helper
 
     rng = np.random.default_rng(seed)
     nodes, inits = [], []
+    ch = 4 + nc + 32
 
     def const(name, arr):
         inits.append(numpy_helper.from_array(np.asarray(arr, np.float32), name))
@@ -34,18 +38,22 @@ def build_yolov8_seg_onnx(path: Path, size: int = 640, seed: int = 0,
     heads = []
     for s in (8, 16, 32):
         g = size // s
-        const(f"w{s}", rng.normal(0, 3.0, (37, 3, 1, 1)))
-        const(f"b{s}", rng.normal(0, 1.0, (37,)))
-        inits.append(numpy_helper.from_array(np.array([1, 37, g * g], np.int64), f"shape{s}"))
+        w = rng.normal(0, 3.0, (ch, 3, 1, 1))
+        bias = rng.normal(0, 1.0, (ch,))
+        w[4:4 + nc] *= cls_scale / 3.0
+        bias[4:4 + nc] = bias[4:4 + nc] * cls_bias - (0.0 if cls_bias == 1.0 else 3.0)
+        const(f"w{s}", w)
+        const(f"b{s}", bias)
+        inits.append(numpy_helper.from_array(np.array([1, ch, g * g], np.int64), f"shape{s}"))
         nodes += [helper.make_node("AveragePool", ["images"], [f"p{s}"], kernel_shape=[s, s],
                                    strides=[s, s]),
                   helper.make_node("Conv", [f"p{s}", f"w{s}", f"b{s}"], [f"h{s}"]),
                   helper.make_node("Reshape", [f"h{s}", f"shape{s}"], [f"r{s}"])]
         heads.append(f"r{s}")
-    a = np.concatenate([[size, size, size / 3, size / 3, 1.0], np.full(32, 4.0)])
-    b = np.concatenate([[0, 0, 8, 8, 0.0], np.full(32, -2.0)])
-    const("a", a.reshape(1, 37, 1))
-    const("b", b.reshape(1, 37, 1))
+    a = np.concatenate([[size, size, size / 3, size / 3], np.ones(nc), np.full(32, 4.0)])
+    b = np.concatenate([[0, 0, 8, 8], np.zeros(nc), np.full(32, -2.0)])
+    const("a", a.reshape(1, ch, 1))
+    const("b", b.reshape(1, ch, 1))
     nodes += [helper.make_node("Concat", heads, ["z"], axis=2),
               helper.make_node("Sigmoid", ["z"], ["sz"]),
               helper.make_node("Mul", ["sz", "a"], ["az"]),
@@ -54,7 +62,7 @@ def build_yolov8_seg_onnx(path: Path, size: int = 640, seed: int = 0,
     graph = helper.make_graph(
         nodes, "yolov8_seg_like",
         [helper.make_tensor_value_info("images", TensorProto.FLOAT, [1, 3, size, size])],
-        [helper.make_tensor_value_info(output_names[0], TensorProto.FLOAT, [1, 37, n_anchor]),
+        [helper.make_tensor_value_info(output_names[0], TensorProto.FLOAT, [1, ch, n_anchor]),
          helper.make_tensor_value_info(output_names[1], TensorProto.FLOAT,
                                        [1, 32, size // 4, size // 4])],
         inits)
@@ -76,3 +84,12 @@ def save_onnx_graph(graph, path: Path) -> Path:
 @pytest.fixture(scope="session")
 def fastsam_like_onnx(tmp_path_factory) -> Path:
     return build_yolov8_seg_onnx(tmp_path_factory.mktemp("onnx") / "FastSAM-x.onnx")
+
+
+@pytest.fixture(scope="session")
+def yoloe_like_onnx(tmp_path_factory) -> Path:
+    """YOLOE-11-seg-pf's export layout: output0 [1, 4 + 4585 + 32, 8400]; class logits shifted
+    down (most of 4585 sigmoid scores small, as a real vocabulary's) so that the best class
+    varies between anchors."""
+    return build_yolov8_seg_onnx(tmp_path_factory.mktemp("onnx") / "yoloe-11l-seg-pf.onnx",
+                                 nc=4585, seed=1, cls_scale=1.0, cls_bias=0.5)

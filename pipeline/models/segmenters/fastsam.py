@@ -59,23 +59,27 @@ def choose_runtime(runtime: str, device: str) -> str:
     return "torch" if device.startswith("cuda") and not ort_has_cuda() else "onnxruntime"
 
 
-def check_io(path: str, inputs: list[str], outputs: list[str]) -> None:
-    """Raise unless the graph has FastSAM's input ``images`` and outputs ``output0, output1``."""
+def check_io(path: str, inputs: list[str], outputs: list[str],
+             export_script: str = "scripts/export_fastsam_onnx.py") -> None:
+    """Raise unless the graph has the YOLO-seg input ``images`` and outputs ``output0,
+    output1`` (FastSAM's and YOLOE-seg's ultralytics export)."""
     if inputs != [INPUT_NAME] or tuple(outputs[:2]) != OUTPUT_NAMES:
         raise RuntimeError(f"{path}: expected a YOLOv8-seg export with input {INPUT_NAME!r} and "
                            f"outputs {OUTPUT_NAMES}, got inputs {inputs} outputs {outputs}; "
-                           "re-export with scripts/export_fastsam_onnx.py")
+                           f"re-export with {export_script}")
 
 
-def make_session(path: str, device: str = "cpu", intra_op_threads: int = 0):
-    """An ``onnxruntime.InferenceSession`` on ``device``; checks FastSAM's I/O names."""
+def make_session(path: str, device: str = "cpu", intra_op_threads: int = 0,
+                 what: str = "segmentor=fastsam",
+                 export_script: str = "scripts/export_fastsam_onnx.py"):
+    """An ``onnxruntime.InferenceSession`` on ``device``; checks the YOLO-seg I/O names."""
     import onnxruntime as ort
 
     avail = ort.get_available_providers()
     if device.startswith("cuda"):
         if "CUDAExecutionProvider" not in avail:
             raise RuntimeError(
-                f"segmentor=fastsam with device={device}: onnxruntime has no "
+                f"{what} with device={device}: onnxruntime has no "
                 f"CUDAExecutionProvider (available: {avail}). Install onnxruntime-gpu matching "
                 "your CUDA, use segmentor.runtime=torch (or auto: onnx2torch, the models "
                 "extra), or run with device=cpu.")
@@ -86,7 +90,8 @@ def make_session(path: str, device: str = "cpu", intra_op_threads: int = 0):
     if intra_op_threads:
         opts.intra_op_num_threads = int(intra_op_threads)
     sess = ort.InferenceSession(str(path), sess_options=opts, providers=providers)
-    check_io(path, [i.name for i in sess.get_inputs()], [o.name for o in sess.get_outputs()])
+    check_io(path, [i.name for i in sess.get_inputs()], [o.name for o in sess.get_outputs()],
+             export_script)
     return sess
 
 
@@ -97,7 +102,9 @@ class TorchGraph:
     graph input's declared shape (ints, or the name of a dynamic axis).
     """
 
-    def __init__(self, path: str, device: str = "cpu", autocast: str | None = None) -> None:
+    def __init__(self, path: str, device: str = "cpu", autocast: str | None = None,
+                 what: str = "segmentor=fastsam",
+                 export_script: str = "scripts/export_fastsam_onnx.py") -> None:
         import torch
 
         try:
@@ -109,13 +116,13 @@ class TorchGraph:
                 "install the models extra, pip install '.[models]', or "
                 "pip install 'onnx2torch>=1.5,<2'") from e
         if device.startswith("cuda") and not torch.cuda.is_available():
-            raise RuntimeError(f"segmentor=fastsam runtime=torch with device={device}: torch "
+            raise RuntimeError(f"{what} runtime=torch with device={device}: torch "
                                "sees no CUDA device; run with device=cpu")
         proto = onnx.load(str(path))
         init_names = {t.name for t in proto.graph.initializer}
         inputs = [i for i in proto.graph.input if i.name not in init_names]
         outputs = [o.name for o in proto.graph.output]
-        check_io(path, [i.name for i in inputs], outputs)
+        check_io(path, [i.name for i in inputs], outputs, export_script)
         self.input_shape = [d.dim_value if d.HasField("dim_value") else d.dim_param
                             for d in inputs[0].type.tensor_type.shape.dim]
         self.n_outputs = len(outputs)
@@ -149,6 +156,8 @@ class TorchGraph:
 
 class FastSamSegmenter(Segmenter):
     name = "fastsam"
+    export_script = "scripts/export_fastsam_onnx.py"
+    agnostic = True  # NMS between all boxes (FastSAM has one class)
 
     def __init__(
         self,
@@ -191,13 +200,15 @@ class FastSamSegmenter(Segmenter):
         self.runtime = choose_runtime(runtime, device)
         self.device = device if device.startswith("cuda") else "cpu"
         if self.runtime == "torch":
-            self.graph = TorchGraph(str(path), self.device, autocast)
+            self.graph = TorchGraph(str(path), self.device, autocast, f"segmentor={self.name}",
+                                    self.export_script)
             shape = self.graph.input_shape
         else:
             if autocast:
                 warnings.warn(f"segmentor.autocast={autocast} applies to runtime=torch only; "
                               "ignored by onnxruntime", stacklevel=2)
-            self.session = make_session(str(path), device, intra_op_threads)
+            self.session = make_session(str(path), device, intra_op_threads,
+                                        f"segmentor={self.name}", self.export_script)
             shape = self.session.get_inputs()[0].shape
         if len(shape) == 4 and isinstance(shape[2], int) and shape[2] != imgsz:
             raise ValueError(f"{path} was exported at imgsz {shape[2]}, config segmentor.imgsz="
@@ -229,16 +240,21 @@ class FastSamSegmenter(Segmenter):
         return out0, out1, lb
 
     def raw(self, image: np.ndarray):
-        """Letterbox + graph: (output0 [1, 37, A], output1 [1, 32, S/4, S/4], Letterbox), numpy
-        float32, the same from either runtime."""
+        """Letterbox + graph: (output0 [1, 4 + nc + 32, A], output1 [1, 32, S/4, S/4],
+        Letterbox), numpy float32, the same from either runtime."""
         out0, out1, lb = self._graph(image)
         return out0.cpu().numpy(), out1.cpu().numpy(), lb
 
     def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:
         out0, out1, lb = self._graph(image)
         det = decode(out0, out1, lb, conf=self.conf, iou=self.iou, max_det=self.max_det,
-                     mask_threshold=self.mask_threshold, num_masks=self.num_masks)
+                     mask_threshold=self.mask_threshold, num_masks=self.num_masks,
+                     agnostic=self.agnostic)
         masks = det.masks.cpu().numpy()
         props = Proposals.from_masks(masks, det.scores.cpu().numpy())
-        props = size_filter(props, self.min_box_frac, self.min_mask_frac)
+        props = self.filter(props)
         return props.select(np.argsort(-props.scores, kind="stable"))
+
+    def filter(self, props: Proposals) -> Proposals:
+        """CNOS's box and mask size filters."""
+        return size_filter(props, self.min_box_frac, self.min_mask_frac)

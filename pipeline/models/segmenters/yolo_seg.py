@@ -1,17 +1,20 @@
-"""YOLOv8-seg pre- and post-processing (FastSAM), written once, in torch.
+"""YOLOv8-seg pre- and post-processing (FastSAM, YOLOE-seg), written once, in torch.
 
 The exported graph (ultralytics ``format=onnx``) maps ``images`` float32 [1, 3, S, S] (RGB,
 letterboxed, / 255) to
 
 - ``output0`` [1, 4 + nc + nm, A]: per anchor ``(cx, cy, w, h)`` in letterbox pixels, ``nc``
-  class confidences (already sigmoid; FastSAM has nc = 1), ``nm`` = 32 mask coefficients;
+  class confidences (already sigmoid; FastSAM has nc = 1, prompt-free YOLOE-seg its built-in
+  vocabulary, nc = 4585), ``nm`` = 32 mask coefficients;
   A = (S/8)^2 + (S/16)^2 + (S/32)^2 = 8400 at S = 640.
 - ``output1`` [1, nm, S/4, S/4]: mask prototypes P.
 
 Decoding (ultralytics ``non_max_suppression`` + ``process_mask_native``):
 
 1. keep anchors with conf = max_c p_c > ``conf``; box xywh -> xyxy;
-2. greedy NMS (class-agnostic for nc = 1) at IoU ``iou``; the ``max_det`` best remain;
+2. greedy NMS at IoU ``iou``, class-agnostic (``agnostic``, always so for nc = 1) or, as
+   ultralytics' default, only between boxes of the same best class; the ``max_det`` best
+   remain;
 3. mask logits L_k = c_k . P (over the nm channels) at S/4 resolution; the letterbox padding is
    cut away, L_k is resized bilinearly to the original image, zeroed outside the detection's
    box (in image pixels), and the mask is sigmoid(L_k) > ``mask_threshold``;
@@ -82,6 +85,7 @@ def decode(
     mask_threshold: float = 0.5,
     num_masks: int = 32,
     chunk: int = 32,
+    agnostic: bool = True,
 ) -> SegDetections:
     """Detections of one image from the raw graph outputs (see the module docstring)."""
     pred = output0[0].transpose(0, 1).float()  # [A, 4 + nc + nm]
@@ -89,12 +93,13 @@ def decode(
     if nc < 1:
         raise ValueError(f"output0 has {pred.shape[1]} channels: expected 4 + nc + {num_masks}")
     cls = pred[:, 4:4 + nc]
-    score, _ = cls.max(dim=1)
+    score, label = cls.max(dim=1)
     sel = score > conf
-    pred, score = pred[sel], score[sel]
+    pred, score, label = pred[sel], score[sel], label[sel]
     xy, wh = pred[:, 0:2], pred[:, 2:4]
     boxes = torch.cat([xy - wh / 2, xy + wh / 2], dim=1)  # letterbox pixels
-    keep = nms(boxes, score, iou, max_keep=max_det)
+    keep = nms(boxes, score, iou, labels=None if agnostic or nc == 1 else label,
+               max_keep=max_det)
     boxes, score, coef = boxes[keep], score[keep], pred[keep, 4 + nc:]
     H, W = lb.height, lb.width
     # un-letterbox the boxes

@@ -1,0 +1,101 @@
+"""``yoloe``: prompt-free YOLOE-seg (``yoloe-11{s,m,l}-seg-pf.pt``) exported to ONNX.
+
+As for FastSAM, the pipeline never imports ultralytics and never unpickles its checkpoints:
+the official ``.pt`` is exported once (``scripts/export_yoloe_onnx.py``, docs/CHECKPOINTS.md)
+and this back-end runs the ``.onnx`` graph with ONNX Runtime or, through onnx2torch, on any
+torch device (``runtime``, as ``segmentor=fastsam``). The export has the YOLOv8-seg interface
+with the prompt-free model's built-in vocabulary as classes:
+
+- ``images`` float32 [1, 3, S, S] (RGB letterbox / 255);
+- ``output0`` [1, 4 + nc + 32, A]: box (cx, cy, w, h), nc class confidences (sigmoid; the
+  prompt-free vocabulary, nc = 4585), 32 mask coefficients; A = 8400 at S = 640;
+- ``output1`` [1, 32, S/4, S/4]: mask prototypes.
+
+Decoding is the same code as FastSAM's (``pipeline.models.segmenters.yolo_seg.decode``):
+confidence = the best class's, greedy NMS (class-aware by default, as ultralytics' predict;
+``agnostic_nms`` to suppress across classes), masks from the prototypes. A static export runs
+the LRPC head without its 0.001 prompt-free pre-filter (ultralytics exports it with
+threshold 0); the ``conf`` threshold applies afterwards as in predict.
+
+Proposals are class-agnostic for the pipeline: the class only steers the NMS. Mask-size
+filters (config): CNOS's ``min_box_frac`` / ``min_mask_frac`` and ``max_mask_frac``, which
+drops masks covering more of the image (the vocabulary holds scene classes such as table,
+floor or wall; 1.0 = off).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pipeline.models.segmenters.base import Proposals, size_filter
+from pipeline.models.segmenters.fastsam import FastSamSegmenter
+
+YOLOE_MODELS = ("yoloe_11s_pf", "yoloe_11m_pf", "yoloe_11l_pf")
+
+
+class YoloeSegmenter(FastSamSegmenter):
+    name = "yoloe"
+    export_script = "scripts/export_yoloe_onnx.py"
+
+    def __init__(
+        self,
+        checkpoint: str,
+        model_name: str = "yoloe_11l_pf",
+        imgsz: int = 640,
+        conf: float = 0.25,
+        iou: float = 0.7,
+        max_det: int = 300,
+        agnostic_nms: bool = False,
+        mask_threshold: float = 0.5,
+        num_masks: int = 32,
+        letterbox_fill: int = 114,
+        intra_op_threads: int = 0,
+        min_box_frac: float = 0.05,
+        min_mask_frac: float = 3e-4,
+        max_mask_frac: float = 1.0,
+        runtime: str = "auto",
+        autocast: str | None = None,
+        device: str = "cpu",
+    ) -> None:
+        """
+        Args:
+            checkpoint: the exported ONNX file (``yoloe-11l-seg-pf.onnx``).
+            model_name: ``yoloe_11s_pf``, ``yoloe_11m_pf`` or ``yoloe_11l_pf`` (for the
+                missing-file message only).
+            imgsz: letterbox side S the graph was exported at (640).
+            conf: keep anchors whose best class confidence exceeds this (ultralytics 0.25).
+            iou: NMS IoU between boxes (ultralytics 0.7).
+            max_det: keep at most this many detections after NMS (ultralytics 300).
+            agnostic_nms: NMS across classes (False: only between boxes of the same class,
+                ultralytics' default).
+            mask_threshold: a pixel is in the mask when sigmoid(logit) exceeds this.
+            num_masks: mask coefficients per anchor (32).
+            letterbox_fill: grey value of the letterbox padding (ultralytics 114).
+            intra_op_threads: ONNX Runtime CPU threads (0 = its default).
+            min_box_frac: CNOS box filter, box area fraction must exceed min_box_frac ** 2.
+            min_mask_frac: CNOS mask filter, mask area fraction must exceed this.
+            max_mask_frac: drop masks whose area fraction of the image exceeds this (1 = off).
+            runtime: ``onnxruntime``, ``torch`` (onnx2torch) or ``auto`` (as segmentor=fastsam).
+            autocast: ``None``, ``bf16`` or ``fp16`` (runtime torch on CUDA).
+            device: ``cpu`` or ``cuda``.
+        """
+        if model_name not in YOLOE_MODELS:
+            raise ValueError(f"segmentor.model_name={model_name!r}: expected one of "
+                             f"{YOLOE_MODELS}")
+        if not 0.0 < max_mask_frac <= 1.0:
+            raise ValueError(f"segmentor.max_mask_frac={max_mask_frac}: expected (0, 1]")
+        super().__init__(checkpoint, model_name=model_name, imgsz=imgsz, conf=conf, iou=iou,
+                         max_det=max_det, mask_threshold=mask_threshold, num_masks=num_masks,
+                         letterbox_fill=letterbox_fill, intra_op_threads=intra_op_threads,
+                         min_box_frac=min_box_frac, min_mask_frac=min_mask_frac,
+                         runtime=runtime, autocast=autocast, device=device)
+        self.agnostic = bool(agnostic_nms)
+        self.max_mask_frac = float(max_mask_frac)
+
+    def filter(self, props: Proposals) -> Proposals:
+        props = size_filter(props, self.min_box_frac, self.min_mask_frac)
+        if self.max_mask_frac >= 1.0 or len(props) == 0:
+            return props
+        h, w = props.masks.shape[1:]
+        frac = props.masks.reshape(len(props), -1).sum(axis=1) / float(h * w)
+        return props.select(np.flatnonzero(frac <= self.max_mask_frac))
