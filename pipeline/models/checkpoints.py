@@ -24,6 +24,7 @@ _DINOV2 = "https://dl.fbaipublicfiles.com/dinov2"
 _SAM = "https://dl.fbaipublicfiles.com/segment_anything"
 _DINOV3 = ("https://ai.meta.com/resources/models-and-libraries/dinov3-downloads/ (the request "
            "form of https://github.com/facebookresearch/dinov3, README 'Pretrained models')")
+_SAM2 = "https://dl.fbaipublicfiles.com/segment_anything_2/092824"
 _ULTRA = "https://github.com/ultralytics/assets/releases/download/v8.3.0"
 _DINOV3_NOTE = ("the authors' PyTorch file (LVD-1689M web-image ViT), not a Hugging Face "
                 "transformers or timm re-export")
@@ -56,6 +57,8 @@ KNOWN_CHECKPOINTS: dict[str, CheckpointInfo] = {
         "FastSAM-s.onnx",
         "https://github.com/CASIA-IVA-Lab/FastSAM (FastSAM-s.pt, README 'Model Checkpoints')",
         note="export FastSAM-s.pt to ONNX once with scripts/export_fastsam_onnx.py"),
+    **{f"sam2.1_hiera_{v}": CheckpointInfo(f"sam2.1_hiera_{v}.pt", f"{_SAM2}/sam2.1_hiera_{v}.pt")
+       for v in ("tiny", "small", "base_plus", "large")},
     **{f"yoloe_11{v}_pf": CheckpointInfo(
         f"yoloe-11{v}-seg-pf.onnx", f"{_ULTRA}/yoloe-11{v}-seg-pf.pt (YOLOE-11{v.upper()}-PF, "
         "https://docs.ultralytics.com/models/yoloe/)",

@@ -1,0 +1,19 @@
+# SAM 2.1 automatic mask generation (sam2 package), CNOS's SAM settings where they apply;
+# AMG kept on the model's device (pipeline/models/segmenters/sam2_amg.py)
+name: sam2
+_target_: pipeline.models.segmenters.sam2_amg.Sam2Segmenter
+checkpoint: ${oc.env:GFREEDET_CKPT_DIR,checkpoints}/sam2.1_hiera_large.pt
+model_size: large            # tiny | small | base_plus | large (checkpoint must match)
+points_per_side: 32
+points_per_batch: 64
+pred_iou_thresh: 0.88        # CNOS
+stability_score_thresh: 0.97 # CNOS
+stability_score_offset: 1.0
+mask_threshold: 0.0
+box_nms_thresh: 0.7
+multimask_output: true
+resize_width: 640            # CNOS runs SAM at width 640; null = full resolution
+min_box_frac: 0.05           # drop box area fraction <= 0.05^2 (CNOS)
+min_mask_frac: 3.0e-4        # drop mask area fraction <= 3e-4 (CNOS)
+max_proposals: null
+autocast: null               # null (fp32) | bf16 (CUDA autocast, as SAM 2's demos)

@@ -1,0 +1,222 @@
+"""SAM 2.1: official-format files of random networks of the exact architectures through the real
+loader (hiera tiny with the device-side automatic mask generation against the library's own
+generator, hiera large strict load), key layouts of the four sizes, errors, and the GPU path
+against the CPU (skipped without CUDA)."""
+
+from __future__ import annotations
+
+import importlib.util
+
+import numpy as np
+import pytest
+import torch
+
+from pipeline.models.checkpoints import MissingCheckpointError
+from pipeline.models.segmenters.base import ImageContext
+
+# find_spec, not importorskip: a plain `import sam2` initialises Hydra globally (the loader's
+# _import_sam2 undoes that, and the first test checks it)
+if importlib.util.find_spec("sam2") is None:
+    pytest.skip("segmentor=sam2 needs the sam2 package (models extra)", allow_module_level=True)
+
+from pipeline.models.segmenters.sam2_amg import (  # noqa: E402
+    SAM2_SIZES,
+    Sam2Segmenter,
+    build_sam2_model,
+    load_sam2,
+)
+
+# the official files (sam2.1_hiera_*.pt, "model" state dict): parameter counts of the SAM 2
+# README's table (M) and a few telling shapes; the whole layout is the library's SAM2Base
+# built from its sam2.1 config, which is what sam2's own loader checks the files against
+OFFICIAL = {
+    "tiny": (38.9, {"image_encoder.trunk.patch_embed.proj.weight": (96, 3, 7, 7),
+                    "image_encoder.trunk.pos_embed": (1, 96, 7, 7),
+                    "image_encoder.trunk.blocks.11.mlp.layers.1.bias": (768,),
+                    "image_encoder.neck.convs.0.conv.weight": (256, 768, 1, 1)}),
+    "small": (46.0, {"image_encoder.trunk.blocks.15.mlp.layers.1.bias": (768,)}),
+    "base_plus": (80.8, {"image_encoder.trunk.pos_embed": (1, 112, 14, 14),
+                         "image_encoder.trunk.blocks.23.mlp.layers.1.bias": (896,),
+                         "image_encoder.neck.convs.0.conv.weight": (256, 896, 1, 1)}),
+    "large": (224.4, {"image_encoder.trunk.patch_embed.proj.weight": (144, 3, 7, 7),
+                      "image_encoder.trunk.pos_embed_window": (1, 144, 8, 8),
+                      "image_encoder.trunk.blocks.47.mlp.layers.1.bias": (1152,),
+                      "image_encoder.neck.convs.0.conv.weight": (256, 1152, 1, 1)}),
+}
+SHARED = {"sam_prompt_encoder.pe_layer.positional_encoding_gaussian_matrix": (2, 128),
+          "sam_mask_decoder.iou_prediction_head.layers.2.weight": (4, 256),
+          "sam_mask_decoder.obj_score_token.weight": (1, 256),
+          "sam_mask_decoder.conv_s0.weight": (32, 256, 1, 1),
+          "no_mem_embed": (1, 1, 256), "no_obj_embed_spatial": (1, 64),
+          "maskmem_tpos_enc": (7, 1, 1, 64)}
+
+
+def official_state(size: str, dtype=torch.float32) -> dict:
+    """{"model": state dict} of a randomly initialised SAM 2.1 ``size``, layout checked."""
+    torch.manual_seed(0)
+    sd = build_sam2_model(size).state_dict()
+    m, shapes = OFFICIAL[size]
+    assert round(sum(v.numel() for v in sd.values()) / 1e6, 1) == pytest.approx(m, abs=0.15)
+    for k, s in {**shapes, **SHARED}.items():
+        assert tuple(sd[k].shape) == s, k
+    return {"model": {k: v.to(dtype) for k, v in sd.items()}}
+
+
+@pytest.fixture(scope="module")
+def tiny_file(tmp_path_factory):
+    path = tmp_path_factory.mktemp("sam2") / "sam2.1_hiera_tiny.pt"
+    torch.save(official_state("tiny"), path)
+    return path
+
+
+def _image(h=120, w=160, seed=0):
+    import cv2
+
+    rng = np.random.default_rng(seed)
+    img = rng.integers(0, 255, (h // 8, w // 8, 3)).astype(np.uint8)
+    return cv2.resize(img, (w, h), interpolation=cv2.INTER_NEAREST)
+
+
+def test_loader_equals_library_loader_and_hydra_is_left_alone(tiny_file):
+    from hydra import initialize_config_module
+    from hydra.core.global_hydra import GlobalHydra
+
+    ours = load_sam2("tiny", str(tiny_file))
+    assert not GlobalHydra.instance().is_initialized()  # importing sam2 left nothing behind
+    from pipeline.config import load_config
+
+    assert load_config(["segmentor=sam2"]).segmentor.model_size == "large"
+    from sam2.build_sam import build_sam2
+
+    with initialize_config_module("sam2", version_base="1.2"):  # the library's own path
+        lib = build_sam2("configs/sam2.1/sam2.1_hiera_t.yaml", str(tiny_file), device="cpu")
+    ref = lib.state_dict()
+    sd = ours.state_dict()
+    assert set(sd) == set(ref)
+    for k, v in sd.items():
+        assert torch.equal(v, ref[k]), k
+    assert lib.sam_mask_decoder.dynamic_multimask_via_stability
+    assert ours.sam_mask_decoder.dynamic_multimask_via_stability
+
+
+# random weights give smooth logits in about [0, 0.5]: a logit threshold of 0.25 and a small
+# stability offset give distinct masks (the real models use 0 and 1)
+RANDOM_NET = dict(mask_threshold=0.25, stability_score_offset=0.05)
+
+
+def _amg_parity(tiny_file, iou_thr, stab_thr):
+    from sam2.automatic_mask_generator import SAM2AutomaticMaskGenerator
+
+    kw = dict(points_per_side=4, points_per_batch=8, pred_iou_thresh=iou_thr,
+              stability_score_thresh=stab_thr, box_nms_thresh=0.7, **RANDOM_NET)
+    seg = Sam2Segmenter(str(tiny_file), model_size="tiny", resize_width=None, min_box_frac=0.0,
+                        min_mask_frac=0.0, **kw)
+    img = _image()
+    with torch.inference_mode():
+        masks, iou, stab = seg.generate(img)
+    lib = SAM2AutomaticMaskGenerator(seg.model, output_mode="binary_mask", **kw).generate(img)
+    assert len(lib) == masks.shape[0] > 0
+    for i, rec in enumerate(lib):
+        assert np.array_equal(rec["segmentation"], masks[i].numpy()), i
+        assert rec["predicted_iou"] == pytest.approx(float(iou[i]), abs=1e-6)
+        assert rec["stability_score"] == pytest.approx(float(stab[i]), abs=1e-6)
+    return iou, stab
+
+
+def test_device_amg_equals_library_generator(tiny_file):
+    iou, stab = _amg_parity(tiny_file, 0.0, 0.0)
+    assert len(iou) > 3
+    # thresholds that the best-IoU mask just passes: the filters remove some, not all
+    k = int(iou.argmax())
+    iou2, _ = _amg_parity(tiny_file, float(iou[k]) - 1e-4, float(stab[k]) - 1e-4)
+    assert 0 < len(iou2) < len(iou)
+
+
+def test_propose_resizes_filters_and_sorts(tiny_file):
+    seg = Sam2Segmenter(str(tiny_file), model_size="tiny", points_per_side=4,
+                        points_per_batch=16, pred_iou_thresh=0.0, stability_score_thresh=0.0,
+                        resize_width=80, min_box_frac=0.05, min_mask_frac=3e-4, **RANDOM_NET)
+    img = _image(120, 160)
+    props = seg.propose(img, ImageContext(1, 0))
+    assert props.masks.shape[1:] == (120, 160) and len(props) > 0
+    assert np.all(np.diff(props.scores) <= 0)
+    frac = props.masks.reshape(len(props), -1).mean(1)
+    assert (frac > 3e-4).all()
+    for m, b in zip(props.masks, props.boxes_xywh, strict=True):
+        ys, xs = np.nonzero(m)
+        assert (xs.min(), ys.min(), xs.max() - xs.min() + 1, ys.max() - ys.min() + 1) == tuple(b)
+    # the same masks as the work-resolution AMG upsampled nearest on the host, size-filtered
+    import cv2
+
+    from pipeline.models.segmenters.base import Proposals, size_filter
+
+    work = cv2.resize(img, (80, 60), interpolation=cv2.INTER_LINEAR)
+    with torch.inference_mode():
+        m, iou, _ = seg.generate(work)
+    up = np.stack([cv2.resize(x.numpy().astype(np.uint8), (160, 120),
+                              interpolation=cv2.INTER_NEAREST) for x in m]) > 0
+    ref = size_filter(Proposals.from_masks(up, iou.numpy()), 0.05, 3e-4)
+    ref = ref.select(np.argsort(-ref.scores, kind="stable"))
+    assert np.array_equal(ref.masks, props.masks)
+    np.testing.assert_allclose(ref.scores, props.scores)
+    gray = seg.propose(img[..., 0], ImageContext(1, 0))
+    assert gray.masks.shape[1:] == (120, 160)
+    one = Sam2Segmenter(str(tiny_file), model_size="tiny", points_per_side=4,
+                        pred_iou_thresh=0.0, stability_score_thresh=0.0, resize_width=80,
+                        max_proposals=1, **RANDOM_NET).propose(img, ImageContext(1, 0))
+    assert len(one) == 1 and one.scores[0] == props.scores[0]
+
+
+def test_large_strict_load(tmp_path):
+    path = tmp_path / "sam2.1_hiera_large.pt"
+    torch.save(official_state("large", torch.float16), path)
+    model = load_sam2("large", str(path))
+    assert len(model.image_encoder.trunk.blocks) == 48
+    assert model.image_encoder.trunk.pos_embed.dtype == torch.float32
+
+
+def test_every_size_has_a_config():
+    from pipeline.models.checkpoints import KNOWN_CHECKPOINTS
+
+    for size in SAM2_SIZES:
+        assert KNOWN_CHECKPOINTS[f"sam2.1_hiera_{size}"].official_name == \
+            f"sam2.1_hiera_{size}.pt"
+    for size in ("small", "base_plus"):  # tiny and large are built by the tests above
+        official_state(size)
+
+
+def test_sam2_errors(tmp_path, tiny_file):
+    with pytest.raises(MissingCheckpointError, match=r"segmentor.checkpoint.*sam2.1_hiera_large"
+                       r".*dl.fbaipublicfiles.com/segment_anything_2"):
+        load_sam2("large", str(tmp_path / "missing.pt"))
+    with pytest.raises(RuntimeError, match="does not match SAM 2.1 hiera_small.*model_size"):
+        load_sam2("small", str(tiny_file))
+    with pytest.raises(ValueError, match="model_size"):
+        load_sam2("huge", str(tiny_file))
+    torch.save(official_state("tiny")["model"], tmp_path / "bare.pt")  # no {"model": ...}
+    with pytest.raises(RuntimeError, match="'model' state dict"):
+        load_sam2("tiny", str(tmp_path / "bare.pt"))
+    with pytest.raises(ValueError, match="autocast"):
+        Sam2Segmenter(str(tiny_file), model_size="tiny", autocast="fp8")
+    if not torch.cuda.is_available():
+        with pytest.raises(RuntimeError, match="no CUDA"):
+            Sam2Segmenter(str(tiny_file), model_size="tiny", device="cuda")
+
+
+@pytest.mark.gpu
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
+def test_sam2_cuda_matches_cpu(tiny_file, monkeypatch):
+    monkeypatch.setattr(torch.backends.cuda.matmul, "allow_tf32", False)
+    monkeypatch.setattr(torch.backends.cudnn, "allow_tf32", False)
+    kw = dict(model_size="tiny", points_per_side=8, points_per_batch=64, pred_iou_thresh=0.0,
+              stability_score_thresh=0.0, resize_width=160, **RANDOM_NET)
+    cpu = Sam2Segmenter(str(tiny_file), device="cpu", **kw)
+    gpu = Sam2Segmenter(str(tiny_file), device="cuda", **kw)
+    img = _image(240, 320)
+    p, q = cpu.propose(img, ImageContext(1, 0)), gpu.propose(img, ImageContext(1, 0))
+    assert abs(len(p) - len(q)) <= max(1, len(p) // 20)  # NMS ties may flip
+    n = min(len(p), len(q), 5)
+    np.testing.assert_allclose(p.scores[:n], q.scores[:n], atol=1e-3)
+    amp = Sam2Segmenter(str(tiny_file), device="cuda", autocast="bf16", **kw)
+    r = amp.propose(img, ImageContext(1, 0))
+    assert r.masks.shape[1:] == (240, 320) and r.scores.dtype == np.float32
