@@ -1,16 +1,19 @@
 """Inference timings per image: proposals, crops, descriptors, matching (paper-size models).
 
     python bench/bench_inference.py [--device cuda] [--ckpt-dir DIR] [--fastsam-onnx FILE]
-                                    [--proposals 150] [--objects 28] [--templates 162]
+                                    [--yoloe-onnx FILE] [--proposals 150] [--objects 28]
+                                    [--templates 162]
 
 Without real checkpoints the networks are randomly initialised in the exact architectures
 (official-format state dicts written to a temp folder and read by the real loaders): timings of
 SAM ViT-H and DINOv2 ViT-L are then representative (the compute does not depend on the
 weights), except SAM's post-filter mask count (random weights pass no quality threshold, so
-the AMG's thresholds are set to 0 here). Without ``--fastsam-onnx`` only FastSAM's decoding
-(NMS, masks at image size) is timed, on a YOLOv8-seg-shaped test graph; FastSAM runs on ONNX
-Runtime on the CPU and through onnx2torch (``segmentor.runtime=torch``) on CUDA. Parts that
-need CUDA are skipped on the CPU with the reason. Prints a table; writes
+the AMG's thresholds are set to 0 here; likewise SAM 2.1 hiera-L). DINOv3 ViT-S/B/L/16 are
+timed beside DINOv2. Without ``--fastsam-onnx`` / ``--yoloe-onnx`` only FastSAM's and
+YOLOE-seg's decoding (NMS, masks at image size) is timed, on YOLOv8-seg-shaped test graphs
+(YOLOE's with its 4585 prompt-free classes); both run on ONNX Runtime on the CPU and through
+onnx2torch (``segmentor.runtime=torch``) on CUDA. Parts that need CUDA are skipped on the CPU
+with the reason. Prints a table; writes
 bench/results/bench_inference.json.
 """
 
@@ -103,6 +106,7 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--device", default="cuda" if torch.cuda.is_available() else "cpu")
     ap.add_argument("--ckpt-dir", default=None, help="folder with the official checkpoints")
     ap.add_argument("--fastsam-onnx", default=None)
+    ap.add_argument("--yoloe-onnx", default=None, help="yoloe-11l-seg-pf.onnx")
     ap.add_argument("--proposals", type=int, default=150)
     ap.add_argument("--objects", type=int, default=28)
     ap.add_argument("--templates", type=int, default=162)
@@ -150,22 +154,28 @@ def main(argv: list[str]) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         ckpt = Path(args.ckpt_dir) if args.ckpt_dir else None
-        # --- DINOv2 ViT-L/14 + matching ----------------------------------------------------
+        # --- DINOv2 / DINOv3 + matching ---------------------------------------------------
+        from pipeline.models.checkpoints import KNOWN_CHECKPOINTS
+        from pipeline.models.descriptors.dinov2 import Dinov2Descriptor
+        from pipeline.models.descriptors.dinov3 import Dinov3Descriptor
+        from tests.models import test_dinov2, test_dinov3
+
         for name, dim in (("dinov2_vits14", 384), ("dinov2_vitb14", 768),
-                          ("dinov2_vitl14", 1024)):
-            if not cuda and name != "dinov2_vits14":
+                          ("dinov2_vitl14", 1024), ("dinov3_vits16", 384),
+                          ("dinov3_vitb16", 768), ("dinov3_vitl16", 1024)):
+            if not cuda and name not in ("dinov2_vits14", "dinov3_vits16"):
                 add("descriptor", name, None, "skipped: needs CUDA (minutes on a CPU)")
                 continue
-            from pipeline.models.descriptors.dinov2 import Dinov2Descriptor
-            from tests.models.test_dinov2 import random_state
-
-            path = ckpt / f"{name}_pretrain.pth" if ckpt else tmp / f"{name}_pretrain.pth"
+            v3 = name.startswith("dinov3")
+            fname = KNOWN_CHECKPOINTS[name].official_name
+            path = ckpt / fname if ckpt else tmp / fname
             note = "official weights"
             if not path.is_file():
-                torch.save(random_state(name), path)
+                torch.save((test_dinov3 if v3 else test_dinov2).random_state(name), path)
                 note = "random weights, exact architecture"
-            desc = Dinov2Descriptor(str(path), model=name, batch_size=args.proposals,
-                                    device=dev if cuda else "cpu")
+            cls_ = Dinov3Descriptor if v3 else Dinov2Descriptor
+            desc = cls_(str(path), model=name, batch_size=args.proposals,
+                        device=dev if cuda else "cpu")
             ct = torch.from_numpy(crops).to(desc.device)
             mt = torch.from_numpy(cmasks).to(desc.device)
             flops = count_flops(lambda d=desc, c=ct, m=mt: d.describe(c[:1], m[:1]))
@@ -203,6 +213,34 @@ def main(argv: list[str]) -> int:
             torch.cuda.empty_cache()
         else:
             add("proposals", "SAM ViT-H AMG", None, "skipped: needs CUDA")
+        # --- SAM 2.1 hiera-L -----------------------------------------------------------------
+        if cuda:
+            import importlib.util
+
+            if importlib.util.find_spec("sam2") is None:
+                add("proposals", "SAM 2.1 hiera-L AMG", None,
+                    "skipped: no sam2 package (models extra)")
+            else:
+                from pipeline.models.segmenters.sam2_amg import Sam2Segmenter
+                from tests.models.test_sam2 import official_state as sam2_state
+
+                path = ckpt / "sam2.1_hiera_large.pt" if ckpt else tmp / "sam2.1_hiera_large.pt"
+                note = "official weights"
+                if not path.is_file():
+                    torch.save(sam2_state("large"), path)
+                    note = "random weights (AMG thresholds 0)"
+                kw = {} if note == "official weights" else dict(pred_iou_thresh=0.0,
+                                                                stability_score_thresh=0.0)
+                for amp in (None, "bf16"):
+                    s2 = Sam2Segmenter(str(path), model_size="large", device="cuda",
+                                       autocast=amp, **kw)
+                    add("proposals", f"SAM 2.1 hiera-L AMG 32x32 @640w{' bf16' if amp else ''}",
+                        timeit(lambda s2=s2: s2.propose(img, ImageContext(0, 0)), "cuda", 3),
+                        note)
+                    del s2
+                torch.cuda.empty_cache()
+        else:
+            add("proposals", "SAM 2.1 hiera-L AMG", None, "skipped: needs CUDA")
         # --- FastSAM -----------------------------------------------------------------------
         from pipeline.models.segmenters.fastsam import FastSamSegmenter
         from pipeline.models.segmenters.yolo_seg import decode
@@ -215,6 +253,7 @@ def main(argv: list[str]) -> int:
             onnx_path = str(build_yolov8_seg_onnx(tmp / "fastsam_like.onnx"))
             note = "test graph: decoding cost only"
         runtime = "torch" if cuda else "onnxruntime"  # CUDA: onnx2torch, no onnxruntime-gpu
+        tdev = "cuda" if cuda else "cpu"
         note = f"{note}, runtime {runtime}"
         try:
             fs = FastSamSegmenter(onnx_path, device="cuda" if cuda else "cpu", conf=0.25,
@@ -223,13 +262,37 @@ def main(argv: list[str]) -> int:
             add("proposals", "FastSAM", None, f"skipped: {e}")
         else:
             out0, out1, lb = fs.raw(img)
-            tdev = "cuda" if cuda else "cpu"
             o0, o1 = torch.from_numpy(out0).to(tdev), torch.from_numpy(out1).to(tdev)
             add("proposals", "FastSAM decode (NMS + 200 masks)",
                 timeit(lambda: decode(o0, o1, lb, conf=0.25, iou=0.9, max_det=200), tdev,
                        args.repeat), note)
             add("proposals", "FastSAM propose (graph + decode + to CPU)",
                 timeit(lambda: fs.propose(img, ImageContext(0, 0)), tdev, args.repeat), note)
+
+        # --- YOLOE-seg (prompt-free) --------------------------------------------------------
+        from pipeline.models.segmenters.yoloe import YoloeSegmenter
+
+        onnx_path = args.yoloe_onnx
+        note = "YOLOE-11L-seg-pf ONNX"
+        if not onnx_path:
+            from tests.models.conftest import build_yolov8_seg_onnx
+
+            onnx_path = str(build_yolov8_seg_onnx(tmp / "yoloe_like.onnx", nc=4585, seed=1,
+                                                  cls_scale=1.0, cls_bias=0.5))
+            note = "test graph (4585 classes): decoding cost only"
+        note = f"{note}, runtime {runtime}"
+        try:
+            ye = YoloeSegmenter(onnx_path, device="cuda" if cuda else "cpu", runtime=runtime)
+        except (RuntimeError, ImportError) as e:
+            add("proposals", "YOLOE-seg", None, f"skipped: {e}")
+        else:
+            out0, out1, lb = ye.raw(img)
+            o0, o1 = torch.from_numpy(out0).to(tdev), torch.from_numpy(out1).to(tdev)
+            add("proposals", "YOLOE-seg decode (class NMS + 300 masks)",
+                timeit(lambda: decode(o0, o1, lb, conf=0.25, iou=0.7, max_det=300,
+                                      agnostic=False), tdev, args.repeat), note)
+            add("proposals", "YOLOE-seg propose (graph + decode + to CPU)",
+                timeit(lambda: ye.propose(img, ImageContext(0, 0)), tdev, args.repeat), note)
 
     print(f"\nInference timings per image ({args.width}x{args.height}, {args.proposals} proposals"
           f", device {dev}{', ' + torch.cuda.get_device_name() if cuda else ''})")

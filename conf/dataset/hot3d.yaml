@@ -11,6 +11,10 @@ split: train_quest3
 modalities: [rgb, gray1]
 image_ext: jpg
 color: gray
+crop_fill: 0                      # grey (0-255) outside the mask in descriptor crops; 0 = black (CNOS).
+                                  # synth_hot3d demo, CAD templates, classical descriptor, AP 0 -> 128:
+                                  # oracle proposals 20.3 -> 28.1, classical proposals 12.9 -> 9.9
+                                  # (10 images, 32 GT): mixed, so black stays the default
 camera_model: equidistant
 targets_file: test_targets_bop24.json
 onboarding_split: object_ref_quest3_static

@@ -10,6 +10,10 @@ split: test
 modalities: [rgb, gray1]          # per scene: the first whose scene_camera_<m>.json exists
 image_ext: jpg
 color: gray                       # onboarding is gray: models get gray (RGB tests converted)
+crop_fill: 0                      # grey (0-255) outside the mask in descriptor crops; 0 = black (CNOS).
+                                  # synth_hot3d demo, CAD templates, classical descriptor, AP 0 -> 128:
+                                  # oracle proposals 20.3 -> 28.1, classical proposals 12.9 -> 9.9
+                                  # (10 images, 32 GT): mixed, so black stays the default
 camera_model: equidistant         # FISHEYE624 images are undistorted to ideal equidistant
 targets_file: test_targets_bop24.json
 onboarding_split: onboarding_static

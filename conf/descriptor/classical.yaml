@@ -16,3 +16,4 @@ w_shape: 0.0                 # silhouette block (mask occupancy grid), 0 = off: 
 shape_grid: 8
 valid_thresh: 0.5
 batch_size: 32
+crop_fill: ${oc.select:dataset.crop_fill,0}  # grey outside the mask in crops: dataset.crop_fill

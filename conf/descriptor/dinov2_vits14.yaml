@@ -7,3 +7,4 @@ crop_size: 224               # 16 x 16 patches of 14 px
 valid_thresh: 0.5            # valid patch: crop-mask mean over the patch > this (SAM-6D)
 batch_size: 64
 amp_dtype: bfloat16          # CUDA autocast dtype; null = fp32 (the CPU is always fp32)
+crop_fill: ${oc.select:dataset.crop_fill,0}  # grey outside the mask in crops: dataset.crop_fill

@@ -1,9 +1,10 @@
 """Descriptor inputs: masked, box-cropped, longest-side-resized, padded square crops.
 
-For each proposal (CNOS ``CropResizePad``): pixels outside its mask are set to 0 (black), the
+For each proposal (CNOS ``CropResizePad``): pixels outside its mask are set to ``fill`` (0 =
+black, CNOS; a grey value for gray data with dark objects, ``descriptor.crop_fill``), the
 image is cropped to the proposal's box ``[x, y, w, h]``, resized (bilinear) so that its longest
 side is ``size`` (scale s = size / max(w, h), new size round(w s) x round(h s), at least 1),
-and padded with zeros to ``size x size``, centred (left = (size - w') // 2). The crop's mask
+and padded with ``fill`` to ``size x size``, centred (left = (size - w') // 2). The crop's mask
 goes through the same steps (resized bilinearly, > 0.5).
 """
 
@@ -19,13 +20,17 @@ def make_crops(
     boxes: np.ndarray,  # float [B, 4] xywh
     size: int = 224,
     apply_mask: bool = True,
+    fill: int = 0,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Returns crops float32 [B, 3, size, size] in [0, 1] and crop masks bool [B, size, size]."""
+    """Returns crops float32 [B, 3, size, size] in [0, 1] and crop masks bool [B, size, size];
+    ``fill`` (0-255) outside the mask and in the padding."""
+    if not 0 <= int(fill) <= 255:
+        raise ValueError(f"crop fill {fill}: expected a grey value 0..255")
     if image.ndim == 2:
         image = np.repeat(image[..., None], 3, axis=2)
     H, W = image.shape[:2]
     b = len(masks)
-    crops = np.zeros((b, 3, size, size), np.float32)
+    crops = np.full((b, 3, size, size), np.float32(fill) / np.float32(255.0), np.float32)
     cmasks = np.zeros((b, size, size), bool)
     for i in range(b):
         x, y, w, h = (int(round(float(v))) for v in boxes[i])
@@ -36,7 +41,7 @@ def make_crops(
         m = masks[i, y0:y1, x0:x1]
         patch = image[y0:y1, x0:x1]
         if apply_mask:
-            patch = patch * m[..., None]
+            patch = np.where(m[..., None], patch, np.uint8(fill))
         ch, cw = y1 - y0, x1 - x0
         s = size / max(ch, cw)
         nw, nh = max(1, min(size, int(round(cw * s)))), max(1, min(size, int(round(ch * s))))
@@ -79,15 +84,17 @@ def crop_geometry(boxes: np.ndarray, size: int, height: int, width: int) -> np.n
     return out
 
 
-def make_crops_torch(image, masks, boxes: np.ndarray, size: int = 224):
+def make_crops_torch(image, masks, boxes: np.ndarray, size: int = 224, fill: int = 0):
     """``make_crops`` for tensors on any device (the GPU path), one batched gather.
 
     Same geometry as ``make_crops`` (``crop_geometry``); bilinear interpolation written out:
     output pixel u of a crop of width nw samples the box at x = (u - left + 0.5) cw / nw - 0.5,
     taps floor(x) and floor(x) + 1 clamped to the box (cv2's border replication inside the
     cropped patch), weights 1 - f and f; likewise in y. Crop = interpolated (image * mask),
-    crop mask = interpolated mask > 0.5. Differences to the cv2 reference: cv2 rounds to uint8
-    and uses fixed-point weights (within 2/255; tested).
+    crop mask = interpolated mask > 0.5; with a ``fill`` f, crop + f * (1 - interpolated mask)
+    (interpolation is linear: the same as interpolating image * mask + f * (1 - mask)), f in
+    the padding. Differences to the cv2 reference: cv2 rounds to uint8 and uses fixed-point
+    weights (within 2/255; tested).
 
     Args:
         image: uint8 tensor [H, W, 3] (or [H, W]).  masks: bool tensor [B, H, W].
@@ -136,5 +143,10 @@ def make_crops_torch(image, masks, boxes: np.ndarray, size: int = 224):
             + a11 * w11[..., None])
     cm = m00 * w00 + m01 * w01 + m10 * w10 + m11 * w11
     inside = inside_y[:, :, None] & inside_x[:, None, :] & (cw > 0)[:, None, None]
-    crop = crop * inside[..., None]
+    f = float(fill) / 255.0
+    if f:
+        crop = torch.where(inside[..., None], crop + f * (1.0 - cm)[..., None],
+                           torch.full_like(crop, f))
+    else:
+        crop = crop * inside[..., None]
     return crop.permute(0, 3, 1, 2).contiguous(), (cm > 0.5) & inside

@@ -57,7 +57,7 @@ def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Desc
                 skipped += 1
                 continue
             c, m = make_crops(img, mask[None], masks_to_boxes_xywh(mask[None]),
-                              descriptor.crop_size)
+                              descriptor.crop_size, fill=descriptor.crop_fill)
             crops.append(c[0])
             cmasks.append(m[0])
             keep.append(t)

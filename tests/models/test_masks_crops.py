@@ -77,3 +77,41 @@ def test_torch_crops_match_cv2_reference():
     assert got_c.shape == (4, 3, 64, 64) and got_m.shape == (4, 64, 64)
     assert np.abs(got_c.numpy() - ref_c).max() <= 2.5 / 255
     assert (got_m.numpy() != ref_m).mean() < 0.01
+
+
+def test_grey_fill_cv2_and_torch_agree():
+    """``fill``: grey outside the mask and in the padding, the same on both crop paths; the
+    object's own pixels unchanged."""
+    import cv2
+
+    rng = np.random.default_rng(4)
+    img = cv2.GaussianBlur(rng.integers(0, 60, (90, 130, 3)).astype(np.uint8), (0, 0), 1.5)
+    masks = np.zeros((3, 90, 130), bool)
+    cv2.ellipse(masks[0].view(np.uint8), (40, 30), (25, 12), 20, 0, 360, 1, -1)
+    masks[1, 50:89, 100:129] = True
+    cv2.circle(masks[2].view(np.uint8), (70, 60), 28, 1, -1)
+    boxes = masks_to_boxes_xywh(masks)
+    black, bm = make_crops(img, masks, boxes, 64)
+    grey, gm = make_crops(img, masks, boxes, 64, fill=128)
+    assert np.array_equal(bm, gm)
+    assert np.allclose(grey[:, :, 0, 0], 128 / 255) and np.allclose(grey[0][:, ~gm[0]].min(),
+                                                                     128 / 255, atol=0.3)
+    inner = np.stack([cv2.erode(m.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0 for m in gm])
+    for i in range(3):  # away from the mask border the object is untouched
+        np.testing.assert_allclose(grey[i][:, inner[i]], black[i][:, inner[i]], atol=1e-6)
+    got, got_m = make_crops_torch(torch.from_numpy(img), torch.from_numpy(masks), boxes, 64,
+                                  fill=128)
+    assert np.abs(got.numpy() - grey).max() <= 2.5 / 255
+    assert (got_m.numpy() != gm).mean() < 0.01
+    with pytest.raises(ValueError, match="grey value"):
+        make_crops(img, masks, boxes, 64, fill=300)
+
+
+def test_crop_fill_follows_the_dataset_config():
+    from pipeline.config import load_config
+    from pipeline.models import build_descriptor
+
+    assert load_config([]).descriptor.crop_fill == 0
+    cfg = load_config(["dataset=synth_hot3d", "dataset.crop_fill=128"])
+    assert cfg.descriptor.crop_fill == 128
+    assert build_descriptor(cfg.descriptor).crop_fill == 128

@@ -29,7 +29,10 @@ class Descriptor(ABC):
     """Global (CLS-like) and patch descriptors of masked square crops.
 
     ``dim`` is the global descriptor size D, ``patch_dim`` the patch descriptor size (equal to
-    D for ViTs), ``grid`` the patch grid side (P = grid^2), ``crop_size`` the crop side S.
+    D for ViTs), ``grid`` the patch grid side (P = grid^2), ``crop_size`` the crop side S,
+    ``crop_fill`` the grey value (0-255) that its crops carry outside the mask
+    (``pipeline.models.crops.make_crops``; config ``descriptor.crop_fill``, which follows
+    ``dataset.crop_fill``), the same for templates and proposals.
     """
 
     name: str = "descriptor"
@@ -37,6 +40,7 @@ class Descriptor(ABC):
     patch_dim: int
     grid: int
     crop_size: int
+    crop_fill: int = 0
 
     @abstractmethod
     def describe(

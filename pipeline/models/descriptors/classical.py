@@ -79,6 +79,7 @@ class ClassicalDescriptor(Descriptor):
         shape_grid: int = 8,
         valid_thresh: float = 0.5,
         batch_size: int = 32,
+        crop_fill: int = 0,
         device: str = "cpu",
     ) -> None:
         """
@@ -97,12 +98,15 @@ class ClassicalDescriptor(Descriptor):
             shape_grid: side of the silhouette occupancy grid (divides crop_size).
             valid_thresh: a patch is valid when the crop mask covers more than this of it.
             batch_size: crops per batch (memory).
+            crop_fill: grey value (0-255) of its crops outside the mask and in the padding
+                (``make_crops``; follows ``dataset.crop_fill``; 0 = black, CNOS).
             device: ``cpu`` or ``cuda``.
         """
         if crop_size % patch_size:
             raise ValueError(f"descriptor.crop_size={crop_size} is not a multiple of "
                              f"descriptor.patch_size={patch_size}")
         self.crop_size, self.patch_size = int(crop_size), int(patch_size)
+        self.crop_fill = int(crop_fill)
         self.grid = crop_size // patch_size
         if self.grid % layout:
             raise ValueError(f"descriptor.layout={layout} must divide the patch grid {self.grid}")

@@ -131,6 +131,7 @@ class Dinov3Descriptor(Descriptor):
         valid_thresh: float = 0.5,
         batch_size: int = 64,
         amp_dtype: str | None = "bfloat16",
+        crop_fill: int = 0,
         device: str = "cpu",
     ) -> None:
         """
@@ -142,6 +143,8 @@ class Dinov3Descriptor(Descriptor):
             batch_size: crops per forward pass.
             amp_dtype: autocast dtype on CUDA (``bfloat16``, ``float16`` or None = fp32);
                 the CPU always runs fp32.
+            crop_fill: grey value (0-255) of its crops outside the mask and in the padding
+                (``make_crops``; follows ``dataset.crop_fill``; 0 = black, CNOS).
             device: ``cpu`` or ``cuda``.
         """
         if crop_size % PATCH:
@@ -150,6 +153,7 @@ class Dinov3Descriptor(Descriptor):
         self.device = torch.device(device)
         self.model = load_dinov3(model, checkpoint, crop_size, str(self.device))
         self.crop_size = int(crop_size)
+        self.crop_fill = int(crop_fill)
         self.grid = crop_size // PATCH
         self.dim = self.patch_dim = DINOV3_ARCHS[model][1]
         self.valid_thresh = float(valid_thresh)
