@@ -17,6 +17,10 @@ split_folders: ["${..split}_quest3", "${..split}_aria"]
 modalities: [rgb, gray1]
 image_ext: jpg
 color: gray                       # Quest3 is gray: every image goes to the models as gray
+crop_fill: 0                      # grey (0-255) outside the mask in descriptor crops; 0 = black (CNOS).
+                                  # synth_hot3d demo, CAD templates, classical descriptor, AP 0 -> 128:
+                                  # oracle proposals 20.3 -> 28.1, classical proposals 12.9 -> 9.9
+                                  # (10 images, 32 GT): mixed, so black stays the default
 camera_model: equidistant         # templates: ideal equidistant fisheye
 targets_file: test_targets_bop24.json
 models_dir: models
