@@ -24,8 +24,11 @@ $(VENV)/.installed: pyproject.toml
 
 $(TEST_VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(TEST_VENV)
-	$(TEST_VENV)/bin/pip install -q --upgrade pip
+	$(TEST_VENV)/bin/pip install -q --upgrade pip setuptools wheel
 	$(TEST_VENV)/bin/pip install -q $(TEST_TORCH)
+	# sam2 (segmentor=sam2) is an sdist whose build needs torch: build it against the torch just
+	# installed (an isolated build would download another one) and without its CUDA extension
+	SAM2_BUILD_CUDA=0 $(TEST_VENV)/bin/pip install -q --no-build-isolation 'sam2>=1.1,<2'
 	$(TEST_VENV)/bin/pip install -q -e '.[models,dev]'
 	touch $@
 
