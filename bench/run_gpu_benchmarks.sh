@@ -31,8 +31,8 @@ for job in "${jobs[@]}"; do
   echo "=== $job"; t0=$(date +%s)
   case "$job" in
     gputests)  # the CUDA tests: none may skip on a GPU machine (-rs lists any skip)
-      python3 -m pytest -q -rs -m gpu -p no:cacheprovider tests/models/test_fastsam.py \
-        tests/gaussians/test_raster.py || status=1 ;;
+      python3 -m pytest -q -rs -m gpu -p no:cacheprovider \
+        $(grep -rl "mark.gpu" tests | sort) || status=1 ;;
     parity) python3 bench/bench_raster_parity.py || status=1 ;;
     onboarding*)
       spec="${job#onboarding}"; spec="${spec#:}"; ds=synth_hopev2
