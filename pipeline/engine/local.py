@@ -40,7 +40,7 @@ from pathlib import Path
 from typing import Any
 
 from pipeline.engine.progress import Progress
-from pipeline.utils.files import FileFormatError, read_json, write_json
+from pipeline.utils.files import FileFormatError, SetupError, read_json, write_json
 from pipeline.utils.inputs import recording, stale_inputs
 
 log = logging.getLogger(__name__)
@@ -318,8 +318,8 @@ def run_units(
                 ctx.inputs = inputs
                 work(key)
                 commit_inputs()
-        except KeyboardInterrupt:
-            raise
+        except (KeyboardInterrupt, SetupError):
+            raise  # a stage that cannot run at all stops at its first unit, said once
         except Exception as e:  # one bad unit must not kill the run
             if fail_fast:
                 try:  # the stage's main re-raises it as it is (a traceback to debug)

@@ -3,7 +3,8 @@
 ``@stage_main("propose")`` wraps ``main(argv) -> int``:
 
 - ``StageLockedError`` (another run holds the output folder): the message, exit 1;
-- ``FileFormatError`` (a missing or malformed input, named in the message): exit 2;
+- ``FileFormatError`` (a missing or malformed input, named in the message) and
+  ``SetupError`` (a back-end's package or checkpoint is missing: said once, not per unit): exit 2;
 - ``OSError`` (a full disk, a read-only folder...): ``run failed``, exit 1;
 
 each printed as one line on stderr (and logged). The locks the stage took are released on
@@ -19,7 +20,7 @@ import sys
 from collections.abc import Callable, Iterator
 
 from pipeline.engine.lock import StageLockedError, release
-from pipeline.utils.files import FileFormatError
+from pipeline.utils.files import FileFormatError, SetupError
 
 log = logging.getLogger(__name__)
 FAIL_FAST_ATTR = "_pipeline_fail_fast"
@@ -35,12 +36,12 @@ def stage_main(name: str) -> Callable[[Callable[[list[str]], int]], Callable[[li
         def main(argv: list[str]) -> int:
             try:
                 return fn(argv)
-            except (StageLockedError, FileFormatError, OSError) as e:
+            except (StageLockedError, FileFormatError, SetupError, OSError) as e:
                 if getattr(e, FAIL_FAST_ATTR, False):
                     raise
                 if isinstance(e, StageLockedError):
                     line, rc = f"{name}: {one_line(str(e))}", 1
-                elif isinstance(e, FileFormatError):
+                elif isinstance(e, (FileFormatError, SetupError)):
                     line, rc = f"{name}: error: {one_line(str(e))}", 2
                 else:
                     what = f"{e.strerror} ({e.filename})" if e.filename and e.strerror else e

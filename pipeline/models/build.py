@@ -12,7 +12,13 @@ from typing import Any
 from hydra.utils import get_class
 from omegaconf import DictConfig, OmegaConf
 
+from pipeline.utils.files import SetupError
+
 _META_KEYS = ("name",)
+
+
+class MissingBackendPackage(SetupError, ImportError):
+    """A back-end's package (segment-anything, timm, sam2, onnx2torch...) is missing."""
 
 
 def _instantiate(group: DictConfig, what: str, **extra: Any) -> Any:
@@ -25,8 +31,15 @@ def _instantiate(group: DictConfig, what: str, **extra: Any) -> Any:
     d.update(extra)
     # resolve `_target_` as Hydra does, but call it directly so that the back-end's own errors
     # (a missing checkpoint, a bad threshold) reach the user unwrapped
-    cls = get_class(d.pop("_target_"))
-    return cls(**d)
+    name = group.get("name", "?")
+    try:
+        cls = get_class(d.pop("_target_"))
+        return cls(**d)
+    except ImportError as e:  # a package of the models extra is not installed
+        raise MissingBackendPackage(
+            f"{what}={name} needs the Python package {e.name or ''!r}, which is not installed "
+            f"({e}): it comes with the project's 'models' extra: "
+            f"pip install -e '.[models]' (make test's .venv-test has it)") from e
 
 
 def build_segmenter(cfg_segmentor: DictConfig, device: str = "cpu") -> Any:

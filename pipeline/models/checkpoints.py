@@ -12,6 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from pipeline.utils.files import SetupError
+
 
 @dataclass(frozen=True)
 class CheckpointInfo:
@@ -67,7 +69,7 @@ KNOWN_CHECKPOINTS: dict[str, CheckpointInfo] = {
 }
 
 
-class MissingCheckpointError(FileNotFoundError):
+class MissingCheckpointError(SetupError, FileNotFoundError):
     """A configured checkpoint file does not exist; the message says how to get it."""
 
 

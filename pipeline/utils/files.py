@@ -70,6 +70,12 @@ class FileFormatError(ValueError):
     """A dataset or artifact file is missing or malformed; the message names the path."""
 
 
+class SetupError(Exception):
+    """The stage cannot run at all as configured (a back-end's package or checkpoint is
+    missing): ``run_units`` stops at the first unit instead of failing every unit alike, and
+    the stage says it in one line (exit 2). The message says what to install or where."""
+
+
 def read_json(path: str | Path, what: str = "JSON file") -> Any:
     """Read a JSON file, raising ``FileFormatError`` naming the path on any problem."""
     path = Path(path)
