@@ -80,7 +80,6 @@ def main(argv: list[str]) -> int:
     method = method_name(cfg)
     results_path = root / "results" / results_file_name(cfg)
     out = root / "scores" / run_name(seg, source)
-    lock_dir(out, float(cfg.engine.get("lock_wait_s", 0)))  # one scoring of this run at a time
     state: dict = {}
     try:
         gt_less = not BopDataset.from_config(cfg.dataset).has_gt()
@@ -91,6 +90,7 @@ def main(argv: list[str]) -> int:
               f"scene): not scored; the results file {results_path} is the product "
               f"(python -m stages.submission)")
         return 0
+    lock_dir(out, float(cfg.engine.get("lock_wait_s", 0)))  # one scoring of this run at a time
 
     def work(_key: str) -> None:
         ds = BopDataset.from_config(cfg.dataset)

@@ -70,14 +70,13 @@ def test_bad_image_is_left_out_named_and_counted(tiny, baseline, tmp_path, how):
     assert sc["counts"]["n_objects_with_gt"] == base["counts"]["n_objects_with_gt"]
     assert sc["AR100"] <= base["AR100"]
 
-    # a re-run redoes no scene and still reports the skip
+    # a re-run redoes no scene and changes nothing: the reports still describe the run that
+    # made the outputs (the skip included)
     before = {"p": mtimes(pdir, "scene_*.parquet"),
               "m": mtimes(d["out"] / DS / "results" / "cnos-classical", "scene_*.json")}
     again = infer(d["out"], stages=("propose", "match"))
-    assert again["propose"]["report"]["resumed"] == ["scene_000001", "scene_000002"]
-    assert again["propose"]["report"]["n_done"] == 0
-    assert again["propose"]["report"]["skipped"] == prop["skipped"]
-    assert again["match"]["report"]["resumed"] == ["scene_000001", "scene_000002"]
+    assert again["propose"]["report"] == prop and prop["skipped"]
+    assert again["match"]["report"] == got["match"]["report"]
     assert before == {"p": mtimes(pdir, "scene_*.parquet"),
                       "m": mtimes(d["out"] / DS / "results" / "cnos-classical", "scene_*.json")}
     assert again["results"] == got["results"]

@@ -35,8 +35,10 @@ def test_restored_image_is_proposed_again(tiny, baseline, tmp_path):
 
     # the same bytes written again (new mtime): nothing is redone
     os.utime(img, ns=(img.stat().st_atime_ns, img.stat().st_mtime_ns + 10**9))
+    parquet = {p.name: p.stat().st_mtime_ns for p in pdir.glob("scene_*.parquet")}
     third = infer(d["out"], stages=("propose",))["propose"]["report"]
-    assert third["resumed"] == ["scene_000001", "scene_000002"] and third["n_done"] == 0
+    assert third == again  # a run that redid nothing leaves the report as it was
+    assert parquet == {p.name: p.stat().st_mtime_ns for p in pdir.glob("scene_*.parquet")}
 
 
 def test_image_that_was_missing_redoes_its_scene_when_it_appears(tiny, tmp_path):

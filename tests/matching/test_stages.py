@@ -77,9 +77,8 @@ def test_results_byte_identical_with_fixed_time_and_resume(tiny_bop):
     assert path.read_bytes() == first
     rep = json.loads((path.parent / "gfreedet-oracle" / "report.json").read_text())
     assert rep["n_failed"] == 0 and rep["n_images"] == len(SCENE)
-    assert match.main(ov) == 0  # nothing left to do: resumed
-    rep = json.loads((path.parent / "gfreedet-oracle" / "report.json").read_text())
-    assert rep["n_resumed"] == 1 and rep["n_done"] == 0
+    assert match.main(ov) == 0  # nothing left to do: resumed, and nothing rewritten
+    assert json.loads((path.parent / "gfreedet-oracle" / "report.json").read_text()) == rep
     assert path.read_bytes() == first
 
 

@@ -62,10 +62,11 @@ def test_stage_writes_masks_metrics_and_resumes(bop_root, tmp_path, capsys):
     assert "obj_000001_up" in capsys.readouterr().out  # the table
     report = json.loads((d / "report.json").read_text())
     assert report["n_done"] == 2 and report["n_failed"] == 0
-    # resume: nothing redone
+    # resume: nothing redone, nothing rewritten (the report describes the run that made them)
+    masks = {p: p.stat().st_mtime_ns for p in d.rglob("*.png")}
     assert stage.main(_args(bop_root, out)) == 0
-    report = json.loads((d / "report.json").read_text())
-    assert report["n_resumed"] == 2 and report["n_done"] == 0
+    assert json.loads((d / "report.json").read_text()) == report
+    assert masks == {p: p.stat().st_mtime_ns for p in d.rglob("*.png")}
 
 
 def test_gt_method_uses_shipped_masks_and_fails_clearly_without(bop_root, tmp_path):
