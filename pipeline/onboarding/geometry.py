@@ -102,7 +102,9 @@ def project_points(cam: Camera, R: np.ndarray, t_mm: np.ndarray, pts: np.ndarray
         uv [N, 2] pixels, inside [N] bool (valid projection within the image), z [N] depth mm
         (distance along the ray for the fisheye: ``|x_cam|``).
     """
-    Xc = pts @ R.T + t_mm
+    # einsum, not ``pts @ R.T``: an [N, 3] x [3, 3] product is 8x slower through BLAS here
+    # (110 vs 14 ms for 262k points on 2 cores), and this runs per frame for every voxel
+    Xc = np.einsum("ij,kj->ik", pts, R) + t_mm
     uv, ok = cam.project(Xc)
     inside = ok & (uv[:, 0] > -0.5) & (uv[:, 0] < cam.width - 0.5) & (uv[:, 1] > -0.5) & (
         uv[:, 1] < cam.height - 0.5)
@@ -110,7 +112,7 @@ def project_points(cam: Camera, R: np.ndarray, t_mm: np.ndarray, pts: np.ndarray
         inside &= Xc[:, 2] > 1e-6
         z = Xc[:, 2]
     else:
-        z = np.linalg.norm(Xc, axis=1)
+        z = np.sqrt(np.einsum("ij,ij->i", Xc, Xc))
     return uv, inside, z
 
 

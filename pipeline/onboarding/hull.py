@@ -210,7 +210,7 @@ def silhouette(hull: VoxelHull, cam: Camera, R: np.ndarray, t_mm: np.ndarray) ->
     offs = (np.array(np.meshgrid([-1, 1], [-1, 1], [-1, 1], indexing="ij")).reshape(3, -1).T
             * hull.voxel_mm / 2) @ hull.basis
     corners = (surf[:, None, :] + offs[None]).reshape(-1, 3)
-    Xc = corners @ R.T + t_mm
+    Xc = np.einsum("ij,kj->ik", corners, R) + t_mm  # see geometry.project_points
     uv, ok = cam.project(Xc)
     if cam.model == "pinhole":
         ok &= Xc[:, 2] > 1e-6
@@ -223,12 +223,13 @@ def silhouette(hull: VoxelHull, cam: Camera, R: np.ndarray, t_mm: np.ndarray) ->
     ok &= (u1 >= 0) & (u0 <= W - 1) & (v1 >= 0) & (v0 <= H - 1)
     u0, u1 = np.clip(u0[ok], 0, W - 1).astype(np.int64), np.clip(u1[ok], 0, W - 1).astype(np.int64)
     v0, v1 = np.clip(v0[ok], 0, H - 1).astype(np.int64), np.clip(v1[ok], 0, H - 1).astype(np.int64)
-    acc = np.zeros((H + 1, W + 1), np.int32)
-    np.add.at(acc, (v0, u0), 1)
-    np.add.at(acc, (v0, u1 + 1), -1)
-    np.add.at(acc, (v1 + 1, u0), -1)
-    np.add.at(acc, (v1 + 1, u1 + 1), 1)
-    return np.cumsum(np.cumsum(acc, 0), 1)[:H, :W] > 0
+    # the +1 / -1 corner marks in one bincount (np.add.at is several times slower)
+    W1 = W + 1
+    idx = np.concatenate([v0 * W1 + u0, v0 * W1 + u1 + 1, (v1 + 1) * W1 + u0,
+                          (v1 + 1) * W1 + u1 + 1])
+    sign = np.repeat(np.array([1, -1, -1, 1], np.int64), len(u0))
+    acc = np.bincount(idx, weights=sign, minlength=(H + 1) * W1).astype(np.int64)
+    return np.cumsum(np.cumsum(acc.reshape(H + 1, W1), 0), 1)[:H, :W] > 0
 
 
 def silhouette_reference(hull: VoxelHull, cam: Camera, R: np.ndarray, t_mm: np.ndarray
