@@ -71,7 +71,7 @@ stages:
   render_static_templates:
     matrix:
       ds: ${datasets}
-    cmd: python -m stages.render_templates dataset=${item.ds} onboarding=static_demo
+    cmd: python -m stages.render_templates dataset=${item.ds} onboarding=static_demo engine.workers=2
     deps:
       - outputs/${item.ds}/gaussians
       - stages/render_templates.py
@@ -86,7 +86,7 @@ stages:
   render_cad_templates:
     matrix:
       ds: ${datasets}
-    cmd: python -m stages.render_templates dataset=${item.ds} onboarding=cad
+    cmd: python -m stages.render_templates dataset=${item.ds} onboarding=cad engine.workers=2
     deps:
       - outputs/bop/${item.ds}
       - stages/render_templates.py

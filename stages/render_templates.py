@@ -43,7 +43,7 @@ from pipeline.render.templates import (
     render_gaussian_templates,
     write_templates,
 )
-from pipeline.utils.files import FileFormatError, write_bytes
+from pipeline.utils.files import FileFormatError, read_json, write_bytes
 
 log = logging.getLogger("stages.render_templates")
 
@@ -67,6 +67,44 @@ def write_contact_sheet(tdir: Path, tcfg) -> Path | None:
     return write_bytes(tdir / "contact_sheet.png", buf.tobytes()) if ok else None
 
 
+def make_work(cfg):
+    """``work(key)`` rendering one object's templates (also built in each engine worker)."""
+    from pipeline.bop.dataset import BopDataset
+
+    ds = BopDataset.from_config(cfg.dataset)
+    source = str(cfg.onboarding.source)
+    tcfg = cfg.templates
+    gdir = dataset_out_dir(cfg) / "gaussians"
+    out = dataset_out_dir(cfg) / "templates" / source
+
+    def work(key: str) -> None:
+        t0 = time.perf_counter()
+        if source == "static":
+            from pipeline.gaussians.model import read_ply
+
+            ply = gdir / f"{key}.ply"
+            if not ply.is_file():
+                raise FileFormatError(f"Gaussian object not found: {ply} (run "
+                                      "`python -m stages.fit_gaussians` first)")
+            ts = render_gaussian_templates(read_ply(ply), tcfg, str(tcfg.camera_model),
+                                           cfg.renderer, str(cfg.device),
+                                           tuple(cfg.onboarding.background))
+        elif source == "cad":
+            from pipeline.render.raycast import load_textured_mesh
+
+            ts = render_cad_templates(load_textured_mesh(ds.model_path(int(key[4:]))), tcfg,
+                                      str(tcfg.camera_model))
+        else:
+            raise ValueError(f"onboarding.source must be 'static' or 'cad', got {source!r}")
+        seconds = round(time.perf_counter() - t0, 3)
+        commit_inputs()  # before poses.json, the output is_done looks for
+        write_templates(out / key, ts, float(tcfg.depth_scale_mm),
+                        {"obj_id": int(key[4:]), "source": source,
+                         "render_seconds": seconds})
+
+    return work
+
+
 @stage_main("render_templates")
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
@@ -88,38 +126,14 @@ def main(argv: list[str]) -> int:
     if source == "static":  # objects the fit stage failed (and counted): not rendered
         left_out = left_out_upstream("render_templates", keys, gdir / "report.json",
                                      lambda k: (gdir / f"{k}.ply").is_file(), "Gaussian fit")
-    seconds: dict[str, float] = {}
-
-    def work(key: str) -> None:
-        t0 = time.perf_counter()
-        if source == "static":
-            from pipeline.gaussians.model import read_ply
-
-            ply = gdir / f"{key}.ply"
-            if not ply.is_file():
-                raise FileFormatError(f"Gaussian object not found: {ply} (run "
-                                      "`python -m stages.fit_gaussians` first)")
-            ts = render_gaussian_templates(read_ply(ply), tcfg, str(tcfg.camera_model),
-                                           cfg.renderer, str(cfg.device),
-                                           tuple(cfg.onboarding.background))
-        elif source == "cad":
-            from pipeline.render.raycast import load_textured_mesh
-
-            ts = render_cad_templates(load_textured_mesh(ds.model_path(int(key[4:]))), tcfg,
-                                      str(tcfg.camera_model))
-        else:
-            raise ValueError(f"onboarding.source must be 'static' or 'cad', got {source!r}")
-        seconds[key] = round(time.perf_counter() - t0, 3)
-        commit_inputs()  # before poses.json, the output is_done looks for
-        write_templates(out / key, ts, float(tcfg.depth_scale_mm),
-                        {"obj_id": int(key[4:]), "source": source,
-                         "render_seconds": seconds[key]})
-
-    report = run_units("render_templates", [k for k in keys if k not in left_out], work,
-                       is_done=lambda k: (out / k / "poses.json").is_file(), record_dir=out,
-                       **unit_options(cfg))
+    report = run_units("render_templates", [k for k in keys if k not in left_out],
+                       make_work(cfg), is_done=lambda k: (out / k / "poses.json").is_file(),
+                       record_dir=out, **unit_options(cfg),
+                       workers=int(cfg.engine.get("workers", 1)),
+                       factory=("stages.render_templates:make_work", argv))
     rep = report.to_dict()
-    rep["render_seconds"] = seconds
+    rep["render_seconds"] = {k: read_json(out / k / "poses.json").get("render_seconds")
+                             for k in report.done}
     rep["left_out_upstream"] = {"units": left_out}
     fin, sheet = Finishing("render_templates"), None
     with fin(str(tdir / "contact_sheet.png")):
