@@ -29,7 +29,7 @@ from pipeline.cli import entry
 from pipeline.config import CONF_DIR, dataset_out_dir, load_config
 from pipeline.engine import run_units, stage_main, write_report
 from pipeline.engine.lock import lock_dir
-from pipeline.matching.run import method_name, results_file_name
+from pipeline.matching.naming import method_name, results_file_name
 from pipeline.metrics.evaluate import (
     collect_pipeline_problems,
     format_report,

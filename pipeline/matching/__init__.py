@@ -2,10 +2,21 @@
 
 - ``scoring``: ``TemplateBank``, ``score_proposals`` (top-K global, local patch score, final).
 - ``detect``: ``select_detections`` (threshold, per-object NMS, max dets), ``bop_records``.
+- ``run``: the match stage's per-scene flow and the method / results-file names.
+
+The names below are imported on first use (PEP 562), so that ``pipeline.matching.run``'s
+naming helpers, which the score stage needs, do not import torch (2 s of every score run).
 """
 
-from pipeline.matching.detect import Detections, bop_records, select_detections, sort_records
-from pipeline.matching.scoring import MatchScores, TemplateBank, score_proposals
+from importlib import import_module
 
-__all__ = ["Detections", "MatchScores", "TemplateBank", "bop_records", "score_proposals",
-           "select_detections", "sort_records"]
+_EXPORTS = {"Detections": "detect", "bop_records": "detect", "select_detections": "detect",
+            "sort_records": "detect", "MatchScores": "scoring", "TemplateBank": "scoring",
+            "score_proposals": "scoring"}
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str):
+    if name in _EXPORTS:
+        return getattr(import_module(f"pipeline.matching.{_EXPORTS[name]}"), name)
+    raise AttributeError(f"module 'pipeline.matching' has no attribute {name!r}")

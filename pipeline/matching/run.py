@@ -17,6 +17,7 @@ import torch
 
 from pipeline.engine.batching import run_batched
 from pipeline.matching.detect import Detections, select_detections
+from pipeline.matching.naming import bop_split_name, method_name, results_file_name  # noqa: F401
 from pipeline.matching.scoring import TemplateBank, score_proposals
 from pipeline.models.crops import make_crops, make_crops_torch
 from pipeline.models.descriptors.base import Descriptor
@@ -88,23 +89,3 @@ def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
     return ImageMatch(det, time.perf_counter() - t0, n)
 
 
-def method_name(cfg) -> str:
-    """``matching.method_name``, or ``gfreedet-<seg>`` (``cnos-<seg>`` for CAD templates)."""
-    if cfg.matching.get("method_name"):
-        return str(cfg.matching.method_name)
-    prefix = "cnos" if cfg.onboarding.source == "cad" else "gfreedet"
-    return f"{prefix}-{cfg.segmentor.name}"
-
-
-def bop_split_name(cfg) -> str:
-    """The split as BOP results file names write it: ``dataset.split`` with ``_`` as ``-``
-    (``test``, ``val``, ``test_primesense`` -> ``test-primesense``, which the toolkit parses
-    back to the folder ``test_primesense``). HOT3D's ``test`` stays ``test`` when its scenes
-    are read from ``test_quest3/`` + ``test_aria/`` (``dataset.split_folders``)."""
-    return str(cfg.dataset.split).replace("_", "-")
-
-
-def results_file_name(cfg) -> str:
-    """``<method>_<dataset>-<split>.json``: only a results file of the test split is named
-    ``-test`` and can be submitted (``stages.submission``); a val run is ``-val``."""
-    return f"{method_name(cfg)}_{cfg.dataset.name}-{bop_split_name(cfg)}.json"
