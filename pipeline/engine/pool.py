@@ -28,7 +28,23 @@ log = logging.getLogger(__name__)
 _WORKER: dict[str, Any] = {}
 
 
+def _die_with_parent() -> None:
+    """Linux: the worker is killed when the stage process dies (SIGTERM, SIGKILL, a crash),
+    so that a stopped run leaves no worker computing on (elsewhere: they end at their next
+    task, whose pipe is gone)."""
+    import ctypes
+    import signal
+    import sys
+
+    if sys.platform.startswith("linux"):
+        try:
+            ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, int(signal.SIGKILL))  # PDEATHSIG
+        except OSError:
+            pass
+
+
 def _init(factory: str, overrides: list[str], threads: int) -> None:
+    _die_with_parent()
     import torch
 
     from pipeline.config import load_config

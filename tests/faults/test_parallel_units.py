@@ -51,3 +51,37 @@ def test_a_failing_unit_in_a_worker_is_reported_as_in_one_process(tiny, tmp_path
     rep = json.loads((out / DS / "gaussians" / "report.json").read_text())
     assert [f["key"] for f in rep["failed"]] == ["obj_000002"]
     assert rep["done"] == [f"obj_{i:06d}" for i in (1, 3, 4, 5, 6)]
+
+
+def test_workers_die_with_a_killed_stage(tiny, tmp_path):
+    """SIGKILL of the stage process takes its spawned workers with it."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "kill"
+    shutil.copytree(tiny["root"], out / "bop" / DS)
+    args = overrides(out, "onboarding=static_demo", "onboarding.iterations=100000",
+                     "onboarding.masks=gt", "engine.workers=2")
+    p = subprocess.Popen([sys.executable, "-m", "stages.fit_gaussians", *args],
+                         cwd=Path(__file__).resolve().parents[2], stderr=subprocess.DEVNULL,
+                         stdout=subprocess.DEVNULL)
+
+    def children() -> list[int]:
+        r = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True)
+        return [int(x) for x in r.stdout.split()]
+
+    deadline = time.time() + 120
+    while len(children()) < 2 and time.time() < deadline:  # the pool's workers (+ tracker)
+        time.sleep(0.5)
+    kids = children()
+    assert len(kids) >= 2
+    time.sleep(15)  # the workers past their start (imports) and into their first unit
+    os.kill(p.pid, signal.SIGKILL)
+    p.wait()
+    time.sleep(2)
+    alive = [k for k in kids if os.path.exists(f"/proc/{k}") and
+             "spawn_main" in Path(f"/proc/{k}/cmdline").read_text(errors="ignore")]
+    assert not alive, f"workers still running after the stage was killed: {alive}"
