@@ -1,6 +1,8 @@
 # The DAG over the built-in synthetic datasets with the weight-free back-ends (runs on any CPU):
 # `dvc repro` (or `make demo`) runs it; `dvc metrics show` / `dvc plots show` read the scores.
-# Per-unit stages persist their outputs so that an interrupted run resumes where it stopped;
+# Every output is rebuilt from config + seed, so none is copied into DVC's cache (cache: false:
+# 375 MB less on disk, no copy after each stage); per-unit stages persist their outputs so that
+# an interrupted run resumes where it stopped;
 # each stage empties an output folder that was made under another config
 # (pipeline.engine.state). Real datasets and model back-ends run the same stages by hand
 # (README), e.g. `python -m stages.propose dataset=hopev2 segmentor=sam device=cuda`.
@@ -33,7 +35,8 @@ stages:
     params:
       - conf/dataset/${item.ds}.yaml:
     outs:
-      - outputs/bop/${item.ds}
+      - outputs/bop/${item.ds}:
+          cache: false
 
   onboard_masks:
     matrix:
@@ -48,6 +51,7 @@ stages:
     outs:
       - outputs/${item.ds}/onboarding_masks:
           persist: true
+          cache: false
 
   fit_gaussians:
     matrix:
@@ -67,11 +71,14 @@ stages:
     outs:
       - outputs/${item.ds}/gaussians:
           persist: true
+          cache: false
 
   render_static_templates:
     matrix:
       ds: ${datasets}
-    cmd: python -m stages.render_templates dataset=${item.ds} onboarding=static_demo engine.workers=2
+    cmd: >-
+      python -m stages.render_templates dataset=${item.ds} onboarding=static_demo templates=demo
+      engine.workers=2
     deps:
       - outputs/${item.ds}/gaussians
       - stages/render_templates.py
@@ -79,24 +86,30 @@ stages:
       - pipeline/gaussians
     params:
       - conf/templates/default.yaml:
+      - conf/templates/demo.yaml:
     outs:
       - outputs/${item.ds}/templates/static:
           persist: true
+          cache: false
 
   render_cad_templates:
     matrix:
       ds: ${datasets}
-    cmd: python -m stages.render_templates dataset=${item.ds} onboarding=cad engine.workers=2
+    cmd: >-
+      python -m stages.render_templates dataset=${item.ds} onboarding=cad templates=demo
+      engine.workers=2
     deps:
       - outputs/bop/${item.ds}
       - stages/render_templates.py
       - pipeline/render
     params:
       - conf/templates/default.yaml:
+      - conf/templates/demo.yaml:
       - conf/onboarding/cad.yaml:
     outs:
       - outputs/${item.ds}/templates/cad:
           persist: true
+          cache: false
 
   describe_templates:
     matrix:
@@ -112,7 +125,8 @@ stages:
     params:
       - conf/descriptor/classical.yaml:
     outs:
-      - outputs/${item.ds}/descriptors/classical/${item.source.name}
+      - outputs/${item.ds}/descriptors/classical/${item.source.name}:
+          cache: false
 
   propose:
     matrix:
@@ -128,6 +142,7 @@ stages:
     outs:
       - outputs/${item.ds}/proposals/${item.seg}:
           persist: true
+          cache: false
 
   match:
     matrix:
@@ -145,7 +160,8 @@ stages:
     params:
       - conf/matching/default.yaml:
     outs:
-      - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-test.json
+      - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-test.json:
+          cache: false
 
   score:
     matrix:
