@@ -6,7 +6,8 @@ Runs ``dvc repro`` (arguments passed through), echoes its output, and marks ever
 starts (``Running stage 'x'``) with ``[k/N] elapsed, ETA``: N counts the stages of
 ``dvc stage list`` (``dvc repro --dry`` stops at the first stage whose inputs do not exist
 yet), k those started or found unchanged so far; the ETA sums the wall times of the previous
-run (``outputs/dag_timings.json``) for the stages still to come, else extrapolates the mean. At the
+run (``outputs/dag_timings.json``; on a first run ``assets/dag_timings_2cores.json``, a clean
+``make demo`` on 2 cores) for the stages still to come, else extrapolates the mean. At the
 end it prints each stage's wall time (sorted, with its share), the total, and writes
 ``outputs/dag_timings.json``. The exit status is dvc's.
 """
@@ -25,6 +26,8 @@ from pipeline.utils.files import write_json
 RUNNING = re.compile(r"^Running stage '([^']+)'")
 UNCHANGED = re.compile(r"^Stage '([^']+)' didn't change, skipping")
 TIMINGS = Path("outputs") / "dag_timings.json"
+# the stage times of a clean `make demo` on 2 cores, for the ETA of a first run
+REFERENCE = Path(__file__).resolve().parents[2] / "assets" / "dag_timings_2cores.json"
 
 
 def planned_stages(args: list[str]) -> list[str]:
@@ -61,11 +64,14 @@ def main(argv: list[str] | None = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     plan = planned_stages(args)
     previous: dict[str, float] = {}
-    if TIMINGS.is_file():
-        try:
-            previous = json.loads(TIMINGS.read_text()).get("stages", {})
-        except (json.JSONDecodeError, AttributeError):
-            previous = {}
+    for source in (TIMINGS, REFERENCE):  # this checkout's last run, else the reference run
+        if source.is_file():
+            try:
+                previous = json.loads(source.read_text()).get("stages", {})
+            except (json.JSONDecodeError, AttributeError):
+                previous = {}
+            if previous:
+                break
     print(f"dag_run: {len(plan)} stages in the DAG", flush=True)
     t_start = time.perf_counter()
     times: dict[str, float] = {}

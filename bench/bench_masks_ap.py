@@ -1,0 +1,94 @@
+"""What model-free onboarding masks cost in AP: the demo DAG's fits on estimated masks beside
+the same chain fitted on the masks the datasets ship.
+
+    make demo                               # the DAG: fits on the estimated masks (outputs/)
+    python bench/bench_masks_ap.py [--datasets synth_hopev2,synth_handal,synth_hot3d]
+
+For each dataset it runs fit_gaussians (``onboarding.masks=gt``), render_templates,
+describe_templates, propose, match and score with the DAG's settings into
+``bench/results/masks_gt/`` (reading the DAG's dataset under ``outputs/bop``), then prints AP
+(%) of both, per segmenter, with the held-out fit PSNR / IoU, and writes
+``bench/results/masks_ap.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SEGMENTORS = ("classical", "oracle")
+
+
+def _run(stage: str, *args: str) -> None:
+    cmd = [sys.executable, "-m", f"stages.{stage}", *args]
+    r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit(f"{' '.join(cmd)} failed ({r.returncode}):\n{r.stderr[-2000:]}")
+
+
+def _scores(root: Path, ds: str, seg: str) -> dict | None:
+    p = root / ds / "scores" / seg / "scores.json"
+    return json.loads(p.read_text()) if p.is_file() else None
+
+
+def _fit(root: Path, ds: str) -> dict:
+    p = root / ds / "gaussians" / "metrics.json"
+    m = json.loads(p.read_text()) if p.is_file() else {}
+    return {"psnr": m.get("psnr_masked_mean"), "iou": m.get("iou_mean")}
+
+
+def main(argv: list[str]) -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--datasets", default="synth_hopev2,synth_handal,synth_hot3d")
+    ap.add_argument("--dag-outputs", default=str(ROOT / "outputs"))
+    ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "masks_gt"))
+    args = ap.parse_args(argv)
+    dag, out = Path(args.dag_outputs), Path(args.out)
+    rows = []
+    for ds in args.datasets.split(","):
+        if not (dag / "bop" / ds).is_dir() or _scores(dag, ds, "classical") is None:
+            raise SystemExit(f"{dag}/{ds}: no DAG outputs (run `make demo` first)")
+        t0 = time.perf_counter()
+        common = [f"dataset={ds}", f"outputs_root={out}", f"bop_root={dag / 'bop'}",
+                  "engine.progress=false"]
+        static = [*common, "onboarding=static_demo"]
+        _run("fit_gaussians", *static, "onboarding.masks=gt", "engine.workers=2")
+        _run("render_templates", *static, "templates=demo", "engine.workers=2")
+        _run("describe_templates", *static, "descriptor=classical")
+        for seg in SEGMENTORS:
+            _run("propose", *common, f"segmentor={seg}")
+            _run("match", *static, f"segmentor={seg}", "descriptor=classical",
+                 "matching.fixed_time=-1")
+            _run("score", *static, f"segmentor={seg}", "score.write_leaderboard=false",
+                 "score.plots=false")
+        secs = time.perf_counter() - t0
+        for seg in SEGMENTORS:
+            est, gt = _scores(dag, ds, seg), _scores(out, ds, seg)
+            rows.append({"dataset": ds, "segmentor": seg,
+                         "AP_estimated": round(100 * est["AP"], 1),
+                         "AP_shipped": round(100 * gt["AP"], 1),
+                         "fit_estimated": _fit(dag, ds), "fit_shipped": _fit(out, ds),
+                         "seconds": round(secs, 1)})
+        print(f"{ds}: done in {secs:.0f} s", flush=True)
+    print("\nAP (%) of gfreedet-<seg>: Gaussians fitted on estimated vs shipped onboarding masks")
+    print(f"{'dataset':<14} {'seg.':<10} {'estimated':>9} {'shipped':>8} {'cost':>6}  "
+          f"{'fit PSNR / IoU est.':>20} {'shipped':>14}")
+    for r in rows:
+        fe, fg = r["fit_estimated"], r["fit_shipped"]
+        print(f"{r['dataset']:<14} {r['segmentor']:<10} {r['AP_estimated']:>9.1f} "
+              f"{r['AP_shipped']:>8.1f} {r['AP_shipped'] - r['AP_estimated']:>6.1f}  "
+              f"{fe['psnr']:>11.2f} / {fe['iou']:.3f} {fg['psnr']:>7.2f} / {fg['iou']:.3f}")
+    res = ROOT / "bench" / "results" / "masks_ap.json"
+    res.parent.mkdir(parents=True, exist_ok=True)
+    res.write_text(json.dumps({"rows": rows}, indent=2) + "\n")
+    print(f"wrote {res}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
