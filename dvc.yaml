@@ -1,9 +1,16 @@
-# The DAG over the built-in synthetic datasets with the weight-free back-ends (runs on any CPU):
-# `dvc repro` (or `make demo`) runs it; `dvc metrics show` / `dvc plots show` read the scores.
+# The DAG of one experiment (conf/experiment/<name>.yaml: datasets x segmenters x template
+# sources x descriptor, device, onboarding). `make demo` (experiment demo: the built-in synthetic
+# datasets with the weight-free back-ends, any CPU) and `make nightly EXPERIMENT=<name>` write its
+# matrix to experiment.yaml (python -m pipeline.nightly.experiment <name>), which `vars` reads:
+# one foreach dict per stage, keyed by the stage names (`propose@synth_hopev2-classical`), each
+# item carrying its dataset, segmenter, source and extra Hydra overrides (`${item.args}`: empty
+# for demo, so its commands are the historical ones). Then `dvc repro` runs it;
+# `dvc metrics show` / `dvc plots show` read the scores.
 # Per-unit stages persist their outputs so that an interrupted run resumes where it stopped;
 # each stage empties an output folder that was made under another config
-# (pipeline.engine.state). Real datasets and model back-ends run the same stages by hand
-# (README), e.g. `python -m stages.propose dataset=hopev2 segmentor=sam device=cuda`.
+# (pipeline.engine.state). Real datasets (experiment bop_h3) are not built: stage
+# dataset_index lists each one's files under its root instead, and the later stages depend on
+# that list (`${item.data}`).
 #
 # Template sources: `static` = Gaussian objects fitted on the static onboarding videos
 # (GFreeDet, results `gfreedet-<seg>`), `cad` = the dataset's CAD mesh (the CNOS baseline,
@@ -12,185 +19,195 @@
 # byte-identical results and scores; the measured times are in results/<method>/report.json,
 # which the leaderboard's "s / image" column reads.
 vars:
-  - datasets: [synth_hopev2, synth_handal, synth_hot3d]
-  - segmentors: [classical, oracle]
-  - sources:
-      - {name: static, onboarding: static_demo, method: gfreedet, run: ""}
-      - {name: cad, onboarding: cad, method: cnos, run: "-cad"}
+  - experiment.yaml
 
 stages:
   data:
-    matrix:
-      ds: ${datasets}
-    cmd: python -m stages.data dataset=${item.ds}
-    deps:
-      - stages/data.py
-      - pipeline/synth
-      - pipeline/bop
-      - pipeline/render/raycast.py
-      - pipeline/report/dataset_summary.py
-      - assets/objects
-    params:
-      - conf/dataset/${item.ds}.yaml:
-    outs:
-      - outputs/bop/${item.ds}
+    foreach: ${data}
+    do:
+      cmd: python -m stages.data dataset=${item.ds}${item.args}
+      deps:
+        - stages/data.py
+        - pipeline/synth
+        - pipeline/bop
+        - pipeline/render/raycast.py
+        - pipeline/report/dataset_summary.py
+        - assets/objects
+      params:
+        - conf/dataset/${item.ds}.yaml:
+      outs:
+        - outputs/bop/${item.ds}
+
+  dataset_index:  # real datasets: the file list of the dataset's root (sizes, mtimes, digest)
+    foreach: ${dataset_index}
+    do:
+      cmd: python -m pipeline.nightly.dataset_index dataset=${item.ds}${item.args}
+      always_changed: true
+      deps:
+        - pipeline/nightly/dataset_index.py
+      params:
+        - conf/dataset/${item.ds}.yaml:
+      outs:
+        - ${item.data}:
+            cache: false
 
   onboard_masks:
-    matrix:
-      ds: ${datasets}
-    cmd: python -m stages.onboard_masks dataset=${item.ds} engine.workers=2
-    deps:
-      - outputs/bop/${item.ds}
-      - stages/onboard_masks.py
-      - pipeline/onboarding
-    params:
-      - conf/onboard_masks/grabcut_hull.yaml:
-    outs:
-      - outputs/${item.ds}/onboarding_masks:
-          persist: true
+    foreach: ${onboard_masks_units}
+    do:
+      cmd: python -m stages.onboard_masks dataset=${item.ds} engine.workers=2${item.args}
+      deps:
+        - ${item.data}
+        - stages/onboard_masks.py
+        - pipeline/onboarding
+      params:
+        - conf/onboard_masks/${onboard_masks}.yaml:
+      outs:
+        - outputs/${item.ds}/onboarding_masks:
+            persist: true
 
   fit_gaussians:
-    matrix:
-      ds: ${datasets}
-    # fits on the masks onboard_masks estimated from the images and poses alone (model-free;
-    # `onboarding.masks=gt` fits on the masks the dataset ships instead)
-    cmd: python -m stages.fit_gaussians dataset=${item.ds} onboarding=static_demo engine.workers=2
-    deps:
-      - outputs/bop/${item.ds}
-      - outputs/${item.ds}/onboarding_masks
-      - stages/fit_gaussians.py
-      - pipeline/gaussians
-    params:
-      - conf/onboarding/static.yaml:
-      - conf/onboarding/static_demo.yaml:
-      - conf/renderer/torch.yaml:
-    outs:
-      - outputs/${item.ds}/gaussians:
-          persist: true
+    foreach: ${fit_gaussians}
+    do:
+      # fits on the masks onboard_masks estimated from the images and poses alone (model-free;
+      # `onboarding.masks=gt` fits on the masks the dataset ships instead)
+      cmd: >-
+        python -m stages.fit_gaussians dataset=${item.ds} onboarding=${static_onboarding}
+        engine.workers=2${item.args}
+      deps:
+        - ${item.data}
+        - outputs/${item.ds}/onboarding_masks
+        - stages/fit_gaussians.py
+        - pipeline/gaussians
+      params:
+        - conf/onboarding/static.yaml:
+        - conf/onboarding/static_demo.yaml:
+        - conf/renderer/${renderer}.yaml:
+      outs:
+        - outputs/${item.ds}/gaussians:
+            persist: true
 
   render_static_templates:
-    matrix:
-      ds: ${datasets}
-    cmd: python -m stages.render_templates dataset=${item.ds} onboarding=static_demo
-    deps:
-      - outputs/${item.ds}/gaussians
-      - stages/render_templates.py
-      - pipeline/render
-      - pipeline/gaussians
-    params:
-      - conf/templates/default.yaml:
-    outs:
-      - outputs/${item.ds}/templates/static:
-          persist: true
+    foreach: ${render_static_templates}
+    do:
+      cmd: >-
+        python -m stages.render_templates dataset=${item.ds}
+        onboarding=${static_onboarding}${item.args}
+      deps:
+        - outputs/${item.ds}/gaussians
+        - stages/render_templates.py
+        - pipeline/render
+        - pipeline/gaussians
+      params:
+        - conf/templates/default.yaml:
+      outs:
+        - outputs/${item.ds}/templates/static:
+            persist: true
 
   render_cad_templates:
-    matrix:
-      ds: ${datasets}
-    cmd: python -m stages.render_templates dataset=${item.ds} onboarding=cad
-    deps:
-      - outputs/bop/${item.ds}
-      - stages/render_templates.py
-      - pipeline/render
-    params:
-      - conf/templates/default.yaml:
-      - conf/onboarding/cad.yaml:
-    outs:
-      - outputs/${item.ds}/templates/cad:
-          persist: true
+    foreach: ${render_cad_templates}
+    do:
+      cmd: python -m stages.render_templates dataset=${item.ds} onboarding=cad${item.args}
+      deps:
+        - ${item.data}
+        - stages/render_templates.py
+        - pipeline/render
+      params:
+        - conf/templates/default.yaml:
+        - conf/onboarding/cad.yaml:
+      outs:
+        - outputs/${item.ds}/templates/cad:
+            persist: true
 
   describe_templates:
-    matrix:
-      ds: ${datasets}
-      source: ${sources}
-    cmd: >-
-      python -m stages.describe_templates dataset=${item.ds} descriptor=classical
-      onboarding=${item.source.onboarding}
-    deps:
-      - outputs/${item.ds}/templates/${item.source.name}
-      - stages/describe_templates.py
-      - pipeline/models
-    params:
-      - conf/descriptor/classical.yaml:
-    outs:
-      - outputs/${item.ds}/descriptors/classical/${item.source.name}
+    foreach: ${describe}
+    do:
+      cmd: >-
+        python -m stages.describe_templates dataset=${item.ds} descriptor=${descriptor}
+        onboarding=${item.source.onboarding}${item.args}
+      deps:
+        - outputs/${item.ds}/templates/${item.source.name}
+        - stages/describe_templates.py
+        - pipeline/models
+      params:
+        - conf/descriptor/${descriptor}.yaml:
+      outs:
+        - outputs/${item.ds}/descriptors/${descriptor}/${item.source.name}
 
   propose:
-    matrix:
-      ds: ${datasets}
-      seg: ${segmentors}
-    cmd: python -m stages.propose dataset=${item.ds} segmentor=${item.seg}
-    deps:
-      - outputs/bop/${item.ds}
-      - stages/propose.py
-      - pipeline/models
-    params:
-      - conf/segmentor/${item.seg}.yaml:
-    outs:
-      - outputs/${item.ds}/proposals/${item.seg}:
-          persist: true
+    foreach: ${propose}
+    do:
+      cmd: python -m stages.propose dataset=${item.ds} segmentor=${item.seg}${item.args}
+      deps:
+        - ${item.data}
+        - stages/propose.py
+        - pipeline/models
+      params:
+        - conf/segmentor/${item.seg}.yaml:
+      outs:
+        - outputs/${item.ds}/proposals/${item.seg}:
+            persist: true
 
   match:
-    matrix:
-      ds: ${datasets}
-      seg: ${segmentors}
-      source: ${sources}
-    cmd: >-
-      python -m stages.match dataset=${item.ds} segmentor=${item.seg} descriptor=classical
-      onboarding=${item.source.onboarding} matching.fixed_time=-1
-    deps:
-      - outputs/${item.ds}/proposals/${item.seg}
-      - outputs/${item.ds}/descriptors/classical/${item.source.name}
-      - stages/match.py
-      - pipeline/matching
-    params:
-      - conf/matching/default.yaml:
-    outs:
-      - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-test.json
+    foreach: ${match}
+    do:
+      cmd: >-
+        python -m stages.match dataset=${item.ds} segmentor=${item.seg} descriptor=${descriptor}
+        onboarding=${item.source.onboarding} matching.fixed_time=-1${item.args}
+      deps:
+        - outputs/${item.ds}/proposals/${item.seg}
+        - outputs/${item.ds}/descriptors/${descriptor}/${item.source.name}
+        - stages/match.py
+        - pipeline/matching
+      params:
+        - conf/matching/default.yaml:
+      outs:
+        - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-${item.split}.json
 
   score:
-    matrix:
-      ds: ${datasets}
-      seg: ${segmentors}
-      source: ${sources}
-    cmd: >-
-      python -m stages.score dataset=${item.ds} segmentor=${item.seg}
-      onboarding=${item.source.onboarding} score.write_leaderboard=false
-    deps:
-      - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-test.json
-      - outputs/bop/${item.ds}
-      - stages/score.py
-      - pipeline/metrics
-      - pipeline/report/plots.py
-    params:
-      - conf/score/default.yaml:
-    metrics:  # the headline numbers (dvc metrics show / diff); scores.json holds them all
-      - outputs/${item.ds}/scores/${item.seg}${item.source.run}/metrics.json:
-          cache: false
-    plots:
-      - outputs/${item.ds}/scores/${item.seg}${item.source.run}/pr_curve.csv:
-          x: recall
-          y: precision_iou50
-          template: linear
-          cache: false
-      - outputs/${item.ds}/scores/${item.seg}${item.source.run}/per_object_ap.csv:
-          x: AP
-          y: obj_id
-          template: bar_horizontal
-          cache: false
-    outs:
-      - outputs/${item.ds}/scores/${item.seg}${item.source.run}/scores.json:
-          cache: false
-      - outputs/${item.ds}/scores/${item.seg}${item.source.run}/pr_curve.png:
-          cache: false
-      - outputs/${item.ds}/scores/${item.seg}${item.source.run}/per_object_ap.png:
-          cache: false
+    foreach: ${score}
+    do:
+      cmd: >-
+        python -m stages.score dataset=${item.ds} segmentor=${item.seg}
+        onboarding=${item.source.onboarding} score.write_leaderboard=false${item.args}
+      deps:
+        - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-${item.split}.json
+        - ${item.data}
+        - stages/score.py
+        - pipeline/metrics
+        - pipeline/report/plots.py
+      params:
+        - conf/score/default.yaml:
+      metrics:  # the headline numbers (dvc metrics show / diff); scores.json holds them all
+        - outputs/${item.ds}/scores/${item.seg}${item.source.run}/metrics.json:
+            cache: false
+      plots:
+        - outputs/${item.ds}/scores/${item.seg}${item.source.run}/pr_curve.csv:
+            x: recall
+            y: precision_iou50
+            template: linear
+            cache: false
+        - outputs/${item.ds}/scores/${item.seg}${item.source.run}/per_object_ap.csv:
+            x: AP
+            y: obj_id
+            template: bar_horizontal
+            cache: false
+      outs:
+        - outputs/${item.ds}/scores/${item.seg}${item.source.run}/scores.json:
+            cache: false
+        - outputs/${item.ds}/scores/${item.seg}${item.source.run}/pr_curve.png:
+            cache: false
+        - outputs/${item.ds}/scores/${item.seg}${item.source.run}/per_object_ap.png:
+            cache: false
 
   leaderboard:
     cmd: python -m pipeline.report.leaderboard
-    deps:
-      - outputs/synth_hopev2/scores
-      - outputs/synth_handal/scores
-      - outputs/synth_hot3d/scores
+    deps:  # the experiment's score folders (experiment.yaml repeats the last to fill the slots)
+      - ${leaderboard_deps[0]}
+      - ${leaderboard_deps[1]}
+      - ${leaderboard_deps[2]}
+      - ${leaderboard_deps[3]}
+      - ${leaderboard_deps[4]}
+      - ${leaderboard_deps[5]}
       - pipeline/report/leaderboard.py
       - docs/PAPER_NUMBERS.md
     outs:

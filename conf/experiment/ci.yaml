@@ -1,0 +1,21 @@
+# Seconds on a CPU: one tiny synthetic dataset, the weight-free segmenter, both template
+# sources. What the tests run (tests/nightly).
+name: ci
+description: one tiny synthetic dataset, weight-free back-ends, CPU (tests)
+device: cpu
+datasets: [synth_hopev2]
+splits: {}
+dataset_overrides: [dataset.synth.size=tiny]
+segmentors: [classical]
+sources: [static, cad]
+descriptor: classical
+onboard_masks: grabcut_hull
+onboarding: static_demo
+renderer: torch
+segmentor_overrides: {}
+stage_overrides:
+  fit_gaussians: [onboarding.iterations=30]
+  render_static_templates: [templates.level=0]
+  render_cad_templates: [templates.level=0]
+checkpoints_sha256: true
+regression: {margin_ap: 0.01, time_ratio: 3.0, n_boot: 500, level: 0.95, seed: 0}

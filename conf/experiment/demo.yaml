@@ -1,0 +1,24 @@
+# Today's DAG: the three built-in synthetic datasets x the weight-free back-ends, on the CPU.
+#   make demo                      (this experiment, without a run record)
+#   make nightly EXPERIMENT=demo   (the same DAG, then run record, history, regression check)
+name: demo
+description: synthetic BOP-H3-like datasets, weight-free segmenter + GT oracle, CPU
+device: cpu
+datasets: [synth_hopev2, synth_handal, synth_hot3d]
+splits: {}                  # dataset -> split scored (default: the dataset config's, test)
+dataset_overrides: []       # Hydra overrides given to every stage, e.g. [dataset.synth.size=tiny]
+segmentors: [classical, oracle]
+sources: [static, cad]      # template sources: static = Gaussians (gfreedet-*), cad = CNOS
+descriptor: classical
+onboard_masks: grabcut_hull
+onboarding: static_demo     # the onboarding settings of the static source
+renderer: torch
+segmentor_overrides: {}     # segmenter -> Hydra overrides of its propose stage
+stage_overrides: {}         # stage -> Hydra overrides, e.g. {match: [matching.top_k=3]}
+checkpoints_sha256: true    # the run record hashes every checkpoint file a stage names
+regression:
+  margin_ap: 0.01           # an AP drop (fraction, 0.01 = 1 point) must exceed this to be flagged
+  time_ratio: 1.5           # s/image flagged when it grows past this ratio
+  n_boot: 1000              # bootstrap resamples of the test images
+  level: 0.95               # two-sided interval
+  seed: 0

@@ -1,0 +1,1 @@
+"""Nightly runs: named experiments, run records, history, regression checks."""

@@ -1,0 +1,251 @@
+"""Named experiments (``conf/experiment/<name>.yaml``) -> the DAG's matrix (``experiment.yaml``).
+
+    python -m pipeline.nightly.experiment demo [--set KEY=VALUE ...] [--out experiment.yaml]
+
+An experiment names a matrix: datasets x segmenters x template sources x one descriptor,
+plus the device, the onboarding settings and per-stage Hydra overrides. ``dvc.yaml`` reads
+its ``vars`` from ``experiment.yaml`` (git-ignored, written here): one ``foreach`` dict per
+stage whose keys are the stage names DVC shows (``propose@synth_hopev2-classical``,
+``match@synth_hopev2-classical-source0``: the names a ``matrix`` over the same lists gives)
+and whose items carry everything a stage's command, deps and outs need. Nothing in
+``dvc.yaml`` changes between experiments; ``dvc repro``, ``dvc status``, ``dvc metrics
+diff`` / ``dvc plots diff`` read the DAG as usual.
+
+Every extra override is appended to a command as `` key=value`` (a leading space); without
+any (the ``demo`` experiment) each command is the DAG's historical one, byte for byte, so
+``make demo`` runs the same stages on the same outputs.
+
+``--set`` changes the experiment for one run with OmegaConf's dot-list syntax, e.g.
+``--set 'segmentor_overrides.classical=[segmentor.max_proposals=5]'``; the run record keeps
+both the name and the overrides.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import yaml
+from omegaconf import OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+from pipeline.config import CONF_DIR
+from pipeline.utils.files import FileFormatError, write_text
+
+EXPERIMENT_DIR = CONF_DIR / "experiment"
+VARS_FILE = Path("experiment.yaml")
+LEADERBOARD_SLOTS = 6  # dvc.yaml's leaderboard stage lists this many score folders
+SOURCES = {"static": {"method": "gfreedet", "run": ""},
+           "cad": {"method": "cnos", "run": "-cad", "onboarding": "cad"}}
+KEYS = ("name", "description", "device", "datasets", "splits", "dataset_overrides",
+        "segmentors", "sources", "descriptor", "onboard_masks", "onboarding", "renderer",
+        "segmentor_overrides", "stage_overrides", "checkpoints_sha256", "regression")
+STAGES = ("data", "dataset_index", "onboard_masks", "fit_gaussians", "render_static_templates",
+          "render_cad_templates", "describe_templates", "propose", "match", "score")
+# the stage configs' own defaults (conf/config.yaml): only a different choice is passed on
+DEFAULTS = {"device": "cpu", "onboard_masks": "grabcut_hull", "renderer": "torch"}
+
+
+class ExperimentError(FileFormatError):
+    """An experiment file (or a --set override) that cannot give a DAG."""
+
+
+def experiment_names() -> list[str]:
+    return sorted(p.stem for p in EXPERIMENT_DIR.glob("*.yaml"))
+
+
+def load_experiment(name: str, overrides: Sequence[str] = ()) -> dict[str, Any]:
+    """The experiment ``conf/experiment/<name>.yaml`` with ``overrides`` (dot-list) applied,
+    checked; raises ``ExperimentError`` naming the file and the problem."""
+    path = EXPERIMENT_DIR / f"{name}.yaml"
+    if not path.is_file():
+        raise ExperimentError(f"no experiment {path} (there are: "
+                              f"{', '.join(experiment_names()) or 'none'})")
+    try:
+        cfg = OmegaConf.load(path)
+        if overrides:
+            cfg = OmegaConf.merge(cfg, OmegaConf.from_dotlist(list(overrides)))
+        exp = OmegaConf.to_container(cfg, resolve=True)
+    except (OmegaConfBaseException, yaml.YAMLError, ValueError) as e:
+        raise ExperimentError(f"{path}: {' '.join(str(e).split())}") from e
+    if not isinstance(exp, dict):
+        raise ExperimentError(f"{path}: expected a mapping of experiment settings")
+    unknown = sorted(set(exp) - set(KEYS))
+    if unknown:
+        raise ExperimentError(f"{path}: unknown keys {unknown} (known: {', '.join(KEYS)})")
+    missing = [k for k in ("name", "datasets", "segmentors", "sources", "descriptor")
+               if not exp.get(k)]
+    if missing:
+        raise ExperimentError(f"{path}: {', '.join(missing)} must be set and non-empty")
+    if exp["name"] != name:
+        raise ExperimentError(f"{path}: name is {exp['name']!r}, the file says {name!r}")
+    exp.setdefault("device", "cpu")
+    for k in ("splits", "segmentor_overrides", "stage_overrides"):
+        exp[k] = exp.get(k) or {}
+    exp["dataset_overrides"] = list(exp.get("dataset_overrides") or [])
+    exp.setdefault("onboard_masks", DEFAULTS["onboard_masks"])
+    exp.setdefault("onboarding", "static_demo")
+    exp.setdefault("renderer", DEFAULTS["renderer"])
+    exp.setdefault("checkpoints_sha256", True)
+    exp["regression"] = {"margin_ap": 0.01, "time_ratio": 1.5, "n_boot": 1000, "level": 0.95,
+                         "seed": 0, **(exp.get("regression") or {})}
+    exp["overrides"] = list(overrides)
+    _check(exp, path)
+    return exp
+
+
+def _check(exp: dict[str, Any], path: Path) -> None:
+    def exists(group: str, option: str) -> None:
+        if not (CONF_DIR / group / f"{option}.yaml").is_file():
+            have = sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
+            raise ExperimentError(f"{path}: {group} {option!r} has no conf/{group}/"
+                                  f"{option}.yaml (there are: {', '.join(have)})")
+
+    for d in exp["datasets"]:
+        exists("dataset", d)
+    for s in exp["segmentors"]:
+        exists("segmentor", s)
+    exists("descriptor", exp["descriptor"])
+    exists("onboard_masks", exp["onboard_masks"])
+    exists("onboarding", exp["onboarding"])
+    exists("renderer", exp["renderer"])
+    bad = [s for s in exp["sources"] if s not in SOURCES]
+    if bad:
+        raise ExperimentError(f"{path}: template sources {bad}: expected static and/or cad")
+    for what in ("datasets", "segmentors", "sources"):
+        if len(set(exp[what])) != len(exp[what]):
+            raise ExperimentError(f"{path}: {what} lists an entry twice")
+    if len(exp["datasets"]) > LEADERBOARD_SLOTS:
+        raise ExperimentError(f"{path}: at most {LEADERBOARD_SLOTS} datasets (dvc.yaml's "
+                              "leaderboard stage has that many score folders)")
+    kinds = {dataset_kind(d) for d in exp["datasets"]}
+    if len(kinds) > 1:
+        raise ExperimentError(f"{path}: datasets mix built-in synthetic and real ones; make "
+                              "one experiment of each")
+    for k in ("segmentor_overrides", "stage_overrides"):
+        for key, v in exp[k].items():
+            if not isinstance(v, list) or not all(isinstance(x, str) and "=" in x for x in v):
+                raise ExperimentError(f"{path}: {k}.{key} must be a list of Hydra overrides "
+                                      f"key=value, got {v!r}")
+    bad = sorted(set(exp["stage_overrides"]) - set(STAGES))
+    if bad:
+        raise ExperimentError(f"{path}: stage_overrides for unknown stages {bad} (stages: "
+                              f"{', '.join(STAGES)})")
+    for o in exp["dataset_overrides"]:
+        if not isinstance(o, str) or "=" not in o:
+            raise ExperimentError(f"{path}: dataset_overrides must hold key=value strings")
+    for x in (*exp["dataset_overrides"], *(o for v in exp["segmentor_overrides"].values()
+                                          for o in v),
+              *(o for v in exp["stage_overrides"].values() for o in v)):
+        if any(c in x for c in " '\"$;&|`"):
+            raise ExperimentError(f"{path}: override {x!r}: spaces, quotes and shell "
+                                  "characters are not allowed in a DAG command")
+
+
+def dataset_kind(name: str) -> str:
+    """``synthetic`` (built by the data stage) or ``real`` (read from its root)."""
+    try:
+        conf = yaml.safe_load((CONF_DIR / "dataset" / f"{name}.yaml").read_text()) or {}
+    except (OSError, yaml.YAMLError) as e:
+        raise ExperimentError(f"conf/dataset/{name}.yaml: {e}") from e
+    return "synthetic" if conf.get("kind") == "synthetic" else "real"
+
+
+def _args(*groups: Sequence[str]) -> str:
+    """`` a=1 b=2`` (a leading space per override), ``""`` without any."""
+    return "".join(f" {o}" for g in groups for o in g)
+
+
+def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
+    """The ``vars`` of ``dvc.yaml`` for an experiment (see the module docstring)."""
+    so = exp["stage_overrides"]
+    dev = [f"device={exp['device']}"] if exp["device"] != DEFAULTS["device"] else []
+    ren = [f"renderer={exp['renderer']}"] if exp["renderer"] != DEFAULTS["renderer"] else []
+    om = ([f"onboard_masks={exp['onboard_masks']}"]
+          if exp["onboard_masks"] != DEFAULTS["onboard_masks"] else [])
+    synthetic = dataset_kind(exp["datasets"][0]) == "synthetic"
+    sources = [{"name": s, "index": i, "method": SOURCES[s]["method"], "run": SOURCES[s]["run"],
+                "onboarding": SOURCES[s].get("onboarding", exp["onboarding"])}
+               for i, s in enumerate(exp["sources"])]
+
+    def ds_item(d: str) -> dict[str, Any]:
+        split = exp["splits"].get(d)
+        split_args = [f"dataset.split={split}", "dataset.targets_file=null"] \
+            if split and split != "test" else []
+        return {"ds": d, "split": split or "test",
+                "data": f"outputs/bop/{d}" if synthetic else f"outputs/bop_index/{d}.json",
+                "base": [*exp["dataset_overrides"], *split_args]}
+
+    dsi = {d: ds_item(d) for d in exp["datasets"]}
+    out: dict[str, Any] = {"experiment": exp["name"], "descriptor": exp["descriptor"],
+                           "onboard_masks": exp["onboard_masks"], "renderer": exp["renderer"]}
+
+    def per_ds(stage: str, extra: Sequence[str] = ()) -> dict[str, Any]:
+        return {d: {"ds": d, "data": it["data"],
+                    "args": _args(it["base"], extra, so.get(stage, []))}
+                for d, it in dsi.items()}
+
+    out["data"] = per_ds("data") if synthetic else {}
+    out["dataset_index"] = {} if synthetic else per_ds("dataset_index")
+    has_static = "static" in exp["sources"]
+    has_cad = "cad" in exp["sources"]
+    out["onboard_masks_units"] = per_ds("onboard_masks", [*om, *dev]) if has_static else {}
+    out["fit_gaussians"] = per_ds("fit_gaussians", [*ren, *dev]) if has_static else {}
+    out["render_static_templates"] = (per_ds("render_static_templates", [*ren, *dev])
+                                      if has_static else {})
+    out["render_cad_templates"] = per_ds("render_cad_templates", dev) if has_cad else {}
+    out["static_onboarding"] = exp["onboarding"]
+    out["describe"] = {f"{d}-source{s['index']}": {"ds": d, "source": s,
+                                                  "args": _args(it["base"], dev,
+                                                                so.get("describe_templates", []))}
+                       for d, it in dsi.items() for s in sources}
+    out["propose"] = {f"{d}-{g}": {"ds": d, "seg": g, "data": it["data"],
+                                   "args": _args(it["base"], dev,
+                                                 exp["segmentor_overrides"].get(g, []),
+                                                 so.get("propose", []))}
+                      for d, it in dsi.items() for g in exp["segmentors"]}
+    out["match"] = {f"{d}-{g}-source{s['index']}": {
+        "ds": d, "seg": g, "source": s, "split": it["split"],
+        "args": _args(it["base"], dev, so.get("match", []))}
+        for d, it in dsi.items() for g in exp["segmentors"] for s in sources}
+    out["score"] = {f"{d}-{g}-source{s['index']}": {
+        "ds": d, "seg": g, "source": s, "split": it["split"], "data": it["data"],
+        "args": _args(it["base"], so.get("score", []))}
+        for d, it in dsi.items() for g in exp["segmentors"] for s in sources}
+    score_dirs = [f"outputs/{d}/scores" for d in exp["datasets"]]
+    out["leaderboard_deps"] = (score_dirs + [score_dirs[-1]] * LEADERBOARD_SLOTS
+                               )[:LEADERBOARD_SLOTS]
+    return out
+
+
+def write_vars(exp: dict[str, Any], path: Path = VARS_FILE) -> Path:
+    """Write ``experiment.yaml`` (the DAG's vars) for ``exp``; returns its path."""
+    head = (f"# Written by python -m pipeline.nightly.experiment from conf/experiment/"
+            f"{exp['name']}.yaml{' with ' + ' '.join(exp['overrides']) if exp['overrides'] else ''}"
+            ".\n# dvc.yaml reads its vars from here: edit the experiment, not this file.\n")
+    return write_text(path, head + yaml.safe_dump(dag_vars(exp), sort_keys=False, width=100))
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m pipeline.nightly.experiment",
+                                description="write experiment.yaml, the DVC DAG's matrix, "
+                                            "from conf/experiment/<name>.yaml")
+    p.add_argument("name", help=f"one of: {', '.join(experiment_names())}")
+    p.add_argument("--set", dest="overrides", action="append", default=[],
+                   metavar="KEY=VALUE", help="change a setting for this run (dot-list)")
+    p.add_argument("--out", type=Path, default=VARS_FILE)
+    args = p.parse_args(argv)
+    try:
+        exp = load_experiment(args.name, args.overrides)
+    except ExperimentError as e:
+        print(f"experiment: error: {e}", file=sys.stderr)
+        return 2
+    print(f"experiment {exp['name']}: wrote {write_vars(exp, args.out)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
