@@ -13,7 +13,12 @@ TEST_TORCH := torch==2.14.1 torchvision==0.29.1
 export OMP_NUM_THREADS ?= 2
 export PYTHONHASHSEED := 0
 
-.PHONY: demo test lint metrics plots clean-outputs
+EXPERIMENT ?= demo
+# one experiment setting per word, e.g. SET='segmentor_overrides.classical=[segmentor.max_proposals=5]'
+SET ?=
+NIGHTLY_ARGS ?=
+
+.PHONY: demo nightly test lint metrics plots clean-outputs
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -35,15 +40,26 @@ $(TEST_VENV)/.installed: pyproject.toml
 # the DAG through pipeline.report.dag_run: a progress line per stage with an ETA, then where
 # the time went; the leaderboard once at the end
 demo: $(VENV)/.installed
+	$(VENV)/bin/python -m pipeline.nightly.experiment demo
 	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/python -m pipeline.report.dag_run
 	@echo; cat outputs/leaderboard.md; echo "(also outputs/leaderboard.html; make metrics, make plots)"
 
+# one experiment (conf/experiment/$(EXPERIMENT).yaml) end to end with a progress line per stage
+# and an ETA, then its run record (outputs/runs/<utc>_<commit>/manifest.json), the history
+# (outputs/history.parquet), the regression check against the previous complete run and
+# outputs/nightly.{html,md}; NIGHTLY_ARGS=--fail-on-regression exits 1 on a flagged row
+nightly: $(VENV)/.installed
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/python -m pipeline.nightly \
+		--experiment $(EXPERIMENT) $(foreach s,$(SET),--set '$(s)') $(NIGHTLY_ARGS)
+
 # the headline numbers of every run (outputs/<ds>/scores/<run>/metrics.json)
 metrics: $(VENV)/.installed
+	@test -f experiment.yaml || $(VENV)/bin/python -m pipeline.nightly.experiment demo
 	@PATH="$(CURDIR)/$(VENV)/bin:$$PATH" dvc metrics show
 
 # PR curves and per-object AP of every run, as one offline page (outputs/plots/index.html)
 plots: $(VENV)/.installed
+	@test -f experiment.yaml || $(VENV)/bin/python -m pipeline.nightly.experiment demo
 	@PATH="$(CURDIR)/$(VENV)/bin:$$PATH" dvc plots show
 
 test: $(TEST_VENV)/.installed

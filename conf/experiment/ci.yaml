@@ -9,7 +9,7 @@ dataset_overrides: [dataset.synth.size=tiny]
 segmentors: [classical]
 sources: [static, cad]
 descriptor: classical
-onboard_masks: grabcut_hull
+onboard_masks: gt            # the shipped masks: 3 frames per sequence are too few for a visual hull
 onboarding: static_demo
 renderer: torch
 segmentor_overrides: {}

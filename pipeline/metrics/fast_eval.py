@@ -34,6 +34,7 @@ The maths, per pair (image i, category k) with GT ``g`` and detections ``d``:
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -73,7 +74,30 @@ def box_iou_pairs(d: np.ndarray, g: np.ndarray) -> np.ndarray:
     return np.where((iw > 0) & (ih > 0), iou, 0.0)
 
 
-def evaluate_bbox_arrays(
+@dataclass
+class MatchArrays:
+    """Per-detection matching of ``match_arrays``: detections (top ``maxDets[-1]`` per image
+    and category) grouped by (category, image), score-sorted inside a group."""
+
+    thr: np.ndarray  # [T] IoU thresholds
+    rec_thrs: np.ndarray  # [R]
+    max_dets: list[int]
+    cat_ids: np.ndarray  # [K] sorted
+    img_ids: np.ndarray  # [I] sorted
+    d_idx: np.ndarray  # [D] index into the input detections
+    d_k: np.ndarray  # [D] category index
+    d_img: np.ndarray  # [D] image index
+    d_rank: np.ndarray  # [D] rank in its (image, category) by score
+    d_score: np.ndarray  # [D]
+    tps: np.ndarray  # bool [T, A, D] matched to a non-ignored GT
+    fps: np.ndarray  # bool [T, A, D] unmatched and inside the area range
+    g_k: np.ndarray  # [G] category index of each kept GT
+    g_img: np.ndarray  # [G] image index
+    g_ig: np.ndarray  # bool [A, G] ignored in area range a
+    npig: np.ndarray  # int [K, A] non-ignored GT
+
+
+def match_arrays(
     gt_img: np.ndarray,  # int [G] image id
     gt_cat: np.ndarray,  # int [G] category id
     gt_box: np.ndarray,  # float64 [G, 4] x, y, w, h
@@ -87,17 +111,17 @@ def evaluate_bbox_arrays(
     cat_ids: Sequence[int],  # [K] evaluated categories
     iou_thrs: Sequence[float] | None = None,
     max_dets: Sequence[int] = (1, 10, 100),
-) -> CocoEvalArrays:
-    """COCOeval bbox ``evaluate()`` + ``accumulate()`` (BOP ignore rule) on flat arrays."""
+) -> MatchArrays:
+    """COCOeval bbox ``evaluate()`` (BOP ignore rule) on flat arrays: every kept detection's
+    TP / FP flag per IoU threshold and area range, the structure ``accumulate`` (and the
+    paired bootstrap of ``pipeline.metrics.bootstrap``) sums over images."""
     thr = coco_iou_thresholds(iou_thrs)
     thr_eff = np.minimum(thr, 1 - 1e-10)
     rec_thrs = COCO_REC_THRS
     max_dets = sorted(int(m) for m in max_dets)
     img_ids = np.unique(np.asarray(img_ids, np.int64))
     cat_ids = np.unique(np.asarray(cat_ids, np.int64))
-    T, R, K, A, M = thr.size, rec_thrs.size, cat_ids.size, len(AREA_RANGES), len(max_dets)
-    precision = -np.ones((T, R, K, A, M))
-    recall = -np.ones((T, K, A, M))
+    T, K, A = thr.size, cat_ids.size, len(AREA_RANGES)
     n_img = img_ids.size
 
     # ---- GT, grouped by pair (k, image), annotation order inside a pair -------------------
@@ -199,9 +223,40 @@ def evaluate_bbox_arrays(
     tps_all = is_m & ~m_ig
     fps_all = ~is_m & ~d_out
 
-    # ---- accumulate per (k, a, maxDet) ----------------------------------------------------
     npig_all = np.zeros((K, A), np.int64)
     np.add.at(npig_all, g_k, (~g_ig).T.astype(np.int64))
+    return MatchArrays(thr=thr, rec_thrs=rec_thrs, max_dets=max_dets, cat_ids=cat_ids,
+                       img_ids=img_ids, d_idx=d_idx, d_k=d_k, d_img=d_pair % max(n_img, 1),
+                       d_rank=d_rank, d_score=d_score, tps=tps_all, fps=fps_all, g_k=g_k,
+                       g_img=g_pair % max(n_img, 1), g_ig=g_ig, npig=npig_all)
+
+
+def evaluate_bbox_arrays(
+    gt_img: np.ndarray,  # int [G] image id
+    gt_cat: np.ndarray,  # int [G] category id
+    gt_box: np.ndarray,  # float64 [G, 4] x, y, w, h
+    gt_area: np.ndarray,  # float64 [G] (visible-mask pixels for BOP)
+    gt_ignore: np.ndarray,  # bool [G]
+    dt_img: np.ndarray,  # int [D]
+    dt_cat: np.ndarray,  # int [D]
+    dt_box: np.ndarray,  # float64 [D, 4]
+    dt_score: np.ndarray,  # float64 [D]; record order = detection id order
+    img_ids: Sequence[int],  # [I] evaluated images
+    cat_ids: Sequence[int],  # [K] evaluated categories
+    iou_thrs: Sequence[float] | None = None,
+    max_dets: Sequence[int] = (1, 10, 100),
+) -> CocoEvalArrays:
+    """COCOeval bbox ``evaluate()`` + ``accumulate()`` (BOP ignore rule) on flat arrays."""
+    ma = match_arrays(gt_img, gt_cat, gt_box, gt_area, gt_ignore, dt_img, dt_cat, dt_box,
+                      dt_score, img_ids, cat_ids, iou_thrs, max_dets)
+    thr, rec_thrs, max_dets, cat_ids = ma.thr, ma.rec_thrs, ma.max_dets, ma.cat_ids
+    T, R, K, A, M = thr.size, rec_thrs.size, cat_ids.size, len(AREA_RANGES), len(max_dets)
+    precision = -np.ones((T, R, K, A, M))
+    recall = -np.ones((T, K, A, M))
+    d_k, d_rank, d_score, g_k = ma.d_k, ma.d_rank, ma.d_score, ma.g_k
+    tps_all, fps_all, npig_all = ma.tps, ma.fps, ma.npig
+
+    # ---- accumulate per (k, a, maxDet) ----------------------------------------------------
     present = np.zeros(K, bool)
     present[g_k] = True
     present[d_k] = True

@@ -9,6 +9,11 @@ yet), k those started or found unchanged so far; the ETA sums the wall times of 
 run (``outputs/dag_timings.json``) for the stages still to come, else extrapolates the mean. At the
 end it prints each stage's wall time (sorted, with its share), the total, and writes
 ``outputs/dag_timings.json``. The exit status is dvc's.
+
+``run_dag`` is the same run as a function (what ``python -m pipeline.nightly`` calls): it also
+samples the resident memory of dvc's process tree (every 0.25 s, summed over the processes:
+a stage with ``engine.workers=2`` counts both workers) and returns per stage its wall time,
+peak memory and whether it ran, was unchanged or failed.
 """
 
 from __future__ import annotations
@@ -17,7 +22,9 @@ import json
 import re
 import subprocess
 import sys
+import threading
 import time
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from pipeline.utils.files import write_json
@@ -57,25 +64,77 @@ def timing_table(times: dict[str, float], total: float) -> str:
     return "\n".join(lines)
 
 
-def main(argv: list[str] | None = None) -> int:
-    args = list(sys.argv[1:] if argv is None else argv)
+@dataclass
+class DagResult:
+    rc: int
+    total_s: float
+    times: dict[str, float] = field(default_factory=dict)  # stage -> wall seconds (ran)
+    peak_rss_mb: dict[str, float] = field(default_factory=dict)  # stage -> sampled peak
+    unchanged: list[str] = field(default_factory=list)
+    failed_stage: str | None = None
+    plan: list[str] = field(default_factory=list)
+    interrupted: bool = False
+
+
+class _MemorySampler(threading.Thread):
+    """Peak resident memory of a process and its descendants, attributed to ``self.stage``."""
+
+    def __init__(self, pid: int, period_s: float = 0.25):
+        super().__init__(daemon=True)
+        self.pid, self.period_s = pid, period_s
+        self.stage: str | None = None
+        self.peaks: dict[str, float] = {}
+        self._stop = threading.Event()
+
+    def _rss(self) -> float:
+        try:
+            import psutil
+        except ImportError:  # psutil comes with dvc; without it no memory is recorded
+            return 0.0
+        try:
+            root = psutil.Process(self.pid)
+            procs = [root, *root.children(recursive=True)]
+        except psutil.Error:
+            return 0.0
+        total = 0
+        for p in procs:
+            try:
+                total += p.memory_info().rss
+            except psutil.Error:
+                continue
+        return total / 2**20
+
+    def run(self) -> None:
+        while not self._stop.wait(self.period_s):
+            st = self.stage
+            if st is not None:
+                self.peaks[st] = max(self.peaks.get(st, 0.0), self._rss())
+
+    def stop(self) -> None:
+        self._stop.set()
+
+
+def run_dag(args: list[str], timings: Path = TIMINGS, out=sys.stdout) -> DagResult:
+    """``dvc repro args`` with the progress lines, the timing table and ``dag_timings.json``
+    (the module docstring); returns what happened per stage. A KeyboardInterrupt (Ctrl-C,
+    or SIGTERM turned into one by the caller) stops dvc and returns ``interrupted``."""
     plan = planned_stages(args)
     previous: dict[str, float] = {}
-    if TIMINGS.is_file():
+    if timings.is_file():
         try:
-            previous = json.loads(TIMINGS.read_text()).get("stages", {})
+            previous = json.loads(timings.read_text()).get("stages", {})
         except (json.JSONDecodeError, AttributeError):
             previous = {}
-    print(f"dag_run: {len(plan)} stages in the DAG", flush=True)
+    print(f"dag_run: {len(plan)} stages in the DAG", file=out, flush=True)
     t_start = time.perf_counter()
-    times: dict[str, float] = {}
+    res = DagResult(rc=0, total_s=0.0, plan=plan)
     current, t_cur = None, t_start
     seen: set[str] = set()
 
     def close(now: float) -> None:
         nonlocal current
         if current is not None:
-            times[current] = now - t_cur
+            res.times[current] = now - t_cur
             current = None
 
     def eta(now: float) -> str:
@@ -85,37 +144,62 @@ def main(argv: list[str] | None = None) -> int:
         known = [previous[s] for s in left if s in previous]
         if len(known) == len(left):
             return _fmt(sum(known))
-        mean = (now - t_start) / max(len(times) + (current is not None), 1)
+        mean = (now - t_start) / max(len(res.times) + (current is not None), 1)
         return f"~{_fmt(mean * len(left))}"
 
     proc = subprocess.Popen(["dvc", "repro", *args], stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True, bufsize=1)
     assert proc.stdout is not None
-    for line in proc.stdout:
-        now = time.perf_counter()
-        m = RUNNING.match(line)
-        u = UNCHANGED.match(line)
-        if m:
-            close(now)
-            current, t_cur = m.group(1), now
-            seen.add(current)
-            print(f"[{len(seen)}/{len(plan)}] {current}  elapsed {_fmt(now - t_start)}, "
-                  f"ETA {eta(now)}", flush=True)
-        elif u:
-            close(now)
-            seen.add(u.group(1))
-        sys.stdout.write(line)
-        sys.stdout.flush()
-    rc = proc.wait()
+    sampler = _MemorySampler(proc.pid)
+    sampler.start()
+    try:
+        for line in proc.stdout:
+            now = time.perf_counter()
+            m = RUNNING.match(line)
+            u = UNCHANGED.match(line)
+            if m:
+                close(now)
+                current, t_cur = m.group(1), now
+                sampler.stage = current
+                seen.add(current)
+                print(f"[{len(seen)}/{len(plan)}] {current}  elapsed {_fmt(now - t_start)}, "
+                      f"ETA {eta(now)}", file=out, flush=True)
+            elif u:
+                close(now)
+                sampler.stage = None
+                seen.add(u.group(1))
+                res.unchanged.append(u.group(1))
+            out.write(line)
+            out.flush()
+        res.rc = proc.wait()
+    except KeyboardInterrupt:
+        res.interrupted = True
+        proc.send_signal(2)  # dvc stops its stage and exits
+        try:
+            res.rc = proc.wait(timeout=60)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            res.rc = proc.wait()
+    finally:
+        sampler.stop()
     end = time.perf_counter()
+    if res.rc != 0 and current is not None:
+        res.failed_stage = current
     close(end)
-    total = end - t_start
-    print("\nWhere the time went:\n" + timing_table(times, total), flush=True)
-    if times:
-        merged = {**previous, **{k: round(v, 2) for k, v in times.items()}}
-        write_json(TIMINGS, {"total_seconds_last_run": round(total, 2), "exit_status": rc,
-                             "stages": merged})
-    return rc
+    res.total_s = end - t_start
+    res.peak_rss_mb = {k: round(v, 1) for k, v in sampler.peaks.items()}
+    print("\nWhere the time went:\n" + timing_table(res.times, res.total_s), file=out,
+          flush=True)
+    if res.times:
+        merged = {**previous, **{k: round(v, 2) for k, v in res.times.items()}}
+        write_json(timings, {"total_seconds_last_run": round(res.total_s, 2),
+                             "exit_status": res.rc, "stages": merged})
+    return res
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = list(sys.argv[1:] if argv is None else argv)
+    return run_dag(args).rc
 
 
 if __name__ == "__main__":

@@ -1,0 +1,329 @@
+"""Run records: ``outputs/runs/<utc-time>_<commit>/manifest.json`` and the run's scores.
+
+The manifest (``status`` first ``running``, then ``complete``, ``failed`` or ``interrupted``;
+a record left ``running`` by a process that is gone -- a SIGKILL, a power cut -- is marked
+``interrupted`` by the next run, never taken as complete):
+
+- ``code``: git commit, ``dirty`` (tracked files changed, ``dvc.lock`` aside: the DAG itself
+  rewrites it) and the changed paths;
+- ``experiment``: name, ``--set`` overrides, the resolved experiment, its file's sha256;
+- ``stages``: per DVC stage its command, the sha256 of the resolved Hydra config the command
+  composes (``pipeline.engine.state.config_digest``), wall time, sampled peak memory of the
+  process tree, and ``ran`` / ``unchanged`` / ``failed`` / ``not reached``;
+- ``checkpoints``: every checkpoint file a stage config names, with size and sha256;
+- ``datasets``: root, number of files, bytes and the digest of the file list
+  (``pipeline.nightly.dataset_index``);
+- ``packages``, ``python``, ``device`` (CUDA: GPU name, driver, CUDA version; else the CPU);
+- ``failures``: the failing stage and dvc's exit status, and per scored run its
+  ``pipeline_failures`` (units and items the stages recorded as failed).
+
+Beside it, ``<ds>/scores/<run>/scores.json`` (+ ``metrics.json``, ``per_object_ap.csv``),
+``<ds>/results/<method>/report.json``, the results files (``results/*.json.gz``) and the
+COCO GT of the scored images (``gt/<ds>.json.gz``: boxes, areas, ignore flags): enough to
+rebuild the per-image matching of any past run for a paired comparison.
+"""
+
+from __future__ import annotations
+
+import gzip
+import hashlib
+import importlib.metadata as md
+import json
+import os
+import platform
+import shutil
+import socket
+import subprocess
+import time
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from pipeline.utils.files import FileFormatError, read_json, write_bytes, write_json
+
+MANIFEST = "manifest.json"
+PACKAGES = ("torch", "torchvision", "numpy", "scipy", "opencv-python-headless", "pillow",
+            "pycocotools", "faster-coco-eval", "hydra-core", "omegaconf", "dvc", "pandas",
+            "pyarrow", "matplotlib", "timm", "segment-anything", "sam2", "onnx",
+            "onnxruntime", "onnxruntime-gpu", "onnx2torch", "gsplat", "psutil")
+IGNORED_DIRTY = ("dvc.lock",)
+
+
+def utc_stamp(t: float | None = None) -> str:
+    return time.strftime("%Y%m%dT%H%M%SZ", time.gmtime(time.time() if t is None else t))
+
+
+def code_version(repo: Path) -> dict[str, Any]:
+    """``{commit, dirty, dirty_paths}``; ``dvc.lock`` does not count (the DAG writes it)."""
+    try:
+        commit = subprocess.run(["git", "-C", str(repo), "rev-parse", "HEAD"], check=True,
+                                capture_output=True, text=True).stdout.strip()
+        st = subprocess.run(["git", "-C", str(repo), "status", "--porcelain",
+                             "--untracked-files=no"], check=True, capture_output=True,
+                            text=True).stdout.splitlines()
+    except (OSError, subprocess.CalledProcessError):
+        return {"commit": "unknown", "dirty": None, "dirty_paths": []}
+    paths = [ln[3:] for ln in st if ln[3:] not in IGNORED_DIRTY]
+    return {"commit": commit, "dirty": bool(paths), "dirty_paths": paths}
+
+
+def package_versions() -> dict[str, str]:
+    out = {}
+    for p in PACKAGES:
+        try:
+            out[p] = md.version(p)
+        except md.PackageNotFoundError:
+            continue
+    return out
+
+
+def device_info() -> dict[str, Any]:
+    """GPU name, driver and CUDA version where torch sees CUDA; else the CPU model."""
+    info: dict[str, Any] = {"host": socket.gethostname(), "platform": platform.platform(),
+                            "cpu_count": os.cpu_count()}
+    cpu = platform.processor()
+    try:
+        for ln in Path("/proc/cpuinfo").read_text().splitlines():
+            if ln.startswith("model name"):
+                cpu = ln.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    info["cpu"] = cpu
+    try:
+        import torch
+
+        info["torch_cuda"] = torch.version.cuda
+        if torch.cuda.is_available():
+            info["kind"] = "cuda"
+            info["gpus"] = [torch.cuda.get_device_name(i)
+                            for i in range(torch.cuda.device_count())]
+            try:
+                r = subprocess.run(["nvidia-smi", "--query-gpu=driver_version",
+                                    "--format=csv,noheader"], capture_output=True, text=True,
+                                   timeout=20)
+                info["driver"] = r.stdout.strip().splitlines()[0] if r.stdout.strip() else None
+            except (OSError, subprocess.TimeoutExpired):
+                info["driver"] = None
+        else:
+            info["kind"] = "cpu"
+    except ImportError:
+        info["kind"] = "cpu"
+    return info
+
+
+def sha256_file(path: Path, cache: dict[str, Any] | None = None) -> str:
+    """sha256 of a file; ``cache`` (``{path: [size, mtime_ns, sha]}``) skips unchanged files."""
+    st = path.stat()
+    key = str(path.resolve())
+    if cache is not None and key in cache and cache[key][:2] == [st.st_size, st.st_mtime_ns]:
+        return cache[key][2]
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    if cache is not None:
+        cache[key] = [st.st_size, st.st_mtime_ns, h.hexdigest()]
+    return h.hexdigest()
+
+
+def stage_commands(lock_path: Path) -> dict[str, str]:
+    """Stage name -> command, from ``dvc.lock`` (every stage that ran or was up to date)."""
+    if not lock_path.is_file():
+        return {}
+    try:
+        lock = yaml.safe_load(lock_path.read_text()) or {}
+    except yaml.YAMLError as e:
+        raise FileFormatError(f"{lock_path}: not YAML: {e}") from e
+    return {k: str(v.get("cmd", "")) for k, v in (lock.get("stages") or {}).items()}
+
+
+def hydra_overrides(cmd: str) -> tuple[str, list[str]] | None:
+    """``("stages.propose", [overrides])`` of a stage command, None for another command."""
+    parts = cmd.split()
+    if len(parts) < 3 or parts[1] != "-m" or not parts[2].startswith("stages."):
+        return None
+    return parts[2], parts[3:]
+
+
+def stage_configs(cmds: Mapping[str, str]) -> dict[str, dict[str, Any]]:
+    """Per stage: the resolved config's digest and the checkpoints it names."""
+    from omegaconf import OmegaConf
+
+    from pipeline.config import load_config
+    from pipeline.engine.state import config_digest
+
+    out: dict[str, dict[str, Any]] = {}
+    for name, cmd in cmds.items():
+        ov = hydra_overrides(cmd)
+        if ov is None:
+            out[name] = {"config_digest": hashlib.sha256(cmd.encode()).hexdigest(),
+                         "config": "command"}
+            continue
+        try:
+            cfg = OmegaConf.to_container(load_config(ov[1]), resolve=True)
+        except Exception as e:  # a command that no longer composes: say so, go on
+            out[name] = {"config_digest": None, "error": " ".join(str(e).split())[:300]}
+            continue
+        out[name] = {"config_digest": config_digest(cfg), "config": "hydra",
+                     "_config": cfg}
+    return out
+
+
+def checkpoints(configs: Mapping[str, Mapping[str, Any]], hash_files: bool,
+                cache: dict[str, Any] | None = None) -> list[dict[str, Any]]:
+    """Every checkpoint named by a stage config (segmentor, descriptor), once."""
+    from pipeline.submission import checkpoints_of
+
+    seen: dict[str, dict[str, Any]] = {}
+    for name, c in configs.items():
+        for e in checkpoints_of(c.get("_config") or {}, hash_files=False):
+            d = seen.setdefault(e["path"], {**e, "stages": []})
+            d["stages"].append(name)
+    for e in seen.values():
+        p = Path(e["path"])
+        if hash_files and p.is_file():
+            e["sha256"] = sha256_file(p, cache)
+    return sorted(seen.values(), key=lambda e: e["path"])
+
+
+def dataset_records(exp: Mapping[str, Any], outputs_root: Path) -> dict[str, Any]:
+    """Per dataset of the experiment: root and file-list digest."""
+    from pipeline.config import load_config
+    from pipeline.nightly.dataset_index import file_list_digest
+
+    out = {}
+    for d in exp["datasets"]:
+        idx = outputs_root / "bop_index" / f"{d}.json"
+        try:
+            if idx.is_file():
+                out[d] = read_json(idx, "dataset index")
+                continue
+            cfg = load_config([f"dataset={d}", *exp.get("dataset_overrides", [])])
+            out[d] = {"dataset": d, "split": str(cfg.dataset.split),
+                      **file_list_digest(cfg.dataset.root)}
+        except FileFormatError as e:
+            out[d] = {"dataset": d, "error": str(e)}
+    return out
+
+
+def is_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def mark_stale_runs(runs_root: Path) -> list[str]:
+    """Records left ``running`` by a process of this host that is gone -> ``interrupted``."""
+    marked = []
+    for m in sorted(runs_root.glob(f"*/{MANIFEST}")):
+        try:
+            man = read_json(m, "run manifest")
+        except FileFormatError:
+            continue
+        if man.get("status") != "running":
+            continue
+        if man.get("host") == socket.gethostname() and is_alive(int(man.get("pid", -1))):
+            continue
+        man["status"] = "interrupted"
+        man["interrupted_note"] = ("found 'running' by a later run, its process gone (killed "
+                                   "or the machine stopped)")
+        write_json(m, man)
+        marked.append(m.parent.name)
+    return marked
+
+
+def read_manifests(runs_root: Path) -> list[dict[str, Any]]:
+    """Every readable manifest, oldest first (run ids start with their UTC time)."""
+    out = []
+    for m in sorted(runs_root.glob(f"*/{MANIFEST}")):
+        try:
+            man = read_json(m, "run manifest")
+        except FileFormatError:
+            continue
+        man["_dir"] = str(m.parent)
+        out.append(man)
+    return out
+
+
+def _gz_json(src: Path, dst: Path) -> Path:
+    return write_bytes(dst, gzip.compress(src.read_bytes(), mtime=0))
+
+
+def copy_run_outputs(exp: Mapping[str, Any], outputs_root: Path, run_dir: Path
+                     ) -> list[dict[str, Any]]:
+    """Copy each scored run's files beside the manifest (module docstring); returns one entry
+    per (dataset, method) with the scores' headline numbers and failures."""
+    from pipeline.matching.run import method_name  # noqa: F401  (names as the match stage)
+    from pipeline.metrics.evaluate import load_coco_gt
+
+    entries = []
+    for d in exp["datasets"]:
+        ds_out = outputs_root / d
+        split = (exp.get("splits") or {}).get(d) or "test"
+        gt_done = False
+        for seg in exp["segmentors"]:
+            for src in exp["sources"]:
+                method = f"{'gfreedet' if src == 'static' else 'cnos'}-{seg}"
+                run = seg if src == "static" else f"{seg}-{src}"
+                sdir = ds_out / "scores" / run
+                scores_p = sdir / "scores.json"
+                e: dict[str, Any] = {"dataset": d, "method": method, "segmentor": seg,
+                                     "source": src, "descriptor": exp["descriptor"],
+                                     "run": run, "split": split}
+                if not scores_p.is_file():
+                    e["missing"] = str(scores_p)
+                    entries.append(e)
+                    continue
+                for f in ("scores.json", "metrics.json", "per_object_ap.csv"):
+                    if (sdir / f).is_file():
+                        write_bytes(run_dir / d / "scores" / run / f, (sdir / f).read_bytes())
+                rep = ds_out / "results" / method / "report.json"
+                if rep.is_file():
+                    write_bytes(run_dir / d / "results" / method / "report.json",
+                                rep.read_bytes())
+                res = ds_out / "results" / f"{method}_{d}-{split}.json"
+                if res.is_file():
+                    _gz_json(res, run_dir / "results" / f"{res.name}.gz")
+                    e["results"] = f"results/{res.name}.gz"
+                s = read_json(scores_p, "scores file")
+                e["scores"] = f"{d}/scores/{run}/scores.json"
+                e["pipeline_failures"] = s.get("pipeline_failures") or {}
+                if not gt_done:
+                    gt_done = _copy_gt(exp, d, ds_out, run_dir, load_coco_gt)
+                entries.append(e)
+    return entries
+
+
+def _copy_gt(exp: Mapping[str, Any], d: str, ds_out: Path, run_dir: Path, load_coco_gt
+             ) -> bool:
+    """The COCO GT the score stage used (its gt_cache, else rebuilt) -> ``gt/<d>.json.gz``."""
+    from pipeline.bop.dataset import BopDataset
+    from pipeline.config import load_config
+
+    split = (exp.get("splits") or {}).get(d)
+    ov = [f"dataset={d}", *exp.get("dataset_overrides", [])]
+    if split and split != "test":
+        ov += [f"dataset.split={split}", "dataset.targets_file=null"]
+    try:
+        cfg = load_config(ov)
+        ds = BopDataset.from_config(cfg.dataset)
+        gt = load_coco_gt(ds, ds.targets(cfg.dataset.targets_file),
+                          float(cfg.score.visib_gt_min),
+                          ds_out / "scores" / "gt_cache" if cfg.score.gt_cache else None)
+    except FileFormatError:
+        return False
+    gt = {k: gt[k] for k in ("images", "annotations", "categories")}
+    write_bytes(run_dir / "gt" / f"{d}.json.gz",
+                gzip.compress(json.dumps(gt, separators=(",", ":")).encode(), mtime=0))
+    return True
+
+
+def remove_tree(path: Path) -> None:
+    shutil.rmtree(path, ignore_errors=True)
