@@ -1,0 +1,261 @@
+"""Paired bootstrap over test images: AP differences between two methods (or two runs) with
+their confidence interval.
+
+COCO matching is per image (a detection only meets the GT of its own image), so each
+detection's TP / FP flag per IoU threshold does not change when images are resampled. A
+bootstrap sample = a multiset of the test images, i.e. a weight per image (how often it was
+drawn); its AP is the COCO accumulation with every detection and every non-ignored GT counted
+``weight`` times: per category, detections in the evaluator's order (score, descending,
+stable), ``TP_n`` / ``FP_n`` weighted cumulative sums, ``recall = TP / sum of weighted GT``,
+precision made non-increasing from the right, read at the 101 recall thresholds; categories
+whose resampled GT is empty drop out of the mean, as they do in COCOeval. With distinct scores
+this is exactly the AP of the image set with the drawn images duplicated (tested against such
+a loop over ``evaluate_bbox``); ties between detections of different images keep the
+evaluator's image order.
+
+*Paired*: both methods are scored on the same resampled images in each sample, so the
+spread of the difference excludes the image-to-image variance they share. The interval is
+the percentile interval of ``AP_b - AP_a`` over the samples; the point estimate is the
+difference on the full test set (each weight 1), which is the scorer's AP.
+
+``image_matching`` builds the structure from a COCO GT dict and BOP results records with the
+same filtering as ``pipeline.metrics.scorer`` (records off the targets and empty boxes
+dropped, the toolkit's detection order).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from pipeline.metrics.cocoeval_bop import Detections
+from pipeline.metrics.fast_eval import MatchArrays, match_arrays
+
+
+@dataclass
+class ImageMatching:
+    """One results file matched against one GT, image by image."""
+
+    ma: MatchArrays
+    keys: list[tuple[int, int]]  # (scene_id, im_id) of each image index
+    cat_ids: list[int]
+
+    @property
+    def n_images(self) -> int:
+        return len(self.keys)
+
+
+def target_detections(gt: dict, records: list[dict], source: str = "results",
+                      time_tolerance_s: float = 0.001) -> Detections:
+    """The detections ``score_results`` evaluates: on target images, non-empty boxes, in the
+    toolkit's merged order (scenes in the targets' order, file order inside a scene)."""
+    from pipeline.metrics.results import read_results_table
+
+    table = read_results_table(records, source, time_tolerance_s)
+    img_of = {(im["scene_id"], im["im_id"]): im["id"] for im in gt["images"]}
+    scene_rank: dict[int, int] = {}
+    for im in gt["images"]:
+        scene_rank.setdefault(im["scene_id"], len(scene_rank))
+    image_id = np.fromiter((img_of.get(k, -1) for k in zip(table.scene_id.tolist(),
+                                                            table.image_id.tolist(),
+                                                            strict=True)),
+                           np.int64, len(table))
+    keep = np.flatnonzero((image_id >= 0) & table.has_bbox)
+    rank_of_image = np.zeros(max(img_of.values(), default=0) + 1, np.int64)
+    for im in gt["images"]:
+        rank_of_image[im["id"]] = scene_rank[im["scene_id"]]
+    keep = keep[np.lexsort((keep, rank_of_image[image_id[keep]]))]
+    return Detections(image_id=image_id[keep], category_id=table.category_id[keep],
+                      bbox=table.bbox[keep], score=table.score[keep])
+
+
+def image_matching(gt: dict, records: list[dict] | Detections,
+                   iou_thrs: Sequence[float] | None = None,
+                   max_dets: Sequence[int] = (1, 10, 100),
+                   source: str = "results") -> ImageMatching:
+    """Match ``records`` (BOP results records, or ``Detections`` with GT image ids) to ``gt``."""
+    dets = records if isinstance(records, Detections) else target_detections(gt, records, source)
+    anns = gt["annotations"]
+    img_ids = [im["id"] for im in gt["images"]]
+    cat_ids = [c["id"] for c in gt["categories"]]
+    ma = match_arrays(
+        np.array([a["image_id"] for a in anns], np.int64),
+        np.array([a["category_id"] for a in anns], np.int64),
+        np.array([a["bbox"] for a in anns], np.float64).reshape(-1, 4),
+        np.array([a["area"] for a in anns], np.float64),
+        np.array([bool(a.get("ignore", False)) for a in anns], bool),
+        dets.image_id, dets.category_id, dets.bbox, dets.score,
+        img_ids=img_ids, cat_ids=cat_ids, iou_thrs=iou_thrs, max_dets=max_dets)
+    by_id = {im["id"]: (int(im["scene_id"]), int(im["im_id"])) for im in gt["images"]}
+    keys = [by_id[int(i)] for i in ma.img_ids]
+    return ImageMatching(ma=ma, keys=keys, cat_ids=[int(c) for c in ma.cat_ids])
+
+
+@dataclass
+class WeightedAP:
+    """AP of each weight vector: ``AP``, ``AP50``, ``AP75`` [B]; ``per_object`` [B, K]
+    (nan where the resampled GT of an object is empty); -1 in ``AP`` where no object has GT."""
+
+    AP: np.ndarray
+    AP50: np.ndarray
+    AP75: np.ndarray
+    per_object: np.ndarray
+
+
+def weighted_ap(m: ImageMatching | MatchArrays, weights: np.ndarray,
+                chunk: int = 64) -> WeightedAP:
+    """AP (area all, ``maxDets[-1]`` per image) for each row of ``weights`` [B, I]."""
+    ma = m.ma if isinstance(m, ImageMatching) else m
+    W = np.atleast_2d(np.asarray(weights, np.float64))
+    B, n_img = W.shape
+    if n_img != ma.img_ids.size:
+        raise ValueError(f"weights have {n_img} images, the matching {ma.img_ids.size}")
+    T, K, R = ma.thr.size, ma.cat_ids.size, ma.rec_thrs.size
+    a = 0  # area range "all"
+    per = np.full((B, T, K), np.nan)
+    g_nonig = ~ma.g_ig[a]
+    d_kstart = np.searchsorted(ma.d_k, np.arange(K + 1))
+    eps = np.spacing(1)
+    for k in range(K):
+        gk = (ma.g_k == k) & g_nonig
+        n_gt_img = np.bincount(ma.g_img[gk], minlength=n_img).astype(np.float64)  # [I]
+        npig = W @ n_gt_img  # [B]
+        has = npig > 0
+        if not has.any():
+            continue
+        ks, ke = d_kstart[k], d_kstart[k + 1]
+        sel = np.arange(ks, ke)
+        order = sel[np.argsort(-ma.d_score[sel], kind="mergesort")]
+        n = order.size
+        if n == 0:
+            per[has, :, k] = 0.0
+            continue
+        tps = ma.tps[:, a, order].astype(np.float64)  # [T, n]
+        fps = ma.fps[:, a, order].astype(np.float64)
+        img = ma.d_img[order]
+        for b0 in range(0, B, chunk):
+            b1 = min(B, b0 + chunk)
+            wd = W[b0:b1, img]  # [b, n]
+            tp = np.cumsum(wd[:, None, :] * tps[None], axis=2)  # [b, T, n]
+            fp = np.cumsum(wd[:, None, :] * fps[None], axis=2)
+            npg = npig[b0:b1]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                rc = tp / np.where(npg > 0, npg, 1.0)[:, None, None]
+            pr = tp / (fp + tp + eps)
+            env = np.maximum.accumulate(pr[:, :, ::-1], axis=2)[:, :, ::-1]
+            # first entry with recall >= thr_i = number of entries whose bucket (the count of
+            # thresholds <= recall) is <= i; buckets grow along a row: integer keys, exact
+            bucket = np.searchsorted(ma.rec_thrs, rc.reshape(-1), side="right").reshape(rc.shape)
+            rows = bucket.shape[0] * T
+            off = np.arange(rows, dtype=np.int64)[:, None] * (R + 2)
+            keys = (bucket.reshape(rows, n) + off).reshape(-1)
+            q_keys = (np.arange(R, dtype=np.int64)[None, :] + off)  # [rows, R]
+            first = np.searchsorted(keys, q_keys.reshape(-1), side="right").reshape(rows, R)
+            first -= np.arange(rows, dtype=np.int64)[:, None] * n
+            envr = env.reshape(rows, n)
+            q = np.where(first < n, np.take_along_axis(envr, np.minimum(first, n - 1), axis=1),
+                         0.0)
+            ap_k = q.mean(axis=1).reshape(b1 - b0, T)
+            ok = npg > 0
+            per[b0:b1][ok, :, k] = ap_k[ok]
+    t50 = np.flatnonzero(np.isclose(ma.thr, 0.5))
+    t75 = np.flatnonzero(np.isclose(ma.thr, 0.75))
+
+    def mean_k(x: np.ndarray) -> np.ndarray:  # [B, K] -> [B], -1 where no object has GT
+        valid = ~np.isnan(x)
+        s = np.where(valid, x, 0.0).sum(axis=1)
+        c = valid.sum(axis=1)
+        return np.where(c > 0, s / np.maximum(c, 1), -1.0)
+
+    obj = per.mean(axis=1) if T else np.full((B, K), np.nan)  # a (b, k) is set for every t
+    with np.errstate(invalid="ignore"):
+        return WeightedAP(
+            AP=mean_k(obj),
+            AP50=mean_k(per[:, t50[0], :]) if t50.size else -np.ones(B),
+            AP75=mean_k(per[:, t75[0], :]) if t75.size else -np.ones(B),
+            per_object=obj)
+
+
+def resample_weights(n_images: int, n_boot: int, seed: int = 0) -> np.ndarray:
+    """[n_boot, n_images] draw counts of ``n_images`` images drawn with replacement."""
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, n_images, size=(n_boot, n_images))
+    w = np.zeros((n_boot, n_images), np.float64)
+    np.add.at(w, (np.repeat(np.arange(n_boot), n_images), idx.reshape(-1)), 1.0)
+    return w
+
+
+@dataclass
+class PairedDiff:
+    """``b - a`` of one metric: point estimate on the full set, percentile interval."""
+
+    metric: str
+    a: float
+    b: float
+    delta: float
+    lo: float
+    hi: float
+    n_boot: int
+    n_images: int
+    level: float
+
+    def excludes_zero_below(self) -> bool:
+        return self.hi < 0
+
+
+@dataclass
+class PairedBootstrap:
+    metrics: dict[str, PairedDiff] = field(default_factory=dict)
+    per_object: dict[int, PairedDiff] = field(default_factory=dict)
+    samples: dict[str, np.ndarray] = field(default_factory=dict)  # metric -> [B] deltas
+
+
+def _interval(d: np.ndarray, level: float) -> tuple[float, float]:
+    d = d[np.isfinite(d)]
+    if d.size == 0:
+        return float("nan"), float("nan")
+    lo, hi = np.percentile(d, [50 * (1 - level), 50 * (1 + level)])
+    return float(lo), float(hi)
+
+
+def paired_bootstrap(a: ImageMatching, b: ImageMatching, n_boot: int = 1000, seed: int = 0,
+                     level: float = 0.95, weights: np.ndarray | None = None
+                     ) -> PairedBootstrap:
+    """AP, AP50, AP75 and per-object AP of ``b`` minus ``a`` with ``level`` intervals, both
+    resampled over the same images (``a`` and ``b`` must be matched to the same GT images;
+    ``weights`` [B, I] replaces the random draws, e.g. to enumerate every resample)."""
+    if a.keys != b.keys:
+        raise ValueError("paired bootstrap: the two matchings are on different test images "
+                         f"({a.n_images} vs {b.n_images}, or another order)")
+    if a.cat_ids != b.cat_ids:
+        raise ValueError("paired bootstrap: the two matchings have different object ids")
+    w = resample_weights(a.n_images, n_boot, seed) if weights is None else np.asarray(weights)
+    full = np.ones((1, a.n_images))
+    fa, fb = weighted_ap(a, full), weighted_ap(b, full)
+    sa, sb = weighted_ap(a, w), weighted_ap(b, w)
+    out = PairedBootstrap()
+    for name in ("AP", "AP50", "AP75"):
+        xa, xb = getattr(sa, name), getattr(sb, name)
+        valid = (xa > -1) & (xb > -1)
+        d = np.where(valid, xb - xa, np.nan)
+        lo, hi = _interval(d, level)
+        pa, pb = float(getattr(fa, name)[0]), float(getattr(fb, name)[0])
+        out.metrics[name] = PairedDiff(name, pa, pb, pb - pa, lo, hi, int(w.shape[0]),
+                                       a.n_images, level)
+        out.samples[name] = d
+    for k, obj in enumerate(a.cat_ids):
+        pa, pb = fa.per_object[0, k], fb.per_object[0, k]
+        if np.isnan(pa) or np.isnan(pb):
+            continue  # no GT of this object in the test images
+        lo, hi = _interval(sb.per_object[:, k] - sa.per_object[:, k], level)
+        out.per_object[obj] = PairedDiff(f"AP obj {obj}", float(pa), float(pb),
+                                         float(pb - pa), lo, hi, int(w.shape[0]), a.n_images,
+                                         level)
+    return out
+
+
+def per_image_ap(m: ImageMatching) -> np.ndarray:
+    """AP of each test image on its own ([I], -1 where the image has no non-ignored GT)."""
+    return weighted_ap(m, np.eye(m.n_images)).AP
