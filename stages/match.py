@@ -16,7 +16,8 @@ Records are sorted (scene, image, -score, category, box); everything but ``time`
 deterministic, and ``matching.fixed_time=<s>`` writes that time on every record instead, which
 makes the file (and its scores) byte-identical across runs; ``-1`` is BOP's "time not recorded"
 (average time -1). The DVC DAG does that; the measured mean time per image stays in
-``report.json`` (``mean_time_s_images_with_detections``), where the leaderboard reads it.
+``report.json`` (``mean_time_s_images_with_detections``), where the leaderboard reads it,
+split into segmenter, crops + descriptor and matching (``mean_time_split_s``).
 
 Faults: a test image that cannot be read again for its crops (missing, empty, truncated,
 undecodable) is left out of its scene (``skip_item``, item ``scene_NNNNNN/im_NNNNNN``); a bad
@@ -115,7 +116,7 @@ def main(argv: list[str]) -> int:
         wanted = set(scenes[sid])
         df = read_proposals(prop_dir / f"{key}.parquet")
         ds.open_scene(sid)  # a bad scene-level file fails the whole scene
-        seen, recs = set(), []
+        seen, recs, split = set(), [], []
         for ip in iter_images(df):
             if ip.im_id not in wanted:
                 continue
@@ -134,14 +135,16 @@ def main(argv: list[str]) -> int:
             if cfg.matching.write_segmentation:
                 segs = [rle_encode(ip.proposals.masks[i]) for i in m.detections.proposal_index]
             recs += bop_records(sid, ip.im_id, m.detections, ip.time_s + m.seconds, segs)
+            split.append([ip.im_id, round(float(ip.time_s), 6), round(m.describe_seconds, 6),
+                          round(m.seconds - m.describe_seconds, 6)])
         upstream = {s.item for s in skipped_items(prop_dir, key)}  # propose counted those
         missing = sorted(i for i in wanted - seen if image_item(sid, i) not in upstream)
         if missing:
             raise ValueError(f"{prop_dir / (key + '.parquet')} has no proposals for images "
                              f"{missing[:10]}: re-run stages.propose")
         commit_inputs()  # before the part is_done looks for
-        write_json(part(key), {"scene_id": sid, "n_images": len(seen), "records": recs},
-                   indent=None)
+        write_json(part(key), {"scene_id": sid, "n_images": len(seen), "records": recs,
+                               "time_split": split}, indent=None)
 
     keys = [f"scene_{s:06d}" for s in scenes]
     # scenes the propose stage failed (and counted): left out here, not failed a second time
@@ -151,12 +154,13 @@ def main(argv: list[str]) -> int:
     report = run_units("match", [k for k in keys if k not in prop_failed], work,
                        is_done=lambda k: part(k).is_file(), record_dir=work_dir,
                        **unit_options(cfg))
-    records, times, n_images = [], {}, 0
+    records, times, n_images, split = [], {}, 0, []
     for k in keys:
         if not part(k).is_file():
             continue
         p = read_json(part(k), "match part")
         n_images += int(p["n_images"])
+        split += [row[1:] for row in p.get("time_split", [])]
         for r in p["records"]:
             times[(r["scene_id"], r["image_id"])] = r["time"]
         records += p["records"]
@@ -175,6 +179,12 @@ def main(argv: list[str]) -> int:
                 "mean_time_s_images_with_detections": float(np.mean(list(times.values())))
                 if times else None,
                 "fixed_time": cfg.matching.fixed_time,
+                # per image with proposals: segmenter (propose), crops + descriptor, matching
+                "mean_time_split_s": dict(zip(
+                    ("segmenter", "descriptor", "matching"),
+                    (round(float(v), 6) for v in np.mean(split, axis=0)), strict=True))
+                if split else None,
+                "n_images_time_split": len(split),
                 "left_out_upstream": {
                     "units": prop_failed,
                     "items": [s.item for k in keys for s in skipped_items(prop_dir, k)]},

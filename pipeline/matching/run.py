@@ -36,6 +36,7 @@ class ImageMatch:
     detections: Detections
     seconds: float  # crops + descriptors + matching
     n_proposals: int
+    describe_seconds: float = 0.0  # crops + descriptors: the rest of ``seconds`` is matching
 
 
 def _sync(device: torch.device) -> None:
@@ -79,13 +80,15 @@ def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
         cls_l.append(c)
         pat_l.append(p)
         val_l.append(v)
+    _sync(dev)
+    t_desc = time.perf_counter() - t0
     ms = score_proposals(torch.cat(cls_l), torch.cat(pat_l), torch.cat(val_l), bank,
                          top_k=int(mcfg.top_k), visible_ratio=bool(mcfg.visible_ratio))
     boxes = torch.from_numpy(np.array(props.boxes_xywh, np.float32)).to(dev)
     det = select_detections(boxes, ms.score, ms.obj_id, float(mcfg.score_threshold),
                             float(mcfg.nms_iou), int(mcfg.max_dets))
     _sync(dev)
-    return ImageMatch(det, time.perf_counter() - t0, n)
+    return ImageMatch(det, time.perf_counter() - t0, n, t_desc)
 
 
 def method_name(cfg) -> str:
