@@ -9,9 +9,9 @@ import pytest
 from pipeline.cli import expand_sweeps, run_stage_cli
 
 ROOT = Path(__file__).resolve().parents[1]
-# the Hydra stages (submission is a plain argparse command over finished results)
+# the Hydra stages (submission and compare are plain argparse commands over finished results)
 STAGES = sorted(p.stem for p in (ROOT / "stages").glob("*.py")
-                if p.stem not in ("__init__", "submission"))
+                if p.stem not in ("__init__", "submission", "compare"))
 
 
 def _calls():
