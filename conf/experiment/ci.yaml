@@ -15,7 +15,7 @@ renderer: torch
 segmentor_overrides: {}
 stage_overrides:
   fit_gaussians: [onboarding.iterations=30]
-  render_static_templates: [templates.level=0]
-  render_cad_templates: [templates.level=0]
+  render_static_templates: [templates.level=0, templates.size=96]
+  render_cad_templates: [templates.level=0, templates.size=96]
 checkpoints_sha256: true
 regression: {margin_ap: 0.01, time_ratio: 3.0, n_boot: 500, level: 0.95, seed: 0}

@@ -19,7 +19,9 @@ peak memory and whether it ran, was unchanged or failed.
 from __future__ import annotations
 
 import json
+import os
 import re
+import signal
 import subprocess
 import sys
 import threading
@@ -114,6 +116,13 @@ class _MemorySampler(threading.Thread):
         self._stop.set()
 
 
+def _signal_group(pid: int, sig: int) -> None:
+    try:
+        os.killpg(pid, sig)
+    except ProcessLookupError:
+        pass
+
+
 def run_dag(args: list[str], timings: Path = TIMINGS, out=sys.stdout) -> DagResult:
     """``dvc repro args`` with the progress lines, the timing table and ``dag_timings.json``
     (the module docstring); returns what happened per stage. A KeyboardInterrupt (Ctrl-C,
@@ -147,8 +156,11 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=sys.stdout) -> DagResu
         mean = (now - t_start) / max(len(res.times) + (current is not None), 1)
         return f"~{_fmt(mean * len(left))}"
 
+    # its own process group: an interrupt reaches dvc *and* the stage it runs (dvc ignores
+    # SIGINT while a stage runs, counting on the terminal to signal the whole group)
     proc = subprocess.Popen(["dvc", "repro", *args], stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True, bufsize=1)
+                            stderr=subprocess.STDOUT, text=True, bufsize=1,
+                            start_new_session=True)
     assert proc.stdout is not None
     sampler = _MemorySampler(proc.pid)
     sampler.start()
@@ -174,11 +186,11 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=sys.stdout) -> DagResu
         res.rc = proc.wait()
     except KeyboardInterrupt:
         res.interrupted = True
-        proc.send_signal(2)  # dvc stops its stage and exits
+        _signal_group(proc.pid, signal.SIGINT)  # the stage stops, then dvc
         try:
             res.rc = proc.wait(timeout=60)
         except subprocess.TimeoutExpired:
-            proc.kill()
+            _signal_group(proc.pid, signal.SIGKILL)
             res.rc = proc.wait()
     finally:
         sampler.stop()

@@ -1,0 +1,171 @@
+"""``python -m pipeline.nightly --experiment ci`` end to end in a copy of the repository:
+run record, history, an unchanged rerun not flagged, a deliberate AP-costing change flagged
+with its interval (``--fail-on-regression`` exits 1), an interrupted run recorded as such, and
+the nightly and comparison pages opened in headless Chromium."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from tests.nightly.chromium import chromium, inspect_page
+
+ROOT = Path(__file__).resolve().parents[2]
+FEWER = "segmentor_overrides.classical=[segmentor.max_proposals=3]"
+
+
+def _env(repo: Path) -> dict:
+    env = dict(os.environ)
+    env["PATH"] = f"{Path(sys.executable).parent}:{env.get('PATH', '')}"
+    env["PYTHONPATH"] = str(repo)
+    env["OMP_NUM_THREADS"] = "1"
+    env.pop("DVC_NO_ANALYTICS", None)
+    env["DVC_NO_ANALYTICS"] = "1"
+    return env
+
+
+def _nightly(repo: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "pipeline.nightly", *args], cwd=repo,
+                          env=_env(repo), capture_output=True, text=True, timeout=900)
+
+
+@pytest.fixture(scope="module")
+def repo(tmp_path_factory) -> Path:
+    if shutil.which("git") is None:
+        pytest.skip("git is not installed")
+    dst = tmp_path_factory.mktemp("nightly") / "repo"
+    files = subprocess.run(["git", "-C", str(ROOT), "ls-files", "-co", "--exclude-standard",
+                            "-z"], capture_output=True, check=True).stdout.split(b"\0")
+    for f in files:
+        if not f:
+            continue
+        src = ROOT / f.decode()
+        if src.is_file():
+            (dst / f.decode()).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dst / f.decode())
+    (dst / "dvc.lock").unlink(missing_ok=True)
+    git = ["git", "-C", str(dst), "-c", "user.email=t@example.com", "-c", "user.name=t"]
+    subprocess.run([*git, "init", "-q"], check=True)
+    subprocess.run([*git, "add", "-A"], check=True)
+    subprocess.run([*git, "commit", "-qm", "copy"], check=True)
+    return dst
+
+
+@pytest.fixture(scope="module")
+def runs(repo):
+    first = _nightly(repo, "--experiment", "ci")
+    assert first.returncode == 0, first.stdout[-3000:] + first.stderr[-3000:]
+    same = _nightly(repo, "--experiment", "ci", "--fail-on-regression")
+    fewer = _nightly(repo, "--experiment", "ci", "--set", FEWER, "--fail-on-regression")
+    return first, same, fewer
+
+
+def _manifests(repo):
+    return [json.loads(p.read_text()) for p in sorted((repo / "outputs/runs").glob(
+        "*/manifest.json"))]
+
+
+def test_run_record(repo, runs):
+    first = _manifests(repo)[0]
+    assert first["status"] == "complete"
+    assert first["experiment"]["name"] == "ci" and len(first["code"]["commit"]) == 40
+    assert first["code"]["dirty"] is False
+    st = first["stages"]
+    assert st["propose@synth_hopev2-classical"]["status"] == "ran"
+    assert st["propose@synth_hopev2-classical"]["wall_s"] > 0
+    assert st["propose@synth_hopev2-classical"]["peak_rss_mb"] > 0
+    assert len(st["propose@synth_hopev2-classical"]["config_digest"]) == 64
+    assert first["datasets"]["synth_hopev2"]["n_files"] > 0
+    assert len(first["datasets"]["synth_hopev2"]["digest"]) == 64
+    assert first["device"]["kind"] in ("cpu", "cuda") and first["packages"]["numpy"]
+    run_dir = repo / "outputs/runs" / first["run_id"]
+    assert (run_dir / "synth_hopev2/scores/classical/scores.json").is_file()
+    assert (run_dir / "gt/synth_hopev2.json.gz").is_file()
+    assert (run_dir / "results/gfreedet-classical_synth_hopev2-test.json.gz").is_file()
+
+
+def test_history_and_regressions(repo, runs):
+    import pandas as pd
+
+    _first, same, fewer = runs
+    assert same.returncode == 0, same.stdout[-3000:] + same.stderr[-3000:]
+    assert "REGRESSION" not in same.stdout
+    assert fewer.returncode == 1, fewer.stdout[-3000:] + fewer.stderr[-3000:]
+    assert "nightly: regression: AP synth_hopev2 gfreedet-classical" in fewer.stderr
+    assert "95% CI" in fewer.stderr
+    h = pd.read_parquet(repo / "outputs/history.parquet")
+    assert h["run_id"].nunique() == 3
+    ap = h[(h.metric == "AP") & (h.method == "gfreedet-classical")].sort_values("run_id")
+    assert ap["value"].iloc[0] == ap["value"].iloc[1] > ap["value"].iloc[2]
+    mans = _manifests(repo)
+    reg = json.loads((repo / "outputs/runs" / mans[-1]["run_id"] / "regressions.json")
+                     .read_text())
+    row = next(r for r in reg["rows"] if r["method"] == "gfreedet-classical")
+    assert row["flag_ap"] and row["hi"] < 0 and row["delta"] < -0.01
+    assert mans[-1]["experiment"]["overrides"] == [FEWER]
+    reg_same = json.loads((repo / "outputs/runs" / mans[1]["run_id"] / "regressions.json")
+                          .read_text())
+    assert reg_same["flagged"] == [] and all(r["delta"] == 0 for r in reg_same["rows"])
+
+
+def test_interrupted_run_is_recorded_as_interrupted(repo, runs):
+    env = _env(repo)
+    p = subprocess.Popen([sys.executable, "-m", "pipeline.nightly", "--experiment", "ci",
+                          "--set", "stage_overrides.fit_gaussians=[onboarding.iterations=31]"],
+                         cwd=repo, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         text=True)
+    t0 = time.time()
+    for line in p.stdout:
+        if "Running stage 'fit_gaussians" in line or time.time() - t0 > 120:
+            break
+    p.send_signal(signal.SIGTERM)
+    rest = p.communicate(timeout=120)[0]
+    assert p.returncode == 130, rest[-2000:]
+    man = _manifests(repo)[-1]
+    assert man["status"] == "interrupted"
+    n = json.loads((repo / "outputs/runs").joinpath(man["run_id"], "manifest.json").read_text())
+    assert n["status"] == "interrupted"
+    import pandas as pd
+
+    assert man["run_id"] not in set(pd.read_parquet(repo / "outputs/history.parquet")["run_id"])
+
+
+def test_a_killed_run_is_marked_interrupted_by_the_next(repo, runs, tmp_path):
+    from pipeline.nightly.record import mark_stale_runs
+
+    runs_root = tmp_path / "runs"
+    (runs_root / "x").mkdir(parents=True)
+    (runs_root / "x/manifest.json").write_text(json.dumps(
+        {"run_id": "x", "status": "running", "pid": 2**22 + 12345, "host": os.uname().nodename}))
+    assert mark_stale_runs(runs_root) == ["x"]
+    assert json.loads((runs_root / "x/manifest.json").read_text())["status"] == "interrupted"
+
+
+@pytest.mark.skipif(chromium() is None, reason="Debian's chromium is not installed "
+                    "(apt-get install chromium): the pages are not opened in a browser")
+def test_pages_in_headless_chromium(repo, runs, tmp_path):
+    env = _env(repo)
+    r = subprocess.run([sys.executable, "-m", "stages.compare", "--dataset", "synth_hopev2",
+                        "--set", "dataset.synth.size=tiny", "--n-boot", "200"], cwd=repo,
+                       env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    shots = Path(os.environ.get("NIGHTLY_SCREENSHOT_DIR", tmp_path))
+    shots.mkdir(parents=True, exist_ok=True)
+    for page, n_tables, shot in (
+            (repo / "outputs/nightly.html", 4, "nightly.png"),
+            (repo / "outputs/compare/synth_hopev2/compare.html", 2, "compare.png")):
+        res = inspect_page(page, shots / shot)
+        assert res["errors"] == [] and res["console_errors"] == [], res
+        assert res["tables"] >= n_tables, res
+        assert res["images"] >= 1, res
+        for alt, complete, nw, nh, w, h in res["sizes"]:
+            assert complete and nw > 0 and nh > 0 and w > 0 and h > 0, (page, alt)
+        assert (shots / shot).stat().st_size > 10_000
