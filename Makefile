@@ -64,7 +64,7 @@ plots: $(VENV)/.installed
 
 test: $(TEST_VENV)/.installed
 	$(TEST_VENV)/bin/ruff check .
-	$(TEST_VENV)/bin/python -m pytest -q -n 2 --durations=15
+	$(TEST_VENV)/bin/python -m pytest -q -n 2 --dist loadgroup --durations=15
 
 lint: $(TEST_VENV)/.installed
 	$(TEST_VENV)/bin/ruff check .

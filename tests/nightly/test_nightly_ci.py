@@ -19,6 +19,8 @@ import pytest
 from tests.nightly.chromium import chromium, inspect_page
 
 ROOT = Path(__file__).resolve().parents[2]
+# one worker runs the whole module: its tests share the runs of one repository copy
+pytestmark = pytest.mark.xdist_group("nightly_ci")
 FEWER = "segmentor_overrides.classical=[segmentor.max_proposals=3]"
 
 
