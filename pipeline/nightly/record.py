@@ -31,7 +31,6 @@ import importlib.metadata as md
 import json
 import os
 import platform
-import shutil
 import socket
 import subprocess
 import time
@@ -260,7 +259,6 @@ def copy_run_outputs(exp: Mapping[str, Any], outputs_root: Path, run_dir: Path
                      ) -> list[dict[str, Any]]:
     """Copy each scored run's files beside the manifest (module docstring); returns one entry
     per (dataset, method) with the scores' headline numbers and failures."""
-    from pipeline.matching.run import method_name  # noqa: F401  (names as the match stage)
     from pipeline.metrics.evaluate import load_coco_gt
 
     entries = []
@@ -323,7 +321,3 @@ def _copy_gt(exp: Mapping[str, Any], d: str, ds_out: Path, run_dir: Path, load_c
     write_bytes(run_dir / "gt" / f"{d}.json.gz",
                 gzip.compress(json.dumps(gt, separators=(",", ":")).encode(), mtime=0))
     return True
-
-
-def remove_tree(path: Path) -> None:
-    shutil.rmtree(path, ignore_errors=True)
