@@ -4,7 +4,8 @@
 
 An experiment names a matrix: datasets x segmenters x template sources x one descriptor,
 plus the device, the onboarding settings and per-stage Hydra overrides. ``dvc.yaml`` reads
-its ``vars`` from ``experiment.yaml`` (git-ignored, written here): one ``foreach`` dict per
+its ``vars`` from ``experiment.yaml`` (written here; the committed one is ``demo``'s, so a fresh
+checkout's ``dvc status`` / ``dvc metrics diff HEAD`` parse the DAG): one ``foreach`` dict per
 stage whose keys are the stage names DVC shows (``propose@synth_hopev2-classical``,
 ``match@synth_hopev2-classical-source0``: the names a ``matrix`` over the same lists gives)
 and whose items carry everything a stage's command, deps and outs need. Nothing in

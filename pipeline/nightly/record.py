@@ -4,8 +4,9 @@ The manifest (``status`` first ``running``, then ``complete``, ``failed`` or ``i
 a record left ``running`` by a process that is gone -- a SIGKILL, a power cut -- is marked
 ``interrupted`` by the next run, never taken as complete):
 
-- ``code``: git commit, ``dirty`` (tracked files changed, ``dvc.lock`` aside: the DAG itself
-  rewrites it) and the changed paths;
+- ``code``: git commit, ``dirty`` (tracked files changed, ``dvc.lock`` and ``experiment.yaml``
+  aside: the DAG and the nightly rewrite them, the manifest records the experiment) and the
+  changed paths;
 - ``experiment``: name, ``--set`` overrides, the resolved experiment, its file's sha256;
 - ``stages``: per DVC stage its command, the sha256 of the resolved Hydra config the command
   composes (``pipeline.engine.state.config_digest``), wall time, sampled peak memory of the
@@ -47,7 +48,7 @@ PACKAGES = ("torch", "torchvision", "numpy", "scipy", "opencv-python-headless", 
             "pycocotools", "faster-coco-eval", "hydra-core", "omegaconf", "dvc", "pandas",
             "pyarrow", "matplotlib", "timm", "segment-anything", "sam2", "onnx",
             "onnxruntime", "onnxruntime-gpu", "onnx2torch", "gsplat", "psutil")
-IGNORED_DIRTY = ("dvc.lock",)
+IGNORED_DIRTY = ("dvc.lock", "experiment.yaml")  # written by the DAG / the nightly
 
 
 def utc_stamp(t: float | None = None) -> str:
@@ -55,7 +56,7 @@ def utc_stamp(t: float | None = None) -> str:
 
 
 def code_version(repo: Path) -> dict[str, Any]:
-    """``{commit, dirty, dirty_paths}``; ``dvc.lock`` does not count (the DAG writes it)."""
+    """``{commit, dirty, dirty_paths}``; ``IGNORED_DIRTY`` do not count (generated files)."""
     try:
         commit = subprocess.run(["git", "-C", str(repo), "rev-parse", "HEAD"], check=True,
                                 capture_output=True, text=True).stdout.strip()
