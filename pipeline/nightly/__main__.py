@@ -117,7 +117,7 @@ def run(args: argparse.Namespace) -> int:
         res = run_dag(list(args.dvc_args), timings=outputs / "dag_timings.json")
     finally:
         signal.signal(signal.SIGTERM, old)
-    cmds = record.stage_commands(REPO / "dvc.lock")
+    cmds = record.stage_commands(Path.cwd())  # the DAG dvc ran
     configs = record.stage_configs({s: cmds[s] for s in res.plan if s in cmds})
     cache_p = runs_root / ".sha256_cache.json"
     try:

@@ -129,8 +129,17 @@ def sha256_file(path: Path, cache: dict[str, Any] | None = None) -> str:
     return h.hexdigest()
 
 
-def stage_commands(lock_path: Path) -> dict[str, str]:
-    """Stage name -> command, from ``dvc.lock`` (every stage that ran or was up to date)."""
+def stage_commands(repo: Path) -> dict[str, str]:
+    """Stage name -> command of the DAG as ``dvc.yaml`` + ``experiment.yaml`` define it now
+    (dvc's own parser); without dvc's API, the commands ``dvc.lock`` recorded."""
+    try:
+        from dvc.repo import Repo
+
+        with Repo(str(repo)) as r:
+            return {s.addressing: str(s.cmd) for s in r.index.stages}
+    except ImportError:
+        pass
+    lock_path = repo / "dvc.lock"
     if not lock_path.is_file():
         return {}
     try:
