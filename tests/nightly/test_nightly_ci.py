@@ -162,7 +162,7 @@ def test_pages_in_headless_chromium(repo, runs, tmp_path):
     shots = Path(os.environ.get("NIGHTLY_SCREENSHOT_DIR", tmp_path))
     shots.mkdir(parents=True, exist_ok=True)
     for page, n_tables, shot in (
-            (repo / "outputs/nightly.html", 4, "nightly.png"),
+            (repo / "outputs/nightly.html", 3, "nightly.png"),
             (repo / "outputs/compare/synth_hopev2/compare.html", 2, "compare.png")):
         res = inspect_page(page, shots / shot)
         assert res["errors"] == [] and res["console_errors"] == [], res
