@@ -126,10 +126,11 @@ def _signal_group(pid: int, sig: int) -> None:
         pass
 
 
-def run_dag(args: list[str], timings: Path = TIMINGS, out=sys.stdout) -> DagResult:
+def run_dag(args: list[str], timings: Path = TIMINGS, out=None) -> DagResult:
     """``dvc repro args`` with the progress lines, the timing table and ``dag_timings.json``
     (the module docstring); returns what happened per stage. A KeyboardInterrupt (Ctrl-C,
     or SIGTERM turned into one by the caller) stops dvc and returns ``interrupted``."""
+    out = sys.stdout if out is None else out  # looked up per call (a replaced stdout too)
     plan = planned_stages(args)
     previous: dict[str, float] = {}
     for source in (timings, REFERENCE):  # this checkout's last run, else the reference run
