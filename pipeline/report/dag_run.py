@@ -133,6 +133,7 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=None) -> DagResult:
     out = sys.stdout if out is None else out  # looked up per call (a replaced stdout too)
     plan = planned_stages(args)
     previous: dict[str, float] = {}
+    own: dict[str, float] = {}  # this checkout's own last timings: kept in the file
     for source in (timings, REFERENCE):  # this checkout's last run, else the reference run
         if source.is_file():
             try:
@@ -140,6 +141,7 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=None) -> DagResult:
             except (json.JSONDecodeError, AttributeError):
                 previous = {}
             if previous:
+                own = previous if source == timings else {}
                 break
     print(f"dag_run: {len(plan)} stages in the DAG", file=out, flush=True)
     t_start = time.perf_counter()
@@ -210,7 +212,7 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=None) -> DagResult:
     print("\nWhere the time went:\n" + timing_table(res.times, res.total_s), file=out,
           flush=True)
     if res.times:
-        merged = {**previous, **{k: round(v, 2) for k, v in res.times.items()}}
+        merged = {**own, **{k: round(v, 2) for k, v in res.times.items()}}
         write_json(timings, {"total_seconds_last_run": round(res.total_s, 2),
                              "exit_status": res.rc, "stages": merged})
     return res
