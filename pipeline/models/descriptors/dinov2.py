@@ -102,6 +102,9 @@ def load_dinov2(name: str, checkpoint: str, crop_size: int = 224, device: str = 
 
 
 class Dinov2Descriptor(Descriptor):
+    patch = 14        # ViT patch side (px)
+    n_prefix = 1      # tokens before the patch tokens: CLS
+
     def __init__(
         self,
         checkpoint: str,
@@ -150,14 +153,14 @@ class Dinov2Descriptor(Descriptor):
         for i in range(0, crops.shape[0], self.batch_size):
             x = (crops[i:i + self.batch_size] - self._mean) / self._std
             with torch.autocast(self.device.type, dtype=self.amp_dtype, enabled=use_amp):
-                tok = self.model.forward_features(x)  # [b, 1 + P, D], final norm applied
+                tok = self.model.forward_features(x)  # [b, prefix + P, D], final norm applied
             tok = tok.float()
             cls_out.append(F.normalize(tok[:, 0], dim=-1))
-            patch_out.append(F.normalize(tok[:, 1:], dim=-1))
+            patch_out.append(F.normalize(tok[:, self.n_prefix:], dim=-1))
         p = self.grid * self.grid
         if not cls_out:
             return (torch.zeros(0, self.dim, device=self.device),
                     torch.zeros(0, p, self.dim, device=self.device),
                     torch.zeros(0, p, dtype=torch.bool, device=self.device))
         return (torch.cat(cls_out), torch.cat(patch_out),
-                valid_patches(masks, 14, self.valid_thresh))
+                valid_patches(masks, self.patch, self.valid_thresh))

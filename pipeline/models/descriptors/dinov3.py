@@ -34,11 +34,9 @@ ImageNet mean / std. Valid patch: crop-mask mean over the 16 x 16 patch > ``vali
 from __future__ import annotations
 
 import torch
-import torch.nn.functional as F
 
 from pipeline.models.checkpoints import require_checkpoint
-from pipeline.models.descriptors.base import Descriptor, as_tensor, valid_patches
-from pipeline.models.descriptors.dinov2 import IMAGENET_MEAN, IMAGENET_STD
+from pipeline.models.descriptors.dinov2 import IMAGENET_MEAN, IMAGENET_STD, Dinov2Descriptor
 
 PATCH = 16
 N_REGISTERS = 4
@@ -122,7 +120,13 @@ def load_dinov3(name: str, checkpoint: str, crop_size: int = 224, device: str = 
     return model.float().to(device).eval()
 
 
-class Dinov3Descriptor(Descriptor):
+class Dinov3Descriptor(Dinov2Descriptor):
+    """DINOv2's describe (CLS + patch tokens, L2-normalised, valid patches) with patch 16 and
+    the 4 register tokens skipped."""
+
+    patch = PATCH
+    n_prefix = 1 + N_REGISTERS  # CLS + registers
+
     def __init__(
         self,
         checkpoint: str,
@@ -161,25 +165,3 @@ class Dinov3Descriptor(Descriptor):
         self.amp_dtype = getattr(torch, amp_dtype) if amp_dtype else None
         self._mean = torch.tensor(IMAGENET_MEAN, device=self.device).view(1, 3, 1, 1)
         self._std = torch.tensor(IMAGENET_STD, device=self.device).view(1, 3, 1, 1)
-        self._prefix = 1 + N_REGISTERS
-
-    @torch.inference_mode()
-    def describe(self, crops, masks):
-        crops = as_tensor(crops, self.device).float()
-        masks = as_tensor(masks, self.device).bool()
-        cls_out, patch_out = [], []
-        use_amp = self.amp_dtype is not None and self.device.type == "cuda"
-        for i in range(0, crops.shape[0], self.batch_size):
-            x = (crops[i:i + self.batch_size] - self._mean) / self._std
-            with torch.autocast(self.device.type, dtype=self.amp_dtype, enabled=use_amp):
-                tok = self.model.forward_features(x)  # [b, 1 + 4 + P, D], final norm applied
-            tok = tok.float()
-            cls_out.append(F.normalize(tok[:, 0], dim=-1))
-            patch_out.append(F.normalize(tok[:, self._prefix:], dim=-1))
-        p = self.grid * self.grid
-        if not cls_out:
-            return (torch.zeros(0, self.dim, device=self.device),
-                    torch.zeros(0, p, self.dim, device=self.device),
-                    torch.zeros(0, p, dtype=torch.bool, device=self.device))
-        return (torch.cat(cls_out), torch.cat(patch_out),
-                valid_patches(masks, PATCH, self.valid_thresh))
