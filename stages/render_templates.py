@@ -67,6 +67,16 @@ def write_contact_sheet(tdir: Path, tcfg) -> Path | None:
     return write_bytes(tdir / "contact_sheet.png", buf.tobytes()) if ok else None
 
 
+def _unit_size(ds, source: str, gdir: Path, key: str) -> int:
+    """Bytes of the unit's input (.ply of the Gaussians or of the mesh): the engine hands the
+    largest objects out first; a render's time grows with the Gaussians / triangles."""
+    try:
+        p = gdir / f"{key}.ply" if source == "static" else ds.model_path(int(key[4:]))
+        return p.stat().st_size
+    except (OSError, FileFormatError):  # the unit itself reports the missing file
+        return 0
+
+
 def make_work(cfg):
     """``work(key)`` rendering one object's templates (also built in each engine worker)."""
     from pipeline.bop.dataset import BopDataset
@@ -130,7 +140,8 @@ def main(argv: list[str]) -> int:
                        make_work(cfg), is_done=lambda k: (out / k / "poses.json").is_file(),
                        record_dir=out, **unit_options(cfg),
                        workers=int(cfg.engine.get("workers", 1)),
-                       factory=("stages.render_templates:make_work", argv))
+                       factory=("stages.render_templates:make_work", argv),
+                       cost=lambda k: _unit_size(ds, source, gdir, k))
     rep = report.to_dict()
     rep["render_seconds"] = {k: read_json(out / k / "poses.json").get("render_seconds")
                              for k in report.done}

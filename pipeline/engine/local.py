@@ -260,6 +260,7 @@ def run_units(
     redo: bool = False,
     workers: int = 1,
     factory: tuple[str, Sequence[str]] | None = None,
+    cost: Callable[[str], float] | None = None,
 ) -> RunReport:
     """Run ``work(key)`` for every key not already done; collect failures and skipped items.
 
@@ -279,6 +280,10 @@ def run_units(
             (``pipeline.engine.pool``); the report is the same as a serial run's.
         factory: ``("module:function", overrides)``: each worker composes the config from
             ``overrides`` and calls ``function(cfg)`` to get its ``work``.
+        cost: an estimate of each unit's run time (any unit: a file size, a count); with
+            workers, the pending units are handed out longest first (LPT), so that a long unit
+            does not start last and leave the other workers idle. Outputs and the report do
+            not depend on it.
     """
     keys = list(keys)
 
@@ -291,6 +296,8 @@ def run_units(
         from pipeline.engine.pool import run_units_pool
 
         pending = [k for k in keys if not resumable(k)]
+        if cost is not None:  # longest first; ties keep key order (sorted is stable)
+            pending = sorted(pending, key=lambda k: -float(cost(k)))
         if len(pending) > 1:
             return run_units_pool(stage, keys, pending, factory, workers, fail_fast=fail_fast,
                                   progress=progress, record_dir=record_dir,

@@ -54,3 +54,25 @@ def test_exit_code_fails_the_stage_only_when_strict_or_nothing_finished():
     assert RunReport("s", resumed=["a"], failed=[fail]).exit_code() == 0
     assert RunReport("s", done=["a"], failed=[fail]).exit_code(strict=True) == 1
     assert RunReport("s", failed=[fail]).exit_code() == 1  # nothing for later stages
+
+
+def test_workers_get_the_longest_units_first_and_report_in_key_order(tmp_path: Path,
+                                                                     monkeypatch):
+    """cost= hands pending units to the pool longest first (ties in key order); finished
+    units are not handed out again; without cost, key order."""
+    import pipeline.engine.pool as pool
+    from pipeline.engine.local import RunReport
+
+    handed = []
+
+    def fake_pool(stage, keys, pending, factory, workers, **kw):
+        handed.append(list(pending))
+        return RunReport(stage=stage, done=list(keys))
+
+    monkeypatch.setattr(pool, "run_units_pool", fake_pool)
+    size = {"a": 1, "b": 5, "c": 3, "d": 5, "e": 0}
+    done = {"c"}
+    kw = dict(workers=2, factory=("x:y", []), is_done=lambda k: k in done)
+    run_units("s", list(size), lambda k: None, cost=size.get, **kw)
+    run_units("s", list(size), lambda k: None, **kw)
+    assert handed == [["b", "d", "a", "e"], ["a", "b", "d", "e"]]
