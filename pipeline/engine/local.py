@@ -300,7 +300,7 @@ def run_units(
             pending = sorted(pending, key=lambda k: -float(cost(k)))
         if len(pending) > 1:
             return run_units_pool(stage, keys, pending, factory, workers, fail_fast=fail_fast,
-                                  progress=progress, record_dir=record_dir,
+                                  progress=progress, record_dir=record_dir, work=work,
                                   load_skips=lambda k: _load_skips(_record_path(record_dir, k),
                                                                    k))
     report = RunReport(stage=stage)

@@ -1,7 +1,8 @@
 """Work units in a pool of spawned processes, for stages whose units are CPU-bound.
 
 ``run_units(..., workers=N, factory=("stages.fit_gaussians:make_work", overrides))`` lands
-here when more than one unit is pending. Each worker is a fresh (spawned) process: it composes
+here when more than one unit is pending. The stage process is one of the N workers (it has
+its ``work`` already); the other N - 1 are fresh (spawned) processes: each composes
 the config from the stage's Hydra overrides, builds its own ``work`` with the factory, and
 runs one unit at a time through ``run_units`` (so failures, skipped items and their records
 behave exactly as in one process). Torch threads are shared out (``torch.set_num_threads``:
@@ -66,32 +67,81 @@ def _one(args: tuple[str, str, str | None]):
 def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
                    factory: tuple[str, Sequence[str]], workers: int, fail_fast: bool,
                    progress: bool, record_dir: str | Path | None,
-                   load_skips: Callable[[str], list]):
-    """The ``run_units`` report of ``keys``, running ``pending`` in ``workers`` processes."""
+                   load_skips: Callable[[str], list], work: Callable[[str], Any] | None = None):
+    """The ``run_units`` report of ``keys``, running ``pending`` in ``workers`` processes.
+
+    With ``work`` (the stage process's own), the stage process is one of the ``workers``: it
+    runs units from the same queue while ``workers - 1`` spawned processes start and run the
+    rest, so one process fewer imports and composes (about 2 s of a core each). Units go out
+    in ``pending``'s order, one at a time to whichever process is free.
+    """
+    import threading
+    from collections import deque
+
     import torch
 
-    from pipeline.engine.local import RunReport
+    from pipeline.engine.local import RunReport, run_units
 
     t0 = time.perf_counter()
     report = RunReport(stage=stage)
     todo = set(pending)
     report.resumed = [k for k in keys if k not in todo]
     n = min(int(workers), len(pending))
+    n_spawn = n - 1 if work is not None else n
     threads = max(1, torch.get_num_threads() // n)
     rec = None if record_dir is None else str(record_dir)
-    parts = {}
+    parts: dict[str, Any] = {}
+    queue = deque(pending)
+    cond = threading.Condition()
+    errors: list[BaseException] = []
     bar = Progress(stage, len(keys), enabled=progress)
     bar.update(n=len(report.resumed))
+
+    def take() -> str | None:
+        with cond:
+            return queue.popleft() if queue and not errors else None
+
+    def finished(key: str, r) -> None:
+        with cond:
+            parts[key] = r
+            bar.update(key)
+            if fail_fast and r.failed and not errors:
+                f = r.failed[0]
+                errors.append(RuntimeError(f"{stage}: unit {f.key} failed: {f.error}: "
+                                           f"{f.message}"))
+            cond.notify_all()
+
+    def failed(e: BaseException) -> None:
+        with cond:
+            errors.append(e)
+            cond.notify_all()
+
     ctx = mp.get_context("spawn")
-    with ctx.Pool(n, _init, (factory[0], list(factory[1]), threads)) as pool:
+    with ctx.Pool(n_spawn, _init, (factory[0], list(factory[1]), threads)) as pool:
+
+        def feed() -> None:  # one unit to a spawned process; the next when it is back
+            key = take()
+            if key is not None:
+                pool.apply_async(_one, ((stage, key, rec),),
+                                 callback=lambda r, k=key: (finished(k, r), feed()),
+                                 error_callback=failed)
+
         try:
-            for key, r in zip(pending, pool.imap(_one, [(stage, k, rec) for k in pending]),
-                              strict=True):
-                parts[key] = r
-                bar.update(key)
-                if fail_fast and r.failed:
-                    f = r.failed[0]
-                    raise RuntimeError(f"{stage}: unit {f.key} failed: {f.error}: {f.message}")
+            for _ in range(n_spawn):
+                feed()
+            if work is not None:
+                old = torch.get_num_threads()
+                torch.set_num_threads(threads)
+                try:
+                    while (key := take()) is not None:
+                        finished(key, run_units(stage, [key], work, None, fail_fast=False,
+                                                progress=False, record_dir=record_dir))
+                finally:
+                    torch.set_num_threads(old)
+            with cond:
+                cond.wait_for(lambda: errors or len(parts) == len(pending))
+                if errors:
+                    raise errors[0]
         except BaseException:
             pool.terminate()
             raise
