@@ -1,10 +1,10 @@
 # The DAG of one experiment (conf/experiment/<name>.yaml: datasets x segmenters x template
-# sources x descriptor, device, onboarding). `make demo` (experiment demo: the built-in synthetic
+# sources x descriptor, device, Gaussian fit). `make demo` (experiment demo: the built-in synthetic
 # datasets with the weight-free back-ends, any CPU) and `make nightly EXPERIMENT=<name>` write its
 # matrix to experiment.yaml (python -m pipeline.nightly.experiment <name>), which `vars` reads:
 # one foreach dict per stage, keyed by the stage names (`propose@synth_hopev2-classical`), each
 # item carrying its dataset, segmenter, source and extra Hydra overrides (`${item.args}`: empty
-# for demo, so its commands are the historical ones). Then `dvc repro` runs it;
+# for demo, so its commands carry only the stages' own choices). Then `dvc repro` runs it;
 # `dvc metrics show` / `dvc plots show` read the scores.
 # Every output is rebuilt from config + seed, so none is copied into DVC's cache (cache: false:
 # 375 MB less on disk for the demo, no copy after each stage). Per-unit stages persist their
@@ -73,18 +73,16 @@ stages:
     foreach: ${fit_gaussians}
     do:
       # fits on the masks onboard_masks estimated from the images and poses alone (model-free;
-      # `onboarding.masks=gt` fits on the masks the dataset ships instead)
-      cmd: >-
-        python -m stages.fit_gaussians dataset=${item.ds}
-        onboarding=${static_onboarding}${item.args}
+      # `fit.masks=gt` fits on the masks the dataset ships instead)
+      cmd: python -m stages.fit_gaussians dataset=${item.ds} fit=${fit}${item.args}
       deps:
         - ${item.data}
         - outputs/${item.ds}/onboarding_masks
         - stages/fit_gaussians.py
         - pipeline/gaussians
       params:
-        - conf/onboarding/static.yaml:
-        - conf/onboarding/static_demo.yaml:
+        - conf/fit/default.yaml:
+        - conf/fit/${fit}.yaml:
         - conf/renderer/${renderer}.yaml:
       outs:
         - outputs/${item.ds}/gaussians:
@@ -94,9 +92,7 @@ stages:
   render_static_templates:
     foreach: ${render_static_templates}
     do:
-      cmd: >-
-        python -m stages.render_templates dataset=${item.ds}
-        onboarding=${static_onboarding}${item.args}
+      cmd: python -m stages.render_templates dataset=${item.ds} fit=${fit}${item.args}
       deps:
         - outputs/${item.ds}/gaussians
         - stages/render_templates.py
@@ -113,7 +109,7 @@ stages:
   render_cad_templates:
     foreach: ${render_cad_templates}
     do:
-      cmd: python -m stages.render_templates dataset=${item.ds} onboarding=cad${item.args}
+      cmd: python -m stages.render_templates dataset=${item.ds} templates.source=cad${item.args}
       deps:
         - ${item.data}
         - stages/render_templates.py
@@ -121,7 +117,6 @@ stages:
       params:
         - conf/templates/default.yaml:
         - conf/templates/${templates}.yaml:
-        - conf/onboarding/cad.yaml:
       outs:
         - outputs/${item.ds}/templates/cad:
             persist: true
@@ -131,8 +126,8 @@ stages:
     foreach: ${describe}
     do:
       cmd: >-
-        python -m stages.describe_templates dataset=${item.ds} descriptor=${descriptor}
-        onboarding=${item.source.onboarding}${item.args}
+        python -m stages.describe_templates dataset=${item.ds}
+        descriptor=${descriptor}${item.source.args}${item.args}
       deps:
         - outputs/${item.ds}/templates/${item.source.name}
         - stages/describe_templates.py
@@ -162,8 +157,8 @@ stages:
     foreach: ${match}
     do:
       cmd: >-
-        python -m stages.match dataset=${item.ds} segmentor=${item.seg} descriptor=${descriptor}
-        onboarding=${item.source.onboarding} matching.fixed_time=-1${item.args}
+        python -m stages.match dataset=${item.ds} segmentor=${item.seg}
+        descriptor=${descriptor}${item.source.args} matching.fixed_time=-1${item.args}
       deps:
         - outputs/${item.ds}/proposals/${item.seg}
         - outputs/${item.ds}/descriptors/${descriptor}/${item.source.name}
@@ -179,8 +174,8 @@ stages:
     foreach: ${score}
     do:
       cmd: >-
-        python -m stages.score dataset=${item.ds} segmentor=${item.seg}
-        onboarding=${item.source.onboarding} score.write_leaderboard=false${item.args}
+        python -m stages.score dataset=${item.ds} segmentor=${item.seg}${item.source.args}
+        score.write_leaderboard=false${item.args}
       deps:
         - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-${item.split}.json
         - ${item.data}

@@ -71,7 +71,7 @@ render_cad_templates:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ' templates=demo engine.workers=2'
-static_onboarding: static_demo
+fit: demo
 describe:
   synth_hopev2-source0:
     ds: synth_hopev2
@@ -80,7 +80,7 @@ describe:
       index: 0
       method: gfreedet
       run: ''
-      onboarding: static_demo
+      args: ''
     args: ''
   synth_hopev2-source1:
     ds: synth_hopev2
@@ -89,7 +89,7 @@ describe:
       index: 1
       method: cnos
       run: -cad
-      onboarding: cad
+      args: ' templates.source=cad'
     args: ''
   synth_handal-source0:
     ds: synth_handal

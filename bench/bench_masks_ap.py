@@ -4,7 +4,7 @@ the same chain fitted on the masks the datasets ship.
     make demo                               # the DAG: fits on the estimated masks (outputs/)
     python bench/bench_masks_ap.py [--datasets synth_hopev2,synth_handal,synth_hot3d]
 
-For each dataset it runs fit_gaussians (``onboarding.masks=gt``), render_templates,
+For each dataset it runs fit_gaussians (``fit.masks=gt``), render_templates,
 describe_templates, propose, match and score with the DAG's settings into
 ``bench/results/masks_gt/`` (reading the DAG's dataset under ``outputs/bop``), then prints AP
 (%) of both, per segmenter, with the held-out fit PSNR / IoU, and writes
@@ -56,8 +56,8 @@ def main(argv: list[str]) -> int:
         t0 = time.perf_counter()
         common = [f"dataset={ds}", f"outputs_root={out}", f"bop_root={dag / 'bop'}",
                   "engine.progress=false"]
-        static = [*common, "onboarding=static_demo"]
-        _run("fit_gaussians", *static, "onboarding.masks=gt", "engine.workers=2")
+        static = [*common, "fit=demo"]
+        _run("fit_gaussians", *static, "fit.masks=gt", "engine.workers=2")
         _run("render_templates", *static, "templates=demo", "engine.workers=2")
         _run("describe_templates", *static, "descriptor=classical")
         for seg in SEGMENTORS:

@@ -40,7 +40,7 @@ from pipeline.utils.files import write_json  # noqa: E402
 
 def main() -> int:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--demo", action="store_true", help="CPU demo settings (static_demo, torch)")
+    ap.add_argument("--demo", action="store_true", help="CPU demo settings (fit=demo, torch)")
     ap.add_argument("--dataset", default="synth_hopev2")
     ap.add_argument("--objects", type=int, default=0, help="first N objects (0 = all)")
     ap.add_argument("--masks", default="gt", choices=["gt", "estimated"])
@@ -48,7 +48,7 @@ def main() -> int:
     args = ap.parse_args()
     cuda = torch.cuda.is_available()
     if args.demo:
-        base = ["onboarding=static_demo", "renderer=torch", "device=cpu"]
+        base = ["fit=demo", "renderer=torch", "device=cpu"]
     elif cuda:
         try:
             import gsplat  # noqa: F401
@@ -56,12 +56,12 @@ def main() -> int:
         except ImportError:
             print("gsplat not installed: paper settings with the torch rasterizer on CUDA")
             backend = "torch"
-        base = ["onboarding=static", f"renderer={backend}", "device=cuda"]
+        base = ["fit=default", f"renderer={backend}", "device=cuda"]
     else:
         print("bench_onboarding: no CUDA device: paper settings need the GPU; run with --demo "
               "for the CPU demo settings")
         return 0
-    cfg = load_config([f"dataset={args.dataset}", *base, f"onboarding.masks={args.masks}",
+    cfg = load_config([f"dataset={args.dataset}", *base, f"fit.masks={args.masks}",
                        *args.overrides])
     if not Path(cfg.dataset.root).is_dir():
         print(f"building {args.dataset} (python -m stages.data dataset={args.dataset})")
@@ -69,7 +69,7 @@ def main() -> int:
                        cwd=ROOT, check=True)
     ds = BopDataset.from_config(cfg.dataset)
     objs = ds.obj_ids()[: args.objects or None]
-    onb, dev = cfg.onboarding, str(cfg.device)
+    onb, dev = cfg.fit, str(cfg.device)
     bg = np.asarray(list(onb.background), dtype=np.float32)
     gray = str(cfg.dataset.color) == "gray"
     rows = []

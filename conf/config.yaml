@@ -6,7 +6,7 @@ defaults:
   - descriptor: classical
   - renderer: torch
   - onboard_masks: grabcut_hull
-  - onboarding: static_demo
+  - fit: demo
   - templates: default
   - matching: default
   - score: default

@@ -1,9 +1,9 @@
 """Stage ``describe_templates``: descriptors of every template, cached to parquet.
 
     python -m stages.describe_templates dataset=synth_hopev2 descriptor=classical \
-        onboarding=static_demo
+        fit=demo
 
-Reads ``outputs/<ds>/templates/<source>/obj_XXXXXX/`` (``source = cfg.onboarding.source``) and
+Reads ``outputs/<ds>/templates/<source>/obj_XXXXXX/`` (``source = cfg.templates.source``) and
 writes ``outputs/<ds>/descriptors/<descriptor>/<source>/templates.parquet`` (work units =
 objects, kept under ``parts/`` so an interrupted run resumes) and ``report.json``. The folder
 remembers the config and the templates' ``poses.json`` times, so re-rendered templates are
@@ -42,7 +42,7 @@ log = logging.getLogger("stages.describe_templates")
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
-    source = cfg.onboarding.source
+    source = cfg.templates.source
     tdir = dataset_out_dir(cfg) / "templates" / source
     objs = template_objects(tdir)
     stamps = {f"obj_{o:06d}": (tdir / f"obj_{o:06d}" / "poses.json").stat().st_mtime_ns

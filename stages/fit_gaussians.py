@@ -1,12 +1,12 @@
 """Stage ``fit_gaussians``: one Gaussian object per object from its static onboarding frames.
 
-    python -m stages.fit_gaussians dataset=synth_hopev2 onboarding=static_demo renderer=torch \
+    python -m stages.fit_gaussians dataset=synth_hopev2 fit=demo renderer=torch \
         device=cpu
 
 Writes ``outputs/<ds>/gaussians/obj_XXXXXX.ply`` (3DGS layout) and ``obj_XXXXXX.json`` (fit
 metrics: held-out masked PSNR, alpha IoU, seconds, Gaussian count) per object, then
 ``metrics.json`` (all objects) and ``report.json``. Work units = objects; an object whose
-``.json`` exists is skipped (resume). ``onboarding=cad`` needs no fit: the stage does nothing.
+``.json`` exists is skipped (resume). ``templates.source=cad`` needs no fit: the stage does nothing.
 """
 
 from __future__ import annotations
@@ -48,15 +48,15 @@ def make_work(cfg):
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     cfg = load_config(argv)
-    if cfg.onboarding.source != "static":
-        log.info("onboarding.source=%s: no Gaussian fit needed", cfg.onboarding.source)
+    if cfg.templates.source != "static":
+        log.info("templates.source=%s: no Gaussian fit needed", cfg.templates.source)
         return 0
     from pipeline.bop.dataset import BopDataset
 
     ds = BopDataset.from_config(cfg.dataset)
     out = open_stage_dir(dataset_out_dir(cfg) / "gaussians",
-                         {"onboarding": {k: v for k, v in
-                                         OmegaConf.to_container(cfg.onboarding).items()
+                         {"fit": {k: v for k, v in
+                                         OmegaConf.to_container(cfg.fit).items()
                                          if k != "log_every"},  # logging only
                           "renderer": cfg.renderer.backend, "seed": cfg.seed,
                           "dataset": cfg.dataset.name}, cfg.engine)
@@ -86,7 +86,7 @@ def main(argv: list[str]) -> int:
 
 def write_metrics(out, cfg, vals, per_obj, mean) -> None:
     write_json(out / "metrics.json", {
-        "n_objects": len(vals), "masks": str(cfg.onboarding.masks),
+        "n_objects": len(vals), "masks": str(cfg.fit.masks),
         "psnr_masked_mean": mean("psnr_masked"),
         "iou_mean": mean("iou"), "fit_seconds_mean": mean("fit_seconds"),
         "n_gaussians_mean": mean("n_gaussians"),

@@ -79,7 +79,7 @@ def main(argv: list[str]) -> int:
     cfg = load_config(argv)
     ds = BopDataset.from_config(cfg.dataset)
     root = dataset_out_dir(cfg)
-    seg, source = cfg.segmentor.name, cfg.onboarding.source
+    seg, source = cfg.segmentor.name, cfg.templates.source
     method = method_name(cfg)
     results_path = root / "results" / results_file_name(cfg)
     mcfg = {k: v for k, v in OmegaConf.to_container(cfg.matching).items() if k != "fixed_time"}

@@ -1,9 +1,9 @@
 """Stage ``render_templates``: 162 RGB-D(+mask) templates per object with their poses.
 
-    python -m stages.render_templates dataset=synth_hopev2 onboarding=static_demo renderer=torch
-    python -m stages.render_templates dataset=synth_hopev2 onboarding=cad
+    python -m stages.render_templates dataset=synth_hopev2 fit=demo renderer=torch
+    python -m stages.render_templates dataset=synth_hopev2 templates.source=cad
 
-``onboarding.source=static`` renders the Gaussian objects of ``outputs/<ds>/gaussians/``
+``templates.source=static`` renders the Gaussian objects of ``outputs/<ds>/gaussians/``
 (``renderer.backend``); ``cad`` ray-casts the dataset's ``models/obj_XXXXXX.ply``. Writes
 ``outputs/<ds>/templates/<source>/obj_XXXXXX/{rgb,depth,mask}/NNNNNN.png`` + ``poses.json``
 (work units = objects, resumable on ``poses.json``), ``report.json``, and
@@ -72,7 +72,7 @@ def make_work(cfg):
     from pipeline.bop.dataset import BopDataset
 
     ds = BopDataset.from_config(cfg.dataset)
-    source = str(cfg.onboarding.source)
+    source = str(cfg.templates.source)
     tcfg = cfg.templates
     gdir = dataset_out_dir(cfg) / "gaussians"
     out = dataset_out_dir(cfg) / "templates" / source
@@ -88,14 +88,14 @@ def make_work(cfg):
                                       "`python -m stages.fit_gaussians` first)")
             ts = render_gaussian_templates(read_ply(ply), tcfg, str(tcfg.camera_model),
                                            cfg.renderer, str(cfg.device),
-                                           tuple(cfg.onboarding.background))
+                                           tuple(cfg.fit.background))
         elif source == "cad":
             from pipeline.render.raycast import load_textured_mesh
 
             ts = render_cad_templates(load_textured_mesh(ds.model_path(int(key[4:]))), tcfg,
                                       str(tcfg.camera_model))
         else:
-            raise ValueError(f"onboarding.source must be 'static' or 'cad', got {source!r}")
+            raise ValueError(f"templates.source must be 'static' or 'cad', got {source!r}")
         seconds = round(time.perf_counter() - t0, 3)
         commit_inputs()  # before poses.json, the output is_done looks for
         write_templates(out / key, ts, float(tcfg.depth_scale_mm),
@@ -112,7 +112,7 @@ def main(argv: list[str]) -> int:
     from pipeline.bop.dataset import BopDataset
 
     ds = BopDataset.from_config(cfg.dataset)
-    source = str(cfg.onboarding.source)
+    source = str(cfg.templates.source)
     tcfg = cfg.templates
     tdir = dataset_out_dir(cfg) / "templates"
     gdir = dataset_out_dir(cfg) / "gaussians"

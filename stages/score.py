@@ -76,7 +76,7 @@ def main(argv: list[str]) -> int:
     cfg = load_config(argv)
     sc = cfg.score
     root = dataset_out_dir(cfg)
-    seg, source, ds_name = cfg.segmentor.name, cfg.onboarding.source, cfg.dataset.name
+    seg, source, ds_name = cfg.segmentor.name, cfg.templates.source, cfg.dataset.name
     method = method_name(cfg)
     results_path = root / "results" / results_file_name(cfg)
     out = root / "scores" / run_name(seg, source)

@@ -26,7 +26,7 @@ targets_file: test_targets_bop24.json
 models_dir: models
 # static onboarding as downloaded (obj_XXXXXX_up / _down); the first folder that exists is read.
 # Quest3 gray streams ship no masks: onboard_masks (grabcut_hull / sam) estimates them and the
-# fit uses them (onboarding.masks=estimated, the default); onboarding.masks=gt stops naming
+# fit uses them (fit.masks=estimated, the default); fit.masks=gt stops naming
 # the missing mask folder.
 onboarding_split: [object_ref_quest3_static, object_ref_aria_static]
 onboarding_modalities: [rgb, gray1]

@@ -12,7 +12,7 @@ segmentors: [sam, fastsam]
 sources: [static, cad]
 descriptor: dinov2_vitl14
 onboard_masks: sam
-onboarding: static
+fit: default                # the paper's fit settings (conf/fit/default.yaml)
 renderer: gsplat
 templates: default          # 162 views at 224 px (DINOv2's crop)
 workers: 1                  # one process a stage on the GPU

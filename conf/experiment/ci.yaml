@@ -10,11 +10,11 @@ segmentors: [classical]
 sources: [static, cad]
 descriptor: classical
 onboard_masks: gt            # the shipped masks: 3 frames per sequence are too few for a visual hull
-onboarding: static_demo
+fit: demo
 renderer: torch
 segmentor_overrides: {}
 stage_overrides:
-  fit_gaussians: [onboarding.iterations=30]
+  fit_gaussians: [fit.iterations=30]
   render_static_templates: [templates.level=0, templates.size=96]
   render_cad_templates: [templates.level=0, templates.size=96]
 checkpoints_sha256: true

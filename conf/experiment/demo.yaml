@@ -11,7 +11,7 @@ segmentors: [classical, oracle]
 sources: [static, cad]      # template sources: static = Gaussians (gfreedet-*), cad = CNOS
 descriptor: classical
 onboard_masks: grabcut_hull
-onboarding: static_demo     # the onboarding settings of the static source
+fit: demo                   # the Gaussian fit of the static source (conf/fit/demo.yaml)
 renderer: torch
 templates: demo             # 162 views at 160 px (conf/templates/demo.yaml; the descriptor crops 112)
 workers: 2                  # engine workers of onboard_masks, fit_gaussians, render_templates

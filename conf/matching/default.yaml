@@ -6,7 +6,7 @@ nms_iou: 0.25                # per-object NMS IoU on boxes (CNOS)
 max_dets: 100                # detections per image
 write_segmentation: false    # add the proposal mask RLE to each result record
 method_name: null            # results file {method}_{ds}-test.json; null: gfreedet-<seg>
-                             # (onboarding.source static) or cnos-<seg> (source cad)
+                             # (templates.source static) or cnos-<seg> (source cad)
 fixed_time: null             # debug: write this time (s) on every record -> byte-identical files
 proposal_batch: 256          # proposals described per descriptor call
 crop_backend: auto           # cv2 (CPU reference) | torch (batched gather, any device) | auto:

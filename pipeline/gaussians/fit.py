@@ -11,7 +11,7 @@ the object rotations, then optimised with
 learning rates, 3DGS densification (clone small / split large Gaussians whose accumulated
 view-space gradient is high, prune transparent or huge ones) until ``densify_until`` and an
 opacity reset every ``opacity_reset_every`` steps. Every number is a key of
-``conf/onboarding/*.yaml``.
+``conf/fit/*.yaml``.
 """
 
 from __future__ import annotations
@@ -97,7 +97,7 @@ def _scene_camera(scene, im_id: int) -> Camera:
 def load_onboarding_views(
     dataset,                 # pipeline.bop.dataset.BopDataset
     obj_id: int,
-    onb,                     # cfg.onboarding
+    onb,                     # cfg.fit
     masks_dir: Path | None,  # outputs/<ds>/onboarding_masks (masks: estimated)
     background: np.ndarray,
 ) -> list[OnboardingView]:
@@ -113,8 +113,8 @@ def load_onboarding_views(
         if onb.masks == "gt" and not scene.has_masks(visib=True):
             # HOT3D's Quest3 gray onboarding streams ship no masks
             raise FileFormatError(
-                f"onboarding.masks=gt: {scene.folder('mask_visib')} does not exist (this "
-                "download ships no onboarding masks); use onboarding.masks=estimated with the "
+                f"fit.masks=gt: {scene.folder('mask_visib')} does not exist (this "
+                "download ships no onboarding masks); use fit.masks=estimated with the "
                 "masks of `python -m stages.onboard_masks` (onboard_masks=grabcut_hull or sam)")
         n_small = 0
         for im_id in scene.image_ids():
@@ -132,10 +132,10 @@ def load_onboarding_views(
                 if m is None:
                     raise FileFormatError(f"onboarding mask not found: {p} (run "
                                           "`python -m stages.onboard_masks` or set "
-                                          "onboarding.masks=gt)")
+                                          "fit.masks=gt)")
                 mask = m > 127
             else:
-                raise ValueError(f"onboarding.masks must be 'gt' or 'estimated', got {onb.masks!r}")
+                raise ValueError(f"fit.masks must be 'gt' or 'estimated', got {onb.masks!r}")
             if mask.sum() < onb.min_mask_px:
                 n_small += 1
                 continue
@@ -493,7 +493,7 @@ def fit_gaussians(
             if consecutive > onb.max_bad_steps:
                 raise FloatingPointError(
                     f"Gaussian fit: {consecutive} consecutive steps with a non-finite loss or "
-                    f"gradient (step {step}, {tr.n} Gaussians); lower onboarding.lr.* or check "
+                    f"gradient (step {step}, {tr.n} Gaussians); lower fit.lr.* or check "
                     "the input crops")
             continue
         consecutive = 0

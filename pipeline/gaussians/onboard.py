@@ -24,10 +24,10 @@ def _finite(x: float) -> float | None:
 
 
 def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians, dict]:
-    """Fit ``obj_id`` with ``cfg.onboarding`` / ``cfg.renderer`` on ``cfg.device``; write
+    """Fit ``obj_id`` with ``cfg.fit`` / ``cfg.renderer`` on ``cfg.device``; write
     ``obj_XXXXXX.ply`` and ``obj_XXXXXX.json`` (metrics) into ``out_dir``."""
     t0 = time.perf_counter()
-    onb = cfg.onboarding
+    onb = cfg.fit
     bg = np.asarray(list(onb.background), dtype=np.float32)
     views = load_onboarding_views(dataset, obj_id, onb,
                                   dataset_out_dir(cfg) / "onboarding_masks", bg)

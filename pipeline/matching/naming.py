@@ -8,7 +8,7 @@ def method_name(cfg) -> str:
     """``matching.method_name``, or ``gfreedet-<seg>`` (``cnos-<seg>`` for CAD templates)."""
     if cfg.matching.get("method_name"):
         return str(cfg.matching.method_name)
-    prefix = "cnos" if cfg.onboarding.source == "cad" else "gfreedet"
+    prefix = "cnos" if cfg.templates.source == "cad" else "gfreedet"
     return f"{prefix}-{cfg.segmentor.name}"
 
 

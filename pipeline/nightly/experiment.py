@@ -3,7 +3,8 @@
     python -m pipeline.nightly.experiment demo [--set KEY=VALUE ...] [--out experiment.yaml]
 
 An experiment names a matrix: datasets x segmenters x template sources x one descriptor,
-plus the device, the onboarding settings and per-stage Hydra overrides. ``dvc.yaml`` reads
+plus the device, the onboarding-mask method, the Gaussian fit settings (``conf/fit/``) and
+per-stage Hydra overrides. ``dvc.yaml`` reads
 its ``vars`` from ``experiment.yaml`` (written here; the committed one is ``demo``'s, so a fresh
 checkout's ``dvc status`` / ``dvc metrics diff HEAD`` parse the DAG): one ``foreach`` dict per
 stage whose keys are the stage names DVC shows (``propose@synth_hopev2-classical``,
@@ -13,7 +14,7 @@ and whose items carry everything a stage's command, deps and outs need. Nothing 
 diff`` / ``dvc plots diff`` read the DAG as usual.
 
 Every extra override is appended to a command as `` key=value`` (a leading space); without
-any (the ``demo`` experiment) each command is the DAG's historical one, byte for byte, so
+any (the ``demo`` experiment) each command carries only the stage's own choices, so
 ``make demo`` runs the same stages on the same outputs.
 
 ``--set`` changes the experiment for one run with OmegaConf's dot-list syntax, e.g.
@@ -39,10 +40,12 @@ from pipeline.utils.files import FileFormatError, write_text
 EXPERIMENT_DIR = CONF_DIR / "experiment"
 VARS_FILE = Path("experiment.yaml")
 LEADERBOARD_SLOTS = 6  # dvc.yaml's leaderboard stage lists this many score folders
-SOURCES = {"static": {"method": "gfreedet", "run": ""},
-           "cad": {"method": "cnos", "run": "-cad", "onboarding": "cad"}}
+# per template source: the results' method prefix, the scores folder's suffix and the overrides
+# that pick it in describe, match and score (templates.source, static by default)
+SOURCES = {"static": {"method": "gfreedet", "run": "", "args": ""},
+           "cad": {"method": "cnos", "run": "-cad", "args": " templates.source=cad"}}
 KEYS = ("name", "description", "device", "datasets", "splits", "dataset_overrides",
-        "segmentors", "sources", "descriptor", "onboard_masks", "onboarding", "renderer",
+        "segmentors", "sources", "descriptor", "onboard_masks", "fit", "renderer",
         "templates", "workers", "segmentor_overrides", "stage_overrides", "checkpoints_sha256",
         "regression")
 STAGES = ("data", "dataset_index", "onboard_masks", "fit_gaussians", "render_static_templates",
@@ -90,7 +93,7 @@ def load_experiment(name: str, overrides: Sequence[str] = ()) -> dict[str, Any]:
         exp[k] = exp.get(k) or {}
     exp["dataset_overrides"] = list(exp.get("dataset_overrides") or [])
     exp.setdefault("onboard_masks", DEFAULTS["onboard_masks"])
-    exp.setdefault("onboarding", "static_demo")
+    exp.setdefault("fit", "demo")
     exp.setdefault("renderer", DEFAULTS["renderer"])
     exp.setdefault("templates", DEFAULTS["templates"])
     exp["workers"] = int(exp.get("workers") or DEFAULTS["workers"])
@@ -115,7 +118,7 @@ def _check(exp: dict[str, Any], path: Path) -> None:
         exists("segmentor", s)
     exists("descriptor", exp["descriptor"])
     exists("onboard_masks", exp["onboard_masks"])
-    exists("onboarding", exp["onboarding"])
+    exists("fit", exp["fit"])
     exists("renderer", exp["renderer"])
     bad = [s for s in exp["sources"] if s not in SOURCES]
     if bad:
@@ -175,9 +178,7 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
     # engine workers for the CPU-bound per-unit stages (1 on a GPU: one model per card)
     wk = [f"engine.workers={exp['workers']}"] if exp["workers"] != 1 else []
     synthetic = dataset_kind(exp["datasets"][0]) == "synthetic"
-    sources = [{"name": s, "index": i, "method": SOURCES[s]["method"], "run": SOURCES[s]["run"],
-                "onboarding": SOURCES[s].get("onboarding", exp["onboarding"])}
-               for i, s in enumerate(exp["sources"])]
+    sources = [{"name": s, "index": i, **SOURCES[s]} for i, s in enumerate(exp["sources"])]
 
     def ds_item(d: str) -> dict[str, Any]:
         split = exp["splits"].get(d)
@@ -208,7 +209,7 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
                                       if has_static else {})
     out["render_cad_templates"] = (per_ds("render_cad_templates", [*tp, *wk, *dev]) if has_cad
                                    else {})
-    out["static_onboarding"] = exp["onboarding"]
+    out["fit"] = exp["fit"]
     out["describe"] = {f"{d}-source{s['index']}": {"ds": d, "source": s,
                                                   "args": _args(it["base"], dev,
                                                                 so.get("describe_templates", []))}

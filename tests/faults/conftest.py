@@ -19,7 +19,7 @@ import pytest
 DS = "synth_hopev2"
 TEMPLATE_OVERRIDES = ["templates.level=0", "templates.size=64"]  # 42 views, small: fast
 # inference on CAD templates; results with time -1 are byte-identical across runs
-INFER = ["onboarding=cad", "matching.fixed_time=-1", "score.plots=false",
+INFER = ["templates.source=cad", "matching.fixed_time=-1", "score.plots=false",
          "score.write_leaderboard=false"]
 
 
@@ -37,8 +37,8 @@ def tiny(tmp_path_factory) -> dict:
 
     out = tmp_path_factory.mktemp("faults_tiny")
     assert data.main(overrides(out)) == 0
-    assert render_templates.main(overrides(out, "onboarding=cad", *TEMPLATE_OVERRIDES)) == 0
-    assert describe_templates.main(overrides(out, "onboarding=cad")) == 0
+    assert render_templates.main(overrides(out, "templates.source=cad", *TEMPLATE_OVERRIDES)) == 0
+    assert describe_templates.main(overrides(out, "templates.source=cad")) == 0
     return {"out": out, "root": out / "bop" / DS}
 
 

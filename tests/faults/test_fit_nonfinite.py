@@ -14,10 +14,10 @@ from pipeline.config import load_config
 from pipeline.engine import run_units
 from tests.faults.conftest import overrides
 
-FIT = ["onboarding=static_demo", "onboarding.masks=gt", "onboarding.iterations=8",
-       "onboarding.crop_size=32", "onboarding.hull_coarse_res=12", "onboarding.hull_res=16",
-       "onboarding.init_max_points=300", "onboarding.holdout_every=0",
-       "onboarding.max_bad_steps=3"]
+FIT = ["fit=demo", "fit.masks=gt", "fit.iterations=8",
+       "fit.crop_size=32", "fit.hull_coarse_res=12", "fit.hull_res=16",
+       "fit.init_max_points=300", "fit.holdout_every=0",
+       "fit.max_bad_steps=3"]
 
 
 def _poisoning_rasterize(bad: dict):
@@ -46,7 +46,7 @@ def views(tiny):
     cfg = load_config(overrides(tiny["out"], *FIT))
     ds = BopDataset.from_config(cfg.dataset)
     bg = torch.zeros(3).numpy()
-    return cfg, ds, {o: fit_mod.load_onboarding_views(ds, o, cfg.onboarding, None, bg)
+    return cfg, ds, {o: fit_mod.load_onboarding_views(ds, o, cfg.fit, None, bg)
                      for o in (1, 2)}
 
 
@@ -54,13 +54,13 @@ def test_nonfinite_steps_are_skipped_and_counted(views, monkeypatch):
     cfg, _, v = views
     bad = {"step": 0, "loss": {2}, "grad": {5}}
     monkeypatch.setattr(fit_mod, "rasterize", _poisoning_rasterize(bad))
-    g, stats = fit_mod.fit_gaussians(v[1], cfg.onboarding, cfg.renderer, "cpu", 0)
+    g, stats = fit_mod.fit_gaussians(v[1], cfg.fit, cfg.renderer, "cpu", 0)
     assert stats["skipped_steps"] == 2 and stats["iterations"] == 8
     for t in (g.means, g.sh, g.log_scales, g.opacity_logits, g.quats):
         assert torch.isfinite(t).all()  # no bad update reached the parameters
     # the same fit without faults: skipping two steps changed the result, but not its health
     monkeypatch.setattr(fit_mod, "rasterize", _poisoning_rasterize({"step": 0}))
-    g2, stats2 = fit_mod.fit_gaussians(v[1], cfg.onboarding, cfg.renderer, "cpu", 0)
+    g2, stats2 = fit_mod.fit_gaussians(v[1], cfg.fit, cfg.renderer, "cpu", 0)
     assert stats2["skipped_steps"] == 0 and g2.n == g.n
 
 
@@ -81,7 +81,7 @@ def test_persistent_nan_fails_that_object_only(views, monkeypatch, tmp_path):
     f = rep.failed[0]
     assert f.error == "FloatingPointError"
     assert "4 consecutive steps with a non-finite loss or gradient" in f.message
-    assert "onboarding.lr" in f.message  # says what to do
+    assert "fit.lr" in f.message  # says what to do
     assert not (tmp_path / "obj_000001.ply").exists()  # nothing half-written
     m = json.loads((tmp_path / "obj_000002.json").read_text())
     assert m["skipped_steps"] == 0 and m["n_gaussians"] > 0

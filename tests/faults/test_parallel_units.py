@@ -7,7 +7,7 @@ from pathlib import Path
 
 from .conftest import DS, overrides
 
-FIT = ["onboarding=static_demo", "onboarding.iterations=12", "onboarding.log_every=0",
+FIT = ["fit=demo", "fit.iterations=12", "fit.log_every=0",
        "templates.level=0"]
 
 
@@ -23,7 +23,7 @@ def test_fit_and_masks_with_two_workers_equal_one(tiny, tmp_path):
     for w in (1, 2):
         out = tmp_path / f"w{w}"
         shutil.copytree(tiny["root"], out / "bop" / DS)
-        args = overrides(out, *FIT, f"engine.workers={w}", "onboarding.masks=gt")
+        args = overrides(out, *FIT, f"engine.workers={w}", "fit.masks=gt")
         # the tiny dataset's 3 frames a sequence are too few for a visual hull: every unit
         # fails, in both runs alike (the factory and the failure path of the workers)
         onboard_masks.main(args)
@@ -47,7 +47,7 @@ def test_a_failing_unit_in_a_worker_is_reported_as_in_one_process(tiny, tmp_path
     shutil.rmtree(seq)
     shutil.rmtree(seq.with_name("obj_000002_down"))
     assert fit_gaussians.main(overrides(out, *FIT, "engine.workers=2",
-                                        "onboarding.masks=gt")) == 0
+                                        "fit.masks=gt")) == 0
     rep = json.loads((out / DS / "gaussians" / "report.json").read_text())
     assert [f["key"] for f in rep["failed"]] == ["obj_000002"]
     assert rep["done"] == [f"obj_{i:06d}" for i in (1, 3, 4, 5, 6)]
@@ -63,8 +63,8 @@ def test_workers_die_with_a_killed_stage(tiny, tmp_path):
 
     out = tmp_path / "kill"
     shutil.copytree(tiny["root"], out / "bop" / DS)
-    args = overrides(out, "onboarding=static_demo", "onboarding.iterations=100000",
-                     "onboarding.masks=gt", "engine.workers=2")
+    args = overrides(out, "fit=demo", "fit.iterations=100000",
+                     "fit.masks=gt", "engine.workers=2")
     p = subprocess.Popen([sys.executable, "-m", "stages.fit_gaussians", *args],
                          cwd=Path(__file__).resolve().parents[2], stderr=subprocess.DEVNULL,
                          stdout=subprocess.DEVNULL)

@@ -39,7 +39,7 @@ def test_describe_templates_on_a_full_disk_writes_its_report(tiny, tmp_path, mon
     out = d["out"] / DS / "descriptors" / "classical" / "cad"
     monkeypatch.setattr(os, "replace", disk_full_except("report.json"))
     capsys.readouterr()
-    rc = describe_templates.main(overrides(d["out"], "onboarding=cad", "engine.redo=true"))
+    rc = describe_templates.main(overrides(d["out"], "templates.source=cad", "engine.redo=true"))
     err = [x for x in capsys.readouterr().err.splitlines() if x.strip()]
     assert rc == 1
     rep = load(out / "report.json")
@@ -94,7 +94,7 @@ def test_gaussian_ply_with_nan_is_refused_naming_it(tiny, tmp_path):
     gdir.mkdir(parents=True)
     shutil.copy(ply, gdir / "obj_000001.ply")
     t0 = time.perf_counter()
-    rc = render_templates.main(overrides(d["out"], "onboarding=static_demo",
+    rc = render_templates.main(overrides(d["out"], "fit=demo",
                                          "templates.level=0", "templates.size=64"))
     assert time.perf_counter() - t0 < 60
     rep = load(d["out"] / DS / "templates" / "static" / "report.json")

@@ -54,7 +54,7 @@ def test_image_that_was_missing_redoes_its_scene_when_it_appears(tiny, tmp_path)
 
 def test_changed_model_is_rendered_again(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
-    args = overrides(d["out"], "onboarding=cad", *TEMPLATE_OVERRIDES)
+    args = overrides(d["out"], "templates.source=cad", *TEMPLATE_OVERRIDES)
     assert render_templates.main(args) == 0
     rep = load(d["out"] / DS / "templates" / "cad" / "report.json")
     n = rep["n_done"]

@@ -21,7 +21,7 @@ def test_half_rendered_object_is_counted_once(tiny, tmp_path, monkeypatch):
         return real(obj_dir, *args, **kwargs)
 
     monkeypatch.setattr(render_stage, "write_templates", dies_on_object_3)
-    args = overrides(d["out"], "onboarding=cad", *TEMPLATE_OVERRIDES)
+    args = overrides(d["out"], "templates.source=cad", *TEMPLATE_OVERRIDES)
     render_stage.main(args)
     tdir = d["out"] / DS / "templates" / "cad"
     rep = load(tdir / "report.json")
@@ -29,7 +29,7 @@ def test_half_rendered_object_is_counted_once(tiny, tmp_path, monkeypatch):
     assert "no space left" in rep["failed"][0]["message"] and len(rep["done"]) == 5
     assert (tdir / "obj_000003").is_dir() and not (tdir / "obj_000003" / "poses.json").exists()
 
-    assert describe_templates.main(overrides(d["out"], "onboarding=cad")) == 0
+    assert describe_templates.main(overrides(d["out"], "templates.source=cad")) == 0
     rep = load(d["out"] / DS / "descriptors" / "classical" / "cad" / "report.json")
     assert rep["n_failed"] == 0 and len(rep["done"]) == 5
     assert list(rep["left_out_upstream"]["units"]) == ["obj_000003"]

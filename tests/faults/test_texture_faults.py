@@ -63,7 +63,7 @@ def test_render_templates_fails_the_object_with_a_bad_texture(tiny, tmp_path):
     ply = models / "obj_000004.ply"       # lower-case keyword naming a file outside
     ply.write_bytes(ply.read_bytes().replace(b"comment TextureFile obj_000004.png",
                                              b"comment texturefile ../../../etc/passwd"))
-    rc = render_templates.main(overrides(d["out"], "onboarding=cad", *TEMPLATE_OVERRIDES))
+    rc = render_templates.main(overrides(d["out"], "templates.source=cad", *TEMPLATE_OVERRIDES))
     rep = load(d["out"] / DS / "templates" / "cad" / "report.json")
     assert rc == 0  # the other objects finished
     failed = {f["key"]: f for f in rep["failed"]}

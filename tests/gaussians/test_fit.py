@@ -23,12 +23,12 @@ from tests.gaussians.helpers import box_object, look_at
 
 @pytest.fixture(scope="module")
 def cfg():
-    c = load_config(["onboarding=static_demo", "renderer=torch"])
-    c.onboarding.crop_size = 40
-    c.onboarding.hull_coarse_res = 16
-    c.onboarding.hull_res = 24
-    c.onboarding.init_max_points = 800
-    c.onboarding.iterations = 60
+    c = load_config(["fit=demo", "renderer=torch"])
+    c.fit.crop_size = 40
+    c.fit.hull_coarse_res = 16
+    c.fit.hull_res = 24
+    c.fit.init_max_points = 800
+    c.fit.iterations = 60
     return c
 
 
@@ -48,14 +48,14 @@ def _views(model: str, n: int = 16, size: int = 40) -> list[OnboardingView]:
 
 
 def test_configs_compose_with_every_key():
-    for name in ("static", "static_demo", "cad"):
-        c = load_config([f"onboarding={name}"])
-        assert c.onboarding.masks in ("estimated", "gt")
-        assert c.onboarding.sh_degree >= 0 and c.onboarding.loss.l1 == 0.8
-    paper = load_config(["onboarding=static"]).onboarding
+    for name in ("default", "demo"):
+        c = load_config([f"fit={name}"])
+        assert c.fit.masks in ("estimated", "gt")
+        assert c.fit.sh_degree >= 0 and c.fit.loss.l1 == 0.8
+    paper = load_config(["fit=default"]).fit
     assert (paper.iterations, paper.opacity_reset_every, paper.densify_until) == (10000, 1000, 6000)
     assert (paper.crop_size, paper.sh_degree, paper.hull_views, paper.hull_res) == (256, 2, 8, 64)
-    assert load_config(["onboarding=cad"]).onboarding.source == "cad"
+    assert load_config(["templates.source=cad"]).templates.source == "cad"
     assert load_config(["renderer=gsplat"]).renderer.backend == "gsplat"
 
 
@@ -65,10 +65,10 @@ def test_fit_recovers_held_out_views(cfg, model):
     train, test = split_holdout(views, 4)
     assert len(test) == 4 and not {v.im_id for v in test} & {v.im_id for v in train}
     rng = np.random.default_rng(0)
-    init = init_gaussians(*visual_hull(train, cfg.onboarding, rng), cfg.onboarding)
-    before = evaluate_views(init, test, cfg.onboarding, cfg.renderer, "cpu")
-    g, stats = fit_gaussians(train, cfg.onboarding, cfg.renderer, "cpu", seed=0, init=init)
-    after = evaluate_views(g, test, cfg.onboarding, cfg.renderer, "cpu")
+    init = init_gaussians(*visual_hull(train, cfg.fit, rng), cfg.fit)
+    before = evaluate_views(init, test, cfg.fit, cfg.renderer, "cpu")
+    g, stats = fit_gaussians(train, cfg.fit, cfg.renderer, "cpu", seed=0, init=init)
+    after = evaluate_views(g, test, cfg.fit, cfg.renderer, "cpu")
     assert stats["skipped_steps"] == 0 and g.n == init.n
     # 60 steps on 40 px crops: a smoke test of the whole path (the thresholds of the paper are
     # checked by bench/bench_onboarding.py)
@@ -78,7 +78,7 @@ def test_fit_recovers_held_out_views(cfg, model):
 
 def test_visual_hull_bounds_the_object(cfg):
     views = _views("pinhole", n=12)
-    pts, cols, voxel = visual_hull(views, cfg.onboarding, np.random.default_rng(0))
+    pts, cols, voxel = visual_hull(views, cfg.fit, np.random.default_rng(0))
     half = np.array([30.0, 20.0, 40.0])
     assert len(pts) > 100 and voxel > 0
     # a hull contains the object and, from 12 views, is not much larger than its box
@@ -88,7 +88,7 @@ def test_visual_hull_bounds_the_object(cfg):
 
 
 def test_densification_and_opacity_reset_keep_the_optimiser_consistent(cfg):
-    onb = cfg.onboarding.copy()
+    onb = cfg.fit.copy()
     onb.iterations, onb.densify_until, onb.opacity_reset_every = 40, 35, 30
     onb.densify.start, onb.densify.every, onb.densify.grow_grad2d = 10, 10, 1e-7
     views = _views("pinhole", n=8)
@@ -104,7 +104,7 @@ def test_densification_and_opacity_reset_keep_the_optimiser_consistent(cfg):
 def test_non_finite_steps_are_skipped_then_fail_clearly(cfg, monkeypatch):
     import pipeline.gaussians.fit as fit_mod
 
-    onb = cfg.onboarding.copy()
+    onb = cfg.fit.copy()
     onb.iterations, onb.max_bad_steps = 30, 3
     monkeypatch.setattr(fit_mod, "ssim", lambda a, b: torch.tensor(float("nan")))
     with pytest.raises(FloatingPointError, match="non-finite"):

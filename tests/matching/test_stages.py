@@ -36,7 +36,7 @@ def _run_all(t: dict, seg: str, *extra: str) -> list[dict]:
     assert propose.main(ov) == 0
     assert describe_templates.main(ov) == 0
     assert match.main(ov) == 0
-    src = "cad" if "onboarding=cad" in extra else "static"
+    src = "cad" if "templates.source=cad" in extra else "static"
     method = ("cnos-" if src == "cad" else "gfreedet-") + seg
     path = t["outputs"] / "tiny" / "results" / f"{method}_tiny-test.json"
     return json.loads(path.read_text())
@@ -83,7 +83,7 @@ def test_results_byte_identical_with_fixed_time_and_resume(tiny_bop):
 
 
 def test_classical_pipeline_and_cad_method_name(tiny_bop):
-    recs = _run_all(tiny_bop, "classical", "onboarding=cad")
+    recs = _run_all(tiny_bop, "classical", "templates.source=cad")
     assert recs, "classical proposals gave no detection"
     gt = _gt_boxes(tiny_bop)
     hits = 0

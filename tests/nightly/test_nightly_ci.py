@@ -121,7 +121,7 @@ def test_history_and_regressions(repo, runs):
 def test_interrupted_run_is_recorded_as_interrupted(repo, runs):
     env = _env(repo)
     p = subprocess.Popen([sys.executable, "-m", "pipeline.nightly", "--experiment", "ci",
-                          "--set", "stage_overrides.fit_gaussians=[onboarding.iterations=31]"],
+                          "--set", "stage_overrides.fit_gaussians=[fit.iterations=31]"],
                          cwd=repo, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          text=True)
     t0 = time.time()

@@ -37,7 +37,7 @@ def _build(base: Path) -> tuple[Path, list[str]]:
     assert build_dataset(cfg.dataset.synth, cfg.dataset.root, fail_fast=True,
                          progress=False).ok
     ov = ["dataset=synth_hot3d", f"dataset.root={cfg.dataset.root}",
-          f"outputs_root={base / 'outputs'}", "onboarding=cad", "descriptor=classical",
+          f"outputs_root={base / 'outputs'}", "templates.source=cad", "descriptor=classical",
           "segmentor=oracle", "templates.level=0", "templates.size=64", "engine.progress=false",
           "score.write_leaderboard=false", "score.plots=false", "matching.fixed_time=-1"]
     return Path(cfg.dataset.root), ov

@@ -22,7 +22,7 @@ def layouts(tmp_path_factory):
 
 
 def _ov(name, root, out, *extra):
-    return [f"dataset={name}", f"dataset.root={root}", f"outputs_root={out}", "onboarding=cad",
+    return [f"dataset={name}", f"dataset.root={root}", f"outputs_root={out}", "templates.source=cad",
             "descriptor=classical", "templates.level=0", "templates.size=64",
             "engine.progress=false", "score.write_leaderboard=false", "score.plots=false",
             "matching.fixed_time=-1", *extra]
@@ -119,7 +119,7 @@ def test_test_split_without_gt_gives_results_only(layouts, name, tmp_path, capsy
 
 
 def test_hot3d_onboarding_without_masks(layouts, tmp_path):
-    """Quest3 onboarding streams ship no masks: onboarding.masks=gt stops naming the folder
+    """Quest3 onboarding streams ship no masks: fit.masks=gt stops naming the folder
     and the way out; the estimated masks (onboard_masks) are what the fit uses then."""
     from stages import fit_gaussians
 
@@ -130,12 +130,12 @@ def test_hot3d_onboarding_without_masks(layouts, tmp_path):
     assert ds.onboarding_split == "object_ref_quest3_static" and onb.modality == "gray1"
     assert not onb.has_masks() and onb.image_ids()
     ov = ["dataset=hot3d", f"dataset.root={root}", f"outputs_root={tmp_path}",
-          "onboarding=static_demo", "onboarding.masks=gt", "engine.progress=false"]
+          "fit=demo", "fit.masks=gt", "engine.progress=false"]
     assert fit_gaussians.main(ov) == 1  # every object fails, with the reason
     rep = json.loads((tmp_path / "hot3d" / "gaussians" / "report.json").read_text())
     assert rep["n_failed"] == len(ds.obj_ids())
     msg = json.dumps(rep)
-    assert "ships no onboarding masks" in msg and "onboarding.masks=estimated" in msg
+    assert "ships no onboarding masks" in msg and "fit.masks=estimated" in msg
 
 
 def test_classic_bop_dataset_with_cad_templates(tmp_path):

@@ -1,7 +1,7 @@
-# CPU demo settings of model-free onboarding: the paper's recipe, shortened so that one object
-# (fit + 162 templates) onboards in well under 90 s on 2 CPU cores.
+# CPU demo settings of the Gaussian fit: the paper's recipe (default.yaml), shortened so that one
+# object (fit + 162 templates) onboards in well under 90 s on 2 CPU cores.
 defaults:
-  - static
+  - default
   - _self_
 
 crop_size: 64
