@@ -94,6 +94,7 @@ stages:
     do:
       cmd: python -m stages.render_templates dataset=${item.ds} fit=${fit}${item.args}
       deps:
+        - ${item.data}
         - outputs/${item.ds}/gaussians
         - stages/render_templates.py
         - pipeline/render
@@ -160,6 +161,7 @@ stages:
         python -m stages.match dataset=${item.ds} segmentor=${item.seg}
         descriptor=${descriptor}${item.source.args} matching.fixed_time=-1${item.args}
       deps:
+        - ${item.data}
         - outputs/${item.ds}/proposals/${item.seg}
         - outputs/${item.ds}/descriptors/${descriptor}/${item.source.name}
         - stages/match.py
@@ -169,16 +171,28 @@ stages:
       outs:
         - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-${item.split}.json:
             cache: false
+        - outputs/${item.ds}/results/${item.source.method}-${item.seg}:  # parts, report.json
+            persist: true
+            cache: false
 
   score:
     foreach: ${score}
     do:
       cmd: >-
-        python -m stages.score dataset=${item.ds} segmentor=${item.seg}${item.source.args}
-        score.write_leaderboard=false${item.args}
+        python -m stages.score dataset=${item.ds} segmentor=${item.seg}
+        descriptor=${descriptor}${item.source.args} score.write_leaderboard=false${item.args}
       deps:
         - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-${item.split}.json
         - ${item.data}
+        # the reports whose failures the scores count (pipeline.metrics.score_run); item.fit:
+        # the fit's report and metrics and the onboarding masks' report for Gaussian templates
+        - outputs/${item.ds}/proposals/${item.seg}/report.json
+        - outputs/${item.ds}/results/${item.source.method}-${item.seg}/report.json
+        - outputs/${item.ds}/templates/${item.source.name}/report.json
+        - outputs/${item.ds}/descriptors/${descriptor}/${item.source.name}/report.json
+        - ${item.fit[0]}
+        - ${item.fit[1]}
+        - ${item.fit[2]}
         - stages/score.py
         - pipeline/metrics
         - pipeline/report/plots.py
@@ -207,14 +221,23 @@ stages:
             cache: false
 
   leaderboard:
-    cmd: python -m pipeline.report.leaderboard
-    deps:  # the experiment's score folders (experiment.yaml repeats the last to fill the slots)
+    cmd: python -m stages.leaderboard
+    # the experiment's score folders and results folders (s / image from the match reports);
+    # experiment.yaml repeats the last dataset's to fill the slots
+    deps:
       - ${leaderboard_deps[0]}
       - ${leaderboard_deps[1]}
       - ${leaderboard_deps[2]}
       - ${leaderboard_deps[3]}
       - ${leaderboard_deps[4]}
       - ${leaderboard_deps[5]}
+      - ${leaderboard_results[0]}
+      - ${leaderboard_results[1]}
+      - ${leaderboard_results[2]}
+      - ${leaderboard_results[3]}
+      - ${leaderboard_results[4]}
+      - ${leaderboard_results[5]}
+      - stages/leaderboard.py
       - pipeline/report/leaderboard.py
       - docs/PAPER_NUMBERS.md
     outs:

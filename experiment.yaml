@@ -144,72 +144,84 @@ match:
     seg: classical
     source: *id001
     split: test
+    data: outputs/bop/synth_hopev2
     args: ''
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
     source: *id002
     split: test
+    data: outputs/bop/synth_hopev2
     args: ''
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
     source: *id001
     split: test
+    data: outputs/bop/synth_hopev2
     args: ''
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
     source: *id002
     split: test
+    data: outputs/bop/synth_hopev2
     args: ''
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
     source: *id001
     split: test
+    data: outputs/bop/synth_handal
     args: ''
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
     source: *id002
     split: test
+    data: outputs/bop/synth_handal
     args: ''
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
     source: *id001
     split: test
+    data: outputs/bop/synth_handal
     args: ''
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
     source: *id002
     split: test
+    data: outputs/bop/synth_handal
     args: ''
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
     source: *id001
     split: test
+    data: outputs/bop/synth_hot3d
     args: ''
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
     source: *id002
     split: test
+    data: outputs/bop/synth_hot3d
     args: ''
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
     source: *id001
     split: test
+    data: outputs/bop/synth_hot3d
     args: ''
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
     source: *id002
     split: test
+    data: outputs/bop/synth_hot3d
     args: ''
 score:
   synth_hopev2-classical-source0:
@@ -218,6 +230,10 @@ score:
     source: *id001
     split: test
     data: outputs/bop/synth_hopev2
+    fit:
+    - outputs/synth_hopev2/gaussians/report.json
+    - outputs/synth_hopev2/gaussians/metrics.json
+    - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
   synth_hopev2-classical-source1:
     ds: synth_hopev2
@@ -225,6 +241,10 @@ score:
     source: *id002
     split: test
     data: outputs/bop/synth_hopev2
+    fit:
+    - outputs/synth_hopev2/templates/cad/report.json
+    - outputs/synth_hopev2/templates/cad/report.json
+    - outputs/synth_hopev2/templates/cad/report.json
     args: ''
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
@@ -232,6 +252,10 @@ score:
     source: *id001
     split: test
     data: outputs/bop/synth_hopev2
+    fit:
+    - outputs/synth_hopev2/gaussians/report.json
+    - outputs/synth_hopev2/gaussians/metrics.json
+    - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
@@ -239,6 +263,10 @@ score:
     source: *id002
     split: test
     data: outputs/bop/synth_hopev2
+    fit:
+    - outputs/synth_hopev2/templates/cad/report.json
+    - outputs/synth_hopev2/templates/cad/report.json
+    - outputs/synth_hopev2/templates/cad/report.json
     args: ''
   synth_handal-classical-source0:
     ds: synth_handal
@@ -246,6 +274,10 @@ score:
     source: *id001
     split: test
     data: outputs/bop/synth_handal
+    fit:
+    - outputs/synth_handal/gaussians/report.json
+    - outputs/synth_handal/gaussians/metrics.json
+    - outputs/synth_handal/onboarding_masks/report.json
     args: ''
   synth_handal-classical-source1:
     ds: synth_handal
@@ -253,6 +285,10 @@ score:
     source: *id002
     split: test
     data: outputs/bop/synth_handal
+    fit:
+    - outputs/synth_handal/templates/cad/report.json
+    - outputs/synth_handal/templates/cad/report.json
+    - outputs/synth_handal/templates/cad/report.json
     args: ''
   synth_handal-oracle-source0:
     ds: synth_handal
@@ -260,6 +296,10 @@ score:
     source: *id001
     split: test
     data: outputs/bop/synth_handal
+    fit:
+    - outputs/synth_handal/gaussians/report.json
+    - outputs/synth_handal/gaussians/metrics.json
+    - outputs/synth_handal/onboarding_masks/report.json
     args: ''
   synth_handal-oracle-source1:
     ds: synth_handal
@@ -267,6 +307,10 @@ score:
     source: *id002
     split: test
     data: outputs/bop/synth_handal
+    fit:
+    - outputs/synth_handal/templates/cad/report.json
+    - outputs/synth_handal/templates/cad/report.json
+    - outputs/synth_handal/templates/cad/report.json
     args: ''
   synth_hot3d-classical-source0:
     ds: synth_hot3d
@@ -274,6 +318,10 @@ score:
     source: *id001
     split: test
     data: outputs/bop/synth_hot3d
+    fit:
+    - outputs/synth_hot3d/gaussians/report.json
+    - outputs/synth_hot3d/gaussians/metrics.json
+    - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
   synth_hot3d-classical-source1:
     ds: synth_hot3d
@@ -281,6 +329,10 @@ score:
     source: *id002
     split: test
     data: outputs/bop/synth_hot3d
+    fit:
+    - outputs/synth_hot3d/templates/cad/report.json
+    - outputs/synth_hot3d/templates/cad/report.json
+    - outputs/synth_hot3d/templates/cad/report.json
     args: ''
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
@@ -288,6 +340,10 @@ score:
     source: *id001
     split: test
     data: outputs/bop/synth_hot3d
+    fit:
+    - outputs/synth_hot3d/gaussians/report.json
+    - outputs/synth_hot3d/gaussians/metrics.json
+    - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
@@ -295,6 +351,10 @@ score:
     source: *id002
     split: test
     data: outputs/bop/synth_hot3d
+    fit:
+    - outputs/synth_hot3d/templates/cad/report.json
+    - outputs/synth_hot3d/templates/cad/report.json
+    - outputs/synth_hot3d/templates/cad/report.json
     args: ''
 leaderboard_deps:
 - outputs/synth_hopev2/scores
@@ -303,3 +363,10 @@ leaderboard_deps:
 - outputs/synth_hot3d/scores
 - outputs/synth_hot3d/scores
 - outputs/synth_hot3d/scores
+leaderboard_results:
+- outputs/synth_hopev2/results
+- outputs/synth_handal/results
+- outputs/synth_hot3d/results
+- outputs/synth_hot3d/results
+- outputs/synth_hot3d/results
+- outputs/synth_hot3d/results

@@ -21,6 +21,10 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from pipeline.layout import METRICS, Layout  # noqa: E402
+
 SEGMENTORS = ("classical", "oracle")
 
 
@@ -32,12 +36,12 @@ def _run(stage: str, *args: str) -> None:
 
 
 def _scores(root: Path, ds: str, seg: str) -> dict | None:
-    p = root / ds / "scores" / seg / "scores.json"
+    p = Layout.at(root).scores(ds, seg) / "scores.json"
     return json.loads(p.read_text()) if p.is_file() else None
 
 
 def _fit(root: Path, ds: str) -> dict:
-    p = root / ds / "gaussians" / "metrics.json"
+    p = Layout.at(root).gaussians(ds) / METRICS
     m = json.loads(p.read_text()) if p.is_file() else {}
     return {"psnr": m.get("psnr_masked_mean"), "iou": m.get("iou_mean")}
 

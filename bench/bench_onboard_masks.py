@@ -38,8 +38,9 @@ def main() -> int:
 
     from pipeline.bop.dataset import BopDataset
     from pipeline.config import load_config
+    from pipeline.layout import parse_sequence_key
     from pipeline.onboarding.masks import estimate_masks, mask_iou, sequence_keys
-    from pipeline.onboarding.sequence import load_sequence, parse_sequence_key
+    from pipeline.onboarding.sequence import load_sequence
 
     cv2.setNumThreads(args.threads)
     os.chdir(ROOT)

@@ -27,13 +27,14 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from pipeline.bop.dataset import BopDataset  # noqa: E402
-from pipeline.config import dataset_out_dir, load_config  # noqa: E402
+from pipeline.config import load_config  # noqa: E402
 from pipeline.gaussians.fit import (  # noqa: E402
     evaluate_views,
     fit_gaussians,
     load_onboarding_views,
     split_holdout,
 )
+from pipeline.layout import Layout  # noqa: E402
 from pipeline.render.templates import render_gaussian_templates  # noqa: E402
 from pipeline.utils.files import write_json  # noqa: E402
 
@@ -75,7 +76,8 @@ def main() -> int:
     rows = []
     for o in objs:
         t0 = time.perf_counter()
-        views = load_onboarding_views(ds, o, onb, dataset_out_dir(cfg) / "onboarding_masks", bg)
+        masks = Layout.from_config(cfg).onboarding_masks(cfg.dataset.name)
+        views = load_onboarding_views(ds, o, onb, masks, bg)
         train, test = split_holdout(views, int(onb.holdout_every))
         t_load = time.perf_counter() - t0
         g, st = fit_gaussians(train, onb, cfg.renderer, dev, int(cfg.seed) + o, gray=gray)

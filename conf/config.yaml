@@ -11,9 +11,10 @@ defaults:
   - matching: default
   - score: default
   - engine: local
+  - paths: default
   - _self_
 
 seed: 0
 device: cpu            # cpu | cuda
 outputs_root: outputs  # every artifact: outputs/<dataset.name>/...
-bop_root: ${outputs_root}/bop  # built-in synthetic datasets; real ones set dataset.root
+bop_root: ${outputs_root}/${paths.bop}  # built-in synthetic datasets; real ones set dataset.root

@@ -24,7 +24,3 @@ def load_config(overrides: Sequence[str] = (), config_name: str = "config") -> D
     OmegaConf.resolve(cfg)
     return cfg
 
-
-def dataset_out_dir(cfg: DictConfig) -> Path:
-    """``outputs/<dataset name>``: where every artifact of one dataset lives."""
-    return Path(cfg.outputs_root) / cfg.dataset.name

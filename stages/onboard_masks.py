@@ -5,29 +5,27 @@
 Reads each ``onboarding_static/obj_XXXXXX_<side>`` through ``BopDataset`` (images, intrinsics
 and object poses only; never the models), estimates the masks with ``cfg.onboard_masks`` and
 writes ``outputs/<ds>/onboarding_masks/obj_XXXXXX_<side>/NNNNNN.png`` + ``iou.json`` (one work
-unit per sequence, resumable), then ``metrics.json`` (IoU vs the shipped masks where they exist)
-and ``report.json``.
+unit per sequence, resumable; ``pipeline.onboarding.masks``), then ``metrics.json`` (IoU vs
+the shipped masks where they exist) and ``report.json``.
 """
 
 from __future__ import annotations
 
 import logging
+from pathlib import Path
 
 from omegaconf import OmegaConf
 
-from pipeline.bop.dataset import BopDataset
 from pipeline.cli import entry
-from pipeline.config import dataset_out_dir, load_config
-from pipeline.engine import (
-    Finishing,
-    open_stage_dir,
-    run_units,
-    stage_main,
-    unit_options,
-    write_report,
+from pipeline.engine import Stage
+from pipeline.layout import METRICS, Layout
+from pipeline.onboarding.masks import (
+    EstimateSequences,
+    format_table,
+    sequence_done,
+    sequence_keys,
+    summarize,
 )
-from pipeline.onboarding.masks import format_table, run_sequence, sequence_keys, summarize
-from pipeline.onboarding.sequence import parse_sequence_key
 from pipeline.utils.files import write_json
 
 log = logging.getLogger("stages.onboard_masks")
@@ -35,46 +33,40 @@ log = logging.getLogger("stages.onboard_masks")
 
 def make_work(cfg):
     """``work(key)`` for one onboarding sequence (also built in each engine worker)."""
-    ds = BopDataset.from_config(cfg.dataset)
-    out = dataset_out_dir(cfg) / "onboarding_masks"
-    state: dict = {}
+    from pipeline.bop.dataset import BopDataset
 
-    def work(key: str) -> None:
-        obj_id, side = parse_sequence_key(key)
-        run_sequence(ds, obj_id, side, cfg.onboard_masks, out, str(cfg.device), int(cfg.seed),
-                     state)
-
-    return work
+    return EstimateSequences(BopDataset.from_config(cfg.dataset), cfg.onboard_masks,
+                             Layout.from_config(cfg).onboarding_masks(cfg.dataset.name),
+                             str(cfg.device), int(cfg.seed))
 
 
-@stage_main("onboard_masks")
-def main(argv: list[str]) -> int:
-    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
-    cfg = load_config(argv)
-    ds = BopDataset.from_config(cfg.dataset)
-    out = open_stage_dir(dataset_out_dir(cfg) / "onboarding_masks",
-                         {"dataset": OmegaConf.to_container(cfg.dataset),
-                          "onboard_masks": OmegaConf.to_container(cfg.onboard_masks),
-                          "seed": int(cfg.seed)}, cfg.engine)
-    keys = sequence_keys(ds)
-    report = run_units("onboard_masks", keys, make_work(cfg),
-                       is_done=lambda k: (out / k / "iou.json").is_file(), record_dir=out,
-                       **unit_options(cfg), workers=int(cfg.engine.get("workers", 1)),
-                       factory=("stages.onboard_masks:make_work", argv))
-    metrics = summarize(out, keys)
-    metrics["method"] = str(cfg.onboard_masks.method)
-    metrics["n_failed"] = len(report.failed)
-    fin = Finishing("onboard_masks")
-    with fin(str(out / "metrics.json")):
-        write_json(out / "metrics.json", metrics)
-    rep = report.to_dict()
-    rep.update(fin.report())
-    write_report(out / "report.json", rep, report)
-    print(format_table(metrics))
-    log.info("onboard_masks %s (%s): %d sequences done, %d resumed, %d failed", cfg.dataset.name,
-             cfg.onboard_masks.method, len(report.done), len(report.resumed), len(report.failed))
-    return fin.exit_code(report.exit_code(bool(cfg.engine.get("strict", False))))
+def finish(run, report, fin) -> dict:
+    run.state["metrics"] = m = summarize(run.out, run.keys)
+    m["method"] = str(run.cfg.onboard_masks.method)
+    m["n_failed"] = len(report.failed)
+    with fin(str(run.out / METRICS)):
+        write_json(run.out / METRICS, m)
+    return {}
 
+
+def summary(run, report, rep) -> None:
+    print(format_table(run.state["metrics"]))
+    log.info("onboard_masks %s (%s): %d sequences done, %d resumed, %d failed",
+             run.cfg.dataset.name, run.cfg.onboard_masks.method, len(report.done),
+             len(report.resumed), len(report.failed))
+
+
+STAGE = Stage(
+    "onboard_masks", factory="stages.onboard_masks:make_work", parallel=True,
+    folder=lambda run: run.paths.onboarding_masks,
+    config=lambda run: {"dataset": OmegaConf.to_container(run.cfg.dataset),
+                        "onboard_masks": OmegaConf.to_container(run.cfg.onboard_masks),
+                        "seed": int(run.cfg.seed)},
+    units=lambda run: sequence_keys(run.dataset),
+    is_done=lambda run, key: sequence_done(run.out, key),
+    reads=lambda run: [Path(run.cfg.dataset.root)],
+    finish=finish, summary=summary)
+main = STAGE.main
 
 if __name__ == "__main__":
     entry(__name__, main)

@@ -27,6 +27,7 @@ from pathlib import Path
 
 from pipeline.config import CONF_DIR, load_config
 from pipeline.engine.state import STAGE_CONFIG
+from pipeline.layout import Layout
 from pipeline.submission import BOP_H3, SubmissionError, load_checked, write_submission
 from pipeline.utils.files import FileFormatError, read_json
 
@@ -52,7 +53,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _dataset_facts(name: str, outputs_root: Path | None, bop_root: Path | None):
-    """(results folder, targets or None, object ids or None, note) of one dataset config."""
+    """(layout, targets or None, object ids or None, note) of one dataset config."""
     from pipeline.bop.dataset import BopDataset
 
     ov = [f"dataset={name}"]
@@ -61,7 +62,7 @@ def _dataset_facts(name: str, outputs_root: Path | None, bop_root: Path | None):
     if bop_root is not None:
         ov.append(f"dataset.root={bop_root / name}")
     cfg = load_config(ov)
-    results_dir = Path(cfg.outputs_root) / cfg.dataset.name / "results"
+    layout = Layout.from_config(cfg)
     if str(cfg.dataset.split) != "test":
         raise SubmissionError(f"dataset config {name}: split is {cfg.dataset.split!r}; a "
                               "submission needs the results of the test split")
@@ -69,10 +70,10 @@ def _dataset_facts(name: str, outputs_root: Path | None, bop_root: Path | None):
         ds = BopDataset.from_config(cfg.dataset)
         targets = ds.targets(cfg.dataset.targets_file or "test_targets_bop24.json")
         obj_ids = ds.obj_ids()
-        return results_dir, targets, obj_ids, None
+        return layout, targets, obj_ids, None
     except FileFormatError as e:
         log.warning("%s: targets and object ids not checked: %s", name, e)
-        return results_dir, None, None, f"targets and object ids not checked: {e}"
+        return layout, None, None, f"targets and object ids not checked: {e}"
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -84,13 +85,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         for name in names:
             if not (CONF_DIR / "dataset" / f"{name}.yaml").is_file():
                 raise SubmissionError(f"no dataset config conf/dataset/{name}.yaml")
-            results_dir, targets, obj_ids, note = _dataset_facts(name, args.outputs_root,
-                                                                 args.bop_root)
-            path = results_dir / f"{args.method}_{name}-test.json"
+            layout, targets, obj_ids, note = _dataset_facts(name, args.outputs_root,
+                                                            args.bop_root)
+            path = layout.results_file(name, args.method, "test")
             f = load_checked(path, args.method, name, targets, obj_ids)
             if note:
                 f.notes.append(note)
-            marker = results_dir / args.method / STAGE_CONFIG
+            marker = layout.match(name, args.method) / STAGE_CONFIG
             configs[name] = read_json(marker, "match stage config").get("config", {}) \
                 if marker.is_file() else {}
             if not configs[name]:
@@ -99,8 +100,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except FileFormatError as e:
         print(f"submission: error: {e}", file=sys.stderr)
         return 2
-    out_root = args.outputs_root or Path(load_config([]).outputs_root)
-    out = args.out or out_root / "submission" / args.method
+    layout = Layout.from_config(load_config([] if args.outputs_root is None else
+                                            [f"outputs_root={args.outputs_root}"]))
+    out = args.out or layout.submission(args.method)
     manifest = write_submission(out, args.method, checked, configs, CONF_DIR.parent,
                                 args.hash_checkpoints)
     for f in checked:

@@ -1,4 +1,6 @@
-"""Execution of work units: resumable, fault-isolating, local or distributed."""
+"""Execution of work units on this machine, resumable and fault-isolating: one process, or a
+pool of spawned processes (``engine.workers``); and the stage runner that every entry point
+of ``stages/`` declares itself to (``pipeline.engine.runner.Stage``)."""
 
 from pipeline.engine.batching import BatchOOMError, run_batched
 from pipeline.engine.local import (
@@ -13,17 +15,11 @@ from pipeline.engine.local import (
     skipped_items,
 )
 from pipeline.engine.lock import StageLockedError
+from pipeline.engine.runner import Stage, StageRun, Upstream, unit_options
 from pipeline.engine.stage import Finishing, stage_main
 from pipeline.engine.state import open_stage_dir, write_report
 
-__all__ = ["BatchOOMError", "Finishing", "RunReport", "SkippedItem", "StageLockedError",
-           "UnitFailure", "commit_inputs", "failed_units", "left_out_upstream",
-           "open_stage_dir", "run_batched", "run_units", "skip_item", "skipped_items",
-           "stage_main", "unit_options", "write_report"]
-
-
-def unit_options(cfg) -> dict:
-    """``run_units`` keyword arguments from ``cfg.engine``: fail_fast, progress, redo."""
-    e = cfg.engine
-    return {"fail_fast": bool(e.fail_fast), "progress": bool(e.progress),
-            "redo": bool(e.get("redo", False))}
+__all__ = ["BatchOOMError", "Finishing", "RunReport", "SkippedItem", "Stage", "StageLockedError",
+           "StageRun", "UnitFailure", "Upstream", "commit_inputs", "failed_units",
+           "left_out_upstream", "open_stage_dir", "run_batched", "run_units", "skip_item",
+           "skipped_items", "stage_main", "unit_options", "write_report"]

@@ -278,7 +278,8 @@ def run_units(
         workers: with ``factory``, run the pending units in that many spawned processes
             (``pipeline.engine.pool``); the report is the same as a serial run's.
         factory: ``("module:function", overrides)``: each worker composes the config from
-            ``overrides`` and calls ``function(cfg)`` to get its ``work``.
+            ``overrides`` and calls ``function(cfg)`` to get its ``work`` (a plain mapping
+            instead of overrides: ``function(mapping)``; ``pool.factory_work``).
     """
     keys = list(keys)
 

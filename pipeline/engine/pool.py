@@ -1,13 +1,15 @@
 """Work units in a pool of spawned processes, for stages whose units are CPU-bound.
 
 ``run_units(..., workers=N, factory=("stages.fit_gaussians:make_work", overrides))`` lands
-here when more than one unit is pending. Each worker is a fresh (spawned) process: it composes
-the config from the stage's Hydra overrides, builds its own ``work`` with the factory, and
-runs one unit at a time through ``run_units`` (so failures, skipped items and their records
-behave exactly as in one process). Torch threads are shared out (``torch.set_num_threads``:
-the parent's count divided by the workers, at least 1). The merged report lists units in key
-order, as a serial run's; a unit's outputs do not depend on which worker made it (every unit
-draws from its own seed).
+here when more than one unit is pending. Each worker is a fresh (spawned) process: it builds
+its own ``work`` from the factory (``factory_work``: ``make_work(load_config(overrides))``,
+or ``make_work(mapping)`` when the factory carries a plain mapping instead of Hydra overrides,
+as the synthetic data build does), and runs one unit at a time through ``run_units`` (so
+failures, skipped items and their records behave exactly as in one process). A stage's workers
+share torch's threads out (``torch.set_num_threads``: the parent's count divided by the
+workers, at least 1); a mapping factory's (a build outside a stage config) import no torch.
+The merged report lists units in key order, as a serial run's; a unit's outputs do not depend
+on which worker made it (every unit draws from its own seed).
 
 Spawn, not fork: Embree's thread pool, OpenMP and CUDA do not survive a fork.
 """
@@ -18,7 +20,7 @@ import importlib
 import logging
 import multiprocessing as mp
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -43,16 +45,27 @@ def _die_with_parent() -> None:
             pass
 
 
-def _init(factory: str, overrides: list[str], threads: int) -> None:
+def factory_work(factory: tuple[str, Sequence[str] | Mapping[str, Any]]) -> Callable[[str], Any]:
+    """The ``work`` a factory builds: ``("module:function", overrides)`` ->
+    ``function(load_config(overrides))``; ``("module:function", mapping)`` ->
+    ``function(mapping)``."""
+    spec, args = factory
+    module, func = spec.split(":")
+    if not isinstance(args, Mapping):
+        from pipeline.config import load_config
+
+        args = load_config(list(args))
+    return getattr(importlib.import_module(module), func)(args)
+
+
+def _init(factory: str, args: Any, threads: int | None) -> None:
     _die_with_parent()
-    import torch
-
-    from pipeline.config import load_config
-
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
-    torch.set_num_threads(threads)
-    module, func = factory.split(":")
-    _WORKER["work"] = getattr(importlib.import_module(module), func)(load_config(overrides))
+    if threads is not None:
+        import torch
+
+        torch.set_num_threads(threads)
+    _WORKER["work"] = factory_work((factory, args))
 
 
 def _one(args: tuple[str, str, str | None]):
@@ -64,12 +77,11 @@ def _one(args: tuple[str, str, str | None]):
 
 
 def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
-                   factory: tuple[str, Sequence[str]], workers: int, fail_fast: bool,
+                   factory: tuple[str, Sequence[str] | Mapping[str, Any]], workers: int,
+                   fail_fast: bool,
                    progress: bool, record_dir: str | Path | None,
                    load_skips: Callable[[str], list]):
     """The ``run_units`` report of ``keys``, running ``pending`` in ``workers`` processes."""
-    import torch
-
     from pipeline.engine.local import RunReport
 
     t0 = time.perf_counter()
@@ -77,13 +89,18 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
     todo = set(pending)
     report.resumed = [k for k in keys if k not in todo]
     n = min(int(workers), len(pending))
-    threads = max(1, torch.get_num_threads() // n)
+    threads = None
+    if not isinstance(factory[1], Mapping):  # a stage's workers: torch threads shared out
+        import torch
+
+        threads = max(1, torch.get_num_threads() // n)
     rec = None if record_dir is None else str(record_dir)
     parts = {}
     bar = Progress(stage, len(keys), enabled=progress)
     bar.update(n=len(report.resumed))
     ctx = mp.get_context("spawn")
-    with ctx.Pool(n, _init, (factory[0], list(factory[1]), threads)) as pool:
+    args = factory[1] if isinstance(factory[1], Mapping) else list(factory[1])
+    with ctx.Pool(n, _init, (factory[0], args, threads)) as pool:
         try:
             for key, r in zip(pending, pool.imap(_one, [(stage, k, rec) for k in pending]),
                               strict=True):

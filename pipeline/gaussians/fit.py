@@ -30,6 +30,7 @@ import torch.nn.functional as F
 from pipeline.bop.camera import Camera
 from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
 from pipeline.gaussians.rasterize import raster_options, rasterize
+from pipeline.layout import frame_file, sequence_key
 from pipeline.models.masks import mask_iou
 from pipeline.utils.inputs import note_input
 
@@ -126,7 +127,7 @@ def load_onboarding_views(
             if onb.masks == "gt":
                 mask = scene.read_mask(im_id, gt.gt_id, visib=True)
             elif onb.masks == "estimated":
-                p = Path(masks_dir) / f"obj_{obj_id:06d}_{side}" / f"{im_id:06d}.png"
+                p = Path(masks_dir) / sequence_key(obj_id, side) / frame_file(im_id)
                 m = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE)
                 note_input(p)
                 if m is None:

@@ -1,4 +1,5 @@
-"""Onboard one object of a BOP dataset: load its crops, fit its Gaussians, evaluate, save."""
+"""Onboard one object of a BOP dataset: load its crops, fit its Gaussians, evaluate, save; and
+the fit stage's ``metrics.json`` over all objects (``fit_metrics``)."""
 
 from __future__ import annotations
 
@@ -8,7 +9,6 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.config import dataset_out_dir
 from pipeline.gaussians.fit import (
     evaluate_views,
     fit_gaussians,
@@ -16,7 +16,8 @@ from pipeline.gaussians.fit import (
     split_holdout,
 )
 from pipeline.gaussians.model import Gaussians, write_ply
-from pipeline.utils.files import write_json
+from pipeline.layout import Layout, obj_key
+from pipeline.utils.files import read_json, write_json
 
 
 def _finite(x: float) -> float | None:
@@ -30,15 +31,15 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
     onb = cfg.fit
     bg = np.asarray(list(onb.background), dtype=np.float32)
     views = load_onboarding_views(dataset, obj_id, onb,
-                                  dataset_out_dir(cfg) / "onboarding_masks", bg)
+                                  Layout.from_config(cfg).onboarding_masks(cfg.dataset.name), bg)
     train, test = split_holdout(views, int(onb.holdout_every))
     gray = str(cfg.dataset.get("color", "rgb")) == "gray"
     t_load = time.perf_counter() - t0
     g, stats = fit_gaussians(train, onb, cfg.renderer, str(cfg.device), int(cfg.seed) + obj_id,
                              gray=gray, log_every=int(onb.get("log_every", 0)),
-                             log_name=f"obj_{obj_id:06d}")
+                             log_name=obj_key(obj_id))
     ev = evaluate_views(g, test, onb, cfg.renderer, str(cfg.device), gray=gray)
-    name = f"obj_{obj_id:06d}"
+    name = obj_key(obj_id)
     write_ply(Path(out_dir) / f"{name}.ply", g)
     metrics = {"obj_id": obj_id, "psnr_masked": _finite(ev["psnr_masked"]),
                "iou": _finite(ev["iou"]), "psnr_min": _finite(ev.get("psnr_min")),
@@ -52,3 +53,24 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
                "densify": stats["densify"]}
     write_json(Path(out_dir) / f"{name}.json", metrics)
     return g, metrics
+
+
+def fit_metrics(out_dir: str | Path, keys: list[str], masks: str) -> dict:
+    """The fit stage's ``metrics.json``: means over the objects fitted (their ``.json``) and
+    per object the held-out PSNR / IoU, seconds, Gaussians and frames."""
+    per_obj = {k: read_json(Path(out_dir) / f"{k}.json") for k in keys
+               if (Path(out_dir) / f"{k}.json").is_file()}
+    vals = list(per_obj.values())
+
+    def mean(name: str) -> float | None:
+        xs = [v[name] for v in vals if v.get(name) is not None]
+        return round(sum(xs) / len(xs), 4) if xs else None
+
+    return {
+        "n_objects": len(vals), "masks": str(masks),
+        "psnr_masked_mean": mean("psnr_masked"),
+        "iou_mean": mean("iou"), "fit_seconds_mean": mean("fit_seconds"),
+        "n_gaussians_mean": mean("n_gaussians"),
+        "objects": {k: {m: v.get(m) for m in ("psnr_masked", "iou", "fit_seconds",
+                                                "n_gaussians", "n_train", "n_heldout")}
+                    for k, v in per_obj.items()}}

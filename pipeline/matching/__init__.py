@@ -2,10 +2,12 @@
 
 - ``scoring``: ``TemplateBank``, ``score_proposals`` (top-K global, local patch score, final).
 - ``detect``: ``select_detections`` (threshold, per-object NMS, max dets), ``bop_records``.
-- ``run``: the match stage's per-scene flow and the method / results-file names.
+- ``run``: matching one image (crops, descriptors, scores, detections).
+- ``scene``: the match stage's unit (one scene into its part) and the merge into the BOP
+  results file.
 
-The names below are imported on first use (PEP 562), so that ``pipeline.matching.run``'s
-naming helpers, which the score stage needs, do not import torch (2 s of every score run).
+The names of a run (method, results file) are ``pipeline.layout``'s. The names below are
+imported on first use (PEP 562), so that importing the package costs no torch.
 """
 
 from importlib import import_module

@@ -246,36 +246,22 @@ def format_report(scores: DetectionScores, title: str = "") -> str:
     return "\n".join(lines)
 
 
-def collect_pipeline_problems(dataset_dir: str | Path,
-                              selectors: Mapping[str, Sequence[str]] | None = None,
-                              exclude: Sequence[str] = ()
-                              ) -> dict[str, dict[str, Any]]:
-    """Per stage: failed units, skipped items and their reasons, from the ``report.json``
-    files under ``dataset_dir``.
+def problems_of_reports(reports: Sequence[str | Path]) -> dict[str, dict[str, Any]]:
+    """Per stage: failed units, skipped items and their reasons, summed over the stage
+    ``report.json`` files ``reports`` that exist, in their order (a missing one: that stage
+    did not run; an unreadable one is skipped with a warning).
 
     Returns ``{stage: {"failed_units": n, "skipped_items": m, "skipped_by_reason":
-    {error: count}}}``. ``selectors`` keeps only the reports of this run where a folder names
-    a variant: e.g. ``{"proposals": ["classical"], "results": ["gfreedet-classical"]}`` skips
-    ``proposals/sam/report.json``. A report under ``<top>/<a>/<b>/`` is kept when every
-    folder level below ``<top>`` that a selector lists matches (``descriptors`` takes
-    ``[descriptor, source]``). Reports under ``scores/`` (this stage's own) and under the
-    top folders named in ``exclude`` (stages this run does not use, e.g. ``gaussians`` for
-    CAD templates) are skipped.
-    Reports written before sub-unit skips existed (no ``n_skipped``) count 0 skipped.
+    {error: count}}}`` (``stage``: the report's, else its folder's name). Reports written
+    before sub-unit skips existed (no ``n_skipped``) count 0 skipped.
     """
-    root = Path(dataset_dir)
-    selectors = selectors or {}
     out: dict[str, dict[str, Any]] = {}
-    for p in sorted(root.glob("**/report.json")):
-        parts = p.relative_to(root).parts[:-1]
-        if not parts or parts[0] == "scores" or parts[0] in exclude:
-            continue
-        want = list(selectors.get(parts[0], []))
-        if any(i + 1 < len(parts) and parts[i + 1] != w for i, w in enumerate(want)):
+    for p in map(Path, reports):
+        if not p.is_file():
             continue
         try:
             rep = read_json(p, "stage report")
-            stage, n = str(rep.get("stage", parts[0])), int(rep.get("n_failed", 0))
+            stage, n = str(rep.get("stage", p.parent.name)), int(rep.get("n_failed", 0))
             n_skip = int(rep.get("n_skipped", 0))
             reasons = {str(k): int(v) for k, v in (rep.get("skipped_by_reason") or {}).items()}
         except (FileFormatError, AttributeError, TypeError, ValueError) as e:
@@ -290,12 +276,3 @@ def collect_pipeline_problems(dataset_dir: str | Path,
     for d in out.values():
         d["skipped_by_reason"] = dict(sorted(d["skipped_by_reason"].items()))
     return out
-
-
-def collect_pipeline_failures(dataset_dir: str | Path,
-                              selectors: Mapping[str, Sequence[str]] | None = None
-                              ) -> dict[str, int]:
-    """Per stage: failed work units + items skipped inside finished units (e.g. corrupt
-    images), summed over the ``report.json`` files (``collect_pipeline_problems``)."""
-    return {k: v["failed_units"] + v["skipped_items"]
-            for k, v in collect_pipeline_problems(dataset_dir, selectors).items()}

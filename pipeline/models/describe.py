@@ -1,4 +1,5 @@
-"""Describing the templates of one object (stage ``describe_templates``).
+"""Describing the templates of one object (stage ``describe_templates``), and the stage's work
+unit (``DescribeObjects``: one object's rows, kept as a part until the merged table is written).
 
 Template folder contract (docs/ARCHITECTURE.md): ``<dir>/obj_XXXXXX/{rgb,depth,mask}/NNNNNN.png``
 + ``poses.json`` (``{"camera": ..., "templates": [{"template_id", "R": [9], "t_mm": [3],
@@ -14,12 +15,15 @@ import numpy as np
 import torch
 
 from pipeline.bop import io
+from pipeline.engine import commit_inputs
 from pipeline.engine.batching import run_batched
+from pipeline.layout import RunPaths, parse_obj_key
 from pipeline.models.crops import make_crops, to_model_image
 from pipeline.models.descriptors.base import Descriptor
-from pipeline.models.descriptors.store import template_rows
+from pipeline.models.descriptors.store import template_rows, write_templates
 from pipeline.models.masks import masks_to_boxes_xywh
 from pipeline.utils.files import FileFormatError, read_json
+from pipeline.utils.inputs import not_recording
 
 
 def template_objects(templates_dir: str | Path) -> list[int]:
@@ -28,8 +32,13 @@ def template_objects(templates_dir: str | Path) -> list[int]:
     if not d.is_dir():
         raise FileFormatError(f"templates folder not found: {d} (run stages.render_templates "
                               "for this dataset and onboarding source first)")
-    return sorted(int(p.name[4:]) for p in d.iterdir()
-                  if p.is_dir() and p.name.startswith("obj_") and p.name[4:].isdigit())
+    ids = []
+    for p in d.iterdir():
+        try:
+            ids += [parse_obj_key(p.name)] if p.is_dir() else []
+        except ValueError:
+            continue  # not an object's folder
+    return sorted(ids)
 
 
 def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Descriptor,
@@ -75,3 +84,30 @@ def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Desc
             [np.asarray(t["t_mm"], np.float64) for t in keep],
             cls.cpu().numpy(), patches.cpu().numpy(), valid.cpu().numpy())
     return rows, skipped
+
+
+class DescribeObjects:
+    """``work(key)`` of the describe_templates stage: the descriptor built on first use, then
+    one object's template rows written to ``paths.descriptor_part(key)``; ``skipped`` counts
+    the templates with an empty mask per object described."""
+
+    def __init__(self, descriptor_cfg, device: str, color: str, paths: RunPaths) -> None:
+        self.descriptor_cfg, self.device, self.color, self.paths = (descriptor_cfg, device,
+                                                                    color, paths)
+        self.skipped: dict[str, int] = {}
+        self._desc: Descriptor | None = None
+
+    def __call__(self, key: str) -> None:
+        if self._desc is None:
+            from pipeline.models import build_descriptor
+
+            with not_recording():  # the model is the stage's, not one object's input
+                self._desc = build_descriptor(self.descriptor_cfg, self.device)
+        obj_dir = self.paths.template_object(key)
+        rows, n_skip = describe_object_templates(obj_dir, parse_obj_key(key), self._desc,
+                                                 color=self.color)
+        if not rows:
+            raise ValueError(f"{obj_dir}: no template with a non-empty mask")
+        self.skipped[key] = n_skip
+        commit_inputs()  # before the part is_done looks for
+        write_templates(self.paths.descriptor_part(key), rows)

@@ -31,6 +31,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from pipeline.layout import Layout
 from pipeline.nightly import record
 from pipeline.nightly.experiment import ExperimentError, load_experiment, write_vars
 from pipeline.utils.files import FileFormatError, read_json, write_json
@@ -73,7 +74,7 @@ def _metrics_of(entries: list[dict[str, Any]], run_dir: Path) -> dict[tuple[str,
         out[(e["dataset"], e["method"])] = {
             "segmentor": e["segmentor"], "source": e["source"], "descriptor": e["descriptor"],
             "AP": s.get("AP"), "AP50": s.get("AP50"), "AP75": s.get("AP75"),
-            "AR100": s.get("AR100"), "s_per_image": scores_time(s, p),
+            "AR100": s.get("AR100"), "s_per_image": scores_time(s, p, run_dir),
             "failures": int(sum((s.get("pipeline_failures") or {}).values()))}
     return out
 
@@ -84,7 +85,8 @@ def run(args: argparse.Namespace) -> int:
     exp = load_experiment(args.experiment, args.overrides)
     write_vars(exp)
     outputs = args.outputs_root
-    runs_root = outputs / "runs"
+    layout = Layout.at(outputs)
+    runs_root = layout.runs()
     runs_root.mkdir(parents=True, exist_ok=True)
     for r in record.mark_stale_runs(runs_root):
         print(f"nightly: run {r} was left running by a process that is gone: recorded as "
@@ -114,7 +116,7 @@ def run(args: argparse.Namespace) -> int:
           + (f", {' '.join(exp['overrides'])}" if exp["overrides"] else "") + ")", flush=True)
     old = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
-        res = run_dag(list(args.dvc_args), timings=outputs / "dag_timings.json")
+        res = run_dag(list(args.dvc_args), timings=layout.dag_timings())
     finally:
         signal.signal(signal.SIGTERM, old)
     cmds = record.stage_commands(Path.cwd())  # the DAG dvc ran
@@ -163,10 +165,10 @@ def run(args: argparse.Namespace) -> int:
     man["status"] = "complete"
     from pipeline.nightly.history import append_rows, rows_of_run
 
-    n = append_rows(outputs / "history.parquet", rows_of_run(man, _metrics_of(entries, run_dir)))
+    n = append_rows(layout.history(), rows_of_run(man, _metrics_of(entries, run_dir)))
     write_json(mpath, man)
     print(f"nightly: run {run_id} complete in {res.total_s / 60:.1f} min; history "
-          f"{outputs / 'history.parquet'} has {n} rows; record {mpath}", flush=True)
+          f"{layout.history()} has {n} rows; record {mpath}", flush=True)
     return 0
 
 

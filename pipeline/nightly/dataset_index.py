@@ -19,6 +19,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from pipeline.layout import Layout
 from pipeline.utils.files import FileFormatError, write_json
 
 
@@ -55,7 +56,7 @@ def main(argv: list[str]) -> int:
     except FileFormatError as e:
         print(f"dataset_index: error: {e}", file=sys.stderr)
         return 2
-    out = Path(cfg.outputs_root) / "bop_index" / f"{cfg.dataset.name}.json"
+    out = Layout.from_config(cfg).bop_index(cfg.dataset.name)
     write_json(out, {"dataset": str(cfg.dataset.name), "split": str(cfg.dataset.split), **info})
     print(f"dataset_index: {cfg.dataset.name}: {info['n_files']} files, {info['bytes']} bytes, "
           f"digest {info['digest'][:16]} -> {out}")

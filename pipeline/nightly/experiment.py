@@ -34,11 +34,13 @@ import yaml
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from pipeline import layout as L
 from pipeline.config import CONF_DIR
 from pipeline.utils.files import FileFormatError, write_text
 
 EXPERIMENT_DIR = CONF_DIR / "experiment"
 VARS_FILE = Path("experiment.yaml")
+OUTPUTS = L.Layout.at("outputs")  # the DAG's outputs_root (dvc.yaml names the same paths)
 LEADERBOARD_SLOTS = 6  # dvc.yaml's leaderboard stage lists this many score folders
 # per template source: the results' method prefix, the scores folder's suffix and the overrides
 # that pick it in describe, match and score (templates.source, static by default)
@@ -185,7 +187,7 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
         split_args = [f"dataset.split={split}", "dataset.targets_file=null"] \
             if split and split != "test" else []
         return {"ds": d, "split": split or "test",
-                "data": f"outputs/bop/{d}" if synthetic else f"outputs/bop_index/{d}.json",
+                "data": str(OUTPUTS.synth_dataset(d) if synthetic else OUTPUTS.bop_index(d)),
                 "base": [*exp["dataset_overrides"], *split_args]}
 
     dsi = {d: ds_item(d) for d in exp["datasets"]}
@@ -220,17 +222,30 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
                                                  so.get("propose", []))}
                       for d, it in dsi.items() for g in exp["segmentors"]}
     out["match"] = {f"{d}-{g}-source{s['index']}": {
-        "ds": d, "seg": g, "source": s, "split": it["split"],
+        "ds": d, "seg": g, "source": s, "split": it["split"], "data": it["data"],
         "args": _args(it["base"], dev, so.get("match", []))}
         for d, it in dsi.items() for g in exp["segmentors"] for s in sources}
     out["score"] = {f"{d}-{g}-source{s['index']}": {
         "ds": d, "seg": g, "source": s, "split": it["split"], "data": it["data"],
-        "args": _args(it["base"], so.get("score", []))}
+        "fit": fit_reads(d, s["name"]), "args": _args(it["base"], so.get("score", []))}
         for d, it in dsi.items() for g in exp["segmentors"] for s in sources}
-    score_dirs = [f"outputs/{d}/scores" for d in exp["datasets"]]
-    out["leaderboard_deps"] = (score_dirs + [score_dirs[-1]] * LEADERBOARD_SLOTS
-                               )[:LEADERBOARD_SLOTS]
+    out["leaderboard_deps"] = _slots([str(OUTPUTS.scores_root(d)) for d in exp["datasets"]])
+    out["leaderboard_results"] = _slots([str(OUTPUTS.results_dir(d)) for d in exp["datasets"]])
     return out
+
+
+def _slots(paths: list[str]) -> list[str]:
+    """``LEADERBOARD_SLOTS`` entries: ``paths``, the last repeated to fill the slots."""
+    return (paths + [paths[-1]] * LEADERBOARD_SLOTS)[:LEADERBOARD_SLOTS]
+
+
+def fit_reads(ds: str, source: str) -> list[str]:
+    """The files of the fit stages the score stage reads for ``source`` templates (their
+    failures count in its scores): three deps, the templates' report repeated for CAD."""
+    if source != "static":
+        return [str(OUTPUTS.templates(ds, source) / L.REPORT)] * 3
+    return [str(OUTPUTS.gaussians(ds) / L.REPORT), str(OUTPUTS.gaussians(ds) / L.METRICS),
+            str(OUTPUTS.onboarding_masks(ds) / L.REPORT)]
 
 
 def write_vars(exp: dict[str, Any], path: Path = VARS_FILE) -> Path:

@@ -41,6 +41,7 @@ from typing import Any
 
 import yaml
 
+from pipeline.layout import REPORT, Layout, default_method, run_name
 from pipeline.utils.files import FileFormatError, read_json, write_bytes, write_json
 
 MANIFEST = "manifest.json"
@@ -205,7 +206,7 @@ def dataset_records(exp: Mapping[str, Any], outputs_root: Path) -> dict[str, Any
 
     out = {}
     for d in exp["datasets"]:
-        idx = outputs_root / "bop_index" / f"{d}.json"
+        idx = Layout.at(outputs_root).bop_index(d)
         try:
             if idx.is_file():
                 out[d] = read_json(idx, "dataset index")
@@ -272,15 +273,14 @@ def copy_run_outputs(exp: Mapping[str, Any], outputs_root: Path, run_dir: Path
     from pipeline.metrics.evaluate import load_coco_gt
 
     entries = []
+    outs, copy = Layout.at(outputs_root), Layout.at(run_dir)  # the copy keeps the layout
     for d in exp["datasets"]:
-        ds_out = outputs_root / d
         split = (exp.get("splits") or {}).get(d) or "test"
         gt_done = False
         for seg in exp["segmentors"]:
             for src in exp["sources"]:
-                method = f"{'gfreedet' if src == 'static' else 'cnos'}-{seg}"
-                run = seg if src == "static" else f"{seg}-{src}"
-                sdir = ds_out / "scores" / run
+                method, run = default_method(seg, src), run_name(seg, src)
+                sdir = outs.scores(d, run)
                 scores_p = sdir / "scores.json"
                 e: dict[str, Any] = {"dataset": d, "method": method, "segmentor": seg,
                                      "source": src, "descriptor": exp["descriptor"],
@@ -291,25 +291,24 @@ def copy_run_outputs(exp: Mapping[str, Any], outputs_root: Path, run_dir: Path
                     continue
                 for f in ("scores.json", "metrics.json", "per_object_ap.csv"):
                     if (sdir / f).is_file():
-                        write_bytes(run_dir / d / "scores" / run / f, (sdir / f).read_bytes())
-                rep = ds_out / "results" / method / "report.json"
+                        write_bytes(copy.scores(d, run) / f, (sdir / f).read_bytes())
+                rep = outs.match(d, method) / REPORT
                 if rep.is_file():
-                    write_bytes(run_dir / d / "results" / method / "report.json",
-                                rep.read_bytes())
-                res = ds_out / "results" / f"{method}_{d}-{split}.json"
+                    write_bytes(copy.match(d, method) / REPORT, rep.read_bytes())
+                res = outs.results_file(d, method, split)
                 if res.is_file():
                     _gz_json(res, run_dir / "results" / f"{res.name}.gz")
                     e["results"] = f"results/{res.name}.gz"
                 s = read_json(scores_p, "scores file")
-                e["scores"] = f"{d}/scores/{run}/scores.json"
+                e["scores"] = (copy.scores(d, run) / "scores.json").relative_to(run_dir).as_posix()
                 e["pipeline_failures"] = s.get("pipeline_failures") or {}
                 if not gt_done:
-                    gt_done = _copy_gt(exp, d, ds_out, run_dir, load_coco_gt)
+                    gt_done = _copy_gt(exp, d, outs, run_dir, load_coco_gt)
                 entries.append(e)
     return entries
 
 
-def _copy_gt(exp: Mapping[str, Any], d: str, ds_out: Path, run_dir: Path, load_coco_gt
+def _copy_gt(exp: Mapping[str, Any], d: str, outs: Layout, run_dir: Path, load_coco_gt
              ) -> bool:
     """The COCO GT the score stage used (its gt_cache, else rebuilt) -> ``gt/<d>.json.gz``."""
     from pipeline.bop.dataset import BopDataset
@@ -324,7 +323,7 @@ def _copy_gt(exp: Mapping[str, Any], d: str, ds_out: Path, run_dir: Path, load_c
         ds = BopDataset.from_config(cfg.dataset)
         gt = load_coco_gt(ds, ds.targets(cfg.dataset.targets_file),
                           float(cfg.score.visib_gt_min),
-                          ds_out / "scores" / "gt_cache" if cfg.score.gt_cache else None)
+                          outs.gt_cache(d) if cfg.score.gt_cache else None)
     except FileFormatError:
         return False
     gt = {k: gt[k] for k in ("images", "annotations", "categories")}

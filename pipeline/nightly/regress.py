@@ -22,6 +22,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
+from pipeline.layout import Layout
 from pipeline.nightly.record import read_manifests
 from pipeline.utils.files import FileFormatError, read_json, write_json
 
@@ -115,7 +116,7 @@ def _time(man: dict[str, Any], e: dict[str, Any]) -> float | None:
     from pipeline.report.leaderboard import scores_time
 
     p = Path(man["_dir"]) / e["scores"]
-    t = scores_time(read_json(p, "scores file"), p)
+    t = scores_time(read_json(p, "scores file"), p, Path(man["_dir"]))
     return t if t >= 0 else None
 
 
@@ -162,7 +163,7 @@ def check_runs(run: dict[str, Any], base: dict[str, Any], settings: dict[str, An
 
 
 def complete_runs(outputs: Path, experiment: str | None = None) -> list[dict[str, Any]]:
-    runs = [m for m in read_manifests(outputs / "runs") if m.get("status") == "complete"]
+    runs = [m for m in read_manifests(Layout.at(outputs).runs()) if m.get("status") == "complete"]
     return [m for m in runs if experiment is None or m["experiment"]["name"] == experiment]
 
 
@@ -177,11 +178,12 @@ def check_latest(outputs: Path, experiment: str | None = None, baseline: str | N
     exp = run["experiment"]
     settings = dict(exp["resolved"].get("regression") or {})
     if baseline is not None:
-        base = next((m for m in read_manifests(outputs / "runs") if m["run_id"] == baseline),
+        base = next((m for m in read_manifests(Layout.at(outputs).runs())
+                     if m["run_id"] == baseline),
                     None)
         if base is None:
             raise FileFormatError(f"--baseline {baseline}: no run folder "
-                                  f"{outputs / 'runs' / baseline}")
+                                  f"{Layout.at(outputs).runs() / baseline}")
         if base.get("status") != "complete":
             raise FileFormatError(f"--baseline {baseline}: that run is {base.get('status')}, "
                                   "not complete")

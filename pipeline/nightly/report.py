@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from pipeline.layout import Layout
 from pipeline.nightly.history import read_history
 from pipeline.nightly.record import read_manifests
 from pipeline.nightly.regress import Check
@@ -131,11 +132,13 @@ def _change_rows(check: Check | None) -> tuple[list[str], list[list[str]], list[
 
 def write_nightly_pages(outputs: Path, check: Check | None) -> tuple[Path, Path]:
     """Write ``outputs/nightly.md`` and ``outputs/nightly.html`` (module docstring)."""
-    mans = read_manifests(outputs / "runs")
+    layout = Layout.at(outputs)
+    md_path, html_path, pictures = layout.nightly()
+    mans = read_manifests(layout.runs())
     complete = [m for m in mans if m.get("status") == "complete"]
     latest = next((m for m in reversed(complete) if check is None
                    or m["run_id"] == check.run_id), complete[-1] if complete else None)
-    hist = read_history(outputs / "history.parquet")
+    hist = read_history(layout.history())
     if latest is not None:
         hist = hist[hist["experiment"] == latest["experiment"]["name"]]
         hist = hist[hist["status"] == "complete"]
@@ -196,7 +199,7 @@ def write_nightly_pages(outputs: Path, check: Check | None) -> tuple[Path, Path]
         for ds in latest["experiment"]["resolved"]["datasets"]:
             if hist.empty or ds not in set(hist["dataset"]):
                 continue
-            png = plot_dataset(hist, ds, outputs / "nightly" / f"{ds}.png")
+            png = plot_dataset(hist, ds, pictures / f"{ds}.png")
             md += [f"![{ds}](nightly/{png.name})", ""]
             b64 = base64.b64encode(png.read_bytes()).decode("ascii")
             hp.append(f"<h3>{e(ds)}</h3><img alt=\"{e(ds)}\" "
@@ -226,5 +229,4 @@ def write_nightly_pages(outputs: Path, check: Check | None) -> tuple[Path, Path]
     page = ("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>GFreeDet nightly"
             f"</title><style>{CSS}</style></head><body>\n" + "\n".join(hp)
             + "\n</body></html>\n")
-    return (write_text(outputs / "nightly.md", "\n".join(md) + "\n"),
-            write_text(outputs / "nightly.html", page))
+    return (write_text(md_path, "\n".join(md) + "\n"), write_text(html_path, page))

@@ -19,17 +19,14 @@ import numpy as np
 
 from pipeline.bop import io
 from pipeline.bop.dataset import BopDataset
+from pipeline.layout import frame_file, parse_sequence_key, sequence_key
 from pipeline.models.masks import mask_iou  # noqa: F401  (re-exported: the stage's IoU)
 from pipeline.onboarding.grabcut_hull import MaskEstimate, estimate_grabcut_hull
-from pipeline.onboarding.sequence import (
-    SIDES,
-    OnboardingSequence,
-    load_sequence,
-    sequence_key,
-)
+from pipeline.onboarding.sequence import OnboardingSequence, load_sequence
 from pipeline.utils.files import FileFormatError, read_json, write_json
 
 METHODS: tuple[str, ...] = ("grabcut_hull", "sam", "gt")
+RECORD = "iou.json"  # a sequence's record, written last: the unit is done once it exists
 
 
 class NoShippedMasksError(FileFormatError):
@@ -70,10 +67,10 @@ def sequence_keys(ds: BopDataset) -> list[str]:
                               "onboarding sequences)")
     keys = []
     for p in sorted(d.iterdir()):
-        parts = p.name.split("_")
-        if p.is_dir() and len(parts) == 3 and parts[0] == "obj" and parts[1].isdigit() and (
-                parts[2] in SIDES):
-            keys.append(sequence_key(int(parts[1]), parts[2]))
+        try:
+            keys += [sequence_key(*parse_sequence_key(p.name))] if p.is_dir() else []
+        except ValueError:
+            continue  # not a sequence folder
     return keys
 
 
@@ -88,7 +85,7 @@ def run_sequence(ds: BopDataset, obj_id: int, side: str, cfg, out_dir: str | Pat
     est = estimate_masks(seq, cfg, device, seed, state)
     t_est = time.perf_counter() - t0 - t_load
     for im_id, m in zip(seq.im_ids, est.masks, strict=True):
-        io.write_mask(seq_dir / f"{im_id:06d}.png", m)
+        io.write_mask(seq_dir / frame_file(im_id), m)
     rec: dict = {"sequence": seq.key, "obj_id": obj_id, "side": side, "method": str(cfg.method),
                  "n_frames": len(seq), "im_ids": seq.im_ids, "has_gt": seq.gt_masks is not None,
                  "seconds_load": round(t_load, 3), "seconds": round(t_est, 3)}
@@ -97,7 +94,7 @@ def run_sequence(ds: BopDataset, obj_id: int, side: str, cfg, out_dir: str | Pat
         rec.update(iou=[round(v, 6) for v in ious], mean_iou=float(np.mean(ious)),
                    min_iou=float(np.min(ious)))
     rec["info"] = _jsonable(est.info)
-    write_json(seq_dir / "iou.json", rec)
+    write_json(seq_dir / RECORD, rec)
     return rec
 
 
@@ -122,7 +119,7 @@ def summarize(out_dir: str | Path, keys: list[str]) -> dict:
     per_seq, per_obj, frames = {}, {}, []
     secs = []
     for k in keys:
-        p = Path(out_dir) / k / "iou.json"
+        p = Path(out_dir) / k / RECORD
         if not p.is_file():
             continue
         r = read_json(p, "onboarding mask record")
@@ -159,3 +156,22 @@ def format_table(metrics: dict) -> str:
         lines.append(f"{'overall':<18} {o['mean_iou']:>9.4f} {o['min_iou']:>9.4f} "
                      f"{o['mean_seconds_per_sequence']:>7.2f}")
     return "\n".join(lines)
+
+
+def sequence_done(out_dir: str | Path, key: str) -> bool:
+    """Sequence ``key``'s masks are all written (its ``iou.json`` exists)."""
+    return (Path(out_dir) / key / RECORD).is_file()
+
+
+class EstimateSequences:
+    """``work(key)`` of the onboard_masks stage: one sequence's masks and record into ``out``
+    (the SAM predictor, when used, loaded once)."""
+
+    def __init__(self, dataset: BopDataset, cfg, out: str | Path, device: str, seed: int) -> None:
+        self.ds, self.cfg, self.out, self.device, self.seed = dataset, cfg, out, device, seed
+        self.state: dict = {}
+
+    def __call__(self, key: str) -> None:
+        obj_id, side = parse_sequence_key(key)
+        run_sequence(self.ds, obj_id, side, self.cfg, self.out, self.device, self.seed,
+                     self.state)

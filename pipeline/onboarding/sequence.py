@@ -13,22 +13,8 @@ import numpy as np
 
 from pipeline.bop.camera import Camera, Fisheye624
 from pipeline.bop.dataset import BopScene
+from pipeline.layout import sequence_key
 from pipeline.utils.files import FileFormatError
-
-SIDES: tuple[str, ...] = ("up", "down")
-
-
-def sequence_key(obj_id: int, side: str) -> str:
-    """Work-unit key and folder name of a sequence: ``obj_XXXXXX_<side>``."""
-    return f"obj_{int(obj_id):06d}_{side}"
-
-
-def parse_sequence_key(key: str) -> tuple[int, str]:
-    """Inverse of ``sequence_key``: ``"obj_000003_up" -> (3, "up")``."""
-    parts = key.split("_")
-    if len(parts) != 3 or parts[0] != "obj" or not parts[1].isdigit() or parts[2] not in SIDES:
-        raise ValueError(f"not an onboarding sequence key: {key!r} (expected obj_XXXXXX_up|down)")
-    return int(parts[1]), parts[2]
 
 
 @dataclass

@@ -30,11 +30,12 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from pipeline.layout import Layout
 from pipeline.utils.files import write_json
 
 RUNNING = re.compile(r"^Running stage '([^']+)'")
 UNCHANGED = re.compile(r"^Stage '([^']+)' didn't change, skipping")
-TIMINGS = Path("outputs") / "dag_timings.json"
+TIMINGS = Layout.at("outputs").dag_timings()
 # the stage times of a clean `make demo` on 2 cores, for the ETA of a first run
 REFERENCE = Path(__file__).resolve().parents[2] / "assets" / "dag_timings_2cores.json"
 

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from pipeline.layout import REPORT, Layout
 from pipeline.utils.files import FileFormatError, read_json, write_text
 
 log = logging.getLogger(__name__)
@@ -104,15 +105,29 @@ def dataset_column(name: str) -> tuple[str, str]:
     return "real", name
 
 
-def scores_time(s: dict[str, Any], path: Path) -> float:
-    """Time per image of the scores file ``path`` (``outputs/<ds>/scores/<run>/scores.json``):
+def as_layout(root: str | Path | Layout) -> Layout:
+    """The layout of an outputs folder (or of a nightly run's copy of one)."""
+    return root if isinstance(root, Layout) else Layout.at(root)
+
+
+def _dataset_of(s: dict[str, Any], path: Path, layout: Layout) -> str:
+    """The dataset of the scores file ``path``: its ``meta``, else its folder."""
+    ds = (s.get("meta") or {}).get("dataset")
+    if ds is None:
+        ds = (layout.parse("scores", Path(path).parent) or {}).get("ds", "?")
+    return str(ds)
+
+
+def scores_time(s: dict[str, Any], path: Path, root: str | Path | Layout) -> float:
+    """Time per image of the scores file ``path`` (``<root>/<ds>/scores/<run>/scores.json``):
     its ``average_time_per_image``, else (-1: the results carry no time) the match stage's
-    measured mean in ``outputs/<ds>/results/<method>/report.json``; -1 when neither is known."""
+    measured mean in ``<root>/<ds>/results/<method>/report.json``; -1 when neither is known."""
     t = float(s.get("average_time_per_image", -1.0))
     method = (s.get("meta") or {}).get("method")
     if t >= 0 or not method:
         return t
-    rep = path.parents[2] / "results" / str(method) / "report.json"
+    layout = as_layout(root)
+    rep = layout.match(_dataset_of(s, path, layout), str(method)) / REPORT
     if not rep.is_file():
         return -1.0
     try:
@@ -122,16 +137,17 @@ def scores_time(s: dict[str, Any], path: Path) -> float:
         return -1.0
 
 
-def collect_rows(outputs_root: str | Path) -> list[LeaderRow]:
+def collect_rows(outputs_root: str | Path | Layout) -> list[LeaderRow]:
     """Our rows from ``<outputs_root>/*/scores/*/scores.json`` (unreadable files skipped)."""
+    layout = as_layout(outputs_root)
     groups: dict[tuple, dict[str, Any]] = {}
-    for p in sorted(Path(outputs_root).glob("*/scores/*/scores.json")):
+    for p in layout.scores_files():
         try:
             s = read_json(p, "scores file")
             meta = s.get("meta", {})
-            ds = str(meta.get("dataset", p.parents[2].name))
+            ds = _dataset_of(s, p, layout)
             ap = float(s["AP"])
-            t = scores_time(s, p)
+            t = scores_time(s, p, layout)
             share = _partial_share(s)
         except (FileFormatError, KeyError, TypeError, ValueError, AttributeError) as e:
             log.warning("leaderboard: skipping %s: %s", p, e)
@@ -185,24 +201,25 @@ def partial_mark(share: float | None) -> str:
     return "" if share is None else f" (partial: {100 * share:.0f}% of target images)"
 
 
-def collect_details(outputs_root: str | Path) -> list[list[str]]:
+def collect_details(outputs_root: str | Path | Layout) -> list[list[str]]:
     """One table row per scores file: the dataset's BOP numbers (AP in %), counts, failures."""
+    layout = as_layout(outputs_root)
     rows = []
     pct = lambda v: "-" if v is None or v < 0 else f"{100 * v:.1f}"  # noqa: E731
-    for p in sorted(Path(outputs_root).glob("*/scores/*/scores.json")):
+    for p in layout.scores_files():
         try:
             s = read_json(p, "scores file")
             meta, counts = s.get("meta", {}), s.get("counts", {})
-            t = scores_time(s, p)
+            t = scores_time(s, p, layout)
             fails = s.get("pipeline_failures") or {}
-            rows.append([str(meta.get("dataset", p.parents[2].name)), str(meta.get("method", "?")),
+            rows.append([_dataset_of(s, p, layout), str(meta.get("method", "?")),
                          str(meta.get("segmentor", p.parent.name)), str(meta.get("source", "?")),
                          pct(s["AP"]) + partial_mark(_partial_share(s)), pct(s.get("AP50")),
                          pct(s.get("AP75")),
                          pct(s.get("AR100")), "-" if t < 0 else f"{t:.3f}",
                          str(counts.get("n_images", "-")), str(counts.get("n_scored", "-")),
                          ", ".join(f"{k} {v}" for k, v in fails.items() if v) or "0",
-                         p.parent.relative_to(outputs_root).as_posix()])
+                         p.parent.relative_to(layout.root).as_posix()])
         except (FileFormatError, KeyError, TypeError, ValueError, AttributeError) as e:
             log.warning("leaderboard: skipping %s: %s", p, e)
     return rows
@@ -290,11 +307,11 @@ def render_html(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "",
             "</body></html>\n")
 
 
-def write_leaderboard(outputs_root: str | Path, reference_md: str | Path | None
+def write_leaderboard(outputs_root: str | Path | Layout, reference_md: str | Path | None
                       ) -> tuple[Path, Path]:
     """Re-render ``<outputs_root>/leaderboard.md`` and ``.html`` from every scores file."""
-    root = Path(outputs_root)
-    ours = collect_rows(root)
+    layout = as_layout(outputs_root)
+    ours = collect_rows(layout)
     note = ""
     paper: list[LeaderRow] = []
     if reference_md is not None:
@@ -303,27 +320,7 @@ def write_leaderboard(outputs_root: str | Path, reference_md: str | Path | None
         except FileFormatError as e:
             note = f"Paper rows unavailable: {e}"
             log.warning("leaderboard: %s", note)
-    details = collect_details(root)
-    return (write_text(root / "leaderboard.md", render_markdown(ours, paper, note, details)),
-            write_text(root / "leaderboard.html", render_html(ours, paper, note, details)))
-
-
-def main(argv: list[str] | None = None) -> int:
-    """``python -m pipeline.report.leaderboard [--outputs-root outputs] [--reference-md P]``."""
-    import argparse
-
-    repo = Path(__file__).resolve().parents[2]
-    ap = argparse.ArgumentParser(description="Re-render outputs/leaderboard.{md,html} from "
-                                             "every outputs/*/scores/*/scores.json")
-    ap.add_argument("--outputs-root", type=Path, default=Path("outputs"))
-    ap.add_argument("--reference-md", type=Path, default=repo / "docs" / "PAPER_NUMBERS.md")
-    args = ap.parse_args(argv)
-    md, page = write_leaderboard(args.outputs_root, args.reference_md)
-    print(f"wrote {md} and {page}")  # make demo prints the table once, at its end
-    return 0
-
-
-if __name__ == "__main__":
-    import sys
-
-    sys.exit(main())
+    details = collect_details(layout)
+    md, page = layout.leaderboard()
+    return (write_text(md, render_markdown(ours, paper, note, details)),
+            write_text(page, render_html(ours, paper, note, details)))

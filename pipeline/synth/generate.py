@@ -24,7 +24,6 @@ config gives the same bytes, whichever units are rebuilt.
 from __future__ import annotations
 
 import logging
-import multiprocessing as mp
 import time
 import zlib
 from collections.abc import Mapping, Sequence
@@ -36,10 +35,10 @@ from typing import Any
 import cv2
 import numpy as np
 
+from pipeline import layout
 from pipeline.bop import io
 from pipeline.bop.camera import Camera, Fisheye624
 from pipeline.engine import RunReport, run_units
-from pipeline.engine.progress import Progress
 from pipeline.render.raycast import (
     TexturedMesh,
     load_textured_mesh,
@@ -585,48 +584,41 @@ class _Build:
         self.n_scenes = int(s["test"]["scenes"])
 
     def keys(self) -> list[str]:
-        keys = ["models"]
-        keys += [f"onboarding/obj_{o.obj_id:06d}_{side}" for o in self.objects
+        keys = [layout.SYNTH_MODELS]
+        keys += [layout.synth_sequence_key(o.obj_id, side) for o in self.objects
                  for side in ("up", "down")]
-        keys += [f"test/{sid:06d}" for sid in range(1, self.n_scenes + 1)]
-        return keys + ["targets"]
+        keys += [layout.synth_scene_key(sid) for sid in range(1, self.n_scenes + 1)]
+        return keys + [layout.SYNTH_TARGETS]
 
     def work(self, key: str) -> None:
         s, root = self.s, self.root
-        if key == "models":
+        kind, ids = layout.parse_synth_key(key)
+        if kind == layout.SYNTH_MODELS:
             write_models(root, self.objects)
-        elif key.startswith("onboarding/"):
-            _, oid, side = key.split("/")[1].split("_")
-            build_onboarding(root, self.by_id[int(oid)], side, s)
-        elif key.startswith("test/"):
-            build_test_scene(root, int(key.split("/")[1]), self.objects, s)
+        elif kind == "onboarding":
+            build_onboarding(root, self.by_id[ids[0]], ids[1], s)
+        elif kind == "test":
+            build_test_scene(root, ids[0], self.objects, s)
         else:
             write_targets(root, s, self.n_scenes)
 
     def done(self, key: str) -> bool:
         s, root = self.s, self.root
-        if key == "models":
+        kind, ids = layout.parse_synth_key(key)
+        if kind == layout.SYNTH_MODELS:
             return (root / "objects.json").is_file() and (root / "models" /
                                                           "models_info.json").is_file()
-        if key.startswith("onboarding/"):
-            _, oid, side = key.split("/")[1].split("_")
-            return onboarding_done(root, int(oid), side, s)
-        if key.startswith("test/"):
-            return scene_done(root, int(key.split("/")[1]), s)
+        if kind == "onboarding":
+            return onboarding_done(root, ids[0], ids[1], s)
+        if kind == "test":
+            return scene_done(root, ids[0], s)
         return False  # targets: cheap, always rewritten from the scenes on disk
 
 
-_WORKER: dict[str, Any] = {}  # per worker process: its _Build
-
-
-def _init_worker(s: Mapping[str, Any], root: str, fail_fast: bool) -> None:
-    _WORKER.update(build=_Build(s, Path(root)), fail_fast=fail_fast)
-
-
-def _run_one(key: str) -> RunReport:
-    b = _WORKER["build"]
-    return run_units(f"data:{b.s['name']}", [key], b.work, b.done,
-                     fail_fast=_WORKER["fail_fast"], progress=False)
+def make_work(build: Mapping[str, Any]):
+    """``work(key)`` of a build ``{"synth": resolved synth config, "root": folder}``: the
+    factory the engine's spawned workers call (``pipeline.engine.pool.factory_work``)."""
+    return _Build(build["synth"], Path(build["root"])).work
 
 
 def build_dataset(synth_cfg: Mapping[str, Any], root: str | Path, fail_fast: bool = False,
@@ -635,8 +627,9 @@ def build_dataset(synth_cfg: Mapping[str, Any], root: str | Path, fail_fast: boo
 
     ``synth_cfg`` is the dataset config's ``synth`` block plus ``name``, ``split`` and
     ``onboarding_split`` (see ``conf/dataset/synth_*.yaml``). ``workers > 1`` renders the
-    onboarding and test units in that many fresh (spawned) processes; the bytes are the same,
-    every unit draws from its own seeded generator.
+    onboarding and test units in that many spawned processes of the engine
+    (``pipeline.engine.pool``, factory ``make_work``) after the models, before the targets;
+    the bytes are the same, every unit draws from its own seeded generator.
     """
     s = resolve_size(synth_cfg)
     root = Path(root)
@@ -648,25 +641,14 @@ def build_dataset(synth_cfg: Mapping[str, Any], root: str | Path, fail_fast: boo
     t0 = time.perf_counter()
     first = run_units(stage, keys[:1], b.work, b.done, fail_fast=fail_fast, progress=False)
     # spawn, not fork: Embree's thread pool does not survive a fork
-    with mp.get_context("spawn").Pool(int(workers), _init_worker,
-                                      (s, str(root), fail_fast)) as pool:
-        parts = []
-        with Progress(stage, len(keys), enabled=progress) as bar:
-            bar.update(keys[0])
-            for r in pool.imap_unordered(_run_one, keys[1:-1]):
-                parts.append(r)
-                bar.update(", ".join(r.done + r.resumed))
-        pool.close()  # a clean shutdown (the context's terminate() leaks a semaphore)
-        pool.join()
+    mid = run_units(stage, keys[1:-1], b.work, b.done, fail_fast=fail_fast, progress=progress,
+                    workers=int(workers),
+                    factory=("pipeline.synth.generate:make_work", {"synth": s, "root": str(root)}))
     last = run_units(stage, keys[-1:], b.work, b.done, fail_fast=fail_fast, progress=False)
     report = RunReport(stage=stage)
-    order = {k: i for i, k in enumerate(keys)}
-    for r in [first, *parts, last]:
+    for r in (first, mid, last):  # in key order, as a serial build reports
         report.done += r.done
         report.resumed += r.resumed
         report.failed += r.failed
-    report.done.sort(key=order.get)
-    report.resumed.sort(key=order.get)
-    report.failed.sort(key=lambda f: order.get(f.key, 0))
     report.seconds = time.perf_counter() - t0
     return report

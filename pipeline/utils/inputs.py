@@ -7,6 +7,10 @@ they read, and ``note_missing(path)`` for a file they looked for and did not fin
 ``recording()`` is active (``pipeline.engine.run_units`` opens one per unit) the calls are
 collected; outside one they cost nothing.
 
+``tracing()`` collects, for a whole run, every file opened for reading (an audit hook on
+``open``) and every ``note_input`` (readers in C: parquet, images): what a stage read, which
+``pipeline.engine.runner`` writes out for ``tests/test_dvc_reads.py`` (``GFREEDET_TRACE_READS``).
+
 A digest is ``{"size", "mtime_ns", "sha256"}`` (``{"missing": true}`` for an absent file).
 ``stale_inputs(recorded)`` compares a recorded set with the files as they are now: a file is
 unchanged when its size and mtime are the same, or, when only the mtime moved (a copy, a
@@ -20,6 +24,7 @@ import contextlib
 import contextvars
 import hashlib
 import os
+import sys
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
@@ -27,6 +32,8 @@ from typing import Any
 _CURRENT: contextvars.ContextVar[dict[str, dict[str, Any]] | None] = contextvars.ContextVar(
     "pipeline_inputs", default=None)
 _CHUNK = 1 << 20
+_TRACES: list[set[str]] = []  # the sets of the active tracing() blocks
+_HOOKED: list[bool] = []      # the audit hook is installed (once per process)
 
 
 def _sha256_file(path: Path) -> str:
@@ -56,6 +63,8 @@ def _key(path: str | Path) -> str:
 def note_input(path: str | Path, data: bytes | memoryview | None = None) -> None:
     """Record that the running unit read ``path`` (``data``: the bytes it read). The first
     read of a path in a unit is the one recorded."""
+    for t in _TRACES:
+        t.add(_key(path))
     rec = _CURRENT.get()
     if rec is None:
         return
@@ -84,6 +93,33 @@ def recording() -> Iterator[dict[str, dict[str, Any]]]:
         yield rec
     finally:
         _CURRENT.reset(token)
+
+
+def _audit(event: str, args: tuple) -> None:
+    if event != "open" or not _TRACES:
+        return
+    path, flags = args[0], args[2]
+    if isinstance(flags, int) and flags & os.O_ACCMODE != os.O_RDONLY:
+        return  # opened for writing
+    if isinstance(path, (str, bytes, os.PathLike)):
+        k = os.path.abspath(os.fsdecode(path))
+        for t in _TRACES:
+            t.add(k)
+
+
+@contextlib.contextmanager
+def tracing() -> Iterator[set[str]]:
+    """Every file opened for reading inside the block, in this process: ``{absolute path}``
+    (Python's ``open`` / ``os.open``, seen by an audit hook, and ``note_input``)."""
+    if not _HOOKED:
+        sys.addaudithook(_audit)
+        _HOOKED.append(True)
+    opened: set[str] = set()
+    _TRACES.append(opened)
+    try:
+        yield opened
+    finally:
+        _TRACES.remove(opened)
 
 
 @contextlib.contextmanager

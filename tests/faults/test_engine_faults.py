@@ -9,7 +9,7 @@ import pytest
 
 from pipeline.engine import run_units, skip_item
 from pipeline.engine.local import SKIP_DIR
-from pipeline.metrics.evaluate import collect_pipeline_failures, collect_pipeline_problems
+from pipeline.metrics.evaluate import problems_of_reports
 from pipeline.utils.files import FileFormatError, write_json
 
 
@@ -92,9 +92,10 @@ def test_score_counts_skipped_items_with_failed_units(tmp_path: Path):
     write_json(tmp_path / "ds" / "proposals" / "classical" / "report.json", rep.to_dict())
     write_json(tmp_path / "ds" / "results" / "m" / "report.json",  # an old-style report
                {"stage": "match", "n_failed": 1})
-    sel = {"proposals": ["classical"], "results": ["m"]}
-    assert collect_pipeline_failures(tmp_path / "ds", sel) == {"propose": 2, "match": 1}
-    probs = collect_pipeline_problems(tmp_path / "ds", sel)
+    probs = problems_of_reports([tmp_path / "ds" / "proposals" / "classical" / "report.json",
+                                 tmp_path / "ds" / "results" / "m" / "report.json"])
+    assert {k: v["failed_units"] + v["skipped_items"] for k, v in probs.items()} == {
+        "propose": 2, "match": 1}
     assert probs["propose"] == {"failed_units": 0, "skipped_items": 2,
                                 "skipped_by_reason": {"FileFormatError": 2}}
     assert probs["match"]["failed_units"] == 1 and probs["match"]["skipped_items"] == 0

@@ -4,6 +4,7 @@ it once."""
 
 from __future__ import annotations
 
+import pipeline.render.templates as template_files
 import stages.render_templates as render_stage
 from stages import describe_templates
 from tests.faults.conftest import DS, TEMPLATE_OVERRIDES, fresh_copy, infer, load, overrides
@@ -11,7 +12,7 @@ from tests.faults.conftest import DS, TEMPLATE_OVERRIDES, fresh_copy, infer, loa
 
 def test_half_rendered_object_is_counted_once(tiny, tmp_path, monkeypatch):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
-    real = render_stage.write_templates
+    real = template_files.write_templates
 
     def dies_on_object_3(obj_dir, *args, **kwargs):
         if obj_dir.name == "obj_000003":  # a few files written, then the disk is full
@@ -20,7 +21,7 @@ def test_half_rendered_object_is_counted_once(tiny, tmp_path, monkeypatch):
             raise OSError(f"no space left on device writing {obj_dir}")
         return real(obj_dir, *args, **kwargs)
 
-    monkeypatch.setattr(render_stage, "write_templates", dies_on_object_3)
+    monkeypatch.setattr(template_files, "write_templates", dies_on_object_3)
     args = overrides(d["out"], "templates.source=cad", *TEMPLATE_OVERRIDES)
     render_stage.main(args)
     tdir = d["out"] / DS / "templates" / "cad"

@@ -7,36 +7,42 @@ import json
 import pytest
 
 from pipeline.metrics.evaluate import (
-    collect_pipeline_failures,
     format_report,
     per_object_csv,
     pr_curve_csv,
+    problems_of_reports,
     scores_json,
 )
 from pipeline.metrics.scorer import score_results
 from pipeline.utils.files import write_json
 
 
-def test_collect_pipeline_failures_keeps_this_runs_reports(tmp_path):
+def test_pipeline_failures_count_this_runs_reports(tmp_path):
+    from pipeline.config import load_config
+    from pipeline.layout import REPORT, run_paths
+    from pipeline.metrics.score_run import upstream_reports
+
+    paths = run_paths(load_config([f"outputs_root={tmp_path}", "segmentor=sam",
+                                   "descriptor=dinov2_vits14", "matching.method_name=x"]))
+    lay, ds = paths.layout, paths.ds
     rep = lambda stage, n: {"stage": stage, "n_failed": n, "n_done": 3}  # noqa: E731
-    write_json(tmp_path / "onboarding_masks" / "report.json", rep("onboard_masks", 1))
-    write_json(tmp_path / "gaussians" / "report.json", rep("fit_gaussians", 2))
-    write_json(tmp_path / "templates" / "static" / "report.json", rep("render_templates", 4))
-    write_json(tmp_path / "templates" / "cad" / "report.json", rep("render_templates", 40))
-    write_json(tmp_path / "descriptors" / "dinov2" / "static" / "report.json",
+    write_json(lay.onboarding_masks(ds) / REPORT, rep("onboard_masks", 1))
+    write_json(lay.gaussians(ds) / REPORT, rep("fit_gaussians", 2))
+    write_json(lay.templates(ds, "static") / REPORT, rep("render_templates", 4))
+    write_json(lay.templates(ds, "cad") / REPORT, rep("render_templates", 40))
+    write_json(lay.descriptors(ds, "dinov2_vits14", "static") / REPORT,
                rep("describe_templates", 8))
-    write_json(tmp_path / "descriptors" / "classical" / "static" / "report.json",
-               rep("describe_templates", 80))
-    write_json(tmp_path / "proposals" / "sam" / "report.json", rep("propose", 16))
-    write_json(tmp_path / "scores" / "sam" / "report.json", rep("score", 100))
-    (tmp_path / "results" / "x").mkdir(parents=True)
-    (tmp_path / "results" / "x" / "report.json").write_text("not json")
-    got = collect_pipeline_failures(tmp_path, {"proposals": ["sam"], "templates": ["static"],
-                                               "descriptors": ["dinov2", "static"],
-                                               "results": ["x"]})
+    write_json(lay.descriptors(ds, "classical", "static") / REPORT, rep("describe_templates", 80))
+    write_json(lay.proposals(ds, "sam") / REPORT, rep("propose", 16))
+    write_json(lay.proposals(ds, "classical") / REPORT, rep("propose", 32))
+    write_json(lay.scores(ds, "sam") / REPORT, rep("score", 100))
+    lay.match(ds, "x").mkdir(parents=True)
+    (lay.match(ds, "x") / REPORT).write_text("not json")
+    got = {k: v["failed_units"] + v["skipped_items"]
+           for k, v in problems_of_reports(upstream_reports(paths)).items()}
     assert got == {"onboard_masks": 1, "fit_gaussians": 2, "render_templates": 4,
                    "describe_templates": 8, "propose": 16}
-    assert collect_pipeline_failures(tmp_path / "none") == {}
+    assert problems_of_reports([tmp_path / "none" / REPORT]) == {}
 
 
 def test_artifacts_text():

@@ -66,12 +66,20 @@ def test_score_stage_missing_results_fails_cleanly(run, capsys):
 
 
 def test_failures_of_stages_the_results_did_not_use_are_not_counted(tmp_path):
+    from pipeline.config import load_config
+    from pipeline.layout import run_paths
+    from pipeline.metrics.score_run import upstream_reports
     from pipeline.utils.files import write_json
-    from stages.score import _not_used_upstream
 
-    assert _not_used_upstream(tmp_path, "cad") == ("gaussians", "onboarding_masks")
-    assert _not_used_upstream(tmp_path, "static") == ()  # no fit metrics: assume estimated
-    write_json(tmp_path / "gaussians" / "metrics.json", {"masks": "gt"})
-    assert _not_used_upstream(tmp_path, "static") == ("onboarding_masks",)
-    write_json(tmp_path / "gaussians" / "metrics.json", {"masks": "estimated"})
-    assert _not_used_upstream(tmp_path, "static") == ()
+    def folders(*ov):
+        paths = run_paths(load_config([f"outputs_root={tmp_path}", *ov]))
+        return {p.relative_to(tmp_path / paths.ds).parts[0] for p in upstream_reports(paths)}
+
+    common = {"proposals", "results", "templates", "descriptors"}
+    assert folders("templates.source=cad") == common
+    assert folders() == common | {"gaussians", "onboarding_masks"}  # no fit metrics: estimated
+    fit = tmp_path / "synth_hopev2" / "gaussians" / "metrics.json"
+    write_json(fit, {"masks": "gt"})
+    assert folders() == common | {"gaussians"}
+    write_json(fit, {"masks": "estimated"})
+    assert folders() == common | {"gaussians", "onboarding_masks"}

@@ -8,8 +8,9 @@ from omegaconf import OmegaConf
 
 from pipeline.bop import io
 from pipeline.bop.dataset import BopDataset
+from pipeline.layout import parse_sequence_key, sequence_key
 from pipeline.onboarding.masks import NoShippedMasksError, estimate_masks, sequence_keys
-from pipeline.onboarding.sequence import load_sequence, parse_sequence_key, sequence_key
+from pipeline.onboarding.sequence import load_sequence
 from stages import onboard_masks as stage
 from tests.onboarding.toy_scene import render_sequence, write_bop_sequence
 

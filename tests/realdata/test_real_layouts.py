@@ -22,8 +22,9 @@ def layouts(tmp_path_factory):
 
 
 def _ov(name, root, out, *extra):
-    return [f"dataset={name}", f"dataset.root={root}", f"outputs_root={out}", "templates.source=cad",
-            "descriptor=classical", "templates.level=0", "templates.size=64",
+    return [f"dataset={name}", f"dataset.root={root}", f"outputs_root={out}",
+            "templates.source=cad", "descriptor=classical", "templates.level=0",
+            "templates.size=64",
             "engine.progress=false", "score.write_leaderboard=false", "score.plots=false",
             "matching.fixed_time=-1", *extra]
 

@@ -123,12 +123,12 @@ def test_write_leaderboard_with_and_without_reference(tmp_path):
 
 
 def test_leaderboard_command(tmp_path, capsys):
-    from pipeline.report.leaderboard import main
+    from stages.leaderboard import main
 
     write_scores(tmp_path, "synth_hopev2", "classical", 0.40, 0.7)
     ref = tmp_path / "REFERENCE.md"
     ref.write_text(REFERENCE)
-    assert main(["--outputs-root", str(tmp_path), "--reference-md", str(ref)]) == 0
+    assert main([f"outputs_root={tmp_path}", f"score.reference_md={ref}"]) == 0
     out = capsys.readouterr().out
     assert "wrote" in out and "| GFreeDet |" not in out  # make demo prints the table, once
     assert "| GFreeDet | SAM | static |" in (tmp_path / "leaderboard.md").read_text()

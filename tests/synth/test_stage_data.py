@@ -40,7 +40,7 @@ def test_data_stage_rebuilds_when_a_scan_changes(tmp_path):
     import shutil
 
     from pipeline.config import load_config
-    from stages.data import synth_hash
+    from pipeline.synth.build import synth_hash
 
     objects = tmp_path / "objects"
     shutil.copytree(Path(stage.__file__).resolve().parents[1] / "assets" / "objects", objects)

@@ -1,4 +1,5 @@
-"""The proposals parquet, one per scene: ``outputs/<ds>/proposals/<seg>/scene_NNNNNN.parquet``.
+"""The proposals parquet, one per scene: ``<proposals folder>/scene_NNNNNN.parquet``
+(``pipeline.layout``: ``outputs/<ds>/proposals/<seg>/``).
 
 Columns (docs/ARCHITECTURE.md): ``scene_id:int, im_id:int, proposal_id:int, rle_counts:str,
 height:int, width:int, bbox_x, bbox_y, bbox_w, bbox_h:float, score:float, time_s:float``
@@ -83,11 +84,6 @@ def iter_images(df: pd.DataFrame):
             boxes = g[["bbox_x", "bbox_y", "bbox_w", "bbox_h"]].to_numpy(np.float32)
             props = Proposals(masks, boxes, g["score"].to_numpy(np.float32))
         yield ImageProposals(int(sid), int(iid), props, t)
-
-
-def image_item(scene_id: int, im_id: int) -> str:
-    """How the inference stages name one test image in their reports (``skip_item``)."""
-    return f"scene_{int(scene_id):06d}/im_{int(im_id):06d}"
 
 
 def targets_by_scene(dataset, targets_file: str) -> dict[int, list[int]]:

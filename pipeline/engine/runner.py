@@ -1,0 +1,211 @@
+"""One stage's run: the skeleton every entry point in ``stages/`` shares, so that an entry point
+is its declaration.
+
+    STAGE = Stage("fit_gaussians", factory="stages.fit_gaussians:make_work",
+                  folder=lambda run: run.paths.gaussians, config=..., units=..., is_done=...,
+                  reads=..., finish=..., summary=..., parallel=True)
+    main = STAGE.main                          # python -m stages.fit_gaussians [overrides]
+
+``Stage.main(argv)`` (wrapped by ``stage_main``: one line and an exit status for a bad input, a
+held lock, a full disk):
+
+1. logging, ``cfg = load_config(argv)``, ``run = StageRun(...)`` (config, layout, dataset);
+2. ``skip(run)``: a reason to do nothing (logged, exit 0), e.g. no fit for CAD templates;
+3. ``open_stage_dir(folder(run), config(run), cfg.engine)``: lock, config marker (outputs made
+   under another config are emptied), disk reserve for the report; without ``config`` the
+   folder is only locked;
+4. ``run.work = make_work(cfg)`` of the ``factory`` module; the units ``units(run)``, less
+   those ``upstream(run)`` (an ``Upstream``) says an earlier stage failed and counted: left
+   out, listed under ``left_out_upstream``;
+5. ``run_units`` with that work, ``is_done``, the folder as record (resume, skipped items,
+   inputs) and the ``engine`` options; a ``parallel``
+   stage runs its units in ``engine.workers`` processes, each building its work through the
+   factory (``pipeline.engine.pool``);
+6. ``finish(run, report, fin)``: the writes after the units (aggregates, contact sheets),
+   each under ``fin`` (``Finishing``); its dict joins ``report.json``;
+7. ``report.json`` (``write_report``: unchanged on a no-op run), ``summary(run, report, rep)``
+   (the closing log line / print);
+8. exit status ``RunReport.exit_code(engine.strict)`` (``exit_code(run, report, rc)`` may
+   change it), 1 when a finishing write failed.
+
+A stage that is not a set of units (the data build, the leaderboard) gives ``body(run) ->
+exit status`` instead of 3-8.
+
+``reads(run)``: every file and folder the stage reads under ``outputs/`` (``pipeline.layout``)
+and the dataset root -- the declaration ``tests/test_dvc_reads.py`` holds against the deps of
+``dvc.yaml``. With ``GFREEDET_TRACE_READS=<file>`` set, a run appends one JSON line to
+``<file>``: the stage, its overrides, its folder and every file it opened for reading
+(``pipeline.utils.inputs.tracing``), which the test holds against the declaration.
+"""
+
+from __future__ import annotations
+
+import importlib
+import json
+import logging
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+from pipeline.engine.local import RunReport, left_out_upstream, run_units
+from pipeline.engine.stage import Finishing, stage_main
+from pipeline.engine.state import open_stage_dir, write_report
+from pipeline.layout import REPORT, RunPaths, run_paths
+
+log = logging.getLogger(__name__)
+TRACE_ENV = "GFREEDET_TRACE_READS"
+LOG_FORMAT = "%(levelname)s %(name)s: %(message)s"
+
+
+def unit_options(cfg) -> dict:
+    """``run_units`` keyword arguments from ``cfg.engine``: fail_fast, progress, redo."""
+    e = cfg.engine
+    return {"fail_fast": bool(e.fail_fast), "progress": bool(e.progress),
+            "redo": bool(e.get("redo", False))}
+
+
+@dataclass(frozen=True)
+class Upstream:
+    """The earlier stage whose failed units this stage leaves out: its ``report.json``, whether
+    a unit's input is there (``has_output(key)``) and what it is called in the log."""
+
+    report: Path
+    has_output: Callable[[str], bool]
+    what: str
+
+
+class StageRun:
+    """What one run of a stage knows: its config and overrides, its paths, the dataset, and
+    (once opened) its folder, units and work function; ``state`` for the stage's hooks."""
+
+    def __init__(self, stage: Stage, cfg, argv: Sequence[str]) -> None:
+        self.stage, self.cfg, self.argv = stage, cfg, list(argv)
+        self.paths: RunPaths = run_paths(cfg)
+        self.layout = self.paths.layout
+        self.out: Path | None = None
+        self.keys: list[str] = []
+        self.left_out: dict[str, str] = {}
+        self.work: Any = None
+        self.state: dict[str, Any] = {}
+
+    @cached_property
+    def dataset(self):
+        """``BopDataset`` of ``cfg.dataset`` (opened on first use)."""
+        from pipeline.bop.dataset import BopDataset
+
+        return BopDataset.from_config(self.cfg.dataset)
+
+    @cached_property
+    def scenes(self) -> dict[int, list[int]]:
+        """``{scene_id: image ids}`` of the dataset's targets file (the inference stages')."""
+        from pipeline.models.segmenters.store import targets_by_scene
+
+        return targets_by_scene(self.dataset, self.cfg.dataset.targets_file)
+
+    @property
+    def strict(self) -> bool:
+        return bool(self.cfg.engine.get("strict", False))
+
+
+@dataclass
+class Stage:
+    """A stage's declaration (see the module docstring for what ``main`` does with it)."""
+
+    name: str
+    reads: Callable[[StageRun], list[Path]]
+    factory: str | None = None                          # "module:make_work"
+    folder: Callable[[StageRun], Path] | None = None
+    config: Callable[[StageRun], Any] | None = None
+    units: Callable[[StageRun], list[str]] | None = None
+    is_done: Callable[[StageRun, str], bool] | None = None
+    upstream: Callable[[StageRun], Upstream | None] | None = None
+    skip: Callable[[StageRun], str | None] | None = None
+    finish: Callable[[StageRun, RunReport, Finishing], dict] | None = None
+    summary: Callable[[StageRun, RunReport, dict], None] | None = None
+    exit_code: Callable[[StageRun, RunReport, int], int] | None = None
+    body: Callable[[StageRun], int] | None = None
+    parallel: bool = False          # engine.workers processes through the factory
+    record: bool = True             # the folder keeps the units' records (resume, inputs)
+    progress: bool = True           # a progress bar (engine.progress)
+
+    def __post_init__(self) -> None:
+        self.main = stage_main(self.name)(self._main)
+        self.main.__name__ = "main"
+
+    def make_work(self, cfg) -> Any:
+        module, func = str(self.factory).split(":")
+        return getattr(importlib.import_module(module), func)(cfg)
+
+    def _main(self, argv: list[str]) -> int:
+        from pipeline.config import load_config
+        from pipeline.utils.inputs import tracing
+
+        logging.basicConfig(level=logging.INFO, format=LOG_FORMAT)
+        trace = os.environ.get(TRACE_ENV)
+        if not trace:
+            return self._run(load_config(argv), argv)
+        run = None
+        with tracing() as opened:
+            try:
+                cfg = load_config(argv)
+                run = StageRun(self, cfg, argv)
+                return self._run(cfg, argv, run)
+            finally:
+                _append_trace(trace, self.name, argv, run, opened)
+
+    def _run(self, cfg, argv: list[str], run: StageRun | None = None) -> int:
+        run = run or StageRun(self, cfg, argv)
+        if self.body is not None:
+            return int(self.body(run))
+        if self.skip is not None and (why := self.skip(run)):
+            log.info("%s: %s", self.name, why)
+            return 0
+        folder = self.folder(run)
+        if self.config is not None:
+            run.out = open_stage_dir(folder, self.config(run), cfg.engine)
+        else:
+            from pipeline.engine.lock import lock_dir
+
+            lock_dir(folder, float(cfg.engine.get("lock_wait_s", 0)))
+            run.out = Path(folder)
+        run.work = self.make_work(cfg)
+        run.keys = list(self.units(run))
+        up = self.upstream(run) if self.upstream is not None else None
+        if up is not None:
+            run.left_out = left_out_upstream(self.name, run.keys, up.report, up.has_output,
+                                             up.what)
+        opts = unit_options(cfg)
+        opts["progress"] = opts["progress"] and self.progress
+        if self.parallel:
+            opts.update(workers=int(cfg.engine.get("workers", 1)),
+                        factory=(str(self.factory), argv))
+        report = run_units(self.name, [k for k in run.keys if k not in run.left_out], run.work,
+                           is_done=None if self.is_done is None else
+                           (lambda k: self.is_done(run, k)),
+                           record_dir=run.out if self.record else None, **opts)
+        fin = Finishing(self.name)
+        rep = report.to_dict()
+        if self.finish is not None:
+            rep.update(self.finish(run, report, fin) or {})
+        if up is not None:
+            rep.setdefault("left_out_upstream", {"units": run.left_out})
+        rep.update(fin.report())
+        write_report(run.out / REPORT, rep, report)
+        if self.summary is not None:
+            self.summary(run, report, rep)
+        rc = report.exit_code(run.strict)
+        if self.exit_code is not None:
+            rc = self.exit_code(run, report, rc)
+        return fin.exit_code(rc)
+
+
+def _append_trace(trace: str, name: str, argv: Sequence[str], run: StageRun | None,
+                  opened: set[str]) -> None:
+    rec = {"stage": name, "argv": list(argv),
+           "folder": None if run is None or run.out is None else os.path.abspath(run.out),
+           "reads": sorted(opened)}
+    with open(trace, "a") as f:  # one line per run: concurrent runs append whole lines
+        f.write(json.dumps(rec) + "\n")

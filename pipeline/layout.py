@@ -1,0 +1,412 @@
+"""The artifact layout: every path under ``outputs/`` and every work-unit key.
+
+The one module that builds a path under ``outputs_root`` or formats and parses a unit key:
+stages, the nightly job, the reports and the tests ask it. The folders are config,
+``conf/paths/default.yaml`` (``cfg.paths``), with ``{ds}``, ``{source}``, ``{descriptor}``,
+``{segmentor}``, ``{method}``, ``{run}`` placeholders; ``dvc.yaml`` names the same paths
+(``tests/test_dvc_reads.py`` holds the two together).
+
+    layout = Layout.from_config(cfg)            # or Layout.at("outputs") without a config
+    layout.gaussians("synth_hopev2")            # outputs/synth_hopev2/gaussians
+    run = run_paths(cfg)                        # the paths of cfg's own run, bound
+    run.descriptors / "templates.parquet"       # outputs/<ds>/descriptors/<descriptor>/<source>/
+
+Unit keys (folder and file names too): objects ``obj_XXXXXX``, onboarding sequences
+``obj_XXXXXX_<side>``, scenes ``scene_NNNNNN``, items of a unit ``scene_NNNNNN/im_NNNNNN``;
+the data stage's units ``models``, ``onboarding/obj_XXXXXX_<side>``, ``test/NNNNNN``,
+``targets``. Names of a run: the method (``gfreedet-<seg>``, ``cnos-<seg>`` for CAD
+templates), its BOP results file ``<method>_<ds>-<split>.json`` and its scores folder
+(``<seg>``, ``<seg>-<source>``).
+
+Inside a stage folder, the engine keeps its own records (``.stage_config.json``, ``.done/``,
+``.skipped/``, ``.stage.lock``: ``pipeline.engine``) and each file format's writer names the
+files of one unit (``pipeline.render.templates``: ``rgb/ depth/ mask/``).
+"""
+
+from __future__ import annotations
+
+import re
+import string
+from collections.abc import Mapping
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+PATHS_FILE = Path(__file__).resolve().parent.parent / "conf" / "paths" / "default.yaml"
+SIDES: tuple[str, ...] = ("up", "down")
+REPORT = "report.json"     # every stage folder's report (pipeline.engine.write_report)
+METRICS = "metrics.json"   # a stage's aggregate metrics (onboarding masks, fit, scores)
+TEMPLATE_DESCRIPTORS = "templates.parquet"  # a descriptors folder's merged table
+TEMPLATE_POSES = "poses.json"  # written last into an object's templates (pipeline.render.templates)
+SOURCES: tuple[str, ...] = ("static", "cad")
+
+
+# ---- unit keys --------------------------------------------------------------------------
+def obj_key(obj_id: int) -> str:
+    """``obj_XXXXXX``: the unit of an object (fit, templates, descriptors)."""
+    return f"obj_{int(obj_id):06d}"
+
+
+def parse_obj_key(key: str) -> int:
+    """Inverse of ``obj_key``: ``"obj_000003" -> 3``."""
+    m = re.fullmatch(r"obj_(\d+)", key)
+    if m is None:
+        raise ValueError(f"not an object key: {key!r} (expected obj_XXXXXX)")
+    return int(m.group(1))
+
+
+def scene_key(scene_id: int) -> str:
+    """``scene_NNNNNN``: the unit of a test scene (propose, match)."""
+    return f"scene_{int(scene_id):06d}"
+
+
+def parse_scene_key(key: str) -> int:
+    """Inverse of ``scene_key``: ``"scene_000048" -> 48``."""
+    m = re.fullmatch(r"scene_(\d+)", key)
+    if m is None:
+        raise ValueError(f"not a scene key: {key!r} (expected scene_NNNNNN)")
+    return int(m.group(1))
+
+
+def sequence_key(obj_id: int, side: str) -> str:
+    """``obj_XXXXXX_<side>``: an onboarding sequence (its BOP folder name as well)."""
+    return f"obj_{int(obj_id):06d}_{side}"
+
+
+def parse_sequence_key(key: str) -> tuple[int, str]:
+    """Inverse of ``sequence_key``: ``"obj_000003_up" -> (3, "up")``."""
+    m = re.fullmatch(r"obj_(\d+)_(\w+)", key)
+    if m is None or m.group(2) not in SIDES:
+        raise ValueError(f"not an onboarding sequence key: {key!r} (expected obj_XXXXXX_up|down)")
+    return int(m.group(1)), m.group(2)
+
+
+def image_item(scene_id: int, im_id: int) -> str:
+    """``scene_NNNNNN/im_NNNNNN``: how a skipped test image is named in the stage reports."""
+    return f"{scene_key(scene_id)}/im_{int(im_id):06d}"
+
+
+def frame_file(im_id: int, ext: str = ".png") -> str:
+    """``NNNNNN.png``: a frame's file in a per-sequence or per-object folder."""
+    return f"{int(im_id):06d}{ext}"
+
+
+# the data stage's units (pipeline.synth.generate): models, per sequence, per scene, targets
+SYNTH_MODELS, SYNTH_TARGETS = "models", "targets"
+
+
+def synth_sequence_key(obj_id: int, side: str) -> str:
+    return f"onboarding/{sequence_key(obj_id, side)}"
+
+
+def synth_scene_key(scene_id: int) -> str:
+    return f"test/{int(scene_id):06d}"
+
+
+def parse_synth_key(key: str) -> tuple[str, tuple]:
+    """``(kind, ids)`` of a data-stage unit: ``("models", ())``, ``("onboarding", (obj_id,
+    side))``, ``("test", (scene_id,))``, ``("targets", ())``."""
+    if key in (SYNTH_MODELS, SYNTH_TARGETS):
+        return key, ()
+    kind, _, rest = key.partition("/")
+    if kind == "onboarding":
+        return kind, parse_sequence_key(rest)
+    if kind == "test" and rest.isdigit():
+        return kind, (int(rest),)
+    raise ValueError(f"not a data-stage unit key: {key!r}")
+
+
+# ---- names of a run ---------------------------------------------------------------------
+def default_method(segmentor: str, source: str) -> str:
+    """``gfreedet-<seg>`` (Gaussian templates: the GFreeDet method), ``cnos-<seg>`` for CAD
+    templates (the CNOS baseline)."""
+    return f"{'cnos' if source == 'cad' else 'gfreedet'}-{segmentor}"
+
+
+def method_name(cfg) -> str:
+    """``matching.method_name``, or ``default_method`` of the segmenter and template source."""
+    if cfg.matching.get("method_name"):
+        return str(cfg.matching.method_name)
+    return default_method(str(cfg.segmentor.name), str(cfg.templates.source))
+
+
+def bop_split_name(split: str) -> str:
+    """The split as BOP results file names write it: ``_`` as ``-`` (``test``, ``val``,
+    ``test_primesense`` -> ``test-primesense``, which the toolkit parses back to the folder
+    ``test_primesense``). HOT3D's ``test`` stays ``test`` when its scenes are read from
+    ``test_quest3/`` + ``test_aria/`` (``dataset.split_folders``)."""
+    return str(split).replace("_", "-")
+
+
+def results_file_name(method: str, ds: str, split: str) -> str:
+    """``<method>_<ds>-<split>.json``: only a results file of the test split is named ``-test``
+    and can be submitted (``stages.submission``); a val run is ``-val``."""
+    return f"{method}_{ds}-{bop_split_name(split)}.json"
+
+
+def segmentor_of(method: str) -> str:
+    """The segmenter a method name carries: ``gfreedet-sam`` -> ``sam`` (a name without
+    ``-`` is its own)."""
+    return method.split("-", 1)[1] if "-" in method else method
+
+
+def run_name(segmentor: str, source: str) -> str:
+    """Folder of one scored run under ``scores/``: ``<seg>``, or ``<seg>-<source>``."""
+    return segmentor if source == "static" else f"{segmentor}-{source}"
+
+
+# ---- paths ------------------------------------------------------------------------------
+@lru_cache(maxsize=1)
+def default_patterns() -> dict[str, str]:
+    """``conf/paths/default.yaml`` as a dict (for callers without a composed config)."""
+    from omegaconf import OmegaConf
+
+    return {str(k): str(v) for k, v in OmegaConf.to_container(OmegaConf.load(PATHS_FILE)).items()}
+
+
+class Layout:
+    """The folders under one ``outputs_root``, from the ``paths`` patterns."""
+
+    def __init__(self, root: str | Path, patterns: Mapping[str, str] | None = None) -> None:
+        self.root = Path(root)
+        self.patterns = dict(default_patterns() if patterns is None else patterns)
+
+    @classmethod
+    def from_config(cls, cfg) -> Layout:
+        """``cfg.outputs_root`` with ``cfg.paths`` (the defaults where a config has none)."""
+        paths = cfg.get("paths") if hasattr(cfg, "get") else None
+        return cls(cfg.outputs_root, None if paths is None else
+                   {str(k): str(v) for k, v in paths.items()})
+
+    @classmethod
+    def at(cls, root: str | Path) -> Layout:
+        """The default layout under ``root`` (the nightly job, reports, tests)."""
+        return cls(root)
+
+    def path(self, name: str, **fields: Any) -> Path:
+        """``root / patterns[name]`` with the placeholders filled."""
+        try:
+            return self.root / self.patterns[name].format(**{k: str(v) for k, v in
+                                                              fields.items()})
+        except KeyError as e:
+            raise KeyError(f"paths.{name}: no value for {e} (have {sorted(fields)})") from None
+
+    def glob(self, name: str, **fields: Any) -> list[Path]:
+        """Existing paths of pattern ``name``, placeholders not given matching anything."""
+        fmt = self.patterns[name]
+        names = {f for _, f, _, _ in string.Formatter().parse(fmt) if f}
+        pattern = fmt.format(**{f: str(fields.get(f, "*")) for f in names})
+        return sorted(self.root.glob(pattern))
+
+    def parse(self, name: str, path: str | Path) -> dict[str, str] | None:
+        """The placeholders of ``path`` if it is a path of pattern ``name``, else None."""
+        fmt = self.patterns[name]
+        regex, seen = "", set()
+        for lit, field, _, _ in string.Formatter().parse(fmt):
+            regex += re.escape(lit)
+            if field:
+                regex += f"(?P={field})" if field in seen else f"(?P<{field}>[^/]+)"
+                seen.add(field)
+        try:
+            rel = Path(path).relative_to(self.root).as_posix()
+        except ValueError:
+            return None
+        m = re.fullmatch(regex, rel)
+        return m.groupdict() if m else None
+
+    # per dataset
+    def onboarding_masks(self, ds: str) -> Path:
+        return self.path("onboarding_masks", ds=ds)
+
+    def onboarding_mask(self, ds: str, obj_id: int, side: str, im_id: int) -> Path:
+        """One frame's estimated mask (uint8 0/255 PNG, ideal-camera pixels)."""
+        return self.onboarding_masks(ds) / sequence_key(obj_id, side) / frame_file(im_id)
+
+    def gaussians(self, ds: str) -> Path:
+        return self.path("gaussians", ds=ds)
+
+    def gaussian(self, ds: str, key: str, ext: str = ".ply") -> Path:
+        """``obj_XXXXXX.ply`` (the 3DGS object) or ``.json`` (its fit metrics)."""
+        return self.gaussians(ds) / f"{key}{ext}"
+
+    def templates(self, ds: str, source: str) -> Path:
+        return self.path("templates", ds=ds, source=source)
+
+    def template_object(self, ds: str, source: str, key: str) -> Path:
+        """One object's templates (``pipeline.render.templates``: images + ``poses.json``)."""
+        return self.templates(ds, source) / key
+
+    def template_poses(self, ds: str, source: str, key: str) -> Path:
+        return self.template_object(ds, source, key) / TEMPLATE_POSES
+
+    def descriptors(self, ds: str, descriptor: str, source: str) -> Path:
+        return self.path("descriptors", ds=ds, descriptor=descriptor, source=source)
+
+    def template_descriptors(self, ds: str, descriptor: str, source: str) -> Path:
+        return self.descriptors(ds, descriptor, source) / TEMPLATE_DESCRIPTORS
+
+    def descriptor_part(self, ds: str, descriptor: str, source: str, key: str) -> Path:
+        """One object's rows, kept until the merged table is written (resume)."""
+        return self.descriptors(ds, descriptor, source) / "parts" / f"{key}.parquet"
+
+    def proposals(self, ds: str, segmentor: str) -> Path:
+        return self.path("proposals", ds=ds, segmentor=segmentor)
+
+    def proposal_file(self, ds: str, segmentor: str, key: str) -> Path:
+        """``scene_NNNNNN.parquet`` (``pipeline.models.segmenters.store``)."""
+        return self.proposals(ds, segmentor) / f"{key}.parquet"
+
+    def results_dir(self, ds: str) -> Path:
+        return self.path("results", ds=ds)
+
+    def results_file(self, ds: str, method: str, split: str) -> Path:
+        return self.results_dir(ds) / results_file_name(method, ds, split)
+
+    def results_methods(self, ds: str, split: str) -> list[str]:
+        """The methods with a results file of ``ds`` / ``split``, sorted."""
+        suffix = results_file_name("", ds, split)
+        return [p.name[:-len(suffix)] for p in sorted(self.results_dir(ds).glob(f"*{suffix}"))]
+
+    def match(self, ds: str, method: str) -> Path:
+        """The match stage's folder of one method: per-scene parts and ``report.json``."""
+        return self.path("match", ds=ds, method=method)
+
+    def match_part(self, ds: str, method: str, key: str) -> Path:
+        """``scene_NNNNNN.json``: one scene's records and times (``pipeline.matching.scene``)."""
+        return self.match(ds, method) / f"{key}.json"
+
+    def scores(self, ds: str, run: str) -> Path:
+        return self.path("scores", ds=ds, run=run)
+
+    def scores_root(self, ds: str) -> Path:
+        """The folder holding every scored run of ``ds`` (``scores/``)."""
+        return self.scores(ds, "-").parent
+
+    def gt_cache(self, ds: str) -> Path:
+        return self.path("gt_cache", ds=ds)
+
+    # across datasets
+    def bop_root(self) -> Path:
+        """Where the data stage builds the synthetic datasets (``bop_root``)."""
+        return self.path("bop")
+
+    def synth_dataset(self, ds: str) -> Path:
+        return self.bop_root() / ds
+
+    def bop_index(self, ds: str) -> Path:
+        return self.path("bop_index", ds=ds)
+
+    def scores_files(self) -> list[Path]:
+        """Every ``scores.json`` of every dataset and run, sorted."""
+        return [p / "scores.json" for p in self.glob("scores")
+                if (p / "scores.json").is_file()]
+
+    def leaderboard(self) -> tuple[Path, Path]:
+        """``(leaderboard.md, leaderboard.html)``."""
+        base = self.path("leaderboard")
+        return base.with_name(base.name + ".md"), base.with_name(base.name + ".html")
+
+    def runs(self) -> Path:
+        return self.path("runs")
+
+    def history(self) -> Path:
+        return self.path("history")
+
+    def nightly(self) -> tuple[Path, Path, Path]:
+        """``(nightly.md, nightly.html, nightly/)`` (the pictures' folder)."""
+        base = self.path("nightly")
+        return base.with_name(base.name + ".md"), base.with_name(base.name + ".html"), base
+
+    def compare(self, ds: str) -> Path:
+        return self.path("compare", ds=ds)
+
+    def submission(self, method: str) -> Path:
+        return self.path("submission", method=method)
+
+    def dag_timings(self) -> Path:
+        return self.path("dag_timings")
+
+
+@dataclass(frozen=True)
+class RunPaths:
+    """The paths of one configured run (dataset, template source, descriptor, segmenter,
+    method, split), from ``run_paths(cfg)``."""
+
+    layout: Layout
+    ds: str
+    source: str
+    descriptor: str
+    segmentor: str
+    method: str
+    split: str
+
+    @property
+    def onboarding_masks(self) -> Path:
+        return self.layout.onboarding_masks(self.ds)
+
+    @property
+    def gaussians(self) -> Path:
+        return self.layout.gaussians(self.ds)
+
+    def gaussian(self, key: str, ext: str = ".ply") -> Path:
+        return self.layout.gaussian(self.ds, key, ext)
+
+    @property
+    def templates(self) -> Path:
+        return self.layout.templates(self.ds, self.source)
+
+    def template_object(self, key: str) -> Path:
+        return self.layout.template_object(self.ds, self.source, key)
+
+    def template_poses(self, key: str) -> Path:
+        return self.layout.template_poses(self.ds, self.source, key)
+
+    @property
+    def descriptors(self) -> Path:
+        return self.layout.descriptors(self.ds, self.descriptor, self.source)
+
+    @property
+    def template_descriptors(self) -> Path:
+        return self.layout.template_descriptors(self.ds, self.descriptor, self.source)
+
+    def descriptor_part(self, key: str) -> Path:
+        return self.layout.descriptor_part(self.ds, self.descriptor, self.source, key)
+
+    @property
+    def proposals(self) -> Path:
+        return self.layout.proposals(self.ds, self.segmentor)
+
+    def proposal_file(self, key: str) -> Path:
+        return self.layout.proposal_file(self.ds, self.segmentor, key)
+
+    @property
+    def match(self) -> Path:
+        return self.layout.match(self.ds, self.method)
+
+    def match_part(self, key: str) -> Path:
+        return self.layout.match_part(self.ds, self.method, key)
+
+    @property
+    def results_file(self) -> Path:
+        return self.layout.results_file(self.ds, self.method, self.split)
+
+    @property
+    def run(self) -> str:
+        return run_name(self.segmentor, self.source)
+
+    @property
+    def scores(self) -> Path:
+        return self.layout.scores(self.ds, self.run)
+
+    @property
+    def gt_cache(self) -> Path:
+        return self.layout.gt_cache(self.ds)
+
+
+def run_paths(cfg) -> RunPaths:
+    """The paths of ``cfg``'s run: ``cfg.dataset``, ``cfg.templates.source``,
+    ``cfg.descriptor``, ``cfg.segmentor``, the method and the split."""
+    return RunPaths(Layout.from_config(cfg), str(cfg.dataset.name), str(cfg.templates.source),
+                    str(cfg.descriptor.name), str(cfg.segmentor.name), method_name(cfg),
+                    str(cfg.dataset.split))

@@ -1,0 +1,140 @@
+"""Matching one test scene (stage ``match``) and merging the scenes into the BOP results file.
+
+A scene unit reads its proposals (``<proposals>/scene_NNNNNN.parquet``, raw pixels), reads each
+image with proposals again for its crops (same colour conversion as ``propose``), matches it
+(``match_image``) and writes ``<match folder>/scene_NNNNNN.json``: the scene's BOP records,
+the number of images and per image the time split (segmenter, crops + descriptor, matching).
+Every record of one image carries time = segmenter seconds + matching seconds of that image.
+
+Faults: a test image that cannot be read again is left out of its scene (``skip_item``, item
+``scene_NNNNNN/im_NNNNNN``); a bad scene-level file fails the scene. Images the propose stage
+skipped (and counted) are left out without being counted again; a target image the proposals
+lack otherwise fails the scene. Images without proposals give no record (their GT counts as
+missed) and are not read.
+
+``merge_scenes`` gathers the parts in key order, writes ``matching.fixed_time`` on every record
+when set (``-1``: BOP's "time not recorded"; the measured times stay in the report) and sorts
+them (scene, image, -score, category, box): everything but ``time`` is deterministic.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from pipeline.engine import commit_inputs, skip_item, skipped_items
+from pipeline.layout import RunPaths, image_item, parse_scene_key
+from pipeline.matching.detect import bop_records, sort_records
+from pipeline.models.crops import to_model_image
+from pipeline.models.masks import rle_encode
+from pipeline.models.segmenters.store import iter_images, read_proposals, targets_by_scene
+from pipeline.utils.files import FileFormatError, read_json, write_json
+from pipeline.utils.inputs import not_recording
+
+
+class MatchScenes:
+    """``work(key)`` of the match stage: descriptor and template bank built on first use, then
+    one scene matched into its part."""
+
+    def __init__(self, dataset, cfg, paths: RunPaths) -> None:
+        self.ds, self.cfg, self.paths = dataset, cfg, paths
+        self.scenes = targets_by_scene(dataset, cfg.dataset.targets_file)
+        self.state: dict[str, Any] = {}
+
+    def setup(self) -> None:
+        if self.state:
+            return
+        from pipeline.matching.run import bank_from_table
+        from pipeline.models import build_descriptor
+        from pipeline.models.descriptors.store import read_templates
+
+        with not_recording():  # stage-wide (in the folder's config), no scene's input
+            desc = build_descriptor(self.cfg.descriptor, self.cfg.device)
+            bank = bank_from_table(read_templates(self.paths.template_descriptors), self.cfg.device)
+        # both or neither: a failed set-up is tried (and reported) again by the next scene
+        self.state["desc"], self.state["bank"] = desc, bank
+
+    def __call__(self, key: str) -> None:
+        from pipeline.matching.run import match_image
+
+        self.setup()
+        cfg, sid = self.cfg, parse_scene_key(key)
+        wanted = set(self.scenes[sid])
+        df = read_proposals(self.paths.proposal_file(key))
+        self.ds.open_scene(sid)  # a bad scene-level file fails the whole scene
+        seen, recs, split = set(), [], []
+        for ip in iter_images(df):
+            if ip.im_id not in wanted:
+                continue
+            seen.add(ip.im_id)
+            if len(ip.proposals) == 0:  # nothing to describe: no record, the image is done
+                continue
+            try:
+                img = to_model_image(self.ds.read_image(sid, ip.im_id, undistort=False),
+                                     cfg.dataset.color)
+            except FileFormatError as e:  # this image's file: left out, the scene goes on
+                skip_item(image_item(sid, ip.im_id), e)
+                continue
+            m = match_image(img, ip.proposals, self.state["desc"], self.state["bank"],
+                            cfg.matching, what=f"scene {sid} image {ip.im_id}")
+            segs = None
+            if cfg.matching.write_segmentation:
+                segs = [rle_encode(ip.proposals.masks[i]) for i in m.detections.proposal_index]
+            recs += bop_records(sid, ip.im_id, m.detections, ip.time_s + m.seconds, segs)
+            split.append([ip.im_id, round(float(ip.time_s), 6), round(m.describe_seconds, 6),
+                          round(m.seconds - m.describe_seconds, 6)])
+        # images the propose stage skipped: it counted them
+        upstream = {s.item for s in skipped_items(self.paths.proposals, key)}
+        missing = sorted(i for i in wanted - seen if image_item(sid, i) not in upstream)
+        if missing:
+            raise ValueError(f"{self.paths.proposal_file(key)} has no proposals for "
+                             f"images {missing[:10]}: re-run stages.propose")
+        commit_inputs()  # before the part is_done looks for
+        write_json(self.paths.match_part(key), {"scene_id": sid, "n_images": len(seen),
+                                                    "records": recs, "time_split": split},
+                   indent=None)
+
+
+@dataclass
+class MergedResults:
+    records: list[dict] = field(default_factory=list)  # sorted BOP records
+    times: dict[tuple[int, int], float] = field(default_factory=dict)  # measured, per image
+    n_images: int = 0
+    split: list[list[float]] = field(default_factory=list)  # per image: seg, desc, matching
+
+    def report(self) -> dict[str, Any]:
+        """The match report's fields of the measured times (``time`` may be fixed)."""
+        return {
+            "n_images": self.n_images, "n_detections": len(self.records),
+            "mean_time_s_images_with_detections": float(np.mean(list(self.times.values())))
+            if self.times else None}
+
+    def time_split(self) -> dict[str, Any]:
+        # per image with proposals: segmenter (propose), crops + descriptor, matching
+        return {"mean_time_split_s": dict(zip(
+                    ("segmenter", "descriptor", "matching"),
+                    (round(float(v), 6) for v in np.mean(self.split, axis=0)), strict=True))
+                if self.split else None,
+                "n_images_time_split": len(self.split)}
+
+
+def merge_scenes(paths: RunPaths, keys: list[str], fixed_time: float | None) -> MergedResults:
+    """The parts of ``keys`` that exist, merged (see the module docstring)."""
+    m = MergedResults()
+    for k in keys:
+        p = paths.match_part(k)
+        if not p.is_file():
+            continue
+        part = read_json(p, "match part")
+        m.n_images += int(part["n_images"])
+        m.split += [row[1:] for row in part.get("time_split", [])]
+        for r in part["records"]:
+            m.times[(r["scene_id"], r["image_id"])] = r["time"]
+        m.records += part["records"]
+    if fixed_time is not None:  # measured times stay in the report
+        for r in m.records:
+            r["time"] = float(fixed_time)
+    m.records = sort_records(m.records)
+    return m

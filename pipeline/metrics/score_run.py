@@ -1,0 +1,89 @@
+"""Scoring one run (stage ``score``): its results file against the dataset's GT, with the
+failures of the stages that made it.
+
+``upstream_reports(paths)`` lists the ``report.json`` of every stage whose outputs
+reached these results -- proposals, match, templates and descriptors of this run's segmenter,
+method, source and descriptor; for Gaussian templates also the fit and, when the fit used the
+estimated masks (``masks`` of ``gaussians/metrics.json``), the onboarding masks --, in path
+order. Their failed units and skipped items are the scores' ``pipeline_failures``
+(``pipeline_problems`` the same split by kind and reason), with the target images whose GT
+files are broken under ``score`` (``score.skip_broken_gt=true``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from pipeline.layout import METRICS, REPORT, RunPaths
+from pipeline.metrics.evaluate import problems_of_reports, score_results_file, write_scores
+from pipeline.utils.files import FileFormatError, read_json
+
+
+def fit_masks(paths: RunPaths) -> str:
+    """The masks the Gaussian fit used (``masks`` of ``gaussians/metrics.json``; ``estimated``
+    when unknown)."""
+    fit = paths.gaussians / METRICS
+    try:
+        return str(read_json(fit, "fit metrics").get("masks", "estimated")) if fit.is_file() \
+            else "estimated"
+    except FileFormatError:
+        return "estimated"
+
+
+def upstream_reports(paths: RunPaths, read_fit: bool = True) -> list[Path]:
+    """The reports whose failures reached this run's results (module docstring), sorted;
+    ``read_fit=False``: the onboarding masks' report too, without reading the fit's metrics
+    (what the stage may read)."""
+    reps = [paths.proposals, paths.match, paths.templates, paths.descriptors]
+    if paths.source == "static":
+        reps.append(paths.gaussians)
+        if not read_fit or fit_masks(paths) == "estimated":
+            reps.append(paths.onboarding_masks)
+    return sorted(p / REPORT for p in reps)
+
+
+def upstream_reads(paths: RunPaths) -> list[Path]:
+    """Every file the scoring of ``paths`` reads from the stages before it."""
+    fit = [paths.gaussians / METRICS] if paths.source == "static" else []
+    return [paths.results_file, *upstream_reports(paths, read_fit=False), *fit]
+
+
+def _reasons(errors: list[dict]) -> dict[str, int]:
+    out: dict[str, int] = {}
+    for e in errors:
+        out[e["error"]] = out.get(e["error"], 0) + 1
+    return dict(sorted(out.items()))
+
+
+def score_run(dataset, cfg, paths: RunPaths) -> tuple[Any, dict[str, int]]:
+    """Score ``paths.results_file`` on ``dataset`` by ``cfg.score`` and write
+    ``paths.scores`` (scores.json, metrics.json, CSVs, plots with ``score.plots``); returns the
+    scores and the failures per upstream stage."""
+    from pipeline.report.plots import plot_per_object_ap, plot_pr_curve
+
+    sc = cfg.score
+    scores = score_results_file(
+        dataset, paths.results_file, cfg.dataset.targets_file, float(sc.visib_gt_min),
+        str(sc.evaluator), list(sc.iou_thresholds), list(sc.max_dets),
+        float(sc.time_tolerance_s), gt_cache_dir=paths.gt_cache if sc.gt_cache else None,
+        skip_broken_gt=bool(sc.get("skip_broken_gt", False)))
+    problems = problems_of_reports(upstream_reports(paths))
+    if scores.gt_errors:  # target images whose GT files are broken: not scored
+        problems["score"] = {"failed_units": 0, "skipped_items": len(scores.gt_errors),
+                             "skipped_by_reason": _reasons(scores.gt_errors)}
+    failures = {k: v["failed_units"] + v["skipped_items"] for k, v in problems.items()}
+    meta = {"dataset": paths.ds, "method": paths.method, "segmentor": paths.segmentor,
+            "source": paths.source, "descriptor": paths.descriptor,
+            "split": cfg.dataset.split, "targets": cfg.dataset.targets_file,
+            "results_file": str(paths.results_file)}
+    write_scores(paths.scores, scores, meta, failures, pipeline_problems=problems)
+    if sc.plots:
+        title = f"{paths.method} on {paths.ds}"
+        plot_per_object_ap([o.obj_id for o in scores.per_object],
+                           [o.AP for o in scores.per_object],
+                           [o.AP50 for o in scores.per_object], paths.scores / "per_object_ap.png",
+                           f"per-object AP: {title}")
+        plot_pr_curve(scores.recall_thresholds, scores.precision_iou50, scores.precision_mean,
+                      paths.scores / "pr_curve.png", f"PR: {title}")
+    return scores, failures

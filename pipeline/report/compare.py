@@ -1,0 +1,290 @@
+"""Two or more methods on one dataset, side by side, with intervals (``python -m stages.compare``).
+
+Reads each method's results file (``outputs/<ds>/results/<method>_<ds>-<split>.json``; all
+of them without ``methods``), its match report and its segmenter's proposals, and the GT of
+the dataset config (``overrides``: Hydra overrides, e.g. the split). The first method is the
+reference. Writes ``<out>/compare.{json,md,html}`` (default ``outputs/compare/<ds>/``):
+
+- AP, AP50, AP75, AR@100 (the scorer's numbers);
+- the segmenter's proposal recall: the share of non-ignored GT instances covered by a
+  proposal with mask IoU >= 0.5 and >= 0.75, and proposals per image
+  (``pipeline.metrics.proposals``);
+- time per image split into segmenter, crops + descriptor, matching (match report);
+- per-object AP of each method, and each method's AP / per-object AP minus the reference's
+  with its paired bootstrap interval over the test images (``pipeline.metrics.bootstrap``);
+- pictures of the images where the reference and the second method differ most (per-image
+  AP): GT beside each method's detections (green: true positive at IoU 0.5, red: false),
+  PNG files beside the pages and inlined in the HTML.
+
+A missing or malformed input raises ``FileFormatError`` naming the file.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pipeline.layout import REPORT, Layout, segmentor_of
+from pipeline.utils.files import FileFormatError, atomic_write, write_json, write_text
+
+CSS = ("body{font-family:sans-serif;margin:2em;max-width:1500px}table{border-collapse:collapse;"
+       "margin:.5em 0 1.5em}td,th{border:1px solid #ccc;padding:3px 7px;text-align:right}"
+       "td:first-child,th:first-child{text-align:left}img{border:1px solid #ddd;margin:4px;"
+       "max-width:100%}")
+
+
+def _pct(v: float | None, signed: bool = False) -> str:
+    if v is None or not np.isfinite(v) or (not signed and v < 0):
+        return "-"
+    return f"{100 * v:+.1f}" if signed else f"{100 * v:.1f}"
+
+
+def _method_files(layout: Layout, ds: str, split: str, methods: list[str] | None
+                  ) -> dict[str, Path]:
+    results_dir = layout.results_dir(ds)
+    if methods is None:
+        methods = layout.results_methods(ds, split)
+        if len(methods) < 2:
+            raise FileFormatError(f"{results_dir}: {len(methods)} results file(s) "
+                                  f"{layout.results_file(ds, '*', split).name}; comparing needs "
+                                  "two or more (run stages.match)")
+    out = {}
+    for m in methods:
+        p = layout.results_file(ds, m, split)
+        if not p.is_file():
+            raise FileFormatError(f"no results file {p} for method {m} (run stages.match)")
+        out[m] = p
+    if len(out) < 2:
+        raise FileFormatError("--methods: name two or more methods")
+    return out
+
+
+def _draw(image: np.ndarray, panels: list[tuple[str, list[tuple[list[float], str]]]],
+          path: Path, title: str) -> Path:
+    from pipeline.report.plots import _pyplot
+
+    plt = _pyplot()
+    n = len(panels)
+    h, w = image.shape[:2]
+    fig, axes = plt.subplots(1, n, figsize=(3.6 * n * w / max(h, 1) * 0.75 + 0.5, 3.4), dpi=90)
+    for ax, (name, boxes) in zip(np.atleast_1d(axes), panels, strict=True):
+        ax.imshow(image if image.ndim == 3 else image, cmap=None if image.ndim == 3 else "gray")
+        for (x, y, bw, bh), color in boxes:
+            ax.add_patch(plt.Rectangle((x, y), bw, bh, fill=False, ec=color, lw=1.2))
+        ax.set_title(name, fontsize=8)
+        ax.axis("off")
+    fig.suptitle(title, fontsize=8)
+    fig.tight_layout()
+    out = atomic_write(path, lambda tmp: fig.savefig(tmp, format="png"))
+    plt.close(fig)
+    return out
+
+
+def _dets_of_image(m, img_index: int, gt_img_id: int, dets, top: int = 12
+                   ) -> list[tuple[list[float], str]]:
+    """The image's highest-scored detections with their colour: TP at IoU 0.5 green, else red."""
+    ma = m.ma
+    sel = np.flatnonzero(ma.d_img == img_index)
+    sel = sel[np.argsort(-ma.d_score[sel], kind="mergesort")][:top]
+    t50 = int(np.flatnonzero(np.isclose(ma.thr, 0.5))[0])
+    out = []
+    for j in sel:
+        box = dets.bbox[ma.d_idx[j]].tolist()
+        out.append((box, "#1a9641" if ma.tps[t50, 0, j] else "#d7191c"))
+    return out
+
+
+def compare(dataset: str, overrides: Sequence[str] = (), methods: list[str] | None = None,
+            outputs_root: Path | None = None, out: Path | None = None, n_boot: int = 1000,
+            seed: int = 0, level: float = 0.95, pictures: int = 4) -> dict[str, Any]:
+    from pipeline.bop.dataset import BopDataset
+    from pipeline.config import load_config
+    from pipeline.metrics.bootstrap import (
+        image_matching,
+        paired_bootstrap,
+        per_image_ap,
+        target_detections,
+    )
+    from pipeline.metrics.gt import build_coco_gt
+    from pipeline.metrics.proposals import proposal_recall, read_proposal_rles
+    from pipeline.metrics.results import load_results_json
+    from pipeline.metrics.scorer import score_results
+    from pipeline.utils.files import read_json
+
+    ov = [f"dataset={dataset}", *overrides]
+    if outputs_root is not None:
+        ov.append(f"outputs_root={outputs_root}")
+    cfg = load_config(ov)
+    layout, name = Layout.from_config(cfg), str(cfg.dataset.name)
+    out = out or layout.compare(name)
+    files = _method_files(layout, name, str(cfg.dataset.split), methods)
+    ds = BopDataset.from_config(cfg.dataset)
+    gt = build_coco_gt(ds, ds.targets(cfg.dataset.targets_file), float(cfg.score.visib_gt_min),
+                       with_rle=True)
+    if not gt["images"]:
+        raise FileFormatError(f"{cfg.dataset.root}: no target image with GT to compare on")
+    key_of = {im["id"]: (im["scene_id"], im["im_id"]) for im in gt["images"]}
+    gt_by_img: dict[tuple[int, int], tuple[list[dict], list[bool]]] = {k: ([], [])
+                                                                       for k in key_of.values()}
+    for a in gt["annotations"]:
+        g = gt_by_img[key_of[a["image_id"]]]
+        g[0].append(a["segmentation"])
+        g[1].append(bool(a["ignore"]))
+    res: dict[str, Any] = {"dataset": cfg.dataset.name, "split": str(cfg.dataset.split),
+                           "n_images": len(gt["images"]), "reference": next(iter(files)),
+                           "n_boot": n_boot, "seed": seed, "level": level, "methods": {}}
+    matchings, dets_of, recall_cache = {}, {}, {}
+    for m, path in files.items():
+        records = load_results_json(path)
+        s = score_results(gt, records, source=str(path))
+        dets_of[m] = target_detections(gt, records, str(path))
+        matchings[m] = image_matching(gt, dets_of[m])
+        seg = segmentor_of(m)
+        if seg not in recall_cache:
+            pdir = layout.proposals(name, seg)
+            try:
+                rles, _secs = read_proposal_rles(pdir)
+                pr = proposal_recall((k, *gt_by_img[k], rles.get(k, [])) for k in gt_by_img)
+                recall_cache[seg] = {"recall@0.5": pr.recall[0.5], "recall@0.75": pr.recall[0.75],
+                                     "proposals_per_image": pr.proposals_per_image,
+                                     "n_gt": pr.n_gt}
+            except FileFormatError as e:
+                recall_cache[seg] = {"error": str(e)}
+        rep_p = layout.match(name, m) / REPORT
+        split_t = None
+        if rep_p.is_file():
+            split_t = read_json(rep_p, "match report").get("mean_time_split_s")
+        res["methods"][m] = {
+            "segmentor": seg, "AP": s.stats["AP"], "AP50": s.stats["AP50"],
+            "AP75": s.stats["AP75"], "AR100": s.stats["AR100"],
+            "proposals": recall_cache[seg], "time_split_s": split_t,
+            "per_object_ap": {o.obj_id: o.AP for o in s.per_object if o.n_gt > 0}}
+    ref = res["reference"]
+    for m in files:
+        if m == ref:
+            continue
+        pb = paired_bootstrap(matchings[ref], matchings[m], n_boot, seed, level)
+        res["methods"][m]["vs_reference"] = {
+            k: {"delta": d.delta, "lo": d.lo, "hi": d.hi} for k, d in pb.metrics.items()}
+        res["methods"][m]["per_object_vs_reference"] = {
+            o: {"delta": d.delta, "lo": d.lo, "hi": d.hi} for o, d in pb.per_object.items()}
+    # pictures: where the reference and the second method differ most (per-image AP)
+    names = list(files)
+    pics = []
+    if pictures > 0:
+        a, b = names[0], names[1]
+        pa, pb_ = per_image_ap(matchings[a]), per_image_ap(matchings[b])
+        valid = (pa > -1) & (pb_ > -1)
+        diff = np.where(valid, np.abs(pb_ - pa), -1.0)
+        order = [int(i) for i in np.argsort(-diff, kind="mergesort") if diff[i] >= 0][:pictures]
+        ma = matchings[a].ma
+        for i in order:
+            sid, im_id = matchings[a].keys[i]
+            img = ds.read_image(sid, im_id, undistort=False)
+            gid = int(ma.img_ids[i])
+            gt_boxes = [(an["bbox"], "#1a9641" if not an["ignore"] else "#999999")
+                        for an in gt["annotations"] if an["image_id"] == gid]
+            panels = [("GT (grey: ignored)", gt_boxes)]
+            for m in (a, b):
+                panels.append((f"{m}: image AP {_pct(per_image_ap(matchings[m])[i])}",
+                               _dets_of_image(matchings[m], i, gid, dets_of[m])))
+            png = _draw(img, panels, out / f"scene{sid:06d}_im{im_id:06d}.png",
+                        f"{cfg.dataset.name} scene {sid} image {im_id}: |AP difference| "
+                        f"{_pct(diff[i])} points")
+            pics.append({"scene_id": sid, "im_id": im_id, "file": png.name,
+                         "ap": {a: float(pa[i]), b: float(pb_[i])}})
+    res["pictures"] = pics
+    write_json(out / "compare.json", res)
+    md, page = render(res, out)
+    write_text(out / "compare.md", md)
+    write_text(out / "compare.html", page)
+    return res
+
+
+def _tables(res: dict[str, Any]) -> list[tuple[str, list[str], list[list[str]]]]:
+    ms = res["methods"]
+    ref = res["reference"]
+    lvl = f"{100 * res['level']:.0f}%"
+    t1 = ["method", "AP", "AP50", "AP75", "AR@100", f"AP vs {ref} ({lvl} interval)",
+          "recall@0.5", "recall@0.75", "proposals / image", "segmenter s", "descriptor s",
+          "matching s"]
+    rows = []
+    for m, v in ms.items():
+        vr = v.get("vs_reference", {}).get("AP")
+        pr = v["proposals"]
+        ts = v.get("time_split_s") or {}
+        f3 = lambda x: "-" if x is None else f"{x:.3f}"  # noqa: E731
+        rows.append([m, _pct(v["AP"]), _pct(v["AP50"]), _pct(v["AP75"]), _pct(v["AR100"]),
+                     "reference" if vr is None else
+                     f"{_pct(vr['delta'], True)} [{_pct(vr['lo'], True)}, {_pct(vr['hi'], True)}]",
+                     _pct(pr.get("recall@0.5")), _pct(pr.get("recall@0.75")),
+                     "-" if "proposals_per_image" not in pr
+                     else f"{pr['proposals_per_image']:.1f}",
+                     f3(ts.get("segmenter")), f3(ts.get("descriptor")), f3(ts.get("matching"))])
+    objs = sorted({int(o) for v in ms.values() for o in v["per_object_ap"]})
+    t2 = ["object", *[f"AP {m}" for m in ms],
+          *[f"{m} - {ref} ({lvl})" for m in ms if m != ref]]
+    rows2 = []
+    for o in objs:
+        r = [str(o)] + [_pct(v["per_object_ap"].get(o, v["per_object_ap"].get(str(o))))
+                        for v in ms.values()]
+        for m, v in ms.items():
+            if m == ref:
+                continue
+            d = v.get("per_object_vs_reference", {}).get(o) or \
+                v.get("per_object_vs_reference", {}).get(str(o))
+            r.append("-" if d is None else
+                     f"{_pct(d['delta'], True)} [{_pct(d['lo'], True)}, {_pct(d['hi'], True)}]")
+        rows2.append(r)
+    return [("Methods", t1, rows), ("Per-object AP", t2, rows2)]
+
+
+def render(res: dict[str, Any], out: Path) -> tuple[str, str]:
+    e = html.escape
+    title = (f"Comparison on {res['dataset']} ({res['split']}, {res['n_images']} images): "
+             f"reference {res['reference']}")
+    note = (f"AP in %. Differences: method minus the reference, with the {100 * res['level']:.0f}"
+            f"% paired bootstrap interval over the test images ({res['n_boot']} resamples, seed "
+            f"{res['seed']}). Proposal recall: share of non-ignored GT instances covered by a "
+            "proposal with mask IoU >= 0.5 / 0.75 (visible masks). Times: mean seconds per image "
+            "with proposals (segmenter, crops + descriptor, matching).")
+    md = [f"# {title}", "", note, ""]
+    hp = [f"<h1>{e(title)}</h1>", f"<p>{e(note)}</p>"]
+    for name, header, rows in _tables(res):
+        md += [f"## {name}", "", "| " + " | ".join(header) + " |", "|" + "---|" * len(header),
+               *["| " + " | ".join(r) + " |" for r in rows], ""]
+        hp += [f"<h2>{e(name)}</h2><table><thead><tr>"
+               + "".join(f"<th>{e(h)}</th>" for h in header) + "</tr></thead><tbody>"
+               + "".join("<tr>" + "".join(f"<td>{e(c)}</td>" for c in r) + "</tr>"
+                         for r in rows) + "</tbody></table>"]
+    if res["pictures"]:
+        names = list(res["methods"])[:2]
+        head = f"Where {names[0]} and {names[1]} differ most"
+        md += [f"## {head}", "", "Green: true positive at IoU 0.5; red: false positive "
+               "(GT panel: green boxes, grey = ignored).", ""]
+        hp += [f"<h2>{e(head)}</h2><p>Green: true positive at IoU 0.5; red: false positive "
+               "(GT panel: grey = ignored).</p>"]
+        for p in res["pictures"]:
+            md += [f"![scene {p['scene_id']} image {p['im_id']}]({p['file']})", ""]
+            b64 = base64.b64encode((out / p["file"]).read_bytes()).decode("ascii")
+            hp.append(f"<div><img alt=\"scene {p['scene_id']} image {p['im_id']}\" "
+                      f"src=\"data:image/png;base64,{b64}\"></div>")
+    page = ("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>"
+            f"{e(title)}</title><style>{CSS}</style></head><body>\n" + "\n".join(hp)
+            + "\n</body></html>\n")
+    return "\n".join(md) + "\n", page
+
+
+def summary_table(res: dict[str, Any]) -> str:
+    """The first table of the comparison as text lines (what the command prints)."""
+    lines = []
+    for name, header, rows in _tables(res)[:1]:
+        lines.append(name)
+        lines += ["  " + " | ".join(f"{h}: {c}" for h, c in zip(header, r, strict=True))
+                  for r in rows]
+    return "\n".join(lines)

@@ -1,0 +1,43 @@
+"""Stage ``leaderboard``: every scored run beside the paper's rows (Markdown and HTML).
+
+    python -m stages.leaderboard [outputs_root=outputs] [score.reference_md=docs/PAPER_NUMBERS.md]
+
+Reads every ``outputs/<ds>/scores/<run>/scores.json`` present, the match reports beside the
+results (``outputs/<ds>/results/<method>/report.json``: the measured s / image of results
+written with ``matching.fixed_time``) and the paper's table (``score.reference_md``, relative
+to the repository root), and writes ``outputs/leaderboard.{md,html}``
+(``pipeline.report.leaderboard``). ``make demo`` prints the Markdown once, at its end.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from pipeline.cli import entry
+from pipeline.config import CONF_DIR
+from pipeline.engine import Stage
+from pipeline.layout import REPORT
+
+
+def reference(run) -> Path:
+    ref = Path(run.cfg.score.reference_md)
+    return ref if ref.is_absolute() else CONF_DIR.parent / ref
+
+
+def body(run) -> int:
+    from pipeline.report.leaderboard import write_leaderboard
+
+    md, page = write_leaderboard(run.layout, reference(run))
+    print(f"wrote {md} and {page}")
+    return 0
+
+
+STAGE = Stage(
+    "leaderboard", body=body,
+    # every dataset's scored runs (the "*" right under outputs/ stands for each dataset)
+    reads=lambda run: [run.layout.scores("*", "*"), run.layout.match("*", "*") / REPORT,
+                       reference(run)])
+main = STAGE.main
+
+if __name__ == "__main__":
+    entry(__name__, main)
