@@ -1,7 +1,8 @@
 """``python -m pipeline.nightly --experiment ci`` end to end in a copy of the repository:
 run record, history, an unchanged rerun not flagged, a deliberate AP-costing change flagged
-with its interval (``--fail-on-regression`` exits 1), an interrupted run recorded as such, and
-the nightly and comparison pages opened in headless Chromium."""
+with its interval (``--fail-on-regression`` exits 1), an interrupted run recorded as such,
+every file the DAG's stages read declared in ``dvc.yaml`` (the first run traced:
+``GFREEDET_TRACE_READS``), and the nightly and comparison pages opened in headless Chromium."""
 
 from __future__ import annotations
 
@@ -22,6 +23,7 @@ ROOT = Path(__file__).resolve().parents[2]
 # one worker runs the whole module: its tests share the runs of one repository copy
 pytestmark = pytest.mark.xdist_group("nightly_ci")
 FEWER = "segmentor_overrides.classical=[segmentor.max_proposals=3]"
+TRACE = "reads.jsonl"  # what the stages of the first run read
 
 
 def _env(repo: Path) -> dict:
@@ -34,9 +36,12 @@ def _env(repo: Path) -> dict:
     return env
 
 
-def _nightly(repo: Path, *args: str) -> subprocess.CompletedProcess:
+def _nightly(repo: Path, *args: str, trace: Path | None = None) -> subprocess.CompletedProcess:
+    env = _env(repo)
+    if trace is not None:
+        env["GFREEDET_TRACE_READS"] = str(trace)
     return subprocess.run([sys.executable, "-m", "pipeline.nightly", *args], cwd=repo,
-                          env=_env(repo), capture_output=True, text=True, timeout=900)
+                          env=env, capture_output=True, text=True, timeout=900)
 
 
 @pytest.fixture(scope="module")
@@ -63,7 +68,7 @@ def repo(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="module")
 def runs(repo):
-    first = _nightly(repo, "--experiment", "ci")
+    first = _nightly(repo, "--experiment", "ci", trace=repo.parent / TRACE)
     assert first.returncode == 0, first.stdout[-3000:] + first.stderr[-3000:]
     same = _nightly(repo, "--experiment", "ci", "--fail-on-regression")
     fewer = _nightly(repo, "--experiment", "ci", "--set", FEWER, "--fail-on-regression")
@@ -116,6 +121,17 @@ def test_history_and_regressions(repo, runs):
     reg_same = json.loads((repo / "outputs/runs" / mans[1]["run_id"] / "regressions.json")
                           .read_text())
     assert reg_same["flagged"] == [] and all(r["delta"] == 0 for r in reg_same["rows"])
+
+
+def test_every_file_the_dag_read_is_a_declared_dependency(repo, runs, tmp_path):
+    from tests.test_dvc_reads import check_traced_reads
+
+    trace = repo.parent / TRACE
+    stages = {json.loads(line)["stage"] for line in trace.read_text().splitlines()}
+    assert {"data", "onboard_masks", "fit_gaussians", "render_templates", "describe_templates",
+            "propose", "match", "score", "leaderboard"} <= stages
+    problems = check_traced_reads(repo, trace, "ci", tmp_path)
+    assert not problems, "\n".join(problems[:30])
 
 
 def test_interrupted_run_is_recorded_as_interrupted(repo, runs):
