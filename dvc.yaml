@@ -1,10 +1,10 @@
 # The DAG of one experiment (conf/experiment/<name>.yaml: datasets x segmenters x template
-# sources x descriptor, device, onboarding). `make demo` (experiment demo: the built-in synthetic
+# sources x descriptor, device, Gaussian fit). `make demo` (experiment demo: the built-in synthetic
 # datasets with the weight-free back-ends, any CPU) and `make nightly EXPERIMENT=<name>` write its
 # matrix to experiment.yaml (python -m pipeline.nightly.experiment <name>), which `vars` reads:
 # one foreach dict per stage, keyed by the stage names (`propose@synth_hopev2-classical`), each
 # item carrying its dataset, segmenter, source and extra Hydra overrides (`${item.args}`: empty
-# for demo, so its commands are the historical ones). Then `dvc repro` runs it;
+# for demo, so its commands carry only the stages' own choices). Then `dvc repro` runs it;
 # `dvc metrics show` / `dvc plots show` read the scores.
 # Every output is rebuilt from config + seed, so none is copied into DVC's cache (cache: false:
 # 375 MB less on disk for the demo, no copy after each stage). Per-unit stages persist their
@@ -73,18 +73,16 @@ stages:
     foreach: ${fit_gaussians}
     do:
       # fits on the masks onboard_masks estimated from the images and poses alone (model-free;
-      # `onboarding.masks=gt` fits on the masks the dataset ships instead)
-      cmd: >-
-        python -m stages.fit_gaussians dataset=${item.ds}
-        onboarding=${static_onboarding}${item.args}
+      # `fit.masks=gt` fits on the masks the dataset ships instead)
+      cmd: python -m stages.fit_gaussians dataset=${item.ds} fit=${fit}${item.args}
       deps:
         - ${item.data}
         - outputs/${item.ds}/onboarding_masks
         - stages/fit_gaussians.py
         - pipeline/gaussians
       params:
-        - conf/onboarding/static.yaml:
-        - conf/onboarding/static_demo.yaml:
+        - conf/fit/default.yaml:
+        - conf/fit/${fit}.yaml:
         - conf/renderer/${renderer}.yaml:
       outs:
         - outputs/${item.ds}/gaussians:
@@ -94,10 +92,9 @@ stages:
   render_static_templates:
     foreach: ${render_static_templates}
     do:
-      cmd: >-
-        python -m stages.render_templates dataset=${item.ds}
-        onboarding=${static_onboarding}${item.args}
+      cmd: python -m stages.render_templates dataset=${item.ds} fit=${fit}${item.args}
       deps:
+        - ${item.data}
         - outputs/${item.ds}/gaussians
         - stages/render_templates.py
         - pipeline/render
@@ -113,7 +110,7 @@ stages:
   render_cad_templates:
     foreach: ${render_cad_templates}
     do:
-      cmd: python -m stages.render_templates dataset=${item.ds} onboarding=cad${item.args}
+      cmd: python -m stages.render_templates dataset=${item.ds} templates.source=cad${item.args}
       deps:
         - ${item.data}
         - stages/render_templates.py
@@ -121,7 +118,6 @@ stages:
       params:
         - conf/templates/default.yaml:
         - conf/templates/${templates}.yaml:
-        - conf/onboarding/cad.yaml:
       outs:
         - outputs/${item.ds}/templates/cad:
             persist: true
@@ -131,8 +127,8 @@ stages:
     foreach: ${describe}
     do:
       cmd: >-
-        python -m stages.describe_templates dataset=${item.ds} descriptor=${descriptor}
-        onboarding=${item.source.onboarding}${item.args}
+        python -m stages.describe_templates dataset=${item.ds}
+        descriptor=${descriptor}${item.source.args}${item.args}
       deps:
         - outputs/${item.ds}/templates/${item.source.name}
         - stages/describe_templates.py
@@ -162,9 +158,10 @@ stages:
     foreach: ${match}
     do:
       cmd: >-
-        python -m stages.match dataset=${item.ds} segmentor=${item.seg} descriptor=${descriptor}
-        onboarding=${item.source.onboarding} matching.fixed_time=-1${item.args}
+        python -m stages.match dataset=${item.ds} segmentor=${item.seg}
+        descriptor=${descriptor}${item.source.args} matching.fixed_time=-1${item.args}
       deps:
+        - ${item.data}
         - outputs/${item.ds}/proposals/${item.seg}
         - outputs/${item.ds}/descriptors/${descriptor}/${item.source.name}
         - stages/match.py
@@ -174,16 +171,28 @@ stages:
       outs:
         - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-${item.split}.json:
             cache: false
+        - outputs/${item.ds}/results/${item.source.method}-${item.seg}:  # parts, report.json
+            persist: true
+            cache: false
 
   score:
     foreach: ${score}
     do:
       cmd: >-
         python -m stages.score dataset=${item.ds} segmentor=${item.seg}
-        onboarding=${item.source.onboarding} score.write_leaderboard=false${item.args}
+        descriptor=${descriptor}${item.source.args} score.write_leaderboard=false${item.args}
       deps:
         - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-${item.split}.json
         - ${item.data}
+        # the reports whose failures the scores count (pipeline.metrics.score_run); item.fit:
+        # the fit's report and metrics and the onboarding masks' report for Gaussian templates
+        - outputs/${item.ds}/proposals/${item.seg}/report.json
+        - outputs/${item.ds}/results/${item.source.method}-${item.seg}/report.json
+        - outputs/${item.ds}/templates/${item.source.name}/report.json
+        - outputs/${item.ds}/descriptors/${descriptor}/${item.source.name}/report.json
+        - ${item.fit[0]}
+        - ${item.fit[1]}
+        - ${item.fit[2]}
         - stages/score.py
         - pipeline/metrics
         - pipeline/report/plots.py
@@ -212,14 +221,23 @@ stages:
             cache: false
 
   leaderboard:
-    cmd: python -m pipeline.report.leaderboard
-    deps:  # the experiment's score folders (experiment.yaml repeats the last to fill the slots)
+    cmd: python -m stages.leaderboard
+    # the experiment's score folders and results folders (s / image from the match reports);
+    # experiment.yaml repeats the last dataset's to fill the slots
+    deps:
       - ${leaderboard_deps[0]}
       - ${leaderboard_deps[1]}
       - ${leaderboard_deps[2]}
       - ${leaderboard_deps[3]}
       - ${leaderboard_deps[4]}
       - ${leaderboard_deps[5]}
+      - ${leaderboard_results[0]}
+      - ${leaderboard_results[1]}
+      - ${leaderboard_results[2]}
+      - ${leaderboard_results[3]}
+      - ${leaderboard_results[4]}
+      - ${leaderboard_results[5]}
+      - stages/leaderboard.py
       - pipeline/report/leaderboard.py
       - docs/PAPER_NUMBERS.md
     outs:

@@ -6,14 +6,15 @@ defaults:
   - descriptor: classical
   - renderer: torch
   - onboard_masks: grabcut_hull
-  - onboarding: static_demo
+  - fit: demo
   - templates: default
   - matching: default
   - score: default
   - engine: local
+  - paths: default
   - _self_
 
 seed: 0
 device: cpu            # cpu | cuda
 outputs_root: outputs  # every artifact: outputs/<dataset.name>/...
-bop_root: ${outputs_root}/bop  # built-in synthetic datasets; real ones set dataset.root
+bop_root: ${outputs_root}/${paths.bop}  # built-in synthetic datasets; real ones set dataset.root

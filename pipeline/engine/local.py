@@ -279,7 +279,8 @@ def run_units(
         workers: with ``factory``, run the pending units in that many spawned processes
             (``pipeline.engine.pool``); the report is the same as a serial run's.
         factory: ``("module:function", overrides)``: each worker composes the config from
-            ``overrides`` and calls ``function(cfg)`` to get its ``work``.
+            ``overrides`` and calls ``function(cfg)`` to get its ``work`` (a plain mapping
+            instead of overrides: ``function(mapping)``; ``pool.factory_work``).
         cost: an estimate of each unit's run time (any unit: a file size, a count); with
             workers, the pending units are handed out longest first (LPT), so that a long unit
             does not start last and leave the other workers idle. Outputs and the report do

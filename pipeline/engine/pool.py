@@ -2,13 +2,15 @@
 
 ``run_units(..., workers=N, factory=("stages.fit_gaussians:make_work", overrides))`` lands
 here when more than one unit is pending. The stage process is one of the N workers (it has
-its ``work`` already); the other N - 1 are fresh (spawned) processes: each composes
-the config from the stage's Hydra overrides, builds its own ``work`` with the factory, and
-runs one unit at a time through ``run_units`` (so failures, skipped items and their records
-behave exactly as in one process). Torch threads are shared out (``torch.set_num_threads``:
-the parent's count divided by the workers, at least 1). The merged report lists units in key
-order, as a serial run's; a unit's outputs do not depend on which worker made it (every unit
-draws from its own seed).
+its ``work`` already); the other N - 1 are fresh (spawned) processes: each builds its own
+``work`` from the factory (``factory_work``: ``make_work(load_config(overrides))``, or
+``make_work(mapping)`` when the factory carries a plain mapping instead of Hydra overrides, as
+the synthetic data build does), and runs one unit at a time through ``run_units`` (so
+failures, skipped items and their records behave exactly as in one process). A stage's workers
+share torch's threads out (``torch.set_num_threads``: the parent's count divided by the
+workers, at least 1); a mapping factory's (a build outside a stage config) import no torch.
+The merged report lists units in key order, as a serial run's; a unit's outputs do not depend
+on which worker made it (every unit draws from its own seed).
 
 Spawn, not fork: Embree's thread pool, OpenMP and CUDA do not survive a fork.
 """
@@ -19,7 +21,7 @@ import importlib
 import logging
 import multiprocessing as mp
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -44,16 +46,27 @@ def _die_with_parent() -> None:
             pass
 
 
-def _init(factory: str, overrides: list[str], threads: int) -> None:
+def factory_work(factory: tuple[str, Sequence[str] | Mapping[str, Any]]) -> Callable[[str], Any]:
+    """The ``work`` a factory builds: ``("module:function", overrides)`` ->
+    ``function(load_config(overrides))``; ``("module:function", mapping)`` ->
+    ``function(mapping)``."""
+    spec, args = factory
+    module, func = spec.split(":")
+    if not isinstance(args, Mapping):
+        from pipeline.config import load_config
+
+        args = load_config(list(args))
+    return getattr(importlib.import_module(module), func)(args)
+
+
+def _init(factory: str, args: Any, threads: int | None) -> None:
     _die_with_parent()
-    import torch
-
-    from pipeline.config import load_config
-
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
-    torch.set_num_threads(threads)
-    module, func = factory.split(":")
-    _WORKER["work"] = getattr(importlib.import_module(module), func)(load_config(overrides))
+    if threads is not None:
+        import torch
+
+        torch.set_num_threads(threads)
+    _WORKER["work"] = factory_work((factory, args))
 
 
 def _one(args: tuple[str, str, str | None]):
@@ -64,8 +77,27 @@ def _one(args: tuple[str, str, str | None]):
                      record_dir=record_dir)
 
 
+def _run_here(threads: int | None, take: Callable[[], str | None],
+              run: Callable[[str], None]) -> None:
+    """The stage process's share of the units, with its torch threads shared out as its
+    workers' are (restored after)."""
+    torch = None
+    if threads is not None:
+        import torch
+
+        old = torch.get_num_threads()
+        torch.set_num_threads(threads)
+    try:
+        while (key := take()) is not None:
+            run(key)
+    finally:
+        if torch is not None:
+            torch.set_num_threads(old)
+
+
 def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
-                   factory: tuple[str, Sequence[str]], workers: int, fail_fast: bool,
+                   factory: tuple[str, Sequence[str] | Mapping[str, Any]], workers: int,
+                   fail_fast: bool,
                    progress: bool, record_dir: str | Path | None,
                    load_skips: Callable[[str], list], work: Callable[[str], Any] | None = None):
     """The ``run_units`` report of ``keys``, running ``pending`` in ``workers`` processes.
@@ -78,8 +110,6 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
     import threading
     from collections import deque
 
-    import torch
-
     from pipeline.engine.local import RunReport, run_units
 
     t0 = time.perf_counter()
@@ -88,7 +118,11 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
     report.resumed = [k for k in keys if k not in todo]
     n = min(int(workers), len(pending))
     n_spawn = n - 1 if work is not None else n
-    threads = max(1, torch.get_num_threads() // n)
+    threads = None
+    if not isinstance(factory[1], Mapping):  # a stage's workers: torch threads shared out
+        import torch
+
+        threads = max(1, torch.get_num_threads() // n)
     rec = None if record_dir is None else str(record_dir)
     parts: dict[str, Any] = {}
     queue = deque(pending)
@@ -117,7 +151,8 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
             cond.notify_all()
 
     ctx = mp.get_context("spawn")
-    with ctx.Pool(n_spawn, _init, (factory[0], list(factory[1]), threads)) as pool:
+    args = factory[1] if isinstance(factory[1], Mapping) else list(factory[1])
+    with ctx.Pool(n_spawn, _init, (factory[0], args, threads)) as pool:
 
         def feed() -> None:  # one unit to a spawned process; the next when it is back
             key = take()
@@ -130,14 +165,9 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
             for _ in range(n_spawn):
                 feed()
             if work is not None:
-                old = torch.get_num_threads()
-                torch.set_num_threads(threads)
-                try:
-                    while (key := take()) is not None:
-                        finished(key, run_units(stage, [key], work, None, fail_fast=False,
-                                                progress=False, record_dir=record_dir))
-                finally:
-                    torch.set_num_threads(old)
+                _run_here(threads, take, lambda k: finished(k, run_units(
+                    stage, [k], work, None, fail_fast=False, progress=False,
+                    record_dir=record_dir)))
             with cond:
                 cond.wait_for(lambda: errors or len(parts) == len(pending))
                 if errors:

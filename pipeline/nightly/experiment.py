@@ -3,7 +3,8 @@
     python -m pipeline.nightly.experiment demo [--set KEY=VALUE ...] [--out experiment.yaml]
 
 An experiment names a matrix: datasets x segmenters x template sources x one descriptor,
-plus the device, the onboarding settings and per-stage Hydra overrides. ``dvc.yaml`` reads
+plus the device, the onboarding-mask method, the Gaussian fit settings (``conf/fit/``) and
+per-stage Hydra overrides. ``dvc.yaml`` reads
 its ``vars`` from ``experiment.yaml`` (written here; the committed one is ``demo``'s, so a fresh
 checkout's ``dvc status`` / ``dvc metrics diff HEAD`` parse the DAG): one ``foreach`` dict per
 stage whose keys are the stage names DVC shows (``propose@synth_hopev2-classical``,
@@ -13,7 +14,7 @@ and whose items carry everything a stage's command, deps and outs need. Nothing 
 diff`` / ``dvc plots diff`` read the DAG as usual.
 
 Every extra override is appended to a command as `` key=value`` (a leading space); without
-any (the ``demo`` experiment) each command is the DAG's historical one, byte for byte, so
+any (the ``demo`` experiment) each command carries only the stage's own choices, so
 ``make demo`` runs the same stages on the same outputs.
 
 ``--set`` changes the experiment for one run with OmegaConf's dot-list syntax, e.g.
@@ -33,16 +34,20 @@ import yaml
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+from pipeline import layout as L
 from pipeline.config import CONF_DIR
 from pipeline.utils.files import FileFormatError, write_text
 
 EXPERIMENT_DIR = CONF_DIR / "experiment"
 VARS_FILE = Path("experiment.yaml")
+OUTPUTS = L.Layout.at("outputs")  # the DAG's outputs_root (dvc.yaml names the same paths)
 LEADERBOARD_SLOTS = 6  # dvc.yaml's leaderboard stage lists this many score folders
-SOURCES = {"static": {"method": "gfreedet", "run": ""},
-           "cad": {"method": "cnos", "run": "-cad", "onboarding": "cad"}}
+# per template source: the results' method prefix, the scores folder's suffix and the overrides
+# that pick it in describe, match and score (templates.source, static by default)
+SOURCES = {"static": {"method": "gfreedet", "run": "", "args": ""},
+           "cad": {"method": "cnos", "run": "-cad", "args": " templates.source=cad"}}
 KEYS = ("name", "description", "device", "datasets", "splits", "dataset_overrides",
-        "segmentors", "sources", "descriptor", "onboard_masks", "onboarding", "renderer",
+        "segmentors", "sources", "descriptor", "onboard_masks", "fit", "renderer",
         "templates", "workers", "segmentor_overrides", "stage_overrides", "checkpoints_sha256",
         "regression")
 STAGES = ("data", "dataset_index", "onboard_masks", "fit_gaussians", "render_static_templates",
@@ -90,7 +95,7 @@ def load_experiment(name: str, overrides: Sequence[str] = ()) -> dict[str, Any]:
         exp[k] = exp.get(k) or {}
     exp["dataset_overrides"] = list(exp.get("dataset_overrides") or [])
     exp.setdefault("onboard_masks", DEFAULTS["onboard_masks"])
-    exp.setdefault("onboarding", "static_demo")
+    exp.setdefault("fit", "demo")
     exp.setdefault("renderer", DEFAULTS["renderer"])
     exp.setdefault("templates", DEFAULTS["templates"])
     exp["workers"] = int(exp.get("workers") or DEFAULTS["workers"])
@@ -115,7 +120,7 @@ def _check(exp: dict[str, Any], path: Path) -> None:
         exists("segmentor", s)
     exists("descriptor", exp["descriptor"])
     exists("onboard_masks", exp["onboard_masks"])
-    exists("onboarding", exp["onboarding"])
+    exists("fit", exp["fit"])
     exists("renderer", exp["renderer"])
     bad = [s for s in exp["sources"] if s not in SOURCES]
     if bad:
@@ -175,16 +180,14 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
     # engine workers for the CPU-bound per-unit stages (1 on a GPU: one model per card)
     wk = [f"engine.workers={exp['workers']}"] if exp["workers"] != 1 else []
     synthetic = dataset_kind(exp["datasets"][0]) == "synthetic"
-    sources = [{"name": s, "index": i, "method": SOURCES[s]["method"], "run": SOURCES[s]["run"],
-                "onboarding": SOURCES[s].get("onboarding", exp["onboarding"])}
-               for i, s in enumerate(exp["sources"])]
+    sources = [{"name": s, "index": i, **SOURCES[s]} for i, s in enumerate(exp["sources"])]
 
     def ds_item(d: str) -> dict[str, Any]:
         split = exp["splits"].get(d)
         split_args = [f"dataset.split={split}", "dataset.targets_file=null"] \
             if split and split != "test" else []
         return {"ds": d, "split": split or "test",
-                "data": f"outputs/bop/{d}" if synthetic else f"outputs/bop_index/{d}.json",
+                "data": str(OUTPUTS.synth_dataset(d) if synthetic else OUTPUTS.bop_index(d)),
                 "base": [*exp["dataset_overrides"], *split_args]}
 
     dsi = {d: ds_item(d) for d in exp["datasets"]}
@@ -208,7 +211,7 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
                                       if has_static else {})
     out["render_cad_templates"] = (per_ds("render_cad_templates", [*tp, *wk, *dev]) if has_cad
                                    else {})
-    out["static_onboarding"] = exp["onboarding"]
+    out["fit"] = exp["fit"]
     out["describe"] = {f"{d}-source{s['index']}": {"ds": d, "source": s,
                                                   "args": _args(it["base"], dev,
                                                                 so.get("describe_templates", []))}
@@ -219,17 +222,30 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
                                                  so.get("propose", []))}
                       for d, it in dsi.items() for g in exp["segmentors"]}
     out["match"] = {f"{d}-{g}-source{s['index']}": {
-        "ds": d, "seg": g, "source": s, "split": it["split"],
+        "ds": d, "seg": g, "source": s, "split": it["split"], "data": it["data"],
         "args": _args(it["base"], dev, so.get("match", []))}
         for d, it in dsi.items() for g in exp["segmentors"] for s in sources}
     out["score"] = {f"{d}-{g}-source{s['index']}": {
         "ds": d, "seg": g, "source": s, "split": it["split"], "data": it["data"],
-        "args": _args(it["base"], so.get("score", []))}
+        "fit": fit_reads(d, s["name"]), "args": _args(it["base"], so.get("score", []))}
         for d, it in dsi.items() for g in exp["segmentors"] for s in sources}
-    score_dirs = [f"outputs/{d}/scores" for d in exp["datasets"]]
-    out["leaderboard_deps"] = (score_dirs + [score_dirs[-1]] * LEADERBOARD_SLOTS
-                               )[:LEADERBOARD_SLOTS]
+    out["leaderboard_deps"] = _slots([str(OUTPUTS.scores_root(d)) for d in exp["datasets"]])
+    out["leaderboard_results"] = _slots([str(OUTPUTS.results_dir(d)) for d in exp["datasets"]])
     return out
+
+
+def _slots(paths: list[str]) -> list[str]:
+    """``LEADERBOARD_SLOTS`` entries: ``paths``, the last repeated to fill the slots."""
+    return (paths + [paths[-1]] * LEADERBOARD_SLOTS)[:LEADERBOARD_SLOTS]
+
+
+def fit_reads(ds: str, source: str) -> list[str]:
+    """The files of the fit stages the score stage reads for ``source`` templates (their
+    failures count in its scores): three deps, the templates' report repeated for CAD."""
+    if source != "static":
+        return [str(OUTPUTS.templates(ds, source) / L.REPORT)] * 3
+    return [str(OUTPUTS.gaussians(ds) / L.REPORT), str(OUTPUTS.gaussians(ds) / L.METRICS),
+            str(OUTPUTS.onboarding_masks(ds) / L.REPORT)]
 
 
 def write_vars(exp: dict[str, Any], path: Path = VARS_FILE) -> Path:
