@@ -36,11 +36,11 @@ import torch
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from pipeline.masks import bboxes_plus1  # noqa: E402
 from pipeline.matching.detect import select_detections  # noqa: E402
 from pipeline.matching.scoring import TemplateBank, score_proposals  # noqa: E402
 from pipeline.models.crops import make_crops  # noqa: E402
 from pipeline.models.descriptors.classical import ClassicalDescriptor  # noqa: E402
-from pipeline.models.masks import masks_to_boxes_xywh  # noqa: E402
 from pipeline.models.segmenters.base import ImageContext  # noqa: E402
 from pipeline.models.segmenters.classical import ClassicalSegmenter  # noqa: E402
 
@@ -170,7 +170,7 @@ def main(argv: list[str]) -> int:
         print(f"  {part:<11} {model:<44} {ms:>10}  {note}{fl}", flush=True)  # progress
 
     img, masks = synthetic_image(args.height, args.width, args.proposals)
-    boxes = masks_to_boxes_xywh(masks)
+    boxes = bboxes_plus1(masks)
     # --- weight-free path (CPU, the demo's back-ends) -------------------------------------
     small = np.ascontiguousarray(img[::2, ::2][:480, :640])
     seg = ClassicalSegmenter()

@@ -50,6 +50,7 @@ from pipeline.engine import (
     unit_options,
     write_report,
 )
+from pipeline.masks import rle_encode
 from pipeline.matching.detect import bop_records, sort_records
 from pipeline.matching.run import (
     bank_from_table,
@@ -60,7 +61,6 @@ from pipeline.matching.run import (
 from pipeline.models import build_descriptor
 from pipeline.models.crops import to_model_image
 from pipeline.models.descriptors.store import read_templates
-from pipeline.models.masks import rle_encode
 from pipeline.models.segmenters.store import (
     image_item,
     iter_images,

@@ -540,16 +540,3 @@ def find_image(folder: Path, im_id: int, ext: str | None = None) -> Path:
     for e in exts:
         note_missing(folder / (stem + e))
     raise FileFormatError(f"image {stem} not found in {folder} (looked for {', '.join(exts)})")
-
-
-# ---- BOP boxes --------------------------------------------------------------------------
-def bbox_from_mask(mask: np.ndarray, offset: tuple[int, int] = (0, 0)) -> list[int]:
-    """BOP box ``[x_min, y_min, x_max - x_min, y_max - y_min]`` of a bool mask; [-1]*4 if empty.
-
-    ``offset`` (x, y) is subtracted from the coordinates (for masks on an enlarged canvas).
-    """
-    ys, xs = np.nonzero(mask)
-    if len(xs) == 0:
-        return [-1, -1, -1, -1]
-    x0, y0 = int(xs.min()) - offset[0], int(ys.min()) - offset[1]
-    return [x0, y0, int(xs.max()) - offset[0] - x0, int(ys.max()) - offset[1] - y0]

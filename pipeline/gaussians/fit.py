@@ -30,7 +30,7 @@ import torch.nn.functional as F
 from pipeline.bop.camera import Camera
 from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
 from pipeline.gaussians.rasterize import raster_options, rasterize
-from pipeline.models.masks import mask_iou
+from pipeline.masks import mask_iou
 from pipeline.utils.inputs import note_input
 
 log = logging.getLogger(__name__)

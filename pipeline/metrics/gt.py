@@ -11,8 +11,9 @@ Rules, and where they come from (bop_toolkit ``scripts/calc_gt_coco.py`` with
   ``segmentation`` (RLE); an instance whose visible mask is empty is skipped, and so is one
   whose amodal mask (``mask/``) is empty.
 - Box: ``bbox_from_binary_mask`` of the *amodal* mask (clipped to the image):
-  ``[x_min, y_min, x_max - x_min + 1, y_max - y_min + 1]`` in integer pixels -- not
-  ``bbox_obj``/``bbox_visib`` of ``scene_gt_info`` (no +1, unclipped).
+  ``[x_min, y_min, x_max - x_min + 1, y_max - y_min + 1]`` in integer pixels
+  (``pipeline.masks.bbox_plus1``) -- not ``bbox_obj``/``bbox_visib`` of ``scene_gt_info``
+  (no +1, unclipped).
 - ``ignore = visib_fract < 0.1`` (``scene_gt_info``; threshold ``score.visib_gt_min``) and
   ``iscrowd = 0`` on every annotation: low-visibility instances are neither required nor
   penalised (``cocoeval_bop`` keeps the flag, as the BOP fork of cocoapi does).
@@ -46,8 +47,8 @@ from collections.abc import Iterable, Mapping
 from typing import Any
 
 import numpy as np
-from pycocotools import mask as mask_utils
 
+from pipeline.masks import bbox_plus1, rle_encode
 from pipeline.utils.files import FileFormatError
 
 log = logging.getLogger(__name__)
@@ -66,25 +67,6 @@ def target_images(targets: Iterable[Mapping[str, Any]]) -> list[tuple[int, int]]
             raise FileFormatError(f"targets record {k} needs integer scene_id and im_id, "
                                   f"got {t!r:.80}") from e
     return [(s, i) for s, ims in per_scene.items() for i in sorted(ims)]
-
-
-def bbox_from_mask(mask: np.ndarray) -> list[int]:
-    """Tight box of a non-empty ``bool [H, W]`` mask: ``[x, y, w, h]`` with ``w = x1 - x0 + 1``.
-
-    The toolkit's ``pycoco_utils.bbox_from_binary_mask``.
-    """
-    rows = np.flatnonzero(mask.any(axis=1))
-    cols = np.flatnonzero(mask.any(axis=0))
-    if rows.size == 0:
-        raise ValueError("bbox_from_mask: empty mask")
-    return [int(cols[0]), int(rows[0]), int(cols[-1] - cols[0] + 1), int(rows[-1] - rows[0] + 1)]
-
-
-def mask_to_rle(mask: np.ndarray) -> dict:
-    """pycocotools compressed RLE ``{"size": [H, W], "counts": str}`` of ``bool [H, W]``."""
-    rle = mask_utils.encode(np.asfortranarray(mask.astype(np.uint8)))
-    rle["counts"] = rle["counts"].decode("ascii")
-    return rle
 
 
 def annotation_from_masks(
@@ -107,13 +89,13 @@ def annotation_from_masks(
         "category_id": int(obj_id),
         "iscrowd": 0,
         "area": area,
-        "bbox": bbox_from_mask(mask_amodal),
+        "bbox": bbox_plus1(mask_amodal),
         "ignore": bool(visib_fract < visib_gt_min),
         "width": int(mask_visib.shape[1]),
         "height": int(mask_visib.shape[0]),
     }
     if with_rle:
-        ann["segmentation"] = mask_to_rle(mask_visib)
+        ann["segmentation"] = rle_encode(mask_visib)
     return ann
 
 

@@ -5,7 +5,6 @@
 - ``pipeline.models.descriptors``: ``Descriptor.describe(crops, masks) -> (cls, patches, valid)``
   (``dinov2_vit{s,b,l,g}14``, ``classical``).
 - ``pipeline.models.crops``: masked, box-cropped, longest-side-resized, padded crops.
-- ``pipeline.models.masks``: RLE and box utilities shared by the stages.
 - ``pipeline.models.checkpoints``: locating checkpoints with a clear error when one is missing.
 
 Nothing here imports torchvision, timm, segment-anything or onnxruntime at module level: the

@@ -15,10 +15,10 @@ import torch
 
 from pipeline.bop import io
 from pipeline.engine.batching import run_batched
+from pipeline.masks import bboxes_plus1
 from pipeline.models.crops import make_crops, to_model_image
 from pipeline.models.descriptors.base import Descriptor
 from pipeline.models.descriptors.store import template_rows
-from pipeline.models.masks import masks_to_boxes_xywh
 from pipeline.utils.files import FileFormatError, read_json
 
 
@@ -56,7 +56,7 @@ def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Desc
             if not mask.any():
                 skipped += 1
                 continue
-            c, m = make_crops(img, mask[None], masks_to_boxes_xywh(mask[None]),
+            c, m = make_crops(img, mask[None], bboxes_plus1(mask[None]),
                               descriptor.crop_size, fill=descriptor.crop_fill)
             crops.append(c[0])
             cmasks.append(m[0])

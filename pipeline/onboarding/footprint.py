@@ -18,7 +18,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from pipeline.models.masks import fill_holes
+from pipeline.masks import fill_holes
 from pipeline.onboarding.desk import DeskModel, Frames, MosaicGrid
 from pipeline.onboarding.geometry import Plane
 from pipeline.onboarding.hull import VoxelHull

@@ -36,7 +36,7 @@ import cv2
 import numpy as np
 
 from pipeline.bop.camera import Camera
-from pipeline.models.masks import fill_holes, mask_iou
+from pipeline.masks import fill_holes, mask_iou
 from pipeline.onboarding.desk import (
     DeskModel,
     Frames,

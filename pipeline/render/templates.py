@@ -20,6 +20,7 @@ import numpy as np
 import torch
 
 from pipeline.bop.camera import Camera
+from pipeline.masks import bbox_plus1
 from pipeline.render.viewpoints import icosphere, look_at_poses
 from pipeline.utils.files import FileFormatError, read_json, write_bytes, write_json
 from pipeline.utils.inputs import note_input
@@ -100,15 +101,6 @@ def render_cad_templates(mesh, tcfg, camera_model: str) -> TemplateSet:
                        cam)
 
 
-def mask_bbox(mask: np.ndarray) -> list[int]:
-    """Tight [x, y, w, h] of a bool mask (w = max - min + 1), zeros when empty."""
-    ys, xs = np.nonzero(mask)
-    if xs.size == 0:
-        return [0, 0, 0, 0]
-    return [int(xs.min()), int(ys.min()), int(xs.max() - xs.min() + 1),
-            int(ys.max() - ys.min() + 1)]
-
-
 def _png(img: np.ndarray) -> bytes:
     ok, buf = cv2.imencode(".png", img)
     if not ok:
@@ -131,7 +123,7 @@ def write_templates(out_dir: str | Path, ts: TemplateSet, depth_scale_mm: float,
         write_bytes(out / "depth" / f"{i:06d}.png", _png(d[i]))
         write_bytes(out / "mask" / f"{i:06d}.png", _png(ts.mask[i].astype(np.uint8) * 255))
         records.append({"template_id": i, "R": [float(x) for x in ts.R[i].reshape(9)],
-                        "t_mm": [float(x) for x in ts.t_mm[i]], "bbox": mask_bbox(ts.mask[i])})
+                        "t_mm": [float(x) for x in ts.t_mm[i]], "bbox": bbox_plus1(ts.mask[i])})
     write_json(out / "poses.json", {**(meta or {}), "camera": ts.camera.to_dict(),
                                     "depth_scale_mm": float(depth_scale_mm),
                                     "templates": records})

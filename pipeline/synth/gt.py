@@ -12,12 +12,13 @@ For target instance k of a view (``bop_toolkit`` ``calc_gt_masks.py`` / ``calc_g
   the synthetic depth is complete);
 - ``px_count_visib`` = |mask_visib|, ``visib_fract = px_count_visib / px_count_all``;
 - ``bbox_obj`` from the big render (not clipped, may start at negative coordinates),
-  ``bbox_visib`` from mask_visib; BOP boxes ``[x_min, y_min, x_max - x_min, y_max - y_min]``.
+  ``bbox_visib`` from mask_visib; BOP boxes ``[x_min, y_min, x_max - x_min, y_max - y_min]``
+  (``pipeline.masks.bbox_no_plus1``).
 
 COCO records (``scene_gt_coco.json``): category = obj_id, ``bbox`` = tight +1 box of the
-amodal ``mask`` PNG, ``area`` and compressed RLE ``segmentation`` from ``mask_visib``,
-``iscrowd`` 0, ``ignore`` = visib_fract < ``ignore_visib_fract`` (0.1); instances with an
-empty visible mask are left out.
+amodal ``mask`` PNG (``pipeline.masks.bbox_plus1``), ``area`` and compressed RLE
+``segmentation`` from ``mask_visib``, ``iscrowd`` 0, ``ignore`` = visib_fract <
+``ignore_visib_fract`` (0.1); instances with an empty visible mask are left out.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from pipeline.bop.io import bbox_from_mask
+from pipeline.masks import bbox_no_plus1, bbox_plus1, rle_encode
 from pipeline.render.raycast import (
     AnyCamera,
     MeshRender,
@@ -63,7 +64,7 @@ def instance_gt(
     x0, y0, x1, y1 = box
     inside = x0 >= W and y0 >= H and x1 <= 2 * W and y1 <= 2 * H
     if inside:  # the whole silhouette projects into the image: the big render adds nothing
-        px_all, bbox_obj = n_in, bbox_from_mask(amodal)
+        px_all, bbox_obj = n_in, bbox_no_plus1(amodal)
     else:
         sil = render_silhouette(mesh, R, t_mm, big, box)
         # the image's own pixels come from the main render (same rays), the rest from `sil`
@@ -73,30 +74,12 @@ def instance_gt(
             sil[iy0 - y0 : iy1 - y0, ix0 - x0 : ix1 - x0] = amodal[iy0 - H : iy1 - H,
                                                                    ix0 - W : ix1 - W]
         px_all = int(sil.sum())
-        bbox_obj = bbox_from_mask(sil, offset=(W - x0, H - y0))
+        bbox_obj = bbox_no_plus1(sil, offset=(W - x0, H - y0))
     n_vis = int(visib.sum())
-    info = {"bbox_obj": bbox_obj, "bbox_visib": bbox_from_mask(visib), "px_count_all": px_all,
+    info = {"bbox_obj": bbox_obj, "bbox_visib": bbox_no_plus1(visib), "px_count_all": px_all,
             "px_count_valid": n_in, "px_count_visib": n_vis,
             "visib_fract": float(n_vis / px_all) if px_all > 0 else 0.0}
     return InstanceGt(amodal, visib, info)
-
-
-def coco_bbox(mask: np.ndarray) -> list[int] | None:
-    """Tight box ``[x, y, w, h]`` with ``w = x_max - x_min + 1`` (the BOP evaluation box)."""
-    ys, xs = np.nonzero(mask)
-    if len(xs) == 0:
-        return None
-    return [int(xs.min()), int(ys.min()), int(xs.max() - xs.min() + 1),
-            int(ys.max() - ys.min() + 1)]
-
-
-def mask_to_rle(mask: np.ndarray) -> dict[str, Any]:
-    """pycocotools compressed RLE ``{"size": [H, W], "counts": str}``."""
-    from pycocotools import mask as mask_utils
-
-    rle = mask_utils.encode(np.asfortranarray(mask.astype(np.uint8)))
-    return {"size": [int(rle["size"][0]), int(rle["size"][1])],
-            "counts": rle["counts"].decode("ascii")}
 
 
 def scene_coco(
@@ -117,12 +100,12 @@ def scene_coco(
                             "date_captured": "", "license": 1, "coco_url": "", "flickr_url": ""})
         for inst in im["instances"]:
             area = int(inst["mask_visib"].sum())
-            box = coco_bbox(inst["mask"])
-            if area < 1 or box is None:
+            if area < 1 or not inst["mask"].any():
                 continue
             anns.append({"id": ann_id, "image_id": int(im["im_id"]),
                          "category_id": int(inst["obj_id"]), "iscrowd": 0, "area": area,
-                         "bbox": box, "segmentation": mask_to_rle(inst["mask_visib"]),
+                         "bbox": bbox_plus1(inst["mask"]),
+                         "segmentation": rle_encode(inst["mask_visib"]),
                          "width": int(im["width"]), "height": int(im["height"]),
                          "ignore": bool(inst["visib_fract"] < ignore_visib_fract)})
             ann_id += 1

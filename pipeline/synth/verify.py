@@ -23,7 +23,7 @@ import cv2
 import numpy as np
 
 from pipeline.bop.dataset import BopDataset, BopScene
-from pipeline.bop.io import bbox_from_mask
+from pipeline.masks import bbox_no_plus1
 from pipeline.render.raycast import load_textured_mesh
 
 
@@ -45,8 +45,8 @@ def _check_scene(scene: BopScene, verts: dict[int, np.ndarray],
             if info["px_count_visib"] != n_v:
                 errors.append(f"{tag}: px_count_visib {info['px_count_visib']} != |mask_visib| "
                               f"{n_v}")
-            if info["bbox_visib"] != bbox_from_mask(mv):
-                errors.append(f"{tag}: bbox_visib {info['bbox_visib']} != {bbox_from_mask(mv)}")
+            if info["bbox_visib"] != bbox_no_plus1(mv):
+                errors.append(f"{tag}: bbox_visib {info['bbox_visib']} != {bbox_no_plus1(mv)}")
             if np.any(mv & ~m):
                 errors.append(f"{tag}: mask_visib is not inside mask")
             if "px_count_valid" in info and info["px_count_valid"] != n_m:
@@ -61,9 +61,9 @@ def _check_scene(scene: BopScene, verts: dict[int, np.ndarray],
             inside = x >= 0 and y >= 0 and x + w < cam.width and y + h < cam.height
             if inside:
                 stats["untruncated"] += 1
-                if all_ != n_m or info["bbox_obj"] != bbox_from_mask(m):
+                if all_ != n_m or info["bbox_obj"] != bbox_no_plus1(m):
                     errors.append(f"{tag}: untruncated but px_count_all {all_} / bbox_obj "
-                                  f"{info['bbox_obj']} != |mask| {n_m} / {bbox_from_mask(m)}")
+                                  f"{info['bbox_obj']} != |mask| {n_m} / {bbox_no_plus1(m)}")
             else:
                 stats["truncated"] += 1
             if n_m == 0:
@@ -81,7 +81,7 @@ def _check_scene(scene: BopScene, verts: dict[int, np.ndarray],
             if frac < min_on_mask:
                 errors.append(f"{tag}: only {frac:.3f} of the projected vertices fall on the "
                               f"mask (pose does not reproject onto it)")
-            mb = bbox_from_mask(m)
+            mb = bbox_no_plus1(m)
             # the silhouette's box lies within the projected outline (long fisheye edges bow)
             uvo, oko = cam.project(outlines[g.obj_id] @ g.R.T + g.t_mm)
             u0, v0 = uvo[oko].min(0) - tol_px - 1
@@ -140,7 +140,7 @@ def raw_vs_ideal_box_shift(ds: BopDataset) -> dict[str, Any]:
                 ideal = sc.read_mask(im, g.gt_id, visib=False, undistort=True)
                 if not raw.any() or not ideal.any():
                     continue
-                b = [np.asarray(bbox_from_mask(m), np.float64) for m in (raw, ideal)]
+                b = [np.asarray(bbox_no_plus1(m), np.float64) for m in (raw, ideal)]
                 corners = [np.r_[x[:2], x[:2] + x[2:]] for x in b]
                 shifts.append(float(np.abs(corners[0] - corners[1]).mean()))
     a = np.asarray(shifts)

@@ -77,14 +77,6 @@ def test_images_masks_depth(tmp_path, ext):
     assert io.image_size(tmp_path / f"a{ext}") == (17, 12)
 
 
-def test_bbox_from_mask():
-    m = np.zeros((10, 10), bool)
-    assert io.bbox_from_mask(m) == [-1, -1, -1, -1]
-    m[2:5, 3:9] = True
-    assert io.bbox_from_mask(m) == [3, 2, 5, 2]  # [x, y, x_max - x_min, y_max - y_min]
-    assert io.bbox_from_mask(m, offset=(5, 1)) == [-2, 1, 5, 2]
-
-
 @pytest.mark.parametrize(
     "content, match",
     [

@@ -16,6 +16,7 @@ import pytest
 
 from pipeline.bop import io
 from pipeline.config import CONF_DIR
+from pipeline.masks import bbox_no_plus1
 
 W, H = 320, 240
 # config groups of conf/config.yaml's defaults whose files other stages have not written yet
@@ -81,8 +82,8 @@ def build_tiny_bop(root: Path) -> Path:
                       for o, *_ in objs]
         infos[im_id] = []
         for m, v in zip(masks, visib, strict=True):
-            b = io.bbox_from_mask(m)
-            infos[im_id].append({"bbox_obj": b, "bbox_visib": io.bbox_from_mask(v),
+            b = bbox_no_plus1(m)
+            infos[im_id].append({"bbox_obj": b, "bbox_visib": bbox_no_plus1(v),
                                  "px_count_all": int(m.sum()), "px_count_valid": int(m.sum()),
                                  "px_count_visib": int(v.sum()),
                                  "visib_fract": float(v.sum() / m.sum())})
@@ -108,7 +109,7 @@ def build_templates(tdir: Path, size: int = 96) -> Path:
                 (odir / "depth").mkdir(parents=True, exist_ok=True)
                 cv2.imwrite(str(odir / "depth" / f"{tid:06d}.png"), (m * 5000).astype(np.uint16))
                 entries.append({"template_id": tid, "R": np.eye(3).ravel().tolist(),
-                                "t_mm": [0.0, 0.0, 400.0 + tid], "bbox": io.bbox_from_mask(m)})
+                                "t_mm": [0.0, 0.0, 400.0 + tid], "bbox": bbox_no_plus1(m)})
                 tid += 1
         (odir / "poses.json").write_text(json.dumps({
             "camera": {"model": "pinhole", "fx": 200.0, "fy": 200.0, "cx": size / 2,

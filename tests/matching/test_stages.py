@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pandas as pd
 
-from pipeline.models.masks import box_iou_xywh
+from pipeline.masks import box_iou_xywh
 from tests.matching.conftest import ABSENT_GROUPS, SCENE
 
 
@@ -18,14 +18,14 @@ def _overrides(t: dict, *extra: str) -> list[str]:
 
 def _gt_boxes(t: dict) -> dict:
     from pipeline.bop.dataset import BopDataset
-    from pipeline.models.masks import masks_to_boxes_xywh
+    from pipeline.masks import bboxes_plus1
 
     ds = BopDataset(t["root"])
     out = {}
     for im_id in SCENE:
         for g in ds.gt(1, im_id):
             m = ds.read_mask(1, im_id, g.gt_id, visib=False)
-            out.setdefault(im_id, []).append((g.obj_id, masks_to_boxes_xywh(m[None])[0]))
+            out.setdefault(im_id, []).append((g.obj_id, bboxes_plus1(m[None])[0]))
     return out
 
 
@@ -67,7 +67,7 @@ def test_results_byte_identical_with_fixed_time_and_resume(tiny_bop):
     first = path.read_bytes()
     # a changed matching config discards the stage folder and recomputes
     assert match.main([*ov, "matching.write_segmentation=true"]) == 0
-    from pipeline.models.masks import rle_decode
+    from pipeline.masks import rle_decode
 
     for r in json.loads(path.read_text()):
         m = rle_decode(r["segmentation"]["counts"], *r["segmentation"]["size"])

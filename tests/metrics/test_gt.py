@@ -9,7 +9,7 @@ import pytest
 
 from pipeline.bop.dataset import BopDataset
 from pipeline.metrics import cli
-from pipeline.metrics.gt import bbox_from_mask, build_coco_gt, target_images
+from pipeline.metrics.gt import build_coco_gt, target_images
 from pipeline.utils.files import FileFormatError
 
 W, H = 80, 64  # the image size of the conftest's tiny dataset
@@ -19,11 +19,6 @@ def rect(r0, r1, c0, c1):
     m = np.zeros((H, W), bool)
     m[r0:r1, c0:c1] = True
     return m
-
-
-def test_bbox_from_mask_is_the_plus_one_box():
-    assert bbox_from_mask(rect(10, 30, 20, 60)) == [20, 10, 40, 20]
-    assert bbox_from_mask(rect(3, 4, 5, 6)) == [5, 3, 1, 1]
 
 
 def test_target_images_order():

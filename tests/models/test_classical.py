@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 import torch
 
+from pipeline.masks import box_iou_xywh
 from pipeline.models.descriptors.classical import ClassicalDescriptor, describe_reference
-from pipeline.models.masks import box_iou_xywh
 from pipeline.models.segmenters.base import ImageContext, Proposals, size_filter
 from pipeline.models.segmenters.classical import ClassicalSegmenter
 from pipeline.models.segmenters.oracle import OracleSegmenter

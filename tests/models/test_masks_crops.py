@@ -1,4 +1,4 @@
-"""RLE, tight boxes (+1 convention), box IoU, crops, valid patches."""
+"""Crops of proposals and templates, valid patches."""
 
 from __future__ import annotations
 
@@ -6,27 +6,9 @@ import numpy as np
 import pytest
 import torch
 
+from pipeline.masks import bboxes_plus1
 from pipeline.models.crops import make_crops, make_crops_torch, to_model_image
 from pipeline.models.descriptors.base import valid_patches
-from pipeline.models.masks import box_iou_xywh, masks_to_boxes_xywh, rle_decode, rle_encode
-
-
-def test_rle_roundtrip_and_boxes():
-    m = np.zeros((3, 40, 50), bool)
-    m[0, 5:9, 10:30] = True
-    m[1, 0, 0] = True
-    b = masks_to_boxes_xywh(m)
-    np.testing.assert_array_equal(b, [[10, 5, 20, 4], [0, 0, 1, 1], [0, 0, 0, 0]])
-    for k in range(3):
-        r = rle_encode(m[k])
-        assert r["size"] == [40, 50] and isinstance(r["counts"], str)
-        np.testing.assert_array_equal(rle_decode(r["counts"], 40, 50), m[k])
-
-
-def test_box_iou():
-    a = np.array([[0, 0, 10, 10]])
-    b = np.array([[5, 0, 10, 10], [20, 20, 1, 1], [0, 0, 10, 10]])
-    np.testing.assert_allclose(box_iou_xywh(a, b), [[50 / 150, 0.0, 1.0]])
 
 
 def test_crop_masked_resized_centred():
@@ -35,7 +17,7 @@ def test_crop_masked_resized_centred():
     masks[0, 10:30, 20:100] = True  # 80 x 20 box
     img[10:30, 20:100] = (255, 0, 0)
     img[0:5, 0:5] = 10  # outside the mask: must not appear
-    crops, cm = make_crops(img, masks, masks_to_boxes_xywh(masks), size=224)
+    crops, cm = make_crops(img, masks, bboxes_plus1(masks), size=224)
     assert crops.shape == (1, 3, 224, 224) and cm.shape == (1, 224, 224)
     ys, xs = np.nonzero(cm[0])
     assert (xs.min(), xs.max()) == (0, 223)  # longest side fills the crop
@@ -71,7 +53,7 @@ def test_torch_crops_match_cv2_reference():
     masks[1, 50:89, 100:129] = True  # at the image border
     masks[2, 10, 10:12] = True  # tiny: upscaled a lot
     cv2.circle(masks[3].view(np.uint8), (70, 60), 28, 1, -1)
-    boxes = masks_to_boxes_xywh(masks)
+    boxes = bboxes_plus1(masks)
     ref_c, ref_m = make_crops(img, masks, boxes, 64)
     got_c, got_m = make_crops_torch(torch.from_numpy(img), torch.from_numpy(masks), boxes, 64)
     assert got_c.shape == (4, 3, 64, 64) and got_m.shape == (4, 64, 64)
@@ -90,7 +72,7 @@ def test_grey_fill_cv2_and_torch_agree():
     cv2.ellipse(masks[0].view(np.uint8), (40, 30), (25, 12), 20, 0, 360, 1, -1)
     masks[1, 50:89, 100:129] = True
     cv2.circle(masks[2].view(np.uint8), (70, 60), 28, 1, -1)
-    boxes = masks_to_boxes_xywh(masks)
+    boxes = bboxes_plus1(masks)
     black, bm = make_crops(img, masks, boxes, 64)
     grey, gm = make_crops(img, masks, boxes, 64, fill=128)
     assert np.array_equal(bm, gm)

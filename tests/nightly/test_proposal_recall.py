@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
+from pipeline.masks import rle_encode
 from pipeline.metrics.proposals import covered, proposal_recall
-from pipeline.models.masks import rle_encode
 
 
 def _box(h, w, y0, y1, x0, x1):

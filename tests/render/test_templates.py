@@ -10,7 +10,6 @@ from pipeline.config import load_config
 from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
 from pipeline.render.templates import (
     contact_sheet,
-    mask_bbox,
     read_templates,
     render_cad_templates,
     render_gaussian_templates,
@@ -77,11 +76,7 @@ def test_template_camera_fov(cfg):
     assert e.fx == pytest.approx(24 / half)
 
 
-def test_mask_bbox_and_contact_sheet():
-    m = np.zeros((10, 12), bool)
-    m[2:5, 3:9] = True
-    assert mask_bbox(m) == [3, 2, 6, 3]
-    assert mask_bbox(np.zeros((4, 4), bool)) == [0, 0, 0, 0]
+def test_contact_sheet():
     img = np.zeros((20, 20, 3), np.uint8)
     sheet = contact_sheet([("a", [img, img]), ("b", [img])], 16)
     assert sheet.shape == (32, 32, 3)

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from pipeline.models.masks import masks_to_boxes_xywh
+from pipeline.masks import bboxes_plus1
 
 
 @dataclass
@@ -47,7 +47,7 @@ class Proposals:
     def from_masks(masks: np.ndarray, scores: np.ndarray) -> Proposals:
         """Proposals whose boxes are the tight boxes of ``masks`` (bool [M, H, W])."""
         masks = np.asarray(masks, dtype=bool)
-        return Proposals(masks, masks_to_boxes_xywh(masks),
+        return Proposals(masks, bboxes_plus1(masks),
                          np.asarray(scores, dtype=np.float32).reshape(-1))
 
     def select(self, keep: np.ndarray) -> Proposals:

@@ -26,7 +26,7 @@ import heapq
 import cv2
 import numpy as np
 
-from pipeline.models.masks import box_iou_xywh, masks_to_boxes_xywh
+from pipeline.masks import bboxes_plus1, box_iou_xywh
 from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter, size_filter
 
 
@@ -205,7 +205,7 @@ class ClassicalSegmenter(Segmenter):
         if not cand_masks:
             return Proposals.empty(H, W)
         small_masks = np.stack(cand_masks)  # [K, hw, ww]
-        boxes = masks_to_boxes_xywh(small_masks)
+        boxes = bboxes_plus1(small_masks)
         area = small_masks.reshape(len(small_masks), -1).sum(axis=1).astype(np.float64)
         scores = (area / np.maximum(boxes[:, 2] * boxes[:, 3], 1.0)).astype(np.float32)
         keep = _dedupe(small_masks, boxes, scores, self.dedupe_iou)

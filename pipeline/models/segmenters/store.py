@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from pipeline.models.masks import rle_decode, rle_encode
+from pipeline.masks import rle_decode, rle_encode
 from pipeline.models.segmenters.base import Proposals
 from pipeline.utils.files import FileFormatError, atomic_write
 from pipeline.utils.inputs import note_input

@@ -1,8 +1,17 @@
-"""Mask utilities: compressed RLE (pycocotools), tight boxes, box and mask IoU, hole filling.
+"""Masks: compressed RLE (pycocotools), tight boxes, box and mask IoU, hole filling.
 
-Box convention everywhere in the pipeline: ``[x, y, w, h]`` in pixels with ``x = min column``,
-``y = min row``, ``w = max column - min column + 1``, ``h = max row - min row + 1`` (the BOP
-toolkit's convention for the COCO GT box of a mask, so a perfect mask gives IoU 1 with its GT).
+The one owner of these: every stage, the synthetic generator and the scorer use them.
+
+Two box conventions, both ``[x, y, w, h]`` in integer pixels with ``x = min column`` and
+``y = min row`` of the mask, told apart by their names:
+
+- ``plus1``: ``w = max column - min column + 1``, ``h = max row - min row + 1`` (the pixels
+  the box covers). The BOP toolkit's COCO GT box (``pycoco_utils.bbox_from_binary_mask``),
+  so a proposal whose mask is perfect gets IoU 1 with its GT box; used for proposals,
+  detections, template boxes and COCO GT. An empty mask gives ``[0, 0, 0, 0]``.
+- ``no_plus1``: ``w = max column - min column``, ``h = max row - min row`` (the toolkit's
+  ``misc.calc_2d_bbox``): ``bbox_obj`` / ``bbox_visib`` of ``scene_gt_info.json``. An empty
+  mask gives ``[-1, -1, -1, -1]``.
 """
 
 from __future__ import annotations
@@ -33,8 +42,8 @@ def fill_holes(mask: np.ndarray) -> np.ndarray:
     return (mask | (ff[1:-1, 1:-1] == 0))
 
 
-def masks_to_boxes_xywh(masks: np.ndarray) -> np.ndarray:
-    """Tight boxes of masks: bool [M, H, W] -> float32 [M, 4] ``[x, y, w, h]`` (+1 widths).
+def bboxes_plus1(masks: np.ndarray) -> np.ndarray:
+    """Tight ``plus1`` boxes of masks: bool [M, H, W] -> float32 [M, 4] ``[x, y, w, h]``.
 
     An empty mask gives ``[0, 0, 0, 0]``.
     """
@@ -57,6 +66,23 @@ def masks_to_boxes_xywh(masks: np.ndarray) -> np.ndarray:
     out[:, 3] = y1 - y0 + 1
     out[~nonempty] = 0
     return out
+
+
+def bbox_plus1(mask: np.ndarray) -> list[int]:
+    """Tight ``plus1`` box of one bool [H, W] mask as ints (``[0, 0, 0, 0]`` when empty)."""
+    return [int(v) for v in bboxes_plus1(np.asarray(mask, dtype=bool)[None])[0]]
+
+
+def bbox_no_plus1(mask: np.ndarray, offset: tuple[int, int] = (0, 0)) -> list[int]:
+    """Tight ``no_plus1`` box of a bool [H, W] mask (``[-1, -1, -1, -1]`` when empty).
+
+    ``offset`` (x, y) is subtracted from the coordinates (for masks on an enlarged canvas).
+    """
+    ys, xs = np.nonzero(mask)
+    if len(xs) == 0:
+        return [-1, -1, -1, -1]
+    x0, y0 = int(xs.min()) - offset[0], int(ys.min()) - offset[1]
+    return [x0, y0, int(xs.max()) - offset[0] - x0, int(ys.max()) - offset[1] - y0]
 
 
 def box_iou_xywh(a: np.ndarray, b: np.ndarray) -> np.ndarray:

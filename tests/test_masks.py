@@ -1,0 +1,76 @@
+"""``pipeline.masks``: RLE round trip, the two box conventions side by side, IoU, holes."""
+
+from __future__ import annotations
+
+import numpy as np
+from pycocotools import mask as mask_utils
+
+from pipeline.masks import (
+    bbox_no_plus1,
+    bbox_plus1,
+    bboxes_plus1,
+    box_iou_xywh,
+    fill_holes,
+    mask_iou,
+    rle_decode,
+    rle_encode,
+)
+
+
+def _masks() -> np.ndarray:
+    m = np.zeros((4, 40, 50), bool)
+    m[0, 5:9, 10:30] = True   # rows 5..8, columns 10..29
+    m[1, 0, 0] = True         # one pixel
+    m[3, 39, 7] = m[3, 2, 49] = True  # two far pixels: the box spans them
+    return m                  # m[2] is empty
+
+
+def test_rle_is_pycocotools_compressed_rle_and_round_trips():
+    for m in _masks():
+        r = rle_encode(m)
+        assert list(r) == ["size", "counts"] and r["size"] == [40, 50]
+        assert isinstance(r["counts"], str) and all(type(v) is int for v in r["size"])
+        ref = mask_utils.encode(np.asfortranarray(m.astype(np.uint8)))
+        assert r["counts"] == ref["counts"].decode("ascii")
+        np.testing.assert_array_equal(rle_decode(r["counts"], 40, 50), m)
+
+
+def test_plus1_is_the_toolkit_coco_box_and_no_plus1_the_gt_info_box():
+    m = _masks()
+    plus1 = [[10, 5, 20, 4], [0, 0, 1, 1], [0, 0, 0, 0], [7, 2, 43, 38]]
+    no_plus1 = [[10, 5, 19, 3], [0, 0, 0, 0], [-1, -1, -1, -1], [7, 2, 42, 37]]
+    np.testing.assert_array_equal(bboxes_plus1(m), plus1)
+    assert bboxes_plus1(m).dtype == np.float32
+    assert [bbox_plus1(k) for k in m] == plus1
+    assert all(type(v) is int for v in bbox_plus1(m[0]))
+    assert [bbox_no_plus1(k) for k in m] == no_plus1
+    # plus1 is what pycocotools (and so the BOP toolkit's COCO GT) gives a non-empty mask
+    for k in (0, 1, 3):
+        rle = mask_utils.encode(np.asfortranarray(m[k].astype(np.uint8)))
+        assert bbox_plus1(m[k]) == [int(v) for v in mask_utils.toBbox(rle)]
+    # the two conventions differ by exactly one pixel in width and height
+    for a, b in zip(plus1, no_plus1, strict=True):
+        if a[2]:
+            assert a[:2] == b[:2] and a[2] == b[2] + 1 and a[3] == b[3] + 1
+    # no_plus1 on an enlarged canvas: the offset moves the origin only
+    assert bbox_no_plus1(m[0], offset=(12, 1)) == [-2, 4, 19, 3]
+    assert bboxes_plus1(np.zeros((0, 6, 7), bool)).shape == (0, 4)
+
+
+def test_box_iou():
+    a = np.array([[0, 0, 10, 10]])
+    b = np.array([[5, 0, 10, 10], [20, 20, 1, 1], [0, 0, 10, 10]])
+    np.testing.assert_allclose(box_iou_xywh(a, b), [[50 / 150, 0.0, 1.0]])
+
+
+def test_mask_iou_and_fill_holes():
+    ring = np.zeros((9, 9), bool)
+    ring[2:7, 2:7] = True
+    ring[4, 4] = False
+    filled = fill_holes(ring)
+    assert filled[4, 4] and filled.sum() == 25
+    notched = ring.copy()
+    notched[4, 2:4] = False  # a channel from the hole to the outside: nothing to fill
+    np.testing.assert_array_equal(fill_holes(notched), notched)
+    assert mask_iou(ring, filled) == 24 / 25
+    assert mask_iou(np.zeros((3, 3), bool), np.zeros((3, 3), bool)) == 1.0
