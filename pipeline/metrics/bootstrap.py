@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pipeline.metrics.cocoeval_bop import Detections
+from pipeline.metrics.coco_arrays import Detections
 from pipeline.metrics.fast_eval import MatchArrays, match_arrays
 
 

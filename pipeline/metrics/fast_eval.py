@@ -38,7 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pipeline.metrics.cocoeval_bop import (
+from pipeline.metrics.coco_arrays import (
     AREA_LABELS,
     COCO_REC_THRS,
     CocoEvalArrays,

@@ -37,7 +37,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from pipeline.metrics.cocoeval_bop import CocoEvalArrays, Detections, evaluate_bbox, summarize
+from pipeline.metrics.coco_arrays import CocoEvalArrays, Detections, summarize
+from pipeline.metrics.cocoeval_bop import evaluate_bbox
 from pipeline.metrics.results import average_time_per_image, read_results_table
 
 log = logging.getLogger(__name__)

@@ -13,7 +13,8 @@ import pytest
 from pycocotools.coco import COCO
 from pycocotools.cocoeval import COCOeval
 
-from pipeline.metrics.cocoeval_bop import evaluate_bbox, make_coco, summarize
+from pipeline.metrics.coco_arrays import summarize
+from pipeline.metrics.cocoeval_bop import evaluate_bbox, make_coco
 from pipeline.metrics.scorer import BOP_STATS, score_results
 
 

@@ -12,7 +12,8 @@ from pipeline.metrics.bootstrap import (
     resample_weights,
     weighted_ap,
 )
-from pipeline.metrics.cocoeval_bop import Detections, evaluate_bbox, summarize
+from pipeline.metrics.coco_arrays import Detections, summarize
+from pipeline.metrics.cocoeval_bop import evaluate_bbox
 
 
 def _gt(images, anns, cats=(1,)):
