@@ -191,7 +191,7 @@ def main(argv: list[str]) -> int:
         from pipeline.models.checkpoints import KNOWN_CHECKPOINTS
         from pipeline.models.descriptors.dinov2 import Dinov2Descriptor
         from pipeline.models.descriptors.dinov3 import Dinov3Descriptor
-        from tests.models import test_dinov2, test_dinov3
+        from pipeline.models.random_checkpoints import dinov2_random_state, dinov3_random_state
 
         for name, dim in (("dinov2_vits14", 384), ("dinov2_vitb14", 768),
                           ("dinov2_vitl14", 1024), ("dinov3_vits16", 384),
@@ -204,7 +204,7 @@ def main(argv: list[str]) -> int:
             path = ckpt / fname if ckpt else tmp / fname
             note = "official weights"
             if not path.is_file():
-                torch.save((test_dinov3 if v3 else test_dinov2).random_state(name), path)
+                torch.save((dinov3_random_state if v3 else dinov2_random_state)(name), path)
                 note = "random weights, exact architecture"
             cls_ = Dinov3Descriptor if v3 else Dinov2Descriptor
             desc = cls_(str(path), model=name, batch_size=args.proposals,
@@ -229,13 +229,13 @@ def main(argv: list[str]) -> int:
             del desc
         # --- SAM ViT-H ---------------------------------------------------------------------
         if cuda:
+            from pipeline.models.random_checkpoints import sam_random_state
             from pipeline.models.segmenters.sam import SamSegmenter
-            from tests.models.test_sam import official_state
 
             path = ckpt / "sam_vit_h_4b8939.pth" if ckpt else tmp / "sam_vit_h_4b8939.pth"
             note = "official weights"
             if not path.is_file():
-                torch.save(official_state("vit_h"), path)
+                torch.save(sam_random_state("vit_h"), path)
                 note = "random weights (AMG thresholds 0)"
             kw = {} if note == "official weights" else dict(pred_iou_thresh=0.0,
                                                             stability_score_thresh=0.0)
@@ -254,13 +254,13 @@ def main(argv: list[str]) -> int:
                 add("proposals", "SAM 2.1 hiera-L AMG", None,
                     "skipped: no sam2 package (models extra)")
             else:
+                from pipeline.models.random_checkpoints import sam2_random_state
                 from pipeline.models.segmenters.sam2_amg import Sam2Segmenter
-                from tests.models.test_sam2 import official_state as sam2_state
 
                 path = ckpt / "sam2.1_hiera_large.pt" if ckpt else tmp / "sam2.1_hiera_large.pt"
                 note = "official weights"
                 if not path.is_file():
-                    torch.save(sam2_state("large"), path)
+                    torch.save(sam2_random_state("large"), path)
                     note = "random weights (AMG thresholds 0)"
                 kw = {} if note == "official weights" else dict(pred_iou_thresh=0.0,
                                                                 stability_score_thresh=0.0)
@@ -284,7 +284,7 @@ def main(argv: list[str]) -> int:
             onnx_path = str(random_weights_onnx(Path(args.fastsam_graph), tmp / "fastsam_x.onnx"))
             note = "FastSAM-x architecture, random weights"
         if not onnx_path:
-            from tests.models.conftest import build_yolov8_seg_onnx
+            from pipeline.models.random_checkpoints import build_yolov8_seg_onnx
 
             onnx_path = str(build_yolov8_seg_onnx(tmp / "fastsam_like.onnx"))
             note = "test graph: decoding cost only"
@@ -313,7 +313,7 @@ def main(argv: list[str]) -> int:
         onnx_path = args.yoloe_onnx
         note = "YOLOE-11L-seg-pf ONNX"
         if not onnx_path:
-            from tests.models.conftest import build_yolov8_seg_onnx
+            from pipeline.models.random_checkpoints import build_yolov8_seg_onnx
 
             onnx_path = str(build_yolov8_seg_onnx(tmp / "yoloe_like.onnx", nc=4585, seed=1,
                                                   cls_scale=1.0, cls_bias=0.5))

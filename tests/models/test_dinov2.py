@@ -16,49 +16,7 @@ from pipeline.models.descriptors.dinov2 import (
     convert_official_state_dict,
     load_dinov2,
 )
-
-# (D, depth, heads, mlp hidden, swiglu) of the official ViTs (DINOv2 hub code)
-OFFICIAL = {"dinov2_vits14": (384, 12, 6, 1536, False), "dinov2_vitb14": (768, 12, 12, 3072, False),
-            "dinov2_vitl14": (1024, 24, 16, 4096, False),
-            "dinov2_vitg14": (1536, 40, 24, 4096, True)}
-
-
-def official_layout(name: str) -> dict[str, tuple[int, ...]]:
-    """Keys and shapes of ``dinov2_vitX14_pretrain.pth``, written from the DINOv2 hub code
-    (not from timm)."""
-    d, depth, _, hid, swiglu = OFFICIAL[name]
-    lay = {"cls_token": (1, 1, d), "pos_embed": (1, 1 + 37 * 37, d), "mask_token": (1, d),
-           "patch_embed.proj.weight": (d, 3, 14, 14), "patch_embed.proj.bias": (d,)}
-    for i in range(depth):
-        p = f"blocks.{i}."
-        lay.update({p + "norm1.weight": (d,), p + "norm1.bias": (d,),
-                    p + "attn.qkv.weight": (3 * d, d), p + "attn.qkv.bias": (3 * d,),
-                    p + "attn.proj.weight": (d, d), p + "attn.proj.bias": (d,),
-                    p + "ls1.gamma": (d,), p + "norm2.weight": (d,), p + "norm2.bias": (d,)})
-        if swiglu:
-            lay.update({p + "mlp.w12.weight": (2 * hid, d), p + "mlp.w12.bias": (2 * hid,),
-                        p + "mlp.w3.weight": (d, hid), p + "mlp.w3.bias": (d,)})
-        else:
-            lay.update({p + "mlp.fc1.weight": (hid, d), p + "mlp.fc1.bias": (hid,),
-                        p + "mlp.fc2.weight": (d, hid), p + "mlp.fc2.bias": (d,)})
-        lay[p + "ls2.gamma"] = (d,)
-    lay.update({"norm.weight": (d,), "norm.bias": (d,)})
-    return lay
-
-
-def random_state(name: str, seed: int = 0, dtype=torch.float32, fill: str = "random") -> dict:
-    g = torch.Generator().manual_seed(seed)
-    out = {}
-    for k, shp in official_layout(name).items():
-        if fill == "empty":
-            out[k] = torch.empty(shp, dtype=dtype)
-        elif k.endswith("norm1.weight") or k.endswith("norm2.weight") or k == "norm.weight":
-            out[k] = (1 + 0.1 * torch.randn(shp, generator=g)).to(dtype)
-        elif k.endswith("gamma"):
-            out[k] = (0.3 * torch.rand(shp, generator=g)).to(dtype)
-        else:
-            out[k] = (0.05 * torch.randn(shp, generator=g)).to(dtype)
-    return out
+from pipeline.models.random_checkpoints import dinov2_layout, dinov2_random_state
 
 
 def reference_forward(sd: dict, x: torch.Tensor, heads: int) -> torch.Tensor:
@@ -93,7 +51,7 @@ def reference_forward(sd: dict, x: torch.Tensor, heads: int) -> torch.Tensor:
 
 
 def test_vits14_official_file_loads_and_matches_reference_forward(tmp_path):
-    sd = random_state("dinov2_vits14")
+    sd = dinov2_random_state("dinov2_vits14")
     path = tmp_path / "dinov2_vits14_pretrain.pth"
     torch.save(sd, path)
     desc = Dinov2Descriptor(str(path), model="dinov2_vits14", batch_size=2)
@@ -118,7 +76,7 @@ def test_vits14_official_file_loads_and_matches_reference_forward(tmp_path):
 def test_vitl14_official_layout_strict_load(tmp_path):
     # exact ViT-L/14 architecture; half-precision random tensors halve the file (~0.6 GB)
     path = tmp_path / "dinov2_vitl14_pretrain.pth"
-    torch.save(random_state("dinov2_vitl14", dtype=torch.float16, fill="empty"), path)
+    torch.save(dinov2_random_state("dinov2_vitl14", dtype=torch.float16, fill="empty"), path)
     model = load_dinov2("dinov2_vitl14", str(path))
     assert model.pos_embed.shape == (1, 257, 1024) and len(model.blocks) == 24
     assert all(p.dtype == torch.float32 for p in model.parameters())
@@ -132,7 +90,7 @@ def test_every_arch_key_layout_matches_timm(name):
     with torch.device("meta"):
         model = timm.create_model(DINOV2_ARCHS[name][0], pretrained=False, img_size=224,
                                   num_classes=0)
-        sd = {k: torch.empty(s) for k, s in official_layout(name).items()}
+        sd = {k: torch.empty(s) for k, s in dinov2_layout(name).items()}
     conv = convert_official_state_dict(sd, model)
     assert "mask_token" not in conv
     model.load_state_dict(conv, strict=True, assign=True)
@@ -142,11 +100,11 @@ def test_wrong_or_missing_checkpoint(tmp_path):
     with pytest.raises(MissingCheckpointError, match=r"descriptor.checkpoint.*"
                        r"dinov2_vitl14_pretrain.pth.*dl.fbaipublicfiles.com"):
         load_dinov2("dinov2_vitl14", str(tmp_path / "none.pth"))
-    sd = random_state("dinov2_vits14", fill="empty")
+    sd = dinov2_random_state("dinov2_vits14", fill="empty")
     del sd["blocks.3.ls1.gamma"]
     torch.save(sd, tmp_path / "broken.pth")
     with pytest.raises(RuntimeError, match="ls1.gamma"):
         load_dinov2("dinov2_vits14", str(tmp_path / "broken.pth"))
-    torch.save(random_state("dinov2_vits14", fill="empty"), tmp_path / "s.pth")
+    torch.save(dinov2_random_state("dinov2_vits14", fill="empty"), tmp_path / "s.pth")
     with pytest.raises(RuntimeError, match="does not match dinov2_vitb14"):
         load_dinov2("dinov2_vitb14", str(tmp_path / "s.pth"))

@@ -20,63 +20,7 @@ from pipeline.models.descriptors.dinov3 import (
     convert_official_state_dict,
     load_dinov3,
 )
-
-# (D, depth, heads) of the official ViTs; ffn ratio 4, 4 storage tokens, RoPE base 100
-OFFICIAL = {"dinov3_vits16": (384, 12, 6), "dinov3_vitb16": (768, 12, 12),
-            "dinov3_vitl16": (1024, 24, 16)}
-ROPE_BASE = 100.0
-
-
-def official_layout(name: str) -> dict[str, tuple[int, ...]]:
-    """Keys and shapes of ``dinov3_vitX16_pretrain_lvd1689m-*.pth``: ``DinoVisionTransformer``
-    (cls_token, storage_tokens, mask_token, PatchEmbed.proj, RopePositionEmbedding.periods,
-    SelfAttentionBlock: norm1, SelfAttention(qkv = LinearKMaskedBias with its persistent
-    ``bias_mask``, proj), ls1 = LayerScale.gamma, norm2, Mlp(fc1, fc2), ls2; final norm)."""
-    d, depth, heads = OFFICIAL[name]
-    lay = {"cls_token": (1, 1, d), "storage_tokens": (1, 4, d), "mask_token": (1, d),
-           "patch_embed.proj.weight": (d, 3, 16, 16), "patch_embed.proj.bias": (d,),
-           "rope_embed.periods": (d // heads // 4,)}
-    for i in range(depth):
-        p = f"blocks.{i}."
-        lay.update({p + "norm1.weight": (d,), p + "norm1.bias": (d,),
-                    p + "attn.qkv.weight": (3 * d, d), p + "attn.qkv.bias": (3 * d,),
-                    p + "attn.qkv.bias_mask": (3 * d,),
-                    p + "attn.proj.weight": (d, d), p + "attn.proj.bias": (d,),
-                    p + "ls1.gamma": (d,), p + "norm2.weight": (d,), p + "norm2.bias": (d,),
-                    p + "mlp.fc1.weight": (4 * d, d), p + "mlp.fc1.bias": (4 * d,),
-                    p + "mlp.fc2.weight": (d, 4 * d), p + "mlp.fc2.bias": (d,),
-                    p + "ls2.gamma": (d,)})
-    lay.update({"norm.weight": (d,), "norm.bias": (d,)})
-    return lay
-
-
-def official_periods(name: str) -> torch.Tensor:
-    """RopePositionEmbedding's periods, base ** (2 i / (D_head / 2)), stored in bfloat16."""
-    d, _, heads = OFFICIAL[name]
-    dh = d // heads
-    return (ROPE_BASE ** (2 * torch.arange(dh // 4, dtype=torch.float32) / (dh // 2))).to(
-        torch.bfloat16)
-
-
-def random_state(name: str, seed: int = 0, dtype=torch.float32, fill: str = "random") -> dict:
-    g = torch.Generator().manual_seed(seed)
-    out = {}
-    for k, shp in official_layout(name).items():
-        if k.endswith("bias_mask"):  # DINOv3 init_weights: 1 on q and v, 0 on k
-            m = torch.ones(shp, dtype=dtype)
-            m[shp[0] // 3: 2 * shp[0] // 3] = 0
-            out[k] = m
-        elif k == "rope_embed.periods":
-            out[k] = official_periods(name)
-        elif fill == "empty":
-            out[k] = torch.empty(shp, dtype=dtype)
-        elif k.endswith(("norm1.weight", "norm2.weight")) or k == "norm.weight":
-            out[k] = (1 + 0.1 * torch.randn(shp, generator=g)).to(dtype)
-        elif k.endswith("gamma"):
-            out[k] = (0.3 * torch.rand(shp, generator=g)).to(dtype)
-        else:
-            out[k] = (0.05 * torch.randn(shp, generator=g)).to(dtype)
-    return out
+from pipeline.models.random_checkpoints import dinov3_layout, dinov3_periods, dinov3_random_state
 
 
 def _rope_apply(x, sin, cos):
@@ -127,7 +71,7 @@ def reference_forward(sd: dict, x: torch.Tensor, heads: int) -> torch.Tensor:
 
 
 def test_vits16_official_file_loads_and_matches_reference_forward(tmp_path):
-    sd = random_state("dinov3_vits16")
+    sd = dinov3_random_state("dinov3_vits16")
     path = tmp_path / "dinov3_vits16_pretrain_lvd1689m-08c60483.pth"
     torch.save(sd, path)
     desc = Dinov3Descriptor(str(path), model="dinov3_vits16", batch_size=2)
@@ -161,11 +105,11 @@ def test_vits16_official_file_loads_and_matches_reference_forward(tmp_path):
 def test_vitl16_official_layout_strict_load(tmp_path):
     # exact ViT-L/16 architecture; half-precision uninitialised tensors (~0.6 GB file)
     path = tmp_path / "dinov3_vitl16_pretrain_lvd1689m-8aa4cbdd.pth"
-    torch.save(random_state("dinov3_vitl16", dtype=torch.float16, fill="empty"), path)
+    torch.save(dinov3_random_state("dinov3_vitl16", dtype=torch.float16, fill="empty"), path)
     model = load_dinov3("dinov3_vitl16", str(path))
     assert len(model.blocks) == 24 and model.reg_token.shape == (1, 4, 1024)
     assert all(p.dtype == torch.float32 for p in model.parameters())
-    torch.testing.assert_close(model.rope.periods, official_periods("dinov3_vitl16").float())
+    torch.testing.assert_close(model.rope.periods, dinov3_periods("dinov3_vitl16").float())
 
 
 @pytest.mark.parametrize("name", sorted(DINOV3_ARCHS))
@@ -178,7 +122,7 @@ def test_every_arch_key_layout_matches_timm(name):
     with torch.device("meta"):
         model = timm.create_model(DINOV3_ARCHS[name][0], pretrained=False, img_size=224,
                                   num_classes=0)
-    sd = {k: torch.zeros(s) for k, s in official_layout(name).items()}
+    sd = {k: torch.zeros(s) for k, s in dinov3_layout(name).items()}
     for k in sd:
         if k.endswith("bias_mask"):
             sd[k] = torch.ones(sd[k].shape)
@@ -195,20 +139,20 @@ def test_wrong_or_missing_checkpoint(tmp_path):
     with pytest.raises(MissingCheckpointError, match=r"descriptor.checkpoint.*"
                        r"dinov3_vitl16_pretrain_lvd1689m-8aa4cbdd.pth.*dinov3"):
         load_dinov3("dinov3_vitl16", str(tmp_path / "none.pth"))
-    sd = random_state("dinov3_vits16", fill="empty")
+    sd = dinov3_random_state("dinov3_vits16", fill="empty")
     del sd["blocks.3.ls1.gamma"]
     torch.save(sd, tmp_path / "broken.pth")
     with pytest.raises(RuntimeError, match="gamma_1"):
         load_dinov3("dinov3_vits16", str(tmp_path / "broken.pth"))
-    torch.save(random_state("dinov3_vits16", fill="empty"), tmp_path / "s.pth")
+    torch.save(dinov3_random_state("dinov3_vits16", fill="empty"), tmp_path / "s.pth")
     with pytest.raises(RuntimeError, match="does not match dinov3_vitb16"):
         load_dinov3("dinov3_vitb16", str(tmp_path / "s.pth"))
-    sd = random_state("dinov3_vits16", fill="empty")
+    sd = dinov3_random_state("dinov3_vits16", fill="empty")
     sd["blocks.0.attn.qkv.bias_mask"][:] = 1  # an unmasked k bias: not DINOv3's attention
     torch.save(sd, tmp_path / "k.pth")
     with pytest.raises(RuntimeError, match="bias_mask"):
         load_dinov3("dinov3_vits16", str(tmp_path / "k.pth"))
-    sd = random_state("dinov3_vits16", fill="empty")
+    sd = dinov3_random_state("dinov3_vits16", fill="empty")
     sd["rope_embed.periods"] = sd["rope_embed.periods"] * 3  # another RoPE base
     torch.save(sd, tmp_path / "p.pth")
     with pytest.raises(RuntimeError, match="periods"):

@@ -92,8 +92,8 @@ def test_fastsam_onnx_end_to_end(fastsam_like_onnx):
 
 
 def test_fastsam_errors(tmp_path):
+    from pipeline.models.random_checkpoints import build_yolov8_seg_onnx
     from pipeline.models.segmenters.fastsam import FastSamSegmenter
-    from tests.models.conftest import build_yolov8_seg_onnx
 
     with pytest.raises(MissingCheckpointError, match="segmentor.checkpoint.*FastSAM-x"):
         FastSamSegmenter(str(tmp_path / "nope.onnx"))
@@ -167,7 +167,7 @@ def _yolo_ops_onnx(path):
     ConvTranspose, DFL Reshape / Transpose / Softmax, Slice, Sub, Div), FastSAM's I/O names."""
     from onnx import TensorProto, helper, numpy_helper
 
-    from tests.models.conftest import save_onnx_graph
+    from pipeline.models.random_checkpoints import save_onnx_graph
 
     rng = np.random.default_rng(3)
     inits = []

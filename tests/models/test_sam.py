@@ -8,41 +8,15 @@ import pytest
 import torch
 
 from pipeline.models.checkpoints import MissingCheckpointError
+from pipeline.models.random_checkpoints import sam_random_state
 from pipeline.models.segmenters.base import ImageContext
 from pipeline.models.segmenters.sam import SamSegmenter, load_sam
-
-# shapes of the official files (sam_vit_{b,h}_*.pth), for a few telling keys
-OFFICIAL_SHAPES = {
-    "vit_b": {"image_encoder.pos_embed": (1, 64, 64, 768),
-              "image_encoder.blocks.2.attn.rel_pos_h": (127, 64),  # global attention block
-              "image_encoder.blocks.0.attn.rel_pos_h": (27, 64),  # 14 x 14 window block
-              "image_encoder.neck.0.weight": (256, 768, 1, 1),
-              "prompt_encoder.pe_layer.positional_encoding_gaussian_matrix": (2, 128),
-              "mask_decoder.iou_prediction_head.layers.2.weight": (4, 256)},
-    "vit_h": {"image_encoder.pos_embed": (1, 64, 64, 1280),
-              "image_encoder.blocks.31.attn.rel_pos_h": (127, 80),
-              "image_encoder.blocks.30.attn.rel_pos_h": (27, 80),
-              "image_encoder.patch_embed.proj.weight": (1280, 3, 16, 16)},
-}
-
-
-def official_state(model_type: str, dtype=torch.float32, random: bool = True) -> dict:
-    from segment_anything import sam_model_registry
-
-    with torch.device("meta"):
-        layout = {k: tuple(v.shape) for k, v in
-                  sam_model_registry[model_type](checkpoint=None).state_dict().items()}
-    for k, s in OFFICIAL_SHAPES[model_type].items():
-        assert layout[k] == s, k
-    g = torch.Generator().manual_seed(0)
-    return {k: (0.05 * torch.randn(s, generator=g)).to(dtype) if random
-            else torch.empty(s, dtype=dtype) for k, s in layout.items()}
 
 
 @pytest.fixture(scope="module")
 def vit_b_file(tmp_path_factory):
     path = tmp_path_factory.mktemp("sam") / "sam_vit_b_01ec64.pth"
-    torch.save(official_state("vit_b"), path)
+    torch.save(sam_random_state("vit_b"), path)
     return path
 
 
@@ -72,7 +46,7 @@ def test_vit_b_loader_equals_library_loader_and_amg_runs(vit_b_file):
 def test_vit_h_strict_load(tmp_path):
     # exact ViT-H architecture; uninitialised half-precision tensors keep the file at ~1.3 GB
     path = tmp_path / "sam_vit_h_4b8939.pth"
-    torch.save(official_state("vit_h", torch.float16, random=False), path)
+    torch.save(sam_random_state("vit_h", torch.float16, random=False), path)
     sam = load_sam("vit_h", str(path))
     assert len(sam.image_encoder.blocks) == 32
     assert sam.image_encoder.pos_embed.dtype == torch.float32

@@ -19,53 +19,18 @@ from pipeline.models.segmenters.base import ImageContext
 if importlib.util.find_spec("sam2") is None:
     pytest.skip("segmentor=sam2 needs the sam2 package (models extra)", allow_module_level=True)
 
+from pipeline.models.random_checkpoints import sam2_random_state  # noqa: E402
 from pipeline.models.segmenters.sam2_amg import (  # noqa: E402
     SAM2_SIZES,
     Sam2Segmenter,
-    build_sam2_model,
     load_sam2,
 )
-
-# the official files (sam2.1_hiera_*.pt, "model" state dict): parameter counts of the SAM 2
-# README's table (M) and a few telling shapes; the whole layout is the library's SAM2Base
-# built from its sam2.1 config, which is what sam2's own loader checks the files against
-OFFICIAL = {
-    "tiny": (38.9, {"image_encoder.trunk.patch_embed.proj.weight": (96, 3, 7, 7),
-                    "image_encoder.trunk.pos_embed": (1, 96, 7, 7),
-                    "image_encoder.trunk.blocks.11.mlp.layers.1.bias": (768,),
-                    "image_encoder.neck.convs.0.conv.weight": (256, 768, 1, 1)}),
-    "small": (46.0, {"image_encoder.trunk.blocks.15.mlp.layers.1.bias": (768,)}),
-    "base_plus": (80.8, {"image_encoder.trunk.pos_embed": (1, 112, 14, 14),
-                         "image_encoder.trunk.blocks.23.mlp.layers.1.bias": (896,),
-                         "image_encoder.neck.convs.0.conv.weight": (256, 896, 1, 1)}),
-    "large": (224.4, {"image_encoder.trunk.patch_embed.proj.weight": (144, 3, 7, 7),
-                      "image_encoder.trunk.pos_embed_window": (1, 144, 8, 8),
-                      "image_encoder.trunk.blocks.47.mlp.layers.1.bias": (1152,),
-                      "image_encoder.neck.convs.0.conv.weight": (256, 1152, 1, 1)}),
-}
-SHARED = {"sam_prompt_encoder.pe_layer.positional_encoding_gaussian_matrix": (2, 128),
-          "sam_mask_decoder.iou_prediction_head.layers.2.weight": (4, 256),
-          "sam_mask_decoder.obj_score_token.weight": (1, 256),
-          "sam_mask_decoder.conv_s0.weight": (32, 256, 1, 1),
-          "no_mem_embed": (1, 1, 256), "no_obj_embed_spatial": (1, 64),
-          "maskmem_tpos_enc": (7, 1, 1, 64)}
-
-
-def official_state(size: str, dtype=torch.float32) -> dict:
-    """{"model": state dict} of a randomly initialised SAM 2.1 ``size``, layout checked."""
-    torch.manual_seed(0)
-    sd = build_sam2_model(size).state_dict()
-    m, shapes = OFFICIAL[size]
-    assert round(sum(v.numel() for v in sd.values()) / 1e6, 1) == pytest.approx(m, abs=0.15)
-    for k, s in {**shapes, **SHARED}.items():
-        assert tuple(sd[k].shape) == s, k
-    return {"model": {k: v.to(dtype) for k, v in sd.items()}}
 
 
 @pytest.fixture(scope="module")
 def tiny_file(tmp_path_factory):
     path = tmp_path_factory.mktemp("sam2") / "sam2.1_hiera_tiny.pt"
-    torch.save(official_state("tiny"), path)
+    torch.save(sam2_random_state("tiny"), path)
     return path
 
 
@@ -169,7 +134,7 @@ def test_propose_resizes_filters_and_sorts(tiny_file):
 
 def test_large_strict_load(tmp_path):
     path = tmp_path / "sam2.1_hiera_large.pt"
-    torch.save(official_state("large", torch.float16), path)
+    torch.save(sam2_random_state("large", torch.float16), path)
     model = load_sam2("large", str(path))
     assert len(model.image_encoder.trunk.blocks) == 48
     assert model.image_encoder.trunk.pos_embed.dtype == torch.float32
@@ -182,7 +147,7 @@ def test_every_size_has_a_config():
         assert KNOWN_CHECKPOINTS[f"sam2.1_hiera_{size}"].official_name == \
             f"sam2.1_hiera_{size}.pt"
     for size in ("small", "base_plus"):  # tiny and large are built by the tests above
-        official_state(size)
+        sam2_random_state(size)
 
 
 def test_sam2_errors(tmp_path, tiny_file):
@@ -193,7 +158,7 @@ def test_sam2_errors(tmp_path, tiny_file):
         load_sam2("small", str(tiny_file))
     with pytest.raises(ValueError, match="model_size"):
         load_sam2("huge", str(tiny_file))
-    torch.save(official_state("tiny")["model"], tmp_path / "bare.pt")  # no {"model": ...}
+    torch.save(sam2_random_state("tiny")["model"], tmp_path / "bare.pt")  # no {"model": ...}
     with pytest.raises(RuntimeError, match="'model' state dict"):
         load_sam2("tiny", str(tmp_path / "bare.pt"))
     with pytest.raises(ValueError, match="autocast"):

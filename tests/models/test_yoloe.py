@@ -95,8 +95,8 @@ def test_yoloe_from_config_and_errors(tmp_path, yoloe_like_onnx):
     from pipeline.config import load_config
     from pipeline.matching.run import method_name
     from pipeline.models import build_segmenter
+    from pipeline.models.random_checkpoints import build_yolov8_seg_onnx
     from pipeline.models.segmenters.yoloe import YoloeSegmenter
-    from tests.models.conftest import build_yolov8_seg_onnx
 
     cfg = load_config(["segmentor=yoloe", f"segmentor.checkpoint={yoloe_like_onnx}",
                        "segmentor.intra_op_threads=1"])
@@ -118,7 +118,7 @@ def test_yoloe_from_config_and_errors(tmp_path, yoloe_like_onnx):
 
 
 def test_export_script_checks_the_interface(tmp_path, yoloe_like_onnx):
-    from tests.models.conftest import build_yolov8_seg_onnx
+    from pipeline.models.random_checkpoints import build_yolov8_seg_onnx
 
     spec = importlib.util.spec_from_file_location("export_yoloe_onnx",
                                                   REPO / "scripts" / "export_yoloe_onnx.py")
