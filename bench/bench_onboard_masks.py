@@ -38,7 +38,8 @@ def main() -> int:
 
     from pipeline.bop.dataset import BopDataset
     from pipeline.config import load_config
-    from pipeline.onboarding.masks import estimate_masks, mask_iou, sequence_keys
+    from pipeline.masks import mask_iou
+    from pipeline.onboarding.masks import estimate_masks, sequence_keys
     from pipeline.onboarding.sequence import load_sequence, parse_sequence_key
 
     cv2.setNumThreads(args.threads)

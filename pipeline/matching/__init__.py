@@ -2,10 +2,10 @@
 
 - ``scoring``: ``TemplateBank``, ``score_proposals`` (top-K global, local patch score, final).
 - ``detect``: ``select_detections`` (threshold, per-object NMS, max dets), ``bop_records``.
-- ``run``: the match stage's per-scene flow and the method / results-file names.
+- ``run``: matching one image's proposals; ``naming``: the method / results-file names.
 
-The names below are imported on first use (PEP 562), so that ``pipeline.matching.run``'s
-naming helpers, which the score stage needs, do not import torch (2 s of every score run).
+The names below are imported on first use (PEP 562), so that ``pipeline.matching.naming``,
+which the score stage needs, does not import torch (2 s of every score run).
 """
 
 from importlib import import_module

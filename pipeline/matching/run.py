@@ -17,7 +17,6 @@ import torch
 
 from pipeline.engine.batching import run_batched
 from pipeline.matching.detect import Detections, select_detections
-from pipeline.matching.naming import bop_split_name, method_name, results_file_name  # noqa: F401
 from pipeline.matching.scoring import TemplateBank, score_proposals
 from pipeline.models.crops import make_crops, make_crops_torch
 from pipeline.models.descriptors.base import Descriptor

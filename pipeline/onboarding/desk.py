@@ -235,11 +235,6 @@ def consistency_costs(frames: Frames, grids: list[MosaicGrid], window: int, min_
     return out
 
 
-def consistency_cost(frames: Frames, grid: MosaicGrid, window: int, min_std: float) -> float:
-    """``consistency_costs`` of one plane."""
-    return float(consistency_costs(frames, [grid], window, min_std)[0])
-
-
 @dataclass
 class PlaneFit:
     plane: Plane

@@ -19,7 +19,7 @@ import numpy as np
 
 from pipeline.bop import io
 from pipeline.bop.dataset import BopDataset
-from pipeline.masks import mask_iou  # noqa: F401  (re-exported: the stage's IoU)
+from pipeline.masks import mask_iou
 from pipeline.onboarding.grabcut_hull import MaskEstimate, estimate_grabcut_hull
 from pipeline.onboarding.sequence import (
     SIDES,

@@ -93,7 +93,7 @@ def test_yoloe_torch_runtime_matches_onnxruntime(yoloe_like_onnx):
 
 def test_yoloe_from_config_and_errors(tmp_path, yoloe_like_onnx):
     from pipeline.config import load_config
-    from pipeline.matching.run import method_name
+    from pipeline.matching.naming import method_name
     from pipeline.models import build_segmenter
     from pipeline.models.random_checkpoints import build_yolov8_seg_onnx
     from pipeline.models.segmenters.yoloe import YoloeSegmenter

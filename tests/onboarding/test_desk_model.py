@@ -5,6 +5,7 @@ import pytest
 from omegaconf import OmegaConf
 
 from pipeline.config import CONF_DIR
+from pipeline.masks import mask_iou
 from pipeline.onboarding.desk import DeskModel, Frames, MosaicGrid, front_views
 from pipeline.onboarding.footprint import footprint_slab, hull_footprint_cells
 from pipeline.onboarding.geometry import Plane
@@ -13,7 +14,6 @@ from pipeline.onboarding.grabcut_hull import (
     estimate_grabcut_hull,
     working_frames,
 )
-from pipeline.onboarding.masks import mask_iou
 from tests.onboarding.toy_scene import render_sequence
 
 CFG = OmegaConf.load(CONF_DIR / "onboard_masks" / "grabcut_hull.yaml")

@@ -5,13 +5,13 @@ import pytest
 from omegaconf import OmegaConf
 
 from pipeline.config import CONF_DIR
+from pipeline.masks import mask_iou
 from pipeline.onboarding.grabcut_hull import (
     NoObjectFoundError,
     estimate_grabcut_hull,
     fill_holes,
     keep_components,
 )
-from pipeline.onboarding.masks import mask_iou
 from tests.onboarding.toy_scene import render_sequence
 
 CFG = OmegaConf.load(CONF_DIR / "onboard_masks" / "grabcut_hull.yaml")
