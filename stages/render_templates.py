@@ -90,7 +90,7 @@ def make_work(cfg):
                                            cfg.renderer, str(cfg.device),
                                            tuple(cfg.onboarding.background))
         elif source == "cad":
-            from pipeline.render.raycast import load_textured_mesh
+            from pipeline.render.mesh import load_textured_mesh
 
             ts = render_cad_templates(load_textured_mesh(ds.model_path(int(key[4:]))), tcfg,
                                       str(tcfg.camera_model))

@@ -84,7 +84,7 @@ def render_gaussian_templates(g, tcfg, camera_model: str, renderer, device: str 
 
 
 def render_cad_templates(mesh, tcfg, camera_model: str) -> TemplateSet:
-    """Templates of a ``pipeline.render.raycast.TexturedMesh`` by exact ray casting
+    """Templates of a ``pipeline.render.mesh.TexturedMesh`` by exact ray casting
     (head light), the CNOS-style CAD baseline."""
     from pipeline.render.raycast import render_meshes
 

@@ -40,12 +40,8 @@ from pipeline.bop import io
 from pipeline.bop.camera import Camera, Fisheye624
 from pipeline.engine import RunReport, run_units
 from pipeline.engine.progress import Progress
-from pipeline.render.raycast import (
-    TexturedMesh,
-    load_textured_mesh,
-    referenced_files,
-    render_meshes,
-)
+from pipeline.render.mesh import TexturedMesh, load_textured_mesh, referenced_files
+from pipeline.render.raycast import render_meshes
 from pipeline.synth import procedural as proc
 from pipeline.synth.gt import instance_gt, scene_coco
 from pipeline.utils.files import FileFormatError, safe_join, write_json

@@ -30,13 +30,8 @@ from typing import Any
 import numpy as np
 
 from pipeline.masks import bbox_no_plus1, bbox_plus1, rle_encode
-from pipeline.render.raycast import (
-    AnyCamera,
-    MeshRender,
-    TexturedMesh,
-    projected_box,
-    render_silhouette,
-)
+from pipeline.render.mesh import TexturedMesh
+from pipeline.render.raycast import AnyCamera, MeshRender, projected_box, render_silhouette
 
 
 @dataclass

@@ -20,7 +20,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from pipeline.render.raycast import TexturedMesh
+from pipeline.render.mesh import TexturedMesh
 
 TEX_SIZE = 512
 OBJECT_KINDS: tuple[str, ...] = ("box", "can", "bottle", "mug", "hammer", "screwdriver",

@@ -24,7 +24,7 @@ import numpy as np
 
 from pipeline.bop.dataset import BopDataset, BopScene
 from pipeline.masks import bbox_no_plus1
-from pipeline.render.raycast import load_textured_mesh
+from pipeline.render.mesh import load_textured_mesh
 
 
 def _check_scene(scene: BopScene, verts: dict[int, np.ndarray],

@@ -119,7 +119,7 @@ def test_safe_join_refuses_escapes(tmp_path: Path):
 
 def test_mesh_texture_outside_its_folder_is_refused(tmp_path: Path):
     from pipeline.bop.io import write_image
-    from pipeline.render.raycast import TexturedMesh, load_textured_mesh
+    from pipeline.render.mesh import TexturedMesh, load_textured_mesh
 
     v = np.array([[0, 0, 0], [10, 0, 0], [0, 10, 0]], float)
     mesh = TexturedMesh(v, np.array([[0, 1, 2]]), uv=np.array([[0, 0], [1, 0], [0, 1]], float),

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pipeline.render.raycast import TexturedMesh, load_textured_mesh, referenced_files
+from pipeline.render.mesh import TexturedMesh, load_textured_mesh, referenced_files
 from pipeline.utils.files import FileFormatError
 from stages import render_templates
 from tests.faults.conftest import DS, TEMPLATE_OVERRIDES, fresh_copy, load, overrides

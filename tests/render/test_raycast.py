@@ -7,14 +7,12 @@ import numpy as np
 import pytest
 
 from pipeline.bop.camera import Camera, Fisheye624
+from pipeline.render.mesh import TexturedMesh, load_textured_mesh, sample_texture
 from pipeline.render.raycast import (
-    TexturedMesh,
-    load_textured_mesh,
     projected_box,
     render_meshes,
     render_meshes_reference,
     render_silhouette,
-    sample_texture,
 )
 from pipeline.synth import procedural as proc
 

@@ -54,7 +54,7 @@ def test_gaussian_templates_fill_the_view_and_round_trip(cfg, tmp_path, model):
 
 def test_cad_templates_match_gaussian_sphere_geometry(cfg):
     mesh_tm = trimesh.creation.icosphere(subdivisions=3, radius=40.0)
-    from pipeline.render.raycast import TexturedMesh
+    from pipeline.render.mesh import TexturedMesh
 
     mesh = TexturedMesh(mesh_tm.vertices, mesh_tm.faces,
                         vertex_colors=np.full((len(mesh_tm.vertices), 3), 180, np.uint8))

@@ -12,7 +12,7 @@ from omegaconf import OmegaConf
 from pipeline.bop import io
 from pipeline.bop.camera import Camera, Fisheye624
 from pipeline.bop.dataset import BopDataset
-from pipeline.render.raycast import load_textured_mesh
+from pipeline.render.mesh import load_textured_mesh
 from pipeline.synth.generate import build_dataset, resolve_size
 from pipeline.synth.verify import verify_dataset
 
