@@ -28,12 +28,9 @@ sys.path.insert(0, str(ROOT))
 
 from pipeline.bop.dataset import BopDataset  # noqa: E402
 from pipeline.config import dataset_out_dir, load_config  # noqa: E402
-from pipeline.gaussians.fit import (  # noqa: E402
-    evaluate_views,
-    fit_gaussians,
-    load_onboarding_views,
-    split_holdout,
-)
+from pipeline.gaussians.evaluate import evaluate_views  # noqa: E402
+from pipeline.gaussians.fit import fit_gaussians  # noqa: E402
+from pipeline.gaussians.views import load_onboarding_views, split_holdout  # noqa: E402
 from pipeline.render.templates import render_gaussian_templates  # noqa: E402
 from pipeline.utils.files import write_json  # noqa: E402
 

@@ -52,12 +52,8 @@ from pipeline.engine import (
 )
 from pipeline.masks import rle_encode
 from pipeline.matching.detect import bop_records, sort_records
-from pipeline.matching.run import (
-    bank_from_table,
-    match_image,
-    method_name,
-    results_file_name,
-)
+from pipeline.matching.naming import method_name, results_file_name
+from pipeline.matching.run import bank_from_table, match_image
 from pipeline.models import build_descriptor
 from pipeline.models.crops import to_model_image
 from pipeline.models.descriptors.store import read_templates

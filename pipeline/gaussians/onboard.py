@@ -9,13 +9,10 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.config import dataset_out_dir
-from pipeline.gaussians.fit import (
-    evaluate_views,
-    fit_gaussians,
-    load_onboarding_views,
-    split_holdout,
-)
+from pipeline.gaussians.evaluate import evaluate_views
+from pipeline.gaussians.fit import fit_gaussians
 from pipeline.gaussians.model import Gaussians, write_ply
+from pipeline.gaussians.views import load_onboarding_views, split_holdout
 from pipeline.utils.files import write_json
 
 

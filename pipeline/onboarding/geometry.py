@@ -10,6 +10,7 @@ in the object frame and the cameras move around it:
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import cv2
@@ -21,6 +22,31 @@ from pipeline.bop.camera import Camera
 def camera_centers(R: np.ndarray, t_mm: np.ndarray) -> np.ndarray:
     """Camera centres in the object frame, ``C_i = -R_i^T t_i``: [V, 3] mm (R [V,3,3], t [V,3])."""
     return -np.einsum("vji,vj->vi", R, t_mm)
+
+
+def farthest_point_sampling(n: int, k: int, dist_to: Callable[[int], np.ndarray]) -> list[int]:
+    """Up to ``k`` of ``n`` items by farthest point sampling, in the order picked.
+
+    Starts from item 0; each next item is the one farthest from its nearest picked item
+    (the first of equal ones). ``dist_to(j)`` gives the distances [n] of every item to item
+    ``j``. All n items when ``n <= k``.
+    """
+    if n <= k:
+        return list(range(n))
+    pick = [0]
+    dist = dist_to(0)
+    while len(pick) < k:
+        j = int(np.argmax(dist))
+        pick.append(j)
+        dist = np.minimum(dist, dist_to(j))
+    return pick
+
+
+def rotation_angles(Rs: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """Geodesic angles [M] (rad) between rotations Rs [M, 3, 3] and R [3, 3]:
+    ``acos((tr(R_i^T R) - 1) / 2)``."""
+    tr = np.einsum("mij,ij->m", Rs, R)
+    return np.arccos(np.clip((tr - 1) / 2, -1, 1))
 
 
 def estimate_up(R: np.ndarray, t_mm: np.ndarray, min_spread: float) -> np.ndarray:

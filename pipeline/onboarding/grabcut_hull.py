@@ -49,6 +49,7 @@ from pipeline.onboarding.geometry import (
     Plane,
     camera_centers,
     estimate_up,
+    farthest_point_sampling,
     field_half_width_mm,
     project_points,
     scaled_camera,
@@ -116,18 +117,11 @@ def working_frames(seq: OnboardingSequence, max_side: int) -> tuple[Frames, list
 
 
 def farthest_views(R: np.ndarray, t_mm: np.ndarray, k: int) -> list[int]:
-    """Up to k frame indices spread over viewing directions (farthest point sampling)."""
+    """Up to k frame indices spread over viewing directions (farthest point sampling of the
+    unit camera directions seen from the object), sorted."""
     C = camera_centers(R, t_mm)
     d = C / np.linalg.norm(C, axis=1, keepdims=True)
-    if len(d) <= k:
-        return list(range(len(d)))
-    pick = [0]
-    dist = np.linalg.norm(d - d[0], axis=1)
-    while len(pick) < k:
-        j = int(np.argmax(dist))
-        pick.append(j)
-        dist = np.minimum(dist, np.linalg.norm(d - d[j], axis=1))
-    return sorted(pick)
+    return sorted(farthest_point_sampling(len(d), k, lambda j: np.linalg.norm(d - d[j], axis=1)))
 
 
 def _crop_maps(x0: float, y0: float, w: float, h: float, gw: int, gh: int, s: float

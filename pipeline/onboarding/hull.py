@@ -1,13 +1,22 @@
-"""Visual hull by voxel carving, and its silhouettes.
+"""Visual hulls by voxel carving, and their silhouettes: the one voxel hull of the pipeline.
 
-A voxel (centre ``x``, edge ``s``) is kept when, among the ``n_seen`` frames that see it (its
-centre projects inside the image and on valid pixels), it falls inside the mask of at least
-``n_seen - max(min_miss, floor(miss_frac * n_seen))`` frames (GaussianObject keeps voxels inside
->= n-1 of n masks). "Inside" is tested against the distance to the mask: the voxel's projected
-footprint, a disc of radius ``r = sqrt(3)/2 * s * f / z + tol_px``, must touch the mask, so thin
-parts survive a coarse grid. Voxels below the desk plane are never object.
+Two carvings share the grid (``grid_centers``), the per-frame votes (``carve_votes``) and the
+kept voxels (``VoxelHull``: surface, bounds):
 
-Carving runs twice (GaussianObject): a coarse grid over a box around the object origin, then a
+- ``carve`` (the onboarding masks, ``grabcut_hull``): a voxel (centre ``x``, edge ``s``) is
+  kept when, among the ``n_seen`` frames that see it (its centre projects inside the image and
+  on valid pixels), it falls inside the mask of at least
+  ``n_seen - max(min_miss, floor(miss_frac * n_seen))`` frames (GaussianObject keeps voxels
+  inside >= n-1 of n masks). "Inside" is tested against the distance to the mask: the voxel's
+  projected footprint, a disc of radius ``r = sqrt(3)/2 * s * f / z + tol_px``, must touch
+  the mask, so thin parts survive a coarse grid. Voxels below the desk plane are never
+  object. The grid is centred on its box, its axes any orthonormal ``basis`` (the desk's).
+- ``carve_min_inside`` (the seed of the Gaussian fit, ``pipeline.gaussians.seeding``): the
+  plain visual hull, a voxel kept when its centre projects inside at least ``min_inside`` of
+  the masks (a frame it projects outside of counts as a miss); the grid starts at the box's
+  lower corner (voxel centres ``lo + (i + 1/2) s``), axes the object frame's.
+
+Both run twice (GaussianObject): a coarse grid over a box around the object origin, then a
 fine grid over the kept voxels' bounding box.
 """
 
@@ -43,13 +52,21 @@ class VoxelHull:
     def _centers_of(self, idx: np.ndarray) -> np.ndarray:
         return self.grid_min + (idx * self.voxel_mm) @ self.basis
 
-    def surface(self) -> np.ndarray:
-        """Centres [M, 3] of kept voxels with at least one empty 6-neighbour."""
+    def surface_mask(self) -> np.ndarray:
+        """bool [nx, ny, nz]: the kept voxels with at least one empty 6-neighbour."""
         o = np.pad(self.occupied, 1)
         inner = o[1:-1, 1:-1, 1:-1]
         full = (o[:-2, 1:-1, 1:-1] & o[2:, 1:-1, 1:-1] & o[1:-1, :-2, 1:-1] & o[1:-1, 2:, 1:-1]
                 & o[1:-1, 1:-1, :-2] & o[1:-1, 1:-1, 2:])
-        return self._centers_of(np.argwhere(inner & ~full))
+        return inner & ~full
+
+    def surface(self) -> np.ndarray:
+        """Centres [M, 3] of the surface voxels (``surface_mask``), from their grid indices."""
+        return self._centers_of(np.argwhere(self.surface_mask()))
+
+    def surface_centers(self) -> np.ndarray:
+        """The same voxels as ``surface``, picked from ``centers`` (the grid's own values)."""
+        return self.centers[self.surface_mask()[self.occupied]]
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """Bounds (lo [3], hi [3]) of the kept voxels' outer faces, in grid-axis coordinates."""
@@ -64,9 +81,14 @@ class VoxelHull:
                          self.basis, occ)
 
 
-def grid_centers(lo: np.ndarray, hi: np.ndarray, n_max: int, basis: np.ndarray
-                 ) -> tuple[np.ndarray, float, np.ndarray]:
+def grid_centers(lo: np.ndarray, hi: np.ndarray, n_max: int, basis: np.ndarray | None = None,
+                 anchor: str = "centre") -> tuple[np.ndarray, float, np.ndarray]:
     """Cubic voxels over the box [lo, hi] (grid-axis coordinates), ``n_max`` on its longest side.
+
+    ``anchor="centre"``: the grid centred on the box; ``"corner"``: voxel (0, 0, 0) at the
+    box's lower corner, centres ``lo + (i + 1/2) s`` (the box's far side may be cut short).
+    ``basis`` [3, 3] (rows: the grid axes in the object frame; None: the object frame's own,
+    no rotation applied).
 
     Returns object-frame centres [nx, ny, nz, 3], the voxel edge (mm) and the centre of voxel
     (0, 0, 0) in the object frame.
@@ -74,10 +96,20 @@ def grid_centers(lo: np.ndarray, hi: np.ndarray, n_max: int, basis: np.ndarray
     size = np.maximum(hi - lo, 1e-6)
     s = float(size.max() / n_max)
     shape = [int(max(1, np.ceil(v / s))) for v in size]
-    mid = (lo + hi) / 2
-    g0 = mid - (np.array(shape) - 1) / 2 * s  # grid-axis coordinates
-    ii = np.stack(np.meshgrid(*[np.arange(k) for k in shape], indexing="ij"), -1)
-    return (g0 + ii * s) @ basis, s, g0 @ basis
+    if anchor == "corner":
+        axes = [lo[i] + (np.arange(shape[i]) + 0.5) * s for i in range(3)]
+        G = np.stack(np.meshgrid(*axes, indexing="ij"), -1)
+        g0 = G[0, 0, 0].copy()
+    elif anchor == "centre":
+        mid = (lo + hi) / 2
+        g0 = mid - (np.array(shape) - 1) / 2 * s  # grid-axis coordinates
+        ii = np.stack(np.meshgrid(*[np.arange(k) for k in shape], indexing="ij"), -1)
+        G = g0 + ii * s
+    else:
+        raise ValueError(f"grid anchor must be 'centre' or 'corner', got {anchor!r}")
+    if basis is None:
+        return G, s, g0
+    return G @ basis, s, g0 @ basis
 
 
 def mask_distances(masks: list[np.ndarray]) -> list[np.ndarray]:
@@ -93,12 +125,15 @@ def mask_distances(masks: list[np.ndarray]) -> list[np.ndarray]:
 
 def carve_votes(pts: np.ndarray, voxel_mm: float, dists: list[np.ndarray], cams: list[Camera],
                 R: np.ndarray, t_mm: np.ndarray, tol_px: float,
-                valid: list[np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
+                valid: list[np.ndarray] | None = None, footprint: bool = True
+                ) -> tuple[np.ndarray, np.ndarray]:
     """Per voxel centre [N, 3]: (n_seen [N], n_inside [N]) over the frames (vectorised).
 
-    With ``valid`` (per frame bool [H, W]), ``n_seen`` counts the frames where the centre lands
-    on a valid pixel; ``carve_votes.n_image`` (set on return) the frames where it lands inside
-    the image at all.
+    Inside: the centre's pixel is within ``r`` of the mask (``dists``: ``mask_distances``),
+    ``r`` = the voxel's projected footprint + ``tol_px``; ``footprint=False``: ``r = tol_px``
+    (0: the centre's pixel itself is a mask pixel). With ``valid`` (per frame bool [H, W]),
+    ``n_seen`` counts the frames where the centre lands on a valid pixel;
+    ``carve_votes.n_image`` (set on return) the frames where it lands inside the image at all.
     """
     seen = np.zeros(len(pts), np.int32)
     ins = np.zeros(len(pts), np.int32)
@@ -110,8 +145,11 @@ def carve_votes(pts: np.ndarray, voxel_mm: float, dists: list[np.ndarray], cams:
         n_img += ok
         if valid is not None:
             ok &= valid[i][vi, ui]
-        f = 0.5 * (cam.fx + cam.fy)
-        r = np.sqrt(3.0) / 2 * voxel_mm * f / np.maximum(z, 1e-6) + tol_px
+        if footprint:
+            f = 0.5 * (cam.fx + cam.fy)
+            r = np.sqrt(3.0) / 2 * voxel_mm * f / np.maximum(z, 1e-6) + tol_px
+        else:
+            r = tol_px
         seen += ok
         ins += ok & (d[vi, ui] <= r)
     carve_votes.n_image = n_img
@@ -181,6 +219,20 @@ def carve(lo: np.ndarray, hi: np.ndarray, n_max: int, masks: list[np.ndarray],
     if cfg.min_component_frac > 0 and occ.any():
         occ = largest_components(occ, float(cfg.min_component_frac))
     return VoxelHull(pts[occ.reshape(-1)], s, g0, basis, occ)
+
+
+def carve_min_inside(lo: np.ndarray, hi: np.ndarray, n_max: int, masks: list[np.ndarray],
+                     cams: list[Camera], R: np.ndarray, t_mm: np.ndarray, min_inside: int
+                     ) -> VoxelHull:
+    """The plain visual hull over [lo, hi] (object frame; corner-anchored grid, ``n_max``
+    voxels on the longest side): voxels whose centre projects into at least ``min_inside`` of
+    the V masks (bool [H, W] in the cameras ``cams``, poses ``R`` [V, 3, 3], ``t_mm`` [V, 3]);
+    a frame the centre projects outside of counts as a miss."""
+    G, s, g0 = grid_centers(np.asarray(lo, float), np.asarray(hi, float), n_max, None, "corner")
+    pts = G.reshape(-1, 3)
+    _, ins = carve_votes(pts, s, mask_distances(masks), cams, R, t_mm, 0.0, footprint=False)
+    keep = ins >= min_inside
+    return VoxelHull(pts[keep], s, g0, np.eye(3), keep.reshape(G.shape[:3]))
 
 
 def largest_components(occ: np.ndarray, min_frac: float) -> np.ndarray:

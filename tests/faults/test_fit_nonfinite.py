@@ -12,6 +12,7 @@ import torch
 import pipeline.gaussians.fit as fit_mod
 from pipeline.config import load_config
 from pipeline.engine import run_units
+from pipeline.gaussians.views import load_onboarding_views
 from tests.faults.conftest import overrides
 
 FIT = ["onboarding=static_demo", "onboarding.masks=gt", "onboarding.iterations=8",
@@ -46,7 +47,7 @@ def views(tiny):
     cfg = load_config(overrides(tiny["out"], *FIT))
     ds = BopDataset.from_config(cfg.dataset)
     bg = torch.zeros(3).numpy()
-    return cfg, ds, {o: fit_mod.load_onboarding_views(ds, o, cfg.onboarding, None, bg)
+    return cfg, ds, {o: load_onboarding_views(ds, o, cfg.onboarding, None, bg)
                      for o in (1, 2)}
 
 

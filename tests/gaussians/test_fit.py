@@ -7,17 +7,12 @@ import torch
 
 from pipeline.bop.camera import Camera
 from pipeline.config import load_config
-from pipeline.gaussians.fit import (
-    OnboardingView,
-    evaluate_views,
-    fit_gaussians,
-    init_gaussians,
-    make_crop,
-    rotation_fps,
-    split_holdout,
-    visual_hull,
-)
+from pipeline.gaussians.evaluate import evaluate_views
+from pipeline.gaussians.fit import fit_gaussians
 from pipeline.gaussians.rasterize import rasterize
+from pipeline.gaussians.seeding import init_gaussians, visual_hull
+from pipeline.gaussians.views import OnboardingView, make_crop, split_holdout
+from pipeline.onboarding.geometry import farthest_point_sampling, rotation_angles
 from tests.gaussians.helpers import box_object, look_at
 
 
@@ -109,6 +104,10 @@ def test_non_finite_steps_are_skipped_then_fail_clearly(cfg, monkeypatch):
     monkeypatch.setattr(fit_mod, "ssim", lambda a, b: torch.tensor(float("nan")))
     with pytest.raises(FloatingPointError, match="non-finite"):
         fit_gaussians(_views("pinhole", n=6), onb, cfg.renderer, "cpu", seed=0)
+
+
+def rotation_fps(Rs: np.ndarray, k: int) -> list[int]:
+    return farthest_point_sampling(len(Rs), k, lambda j: rotation_angles(Rs, Rs[j]))
 
 
 def test_rotation_fps_spreads_views():
