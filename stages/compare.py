@@ -127,6 +127,7 @@ def compare(dataset: str, overrides: Sequence[str] = (), methods: list[str] | No
             seed: int = 0, level: float = 0.95, pictures: int = 4) -> dict[str, Any]:
     from pipeline.bop.dataset import BopDataset
     from pipeline.config import load_config
+    from pipeline.formats.proposals import read_proposal_rles
     from pipeline.metrics.bootstrap import (
         image_matching,
         paired_bootstrap,
@@ -134,7 +135,7 @@ def compare(dataset: str, overrides: Sequence[str] = (), methods: list[str] | No
         target_detections,
     )
     from pipeline.metrics.gt import build_coco_gt
-    from pipeline.metrics.proposals import proposal_recall, read_proposal_rles
+    from pipeline.metrics.proposals import proposal_recall
     from pipeline.metrics.results import load_results_json
     from pipeline.metrics.scorer import score_results
     from pipeline.utils.files import read_json

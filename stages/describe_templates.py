@@ -30,9 +30,9 @@ from pipeline.engine import (
     unit_options,
     write_report,
 )
+from pipeline.formats.descriptors import DESCRIPTOR_COLUMNS, write_descriptor_table
 from pipeline.models import build_descriptor
 from pipeline.models.describe import describe_object_templates, template_objects
-from pipeline.models.descriptors.store import COLUMNS, write_templates
 from pipeline.utils.inputs import not_recording
 
 log = logging.getLogger("stages.describe_templates")
@@ -65,7 +65,7 @@ def main(argv: list[str]) -> int:
             raise ValueError(f"{tdir / key}: no template with a non-empty mask")
         skipped[key] = n_skip
         commit_inputs()  # before the part is_done looks for
-        write_templates(parts / f"{key}.parquet", rows)
+        write_descriptor_table(parts / f"{key}.parquet", rows)
 
     keys = [f"obj_{o:06d}" for o in objs]
     # a folder the render stage failed to finish (and counted): left out here
@@ -80,8 +80,8 @@ def main(argv: list[str]) -> int:
               if (parts / f"{k}.parquet").is_file()]
     if tables:
         with fin(str(out / "templates.parquet")):
-            write_templates(out / "templates.parquet", pd.concat(tables, ignore_index=True)[
-                list(COLUMNS)])
+            write_descriptor_table(out / "templates.parquet",
+                                   pd.concat(tables, ignore_index=True)[list(DESCRIPTOR_COLUMNS)])
     rep = report.to_dict()
     rep["templates_skipped_empty_mask"] = skipped
     rep["n_templates"] = int(sum(len(t) for t in tables))

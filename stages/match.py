@@ -50,19 +50,19 @@ from pipeline.engine import (
     unit_options,
     write_report,
 )
+from pipeline.formats.descriptors import read_descriptor_table
+from pipeline.formats.proposals import (
+    image_item,
+    iter_image_proposals,
+    read_proposal_table,
+    targets_by_scene,
+)
 from pipeline.masks import rle_encode
 from pipeline.matching.detect import bop_records, sort_records
 from pipeline.matching.naming import method_name, results_file_name
 from pipeline.matching.run import bank_from_table, match_image
 from pipeline.models import build_descriptor
 from pipeline.models.crops import to_model_image
-from pipeline.models.descriptors.store import read_templates
-from pipeline.models.segmenters.store import (
-    image_item,
-    iter_images,
-    read_proposals,
-    targets_by_scene,
-)
 from pipeline.utils.files import FileFormatError, read_json, write_json
 from pipeline.utils.inputs import not_recording
 
@@ -99,7 +99,7 @@ def main(argv: list[str]) -> int:
             return
         with not_recording():  # stage-wide (in the folder's config above), no scene's input
             desc = build_descriptor(cfg.descriptor, cfg.device)
-            bank = bank_from_table(read_templates(tmpl_path), cfg.device)
+            bank = bank_from_table(read_descriptor_table(tmpl_path), cfg.device)
         # both or neither: a failed set-up is tried (and reported) again by the next scene
         state["desc"], state["bank"] = desc, bank
 
@@ -110,10 +110,10 @@ def main(argv: list[str]) -> int:
         setup()
         sid = int(key.split("_")[1])
         wanted = set(scenes[sid])
-        df = read_proposals(prop_dir / f"{key}.parquet")
+        df = read_proposal_table(prop_dir / f"{key}.parquet")
         ds.open_scene(sid)  # a bad scene-level file fails the whole scene
         seen, recs, split = set(), [], []
-        for ip in iter_images(df):
+        for ip in iter_image_proposals(df):
             if ip.im_id not in wanted:
                 continue
             seen.add(ip.im_id)

@@ -37,15 +37,15 @@ from pipeline.engine import (
     unit_options,
     write_report,
 )
-from pipeline.models import build_segmenter
-from pipeline.models.crops import to_model_image
-from pipeline.models.segmenters.base import ImageContext
-from pipeline.models.segmenters.store import (
+from pipeline.formats.proposals import (
     image_item,
     proposal_rows,
     targets_by_scene,
-    write_proposals,
+    write_proposal_table,
 )
+from pipeline.models import build_segmenter
+from pipeline.models.crops import to_model_image
+from pipeline.models.segmenters.base import ImageContext
 from pipeline.utils.files import FileFormatError
 from pipeline.utils.inputs import not_recording
 
@@ -97,7 +97,7 @@ def main(argv: list[str]) -> int:
                 continue
             rows += proposal_rows(sid, im_id, props, time.perf_counter() - t0)
         commit_inputs()  # before the output is_done looks for: a kill between them redoes
-        write_proposals(path(key), rows)
+        write_proposal_table(path(key), rows)
 
     keys = [f"scene_{s:06d}" for s in scenes]
     report = run_units("propose", keys, work, is_done=lambda k: path(k).is_file(),

@@ -36,13 +36,8 @@ from pipeline.engine import (
     unit_options,
     write_report,
 )
-from pipeline.render.templates import (
-    contact_sheet,
-    read_templates,
-    render_cad_templates,
-    render_gaussian_templates,
-    write_templates,
-)
+from pipeline.formats.templates import read_template_views, write_template_views
+from pipeline.render.templates import contact_sheet, render_cad_templates, render_gaussian_templates
 from pipeline.utils.files import FileFormatError, read_json, write_bytes
 
 log = logging.getLogger("stages.render_templates")
@@ -57,7 +52,7 @@ def write_contact_sheet(tdir: Path, tcfg) -> Path | None:
     for o in objs:
         for src in ("static", "cad"):
             if (tdir / src / o / "poses.json").is_file():
-                ts = read_templates(tdir / src / o)
+                ts = read_template_views(tdir / src / o)
                 ids = [i for i in tcfg.contact_sheet.template_ids if i < len(ts.rgb)]
                 rows.append((f"{o} {src}", [ts.rgb[i] for i in ids]))
     if not rows:
@@ -80,13 +75,13 @@ def make_work(cfg):
     def work(key: str) -> None:
         t0 = time.perf_counter()
         if source == "static":
-            from pipeline.gaussians.model import read_ply
+            from pipeline.formats.gaussians import read_gaussians_ply
 
             ply = gdir / f"{key}.ply"
             if not ply.is_file():
                 raise FileFormatError(f"Gaussian object not found: {ply} (run "
                                       "`python -m stages.fit_gaussians` first)")
-            ts = render_gaussian_templates(read_ply(ply), tcfg, str(tcfg.camera_model),
+            ts = render_gaussian_templates(read_gaussians_ply(ply), tcfg, str(tcfg.camera_model),
                                            cfg.renderer, str(cfg.device),
                                            tuple(cfg.onboarding.background))
         elif source == "cad":
@@ -98,9 +93,9 @@ def make_work(cfg):
             raise ValueError(f"onboarding.source must be 'static' or 'cad', got {source!r}")
         seconds = round(time.perf_counter() - t0, 3)
         commit_inputs()  # before poses.json, the output is_done looks for
-        write_templates(out / key, ts, float(tcfg.depth_scale_mm),
-                        {"obj_id": int(key[4:]), "source": source,
-                         "render_seconds": seconds})
+        write_template_views(out / key, ts, float(tcfg.depth_scale_mm),
+                             {"obj_id": int(key[4:]), "source": source,
+                              "render_seconds": seconds})
 
     return work
 

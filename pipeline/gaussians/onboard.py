@@ -9,9 +9,10 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.config import dataset_out_dir
+from pipeline.formats.gaussians import write_gaussians_ply
 from pipeline.gaussians.evaluate import evaluate_views
 from pipeline.gaussians.fit import fit_gaussians
-from pipeline.gaussians.model import Gaussians, write_ply
+from pipeline.gaussians.model import Gaussians
 from pipeline.gaussians.views import load_onboarding_views, split_holdout
 from pipeline.utils.files import write_json
 
@@ -36,7 +37,7 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
                              log_name=f"obj_{obj_id:06d}")
     ev = evaluate_views(g, test, onb, cfg.renderer, str(cfg.device), gray=gray)
     name = f"obj_{obj_id:06d}"
-    write_ply(Path(out_dir) / f"{name}.ply", g)
+    write_gaussians_ply(Path(out_dir) / f"{name}.ply", g)
     metrics = {"obj_id": obj_id, "psnr_masked": _finite(ev["psnr_masked"]),
                "iou": _finite(ev["iou"]), "psnr_min": _finite(ev.get("psnr_min")),
                "iou_min": _finite(ev.get("iou_min")), "n_train": len(train),

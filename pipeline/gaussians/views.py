@@ -18,7 +18,7 @@ import cv2
 import numpy as np
 
 from pipeline.bop.camera import Camera
-from pipeline.utils.inputs import note_input
+from pipeline.formats.onboarding_masks import read_onboarding_mask
 
 
 @dataclass
@@ -110,14 +110,8 @@ def load_onboarding_views(
             if onb.masks == "gt":
                 mask = scene.read_mask(im_id, gt.gt_id, visib=True)
             elif onb.masks == "estimated":
-                p = Path(masks_dir) / f"obj_{obj_id:06d}_{side}" / f"{im_id:06d}.png"
-                m = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE)
-                note_input(p)
-                if m is None:
-                    raise FileFormatError(f"onboarding mask not found: {p} (run "
-                                          "`python -m stages.onboard_masks` or set "
-                                          "onboarding.masks=gt)")
-                mask = m > 127
+                mask = read_onboarding_mask(Path(masks_dir) / f"obj_{obj_id:06d}_{side}"
+                                            / f"{im_id:06d}.png")
             else:
                 raise ValueError(f"onboarding.masks must be 'gt' or 'estimated', got {onb.masks!r}")
             if mask.sum() < onb.min_mask_px:

@@ -16,17 +16,17 @@ import pandas as pd
 import torch
 
 from pipeline.engine.batching import run_batched
+from pipeline.formats.descriptors import decode_descriptor_arrays
 from pipeline.matching.detect import Detections, select_detections
 from pipeline.matching.scoring import TemplateBank, score_proposals
 from pipeline.models.crops import make_crops, make_crops_torch
 from pipeline.models.descriptors.base import Descriptor
-from pipeline.models.descriptors.store import decode_arrays
 from pipeline.models.segmenters.base import Proposals
 
 
 def bank_from_table(df: pd.DataFrame, device: str = "cpu") -> TemplateBank:
     """A ``TemplateBank`` from the template descriptor parquet table."""
-    cls, patches, valid = decode_arrays(df)
+    cls, patches, valid = decode_descriptor_arrays(df)
     return TemplateBank.build(df["obj_id"].to_numpy(), df["template_id"].to_numpy(), cls,
                               patches, valid, device=device)
 

@@ -11,13 +11,9 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
-import pandas as pd
 from pycocotools import mask as mask_utils
-
-from pipeline.utils.files import FileFormatError
 
 THRESHOLDS = (0.5, 0.75)
 
@@ -71,30 +67,3 @@ def proposal_recall(images: Iterable[tuple[tuple[int, int], Sequence[dict], Sequ
     rec = {float(t): (float(hit[i] / n_gt) if n_gt else -1.0) for i, t in enumerate(thresholds)}
     return ProposalRecall(tuple(float(t) for t in thresholds), rec, n_gt, n_img,
                           n_prop / n_img if n_img else 0.0, per)
-
-
-def read_proposal_rles(folder: Path) -> tuple[dict[tuple[int, int], list[dict]],
-                                              dict[tuple[int, int], float]]:
-    """Proposal RLEs and segmenter seconds per ``(scene_id, im_id)`` from a propose stage
-    folder (``scene_XXXXXX.parquet``; a row with ``proposal_id = -1`` = an image without
-    proposals)."""
-    files = sorted(Path(folder).glob("*.parquet"))
-    if not files:
-        raise FileFormatError(f"no proposals parquet files in {folder} (run stages.propose)")
-    rles: dict[tuple[int, int], list[dict]] = {}
-    secs: dict[tuple[int, int], float] = {}
-    for f in files:
-        try:
-            df = pd.read_parquet(f, columns=["scene_id", "im_id", "proposal_id", "rle_counts",
-                                             "height", "width", "time_s"])
-        except Exception as e:  # pyarrow's several error types for a damaged file
-            raise FileFormatError(f"{f}: unreadable proposals parquet ({type(e).__name__}: "
-                                  f"{' '.join(str(e).split())[:160]})") from e
-        for row in df.itertuples(index=False):
-            key = (int(row.scene_id), int(row.im_id))
-            lst = rles.setdefault(key, [])
-            secs[key] = float(row.time_s)
-            if int(row.proposal_id) >= 0:
-                lst.append({"size": [int(row.height), int(row.width)],
-                            "counts": str(row.rle_counts)})
-    return rles, secs

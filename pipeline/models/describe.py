@@ -1,8 +1,7 @@
 """Describing the templates of one object (stage ``describe_templates``).
 
-Template folder contract (docs/ARCHITECTURE.md): ``<dir>/obj_XXXXXX/{rgb,depth,mask}/NNNNNN.png``
-+ ``poses.json`` (``{"camera": ..., "templates": [{"template_id", "R": [9], "t_mm": [3],
-"bbox"}]}``). Each template is cropped like a proposal (``make_crops`` on its mask's tight
+Template folders: ``pipeline.formats.templates`` (``<dir>/obj_XXXXXX/{rgb,depth,mask}/NNNNNN.png``
++ ``poses.json``). Each template is cropped like a proposal (``make_crops`` on its mask's tight
 box), so templates and proposals go through exactly the same preprocessing.
 """
 
@@ -15,11 +14,12 @@ import torch
 
 from pipeline.bop import io
 from pipeline.engine.batching import run_batched
+from pipeline.formats.descriptors import descriptor_rows
+from pipeline.formats.templates import read_template_poses
 from pipeline.masks import bboxes_plus1
 from pipeline.models.crops import make_crops, to_model_image
 from pipeline.models.descriptors.base import Descriptor
-from pipeline.models.descriptors.store import template_rows
-from pipeline.utils.files import FileFormatError, read_json
+from pipeline.utils.files import FileFormatError
 
 
 def template_objects(templates_dir: str | Path) -> list[int]:
@@ -37,9 +37,7 @@ def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Desc
     """Template descriptor rows of one object, and the number of templates skipped because
     their mask is empty."""
     obj_dir = Path(obj_dir)
-    poses = read_json(obj_dir / "poses.json", "template poses")
-    if not isinstance(poses, dict) or not isinstance(poses.get("templates"), list):
-        raise FileFormatError(f"{obj_dir / 'poses.json'}: expected {{'templates': [...]}}")
+    poses = read_template_poses(obj_dir)
     entries = sorted(poses["templates"], key=lambda t: int(t["template_id"]))
     rows: list[dict] = []
     skipped = 0
@@ -69,7 +67,7 @@ def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Desc
                                                                                      m[a:b]),
                             len(keep), len(keep), f"descriptor over templates of obj {obj_id}")
         cls, patches, valid = (torch.cat([q[k] for q in parts]) for k in range(3))
-        rows += template_rows(
+        rows += descriptor_rows(
             obj_id, [int(t["template_id"]) for t in keep],
             [np.asarray(t["R"], np.float64) for t in keep],
             [np.asarray(t["t_mm"], np.float64) for t in keep],

@@ -6,8 +6,9 @@ Methods (``cfg.onboard_masks.method``):
 - ``gt``: the dataset's shipped ``mask_visib`` (an error when it ships none).
 
 Outputs of a sequence ``obj_XXXXXX_<side>`` under the stage folder: ``NNNNNN.png`` per frame
-(uint8 0 / 255, ideal-camera pixels) and ``iou.json`` (per-frame IoU vs GT where GT exists,
-plus the method's diagnostics). ``iou.json`` is written last: its presence marks the unit done.
+(``pipeline.formats.onboarding_masks``: uint8 0 / 255, ideal-camera pixels) and ``iou.json``
+(per-frame IoU vs GT where GT exists, plus the method's diagnostics). ``iou.json`` is written
+last: its presence marks the unit done.
 """
 
 from __future__ import annotations
@@ -17,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.bop import io
 from pipeline.bop.dataset import BopDataset
+from pipeline.formats.onboarding_masks import write_onboarding_mask
 from pipeline.masks import mask_iou
 from pipeline.onboarding.grabcut_hull import MaskEstimate, estimate_grabcut_hull
 from pipeline.onboarding.sequence import (
@@ -88,7 +89,7 @@ def run_sequence(ds: BopDataset, obj_id: int, side: str, cfg, out_dir: str | Pat
     est = estimate_masks(seq, cfg, device, seed, state)
     t_est = time.perf_counter() - t0 - t_load
     for im_id, m in zip(seq.im_ids, est.masks, strict=True):
-        io.write_mask(seq_dir / f"{im_id:06d}.png", m)
+        write_onboarding_mask(seq_dir / f"{im_id:06d}.png", m)
     rec: dict = {"sequence": seq.key, "obj_id": obj_id, "side": side, "method": str(cfg.method),
                  "n_frames": len(seq), "im_ids": seq.im_ids, "has_gt": seq.gt_masks is not None,
                  "seconds_load": round(t_load, 3), "seconds": round(t_est, 3)}

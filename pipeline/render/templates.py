@@ -5,35 +5,21 @@ template camera is square (``size`` px), ``camera_model`` pinhole or equidistant
 templates for HOT3D-like data) with full field of view ``fov_deg`` (focal
 ``(S/2) / tan(fov/2)`` pinhole, ``(S/2) / (fov/2)`` equidistant), centred. The camera
 distance ``radius_factor * rho / sin(fov/2)`` (rho the object's bounding radius) makes the
-bounding sphere fill the field of view with a margin. Artifact layout (docs/ARCHITECTURE.md):
-``<out>/{rgb,depth,mask}/NNNNNN.png`` + ``poses.json``, depth uint16 in ``depth_scale_mm``.
+bounding sphere fill the field of view with a margin. The rendered views are a
+``pipeline.formats.templates.TemplateSet`` (written and read there).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from pathlib import Path
 
 import cv2
 import numpy as np
 import torch
 
 from pipeline.bop.camera import Camera
-from pipeline.masks import bbox_plus1
+from pipeline.formats.templates import TemplateSet
 from pipeline.render.viewpoints import icosphere, look_at_poses
-from pipeline.utils.files import FileFormatError, read_json, write_bytes, write_json
-from pipeline.utils.inputs import note_input
-
-
-@dataclass
-class TemplateSet:
-    rgb: np.ndarray    # uint8 [V, S, S, 3]
-    depth: np.ndarray  # float32 [V, S, S] mm, 0 = background
-    mask: np.ndarray   # bool [V, S, S]
-    R: np.ndarray      # float64 [V, 3, 3] model-to-camera
-    t_mm: np.ndarray   # float64 [V, 3]
-    camera: Camera
 
 
 def template_camera(tcfg, camera_model: str) -> Camera:
@@ -99,58 +85,6 @@ def render_cad_templates(mesh, tcfg, camera_model: str) -> TemplateSet:
         mask.append(r.instance >= 0)
     return TemplateSet(np.stack(rgb), np.stack(depth).astype(np.float32), np.stack(mask), R, t,
                        cam)
-
-
-def _png(img: np.ndarray) -> bytes:
-    ok, buf = cv2.imencode(".png", img)
-    if not ok:
-        raise RuntimeError("PNG encoding failed")
-    return buf.tobytes()
-
-
-def write_templates(out_dir: str | Path, ts: TemplateSet, depth_scale_mm: float,
-                    meta: dict | None = None) -> Path:
-    """Write the artifact; ``poses.json`` last, so its presence means complete."""
-    out = Path(out_dir)
-    d = np.round(ts.depth / depth_scale_mm)
-    if d.max(initial=0) > 65535:
-        raise ValueError(f"template depth {ts.depth.max():.0f} mm overflows uint16 at "
-                         f"templates.depth_scale_mm={depth_scale_mm}; raise depth_scale_mm")
-    d = d.astype(np.uint16)
-    records = []
-    for i in range(len(ts.R)):
-        write_bytes(out / "rgb" / f"{i:06d}.png", _png(cv2.cvtColor(ts.rgb[i], cv2.COLOR_RGB2BGR)))
-        write_bytes(out / "depth" / f"{i:06d}.png", _png(d[i]))
-        write_bytes(out / "mask" / f"{i:06d}.png", _png(ts.mask[i].astype(np.uint8) * 255))
-        records.append({"template_id": i, "R": [float(x) for x in ts.R[i].reshape(9)],
-                        "t_mm": [float(x) for x in ts.t_mm[i]], "bbox": bbox_plus1(ts.mask[i])})
-    write_json(out / "poses.json", {**(meta or {}), "camera": ts.camera.to_dict(),
-                                    "depth_scale_mm": float(depth_scale_mm),
-                                    "templates": records})
-    return out
-
-
-def read_templates(out_dir: str | Path) -> TemplateSet:
-    """Read a template artifact written by ``write_templates``."""
-    out = Path(out_dir)
-    poses = read_json(out / "poses.json", "template poses")
-    recs = poses["templates"]
-    rgb, depth, mask = [], [], []
-    for r in recs:
-        i = int(r["template_id"])
-        paths = [out / sub / f"{i:06d}.png" for sub in ("rgb", "depth", "mask")]
-        ims = [cv2.imread(str(p), cv2.IMREAD_UNCHANGED) for p in paths]
-        for p, im in zip(paths, ims, strict=True):
-            note_input(p)
-            if im is None:
-                raise FileFormatError(f"template image missing or unreadable: {p}")
-        rgb.append(cv2.cvtColor(ims[0], cv2.COLOR_BGR2RGB))
-        depth.append(ims[1].astype(np.float32) * float(poses["depth_scale_mm"]))
-        mask.append(ims[2] > 127)
-    R = np.array([r["R"] for r in recs], dtype=np.float64).reshape(-1, 3, 3)
-    t = np.array([r["t_mm"] for r in recs], dtype=np.float64).reshape(-1, 3)
-    return TemplateSet(np.stack(rgb), np.stack(depth), np.stack(mask), R, t,
-                       Camera.from_dict(poses["camera"]))
 
 
 def contact_sheet(rows: list[tuple[str, list[np.ndarray]]], tile: int) -> np.ndarray:

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.models.segmenters.store import read_proposals
+from pipeline.formats.proposals import read_proposal_table
 from tests.faults.conftest import DS, fresh_copy, infer
 
 ITEM = "scene_000001/im_000000"  # the damaged image: it shows objects (im 1 is empty)
@@ -53,7 +53,7 @@ def test_bad_image_is_left_out_named_and_counted(tiny, baseline, tmp_path, how):
     assert PROBLEM[how] in s["message"]
     # the rest of the scene was proposed, and exactly as without the fault
     pdir = d["out"] / DS / "proposals" / "classical"
-    assert set(read_proposals(pdir / "scene_000001.parquet")["im_id"]) == {1}
+    assert set(read_proposal_table(pdir / "scene_000001.parquet")["im_id"]) == {1}
 
     # match leaves it out without counting it again; every other image is matched as before
     m = got["match"]["report"]

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from pipeline.bop import io
-from pipeline.models.segmenters.store import read_proposals
+from pipeline.formats.proposals import read_proposal_table
 from pipeline.utils.files import FileFormatError
 from tests.faults.conftest import DS, fresh_copy, infer
 
@@ -28,7 +28,7 @@ def _check_skipped_and_rest_proposed(d, words):
     for w in words:
         assert w in s["message"]
     pdir = d["out"] / DS / "proposals" / "classical"
-    assert set(read_proposals(pdir / "scene_000001.parquet")["im_id"]) == {1}
+    assert set(read_proposal_table(pdir / "scene_000001.parquet")["im_id"]) == {1}
     m = got["match"]["report"]
     assert m["n_failed"] == 0 and m["left_out_upstream"]["items"] == [ITEM]
     return prop

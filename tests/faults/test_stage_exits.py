@@ -12,7 +12,8 @@ import time
 import pytest
 import torch
 
-from pipeline.gaussians.model import Gaussians, read_ply, write_ply
+from pipeline.formats.gaussians import read_gaussians_ply, write_gaussians_ply
+from pipeline.gaussians.model import Gaussians
 from pipeline.utils.files import FileFormatError
 from stages import describe_templates, propose, render_templates
 from tests.faults.conftest import DS, fresh_copy, load, overrides
@@ -84,9 +85,9 @@ def test_gaussian_ply_with_nan_is_refused_naming_it(tiny, tmp_path):
     g = _gaussians()
     g.means[3, 1] = float("nan")
     g.log_scales[5, 0] = float("inf")
-    ply = write_ply(tmp_path / "obj_000001.ply", g)
+    ply = write_gaussians_ply(tmp_path / "obj_000001.ply", g)
     with pytest.raises(FileFormatError, match=r"obj_000001\.ply: 2 of 20 Gaussians.*y \(1\)"):
-        read_ply(ply)
+        read_gaussians_ply(ply)
 
     # in the stage: that object's unit fails at once, naming the file; report.json written
     d = fresh_copy(tiny, tmp_path / "run", with_descriptors=False)

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.engine import run_units
-from pipeline.models.segmenters.store import read_proposals
+from pipeline.formats.proposals import read_proposal_table
 from pipeline.utils.files import read_json, write_json
 from stages import propose, render_templates
 from tests.faults.conftest import DS, TEMPLATE_OVERRIDES, fresh_copy, infer, load, overrides
@@ -30,8 +30,8 @@ def test_restored_image_is_proposed_again(tiny, baseline, tmp_path):
     assert again["n_skipped"] == 0
     pdir = d["out"] / DS / "proposals" / "classical"
     base = baseline["dir"]["out"] / DS / "proposals" / "classical"
-    assert read_proposals(pdir / "scene_000001.parquet").drop(columns="time_s").equals(
-        read_proposals(base / "scene_000001.parquet").drop(columns="time_s"))
+    assert read_proposal_table(pdir / "scene_000001.parquet").drop(columns="time_s").equals(
+        read_proposal_table(base / "scene_000001.parquet").drop(columns="time_s"))
 
     # the same bytes written again (new mtime): nothing is redone
     os.utime(img, ns=(img.stat().st_atime_ns, img.stat().st_mtime_ns + 10**9))

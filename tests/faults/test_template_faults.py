@@ -11,7 +11,7 @@ from tests.faults.conftest import DS, TEMPLATE_OVERRIDES, fresh_copy, infer, loa
 
 def test_half_rendered_object_is_counted_once(tiny, tmp_path, monkeypatch):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
-    real = render_stage.write_templates
+    real = render_stage.write_template_views
 
     def dies_on_object_3(obj_dir, *args, **kwargs):
         if obj_dir.name == "obj_000003":  # a few files written, then the disk is full
@@ -20,7 +20,7 @@ def test_half_rendered_object_is_counted_once(tiny, tmp_path, monkeypatch):
             raise OSError(f"no space left on device writing {obj_dir}")
         return real(obj_dir, *args, **kwargs)
 
-    monkeypatch.setattr(render_stage, "write_templates", dies_on_object_3)
+    monkeypatch.setattr(render_stage, "write_template_views", dies_on_object_3)
     args = overrides(d["out"], "onboarding=cad", *TEMPLATE_OVERRIDES)
     render_stage.main(args)
     tdir = d["out"] / DS / "templates" / "cad"

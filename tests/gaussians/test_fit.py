@@ -82,6 +82,88 @@ def test_visual_hull_bounds_the_object(cfg):
     assert cols.min() >= 0 and cols.max() <= 1
 
 
+def reference_visual_hull(views, onb, rng):
+    """The fit's seed hull written out on its own (GaussianObject's rule, as gaussians/fit.py
+    carved it before it went through pipeline.onboarding.hull): corner-anchored grid, a voxel
+    kept when its centre's rounded pixel is a mask pixel in >= n - hull_tolerance views,
+    surface = kept voxels with a carved 6-neighbour, colours the mean over the views."""
+    def fps(Rs, k):
+        if len(Rs) <= k:
+            return list(range(len(Rs)))
+        chosen, dist = [0], np.full(len(Rs), np.inf)
+        for _ in range(k - 1):
+            tr = np.einsum("mij,ij->m", Rs, Rs[chosen[-1]])
+            dist = np.minimum(dist, np.arccos(np.clip((tr - 1) / 2, -1, 1)))
+            chosen.append(int(np.argmax(dist)))
+        return chosen
+
+    sel = []
+    for side in dict.fromkeys(v.side for v in views):
+        sv = [v for v in views if v.side == side]
+        sel += [sv[i] for i in fps(np.stack([v.T_m2c[:3, :3] for v in sv]), onb.hull_views)]
+    need = max(1, len(sel) - onb.hull_tolerance)
+    half = 0.0
+    for v in sel:
+        z = float(np.linalg.norm(v.T_m2c[:3, 3]))
+        uv_o, _ = v.camera.project(v.T_m2c[:3, 3][None])
+        ys, xs = np.nonzero(v.mask)
+        r_px = np.hypot(xs - uv_o[0, 0], ys - uv_o[0, 1]).max()
+        half = max(half, r_px / min(v.camera.fx, v.camera.fy) * z)
+    lo, hi = np.full(3, -half * onb.hull_box_margin), np.full(3, half * onb.hull_box_margin)
+    for res in (onb.hull_coarse_res, onb.hull_res):
+        voxel = float((hi - lo).max()) / res
+        dims = tuple(int(max(1, np.ceil((hi[i] - lo[i]) / voxel))) for i in range(3))
+        axes = [lo[i] + (np.arange(dims[i]) + 0.5) * voxel for i in range(3)]
+        pts = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3)
+        count = np.zeros(len(pts), np.int32)
+        for v in sel:
+            pc = pts @ v.T_m2c[:3, :3].T + v.T_m2c[:3, 3]
+            uv, valid = v.camera.project(pc)
+            ui, vi = np.round(uv[:, 0]).astype(np.int64), np.round(uv[:, 1]).astype(np.int64)
+            H, W = v.mask.shape
+            ok = valid & (pc[:, 2] > 0) & (ui >= 0) & (ui < W) & (vi >= 0) & (vi < H)
+            hit = np.zeros(len(pts), bool)
+            hit[ok] = v.mask[vi[ok], ui[ok]]
+            count += hit
+        keep = count >= need
+        k = pts[keep]
+        lo, hi = k.min(0) - voxel, k.max(0) + voxel
+    occ = keep.reshape(dims)
+    padded = np.pad(occ, 1)
+    interior = occ.copy()
+    for ax in range(3):
+        for sh in (-1, 1):
+            interior &= np.roll(padded, sh, axis=ax)[1:-1, 1:-1, 1:-1]
+    surf = pts[(occ & ~interior).reshape(-1)]
+    if len(surf) > onb.init_max_points:
+        surf = surf[np.sort(rng.choice(len(surf), onb.init_max_points, replace=False))]
+    col_sum, col_n = np.zeros((len(surf), 3)), np.zeros(len(surf))
+    for v in sel:
+        uv, _ = v.camera.project(surf @ v.T_m2c[:3, :3].T + v.T_m2c[:3, 3])
+        ui = np.clip(np.round(uv[:, 0]).astype(int), 0, v.mask.shape[1] - 1)
+        vi = np.clip(np.round(uv[:, 1]).astype(int), 0, v.mask.shape[0] - 1)
+        hit = v.mask[vi, ui]
+        col_sum[hit] += v.image[vi[hit], ui[hit]]
+        col_n[hit] += 1
+    return surf, np.where(col_n[:, None] > 0, col_sum / np.maximum(col_n, 1)[:, None], 0.5), voxel
+
+
+@pytest.mark.parametrize("model", ["pinhole", "equidistant"])
+@pytest.mark.parametrize("tolerance, max_points", [(1, 800), (0, 100000), (3, 50)])
+def test_seed_hull_equals_the_plain_visual_hull_written_out(cfg, model, tolerance, max_points):
+    """The seed goes through the pipeline's one voxel hull (onboarding.hull) with the fit's
+    parameters: bit for bit the plain visual hull, also with every voxel kept or subsampled."""
+    onb = cfg.onboarding.copy()
+    onb.hull_tolerance, onb.init_max_points = tolerance, max_points
+    views = _views(model, n=12)
+    views[3].mask[:, :4] = False  # a view whose mask misses part of the object
+    got = visual_hull(views, onb, np.random.default_rng(5))
+    ref = reference_visual_hull(views, onb, np.random.default_rng(5))
+    assert len(ref[0]) >= 50 and got[2] == ref[2]
+    np.testing.assert_array_equal(got[0], ref[0])
+    np.testing.assert_array_equal(got[1], ref[1])
+
+
 def test_densification_and_opacity_reset_keep_the_optimiser_consistent(cfg):
     onb = cfg.onboarding.copy()
     onb.iterations, onb.densify_until, onb.opacity_reset_every = 40, 35, 30

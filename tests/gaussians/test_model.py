@@ -2,27 +2,25 @@ import numpy as np
 import pytest
 import torch
 
-from pipeline.gaussians.model import (
-    Gaussians,
-    eval_sh,
-    ply_property_names,
-    read_ply,
-    rgb_to_sh_dc,
-    write_ply,
+from pipeline.formats.gaussians import (
+    gaussians_ply_properties,
+    read_gaussians_ply,
+    write_gaussians_ply,
 )
+from pipeline.gaussians.model import Gaussians, eval_sh, rgb_to_sh_dc
 from pipeline.utils.files import FileFormatError
 from tests.gaussians.helpers import random_gaussians
 
 
 def test_ply_round_trip_exact_and_3dgs_layout(tmp_path):
     g = random_gaussians(57, seed=3, sh_degree=2)
-    p = write_ply(tmp_path / "obj.ply", g)
-    h = read_ply(p)
+    p = write_gaussians_ply(tmp_path / "obj.ply", g)
+    h = read_gaussians_ply(p)
     for k, v in g.tensors().items():
         assert torch.equal(getattr(h, k), v.float()), k
     header = p.read_bytes().split(b"end_header\n")[0].decode()
     names = [line.split()[-1] for line in header.splitlines() if line.startswith("property")]
-    assert names == ply_property_names(2)
+    assert names == gaussians_ply_properties(2)
     assert names[:9] == ["x", "y", "z", "nx", "ny", "nz", "f_dc_0", "f_dc_1", "f_dc_2"]
     assert names[-8:] == ["opacity", "scale_0", "scale_1", "scale_2", "rot_0", "rot_1", "rot_2",
                           "rot_3"]
@@ -36,11 +34,11 @@ def test_ply_round_trip_exact_and_3dgs_layout(tmp_path):
 
 def test_read_ply_errors_name_the_file(tmp_path):
     with pytest.raises(FileFormatError, match="not found"):
-        read_ply(tmp_path / "missing.ply")
+        read_gaussians_ply(tmp_path / "missing.ply")
     bad = tmp_path / "bad.ply"
     bad.write_bytes(b"ply\nformat ascii 1.0\nend_header\n")
     with pytest.raises(FileFormatError, match="bad.ply"):
-        read_ply(bad)
+        read_gaussians_ply(bad)
 
 
 def test_gaussians_validate_shapes():

@@ -7,14 +7,13 @@ import torch
 import trimesh
 
 from pipeline.config import load_config
+from pipeline.formats.templates import read_template_views, write_template_views
 from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
 from pipeline.render.templates import (
     contact_sheet,
-    read_templates,
     render_cad_templates,
     render_gaussian_templates,
     template_camera,
-    write_templates,
 )
 
 
@@ -45,8 +44,8 @@ def test_gaussian_templates_fill_the_view_and_round_trip(cfg, tmp_path, model):
     dist = float(np.linalg.norm(ts.t_mm[0]))
     d = ts.depth[ts.mask]
     assert d.min() > dist - 40 - 8 and np.median(d) < dist
-    write_templates(tmp_path / "obj", ts, 0.1, {"obj_id": 1})
-    back = read_templates(tmp_path / "obj")
+    write_template_views(tmp_path / "obj", ts, 0.1, {"obj_id": 1})
+    back = read_template_views(tmp_path / "obj")
     assert np.array_equal(back.rgb, ts.rgb) and np.array_equal(back.mask, ts.mask)
     assert np.allclose(back.depth, ts.depth, atol=0.06)
     assert np.allclose(back.R, ts.R) and back.camera == ts.camera

@@ -1,4 +1,4 @@
-"""The template descriptor parquet.
+"""The template descriptor parquet (stage ``describe_templates`` -> ``match``).
 
 Path: ``outputs/<ds>/descriptors/<descriptor>/<source>/templates.parquet``.
 
@@ -18,11 +18,11 @@ import pandas as pd
 from pipeline.utils.files import FileFormatError, atomic_write
 from pipeline.utils.inputs import note_input
 
-COLUMNS = ("obj_id", "template_id", "R", "t_mm", "cls", "patches", "valid", "dim", "n_patches",
-           "patch_dim")
+DESCRIPTOR_COLUMNS = ("obj_id", "template_id", "R", "t_mm", "cls", "patches", "valid", "dim",
+                      "n_patches", "patch_dim")
 
 
-def template_rows(obj_id: int, template_ids, Rs, ts, cls: np.ndarray, patches: np.ndarray,
+def descriptor_rows(obj_id: int, template_ids, Rs, ts, cls: np.ndarray, patches: np.ndarray,
                   valid: np.ndarray) -> list[dict]:
     """Rows for one object: cls [T, D], patches [T, P, Dp], valid [T, P]."""
     rows = []
@@ -39,21 +39,23 @@ def template_rows(obj_id: int, template_ids, Rs, ts, cls: np.ndarray, patches: n
     return rows
 
 
-def write_templates(path: str | Path, df_or_rows) -> Path:
+def write_descriptor_table(path: str | Path, df_or_rows) -> Path:
+    """Write descriptor rows (or a table), sorted by (obj_id, template_id), atomically."""
     df = df_or_rows if isinstance(df_or_rows, pd.DataFrame) else pd.DataFrame(
-        df_or_rows, columns=list(COLUMNS))
+        df_or_rows, columns=list(DESCRIPTOR_COLUMNS))
     df = df.sort_values(["obj_id", "template_id"], kind="stable").reset_index(drop=True)
     return atomic_write(path, lambda tmp: df.to_parquet(tmp, index=False))
 
 
-def read_templates(path: str | Path) -> pd.DataFrame:
+def read_descriptor_table(path: str | Path) -> pd.DataFrame:
+    """The table of a descriptor parquet, its columns checked."""
     path = Path(path)
     if not path.is_file():
         raise FileFormatError(f"template descriptors not found: {path} "
                               "(run stages.describe_templates first)")
     note_input(path)
     df = pd.read_parquet(path)
-    missing = [c for c in COLUMNS if c not in df.columns]
+    missing = [c for c in DESCRIPTOR_COLUMNS if c not in df.columns]
     if missing:
         raise FileFormatError(f"template descriptor file {path} lacks columns {missing}")
     if len(df) == 0:
@@ -61,7 +63,7 @@ def read_templates(path: str | Path) -> pd.DataFrame:
     return df
 
 
-def decode_arrays(df: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def decode_descriptor_arrays(df: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """cls float32 [T, D], patches float16 [T, P, Dp], valid bool [T, P] of a table."""
     d, p, dp = int(df["dim"].iloc[0]), int(df["n_patches"].iloc[0]), int(df["patch_dim"].iloc[0])
     cls = np.stack([np.asarray(v, np.float32) for v in df["cls"]]).reshape(-1, d)

@@ -1,4 +1,5 @@
-"""The proposals parquet, one per scene: ``outputs/<ds>/proposals/<seg>/scene_NNNNNN.parquet``.
+"""The proposals parquet (stage ``propose`` -> ``match``, ``compare``), one per scene:
+``outputs/<ds>/proposals/<seg>/scene_NNNNNN.parquet``.
 
 Columns (docs/ARCHITECTURE.md): ``scene_id:int, im_id:int, proposal_id:int, rle_counts:str,
 height:int, width:int, bbox_x, bbox_y, bbox_w, bbox_h:float, score:float, time_s:float``
@@ -20,7 +21,7 @@ from pipeline.models.segmenters.base import Proposals
 from pipeline.utils.files import FileFormatError, atomic_write
 from pipeline.utils.inputs import note_input
 
-COLUMNS = ("scene_id", "im_id", "proposal_id", "rle_counts", "height", "width", "bbox_x",
+PROPOSAL_COLUMNS = ("scene_id", "im_id", "proposal_id", "rle_counts", "height", "width", "bbox_x",
            "bbox_y", "bbox_w", "bbox_h", "score", "time_s")
 
 
@@ -41,21 +42,23 @@ def proposal_rows(scene_id: int, im_id: int, props: Proposals, time_s: float) ->
     return rows
 
 
-def write_proposals(path: str | Path, rows: list[dict]) -> Path:
-    df = pd.DataFrame(rows, columns=list(COLUMNS)).astype({
+def write_proposal_table(path: str | Path, rows: list[dict]) -> Path:
+    """Write the rows of one scene (``proposal_rows``) atomically, with fixed dtypes."""
+    df = pd.DataFrame(rows, columns=list(PROPOSAL_COLUMNS)).astype({
         "scene_id": "int64", "im_id": "int64", "proposal_id": "int64", "height": "int64",
         "width": "int64", "bbox_x": "float64", "bbox_y": "float64", "bbox_w": "float64",
         "bbox_h": "float64", "score": "float64", "time_s": "float64"})
     return atomic_write(path, lambda tmp: df.to_parquet(tmp, index=False))
 
 
-def read_proposals(path: str | Path) -> pd.DataFrame:
+def read_proposal_table(path: str | Path) -> pd.DataFrame:
+    """The table of one scene's proposals parquet, its columns checked."""
     path = Path(path)
     if not path.is_file():
         raise FileFormatError(f"proposals file not found: {path} (run stages.propose first)")
     note_input(path)
     df = pd.read_parquet(path)
-    missing = [c for c in COLUMNS if c not in df.columns]
+    missing = [c for c in PROPOSAL_COLUMNS if c not in df.columns]
     if missing:
         raise FileFormatError(f"proposals file {path} lacks columns {missing}")
     return df
@@ -69,7 +72,7 @@ class ImageProposals:
     time_s: float
 
 
-def iter_images(df: pd.DataFrame):
+def iter_image_proposals(df: pd.DataFrame):
     """Yield ``ImageProposals`` per image of a proposals table, by (scene_id, im_id)."""
     for (sid, iid), g in df.groupby(["scene_id", "im_id"], sort=True):
         g = g.sort_values("proposal_id")
@@ -83,6 +86,33 @@ def iter_images(df: pd.DataFrame):
             boxes = g[["bbox_x", "bbox_y", "bbox_w", "bbox_h"]].to_numpy(np.float32)
             props = Proposals(masks, boxes, g["score"].to_numpy(np.float32))
         yield ImageProposals(int(sid), int(iid), props, t)
+
+
+def read_proposal_rles(folder: Path) -> tuple[dict[tuple[int, int], list[dict]],
+                                              dict[tuple[int, int], float]]:
+    """Proposal RLEs and segmenter seconds per ``(scene_id, im_id)`` from a propose stage
+    folder (``scene_XXXXXX.parquet``; a row with ``proposal_id = -1`` = an image without
+    proposals)."""
+    files = sorted(Path(folder).glob("*.parquet"))
+    if not files:
+        raise FileFormatError(f"no proposals parquet files in {folder} (run stages.propose)")
+    rles: dict[tuple[int, int], list[dict]] = {}
+    secs: dict[tuple[int, int], float] = {}
+    for f in files:
+        try:
+            df = pd.read_parquet(f, columns=["scene_id", "im_id", "proposal_id", "rle_counts",
+                                             "height", "width", "time_s"])
+        except Exception as e:  # pyarrow's several error types for a damaged file
+            raise FileFormatError(f"{f}: unreadable proposals parquet ({type(e).__name__}: "
+                                  f"{' '.join(str(e).split())[:160]})") from e
+        for row in df.itertuples(index=False):
+            key = (int(row.scene_id), int(row.im_id))
+            lst = rles.setdefault(key, [])
+            secs[key] = float(row.time_s)
+            if int(row.proposal_id) >= 0:
+                lst.append({"size": [int(row.height), int(row.width)],
+                            "counts": str(row.rle_counts)})
+    return rles, secs
 
 
 def image_item(scene_id: int, im_id: int) -> str:
