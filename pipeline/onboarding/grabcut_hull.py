@@ -224,117 +224,157 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
     Raises:
         NoObjectFoundError: when carving keeps no voxel.
     """
-    t0 = time.perf_counter()
-    info: dict = {}
-    fr, scales = working_frames(seq, int(cfg.work_max_side))
-    V = len(fr.images)
-    up = estimate_up(fr.R, fr.t_mm, cfg.up_min_spread)
-    half = field_half_width_mm(fr.cameras, fr.t_mm)
-    # ---- desk plane and model
-    sweep = fr.subset(farthest_views(fr.R, fr.t_mm, int(cfg.desk.n_views)))
-    fit = fit_desk_plane(sweep, up, half, cfg.desk)
-    plane_ok = fit.contrast >= cfg.desk.min_contrast
-    wide = cfg.desk.get("retry_sweep_extent", None)
-    if not plane_ok and wide:
-        # little desk texture around the object (large uniform tiles): the object's own
-        # surface wins the sweep; a wider patch takes in more desk. The sweep's cost leans to
-        # planes nearer the cameras (a wide patch alone finds planes above the object), so the
-        # wider sweep is trusted only when it finds the desk lower: the desk is the lowest
-        # surface around the object
-        fit2 = fit_desk_plane(sweep, up, half, _Cfg({**dict(cfg.desk), "sweep_extent": wide}))
-        info.update(plane_contrast_narrow=round(fit.contrast, 4),
-                    plane_h_wide_mm=round(fit2.plane.h, 3))
-        if fit2.contrast >= cfg.desk.min_contrast and fit2.plane.h < fit.plane.h:
-            fit, plane_ok = fit2, True
-            info["plane_sweep_extent"] = float(wide)
-    hull_plane = fit.plane if plane_ok else None
-    info.update(up=up.round(5).tolist(), plane_n=fit.plane.n.round(5).tolist(),
-                plane_h_mm=round(fit.plane.h, 3), plane_contrast=round(fit.contrast, 4),
-                plane_used=bool(plane_ok), field_half_mm=round(half, 2))
-    # near (fine) and far (coarse) desk mosaics: rays passing over a tall object meet the
-    # desk far behind it
-    grids = [MosaicGrid(fit.plane, e * half, int(cfg.desk.cells_mosaic))
-             for e in cfg.desk.mosaic_extents]
-    info["t_desk_s"] = round(time.perf_counter() - t0, 3)
-    e1, e2 = fit.plane.basis()
-    basis = np.stack([e1, e2, fit.plane.n])  # desk frame: the grid's third axis points up
-    k_ex = _odd_kernel(int(cfg.desk.exclude_dilate_px))
-    extrude = bool(cfg.extrude_to_desk) and plane_ok
+    return GrabCutHull(seq, cfg, seed).estimate()
 
-    def prior_sils(h: VoxelHull) -> list[np.ndarray]:
-        hx = h.extruded() if extrude else h
-        return [silhouette(hx, fr.cameras[i], fr.R[i], fr.t_mm[i]) for i in range(V)]
 
-    front_cos = cfg.desk.get("front_cos", None)
-    front_min_r = float(cfg.desk.get("front_min_r", 0.0)) * half
-    hidden_unknown = bool(cfg.desk.get("hidden_unknown", False))
+class GrabCutHull:
+    """One sequence's masks, step by step (``estimate`` runs them in the module's order):
 
-    def desk_differences(sils: list[np.ndarray] | None) -> list[np.ndarray]:
-        excl = None if sils is None else [cv2.dilate(s.astype(np.uint8), k_ex) > 0 for s in sils]
+    ``fit_desk`` (plane, mosaics, grid basis) -> ``seed_hull`` (seed rounds) ->
+    ``find_slab`` (footprint slab) -> ``refine`` from the seed hull, the slab or both
+    (``choose_refinement``) -> ``prompts``. The desk differences (``desk_differences``) and
+    the hull's silhouettes (``prior_silhouettes``) are what the steps share.
+    """
+
+    def __init__(self, seq: OnboardingSequence, cfg, seed: int = 0):
+        self.seq, self.cfg, self.seed = seq, cfg, seed
+        self.t0 = time.perf_counter()
+        self.info: dict = {}
+        self.fr, self.scales = working_frames(seq, int(cfg.work_max_side))
+        self.V = len(self.fr.images)
+        self.up = estimate_up(self.fr.R, self.fr.t_mm, cfg.up_min_spread)
+        self.half = field_half_width_mm(self.fr.cameras, self.fr.t_mm)
+        desk = cfg.desk
+        self.k_ex = _odd_kernel(int(desk.exclude_dilate_px))
+        self.front_cos = desk.get("front_cos", None)
+        self.front_min_r = float(desk.get("front_min_r", 0.0)) * self.half
+        self.hidden_unknown = bool(desk.get("hidden_unknown", False))
+
+    def _seconds(self) -> float:
+        return round(time.perf_counter() - self.t0, 3)
+
+    # ---- desk ------------------------------------------------------------------------------
+    def fit_desk(self) -> None:
+        """The desk plane (a wider sweep when the narrow one finds no contrast), its mosaics
+        and the desk frame the hull grids use."""
+        cfg, fr, half, info = self.cfg, self.fr, self.half, self.info
+        sweep = fr.subset(farthest_views(fr.R, fr.t_mm, int(cfg.desk.n_views)))
+        fit = fit_desk_plane(sweep, self.up, half, cfg.desk)
+        plane_ok = fit.contrast >= cfg.desk.min_contrast
+        wide = cfg.desk.get("retry_sweep_extent", None)
+        if not plane_ok and wide:
+            # little desk texture around the object (large uniform tiles): the object's own
+            # surface wins the sweep; a wider patch takes in more desk. The sweep's cost leans
+            # to planes nearer the cameras (a wide patch alone finds planes above the object),
+            # so the wider sweep is trusted only when it finds the desk lower: the desk is the
+            # lowest surface around the object
+            fit2 = fit_desk_plane(sweep, self.up, half,
+                                  _Cfg({**dict(cfg.desk), "sweep_extent": wide}))
+            info.update(plane_contrast_narrow=round(fit.contrast, 4),
+                        plane_h_wide_mm=round(fit2.plane.h, 3))
+            if fit2.contrast >= cfg.desk.min_contrast and fit2.plane.h < fit.plane.h:
+                fit, plane_ok = fit2, True
+                info["plane_sweep_extent"] = float(wide)
+        self.fit, self.plane_ok = fit, plane_ok
+        self.hull_plane = fit.plane if plane_ok else None
+        info.update(up=self.up.round(5).tolist(), plane_n=fit.plane.n.round(5).tolist(),
+                    plane_h_mm=round(fit.plane.h, 3), plane_contrast=round(fit.contrast, 4),
+                    plane_used=bool(plane_ok), field_half_mm=round(half, 2))
+        # near (fine) and far (coarse) desk mosaics: rays passing over a tall object meet the
+        # desk far behind it
+        self.grids = [MosaicGrid(fit.plane, e * half, int(cfg.desk.cells_mosaic))
+                      for e in cfg.desk.mosaic_extents]
+        info["t_desk_s"] = self._seconds()
+        e1, e2 = fit.plane.basis()
+        self.basis = np.stack([e1, e2, fit.plane.n])  # desk frame: the grid's third axis is up
+        self.extrude = bool(cfg.extrude_to_desk) and plane_ok
+
+    def prior_silhouettes(self, h: VoxelHull) -> list[np.ndarray]:
+        """The hull's silhouette in every frame (standing on the desk when extruded)."""
+        hx = h.extruded() if self.extrude else h
+        return [silhouette(hx, self.fr.cameras[i], self.fr.R[i], self.fr.t_mm[i])
+                for i in range(self.V)]
+
+    def desk_differences(self, sils: list[np.ndarray] | None) -> list[np.ndarray]:
+        """Per frame, the difference to the desk model (NaN: unknown), the mosaics rebuilt
+        without the silhouettes ``sils`` (dilated); nearer mosaics first."""
+        cfg, fr = self.cfg, self.fr
+        excl = None if sils is None else [cv2.dilate(s.astype(np.uint8), self.k_ex) > 0
+                                          for s in sils]
         out = [np.full((c.height, c.width), np.nan, np.float32) for c in fr.cameras]
-        for grid in grids:
+        for grid in self.grids:
             desk = DeskModel.build(fr, grid, excl, int(cfg.desk.min_views),
-                                   front_cos=front_cos, front_min_r_mm=front_min_r,
-                                   hidden_unknown=hidden_unknown)
-            for i in range(V):
+                                   front_cos=self.front_cos, front_min_r_mm=self.front_min_r,
+                                   hidden_unknown=self.hidden_unknown)
+            for i in range(self.V):
                 todo = np.isnan(out[i])
                 if todo.any():
                     d = desk.difference(fr, i, int(cfg.desk.envelope_px))
                     out[i][todo] = d[todo]
         return out
 
-    # ---- seeds and first hull; later seed rounds leave the current object out of the mosaic
-    k_open = _odd_kernel(int(cfg.seed.open_px))
-    ext = cfg.hull.coarse_extent * half
-    lo, hi = -np.full(3, ext), np.full(3, ext)
-    if plane_ok:
-        lo[2] = fit.plane.h
-    sils = None
-    hull: VoxelHull | None = None
-    seed_error: NoObjectFoundError | None = None
-    for _ in range(int(cfg.seed.rounds)):
-        D = desk_differences(sils)
-        seeds = [seed_mask(d, cfg.seed, k_open) for d in D]
-        # seeds miss parts of the object (desk-coloured parts): carve leniently (a soft hull)
-        miss = cfg.seed.miss_frac
-        # pixels without a desk model (beyond it, off the desk) give no evidence: no vote
-        known = [~np.isnan(d) if fr.valid is None else (~np.isnan(d) & fr.valid[i])
-                 for i, d in enumerate(D)]
-        try:
-            hull = _carve_twice(lo, hi, seeds, fr, hull_plane, basis, cfg, miss_frac=miss,
-                                valid=known)
-        except NoObjectFoundError as e:
-            if hull is None:
-                seed_error = e  # (a flat object's footprint may still be found below)
+    # ---- hulls -----------------------------------------------------------------------------
+    def seed_hull(self) -> tuple[VoxelHull | None, list[np.ndarray] | None,
+                                 NoObjectFoundError | None]:
+        """Seeds and the first hull; later seed rounds leave the current object out of the
+        mosaic. Returns the hull (None when the first round's carve is empty), its
+        silhouettes and that round's error."""
+        cfg, fr = self.cfg, self.fr
+        k_open = _odd_kernel(int(cfg.seed.open_px))
+        ext = cfg.hull.coarse_extent * self.half
+        lo, hi = -np.full(3, ext), np.full(3, ext)
+        if self.plane_ok:
+            lo[2] = self.fit.plane.h
+        sils = None
+        hull: VoxelHull | None = None
+        for _ in range(int(cfg.seed.rounds)):
+            D = self.desk_differences(sils)
+            seeds = [seed_mask(d, cfg.seed, k_open) for d in D]
+            # pixels without a desk model (beyond it, off the desk) give no evidence: no vote
+            known = [~np.isnan(d) if fr.valid is None else (~np.isnan(d) & fr.valid[i])
+                     for i, d in enumerate(D)]
+            try:
+                # seeds miss parts of the object (desk-coloured parts): carve leniently (a
+                # soft hull)
+                hull = _carve_twice(lo, hi, seeds, fr, self.hull_plane, self.basis, cfg,
+                                    miss_frac=cfg.seed.miss_frac, valid=known)
+            except NoObjectFoundError as e:
+                if hull is None:
+                    return None, sils, e  # (a flat object's footprint may still be found)
+                self.info["seed_hull_kept"] = True  # a later round disagrees: keep the last
                 break
-            info["seed_hull_kept"] = True  # a later round's seeds disagree: keep the last hull
-            break
-        sils = prior_sils(hull)
-    # ---- a flat object is part of the desk to the desk model: its footprint in the mosaic
-    fcfg = cfg.get("footprint", None)
-    slab = None
-    if fcfg is not None and fcfg.get("enabled", False) and plane_ok:
-        slab, finfo = flat_prior(fr, fit.plane, half, hull, fcfg, front_cos, seed)
-        info.update(finfo)
-    info["t_seed_hull_s"] = round(time.perf_counter() - t0, 3)
-    n_it = int(cfg.iterations)
-    min_sil_iou = float(cfg.grabcut.get("min_sil_iou", 0.0))
-    min_agree = float(cfg.hull.get("min_agree_iou", 0.0))
+            sils = self.prior_silhouettes(hull)
+        return hull, sils, None
 
-    def refine(hull: VoxelHull, sils: list[np.ndarray], tag: str,
+    def find_slab(self, hull: VoxelHull | None) -> tuple[VoxelHull | None, dict]:
+        """A flat object is part of the desk to the desk model: its footprint in the mosaic
+        gives a slab (None when the footprint is off, the desk unused or nothing found)."""
+        fcfg = self.cfg.get("footprint", None)
+        if fcfg is None or not fcfg.get("enabled", False) or not self.plane_ok:
+            return None, {}
+        slab, finfo = flat_prior(self.fr, self.fit.plane, self.half, hull, fcfg, self.front_cos,
+                                 self.seed)
+        self.info.update(finfo)
+        return slab, finfo
+
+    def refine(self, hull: VoxelHull, sils: list[np.ndarray], tag: str,
                bounds: tuple[np.ndarray, np.ndarray] | None = None
                ) -> tuple[list, VoxelHull, dict]:
         """GrabCut every frame from the prior ``sils``, re-carve (within ``bounds``, default
-        the hull's), repeat (module docstring)."""
+        the hull's), repeat ``iterations`` times (module docstring)."""
+        cfg, seq = self.cfg, self.seq
+        n_it = int(cfg.iterations)
+        min_sil_iou = float(cfg.grabcut.get("min_sil_iou", 0.0))
+        min_agree = float(cfg.hull.get("min_agree_iou", 0.0))
         rinfo: dict = {"hull_mask_iou": [], "n_kept_sil": 0}
         masks: list[np.ndarray] = []
         for it in range(n_it):
-            D = desk_differences(sils)
+            D = self.desk_differences(sils)
             masks = []
-            for i in range(V):
-                m, _ = grabcut_frame(seq.images[i], sils[i], D[i], scales[i],
+            for i in range(self.V):
+                m, _ = grabcut_frame(seq.images[i], sils[i], D[i], self.scales[i],
                                      None if seq.valid is None else seq.valid[i], cfg.grabcut,
-                                     seed + 7919 * i + it)
+                                     self.seed + 7919 * i + it)
                 if min_sil_iou > 0 and it + 1 == n_it:  # (earlier rounds: the carve decides)
                     sf = _to_full(sils[i], seq.cameras[i])
                     if mask_iou(m, sf) < min_sil_iou:  # GrabCut collapsed or flipped
@@ -342,64 +382,94 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
                         rinfo["n_kept_sil"] += 1
                 masks.append(m)
             if it + 1 < n_it:
-                lo, hi = hull.bounds() if bounds is None else bounds
+                hull, sils = self._recarve(hull, sils, masks, bounds, min_agree, rinfo)
                 bounds = None
-                pad = cfg.hull.refine_pad * hull.voxel_mm
-                lo, hi = lo - pad, hi + pad
-                if plane_ok:
-                    lo[2] = fit.plane.h
-                masks_w = [_to_working(m, c) for m, c in zip(masks, fr.cameras, strict=True)]
-                try:
-                    new_hull = _carve_twice(lo, hi, masks_w, fr, hull_plane, basis, cfg,
-                                            coarse=False)
-                    new_sils = prior_sils(new_hull)
-                    agree = float(np.mean([mask_iou(a, b) for a, b in
-                                           zip(new_sils, masks_w, strict=True)]))
-                except NoObjectFoundError:
-                    new_hull, agree = None, 0.0
-                rinfo["hull_mask_iou"].append(round(agree, 3))
-                if new_hull is not None and agree >= min_agree:
-                    hull, sils = new_hull, new_sils
-                else:  # the GrabCut masks disagree (the hull collapsed): keep the previous hull
-                    rinfo["hull_kept"] = rinfo.get("hull_kept", 0) + 1
-            rinfo[f"t_{tag}_iter{it}_s"] = round(time.perf_counter() - t0, 3)
+            rinfo[f"t_{tag}_iter{it}_s"] = self._seconds()
         return masks, hull, rinfo
 
-    def agreement(rinfo: dict) -> float:
-        return rinfo["hull_mask_iou"][0] if rinfo["hull_mask_iou"] else 1.0
+    def _recarve(self, hull: VoxelHull, sils: list[np.ndarray], masks: list[np.ndarray],
+                 bounds: tuple[np.ndarray, np.ndarray] | None, min_agree: float, rinfo: dict
+                 ) -> tuple[VoxelHull, list[np.ndarray]]:
+        """The hull carved again from the GrabCut masks, or the previous one when that comes
+        out empty or its silhouettes agree less than ``min_agree`` with the masks."""
+        cfg, fr = self.cfg, self.fr
+        lo, hi = hull.bounds() if bounds is None else bounds
+        pad = cfg.hull.refine_pad * hull.voxel_mm
+        lo, hi = lo - pad, hi + pad
+        if self.plane_ok:
+            lo[2] = self.fit.plane.h
+        masks_w = [_to_working(m, c) for m, c in zip(masks, fr.cameras, strict=True)]
+        try:
+            new_hull = _carve_twice(lo, hi, masks_w, fr, self.hull_plane, self.basis, cfg,
+                                    coarse=False)
+            new_sils = self.prior_silhouettes(new_hull)
+            agree = float(np.mean([mask_iou(a, b) for a, b in
+                                   zip(new_sils, masks_w, strict=True)]))
+        except NoObjectFoundError:
+            new_hull, agree = None, 0.0
+        rinfo["hull_mask_iou"].append(round(agree, 3))
+        if new_hull is not None and agree >= min_agree:
+            return new_hull, new_sils
+        # the GrabCut masks disagree (the hull collapsed): keep the previous hull
+        rinfo["hull_kept"] = rinfo.get("hull_kept", 0) + 1
+        return hull, sils
 
-    # ---- GrabCut / hull iterations: from the seed hull; from the footprint slab where the seed
-    # hull missed a flat object, or where the seed hull's masks disagree across the frames
-    if hull is None and slab is None:
-        raise seed_error
-    if hull is None or (slab is not None and finfo.get("hull_cover", 1.0) < fcfg.min_hull_cover):
-        masks, hull, rinfo = refine(slab, prior_sils(slab), "slab")
-        info["footprint_used"] = True
-    else:
-        masks, hull, rinfo = refine(hull, sils, "hull")
+    def choose_refinement(self, hull: VoxelHull | None, sils: list[np.ndarray] | None,
+                          slab: VoxelHull | None, finfo: dict
+                          ) -> tuple[list[np.ndarray], VoxelHull, dict]:
+        """GrabCut / hull iterations from the seed hull; from the footprint slab where the seed
+        hull missed a flat object, or where the seed hull's masks disagree across the frames
+        (the run whose masks agree best with their re-carved hull is kept)."""
+        fcfg, info = self.cfg.get("footprint", None), self.info
+        if hull is None or (slab is not None and finfo.get("hull_cover", 1.0)
+                            < fcfg.min_hull_cover):
+            masks, hull, rinfo = self.refine(slab, self.prior_silhouettes(slab), "slab")
+            info["footprint_used"] = True
+            return masks, hull, rinfo
+        masks, hull, rinfo = self.refine(hull, sils, "hull")
         retry = float(fcfg.get("retry_below_agree", 0.0)) if slab is not None else 0.0
-        if agreement(rinfo) < retry:
-            slab_sils = [a | b for a, b in zip(prior_sils(slab), sils, strict=True)]
+        if _agreement(rinfo) < retry:
+            slab_sils = [a | b for a, b in zip(self.prior_silhouettes(slab), sils, strict=True)]
             (slo, shi), (hlo, hhi) = slab.bounds(), hull.bounds()
-            m2, h2, r2 = refine(slab, slab_sils, "retry",
-                                (np.minimum(slo, hlo), np.maximum(shi, hhi)))
+            m2, h2, r2 = self.refine(slab, slab_sils, "retry",
+                                     (np.minimum(slo, hlo), np.maximum(shi, hhi)))
             info["seed_hull_mask_iou"] = rinfo["hull_mask_iou"]
             info["retry_hull_mask_iou"] = r2["hull_mask_iou"]
-            if agreement(r2) > agreement(rinfo):
+            if _agreement(r2) > _agreement(rinfo):
                 masks, hull, rinfo = m2, h2, r2
                 info["footprint_used"] = True
-    info.update(rinfo)
-    info.update(n_voxels=int(hull.n), voxel_mm=round(hull.voxel_mm, 4),
-                seconds=round(time.perf_counter() - t0, 3))
-    prompts = []
-    for i in range(V):
-        C = seq.cameras[i]
-        uv, ok, _ = project_points(C, seq.R[i], seq.t_mm[i], np.zeros((1, 3)))
-        ys, xs = np.nonzero(masks[i])
-        box = ([int(xs.min()), int(ys.min()), int(xs.max()), int(ys.max())] if len(xs)
-               else None)
-        prompts.append({"box_xyxy": box, "origin_uv": uv[0].tolist() if ok[0] else None})
-    return MaskEstimate(masks, info, prompts)
+        return masks, hull, rinfo
+
+    def prompts(self, masks: list[np.ndarray]) -> list[dict]:
+        """Per frame, the mask's box (xyxy, full resolution) and the object origin's pixel:
+        prompts for a segmenter (``sam_prompted``)."""
+        seq, out = self.seq, []
+        for i in range(self.V):
+            uv, ok, _ = project_points(seq.cameras[i], seq.R[i], seq.t_mm[i], np.zeros((1, 3)))
+            ys, xs = np.nonzero(masks[i])
+            box = ([int(xs.min()), int(ys.min()), int(xs.max()), int(ys.max())] if len(xs)
+                   else None)
+            out.append({"box_xyxy": box, "origin_uv": uv[0].tolist() if ok[0] else None})
+        return out
+
+    def estimate(self) -> MaskEstimate:
+        """The masks of every frame, with the steps' diagnostics in ``info``."""
+        self.fit_desk()
+        hull, sils, seed_error = self.seed_hull()
+        slab, finfo = self.find_slab(hull)
+        self.info["t_seed_hull_s"] = self._seconds()
+        if hull is None and slab is None:
+            raise seed_error
+        masks, hull, rinfo = self.choose_refinement(hull, sils, slab, finfo)
+        self.info.update(rinfo)
+        self.info.update(n_voxels=int(hull.n), voxel_mm=round(hull.voxel_mm, 4),
+                         seconds=self._seconds())
+        return MaskEstimate(masks, self.info, self.prompts(masks))
+
+
+def _agreement(rinfo: dict) -> float:
+    """The first re-carve's mean silhouette IoU with the masks it came from (1: none)."""
+    return rinfo["hull_mask_iou"][0] if rinfo["hull_mask_iou"] else 1.0
 
 
 class _Cfg(dict):
