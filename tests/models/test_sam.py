@@ -1,15 +1,18 @@
-"""SAM: official-format state dicts of random networks through the real loader (ViT-B with an
-AMG forward, ViT-H build + strict load only)."""
+"""SAM: official-format state dicts of random networks through the real loader (ViT-B with the
+whole proposal flow around segment-anything's generator checked, ViT-H build + strict load
+only)."""
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
 import torch
 
+from pipeline.masks import bboxes_plus1
 from pipeline.models.checkpoints import MissingCheckpointError
 from pipeline.models.random_checkpoints import sam_random_state
-from pipeline.models.segmenters.base import ImageContext
+from pipeline.models.segmenters.base import ImageContext, Proposals, size_filter
 from pipeline.models.segmenters.sam import SamSegmenter, load_sam
 
 
@@ -32,15 +35,82 @@ def test_vit_b_loader_equals_library_loader_and_amg_runs(vit_b_file):
                                                                         lib.pixel_std)
     seg = SamSegmenter(str(vit_b_file), model_type="vit_b", points_per_side=2,
                        points_per_batch=4, pred_iou_thresh=0.0, stability_score_thresh=0.0,
-                       resize_width=160, min_box_frac=0.0, min_mask_frac=0.0)
+                       resize_width=160, min_box_frac=0.05, min_mask_frac=3e-4)
+    # what segment-anything's generator is given and gives back (one ViT-B pass: ~1 min)
+    seen: dict = {}
+    generate = seg.amg.generate
+
+    def spy(image):
+        seen["image"], seen["out"] = image, generate(image)
+        return seen["out"]
+
+    seg.amg.generate = spy
     rng = np.random.default_rng(0)
     img = rng.integers(0, 255, (120, 200, 3)).astype(np.uint8)
     props = seg.propose(img, ImageContext(1, 0))
-    assert props.masks.shape[1:] == (120, 200)
+    # the AMG ran on the image resized to resize_width (CNOS), ...
+    np.testing.assert_array_equal(seen["image"], cv2.resize(img, (160, 96),
+                                                            interpolation=cv2.INTER_LINEAR))
+    out = seen["out"]
+    assert len(out) > 0 and all(o["segmentation"].shape == (96, 160) for o in out)
+    # ... and the proposals are its masks upsampled nearest to the image, size-filtered (CNOS)
+    # and sorted by predicted IoU, each with its mask's tight +1 box
+    up = np.stack([cv2.resize(o["segmentation"].astype(np.uint8), (200, 120),
+                              interpolation=cv2.INTER_NEAREST) for o in out]) > 0
+    ref = size_filter(Proposals.from_masks(up, np.array([o["predicted_iou"] for o in out],
+                                                        np.float32)), 0.05, 3e-4)
+    ref = ref.select(np.argsort(-ref.scores, kind="stable"))
+    assert len(props) == len(ref) > 0
+    np.testing.assert_array_equal(props.masks, ref.masks)
+    np.testing.assert_array_equal(props.scores, ref.scores)
     assert np.all(np.diff(props.scores) <= 0)
-    for m, b in zip(props.masks, props.boxes_xywh, strict=True):
-        ys, xs = np.nonzero(m)
-        assert (xs.min(), ys.min()) == (b[0], b[1])
+    np.testing.assert_array_equal(props.boxes_xywh, bboxes_plus1(props.masks))
+
+
+class _Generator:
+    """Stands in for segment-anything's generator: its ``binary_mask`` records, chosen here."""
+
+    def __init__(self, records: list[dict]):
+        self.records, self.images = records, []
+
+    def generate(self, image: np.ndarray) -> list[dict]:
+        self.images.append(image)
+        return self.records
+
+
+def test_propose_resizes_filters_and_sorts_the_generator_masks(vit_b_file):
+    seg = SamSegmenter(str(vit_b_file), model_type="vit_b", resize_width=80, min_box_frac=0.2,
+                       min_mask_frac=0.01)
+
+    def rec(iou, *boxes):  # a work-resolution (48 x 80) mask of the given row/col ranges
+        m = np.zeros((48, 80), bool)
+        for y0, y1, x0, x1 in boxes:
+            m[y0:y1, x0:x1] = True
+        return {"segmentation": m, "predicted_iou": iou}
+
+    records = [rec(0.5, (10, 30, 10, 40)), rec(0.9, (0, 48, 0, 80)),
+               rec(0.99, (5, 11, 5, 15)),  # box below 0.2 ** 2 of the image: dropped
+               rec(0.8, (10, 11, 40, 41), (40, 41, 75, 76)),  # big box, tiny mask: dropped
+               rec(0.7, (20, 45, 45, 75)), rec(0.95)]  # an empty mask: dropped
+    seg.amg = _Generator(records)
+    rng = np.random.default_rng(0)
+    img = rng.integers(0, 255, (120, 200, 3)).astype(np.uint8)
+    props = seg.propose(img, ImageContext(1, 0))
+    np.testing.assert_array_equal(seg.amg.images[0], cv2.resize(img, (80, 48),
+                                                                interpolation=cv2.INTER_LINEAR))
+    # kept by predicted IoU, upsampled nearest (x 2.5) to the image
+    up = np.stack([cv2.resize(records[k]["segmentation"].astype(np.uint8), (200, 120),
+                              interpolation=cv2.INTER_NEAREST) > 0 for k in (1, 4, 0)])
+    np.testing.assert_array_equal(props.masks, up)
+    np.testing.assert_array_equal(props.scores, np.float32([0.9, 0.7, 0.5]))
+    np.testing.assert_array_equal(props.boxes_xywh, bboxes_plus1(up))
+    assert props.boxes_xywh[1].tolist() == [113, 50, 75, 63]  # cols 45..74 -> 113..187
+    seg.max_proposals = 2  # the best two
+    np.testing.assert_array_equal(seg.propose(img, ImageContext(1, 0)).masks, up[:2])
+    gray = seg.propose(img[..., 0], ImageContext(1, 0))  # gray: three equal channels
+    assert len(gray) == 2 and (seg.amg.images[-1] == seg.amg.images[-1][..., :1]).all()
+    seg.amg = _Generator([])
+    assert len(seg.propose(img, ImageContext(1, 0))) == 0
 
 
 def test_vit_h_strict_load(tmp_path):

@@ -5,11 +5,10 @@ import pytest
 from omegaconf import OmegaConf
 
 from pipeline.config import CONF_DIR
-from pipeline.masks import mask_iou
+from pipeline.masks import fill_holes, mask_iou
 from pipeline.onboarding.grabcut_hull import (
     NoObjectFoundError,
     estimate_grabcut_hull,
-    fill_holes,
     keep_components,
 )
 from tests.onboarding.toy_scene import render_sequence
@@ -48,19 +47,34 @@ def test_upside_down_box():
     assert np.mean([mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]) >= 0.95
 
 
-def test_inconsistent_poses_are_reported():
-    seq, _ = render_sequence(n_frames=6, width=48, height=40, seed=1)
+def _scrambled(n_frames: int, noise_mm: float = 0.0, shift_mm: float = 0.0):
+    """The toy sequence with poses that do not agree: translations perturbed (noise) or
+    moved sideways by a different amount per frame (shift), rotations permuted."""
+    seq, _ = render_sequence(n_frames=n_frames, width=48, height=40, seed=1)
     rng = np.random.default_rng(0)
-    seq.t_mm = seq.t_mm + rng.normal(0, 150.0, seq.t_mm.shape)  # poses that do not agree
+    seq.t_mm = seq.t_mm + rng.normal(0, noise_mm, seq.t_mm.shape)
+    seq.t_mm[:, 0] += np.linspace(-shift_mm, shift_mm, n_frames)
     seq.R = seq.R[rng.permutation(len(seq))]
-    try:
-        est = estimate_grabcut_hull(seq, CFG, seed=0)
-    except NoObjectFoundError as e:
-        assert "model-to-camera" in str(e)
-    else:  # the diagnostics say so: no consistent desk plane, or masks that disagree with
-        # the hull (which was then kept instead of re-carved)
-        assert (not est.info["plane_used"]
-                and est.info["plane_contrast"] < CFG.desk.min_contrast) or est.info.get("hull_kept")
+    return seq
+
+
+def test_inconsistent_poses_are_reported_in_the_diagnostics(toy_up):
+    # the seed hull survives, but no re-carve from the GrabCut masks agrees with them: every
+    # round keeps the previous hull, and the diagnostics say so
+    est = estimate_grabcut_hull(_scrambled(6, noise_mm=150.0), CFG, seed=0)
+    rounds = int(CFG.iterations) - 1
+    assert est.info["hull_kept"] == rounds and len(est.info["hull_mask_iou"]) == rounds
+    assert max(est.info["hull_mask_iou"]) < CFG.hull.min_agree_iou
+    assert est.info["seed_hull_kept"]  # the second seed round disagreed with the first too
+    # consistent poses: every re-carve agrees and is taken
+    good = toy_up[2].info
+    assert "hull_kept" not in good and "seed_hull_kept" not in good
+    assert min(good["hull_mask_iou"]) > 0.5
+
+
+def test_poses_without_a_common_volume_stop_with_a_clear_error():
+    with pytest.raises(NoObjectFoundError, match="visual hull is empty.*model-to-camera in mm"):
+        estimate_grabcut_hull(_scrambled(8, shift_mm=1000.0), CFG, seed=0)
 
 
 def test_mask_helpers():

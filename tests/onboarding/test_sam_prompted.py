@@ -1,6 +1,7 @@
 """SAM-prompted onboarding masks: checkpoint errors, prompts, and the flow on a random ViT-B.
 
-Outputs of a random network are meaningless: only shapes and the flow are checked. The full
+Outputs of a random network are meaningless; the flow is checked: the prompts SAM gets from
+the weight-free estimate and the poses, and the mask of highest predicted IoU kept. The full
 ViT-B image encoder costs about a minute per frame on 2 CPU cores, so after the random ViT-B
 checkpoint is loaded (strict) its image encoder is swapped for a one-block encoder of the same
 interface ([1, 256, 64, 64] embeddings); prompt encoder and mask decoder stay ViT-B's.
@@ -67,7 +68,33 @@ def test_flow_on_random_vit_b(tmp_path):
     base = MaskEstimate([np.zeros((48, 64), bool)] * 2, {"from": "test"},
                         [{"box_xyxy": [20, 10, 40, 30], "origin_uv": [30.0, 20.0]},
                          {"box_xyxy": None, "origin_uv": None}])
+    calls: list[dict] = []
+    set_image, predict = predictor.set_image, predictor.predict
+
+    def spy_set_image(image):
+        calls.append({"image": image.copy()})
+        set_image(image)
+
+    def spy_predict(**kw):
+        calls[-1].update(kw=kw, out=predict(**kw))
+        return calls[-1]["out"]
+
+    predictor.set_image, predictor.predict = spy_set_image, spy_predict
     est = estimate_sam(seq, cfg, predictor=predictor, base=base)
-    assert len(est.masks) == 2
-    assert all(m.shape == (48, 64) and m.dtype == bool for m in est.masks)
-    assert len(est.info["sam_scores"]) == 2 and est.info["from"] == "test"
+    assert len(calls) == len(est.masks) == 2
+    # frame 0: the estimate's box enlarged by box_margin, the origin as a positive point;
+    # frame 1 (no estimate): the whole image, no point
+    want = [prompts_for([20, 10, 40, 30], [30.0, 20.0], 64, 48, float(cfg.box_margin), True),
+            {"box": np.array([0.0, 0.0, 63.0, 47.0])}]
+    for c, w, image, mask, score in zip(calls, want, seq.images, est.masks,
+                                        est.info["sam_scores"], strict=True):
+        np.testing.assert_array_equal(c["image"], image)
+        assert c["kw"]["multimask_output"] is True and set(c["kw"]) - {"multimask_output"} == set(w)
+        for k, v in w.items():
+            np.testing.assert_allclose(c["kw"][k], v)
+        m, s, _ = c["out"]
+        assert len(m) == 3  # multimask: the mask of highest predicted IoU is kept
+        np.testing.assert_array_equal(mask, m[int(np.argmax(s))])
+        assert mask.dtype == bool and score == round(float(s.max()), 4)
+    assert est.info["from"] == "test" and est.info["prompt_method"] == "grabcut_hull"
+    assert est.prompts == base.prompts

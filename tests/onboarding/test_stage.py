@@ -93,11 +93,18 @@ def test_unknown_method():
 
 
 def test_masks_are_binary_png(bop_root, tmp_path):
-    # the written PNG holds 0 / 255 only
+    # each written PNG is 8-bit single-channel 0 / 255, and 255 exactly where the mask is
+    # (onboard_masks=gt: the shipped mask_visib)
     out = tmp_path / "out"
     stage.main(_args(bop_root, out, "onboard_masks=gt"))
     import cv2
 
-    png = out / "synth_hopev2" / "onboarding_masks" / "obj_000001_up" / "000000.png"
-    vals = np.unique(cv2.imread(str(png), cv2.IMREAD_UNCHANGED))
-    assert set(vals.tolist()) <= {0, 255}
+    scene = BopDataset(bop_root).onboarding(1, "up")
+    d = out / "synth_hopev2" / "onboarding_masks" / "obj_000001_up"
+    assert len(scene.image_ids()) == 8
+    for im_id in scene.image_ids():
+        raw = cv2.imread(str(d / f"{im_id:06d}.png"), cv2.IMREAD_UNCHANGED)
+        assert raw.dtype == np.uint8 and raw.ndim == 2
+        assert set(np.unique(raw).tolist()) == {0, 255}
+        gt = scene.read_mask(im_id, scene.gt(im_id)[0].gt_id, visib=True)
+        np.testing.assert_array_equal(raw == 255, gt)
