@@ -16,25 +16,16 @@ that the graph has the YOLOv8-seg interface with the prompt-free vocabulary as c
 
 from __future__ import annotations
 
-import argparse
-import shutil
 import sys
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from yolo_seg_onnx import export_main, graph_interface  # noqa: E402
 
 
 def check_graph(path: Path, imgsz: int, num_masks: int = 32) -> int:
     """Raise SystemExit unless the interface is the YOLO-seg one; returns nc."""
-    import onnx
-
-    model = onnx.load(str(path))
-    onnx.checker.check_model(model)
-
-    def dims(v):
-        return [d.dim_value if d.HasField("dim_value") else d.dim_param
-                for d in v.type.tensor_type.shape.dim]
-
-    ins = {i.name: dims(i) for i in model.graph.input}
-    outs = {o.name: dims(o) for o in model.graph.output}
+    ins, outs = graph_interface(path)
     n_anchor = sum((imgsz // s) ** 2 for s in (8, 16, 32))
     out0 = outs.get("output0", [])
     nc = out0[1] - 4 - num_masks if len(out0) == 3 and isinstance(out0[1], int) else 0
@@ -50,22 +41,8 @@ def check_graph(path: Path, imgsz: int, num_masks: int = 32) -> int:
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--weights", required=True,
-                    help="yoloe-11l-seg-pf.pt (official ultralytics file)")
-    ap.add_argument("--imgsz", type=int, default=640)
-    ap.add_argument("--opset", type=int, default=17)
-    ap.add_argument("--out", required=True, help="output .onnx path")
-    args = ap.parse_args(argv)
-    from ultralytics import YOLOE  # only here: the export environment
-
-    exported = YOLOE(args.weights).export(format="onnx", imgsz=args.imgsz, opset=args.opset,
-                                          dynamic=False, simplify=True, half=False)
-    out = Path(args.out)
-    if Path(exported).resolve() != out.resolve():
-        shutil.copyfile(exported, out)
-    check_graph(out, args.imgsz)
-    return 0
+    return export_main(argv, __doc__.split("\n")[0], "YOLOE",
+                       "yoloe-11l-seg-pf.pt (official ultralytics file)", check_graph)
 
 
 if __name__ == "__main__":

@@ -188,28 +188,35 @@ def camera_from_entry(
 
 
 # ---- scene_gt ---------------------------------------------------------------------------
-def load_scene_gt(path: str | Path) -> dict[int, list[dict[str, Any]]]:
-    """Read ``scene_gt*.json``: ``{im_id: [{obj_id: int, cam_R_m2c [3, 3], cam_t_m2c [3] mm}]}``."""
-    path = Path(path)
-    raw = _dict_file(path, "scene GT file")
+def _per_image_instances(path: Path, what: str, parse) -> dict[int, list[dict[str, Any]]]:
+    """``{im_id: [parse(record, key, k), ...]}`` of a per-image instance list file (scene_gt,
+    scene_gt_info), sorted by image id."""
+    raw = _dict_file(path, what)
     out: dict[int, list[dict[str, Any]]] = {}
     for key, insts in raw.items():
         im_id = _int_key(key, path)
         if not isinstance(insts, list):
             raise FileFormatError(f"{path}: entry {key} must be a list of instances")
-        lst = []
-        for k, g in enumerate(insts):
-            if not isinstance(g, dict) or not {"obj_id", "cam_R_m2c", "cam_t_m2c"} <= set(g):
-                raise FileFormatError(f"{path}: image {key} instance {k} needs obj_id, cam_R_m2c "
-                                      f"and cam_t_m2c, got {g!r:.120}")
-            e = dict(g)
-            e["obj_id"] = int(g["obj_id"])
-            e["cam_R_m2c"] = _floats(g["cam_R_m2c"], 9, path,
-                                     f"image {key} instance {k} cam_R_m2c").reshape(3, 3)
-            e["cam_t_m2c"] = _floats(g["cam_t_m2c"], 3, path, f"image {key} instance {k} cam_t_m2c")
-            lst.append(e)
-        out[im_id] = lst
+        out[im_id] = [parse(g, key, k) for k, g in enumerate(insts)]
     return dict(sorted(out.items()))
+
+
+def load_scene_gt(path: str | Path) -> dict[int, list[dict[str, Any]]]:
+    """Read ``scene_gt*.json``: ``{im_id: [{obj_id: int, cam_R_m2c [3, 3], cam_t_m2c [3] mm}]}``."""
+    path = Path(path)
+
+    def parse(g: Any, key: str, k: int) -> dict[str, Any]:
+        if not isinstance(g, dict) or not {"obj_id", "cam_R_m2c", "cam_t_m2c"} <= set(g):
+            raise FileFormatError(f"{path}: image {key} instance {k} needs obj_id, cam_R_m2c "
+                                  f"and cam_t_m2c, got {g!r:.120}")
+        e = dict(g)
+        e["obj_id"] = int(g["obj_id"])
+        e["cam_R_m2c"] = _floats(g["cam_R_m2c"], 9, path,
+                                 f"image {key} instance {k} cam_R_m2c").reshape(3, 3)
+        e["cam_t_m2c"] = _floats(g["cam_t_m2c"], 3, path, f"image {key} instance {k} cam_t_m2c")
+        return e
+
+    return _per_image_instances(path, "scene GT file", parse)
 
 
 def save_scene_gt(path: str | Path, data: Mapping[int, Sequence[Mapping[str, Any]]]) -> Path:
@@ -232,28 +239,22 @@ GT_INFO_KEYS: tuple[str, ...] = ("bbox_obj", "bbox_visib", "px_count_all", "px_c
 def load_scene_gt_info(path: str | Path) -> dict[int, list[dict[str, Any]]]:
     """Read ``scene_gt_info*.json``: boxes int ``[x, y, w, h]``, counts int, fract float."""
     path = Path(path)
-    raw = _dict_file(path, "scene GT info file")
-    out: dict[int, list[dict[str, Any]]] = {}
-    for key, insts in raw.items():
-        im_id = _int_key(key, path)
-        if not isinstance(insts, list):
-            raise FileFormatError(f"{path}: entry {key} must be a list of instances")
-        lst = []
-        for k, g in enumerate(insts):
-            if not isinstance(g, dict) or "visib_fract" not in g or "bbox_visib" not in g:
-                raise FileFormatError(f"{path}: image {key} instance {k} needs visib_fract and "
-                                      f"bbox_visib, got {g!r:.120}")
-            e = dict(g)
-            for b in ("bbox_obj", "bbox_visib"):
-                if b in e:
-                    e[b] = [int(round(v)) for v in _floats(e[b], 4, path, f"image {key} {b}")]
-            for c in ("px_count_all", "px_count_valid", "px_count_visib"):
-                if c in e:
-                    e[c] = int(e[c])
-            e["visib_fract"] = float(e["visib_fract"])
-            lst.append(e)
-        out[im_id] = lst
-    return dict(sorted(out.items()))
+
+    def parse(g: Any, key: str, k: int) -> dict[str, Any]:
+        if not isinstance(g, dict) or "visib_fract" not in g or "bbox_visib" not in g:
+            raise FileFormatError(f"{path}: image {key} instance {k} needs visib_fract and "
+                                  f"bbox_visib, got {g!r:.120}")
+        e = dict(g)
+        for b in ("bbox_obj", "bbox_visib"):
+            if b in e:
+                e[b] = [int(round(v)) for v in _floats(e[b], 4, path, f"image {key} {b}")]
+        for c in ("px_count_all", "px_count_valid", "px_count_visib"):
+            if c in e:
+                e[c] = int(e[c])
+        e["visib_fract"] = float(e["visib_fract"])
+        return e
+
+    return _per_image_instances(path, "scene GT info file", parse)
 
 
 def save_scene_gt_info(path: str | Path, data: Mapping[int, Sequence[Mapping[str, Any]]]) -> Path:

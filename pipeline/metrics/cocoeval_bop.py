@@ -51,7 +51,7 @@ from pycocotools.coco import COCO as PyCOCO
 from pycocotools.cocoeval import COCOeval as PyCOCOeval
 
 from pipeline.metrics.coco_arrays import CocoEvalArrays, Detections, coco_iou_thresholds
-from pipeline.metrics.fast_eval import evaluate_bbox_arrays
+from pipeline.metrics.fast_eval import accumulate_arrays, match_arrays
 
 EVALUATORS = ("numpy", "faster", "pycocotools")
 
@@ -161,7 +161,7 @@ def evaluate_bbox(
         if any(a.get("iscrowd", 0) for a in anns):
             raise ValueError("the numpy evaluator does not support crowd GT (BOP has none); "
                              "use score.evaluator=pycocotools")
-        return evaluate_bbox_arrays(
+        return accumulate_arrays(match_arrays(
             np.array([a["image_id"] for a in anns], np.int64),
             np.array([a["category_id"] for a in anns], np.int64),
             np.array([a["bbox"] for a in anns], np.float64).reshape(-1, 4),
@@ -170,7 +170,7 @@ def evaluate_bbox(
             d.image_id, d.category_id, d.bbox, d.score,
             img_ids=[im["id"] for im in gt["images"]],
             cat_ids=[c["id"] for c in gt["categories"]],
-            iou_thrs=iou_thrs, max_dets=max_dets)
+            iou_thrs=iou_thrs, max_dets=max_dets))
     if isinstance(dets, Detections):
         dets = dets.to_dicts()
     coco_gt = make_coco(gt, evaluator)

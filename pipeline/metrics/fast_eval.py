@@ -231,24 +231,10 @@ def match_arrays(
                        g_img=g_pair % max(n_img, 1), g_ig=g_ig, npig=npig_all)
 
 
-def evaluate_bbox_arrays(
-    gt_img: np.ndarray,  # int [G] image id
-    gt_cat: np.ndarray,  # int [G] category id
-    gt_box: np.ndarray,  # float64 [G, 4] x, y, w, h
-    gt_area: np.ndarray,  # float64 [G] (visible-mask pixels for BOP)
-    gt_ignore: np.ndarray,  # bool [G]
-    dt_img: np.ndarray,  # int [D]
-    dt_cat: np.ndarray,  # int [D]
-    dt_box: np.ndarray,  # float64 [D, 4]
-    dt_score: np.ndarray,  # float64 [D]; record order = detection id order
-    img_ids: Sequence[int],  # [I] evaluated images
-    cat_ids: Sequence[int],  # [K] evaluated categories
-    iou_thrs: Sequence[float] | None = None,
-    max_dets: Sequence[int] = (1, 10, 100),
-) -> CocoEvalArrays:
-    """COCOeval bbox ``evaluate()`` + ``accumulate()`` (BOP ignore rule) on flat arrays."""
-    ma = match_arrays(gt_img, gt_cat, gt_box, gt_area, gt_ignore, dt_img, dt_cat, dt_box,
-                      dt_score, img_ids, cat_ids, iou_thrs, max_dets)
+def accumulate_arrays(ma: MatchArrays) -> CocoEvalArrays:
+    """COCOeval bbox ``accumulate()`` of ``match_arrays``' result: precision and recall per
+    IoU threshold, category, area range and maxDets (the module docstring's maths);
+    ``accumulate_arrays(match_arrays(...))`` is COCOeval's evaluate + accumulate."""
     thr, rec_thrs, max_dets, cat_ids = ma.thr, ma.rec_thrs, ma.max_dets, ma.cat_ids
     T, R, K, A, M = thr.size, rec_thrs.size, cat_ids.size, len(AREA_RANGES), len(max_dets)
     precision = -np.ones((T, R, K, A, M))

@@ -17,6 +17,7 @@ from pipeline.models.descriptors.dinov2 import (
     load_dinov2,
 )
 from pipeline.models.random_checkpoints import dinov2_layout, dinov2_random_state
+from tests.models.dino_reference import check_describe, reference_blocks
 
 
 def reference_forward(sd: dict, x: torch.Tensor, heads: int) -> torch.Tensor:
@@ -32,22 +33,7 @@ def reference_forward(sd: dict, x: torch.Tensor, heads: int) -> torch.Tensor:
     grid = F.interpolate(grid, size=(g, g), mode="bicubic", align_corners=False)
     grid = grid.permute(0, 2, 3, 1).reshape(1, g * g, d)
     t = torch.cat([sd["cls_token"].expand(b, -1, -1), t], 1) + torch.cat([pe[:, :1], grid], 1)
-    n = t.shape[1]
-    depth = 1 + max(int(k.split(".")[1]) for k in sd if k.startswith("blocks."))
-    for i in range(depth):
-        p = f"blocks.{i}."
-        h = F.layer_norm(t, (d,), sd[p + "norm1.weight"], sd[p + "norm1.bias"], eps=1e-6)
-        qkv = F.linear(h, sd[p + "attn.qkv.weight"], sd[p + "attn.qkv.bias"])
-        q, k, v = qkv.reshape(b, n, 3, heads, d // heads).permute(2, 0, 3, 1, 4)
-        a = ((q @ k.transpose(-2, -1)) * (d // heads) ** -0.5).softmax(-1)
-        o = F.linear((a @ v).transpose(1, 2).reshape(b, n, d), sd[p + "attn.proj.weight"],
-                     sd[p + "attn.proj.bias"])
-        t = t + sd[p + "ls1.gamma"] * o
-        h = F.layer_norm(t, (d,), sd[p + "norm2.weight"], sd[p + "norm2.bias"], eps=1e-6)
-        h = F.linear(F.gelu(F.linear(h, sd[p + "mlp.fc1.weight"], sd[p + "mlp.fc1.bias"])),
-                     sd[p + "mlp.fc2.weight"], sd[p + "mlp.fc2.bias"])
-        t = t + sd[p + "ls2.gamma"] * h
-    return F.layer_norm(t, (d,), sd["norm.weight"], sd["norm.bias"], eps=1e-6)
+    return reference_blocks(sd, t, heads, eps=1e-6)
 
 
 def test_vits14_official_file_loads_and_matches_reference_forward(tmp_path):
@@ -55,21 +41,9 @@ def test_vits14_official_file_loads_and_matches_reference_forward(tmp_path):
     path = tmp_path / "dinov2_vits14_pretrain.pth"
     torch.save(sd, path)
     desc = Dinov2Descriptor(str(path), model="dinov2_vits14", batch_size=2)
-    rng = np.random.default_rng(0)
-    crops = rng.random((3, 3, 224, 224)).astype(np.float32)
-    masks = np.zeros((3, 224, 224), bool)
-    masks[:, 20:120, 30:200] = True
-    cls, patches, valid = desc.describe(crops, masks)
-    assert cls.shape == (3, 384) and patches.shape == (3, 256, 384) and valid.shape == (3, 256)
-    torch.testing.assert_close(cls.norm(dim=-1), torch.ones(3))
-    mean = torch.tensor([0.485, 0.456, 0.406]).view(1, 3, 1, 1)
-    std = torch.tensor([0.229, 0.224, 0.225]).view(1, 3, 1, 1)
-    with torch.no_grad():
-        ref = reference_forward(sd, (torch.from_numpy(crops) - mean) / std, heads=6)
-    torch.testing.assert_close(cls, F.normalize(ref[:, 0], dim=-1), atol=2e-4, rtol=0)
-    torch.testing.assert_close(patches, F.normalize(ref[:, 1:], dim=-1), atol=2e-4, rtol=0)
+    assert (desc.crop_size, desc.grid, desc.dim) == (224, 16, 384)
+    v = check_describe(desc, sd, reference_forward, 6, 1, np.random.default_rng(0))
     # valid patches: rows 20..119 -> patch rows 2..7 fully (14 * 2 = 28 > 20 ... 8 * 14 = 112)
-    v = valid[0].reshape(16, 16)
     assert v[2:8, 3:14].all() and not v[0].any() and not v[:, 15].any()
 
 

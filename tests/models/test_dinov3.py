@@ -21,6 +21,12 @@ from pipeline.models.descriptors.dinov3 import (
     load_dinov3,
 )
 from pipeline.models.random_checkpoints import dinov3_layout, dinov3_periods, dinov3_random_state
+from tests.models.dino_reference import (
+    IMAGENET_MEAN,
+    IMAGENET_STD,
+    check_describe,
+    reference_blocks,
+)
 
 
 def _rope_apply(x, sin, cos):
@@ -33,8 +39,6 @@ def reference_forward(sd: dict, x: torch.Tensor, heads: int) -> torch.Tensor:
     [B, 1 + 4 + P, D] after the final LayerNorm (eps 1e-5, exact GELU, no absolute position
     embedding; RoPE on the patch tokens with 'separate' coordinate normalisation)."""
     b = x.shape[0]
-    d = sd["cls_token"].shape[-1]
-    dh = d // heads
     t = F.conv2d(x, sd["patch_embed.proj.weight"], sd["patch_embed.proj.bias"], stride=16)
     gh, gw = t.shape[-2:]
     t = t.flatten(2).transpose(1, 2)
@@ -48,26 +52,15 @@ def reference_forward(sd: dict, x: torch.Tensor, heads: int) -> torch.Tensor:
     periods = sd["rope_embed.periods"].float()
     angles = (2 * math.pi * coords[:, :, None] / periods[None, None, :]).flatten(1, 2).tile(2)
     sin, cos = torch.sin(angles), torch.cos(angles)  # [P, dh]
-    n = t.shape[1]
-    prefix = n - gh * gw
-    depth = 1 + max(int(k.split(".")[1]) for k in sd if k.startswith("blocks."))
-    for i in range(depth):
-        p = f"blocks.{i}."
-        h = F.layer_norm(t, (d,), sd[p + "norm1.weight"], sd[p + "norm1.bias"], eps=1e-5)
-        bias = sd[p + "attn.qkv.bias"] * sd[p + "attn.qkv.bias_mask"]
-        qkv = F.linear(h, sd[p + "attn.qkv.weight"], bias)
-        q, k, v = qkv.reshape(b, n, 3, heads, dh).permute(2, 0, 3, 1, 4)
-        q = torch.cat([q[:, :, :prefix], _rope_apply(q[:, :, prefix:], sin, cos)], dim=2)
-        k = torch.cat([k[:, :, :prefix], _rope_apply(k[:, :, prefix:], sin, cos)], dim=2)
-        a = ((q @ k.transpose(-2, -1)) * dh ** -0.5).softmax(-1)
-        o = F.linear((a @ v).transpose(1, 2).reshape(b, n, d), sd[p + "attn.proj.weight"],
-                     sd[p + "attn.proj.bias"])
-        t = t + sd[p + "ls1.gamma"] * o
-        h = F.layer_norm(t, (d,), sd[p + "norm2.weight"], sd[p + "norm2.bias"], eps=1e-5)
-        h = F.linear(F.gelu(F.linear(h, sd[p + "mlp.fc1.weight"], sd[p + "mlp.fc1.bias"])),
-                     sd[p + "mlp.fc2.weight"], sd[p + "mlp.fc2.bias"])
-        t = t + sd[p + "ls2.gamma"] * h
-    return F.layer_norm(t, (d,), sd["norm.weight"], sd["norm.bias"], eps=1e-5)
+    prefix = t.shape[1] - gh * gw
+
+    def rope(x):  # on the patch tokens only
+        return torch.cat([x[:, :, :prefix], _rope_apply(x[:, :, prefix:], sin, cos)], dim=2)
+
+    def masked_bias(p):  # LinearKMaskedBias: the k third of the bias masked out
+        return sd[p + "attn.qkv.bias"] * sd[p + "attn.qkv.bias_mask"]
+
+    return reference_blocks(sd, t, heads, eps=1e-5, rope=rope, qkv_bias=masked_bias)
 
 
 def test_vits16_official_file_loads_and_matches_reference_forward(tmp_path):
@@ -77,27 +70,16 @@ def test_vits16_official_file_loads_and_matches_reference_forward(tmp_path):
     desc = Dinov3Descriptor(str(path), model="dinov3_vits16", batch_size=2)
     assert (desc.crop_size, desc.grid, desc.dim) == (224, 14, 384)
     rng = np.random.default_rng(0)
-    crops = rng.random((3, 3, 224, 224)).astype(np.float32)
-    masks = np.zeros((3, 224, 224), bool)
-    masks[:, 20:120, 30:200] = True
-    cls, patches, valid = desc.describe(crops, masks)
-    assert cls.shape == (3, 384) and patches.shape == (3, 196, 384) and valid.shape == (3, 196)
-    torch.testing.assert_close(cls.norm(dim=-1), torch.ones(3))
-    mean = torch.tensor([0.485, 0.456, 0.406]).view(1, 3, 1, 1)
-    std = torch.tensor([0.229, 0.224, 0.225]).view(1, 3, 1, 1)
-    with torch.no_grad():
-        ref = reference_forward(sd, (torch.from_numpy(crops) - mean) / std, heads=6)
-    torch.testing.assert_close(cls, F.normalize(ref[:, 0], dim=-1), atol=2e-4, rtol=0)
-    torch.testing.assert_close(patches, F.normalize(ref[:, 5:], dim=-1), atol=2e-4, rtol=0)
+    v = check_describe(desc, sd, reference_forward, 6, 5, rng)  # CLS + 4 registers first
     # valid patches of 16 px: rows 20..119 -> patch rows 2..6 fully (32 ... 112), cols 30..199
-    v = valid[0].reshape(14, 14)
     assert v[2:7, 2:12].all() and not v[0].any() and not v[:, 13].any()
     # a 256 px crop gives DINOv2's 16 x 16 grid; the RoPE adapts, no weights change
     d256 = Dinov3Descriptor(str(path), model="dinov3_vits16", crop_size=256)
     c256 = rng.random((1, 3, 256, 256)).astype(np.float32)
     cls2, p2, _ = d256.describe(c256, np.ones((1, 256, 256), bool))
     with torch.no_grad():
-        ref2 = reference_forward(sd, (torch.from_numpy(c256) - mean) / std, heads=6)
+        ref2 = reference_forward(sd, (torch.from_numpy(c256) - IMAGENET_MEAN) / IMAGENET_STD,
+                                 heads=6)
     assert p2.shape == (1, 256, 384)
     torch.testing.assert_close(p2, F.normalize(ref2[:, 5:], dim=-1), atol=2e-4, rtol=0)
 

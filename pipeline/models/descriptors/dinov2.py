@@ -102,13 +102,23 @@ def load_dinov2(name: str, checkpoint: str, crop_size: int = 224, device: str = 
 
 
 class Dinov2Descriptor(Descriptor):
+    """CLS + patch tokens of a DINO ViT, L2-normalised, with the crop mask's valid patches.
+
+    A subclass (``Dinov3Descriptor``) changes only what differs between the DINO versions:
+    ``patch`` (px), ``n_prefix`` (tokens before the patches), ``archs`` (model name ->
+    (timm name, D, ...)), ``default_model`` and ``load`` (the checkpoint loader).
+    """
+
     patch = 14        # ViT patch side (px)
     n_prefix = 1      # tokens before the patch tokens: CLS
+    archs = DINOV2_ARCHS
+    default_model = "dinov2_vitl14"
+    load = staticmethod(load_dinov2)
 
     def __init__(
         self,
         checkpoint: str,
-        model: str = "dinov2_vitl14",
+        model: str | None = None,
         crop_size: int = 224,
         valid_thresh: float = 0.5,
         batch_size: int = 64,
@@ -118,9 +128,12 @@ class Dinov2Descriptor(Descriptor):
     ) -> None:
         """
         Args:
-            checkpoint: the official ``dinov2_vitX14_pretrain.pth``.
-            model: ``dinov2_vits14``, ``dinov2_vitb14``, ``dinov2_vitl14`` or ``dinov2_vitg14``.
-            crop_size: crop side S (multiple of 14; 224 gives a 16 x 16 patch grid).
+            checkpoint: the official file of ``model`` (``dinov2_vitX14_pretrain.pth``,
+                ``dinov3_vitX16_pretrain_lvd1689m-<hash>.pth``).
+            model: a key of ``archs`` (``dinov2_vit{s,b,l,g}14``; ``dinov3_vit{s,b,l}16``);
+                None: ``default_model``.
+            crop_size: crop side S, a multiple of ``patch`` (224: a 16 x 16 patch grid for
+                DINOv2, 14 x 14 for DINOv3).
             valid_thresh: a patch is valid when the crop mask covers more than this of it.
             batch_size: crops per forward pass.
             amp_dtype: autocast dtype on CUDA (``bfloat16``, ``float16`` or None = fp32);
@@ -129,15 +142,17 @@ class Dinov2Descriptor(Descriptor):
                 (``make_crops``; follows ``dataset.crop_fill``; 0 = black, CNOS).
             device: ``cpu`` or ``cuda``.
         """
-        if crop_size % 14:
-            raise ValueError(f"descriptor.crop_size={crop_size} must be a multiple of 14")
+        model = model or self.default_model
+        if crop_size % self.patch:
+            raise ValueError(f"descriptor.crop_size={crop_size} must be a multiple of "
+                             f"{self.patch}")
         self.name = model
         self.device = torch.device(device)
-        self.model = load_dinov2(model, checkpoint, crop_size, str(self.device))
+        self.model = self.load(model, checkpoint, crop_size, str(self.device))
         self.crop_size = int(crop_size)
         self.crop_fill = int(crop_fill)
-        self.grid = crop_size // 14
-        self.dim = self.patch_dim = DINOV2_ARCHS[model][1]
+        self.grid = crop_size // self.patch
+        self.dim = self.patch_dim = self.archs[model][1]
         self.valid_thresh = float(valid_thresh)
         self.batch_size = int(batch_size)
         self.amp_dtype = getattr(torch, amp_dtype) if amp_dtype else None

@@ -36,7 +36,7 @@ from __future__ import annotations
 import torch
 
 from pipeline.models.checkpoints import require_checkpoint
-from pipeline.models.descriptors.dinov2 import IMAGENET_MEAN, IMAGENET_STD, Dinov2Descriptor
+from pipeline.models.descriptors.dinov2 import Dinov2Descriptor
 
 PATCH = 16
 N_REGISTERS = 4
@@ -121,47 +121,11 @@ def load_dinov3(name: str, checkpoint: str, crop_size: int = 224, device: str = 
 
 
 class Dinov3Descriptor(Dinov2Descriptor):
-    """DINOv2's describe (CLS + patch tokens, L2-normalised, valid patches) with patch 16 and
-    the 4 register tokens skipped."""
+    """DINOv2's describe (CLS + patch tokens, L2-normalised, valid patches) with patch 16, the
+    4 register tokens skipped and the DINOv3 loader."""
 
     patch = PATCH
     n_prefix = 1 + N_REGISTERS  # CLS + registers
-
-    def __init__(
-        self,
-        checkpoint: str,
-        model: str = "dinov3_vitl16",
-        crop_size: int = 224,
-        valid_thresh: float = 0.5,
-        batch_size: int = 64,
-        amp_dtype: str | None = "bfloat16",
-        crop_fill: int = 0,
-        device: str = "cpu",
-    ) -> None:
-        """
-        Args:
-            checkpoint: the official ``dinov3_vitX16_pretrain_lvd1689m-<hash>.pth``.
-            model: ``dinov3_vits16``, ``dinov3_vitb16`` or ``dinov3_vitl16``.
-            crop_size: crop side S (multiple of 16; 224 gives a 14 x 14 patch grid).
-            valid_thresh: a patch is valid when the crop mask covers more than this of it.
-            batch_size: crops per forward pass.
-            amp_dtype: autocast dtype on CUDA (``bfloat16``, ``float16`` or None = fp32);
-                the CPU always runs fp32.
-            crop_fill: grey value (0-255) of its crops outside the mask and in the padding
-                (``make_crops``; follows ``dataset.crop_fill``; 0 = black, CNOS).
-            device: ``cpu`` or ``cuda``.
-        """
-        if crop_size % PATCH:
-            raise ValueError(f"descriptor.crop_size={crop_size} must be a multiple of {PATCH}")
-        self.name = model
-        self.device = torch.device(device)
-        self.model = load_dinov3(model, checkpoint, crop_size, str(self.device))
-        self.crop_size = int(crop_size)
-        self.crop_fill = int(crop_fill)
-        self.grid = crop_size // PATCH
-        self.dim = self.patch_dim = DINOV3_ARCHS[model][1]
-        self.valid_thresh = float(valid_thresh)
-        self.batch_size = int(batch_size)
-        self.amp_dtype = getattr(torch, amp_dtype) if amp_dtype else None
-        self._mean = torch.tensor(IMAGENET_MEAN, device=self.device).view(1, 3, 1, 1)
-        self._std = torch.tensor(IMAGENET_STD, device=self.device).view(1, 3, 1, 1)
+    archs = DINOV3_ARCHS
+    default_model = "dinov3_vitl16"
+    load = staticmethod(load_dinov3)

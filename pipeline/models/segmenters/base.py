@@ -6,6 +6,7 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from typing import Any
 
+import cv2
 import numpy as np
 
 from pipeline.masks import bboxes_plus1
@@ -68,6 +69,20 @@ def size_filter(props: Proposals, min_box_frac: float, min_mask_frac: float) -> 
     mask_frac = props.masks.reshape(len(props), -1).sum(axis=1) / area_img
     keep = (box_frac > min_box_frac**2) & (mask_frac > min_mask_frac) & (mask_frac > 0)
     return props.select(keep)
+
+
+def rgb_work_image(image: np.ndarray, resize_width: int | None
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """(rgb, work) of uint8 [H, W(, 3)]: the image as RGB (gray repeated) and the RGB image
+    resized (bilinear) to ``resize_width`` px wide, as CNOS runs SAM at 640 px (``work`` is
+    ``rgb`` itself when no resize is needed)."""
+    if image.ndim == 2:
+        image = np.repeat(image[..., None], 3, axis=2)
+    H, W = image.shape[:2]
+    if not resize_width or W == resize_width:
+        return image, image
+    h2 = max(1, round(H * resize_width / W))
+    return image, cv2.resize(image, (resize_width, h2), interpolation=cv2.INTER_LINEAR)
 
 
 class Segmenter(ABC):

@@ -16,7 +16,13 @@ import cv2
 import numpy as np
 
 from pipeline.models.checkpoints import require_checkpoint
-from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter, size_filter
+from pipeline.models.segmenters.base import (
+    ImageContext,
+    Proposals,
+    Segmenter,
+    rgb_work_image,
+    size_filter,
+)
 
 SAM_PIXEL_MEAN = (123.675, 116.28, 103.53)
 SAM_PIXEL_STD = (58.395, 57.12, 57.375)
@@ -119,13 +125,8 @@ class SamSegmenter(Segmenter):
     def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:
         import torch
 
-        if image.ndim == 2:
-            image = np.repeat(image[..., None], 3, axis=2)
+        image, work = rgb_work_image(image, self.resize_width)
         H, W = image.shape[:2]
-        work = image
-        if self.resize_width and W != self.resize_width:
-            h2 = max(1, round(H * self.resize_width / W))
-            work = cv2.resize(image, (self.resize_width, h2), interpolation=cv2.INTER_LINEAR)
         with torch.inference_mode():
             out = self.amg.generate(np.ascontiguousarray(work))
         if not out:

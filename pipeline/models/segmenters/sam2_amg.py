@@ -24,13 +24,12 @@ from __future__ import annotations
 
 import importlib.resources
 
-import cv2
 import numpy as np
 import torch
 import torch.nn.functional as F
 
 from pipeline.models.checkpoints import require_checkpoint
-from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter
+from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter, rgb_work_image
 
 SAM2_SIZES = {"tiny": "t", "small": "s", "base_plus": "b+", "large": "l"}
 # sam2.build_sam.build_sam2(apply_postprocessing=True)
@@ -224,13 +223,8 @@ class Sam2Segmenter(Segmenter):
         return masks[keep], iou[keep], stab[keep]
 
     def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:
-        if image.ndim == 2:
-            image = np.repeat(image[..., None], 3, axis=2)
+        image, work = rgb_work_image(image, self.resize_width)
         H, W = image.shape[:2]
-        work = image
-        if self.resize_width and W != self.resize_width:
-            h2 = max(1, round(H * self.resize_width / W))
-            work = cv2.resize(image, (self.resize_width, h2), interpolation=cv2.INTER_LINEAR)
         amp = torch.autocast("cuda", dtype=self.autocast, enabled=self.autocast is not None)
         with torch.inference_mode(), amp:
             masks, iou, _ = self.generate(work)

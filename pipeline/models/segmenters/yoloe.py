@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.models.segmenters.base import Proposals, size_filter
+from pipeline.models.segmenters.base import Proposals
 from pipeline.models.segmenters.fastsam import FastSamSegmenter
 
 YOLOE_MODELS = ("yoloe_11s_pf", "yoloe_11m_pf", "yoloe_11l_pf")
@@ -93,7 +93,8 @@ class YoloeSegmenter(FastSamSegmenter):
         self.max_mask_frac = float(max_mask_frac)
 
     def filter(self, props: Proposals) -> Proposals:
-        props = size_filter(props, self.min_box_frac, self.min_mask_frac)
+        """FastSAM's size filters, then the ``max_mask_frac`` cut."""
+        props = super().filter(props)
         if self.max_mask_frac >= 1.0 or len(props) == 0:
             return props
         h, w = props.masks.shape[1:]
