@@ -39,7 +39,8 @@ def main() -> int:
     from pipeline.bop.dataset import BopDataset
     from pipeline.config import load_config
     from pipeline.layout import parse_sequence_key
-    from pipeline.onboarding.masks import estimate_masks, mask_iou, sequence_keys
+    from pipeline.masks import mask_iou
+    from pipeline.onboarding.masks import estimate_masks, sequence_keys
     from pipeline.onboarding.sequence import load_sequence
 
     cv2.setNumThreads(args.threads)

@@ -254,7 +254,7 @@ class Layout:
         return self.path("proposals", ds=ds, segmentor=segmentor)
 
     def proposal_file(self, ds: str, segmentor: str, key: str) -> Path:
-        """``scene_NNNNNN.parquet`` (``pipeline.models.segmenters.store``)."""
+        """``scene_NNNNNN.parquet`` (``pipeline.formats.proposals``)."""
         return self.proposals(ds, segmentor) / f"{key}.parquet"
 
     def results_dir(self, ds: str) -> Path:

@@ -20,9 +20,9 @@ from omegaconf import OmegaConf
 
 from pipeline.cli import entry
 from pipeline.engine import Stage, Upstream
+from pipeline.formats.descriptors import DESCRIPTOR_COLUMNS, write_descriptor_table
 from pipeline.layout import REPORT, obj_key, run_paths
 from pipeline.models.describe import DescribeObjects, template_objects
-from pipeline.models.descriptors.store import COLUMNS, write_templates
 
 log = logging.getLogger("stages.describe_templates")
 
@@ -51,8 +51,9 @@ def finish(run, report, fin) -> dict:
     tables = [pd.read_parquet(p) for p in parts if p.is_file()]
     if tables:
         with fin(str(run.paths.template_descriptors)):
-            write_templates(run.paths.template_descriptors,
-                            pd.concat(tables, ignore_index=True)[list(COLUMNS)])
+            write_descriptor_table(
+                run.paths.template_descriptors,
+                pd.concat(tables, ignore_index=True)[list(DESCRIPTOR_COLUMNS)])
     run.state["n_tables"] = len(tables)
     return {"templates_skipped_empty_mask": run.work.skipped,
             "n_templates": int(sum(len(t) for t in tables))}

@@ -20,6 +20,7 @@ from __future__ import annotations
 import importlib
 import logging
 import multiprocessing as mp
+import os
 import time
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
@@ -31,7 +32,7 @@ log = logging.getLogger(__name__)
 _WORKER: dict[str, Any] = {}
 
 
-def _die_with_parent() -> None:
+def _die_with_parent(parent: int) -> None:
     """Linux: the worker is killed when the stage process dies (SIGTERM, SIGKILL, a crash),
     so that a stopped run leaves no worker computing on (elsewhere: they end at their next
     task, whose pipe is gone)."""
@@ -44,6 +45,10 @@ def _die_with_parent() -> None:
             ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, int(signal.SIGKILL))  # PDEATHSIG
         except OSError:
             pass
+        # the stage died while this worker was still starting (before the prctl): the
+        # signal will not come, so end here (orphans are re-parented, usually to pid 1)
+        if os.getppid() != parent:
+            os._exit(1)
 
 
 def factory_work(factory: tuple[str, Sequence[str] | Mapping[str, Any]]) -> Callable[[str], Any]:
@@ -59,8 +64,8 @@ def factory_work(factory: tuple[str, Sequence[str] | Mapping[str, Any]]) -> Call
     return getattr(importlib.import_module(module), func)(args)
 
 
-def _init(factory: str, args: Any, threads: int | None) -> None:
-    _die_with_parent()
+def _init(factory: str, args: Any, threads: int | None, parent: int) -> None:
+    _die_with_parent(parent)
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
     if threads is not None:
         import torch
@@ -152,7 +157,7 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
 
     ctx = mp.get_context("spawn")
     args = factory[1] if isinstance(factory[1], Mapping) else list(factory[1])
-    with ctx.Pool(n_spawn, _init, (factory[0], args, threads)) as pool:
+    with ctx.Pool(n_spawn, _init, (factory[0], args, threads, os.getpid())) as pool:
 
         def feed() -> None:  # one unit to a spawned process; the next when it is back
             key = take()

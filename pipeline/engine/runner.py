@@ -101,7 +101,7 @@ class StageRun:
     @cached_property
     def scenes(self) -> dict[int, list[int]]:
         """``{scene_id: image ids}`` of the dataset's targets file (the inference stages')."""
-        from pipeline.models.segmenters.store import targets_by_scene
+        from pipeline.formats.proposals import targets_by_scene
 
         return targets_by_scene(self.dataset, self.cfg.dataset.targets_file)
 

@@ -9,13 +9,11 @@ from pathlib import Path
 
 import numpy as np
 
-from pipeline.gaussians.fit import (
-    evaluate_views,
-    fit_gaussians,
-    load_onboarding_views,
-    split_holdout,
-)
-from pipeline.gaussians.model import Gaussians, write_ply
+from pipeline.formats.gaussians import write_gaussians_ply
+from pipeline.gaussians.evaluate import evaluate_views
+from pipeline.gaussians.fit import fit_gaussians
+from pipeline.gaussians.model import Gaussians
+from pipeline.gaussians.views import load_onboarding_views, split_holdout
 from pipeline.layout import Layout, obj_key
 from pipeline.utils.files import read_json, write_json
 
@@ -40,7 +38,7 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
                              log_name=obj_key(obj_id))
     ev = evaluate_views(g, test, onb, cfg.renderer, str(cfg.device), gray=gray)
     name = obj_key(obj_id)
-    write_ply(Path(out_dir) / f"{name}.ply", g)
+    write_gaussians_ply(Path(out_dir) / f"{name}.ply", g)
     metrics = {"obj_id": obj_id, "psnr_masked": _finite(ev["psnr_masked"]),
                "iou": _finite(ev["iou"]), "psnr_min": _finite(ev.get("psnr_min")),
                "iou_min": _finite(ev.get("iou_min")), "n_train": len(train),

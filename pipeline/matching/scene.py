@@ -25,11 +25,15 @@ from typing import Any
 import numpy as np
 
 from pipeline.engine import commit_inputs, skip_item, skipped_items
+from pipeline.formats.proposals import (
+    iter_image_proposals,
+    read_proposal_table,
+    targets_by_scene,
+)
 from pipeline.layout import RunPaths, image_item, parse_scene_key
+from pipeline.masks import rle_encode
 from pipeline.matching.detect import bop_records, sort_records
 from pipeline.models.crops import to_model_image
-from pipeline.models.masks import rle_encode
-from pipeline.models.segmenters.store import iter_images, read_proposals, targets_by_scene
 from pipeline.utils.files import FileFormatError, read_json, write_json
 from pipeline.utils.inputs import not_recording
 
@@ -46,13 +50,14 @@ class MatchScenes:
     def setup(self) -> None:
         if self.state:
             return
+        from pipeline.formats.descriptors import read_descriptor_table
         from pipeline.matching.run import bank_from_table
         from pipeline.models import build_descriptor
-        from pipeline.models.descriptors.store import read_templates
 
         with not_recording():  # stage-wide (in the folder's config), no scene's input
             desc = build_descriptor(self.cfg.descriptor, self.cfg.device)
-            bank = bank_from_table(read_templates(self.paths.template_descriptors), self.cfg.device)
+            bank = bank_from_table(read_descriptor_table(self.paths.template_descriptors),
+                                   self.cfg.device)
         # both or neither: a failed set-up is tried (and reported) again by the next scene
         self.state["desc"], self.state["bank"] = desc, bank
 
@@ -62,10 +67,10 @@ class MatchScenes:
         self.setup()
         cfg, sid = self.cfg, parse_scene_key(key)
         wanted = set(self.scenes[sid])
-        df = read_proposals(self.paths.proposal_file(key))
+        df = read_proposal_table(self.paths.proposal_file(key))
         self.ds.open_scene(sid)  # a bad scene-level file fails the whole scene
         seen, recs, split = set(), [], []
-        for ip in iter_images(df):
+        for ip in iter_image_proposals(df):
             if ip.im_id not in wanted:
                 continue
             seen.add(ip.im_id)

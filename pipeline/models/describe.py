@@ -1,9 +1,8 @@
 """Describing the templates of one object (stage ``describe_templates``), and the stage's work
 unit (``DescribeObjects``: one object's rows, kept as a part until the merged table is written).
 
-Template folder contract (docs/ARCHITECTURE.md): ``<dir>/obj_XXXXXX/{rgb,depth,mask}/NNNNNN.png``
-+ ``poses.json`` (``{"camera": ..., "templates": [{"template_id", "R": [9], "t_mm": [3],
-"bbox"}]}``). Each template is cropped like a proposal (``make_crops`` on its mask's tight
+Template folders: ``pipeline.formats.templates`` (``<dir>/obj_XXXXXX/{rgb,depth,mask}/NNNNNN.png``
++ ``poses.json``). Each template is cropped like a proposal (``make_crops`` on its mask's tight
 box), so templates and proposals go through exactly the same preprocessing.
 """
 
@@ -17,12 +16,13 @@ import torch
 from pipeline.bop import io
 from pipeline.engine import commit_inputs
 from pipeline.engine.batching import run_batched
+from pipeline.formats.descriptors import descriptor_rows, write_descriptor_table
+from pipeline.formats.templates import read_template_poses
 from pipeline.layout import RunPaths, parse_obj_key
+from pipeline.masks import bboxes_plus1
 from pipeline.models.crops import make_crops, to_model_image
 from pipeline.models.descriptors.base import Descriptor
-from pipeline.models.descriptors.store import template_rows, write_templates
-from pipeline.models.masks import masks_to_boxes_xywh
-from pipeline.utils.files import FileFormatError, read_json
+from pipeline.utils.files import FileFormatError
 from pipeline.utils.inputs import not_recording
 
 
@@ -46,9 +46,7 @@ def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Desc
     """Template descriptor rows of one object, and the number of templates skipped because
     their mask is empty."""
     obj_dir = Path(obj_dir)
-    poses = read_json(obj_dir / "poses.json", "template poses")
-    if not isinstance(poses, dict) or not isinstance(poses.get("templates"), list):
-        raise FileFormatError(f"{obj_dir / 'poses.json'}: expected {{'templates': [...]}}")
+    poses = read_template_poses(obj_dir)
     entries = sorted(poses["templates"], key=lambda t: int(t["template_id"]))
     rows: list[dict] = []
     skipped = 0
@@ -65,7 +63,7 @@ def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Desc
             if not mask.any():
                 skipped += 1
                 continue
-            c, m = make_crops(img, mask[None], masks_to_boxes_xywh(mask[None]),
+            c, m = make_crops(img, mask[None], bboxes_plus1(mask[None]),
                               descriptor.crop_size, fill=descriptor.crop_fill)
             crops.append(c[0])
             cmasks.append(m[0])
@@ -78,7 +76,7 @@ def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Desc
                                                                                      m[a:b]),
                             len(keep), len(keep), f"descriptor over templates of obj {obj_id}")
         cls, patches, valid = (torch.cat([q[k] for q in parts]) for k in range(3))
-        rows += template_rows(
+        rows += descriptor_rows(
             obj_id, [int(t["template_id"]) for t in keep],
             [np.asarray(t["R"], np.float64) for t in keep],
             [np.asarray(t["t_mm"], np.float64) for t in keep],
@@ -110,4 +108,4 @@ class DescribeObjects:
             raise ValueError(f"{obj_dir}: no template with a non-empty mask")
         self.skipped[key] = n_skip
         commit_inputs()  # before the part is_done looks for
-        write_templates(self.paths.descriptor_part(key), rows)
+        write_descriptor_table(self.paths.descriptor_part(key), rows)

@@ -15,10 +15,10 @@ import logging
 import time
 
 from pipeline.engine import commit_inputs, skip_item
+from pipeline.formats.proposals import proposal_rows, targets_by_scene, write_proposal_table
 from pipeline.layout import RunPaths, image_item, parse_scene_key, scene_key
 from pipeline.models.crops import to_model_image
 from pipeline.models.segmenters.base import ImageContext
-from pipeline.models.segmenters.store import proposal_rows, targets_by_scene, write_proposals
 from pipeline.utils.files import FileFormatError
 from pipeline.utils.inputs import not_recording
 
@@ -73,4 +73,4 @@ class ProposeScenes:
                 continue
             rows += proposal_rows(sid, im_id, props, time.perf_counter() - t0)
         commit_inputs()  # before the output is_done looks for: a kill between them redoes
-        write_proposals(self.paths.proposal_file(key), rows)
+        write_proposal_table(self.paths.proposal_file(key), rows)

@@ -3,7 +3,7 @@
 ``templates.source=static`` renders the object's Gaussians (``<gaussians>/obj_XXXXXX.ply``,
 ``renderer.backend``, on the fit's background); ``cad`` ray-casts the dataset's
 ``models/obj_XXXXXX.ply``. The templates go to ``<templates>/<source>/obj_XXXXXX/``
-(``pipeline.render.templates.write_templates``, ``poses.json`` last, with the seconds taken);
+(``pipeline.formats.templates.write_template_views``, ``poses.json`` last, with the seconds taken);
 ``contact_sheet.png`` there shows a few objects' templates.
 """
 
@@ -15,6 +15,7 @@ from pathlib import Path
 import cv2
 
 from pipeline.engine import commit_inputs
+from pipeline.formats import templates as template_files
 from pipeline.layout import SOURCES, TEMPLATE_POSES, RunPaths, parse_obj_key
 from pipeline.render import templates as tmpl
 from pipeline.utils.files import FileFormatError, write_bytes
@@ -35,26 +36,26 @@ class RenderObjects:
         cfg, tcfg = self.cfg, self.cfg.templates
         t0 = time.perf_counter()
         if self.source == "static":
-            from pipeline.gaussians.model import read_ply
+            from pipeline.formats.gaussians import read_gaussians_ply
 
             ply = self.paths.gaussian(key)
             if not ply.is_file():
                 raise FileFormatError(f"Gaussian object not found: {ply} (run "
                                       "`python -m stages.fit_gaussians` first)")
-            ts = tmpl.render_gaussian_templates(read_ply(ply), tcfg, str(tcfg.camera_model),
-                                                cfg.renderer, str(cfg.device),
-                                                tuple(cfg.fit.background))
+            ts = tmpl.render_gaussian_templates(read_gaussians_ply(ply), tcfg,
+                                                str(tcfg.camera_model), cfg.renderer,
+                                                str(cfg.device), tuple(cfg.fit.background))
         else:
-            from pipeline.render.raycast import load_textured_mesh
+            from pipeline.render.mesh import load_textured_mesh
 
             ts = tmpl.render_cad_templates(
                 load_textured_mesh(self.ds.model_path(parse_obj_key(key))), tcfg,
                 str(tcfg.camera_model))
         seconds = round(time.perf_counter() - t0, 3)
         commit_inputs()  # before poses.json, the output is_done looks for
-        tmpl.write_templates(self.paths.template_object(key), ts, float(tcfg.depth_scale_mm),
-                             {"obj_id": parse_obj_key(key), "source": self.source,
-                              "render_seconds": seconds})
+        template_files.write_template_views(
+            self.paths.template_object(key), ts, float(tcfg.depth_scale_mm),
+            {"obj_id": parse_obj_key(key), "source": self.source, "render_seconds": seconds})
 
 
 def write_contact_sheet(folder: str | Path, source: str, tcfg) -> Path | None:
@@ -65,7 +66,7 @@ def write_contact_sheet(folder: str | Path, source: str, tcfg) -> Path | None:
     objs = sorted(p.name for p in folder.iterdir() if (p / TEMPLATE_POSES).is_file())
     rows = []
     for o in objs[: int(tcfg.contact_sheet.n_objects)]:
-        ts = tmpl.read_templates(folder / o)
+        ts = template_files.read_template_views(folder / o)
         ids = [i for i in tcfg.contact_sheet.template_ids if i < len(ts.rgb)]
         rows.append((f"{o} {source}", [ts.rgb[i] for i in ids]))
     if not rows:

@@ -81,7 +81,12 @@ def test_workers_die_with_a_killed_stage(tiny, tmp_path):
     time.sleep(15)  # the workers past their start (imports) and into their first unit
     os.kill(p.pid, signal.SIGKILL)
     p.wait()
-    time.sleep(2)
-    alive = [k for k in kids if os.path.exists(f"/proc/{k}") and
-             "spawn_main" in Path(f"/proc/{k}/cmdline").read_text(errors="ignore")]
-    assert not alive, f"workers still running after the stage was killed: {alive}"
+
+    def alive() -> list[int]:
+        return [k for k in kids if os.path.exists(f"/proc/{k}") and
+                "spawn_main" in Path(f"/proc/{k}/cmdline").read_text(errors="ignore")]
+
+    deadline = time.time() + 30  # a worker still starting ends when it reaches its init
+    while alive() and time.time() < deadline:
+        time.sleep(0.5)
+    assert not alive(), f"workers still running 30 s after the stage was killed: {alive()}"

@@ -1,48 +1,25 @@
-"""SAM: official-format state dicts of random networks through the real loader (ViT-B with an
-AMG forward, ViT-H build + strict load only)."""
+"""SAM: official-format state dicts of random networks through the real loader (ViT-B with the
+whole proposal flow around segment-anything's generator checked, ViT-H build + strict load
+only)."""
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
 import torch
 
+from pipeline.masks import bboxes_plus1
 from pipeline.models.checkpoints import MissingCheckpointError
-from pipeline.models.segmenters.base import ImageContext
+from pipeline.models.random_checkpoints import sam_random_state
+from pipeline.models.segmenters.base import ImageContext, Proposals, size_filter
 from pipeline.models.segmenters.sam import SamSegmenter, load_sam
-
-# shapes of the official files (sam_vit_{b,h}_*.pth), for a few telling keys
-OFFICIAL_SHAPES = {
-    "vit_b": {"image_encoder.pos_embed": (1, 64, 64, 768),
-              "image_encoder.blocks.2.attn.rel_pos_h": (127, 64),  # global attention block
-              "image_encoder.blocks.0.attn.rel_pos_h": (27, 64),  # 14 x 14 window block
-              "image_encoder.neck.0.weight": (256, 768, 1, 1),
-              "prompt_encoder.pe_layer.positional_encoding_gaussian_matrix": (2, 128),
-              "mask_decoder.iou_prediction_head.layers.2.weight": (4, 256)},
-    "vit_h": {"image_encoder.pos_embed": (1, 64, 64, 1280),
-              "image_encoder.blocks.31.attn.rel_pos_h": (127, 80),
-              "image_encoder.blocks.30.attn.rel_pos_h": (27, 80),
-              "image_encoder.patch_embed.proj.weight": (1280, 3, 16, 16)},
-}
-
-
-def official_state(model_type: str, dtype=torch.float32, random: bool = True) -> dict:
-    from segment_anything import sam_model_registry
-
-    with torch.device("meta"):
-        layout = {k: tuple(v.shape) for k, v in
-                  sam_model_registry[model_type](checkpoint=None).state_dict().items()}
-    for k, s in OFFICIAL_SHAPES[model_type].items():
-        assert layout[k] == s, k
-    g = torch.Generator().manual_seed(0)
-    return {k: (0.05 * torch.randn(s, generator=g)).to(dtype) if random
-            else torch.empty(s, dtype=dtype) for k, s in layout.items()}
 
 
 @pytest.fixture(scope="module")
 def vit_b_file(tmp_path_factory):
     path = tmp_path_factory.mktemp("sam") / "sam_vit_b_01ec64.pth"
-    torch.save(official_state("vit_b"), path)
+    torch.save(sam_random_state("vit_b"), path)
     return path
 
 
@@ -58,21 +35,88 @@ def test_vit_b_loader_equals_library_loader_and_amg_runs(vit_b_file):
                                                                         lib.pixel_std)
     seg = SamSegmenter(str(vit_b_file), model_type="vit_b", points_per_side=2,
                        points_per_batch=4, pred_iou_thresh=0.0, stability_score_thresh=0.0,
-                       resize_width=160, min_box_frac=0.0, min_mask_frac=0.0)
+                       resize_width=160, min_box_frac=0.05, min_mask_frac=3e-4)
+    # what segment-anything's generator is given and gives back (one ViT-B pass: ~1 min)
+    seen: dict = {}
+    generate = seg.amg.generate
+
+    def spy(image):
+        seen["image"], seen["out"] = image, generate(image)
+        return seen["out"]
+
+    seg.amg.generate = spy
     rng = np.random.default_rng(0)
     img = rng.integers(0, 255, (120, 200, 3)).astype(np.uint8)
     props = seg.propose(img, ImageContext(1, 0))
-    assert props.masks.shape[1:] == (120, 200)
+    # the AMG ran on the image resized to resize_width (CNOS), ...
+    np.testing.assert_array_equal(seen["image"], cv2.resize(img, (160, 96),
+                                                            interpolation=cv2.INTER_LINEAR))
+    out = seen["out"]
+    assert len(out) > 0 and all(o["segmentation"].shape == (96, 160) for o in out)
+    # ... and the proposals are its masks upsampled nearest to the image, size-filtered (CNOS)
+    # and sorted by predicted IoU, each with its mask's tight +1 box
+    up = np.stack([cv2.resize(o["segmentation"].astype(np.uint8), (200, 120),
+                              interpolation=cv2.INTER_NEAREST) for o in out]) > 0
+    ref = size_filter(Proposals.from_masks(up, np.array([o["predicted_iou"] for o in out],
+                                                        np.float32)), 0.05, 3e-4)
+    ref = ref.select(np.argsort(-ref.scores, kind="stable"))
+    assert len(props) == len(ref) > 0
+    np.testing.assert_array_equal(props.masks, ref.masks)
+    np.testing.assert_array_equal(props.scores, ref.scores)
     assert np.all(np.diff(props.scores) <= 0)
-    for m, b in zip(props.masks, props.boxes_xywh, strict=True):
-        ys, xs = np.nonzero(m)
-        assert (xs.min(), ys.min()) == (b[0], b[1])
+    np.testing.assert_array_equal(props.boxes_xywh, bboxes_plus1(props.masks))
+
+
+class _Generator:
+    """Stands in for segment-anything's generator: its ``binary_mask`` records, chosen here."""
+
+    def __init__(self, records: list[dict]):
+        self.records, self.images = records, []
+
+    def generate(self, image: np.ndarray) -> list[dict]:
+        self.images.append(image)
+        return self.records
+
+
+def test_propose_resizes_filters_and_sorts_the_generator_masks(vit_b_file):
+    seg = SamSegmenter(str(vit_b_file), model_type="vit_b", resize_width=80, min_box_frac=0.2,
+                       min_mask_frac=0.01)
+
+    def rec(iou, *boxes):  # a work-resolution (48 x 80) mask of the given row/col ranges
+        m = np.zeros((48, 80), bool)
+        for y0, y1, x0, x1 in boxes:
+            m[y0:y1, x0:x1] = True
+        return {"segmentation": m, "predicted_iou": iou}
+
+    records = [rec(0.5, (10, 30, 10, 40)), rec(0.9, (0, 48, 0, 80)),
+               rec(0.99, (5, 11, 5, 15)),  # box below 0.2 ** 2 of the image: dropped
+               rec(0.8, (10, 11, 40, 41), (40, 41, 75, 76)),  # big box, tiny mask: dropped
+               rec(0.7, (20, 45, 45, 75)), rec(0.95)]  # an empty mask: dropped
+    seg.amg = _Generator(records)
+    rng = np.random.default_rng(0)
+    img = rng.integers(0, 255, (120, 200, 3)).astype(np.uint8)
+    props = seg.propose(img, ImageContext(1, 0))
+    np.testing.assert_array_equal(seg.amg.images[0], cv2.resize(img, (80, 48),
+                                                                interpolation=cv2.INTER_LINEAR))
+    # kept by predicted IoU, upsampled nearest (x 2.5) to the image
+    up = np.stack([cv2.resize(records[k]["segmentation"].astype(np.uint8), (200, 120),
+                              interpolation=cv2.INTER_NEAREST) > 0 for k in (1, 4, 0)])
+    np.testing.assert_array_equal(props.masks, up)
+    np.testing.assert_array_equal(props.scores, np.float32([0.9, 0.7, 0.5]))
+    np.testing.assert_array_equal(props.boxes_xywh, bboxes_plus1(up))
+    assert props.boxes_xywh[1].tolist() == [113, 50, 75, 63]  # cols 45..74 -> 113..187
+    seg.max_proposals = 2  # the best two
+    np.testing.assert_array_equal(seg.propose(img, ImageContext(1, 0)).masks, up[:2])
+    gray = seg.propose(img[..., 0], ImageContext(1, 0))  # gray: three equal channels
+    assert len(gray) == 2 and (seg.amg.images[-1] == seg.amg.images[-1][..., :1]).all()
+    seg.amg = _Generator([])
+    assert len(seg.propose(img, ImageContext(1, 0))) == 0
 
 
 def test_vit_h_strict_load(tmp_path):
     # exact ViT-H architecture; uninitialised half-precision tensors keep the file at ~1.3 GB
     path = tmp_path / "sam_vit_h_4b8939.pth"
-    torch.save(official_state("vit_h", torch.float16, random=False), path)
+    torch.save(sam_random_state("vit_h", torch.float16, random=False), path)
     sam = load_sam("vit_h", str(path))
     assert len(sam.image_encoder.blocks) == 32
     assert sam.image_encoder.pos_embed.dtype == torch.float32

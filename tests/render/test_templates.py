@@ -7,15 +7,13 @@ import torch
 import trimesh
 
 from pipeline.config import load_config
+from pipeline.formats.templates import read_template_views, write_template_views
 from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
 from pipeline.render.templates import (
     contact_sheet,
-    mask_bbox,
-    read_templates,
     render_cad_templates,
     render_gaussian_templates,
     template_camera,
-    write_templates,
 )
 
 
@@ -46,8 +44,8 @@ def test_gaussian_templates_fill_the_view_and_round_trip(cfg, tmp_path, model):
     dist = float(np.linalg.norm(ts.t_mm[0]))
     d = ts.depth[ts.mask]
     assert d.min() > dist - 40 - 8 and np.median(d) < dist
-    write_templates(tmp_path / "obj", ts, 0.1, {"obj_id": 1})
-    back = read_templates(tmp_path / "obj")
+    write_template_views(tmp_path / "obj", ts, 0.1, {"obj_id": 1})
+    back = read_template_views(tmp_path / "obj")
     assert np.array_equal(back.rgb, ts.rgb) and np.array_equal(back.mask, ts.mask)
     assert np.allclose(back.depth, ts.depth, atol=0.06)
     assert np.allclose(back.R, ts.R) and back.camera == ts.camera
@@ -55,7 +53,7 @@ def test_gaussian_templates_fill_the_view_and_round_trip(cfg, tmp_path, model):
 
 def test_cad_templates_match_gaussian_sphere_geometry(cfg):
     mesh_tm = trimesh.creation.icosphere(subdivisions=3, radius=40.0)
-    from pipeline.render.raycast import TexturedMesh
+    from pipeline.render.mesh import TexturedMesh
 
     mesh = TexturedMesh(mesh_tm.vertices, mesh_tm.faces,
                         vertex_colors=np.full((len(mesh_tm.vertices), 3), 180, np.uint8))
@@ -77,11 +75,7 @@ def test_template_camera_fov(cfg):
     assert e.fx == pytest.approx(24 / half)
 
 
-def test_mask_bbox_and_contact_sheet():
-    m = np.zeros((10, 12), bool)
-    m[2:5, 3:9] = True
-    assert mask_bbox(m) == [3, 2, 6, 3]
-    assert mask_bbox(np.zeros((4, 4), bool)) == [0, 0, 0, 0]
+def test_contact_sheet():
     img = np.zeros((20, 20, 3), np.uint8)
     sheet = contact_sheet([("a", [img, img]), ("b", [img])], 16)
     assert sheet.shape == (32, 32, 3)
