@@ -34,7 +34,7 @@ import contextvars
 import logging
 import time
 import traceback
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -73,6 +73,8 @@ class RunReport:
     failed: list[UnitFailure] = field(default_factory=list)
     skipped: list[SkippedItem] = field(default_factory=list)  # items left out of finished units
     seconds: float = 0.0
+    # what ``work`` returned, per unit finished in this run (None left out); not in the report
+    returned: dict[str, Any] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -260,6 +262,7 @@ def run_units(
     redo: bool = False,
     workers: int = 1,
     factory: tuple[str, Sequence[str]] | None = None,
+    ray: Mapping[str, Any] | None = None,
 ) -> RunReport:
     """Run ``work(key)`` for every key not already done; collect failures and skipped items.
 
@@ -279,6 +282,9 @@ def run_units(
             (``pipeline.engine.pool``); the report is the same as a serial run's.
         factory: ``("module:function", overrides)``: each worker composes the config from
             ``overrides`` and calls ``function(cfg)`` to get its ``work``.
+        ray: with ``factory``, ``cfg.engine.ray`` (``engine=ray``, passed by
+            ``unit_options``): the pending units run on a Ray actor pool
+            (``pipeline.engine.ray_pool``) instead; ``workers`` does not apply.
     """
     keys = list(keys)
 
@@ -287,7 +293,16 @@ def run_units(
                 and _inputs_unchanged(stage, done_record_path(record_dir, key)
                                       if record_dir is not None else None, key))
 
-    if workers > 1 and factory is not None:
+    if ray is not None and factory is not None:
+        from pipeline.engine.ray_pool import run_units_ray
+
+        pending = [k for k in keys if not resumable(k)]
+        if pending:
+            return run_units_ray(stage, keys, pending, factory, ray, fail_fast=fail_fast,
+                                 progress=progress, record_dir=record_dir,
+                                 load_skips=lambda k: _load_skips(_record_path(record_dir, k),
+                                                                  k))
+    elif workers > 1 and factory is not None:
         from pipeline.engine.pool import run_units_pool
 
         pending = [k for k in keys if not resumable(k)]
@@ -316,7 +331,7 @@ def run_units(
         try:
             with recording() as inputs:
                 ctx.inputs = inputs
-                work(key)
+                value = work(key)
                 commit_inputs()
         except (KeyboardInterrupt, SetupError):
             raise  # a stage that cannot run at all stops at its first unit, said once
@@ -338,6 +353,8 @@ def run_units(
         else:
             report.done.append(key)
             report.skipped += ctx.items
+            if value is not None:
+                report.returned[key] = value
         finally:
             _CURRENT.reset(token)
             bar.update(key)

@@ -105,6 +105,7 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
             report.done += parts[k].done
             report.failed += parts[k].failed
             report.skipped += parts[k].skipped
+            report.returned.update(parts[k].returned)
     report.seconds = time.perf_counter() - t0
     if report.failed:
         log.warning("%s: %d of %d units failed (see the stage report)", stage,

@@ -1,0 +1,279 @@
+"""Work units on a Ray cluster (``engine=ray``): an actor pool, the work built once per actor.
+
+``run_units(..., factory=("stages.propose:make_work", overrides), ray=options)`` lands here
+(the options are ``cfg.engine.ray``, passed on by ``pipeline.engine.unit_options`` when
+``engine=ray``: ``conf/engine/ray.yaml``). It is the spawned-process pool of
+``pipeline.engine.pool`` on Ray, the actor-pool pattern of Ray's batch inference guide:
+
+- each actor (``num_cpus_per_actor`` CPUs, ``num_gpus_per_actor`` GPUs; Ray gives it its own
+  ``CUDA_VISIBLE_DEVICES``) composes the config from the stage's Hydra overrides and builds
+  ``work`` with the stage's ``make_work(cfg)`` once; a stage with a model loads it at its
+  first unit and keeps it for every later unit of that actor;
+- every pending unit is one actor task, ``run_units(stage, [key], work, record_dir=...)`` on
+  the actor, so failures, skipped items, their records under ``.skipped/`` and the inputs
+  record under ``.done/`` behave exactly as in one process; a unit goes only to an actor that
+  has started, one at a time per actor;
+- a worker process that dies mid-unit (killed, out of memory) is restarted by Ray
+  (``max_restarts``) and the unit is retried (``max_task_retries``): the retry redoes the unit
+  from scratch (its writes are atomic, so its files are whole either way); a unit whose worker
+  died more often than that is recorded as failed (``WorkerDied``) and the rest goes on with
+  a fresh actor;
+- the driver (the stage process) holds the one progress bar for the whole cluster and
+  merges the reports in key order: ``report.json`` lists the same units as a local run's.
+  Resume (which units are done) is decided by the driver before anything is sent.
+
+Cluster: with ``engine.ray.address`` unset and no ``RAY_ADDRESS`` in the environment, the
+stage starts a local Ray instance (``num_cpus``, ``num_gpus``: this machine's by default) and
+it ends with the stage process; ``RAY_ADDRESS=<head>:6379`` (or ``engine.ray.address``;
+``auto``: the cluster ``ray start`` made on this machine) joins an existing cluster. An
+already initialised Ray (a test, a notebook) is used as it is. Every node must see the
+stage's working directory (the checkout, with ``outputs/`` and the datasets) at the same path:
+each actor changes to it, and ``env_vars`` (``BOP_ROOT``, ``GFREEDET_CKPT_DIR``, ...) are
+forwarded from the driver's environment.
+"""
+
+from __future__ import annotations
+
+import importlib
+import logging
+import math
+import os
+import socket
+import sys
+import time
+from collections import deque
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from pipeline.engine.progress import Progress
+from pipeline.utils.files import SetupError
+
+log = logging.getLogger(__name__)
+WORKER_DIED = "WorkerDied"
+_REMOTE: dict[str, Any] = {}
+
+
+class UnitWorker:
+    """One actor of the pool: the stage's ``work``, built once, run unit by unit."""
+
+    def __init__(self, factory: str, overrides: list[str], cwd: str, threads: int) -> None:
+        self.error: str | None = None
+        try:
+            if not os.path.isdir(cwd):
+                raise SetupError(f"the stage's working directory {cwd} does not exist on "
+                                 f"{socket.gethostname()}: with engine=ray every node must see "
+                                 "the checkout, its outputs and the datasets at the same path")
+            os.chdir(cwd)  # relative paths (outputs_root: outputs) as the stage sees them
+            if cwd not in sys.path:
+                sys.path.insert(0, cwd)  # stages/ is no installed package
+            logging.basicConfig(level=logging.INFO,
+                                format="%(levelname)s %(name)s: %(message)s")
+            import torch
+
+            from pipeline.config import load_config
+
+            torch.set_num_threads(threads)
+            module, func = factory.split(":")
+            self.work = getattr(importlib.import_module(module), func)(load_config(overrides))
+        except Exception as e:  # said by the first unit sent here, as a set-up error
+            self.error = (f"the Ray worker on {socket.gethostname()} could not build the "
+                          f"stage's work ({factory}): {type(e).__name__}: {e}")
+
+    def where(self) -> tuple[str, int]:
+        """(host, pid): sent first, so that units go only to actors that have started."""
+        return socket.gethostname(), os.getpid()
+
+    def run(self, stage: str, key: str, record_dir: str | None):
+        from pipeline.engine.local import run_units
+
+        if self.error is not None:
+            raise SetupError(self.error)
+        return run_units(stage, [key], self.work, None, fail_fast=False, progress=False,
+                         record_dir=record_dir)
+
+
+def import_ray():
+    """The ``ray`` module, or ``SetupError`` saying how to install it."""
+    try:
+        import ray
+    except ImportError as e:
+        raise SetupError(f"engine=ray needs Ray: pip install -e '.[ray]' ({e})") from e
+    return ray
+
+
+def connect(opts: Mapping[str, Any]):
+    """Initialise Ray for this process (see the module docstring); returns the module."""
+    ray = import_ray()
+    if ray.is_initialized():
+        return ray
+    address = opts.get("address") or os.environ.get("RAY_ADDRESS") or None
+    kw: dict[str, Any] = {"log_to_driver": True}
+    if opts.get("runtime_env"):
+        kw["runtime_env"] = dict(opts["runtime_env"])
+    if address:
+        log.info("engine=ray: joining the Ray cluster at %s", address)
+        ray.init(address=address, **kw)
+    else:
+        mem = opts.get("object_store_memory_mb")
+        log.info("engine=ray: starting a local Ray instance (no RAY_ADDRESS)")
+        ray.init(address="local", num_cpus=opts.get("num_cpus"), num_gpus=opts.get("num_gpus"),
+                 object_store_memory=None if mem is None else int(float(mem) * 1e6),
+                 include_dashboard=bool(opts.get("dashboard", False)), **kw)
+    return ray
+
+
+def _per_actor(opts: Mapping[str, Any]) -> tuple[float, float]:
+    cpus = float(opts.get("num_cpus_per_actor") or 1)
+    gpus = opts.get("num_gpus_per_actor")
+    return cpus, float(gpus or 0)
+
+
+def pool_size(ray, opts: Mapping[str, Any], n_pending: int) -> int:
+    """Actors for ``n_pending`` units: ``engine.ray.actors`` (else as many as the cluster
+    holds), at most what the cluster's resources hold and one per unit."""
+    cpus, gpus = _per_actor(opts)
+    res = ray.cluster_resources()
+    fit = math.floor(res.get("CPU", 0) / cpus + 1e-9) if cpus > 0 else n_pending
+    if gpus > 0:
+        fit = min(fit, math.floor(res.get("GPU", 0) / gpus + 1e-9))
+    if fit < 1:
+        raise SetupError(f"the Ray cluster ({res.get('CPU', 0):g} CPUs, {res.get('GPU', 0):g} "
+                         f"GPUs) has no room for one actor of {cpus:g} CPUs and {gpus:g} GPUs "
+                         "(engine.ray.num_cpus_per_actor, engine.ray.num_gpus_per_actor)")
+    want = opts.get("actors")
+    n = fit if not want else min(int(want), fit)
+    if want and int(want) > fit:
+        log.warning("engine.ray.actors=%s: the cluster holds %d such actors; using %d", want,
+                    fit, fit)
+    return max(1, min(n, n_pending))
+
+
+def _actor_class(ray):
+    if "cls" not in _REMOTE:
+        _REMOTE["cls"] = ray.remote(UnitWorker)
+    return _REMOTE["cls"]
+
+
+def _env_vars(opts: Mapping[str, Any]) -> dict[str, str]:
+    return {k: os.environ[k] for k in (opts.get("env_vars") or []) if k in os.environ}
+
+
+def _cause(e: BaseException) -> BaseException:
+    """The exception a unit's actor task raised (Ray wraps it in ``RayTaskError``)."""
+    c = getattr(e, "cause", None)
+    return c if isinstance(c, BaseException) else e
+
+
+def run_units_ray(stage: str, keys: Sequence[str], pending: Sequence[str],
+                  factory: tuple[str, Sequence[str]], opts: Mapping[str, Any],
+                  fail_fast: bool, progress: bool, record_dir: str | Path | None,
+                  load_skips: Callable[[str], list]):
+    """The ``run_units`` report of ``keys``, running ``pending`` on a Ray actor pool."""
+    from pipeline.engine.local import RunReport, UnitFailure
+
+    t0 = time.perf_counter()
+    report = RunReport(stage=stage)
+    todo = set(pending)
+    report.resumed = [k for k in keys if k not in todo]
+    ray = connect(opts)
+    from ray.exceptions import RayError, RayTaskError
+
+    n = pool_size(ray, opts, len(pending))
+    cpus, gpus = _per_actor(opts)
+    retries = int(opts.get("max_task_retries", 3))
+    options: dict[str, Any] = {"num_cpus": cpus, "num_gpus": gpus,
+                               "max_restarts": int(opts.get("max_restarts", 3)),
+                               "max_task_retries": retries}
+    env = _env_vars(opts)
+    if env:
+        options["runtime_env"] = {"env_vars": env}
+    args = (factory[0], list(factory[1]), os.getcwd(), max(1, int(cpus)))
+    cls = _actor_class(ray).options(**options)
+    rec = None if record_dir is None else str(record_dir)
+    log.info("%s: %d units on %d Ray actors (%g CPUs, %g GPUs each)", stage, len(pending), n,
+             cpus, gpus)
+
+    actors: list[Any] = []
+    starting: dict[Any, Any] = {}  # where() ref -> actor
+    running: dict[Any, tuple[Any, str]] = {}  # run() ref -> (actor, key)
+    idle: deque = deque()
+    queue = deque(pending)
+    parts: dict[str, Any] = {}
+    spare = len(pending)  # fresh actors for ones that died for good: at most one per unit
+
+    def start() -> None:
+        a = cls.remote(*args)
+        actors.append(a)
+        starting[a.where.remote()] = a
+
+    def retire(a) -> None:
+        if a in actors:
+            actors.remove(a)
+        ray.kill(a, no_restart=True)
+
+    bar = Progress(stage, len(keys), enabled=progress)
+    bar.update(n=len(report.resumed))
+    try:
+        for _ in range(n):
+            start()
+        while queue or running:
+            while idle and queue:
+                a = idle.popleft()
+                k = queue.popleft()
+                running[a.run.remote(stage, k, rec)] = (a, k)
+            if not starting and not running:  # every actor failed to start
+                raise SetupError(f"{stage}: no Ray actor could start (see the log above)")
+            ready, _ = ray.wait([*starting, *running], num_returns=1)
+            ref = ready[0]
+            if ref in starting:
+                a = starting.pop(ref)
+                try:
+                    host, pid = ray.get(ref)
+                except RayError as e:
+                    log.error("%s: a Ray actor did not start: %s", stage,
+                              str(e).splitlines()[0] if str(e) else type(e).__name__)
+                    retire(a)
+                    continue
+                log.info("%s: Ray actor on %s, pid %d", stage, host, pid)
+                idle.append(a)
+                continue
+            a, k = running.pop(ref)
+            try:
+                r = ray.get(ref)
+            except RayTaskError as e:  # SetupError (the back-end cannot be built), a bug
+                raise _cause(e) from None
+            except RayError as e:  # the worker died more often than Ray retries
+                msg = (f"the Ray worker running it died {retries + 1} times (killed, out of "
+                       f"memory?): {type(e).__name__}: "
+                       f"{(str(e).splitlines() or [''])[0][:300]}")
+                log.error("%s: unit %s failed: %s", stage, k, msg)
+                r = RunReport(stage=stage, failed=[UnitFailure(k, WORKER_DIED, msg)])
+                retire(a)
+                if spare > 0 and queue:
+                    spare -= 1
+                    start()
+            else:
+                idle.append(a)
+            parts[k] = r
+            bar.update(k)
+            if fail_fast and r.failed:
+                f = r.failed[0]
+                raise RuntimeError(f"{stage}: unit {f.key} failed: {f.error}: {f.message}")
+    finally:
+        for a in actors:
+            ray.kill(a, no_restart=True)
+    bar.close()
+    for k in keys:  # key order, as a serial run reports
+        if k not in todo:
+            report.skipped += load_skips(k)
+        elif k in parts:
+            report.done += parts[k].done
+            report.failed += parts[k].failed
+            report.skipped += parts[k].skipped
+            report.returned.update(parts[k].returned)
+    report.seconds = time.perf_counter() - t0
+    if report.failed:
+        log.warning("%s: %d of %d units failed (see the stage report)", stage,
+                    len(report.failed), len(keys))
+    return report
