@@ -38,6 +38,30 @@ from pipeline.utils.inputs import not_recording
 log = logging.getLogger("stages.describe_templates")
 
 
+def make_work(cfg):
+    """``work(key)`` describing one object's templates (also built in each engine worker);
+    returns the number of templates skipped for an empty mask. The descriptor is built at the
+    first unit and kept."""
+    source = cfg.onboarding.source
+    tdir = dataset_out_dir(cfg) / "templates" / source
+    parts = dataset_out_dir(cfg) / "descriptors" / cfg.descriptor.name / source / "parts"
+    state: dict = {}
+
+    def work(key: str) -> int:
+        if "desc" not in state:
+            with not_recording():  # the model is the stage's, not one object's input
+                state["desc"] = build_descriptor(cfg.descriptor, cfg.device)
+        rows, n_skip = describe_object_templates(tdir / key, int(key[4:]), state["desc"],
+                                                 color=cfg.dataset.color)
+        if not rows:
+            raise ValueError(f"{tdir / key}: no template with a non-empty mask")
+        commit_inputs()  # before the part is_done looks for
+        write_templates(parts / f"{key}.parquet", rows)
+        return n_skip
+
+    return work
+
+
 @stage_main("describe_templates")
 def main(argv: list[str]) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
@@ -52,29 +76,15 @@ def main(argv: list[str]) -> int:
         {"descriptor": OmegaConf.to_container(cfg.descriptor), "color": cfg.dataset.color,
          "source": source, "templates": stamps}, cfg.engine)
     parts = out / "parts"
-    state: dict = {}
-    skipped: dict[str, int] = {}
-
-    def work(key: str) -> None:
-        if "desc" not in state:
-            with not_recording():  # the model is the stage's, not one object's input
-                state["desc"] = build_descriptor(cfg.descriptor, cfg.device)
-        rows, n_skip = describe_object_templates(tdir / key, int(key[4:]), state["desc"],
-                                                 color=cfg.dataset.color)
-        if not rows:
-            raise ValueError(f"{tdir / key}: no template with a non-empty mask")
-        skipped[key] = n_skip
-        commit_inputs()  # before the part is_done looks for
-        write_templates(parts / f"{key}.parquet", rows)
 
     keys = [f"obj_{o:06d}" for o in objs]
     # a folder the render stage failed to finish (and counted): left out here
     left_out = left_out_upstream("describe_templates", keys, tdir / "report.json",
                                  lambda k: (tdir / k / "poses.json").is_file(), "rendering")
     keys = [k for k in keys if k not in left_out]
-    report = run_units("describe_templates", keys, work,
+    report = run_units("describe_templates", keys, make_work(cfg),
                        is_done=lambda k: (parts / f"{k}.parquet").is_file(), record_dir=out,
-                       **unit_options(cfg))
+                       **unit_options(cfg), factory=("stages.describe_templates:make_work", argv))
     fin = Finishing("describe_templates")
     tables = [pd.read_parquet(parts / f"{k}.parquet") for k in keys
               if (parts / f"{k}.parquet").is_file()]
@@ -83,7 +93,7 @@ def main(argv: list[str]) -> int:
             write_templates(out / "templates.parquet", pd.concat(tables, ignore_index=True)[
                 list(COLUMNS)])
     rep = report.to_dict()
-    rep["templates_skipped_empty_mask"] = skipped
+    rep["templates_skipped_empty_mask"] = report.returned  # per object described now
     rep["n_templates"] = int(sum(len(t) for t in tables))
     rep["left_out_upstream"] = {"units": left_out}
     rep.update(fin.report())

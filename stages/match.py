@@ -73,30 +73,20 @@ from pipeline.utils.inputs import not_recording
 log = logging.getLogger("stages.match")
 
 
-@stage_main("match")
-def main(argv: list[str]) -> int:
-    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
-    cfg = load_config(argv)
+def make_work(cfg):
+    """``work(key)`` matching one scene (also built in each engine worker); the descriptor and
+    the template bank are built at the first unit and kept."""
     ds = BopDataset.from_config(cfg.dataset)
     root = dataset_out_dir(cfg)
-    seg, source = cfg.segmentor.name, cfg.onboarding.source
-    method = method_name(cfg)
-    results_path = root / "results" / results_file_name(cfg)
-    mcfg = {k: v for k, v in OmegaConf.to_container(cfg.matching).items() if k != "fixed_time"}
+    source = cfg.onboarding.source
     tmpl_path = root / "descriptors" / cfg.descriptor.name / source / "templates.parquet"
-    prop_dir = root / "proposals" / seg
+    prop_dir = root / "proposals" / cfg.segmentor.name
+    work_dir = root / "results" / method_name(cfg)
     scenes = targets_by_scene(ds, cfg.dataset.targets_file)
-    # the folder remembers the config and its inputs' times: re-made proposals or templates
-    # are matched again instead of resumed from stale parts
-    work_dir = open_stage_dir(root / "results" / method, {
-        "dataset": OmegaConf.to_container(cfg.dataset),
-        "segmentor": OmegaConf.to_container(cfg.segmentor),
-        "descriptor": OmegaConf.to_container(cfg.descriptor), "matching": mcfg,
-        "source": source,
-        "inputs": {p.name: p.stat().st_mtime_ns if p.is_file() else None
-                   for p in [tmpl_path, *(prop_dir / f"scene_{s:06d}.parquet" for s in scenes)]}},
-        cfg.engine)
     state: dict = {}
+
+    def part(key: str):
+        return work_dir / f"{key}.json"
 
     def setup() -> None:
         if state:
@@ -106,9 +96,6 @@ def main(argv: list[str]) -> int:
             bank = bank_from_table(read_templates(tmpl_path), cfg.device)
         # both or neither: a failed set-up is tried (and reported) again by the next scene
         state["desc"], state["bank"] = desc, bank
-
-    def part(key: str):
-        return work_dir / f"{key}.json"
 
     def work(key: str) -> None:
         setup()
@@ -146,14 +133,44 @@ def main(argv: list[str]) -> int:
         write_json(part(key), {"scene_id": sid, "n_images": len(seen), "records": recs,
                                "time_split": split}, indent=None)
 
+    return work
+
+
+@stage_main("match")
+def main(argv: list[str]) -> int:
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    cfg = load_config(argv)
+    ds = BopDataset.from_config(cfg.dataset)
+    root = dataset_out_dir(cfg)
+    seg, source = cfg.segmentor.name, cfg.onboarding.source
+    method = method_name(cfg)
+    results_path = root / "results" / results_file_name(cfg)
+    mcfg = {k: v for k, v in OmegaConf.to_container(cfg.matching).items() if k != "fixed_time"}
+    tmpl_path = root / "descriptors" / cfg.descriptor.name / source / "templates.parquet"
+    prop_dir = root / "proposals" / seg
+    scenes = targets_by_scene(ds, cfg.dataset.targets_file)
+    # the folder remembers the config and its inputs' times: re-made proposals or templates
+    # are matched again instead of resumed from stale parts
+    work_dir = open_stage_dir(root / "results" / method, {
+        "dataset": OmegaConf.to_container(cfg.dataset),
+        "segmentor": OmegaConf.to_container(cfg.segmentor),
+        "descriptor": OmegaConf.to_container(cfg.descriptor), "matching": mcfg,
+        "source": source,
+        "inputs": {p.name: p.stat().st_mtime_ns if p.is_file() else None
+                   for p in [tmpl_path, *(prop_dir / f"scene_{s:06d}.parquet" for s in scenes)]}},
+        cfg.engine)
+
+    def part(key: str):
+        return work_dir / f"{key}.json"
+
     keys = [f"scene_{s:06d}" for s in scenes]
     # scenes the propose stage failed (and counted): left out here, not failed a second time
     prop_failed = left_out_upstream("match", keys, prop_dir / "report.json",
                                     lambda k: (prop_dir / f"{k}.parquet").is_file(),
                                     "propose unit")
-    report = run_units("match", [k for k in keys if k not in prop_failed], work,
+    report = run_units("match", [k for k in keys if k not in prop_failed], make_work(cfg),
                        is_done=lambda k: part(k).is_file(), record_dir=work_dir,
-                       **unit_options(cfg))
+                       **unit_options(cfg), factory=("stages.match:make_work", argv))
     records, times, n_images, split = [], {}, 0, []
     for k in keys:
         if not part(k).is_file():

@@ -52,15 +52,11 @@ from pipeline.utils.inputs import not_recording
 log = logging.getLogger("stages.propose")
 
 
-@stage_main("propose")
-def main(argv: list[str]) -> int:
-    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
-    cfg = load_config(argv)
+def make_work(cfg):
+    """``work(key)`` proposing one scene (also built in each engine worker); the segmenter is
+    built at the first unit and kept."""
     ds = BopDataset.from_config(cfg.dataset)
-    seg_name = cfg.segmentor.name
-    out = open_stage_dir(dataset_out_dir(cfg) / "proposals" / seg_name,
-                         {"dataset": OmegaConf.to_container(cfg.dataset),
-                          "segmentor": OmegaConf.to_container(cfg.segmentor)}, cfg.engine)
+    out = dataset_out_dir(cfg) / "proposals" / cfg.segmentor.name
     scenes = targets_by_scene(ds, cfg.dataset.targets_file)
     state: dict = {}
 
@@ -78,9 +74,6 @@ def main(argv: list[str]) -> int:
                         log.warning("no CUDA warm-up: %s", e)
         return state["seg"]
 
-    def path(key: str):
-        return out / f"{key}.parquet"
-
     def work(key: str) -> None:
         sid = int(key.split("_")[1])
         seg = segmenter()
@@ -97,11 +90,29 @@ def main(argv: list[str]) -> int:
                 continue
             rows += proposal_rows(sid, im_id, props, time.perf_counter() - t0)
         commit_inputs()  # before the output is_done looks for: a kill between them redoes
-        write_proposals(path(key), rows)
+        write_proposals(out / f"{key}.parquet", rows)
+
+    return work
+
+
+@stage_main("propose")
+def main(argv: list[str]) -> int:
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    cfg = load_config(argv)
+    ds = BopDataset.from_config(cfg.dataset)
+    seg_name = cfg.segmentor.name
+    out = open_stage_dir(dataset_out_dir(cfg) / "proposals" / seg_name,
+                         {"dataset": OmegaConf.to_container(cfg.dataset),
+                          "segmentor": OmegaConf.to_container(cfg.segmentor)}, cfg.engine)
+    scenes = targets_by_scene(ds, cfg.dataset.targets_file)
+
+    def path(key: str):
+        return out / f"{key}.parquet"
 
     keys = [f"scene_{s:06d}" for s in scenes]
-    report = run_units("propose", keys, work, is_done=lambda k: path(k).is_file(),
-                       record_dir=out, **unit_options(cfg))
+    report = run_units("propose", keys, make_work(cfg), is_done=lambda k: path(k).is_file(),
+                       record_dir=out, **unit_options(cfg),
+                       factory=("stages.propose:make_work", argv))
     write_report(out / "report.json", report.to_dict(), report)
     log.info("propose %s/%s: %d scenes done, %d resumed, %d failed, %d images skipped",
              cfg.dataset.name, seg_name, len(report.done), len(report.resumed),
