@@ -16,6 +16,7 @@ onboarding: static
 renderer: gsplat
 templates: default          # 162 views at 224 px (DINOv2's crop)
 workers: 1                  # one process a stage on the GPU
+engine: local               # ray: the per-unit stages across a Ray cluster's GPUs (README)
 segmentor_overrides: {}
 stage_overrides: {}
 checkpoints_sha256: true

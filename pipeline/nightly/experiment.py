@@ -43,13 +43,13 @@ SOURCES = {"static": {"method": "gfreedet", "run": ""},
            "cad": {"method": "cnos", "run": "-cad", "onboarding": "cad"}}
 KEYS = ("name", "description", "device", "datasets", "splits", "dataset_overrides",
         "segmentors", "sources", "descriptor", "onboard_masks", "onboarding", "renderer",
-        "templates", "workers", "segmentor_overrides", "stage_overrides", "checkpoints_sha256",
-        "regression")
+        "templates", "workers", "engine", "segmentor_overrides", "stage_overrides",
+        "checkpoints_sha256", "regression")
 STAGES = ("data", "dataset_index", "onboard_masks", "fit_gaussians", "render_static_templates",
           "render_cad_templates", "describe_templates", "propose", "match", "score")
 # the stage configs' own defaults (conf/config.yaml): only a different choice is passed on
 DEFAULTS = {"device": "cpu", "onboard_masks": "grabcut_hull", "renderer": "torch",
-            "templates": "default", "workers": 1}
+            "templates": "default", "workers": 1, "engine": "local"}
 
 
 class ExperimentError(FileFormatError):
@@ -94,6 +94,7 @@ def load_experiment(name: str, overrides: Sequence[str] = ()) -> dict[str, Any]:
     exp.setdefault("renderer", DEFAULTS["renderer"])
     exp.setdefault("templates", DEFAULTS["templates"])
     exp["workers"] = int(exp.get("workers") or DEFAULTS["workers"])
+    exp["engine"] = str(exp.get("engine") or DEFAULTS["engine"])
     exp.setdefault("checkpoints_sha256", True)
     exp["regression"] = {"margin_ap": 0.01, "time_ratio": 1.5, "n_boot": 1000, "level": 0.95,
                          "seed": 0, **(exp.get("regression") or {})}
@@ -117,6 +118,7 @@ def _check(exp: dict[str, Any], path: Path) -> None:
     exists("onboard_masks", exp["onboard_masks"])
     exists("onboarding", exp["onboarding"])
     exists("renderer", exp["renderer"])
+    exists("engine", exp["engine"])
     bad = [s for s in exp["sources"] if s not in SOURCES]
     if bad:
         raise ExperimentError(f"{path}: template sources {bad}: expected static and/or cad")
@@ -174,6 +176,8 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
     tp = [f"templates={exp['templates']}"] if exp["templates"] != DEFAULTS["templates"] else []
     # engine workers for the CPU-bound per-unit stages (1 on a GPU: one model per card)
     wk = [f"engine.workers={exp['workers']}"] if exp["workers"] != 1 else []
+    # engine=ray: the per-unit stages on a Ray cluster (pipeline.engine.ray_pool)
+    en = [f"engine={exp['engine']}"] if exp["engine"] != DEFAULTS["engine"] else []
     synthetic = dataset_kind(exp["datasets"][0]) == "synthetic"
     sources = [{"name": s, "index": i, "method": SOURCES[s]["method"], "run": SOURCES[s]["run"],
                 "onboarding": SOURCES[s].get("onboarding", exp["onboarding"])}
@@ -201,26 +205,27 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
     out["dataset_index"] = {} if synthetic else per_ds("dataset_index")
     has_static = "static" in exp["sources"]
     has_cad = "cad" in exp["sources"]
-    out["onboard_masks_units"] = (per_ds("onboard_masks", [*wk, *om, *dev]) if has_static
+    out["onboard_masks_units"] = (per_ds("onboard_masks", [*en, *wk, *om, *dev]) if has_static
                                   else {})
-    out["fit_gaussians"] = per_ds("fit_gaussians", [*wk, *ren, *dev]) if has_static else {}
-    out["render_static_templates"] = (per_ds("render_static_templates", [*tp, *wk, *ren, *dev])
+    out["fit_gaussians"] = per_ds("fit_gaussians", [*en, *wk, *ren, *dev]) if has_static else {}
+    out["render_static_templates"] = (per_ds("render_static_templates",
+                                             [*tp, *en, *wk, *ren, *dev])
                                       if has_static else {})
-    out["render_cad_templates"] = (per_ds("render_cad_templates", [*tp, *wk, *dev]) if has_cad
+    out["render_cad_templates"] = (per_ds("render_cad_templates", [*tp, *en, *wk, *dev]) if has_cad
                                    else {})
     out["static_onboarding"] = exp["onboarding"]
     out["describe"] = {f"{d}-source{s['index']}": {"ds": d, "source": s,
-                                                  "args": _args(it["base"], dev,
+                                                  "args": _args(it["base"], en, dev,
                                                                 so.get("describe_templates", []))}
                        for d, it in dsi.items() for s in sources}
     out["propose"] = {f"{d}-{g}": {"ds": d, "seg": g, "data": it["data"],
-                                   "args": _args(it["base"], dev,
+                                   "args": _args(it["base"], en, dev,
                                                  exp["segmentor_overrides"].get(g, []),
                                                  so.get("propose", []))}
                       for d, it in dsi.items() for g in exp["segmentors"]}
     out["match"] = {f"{d}-{g}-source{s['index']}": {
         "ds": d, "seg": g, "source": s, "split": it["split"],
-        "args": _args(it["base"], dev, so.get("match", []))}
+        "args": _args(it["base"], en, dev, so.get("match", []))}
         for d, it in dsi.items() for g in exp["segmentors"] for s in sources}
     out["score"] = {f"{d}-{g}-source{s['index']}": {
         "ds": d, "seg": g, "source": s, "split": it["split"], "data": it["data"],

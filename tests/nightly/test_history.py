@@ -70,6 +70,19 @@ def test_demo_experiment_is_todays_matrix():
                                          "outputs/synth_hot3d/scores"]
 
 
+def test_engine_ray_reaches_the_per_unit_stages_only():
+    v = dag_vars(load_experiment("demo", ["engine=ray"]))
+    per_unit = ("onboard_masks_units", "fit_gaussians", "render_static_templates",
+                "render_cad_templates", "describe", "propose", "match")
+    for st in per_unit:
+        assert v[st] and all(" engine=ray" in u["args"] for u in v[st].values()), st
+    assert all("engine" not in u["args"] for st in ("data", "score") for u in v[st].values())
+    assert dag_vars(load_experiment("demo")) == dag_vars(load_experiment("demo",
+                                                                         ["engine=local"]))
+    with pytest.raises(ExperimentError, match="engine 'spark' has no conf/engine/spark.yaml"):
+        load_experiment("demo", ["engine=spark"])
+
+
 def test_overrides_and_bad_experiments():
     exp = load_experiment("demo", ["segmentor_overrides.classical=[segmentor.max_proposals=5]"])
     v = dag_vars(exp)
