@@ -1,8 +1,8 @@
 # Two entry points on a fresh machine:
 #   make demo   light venv (.venv: torch CPU, weight-free back-ends), then the whole DVC DAG on the
 #               built-in synthetic datasets, ending in the AP report
-#   make test   full venv (.venv-test: + torchvision, timm, segment-anything, onnx, dev tools),
-#               then ruff and the test suite
+#   make test   full venv (.venv-test: + torchvision, timm, segment-anything, onnx, Ray, dev
+#               tools), then ruff and the test suite
 PYTHON ?= python3
 VENV := .venv
 TEST_VENV := .venv-test
@@ -34,7 +34,7 @@ $(TEST_VENV)/.installed: pyproject.toml
 	# sam2 (segmentor=sam2) is an sdist whose build needs torch: build it against the torch just
 	# installed (an isolated build would download another one) and without its CUDA extension
 	SAM2_BUILD_CUDA=0 $(TEST_VENV)/bin/pip install -q --no-build-isolation 'sam2>=1.1,<2'
-	$(TEST_VENV)/bin/pip install -q -e '.[models,dev]'
+	$(TEST_VENV)/bin/pip install -q -e '.[models,ray,dev]'
 	touch $@
 
 # the DAG through pipeline.report.dag_run: a progress line per stage with an ETA, then where
