@@ -54,7 +54,8 @@ def finish(run, report, fin) -> dict:
             write_templates(run.paths.template_descriptors,
                             pd.concat(tables, ignore_index=True)[list(COLUMNS)])
     run.state["n_tables"] = len(tables)
-    return {"templates_skipped_empty_mask": run.work.skipped,
+    # per object described in this run, wherever it ran (a Ray actor: engine=ray)
+    return {"templates_skipped_empty_mask": report.returned,
             "n_templates": int(sum(len(t) for t in tables))}
 
 
@@ -65,7 +66,7 @@ def summary(run, report, rep) -> None:
 
 
 STAGE = Stage(
-    "describe_templates", factory="stages.describe_templates:make_work",
+    "describe_templates", factory="stages.describe_templates:make_work", distributed=True,
     folder=lambda run: run.paths.descriptors, config=config, units=objects,
     # a folder the render stage failed to finish (and counted): left out here
     upstream=lambda run: Upstream(run.paths.templates / REPORT,

@@ -51,7 +51,7 @@ def summary(run, report, rep) -> None:
 
 
 STAGE = Stage(
-    "fit_gaussians", factory="stages.fit_gaussians:make_work", parallel=True,
+    "fit_gaussians", factory="stages.fit_gaussians:make_work", parallel=True, distributed=True,
     skip=lambda run: (f"templates.source={run.paths.source}: no Gaussian fit needed"
                       if run.paths.source != "static" else None),
     folder=lambda run: run.paths.gaussians,

@@ -47,7 +47,7 @@ def summary(run, report, rep) -> None:
 
 
 STAGE = Stage(
-    "propose", factory="stages.propose:make_work",
+    "propose", factory="stages.propose:make_work", distributed=True,
     folder=lambda run: run.paths.proposals,
     config=lambda run: {"dataset": OmegaConf.to_container(run.cfg.dataset),
                         "segmentor": OmegaConf.to_container(run.cfg.segmentor)},

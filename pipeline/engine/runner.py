@@ -20,7 +20,11 @@ held lock, a full disk):
 5. ``run_units`` with that work, ``is_done``, the folder as record (resume, skipped items,
    inputs) and the ``engine`` options; a ``parallel``
    stage runs its units in ``engine.workers`` processes, each building its work through the
-   factory (``pipeline.engine.pool``);
+   factory (``pipeline.engine.pool``); with ``engine=ray`` a ``distributed`` stage runs them
+   on Ray actors, each building its work through the factory (``pipeline.engine.ray_pool``).
+   What the work returns per unit comes back in ``RunReport.returned`` from wherever the
+   unit ran: a stage reads its per-unit results there, never from its own ``run.work``
+   (which ran none of the units a worker or an actor did);
 6. ``finish(run, report, fin)``: the writes after the units (aggregates, contact sheets),
    each under ``fin`` (``Finishing``); its dict joins ``report.json``;
 7. ``report.json`` (``write_report``: unchanged on a no-op run), ``summary(run, report, rep)``
@@ -61,10 +65,27 @@ LOG_FORMAT = "%(levelname)s %(name)s: %(message)s"
 
 
 def unit_options(cfg) -> dict:
-    """``run_units`` keyword arguments from ``cfg.engine``: fail_fast, progress, redo."""
+    """``run_units`` keyword arguments from ``cfg.engine``: fail_fast, progress, redo, and
+    with ``engine=ray`` (``conf/engine/ray.yaml``) ``ray``: the options of the Ray actor pool
+    (``pipeline.engine.ray_pool``) that then runs the units of every stage passing a
+    ``factory`` (the runner passes it for a ``distributed`` stage)."""
     e = cfg.engine
-    return {"fail_fast": bool(e.fail_fast), "progress": bool(e.progress),
-            "redo": bool(e.get("redo", False))}
+    out = {"fail_fast": bool(e.fail_fast), "progress": bool(e.progress),
+           "redo": bool(e.get("redo", False))}
+    if e.get("name") == "ray":
+        out["ray"] = ray_options(cfg)
+    return out
+
+
+def ray_options(cfg) -> dict:
+    """``cfg.engine.ray`` as plain data; ``num_gpus_per_actor: null`` becomes 1 with
+    ``device=cuda*`` and 0 on the CPU."""
+    from omegaconf import OmegaConf
+
+    opts = OmegaConf.to_container(cfg.engine.ray, resolve=True)
+    if opts.get("num_gpus_per_actor") is None:
+        opts["num_gpus_per_actor"] = 1 if str(cfg.get("device", "cpu")).startswith("cuda") else 0
+    return opts
 
 
 @dataclass(frozen=True)
@@ -129,6 +150,7 @@ class Stage:
     body: Callable[[StageRun], int] | None = None
     cost: Callable[[StageRun, str], float] | None = None  # a unit's expected time: LPT order
     parallel: bool = False          # engine.workers processes through the factory
+    distributed: bool = False       # engine=ray: the units on Ray actors through the factory
     record: bool = True             # the folder keeps the units' records (resume, inputs)
     progress: bool = True           # a progress bar (engine.progress)
 
@@ -180,9 +202,12 @@ class Stage:
                                              up.what)
         opts = unit_options(cfg)
         opts["progress"] = opts["progress"] and self.progress
-        if self.parallel:
-            opts.update(workers=int(cfg.engine.get("workers", 1)),
-                        factory=(str(self.factory), argv))
+        if "ray" in opts and not self.distributed:
+            del opts["ray"]  # a stage of one cheap unit (score) runs where it is
+        if self.parallel or "ray" in opts:
+            opts["factory"] = (str(self.factory), argv)
+            if self.parallel:
+                opts["workers"] = int(cfg.engine.get("workers", 1))
             if self.cost is not None:
                 opts["cost"] = lambda k: self.cost(run, k)
         report = run_units(self.name, [k for k in run.keys if k not in run.left_out], run.work,
