@@ -105,3 +105,37 @@ def test_engine_ray_options_and_a_missing_ray(tmp_path, monkeypatch):
     write_json(tmp_path / "x.json", {})
     with pytest.raises(SetupError, match=r"engine=ray needs Ray: pip install -e '\.\[ray\]'"):
         run(tmp_path, ["a"], ray=opts())
+
+
+def _stage(out: Path, distributed: bool):
+    from pipeline.engine import Stage
+
+    return Stage("t", factory=FACTORY, distributed=distributed, reads=lambda run: [],
+                 folder=lambda run: out, units=lambda run: ["a", "skip1", "bb"],
+                 is_done=lambda run, k: (out / f"{k}.json").is_file(),
+                 # what the work returned, read back after the units as a stage does
+                 finish=lambda run, report, fin: {"returned": report.returned})
+
+
+@pytest.mark.parametrize("distributed", [True, False])
+def test_the_runner_sends_a_distributed_stage_to_ray_and_reads_back_its_returns(
+        cluster, tmp_path, distributed):
+    argv = [f"outputs_root={tmp_path}", "engine=ray", "engine.progress=false"]
+    assert _stage(tmp_path, distributed).main(argv) == 0
+    rep = read_json(tmp_path / "report.json")
+    assert rep["done"] == ["a", "skip1", "bb"]
+    assert rep["returned"] == {"a": 1, "skip1": 5, "bb": 2}  # from wherever the units ran
+    assert [s["item"] for s in rep["skipped"]] == ["im_000001"]
+    pids = {read_json(tmp_path / f"{k}.json")["pid"] for k in rep["done"]}
+    # distributed: in the actors; not (score: one unit), in the stage process as with local
+    assert (os.getpid() not in pids) if distributed else (pids == {os.getpid()})
+
+
+def test_every_per_unit_stage_is_distributed_and_score_is_not():
+    import importlib
+
+    for name in ("onboard_masks", "fit_gaussians", "render_templates", "describe_templates",
+                 "propose", "match", "score"):
+        st = importlib.import_module(f"stages.{name}").STAGE
+        assert st.factory == f"stages.{name}:make_work"
+        assert st.distributed == (name != "score"), name
