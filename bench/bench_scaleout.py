@@ -71,19 +71,29 @@ def measure(args) -> dict:
             ("engine=local engine.workers=2 (spawned pool)", ["engine.workers=2"]),
             ("engine=ray, 1 actor", ["engine=ray", "engine.ray.actors=1"]),
             ("engine=ray, 2 actors", ["engine=ray", "engine.ray.actors=2"])]
-    walls: dict[str, list[float]] = {name: [] for name, _ in runs}
+    walls: dict[str, list[tuple[float, float]]] = {name: [] for name, _ in runs}
     load = [os.getloadavg()[0]]
+    gdir = out / DS / "gaussians"
     for _ in range(args.repeat):  # interleaved: a load that comes and goes hits every run
         for name, extra in runs:
             t = time.perf_counter()
             assert fit_gaussians.main(base + extra) == 0
-            walls[name].append(time.perf_counter() - t)
-            rep = json.loads((out / DS / "gaussians" / "report.json").read_text())
+            wall = time.perf_counter() - t
+            rep = json.loads((gdir / "report.json").read_text())
             assert rep["n_done"] == 6 and rep["n_failed"] == 0
-            print(f"  {name:<46} {walls[name][-1]:7.2f} s", flush=True)
+            # the units' own fit seconds: their sum over the wall time is how many ran at
+            # once, whatever else the machine is doing
+            fit = sum(json.loads((gdir / f"{k}.json").read_text())["fit_seconds"]
+                      for k in rep["done"])
+            walls[name].append((wall, fit))
+            print(f"  {name:<46} {wall:7.2f} s, units' fits {fit:6.2f} s", flush=True)
     load.append(os.getloadavg()[0])
-    rows = [{"run": name, "units": 6, "wall_s": round(min(w), 2),
-             "walls_s": [round(x, 2) for x in w]} for name, w in walls.items()]
+    rows = []
+    for name, w in walls.items():
+        wall, fit = min(w)
+        rows.append({"run": name, "units": 6, "wall_s": round(wall, 2),
+                     "unit_fit_s": round(fit, 2), "concurrency": round(fit / wall, 2),
+                     "walls_s": [round(x, 2) for x, _ in w]})
     serial = rows[0]["wall_s"]
     for r in rows:
         r["speedup"] = round(serial / r["wall_s"], 2)
@@ -310,9 +320,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"\nfit_gaussians, tiny {DS}, 6 objects x {m['iterations']} steps; best of "
               f"{len(m['fit'][0]['walls_s'])}; Ray instance start {m['cluster_start_s']} s, "
               f"not counted; load average {m['load_average_1min']} on {m['cpus']} CPUs")
-        print(f"{'run':<46} {'units':>5} {'wall s':>8} {'speed-up':>9}")
+        print(f"{'run':<46} {'units':>5} {'wall s':>8} {'speed-up':>9} {'fits s':>7} "
+              f"{'at once':>8}")
         for r in m["fit"]:
-            print(f"{r['run']:<46} {r['units']:>5} {r['wall_s']:>8.2f} {r['speedup']:>8.2f}x")
+            print(f"{r['run']:<46} {r['units']:>5} {r['wall_s']:>8.2f} {r['speedup']:>8.2f}x "
+                  f"{r.get('unit_fit_s', math.nan):>7.2f} {r.get('concurrency', math.nan):>8.2f}")
+        print("  (fits s: the units' own fit seconds, summed; at once: fits s / wall s, the "
+              "units running at a time, whatever else loads the machine)")
         print(f"\nno-op stage through the actor pool ({m['noop'][0]['tasks']} tasks)")
         print(f"{'actors':>6} {'start s':>8} {'ms / task':>10} {'ms / task / actor':>18}")
         for r in m["noop"]:
