@@ -80,7 +80,7 @@ def summary(run, report, rep) -> None:
 
 
 STAGE = Stage(
-    "match", factory="stages.match:make_work",
+    "match", factory="stages.match:make_work", distributed=True,
     folder=lambda run: run.paths.match, config=config,
     units=lambda run: scene_keys(run.work.scenes),
     # scenes the propose stage failed (and counted): left out here, not failed a second time

@@ -58,6 +58,7 @@ def summary(run, report, rep) -> None:
 
 STAGE = Stage(
     "onboard_masks", factory="stages.onboard_masks:make_work", parallel=True,
+    distributed=True,
     folder=lambda run: run.paths.onboarding_masks,
     config=lambda run: {"dataset": OmegaConf.to_container(run.cfg.dataset),
                         "onboard_masks": OmegaConf.to_container(run.cfg.onboard_masks),

@@ -80,6 +80,7 @@ def summary(run, report, rep) -> None:
 
 STAGE = Stage(
     "render_templates", factory="stages.render_templates:make_work", parallel=True,
+    distributed=True,
     folder=lambda run: run.paths.templates, config=config,
     units=lambda run: [obj_key(o) for o in run.dataset.obj_ids()],
     # objects the fit stage failed (and counted): not rendered

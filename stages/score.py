@@ -32,15 +32,20 @@ from pipeline.utils.files import FileFormatError
 
 
 def make_work(cfg):
-    """``work(key)`` scoring the run's results file (one unit)."""
+    """``work(key)`` scoring the run's results file (one unit); returns ``(scores, failures)``
+    (``RunReport.returned``, which crosses processes should the unit run elsewhere)."""
     from pipeline.bop.dataset import BopDataset
     from pipeline.layout import run_paths
 
-    def work(_key: str) -> None:
-        work.result = score_run(BopDataset.from_config(cfg.dataset), cfg, run_paths(cfg))
+    def work(_key: str):
+        return score_run(BopDataset.from_config(cfg.dataset), cfg, run_paths(cfg))
 
-    work.result = None
     return work
+
+
+def result(report):
+    """``(scores, failures)`` of the scored unit, or None when it failed."""
+    return next(iter(report.returned.values()), None)
 
 
 def no_gt(run) -> str | None:
@@ -64,11 +69,11 @@ def summary(run, report, rep) -> None:
         ref = Path(run.cfg.score.reference_md)
         md, html = write_leaderboard(run.layout,
                                      ref if ref.is_absolute() else CONF_DIR.parent / ref)
-    if run.work.result is None:
+    if result(report) is None:
         for f in report.failed:
             print(f"score {f.key} failed: {f.error}: {one_line(f.message)}", file=sys.stderr)
         return
-    scores, failures = run.work.result
+    scores, failures = result(report)
     print(format_report(scores, f"{run.paths.method} on {run.paths.ds}"))
     if any(failures.values()):
         print("failed units / skipped items of earlier stages: " + ", ".join(
@@ -83,7 +88,7 @@ STAGE = Stage(
     units=lambda run: [f"{run.paths.ds}/{run.paths.run}"],
     reads=lambda run: [*upstream_reads(run.paths), Path(run.cfg.dataset.root)],
     summary=summary,
-    exit_code=lambda run, report, rc: 0 if run.work.result is not None else 1)
+    exit_code=lambda run, report, rc: 0 if result(report) is not None else 1)
 main = STAGE.main
 
 if __name__ == "__main__":

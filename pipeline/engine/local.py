@@ -34,7 +34,7 @@ import contextvars
 import logging
 import time
 import traceback
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -73,6 +73,8 @@ class RunReport:
     failed: list[UnitFailure] = field(default_factory=list)
     skipped: list[SkippedItem] = field(default_factory=list)  # items left out of finished units
     seconds: float = 0.0
+    # what ``work`` returned, per unit finished in this run (None left out); not in the report
+    returned: dict[str, Any] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -259,8 +261,9 @@ def run_units(
     record_dir: str | Path | None = None,
     redo: bool = False,
     workers: int = 1,
-    factory: tuple[str, Sequence[str]] | None = None,
+    factory: tuple[str, Sequence[str] | Mapping[str, Any]] | None = None,
     cost: Callable[[str], float] | None = None,
+    ray: Mapping[str, Any] | None = None,
 ) -> RunReport:
     """Run ``work(key)`` for every key not already done; collect failures and skipped items.
 
@@ -282,9 +285,13 @@ def run_units(
             ``overrides`` and calls ``function(cfg)`` to get its ``work`` (a plain mapping
             instead of overrides: ``function(mapping)``; ``pool.factory_work``).
         cost: an estimate of each unit's run time (any unit: a file size, a count); with
-            workers, the pending units are handed out longest first (LPT), so that a long unit
-            does not start last and leave the other workers idle. Outputs and the report do
-            not depend on it.
+            workers or Ray actors, the pending units are handed out longest first (LPT), so
+            that a long unit does not start last and leave the other workers idle. Outputs and
+            the report do not depend on it.
+        ray: with ``factory``, ``cfg.engine.ray`` (``engine=ray``, passed by
+            ``unit_options``): the pending units run on a Ray actor pool
+            (``pipeline.engine.ray_pool``) instead, each actor building its ``work`` from the
+            factory; ``workers`` does not apply.
     """
     keys = list(keys)
 
@@ -293,17 +300,27 @@ def run_units(
                 and _inputs_unchanged(stage, done_record_path(record_dir, key)
                                       if record_dir is not None else None, key))
 
-    if workers > 1 and factory is not None:
-        from pipeline.engine.pool import run_units_pool
-
+    if factory is not None and (ray is not None or workers > 1):
         pending = [k for k in keys if not resumable(k)]
         if cost is not None:  # longest first; ties keep key order (sorted is stable)
             pending = sorted(pending, key=lambda k: -float(cost(k)))
-        if len(pending) > 1:
+
+        def load_skips(k: str) -> list[SkippedItem]:
+            return _load_skips(_record_path(record_dir, k), k)
+
+        if ray is not None:
+            if pending:
+                from pipeline.engine.ray_pool import run_units_ray
+
+                return run_units_ray(stage, keys, pending, factory, ray, fail_fast=fail_fast,
+                                     progress=progress, record_dir=record_dir,
+                                     load_skips=load_skips)
+        elif len(pending) > 1:
+            from pipeline.engine.pool import run_units_pool
+
             return run_units_pool(stage, keys, pending, factory, workers, fail_fast=fail_fast,
                                   progress=progress, record_dir=record_dir, work=work,
-                                  load_skips=lambda k: _load_skips(_record_path(record_dir, k),
-                                                                   k))
+                                  load_skips=load_skips)
     report = RunReport(stage=stage)
     t0 = time.perf_counter()
     bar = Progress(stage, len(keys), enabled=progress)
@@ -324,7 +341,7 @@ def run_units(
         try:
             with recording() as inputs:
                 ctx.inputs = inputs
-                work(key)
+                value = work(key)
                 commit_inputs()
         except (KeyboardInterrupt, SetupError):
             raise  # a stage that cannot run at all stops at its first unit, said once
@@ -346,6 +363,8 @@ def run_units(
         else:
             report.done.append(key)
             report.skipped += ctx.items
+            if value is not None:
+                report.returned[key] = value
         finally:
             _CURRENT.reset(token)
             bar.update(key)

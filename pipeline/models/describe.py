@@ -86,16 +86,16 @@ def describe_object_templates(obj_dir: str | Path, obj_id: int, descriptor: Desc
 
 class DescribeObjects:
     """``work(key)`` of the describe_templates stage: the descriptor built on first use, then
-    one object's template rows written to ``paths.descriptor_part(key)``; ``skipped`` counts
-    the templates with an empty mask per object described."""
+    one object's template rows written to ``paths.descriptor_part(key)``; returns the number of
+    templates skipped for an empty mask (``RunReport.returned``: it crosses from a pool worker
+    or a Ray actor, where an attribute of this object would stay)."""
 
     def __init__(self, descriptor_cfg, device: str, color: str, paths: RunPaths) -> None:
         self.descriptor_cfg, self.device, self.color, self.paths = (descriptor_cfg, device,
                                                                     color, paths)
-        self.skipped: dict[str, int] = {}
         self._desc: Descriptor | None = None
 
-    def __call__(self, key: str) -> None:
+    def __call__(self, key: str) -> int:
         if self._desc is None:
             from pipeline.models import build_descriptor
 
@@ -106,6 +106,6 @@ class DescribeObjects:
                                                  color=self.color)
         if not rows:
             raise ValueError(f"{obj_dir}: no template with a non-empty mask")
-        self.skipped[key] = n_skip
         commit_inputs()  # before the part is_done looks for
         write_descriptor_table(self.paths.descriptor_part(key), rows)
+        return n_skip
