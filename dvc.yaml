@@ -33,6 +33,8 @@ stages:
         - pipeline/synth
         - pipeline/bop
         - pipeline/render/raycast.py
+        - pipeline/render/mesh.py
+        - pipeline/masks.py
         - pipeline/report/dataset_summary.py
         - assets/objects
       params:
@@ -62,6 +64,8 @@ stages:
         - ${item.data}
         - stages/onboard_masks.py
         - pipeline/onboarding
+        - pipeline/masks.py
+        - pipeline/formats
       params:
         - conf/onboard_masks/${onboard_masks}.yaml:
       outs:
@@ -80,6 +84,9 @@ stages:
         - outputs/${item.ds}/onboarding_masks
         - stages/fit_gaussians.py
         - pipeline/gaussians
+        - pipeline/onboarding/hull.py
+        - pipeline/onboarding/geometry.py
+        - pipeline/formats
       params:
         - conf/fit/default.yaml:
         - conf/fit/${fit}.yaml:
@@ -99,6 +106,7 @@ stages:
         - stages/render_templates.py
         - pipeline/render
         - pipeline/gaussians
+        - pipeline/formats
       params:
         - conf/templates/default.yaml:
         - conf/templates/${templates}.yaml:
@@ -115,6 +123,7 @@ stages:
         - ${item.data}
         - stages/render_templates.py
         - pipeline/render
+        - pipeline/formats
       params:
         - conf/templates/default.yaml:
         - conf/templates/${templates}.yaml:
@@ -133,6 +142,7 @@ stages:
         - outputs/${item.ds}/templates/${item.source.name}
         - stages/describe_templates.py
         - pipeline/models
+        - pipeline/formats
       params:
         - conf/descriptor/${descriptor}.yaml:
       outs:
@@ -147,6 +157,8 @@ stages:
         - ${item.data}
         - stages/propose.py
         - pipeline/models
+        - pipeline/formats
+        - pipeline/masks.py
       params:
         - conf/segmentor/${item.seg}.yaml:
       outs:
@@ -166,6 +178,8 @@ stages:
         - outputs/${item.ds}/descriptors/${descriptor}/${item.source.name}
         - stages/match.py
         - pipeline/matching
+        - pipeline/formats
+        - pipeline/masks.py
       params:
         - conf/matching/default.yaml:
       outs:
@@ -195,6 +209,7 @@ stages:
         - ${item.fit[2]}
         - stages/score.py
         - pipeline/metrics
+        - pipeline/masks.py
         - pipeline/report/plots.py
       params:
         - conf/score/default.yaml:
