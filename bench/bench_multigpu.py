@@ -17,8 +17,9 @@ For each GPU count N the stages run with ``engine=ray`` on a local Ray instance 
 GPUs (``CUDA_VISIBLE_DEVICES`` = the first N, one actor per GPU), into their own outputs
 folder; the synthetic data is built once and shared. Measured per N: wall time of each phase,
 GPU utilisation per card (``nvidia-smi`` sampled every 0.5 s), scaling efficiency
-``T1 / (N x TN)``, and whether every results JSON and scores.json equals the 1-GPU run's byte
-for byte. Prints a table; writes bench/results/bench_multigpu.json.
+``T1 / (N x TN)``, and whether every BOP results file and scores.json equals the 1-GPU run's
+byte for byte (scores.json with the outputs folder's own path written as ``<out>``). Prints
+a table; writes bench/results/bench_multigpu.json.
 
 ``--device cpu`` runs the same script with CPU actors (N = actors) and the weight-free
 back-ends (classical proposals and descriptors, the demo fit): a check of the script itself.
@@ -107,7 +108,7 @@ def stage_args(device: str, ds: str) -> dict[str, list[str]]:
         fit = ["fit=default", "fit.masks=gt", "renderer=gsplat"]
     else:
         seg, desc, fit = ["segmentor=classical"], ["descriptor=classical"], [
-            "fit=demo", "fit.masks=gt", "fit.iterations=30", "templates=demo"]
+            "fit=demo", "fit.masks=gt", "fit.iterations=30"]
     return {
         "fit_gaussians": fit,
         "render_templates": fit + ["templates=demo"] * (device != "cuda"),
@@ -129,13 +130,18 @@ def run_stage(stage: str, args: list[str], env: dict, log) -> float:
 
 
 def outputs_digest(out: Path, datasets: list[str]) -> dict[str, bytes]:
-    files = {}
+    """The BOP results files (``matching.fixed_time=-1``: no measured time in them) and every
+    ``scores.json``, the outputs folder written as ``<out>`` (scores.json names its results
+    file). Not the match stage's parts and records under ``results/<method>/``: they hold the
+    measured seconds and the inputs' mtimes of the run."""
+    from pipeline.layout import Layout
+
+    lay, files = Layout.at(out), {}
     for ds in datasets:
-        for p in sorted((out / ds / "results").rglob("*.json")):
-            if p.name != "report.json":
-                files[str(p.relative_to(out))] = p.read_bytes()
-        for p in sorted((out / ds / "scores").rglob("scores.json")):
+        for p in sorted(lay.results_dir(ds).glob("*.json")):
             files[str(p.relative_to(out))] = p.read_bytes()
+        for p in sorted(lay.scores_root(ds).rglob("scores.json")):
+            files[str(p.relative_to(out))] = p.read_bytes().replace(str(out).encode(), b"<out>")
     return files
 
 
@@ -208,7 +214,7 @@ def main(argv: list[str] | None = None) -> int:
             if ref is None:
                 ref = files
             row["files_compared"] = len(files)
-            row["identical_to_first"] = files == ref
+            row["identical_to_first"] = bool(files) and files == ref
             row["differing"] = sorted(k for k in set(files) | set(ref)
                                       if files.get(k) != ref.get(k))[:10]
             rows.append(row)
