@@ -27,7 +27,6 @@ nothing is written then.
 from __future__ import annotations
 
 import hashlib
-import subprocess
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -40,6 +39,7 @@ from pipeline.metrics.results import (
     load_results_json,
     validate_results,
 )
+from pipeline.utils import vcs
 from pipeline.utils.files import FileFormatError, write_json
 
 BOP_H3 = ("hot3d", "hopev2", "handal")
@@ -152,16 +152,10 @@ def _sha256(path: Path) -> str:
 
 
 def code_version(repo: Path) -> dict[str, Any]:
-    """``{commit, dirty}`` of the git checkout at ``repo`` (``unknown`` without git)."""
-    try:
-        commit = subprocess.run(["git", "-C", str(repo), "rev-parse", "HEAD"], check=True,
-                                capture_output=True, text=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", str(repo), "status", "--porcelain",
-                                "--untracked-files=no"], check=True, capture_output=True,
-                               text=True).stdout.strip() != ""
-        return {"commit": commit, "dirty": dirty}
-    except (OSError, subprocess.CalledProcessError):
-        return {"commit": "unknown", "dirty": None}
+    """``{commit, dirty}`` of the git checkout at ``repo`` (every modified tracked file counts;
+    ``unknown`` without git)."""
+    v = vcs.code_version(repo)
+    return {"commit": v["commit"], "dirty": v["dirty"]}
 
 
 def checkpoints_of(config: Mapping[str, Any], hash_files: bool = False) -> list[dict]:

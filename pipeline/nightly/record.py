@@ -42,6 +42,7 @@ from typing import Any
 import yaml
 
 from pipeline.layout import REPORT, Layout, default_method, run_name
+from pipeline.utils import vcs
 from pipeline.utils.files import FileFormatError, read_json, write_bytes, write_json
 
 MANIFEST = "manifest.json"
@@ -58,16 +59,7 @@ def utc_stamp(t: float | None = None) -> str:
 
 def code_version(repo: Path) -> dict[str, Any]:
     """``{commit, dirty, dirty_paths}``; ``IGNORED_DIRTY`` do not count (generated files)."""
-    try:
-        commit = subprocess.run(["git", "-C", str(repo), "rev-parse", "HEAD"], check=True,
-                                capture_output=True, text=True).stdout.strip()
-        st = subprocess.run(["git", "-C", str(repo), "status", "--porcelain",
-                             "--untracked-files=no"], check=True, capture_output=True,
-                            text=True).stdout.splitlines()
-    except (OSError, subprocess.CalledProcessError):
-        return {"commit": "unknown", "dirty": None, "dirty_paths": []}
-    paths = [ln[3:] for ln in st if ln[3:] not in IGNORED_DIRTY]
-    return {"commit": commit, "dirty": bool(paths), "dirty_paths": paths}
+    return vcs.code_version(repo, IGNORED_DIRTY)
 
 
 def package_versions() -> dict[str, str]:
@@ -229,14 +221,20 @@ def is_alive(pid: int) -> bool:
     return True
 
 
+def _manifest_files(runs_root: Path):
+    """(path, manifest) of every readable run manifest, oldest first (run ids start with
+    their UTC time); unreadable ones are passed over."""
+    for m in sorted(runs_root.glob(f"*/{MANIFEST}")):
+        try:
+            yield m, read_json(m, "run manifest")
+        except FileFormatError:
+            continue
+
+
 def mark_stale_runs(runs_root: Path) -> list[str]:
     """Records left ``running`` by a process of this host that is gone -> ``interrupted``."""
     marked = []
-    for m in sorted(runs_root.glob(f"*/{MANIFEST}")):
-        try:
-            man = read_json(m, "run manifest")
-        except FileFormatError:
-            continue
+    for m, man in _manifest_files(runs_root):
         if man.get("status") != "running":
             continue
         if man.get("host") == socket.gethostname() and is_alive(int(man.get("pid", -1))):
@@ -252,11 +250,7 @@ def mark_stale_runs(runs_root: Path) -> list[str]:
 def read_manifests(runs_root: Path) -> list[dict[str, Any]]:
     """Every readable manifest, oldest first (run ids start with their UTC time)."""
     out = []
-    for m in sorted(runs_root.glob(f"*/{MANIFEST}")):
-        try:
-            man = read_json(m, "run manifest")
-        except FileFormatError:
-            continue
+    for m, man in _manifest_files(runs_root):
         man["_dir"] = str(m.parent)
         out.append(man)
     return out
