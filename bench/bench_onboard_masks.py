@@ -40,7 +40,7 @@ def main() -> int:
     from pipeline.config import load_config
     from pipeline.layout import parse_sequence_key
     from pipeline.masks import mask_iou
-    from pipeline.onboarding.masks import estimate_masks, sequence_keys
+    from pipeline.onboarding.masks import build_mask_method, sequence_keys
     from pipeline.onboarding.sequence import load_sequence
 
     cv2.setNumThreads(args.threads)
@@ -56,16 +56,16 @@ def main() -> int:
             results["datasets"][name] = {"skipped": str(e)}
             continue
         keys = keys[: args.max_sequences] if args.max_sequences else keys
-        rows, state = [], {}
+        rows, method = [], build_mask_method(cfg.onboard_masks, str(cfg.device))
         print(f"\n{name} ({cfg.onboard_masks.method})")
         print(f"{'sequence':<18} {'frames':>6} {'mean IoU':>9} {'min IoU':>9} {'s':>7}")
         for key in keys:
             obj_id, side = parse_sequence_key(key)
             seq = load_sequence(ds.onboarding(obj_id, side), obj_id, side,
-                                max_frames=cfg.onboard_masks.get("max_frames"))
+                                max_frames=method.max_frames)
             t0 = time.perf_counter()
             try:
-                est = estimate_masks(seq, cfg.onboard_masks, str(cfg.device), int(cfg.seed), state)
+                est = method.estimate(seq, int(cfg.seed))
             except Exception as e:
                 dt = time.perf_counter() - t0
                 print(f"{key:<18} {len(seq):>6} {'FAILED':>9} {'':>9} {dt:>7.2f}  {e}")

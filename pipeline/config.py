@@ -4,15 +4,26 @@ Stages call ``load_config(overrides)`` (Hydra's compose API) rather than ``@hydr
 they neither change the working directory nor create log folders, and so that tests compose the
 same configs in-process. Command-line overrides use Hydra's syntax:
 ``python -m stages.propose dataset=synth_hot3d segmentor=oracle``.
+
+Back-ends are built from their config group by ``build(node, what)``: the group's ``_target_``
+class called with its other keys (``pipeline.models.build``, ``pipeline.onboarding.masks``,
+``pipeline.gaussians``, ``pipeline.render.objects``, ``pipeline.metrics``). The YAML holds every
+default; a key the class does not take, or one it needs that the YAML lacks, is a
+``ConfigError`` naming the group and the key.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import inspect
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 from hydra import compose, initialize_config_dir
+from hydra.utils import get_class
 from omegaconf import DictConfig, OmegaConf
+
+from pipeline.utils.files import SetupError
 
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
 
@@ -24,3 +35,50 @@ def load_config(overrides: Sequence[str] = (), config_name: str = "config") -> D
     OmegaConf.resolve(cfg)
     return cfg
 
+
+
+class ConfigError(SetupError, ValueError):
+    """A config group that cannot build its back-end: no ``_target_``, or a key the class does
+    not take, or one it needs that the group lacks (the message names the group and key)."""
+
+
+class MissingBackendPackage(SetupError, ImportError):
+    """A back-end's package (segment-anything, timm, sam2, onnx2torch...) is missing."""
+
+
+def build(node: Mapping, what: str, name: str = "name", pass_name: bool = False,
+          **extra: Any) -> Any:
+    """The back-end of config group ``what``: ``node._target_`` called with the node's other
+    keys and ``extra`` (run-time arguments: the device, the dataset...). The key ``name``
+    names the choice (messages); it is passed on only with ``pass_name``.
+
+    The class is resolved as Hydra does, but called directly, so that the back-end's own
+    errors (a missing checkpoint, a bad threshold) reach the user unwrapped.
+
+    Raises:
+        ConfigError: no ``_target_``, or the keys do not fit the constructor's arguments.
+        MissingBackendPackage: the class's module needs a package that is not installed.
+    """
+    if "_target_" not in node:
+        raise ConfigError(f"config group `{what}` has no `_target_`: cannot build the back-end "
+                          f"(keys: {sorted(node.keys())})")
+    d = OmegaConf.to_container(node, resolve=True) if isinstance(node, DictConfig) \
+        else dict(node)
+    choice = str(d.get(name, "?"))  # (a back-end of another kind's group may have none)
+    if not pass_name:
+        d.pop(name, None)
+    target = str(d.pop("_target_"))
+    d.update(extra)
+    try:
+        cls = get_class(target)
+        try:
+            inspect.signature(cls).bind(**d)
+        except TypeError as e:
+            raise ConfigError(f"{what}={choice} ({target}): {e} (the keys of the group are "
+                              "the constructor's arguments)") from None
+        return cls(**d)
+    except ImportError as e:  # a package of the models extra is not installed
+        raise MissingBackendPackage(
+            f"{what}={choice} needs the Python package {e.name or ''!r}, which is not installed "
+            f"({e}): it comes with the project's 'models' extra: "
+            f"pip install -e '.[models]' (make test's .venv-test has it)") from e

@@ -1,6 +1,7 @@
 # Weight-free onboarding masks: desk plane + desk mosaic, visual hull, GrabCut, iterated.
 # (pipeline/onboarding/grabcut_hull.py; lengths in pixels are at the stated resolutions)
 method: grabcut_hull
+_target_: pipeline.onboarding.masks.GrabCutHullMasks
 max_frames: null        # keep at most this many frames per sequence, evenly spaced (null: all)
 iterations: 3           # GrabCut -> re-carve rounds
 work_max_side: 240      # working resolution (longest image side, px) for desk and hull

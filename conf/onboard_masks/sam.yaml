@@ -6,6 +6,7 @@ defaults:
   - _self_
 
 method: sam
+_target_: pipeline.onboarding.sam_prompted.SamPromptedMasks
 max_frames: null
 checkpoint: ${oc.env:GFREEDET_CKPT_DIR,checkpoints}/sam_vit_h_4b8939.pth
 model_type: vit_h       # vit_h | vit_l | vit_b (must match the checkpoint)

@@ -1,9 +1,10 @@
 """Onboarding masks of one sequence, by the configured method, with IoU against shipped GT.
 
-Methods (``cfg.onboard_masks.method``):
-- ``grabcut_hull``: weight-free (``pipeline.onboarding.grabcut_hull``);
-- ``sam``: SAM prompted from the poses (``pipeline.onboarding.sam_prompted``);
-- ``gt``: the dataset's shipped ``mask_visib`` (an error when it ships none).
+Methods (``conf/onboard_masks/<method>.yaml``, built by its ``_target_``: ``build_mask_method``),
+each a ``MaskMethod`` whose ``estimate(seq, seed)`` gives the masks of every frame:
+- ``grabcut_hull``: weight-free (``GrabCutHullMasks``: ``pipeline.onboarding.grabcut_hull``);
+- ``sam``: SAM prompted from the poses (``pipeline.onboarding.sam_prompted.SamPromptedMasks``);
+- ``gt``: the dataset's shipped ``mask_visib``, an error when it ships none (``ShippedMasks``).
 
 Outputs of a sequence ``obj_XXXXXX_<side>`` under the stage folder: ``NNNNNN.png`` per frame
 (``pipeline.formats.onboarding_masks``: uint8 0 / 255, ideal-camera pixels) and ``iou.json``
@@ -14,11 +15,14 @@ last: its presence marks the unit done.
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
+from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
+from pipeline.config import build
 from pipeline.formats.onboarding_masks import write_onboarding_mask
 from pipeline.layout import frame_file, parse_sequence_key, sequence_key
 from pipeline.masks import mask_iou
@@ -26,7 +30,6 @@ from pipeline.onboarding.grabcut_hull import MaskEstimate, estimate_grabcut_hull
 from pipeline.onboarding.sequence import OnboardingSequence, load_sequence
 from pipeline.utils.files import FileFormatError, read_json, write_json
 
-METHODS: tuple[str, ...] = ("grabcut_hull", "sam", "gt")
 RECORD = "iou.json"  # a sequence's record, written last: the unit is done once it exists
 
 
@@ -34,30 +37,58 @@ class NoShippedMasksError(FileFormatError):
     """``onboard_masks=gt`` on a dataset without onboarding ``mask_visib``."""
 
 
-def estimate_masks(seq: OnboardingSequence, cfg, device: str = "cpu", seed: int = 0,
-                   state: dict | None = None) -> MaskEstimate:
-    """Masks of every frame of ``seq`` by ``cfg.method`` (``cfg`` = the onboard_masks node).
+class MaskMethod:
+    """An onboarding-mask method: ``estimate(seq, seed)`` -> the mask of every frame of the
+    sequence (``MaskEstimate``). ``method`` names it in the records, ``max_frames`` is how
+    many frames of a sequence it sees (None: all, else evenly spaced)."""
 
-    Args:
-        state: a dict kept across calls (the SAM predictor is loaded once into it).
-    """
-    method = str(cfg.method)
-    if method == "grabcut_hull":
-        return estimate_grabcut_hull(seq, cfg, seed=seed)
-    if method == "sam":
-        from pipeline.onboarding.sam_prompted import estimate_sam, load_predictor
+    method: str
+    max_frames: int | None
 
-        state = {} if state is None else state
-        if "sam" not in state:
-            state["sam"] = load_predictor(cfg, device)
-        return estimate_sam(seq, cfg, device, seed, predictor=state["sam"])
-    if method == "gt":
+    def estimate(self, seq: OnboardingSequence, seed: int = 0) -> MaskEstimate:
+        raise NotImplementedError
+
+
+def build_mask_method(cfg_onboard_masks, device: str = "cpu") -> MaskMethod:
+    """The ``MaskMethod`` of ``cfg.onboard_masks`` (its ``_target_``), on ``device``."""
+    return build(cfg_onboard_masks, "onboard_masks", name="method", pass_name=True,
+                 device=device)
+
+
+class ShippedMasks(MaskMethod):
+    """``onboard_masks=gt``: the dataset's shipped ``mask_visib`` of each frame."""
+
+    def __init__(self, *, method: str, max_frames: int | None, device: str) -> None:
+        self.method, self.max_frames = method, max_frames
+
+    def estimate(self, seq: OnboardingSequence, seed: int = 0) -> MaskEstimate:
         if seq.gt_masks is None:
             raise NoShippedMasksError(
                 f"onboard_masks=gt: sequence {seq.key} ships no mask_visib/ (only some datasets, "
                 "e.g. HOPE, do); use onboard_masks=grabcut_hull (weight-free) or onboard_masks=sam")
         return MaskEstimate([m.copy() for m in seq.gt_masks], {"method": "gt"})
-    raise ValueError(f"onboard_masks.method={method!r}: expected one of {METHODS}")
+
+
+class GrabCutHullMasks(MaskMethod):
+    """``onboard_masks=grabcut_hull``: desk model, visual hull and GrabCut from the images and
+    poses alone (``pipeline.onboarding.grabcut_hull``; the settings of
+    ``conf/onboard_masks/grabcut_hull.yaml``, the groups ``desk``, ``seed``, ``hull``,
+    ``grabcut``, ``footprint`` as its functions read them)."""
+
+    def __init__(self, *, method: str, max_frames: int | None, iterations: int,
+                 work_max_side: int, extrude_to_desk: bool, up_min_spread: float,
+                 desk: Mapping, seed: Mapping, hull: Mapping, grabcut: Mapping,
+                 footprint: Mapping, device: str) -> None:
+        self.method, self.max_frames = method, max_frames
+        self.options = OmegaConf.create({
+            "iterations": int(iterations), "work_max_side": int(work_max_side),
+            "extrude_to_desk": bool(extrude_to_desk), "up_min_spread": float(up_min_spread),
+            "desk": desk, "seed": seed, "hull": hull, "grabcut": grabcut,
+            "footprint": footprint})
+        OmegaConf.set_struct(self.options, True)  # a key the YAML lacks is an error naming it
+
+    def estimate(self, seq: OnboardingSequence, seed: int = 0) -> MaskEstimate:
+        return estimate_grabcut_hull(seq, self.options, seed=seed)
 
 
 def sequence_keys(ds: BopDataset) -> list[str]:
@@ -75,19 +106,19 @@ def sequence_keys(ds: BopDataset) -> list[str]:
     return keys
 
 
-def run_sequence(ds: BopDataset, obj_id: int, side: str, cfg, out_dir: str | Path,
-                 device: str = "cpu", seed: int = 0, state: dict | None = None) -> dict:
+def run_sequence(ds: BopDataset, obj_id: int, side: str, method: MaskMethod,
+                 out_dir: str | Path, seed: int = 0) -> dict:
     """Estimate and write the masks of one sequence; returns the ``iou.json`` record."""
     seq_dir = Path(out_dir) / sequence_key(obj_id, side)
     t0 = time.perf_counter()
     seq = load_sequence(ds.onboarding(obj_id, side), obj_id, side, with_gt=True,
-                        max_frames=cfg.get("max_frames"))
+                        max_frames=method.max_frames)
     t_load = time.perf_counter() - t0
-    est = estimate_masks(seq, cfg, device, seed, state)
+    est = method.estimate(seq, seed)
     t_est = time.perf_counter() - t0 - t_load
     for im_id, m in zip(seq.im_ids, est.masks, strict=True):
         write_onboarding_mask(seq_dir / frame_file(im_id), m)
-    rec: dict = {"sequence": seq.key, "obj_id": obj_id, "side": side, "method": str(cfg.method),
+    rec: dict = {"sequence": seq.key, "obj_id": obj_id, "side": side, "method": method.method,
                  "n_frames": len(seq), "im_ids": seq.im_ids, "has_gt": seq.gt_masks is not None,
                  "seconds_load": round(t_load, 3), "seconds": round(t_est, 3)}
     if seq.gt_masks is not None:
@@ -166,13 +197,13 @@ def sequence_done(out_dir: str | Path, key: str) -> bool:
 
 class EstimateSequences:
     """``work(key)`` of the onboard_masks stage: one sequence's masks and record into ``out``
-    (the SAM predictor, when used, loaded once)."""
+    by the configured method (built once: the SAM predictor is loaded once)."""
 
-    def __init__(self, dataset: BopDataset, cfg, out: str | Path, device: str, seed: int) -> None:
-        self.ds, self.cfg, self.out, self.device, self.seed = dataset, cfg, out, device, seed
-        self.state: dict = {}
+    def __init__(self, dataset: BopDataset, cfg_onboard_masks, out: str | Path, device: str,
+                 seed: int) -> None:
+        self.ds, self.out, self.seed = dataset, out, seed
+        self.method = build_mask_method(cfg_onboard_masks, device)
 
     def __call__(self, key: str) -> None:
         obj_id, side = parse_sequence_key(key)
-        run_sequence(self.ds, obj_id, side, self.cfg, self.out, self.device, self.seed,
-                     self.state)
+        run_sequence(self.ds, obj_id, side, self.method, self.out, self.seed)

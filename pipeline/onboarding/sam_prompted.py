@@ -7,15 +7,20 @@ For every frame, segment-anything's ``SamPredictor`` is prompted with
   origin projects inside the box).
 With ``multimask_output`` the mask of the highest predicted IoU is kept. The network is loaded
 by the inference back-end's ``pipeline.models.segmenters.sam.load_sam`` (official checkpoint,
-``weights_only`` load, ``strict=True``).
+``weights_only`` load, ``strict=True``). ``onboard_masks=sam`` builds ``SamPromptedMasks``
+(``conf/onboard_masks/sam.yaml``), which loads the predictor once, on its first sequence.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
+from omegaconf import OmegaConf
 
 from pipeline.models.checkpoints import MissingCheckpointError
 from pipeline.onboarding.grabcut_hull import MaskEstimate, estimate_grabcut_hull
+from pipeline.onboarding.masks import MaskMethod, build_mask_method
 from pipeline.onboarding.sequence import OnboardingSequence
 
 SAM_CHECKPOINTS_URL = "https://github.com/facebookresearch/segment-anything#model-checkpoints"
@@ -96,3 +101,24 @@ def estimate_sam(seq: OnboardingSequence, cfg, device: str = "cpu", seed: int = 
     info = dict(base.info)
     info.update(sam_scores=[round(s, 4) for s in scores], prompt_method="grabcut_hull")
     return MaskEstimate(masks, info, base.prompts)
+
+
+class SamPromptedMasks(MaskMethod):
+    """``onboard_masks=sam``: SAM prompted per frame from the weight-free estimate of the
+    ``prompt`` method (``grabcut_hull``'s settings) and the poses (module docstring)."""
+
+    def __init__(self, *, method: str, max_frames: int | None, checkpoint: str,
+                 model_type: str, box_margin: float, point_prompt: bool, multimask: bool,
+                 prompt: Mapping, device: str) -> None:
+        self.method, self.max_frames, self.device = method, max_frames, device
+        self.options = OmegaConf.create({"checkpoint": checkpoint, "model_type": model_type,
+                                         "box_margin": box_margin, "point_prompt": point_prompt,
+                                         "multimask": multimask})
+        self.prompt = build_mask_method(prompt, device)
+        self.predictor = None
+
+    def estimate(self, seq: OnboardingSequence, seed: int = 0) -> MaskEstimate:
+        if self.predictor is None:  # (a missing checkpoint stops before the prompts' work)
+            self.predictor = load_predictor(self.options, self.device)
+        return estimate_sam(seq, self.options, self.device, seed, predictor=self.predictor,
+                            base=self.prompt.estimate(seq, seed))

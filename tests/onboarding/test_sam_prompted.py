@@ -98,3 +98,19 @@ def test_flow_on_random_vit_b(tmp_path):
         assert mask.dtype == bool and score == round(float(s.max()), 4)
     assert est.info["from"] == "test" and est.info["prompt_method"] == "grabcut_hull"
     assert est.prompts == base.prompts
+
+
+def test_sam_method_is_built_with_its_prompt_method(tmp_path):
+    pytest.importorskip("segment_anything")
+    from pipeline.config import load_config
+    from pipeline.onboarding.masks import GrabCutHullMasks, build_mask_method
+
+    cfg = load_config(["onboard_masks=sam", f"onboard_masks.checkpoint={tmp_path / 'no.pth'}",
+                       "onboard_masks.prompt.iterations=2"])
+    method = build_mask_method(cfg.onboard_masks)
+    # the box prompts come from the weight-free method, with sam.yaml's `prompt` settings
+    assert isinstance(method.prompt, GrabCutHullMasks) and method.prompt.options.iterations == 2
+    assert method.method == "sam" and method.prompt.method == "grabcut_hull"
+    seq, _ = render_sequence(n_frames=2, width=64, height=48, seed=1)
+    with pytest.raises(MissingCheckpointError, match="onboard_masks.checkpoint"):
+        method.estimate(seq)  # the checkpoint is looked for before the prompts are computed

@@ -8,8 +8,9 @@ from omegaconf import OmegaConf
 
 from pipeline.bop import io
 from pipeline.bop.dataset import BopDataset
+from pipeline.config import ConfigError, load_config
 from pipeline.layout import parse_sequence_key, sequence_key
-from pipeline.onboarding.masks import NoShippedMasksError, estimate_masks, sequence_keys
+from pipeline.onboarding.masks import NoShippedMasksError, build_mask_method, sequence_keys
 from pipeline.onboarding.sequence import load_sequence
 from stages import onboard_masks as stage
 from tests.onboarding.toy_scene import render_sequence, write_bop_sequence
@@ -85,12 +86,18 @@ def test_gt_method_uses_shipped_masks_and_fails_clearly_without(bop_root, tmp_pa
     ds = BopDataset(bop_root)
     seq = load_sequence(ds.onboarding(2, "down"), 2, "down")
     with pytest.raises(NoShippedMasksError, match="onboard_masks=grabcut_hull"):
-        estimate_masks(seq, OmegaConf.create({"method": "gt"}))
+        build_mask_method(load_config(["onboard_masks=gt"]).onboard_masks).estimate(seq)
 
 
-def test_unknown_method():
-    with pytest.raises(ValueError, match="expected one of"):
-        estimate_masks(None, OmegaConf.create({"method": "magic"}))  # type: ignore[arg-type]
+def test_method_config_must_fit_its_class():
+    gt = OmegaConf.to_container(load_config(["onboard_masks=gt"]).onboard_masks)
+    with pytest.raises(ConfigError, match="onboard_masks.*no `_target_`"):
+        build_mask_method(OmegaConf.create({"method": "magic"}))
+    with pytest.raises(ConfigError, match="onboard_masks=gt.*'colour'"):
+        build_mask_method(OmegaConf.create({**gt, "colour": 1}))  # a key the method does not take
+    del gt["max_frames"]
+    with pytest.raises(ConfigError, match="onboard_masks=gt.*'max_frames'"):
+        build_mask_method(OmegaConf.create(gt))  # no code-side default stands in for the YAML
 
 
 def test_masks_are_binary_png(bop_root, tmp_path):
