@@ -31,6 +31,7 @@ from pipeline.config import load_config  # noqa: E402
 from pipeline.gaussians.evaluate import evaluate_views  # noqa: E402
 from pipeline.gaussians.fit import fit_gaussians  # noqa: E402
 from pipeline.gaussians.views import load_onboarding_views, split_holdout  # noqa: E402
+from pipeline.gaussians.rasterize import build_rasterizer  # noqa: E402
 from pipeline.layout import Layout  # noqa: E402
 from pipeline.render.templates import render_gaussian_templates  # noqa: E402
 from pipeline.utils.files import write_json  # noqa: E402
@@ -67,7 +68,7 @@ def main() -> int:
                        cwd=ROOT, check=True)
     ds = BopDataset.from_config(cfg.dataset)
     objs = ds.obj_ids()[: args.objects or None]
-    onb, dev = cfg.fit, str(cfg.device)
+    onb, dev, raster = cfg.fit, str(cfg.device), build_rasterizer(cfg.renderer)
     bg = np.asarray(list(onb.background), dtype=np.float32)
     gray = str(cfg.dataset.color) == "gray"
     rows = []
@@ -77,17 +78,17 @@ def main() -> int:
         views = load_onboarding_views(ds, o, onb, masks, bg)
         train, test = split_holdout(views, int(onb.holdout_every))
         t_load = time.perf_counter() - t0
-        g, st = fit_gaussians(train, onb, cfg.renderer, dev, int(cfg.seed) + o, gray=gray)
+        g, st = fit_gaussians(train, onb, raster, dev, int(cfg.seed) + o, gray=gray)
         if dev == "cuda":
             torch.cuda.synchronize()
-        ev = evaluate_views(g, test, onb, cfg.renderer, dev, gray=gray)
+        ev = evaluate_views(g, test, onb, raster, dev, gray=gray)
         render_gaussian_templates(g, cfg.templates, str(cfg.templates.camera_model),
-                                  cfg.renderer, dev)  # warm-up (gsplat JIT, caches)
+                                  raster, dev)  # warm-up (gsplat JIT, caches)
         if dev == "cuda":
             torch.cuda.synchronize()
         t1 = time.perf_counter()
         ts = render_gaussian_templates(g, cfg.templates, str(cfg.templates.camera_model),
-                                       cfg.renderer, dev)
+                                       raster, dev)
         if dev == "cuda":
             torch.cuda.synchronize()
         t_tmpl = time.perf_counter() - t1

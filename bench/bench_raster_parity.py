@@ -23,12 +23,15 @@ import torch
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from pipeline.bop.camera import Camera  # noqa: E402
+from pipeline.config import load_config  # noqa: E402
 from pipeline.gaussians.model import Gaussians  # noqa: E402
-from pipeline.gaussians.rasterize import rasterize  # noqa: E402
+from pipeline.gaussians.rasterize import build_rasterizer  # noqa: E402
 from pipeline.render.viewpoints import icosphere, look_at_poses  # noqa: E402
 from pipeline.utils.files import write_json  # noqa: E402
 
 OUT = Path(__file__).resolve().parent / "results" / "raster_parity.json"
+# the rasterizers of conf/renderer/<backend>.yaml, built once (not inside the timed loops)
+RASTER = {b: build_rasterizer(load_config([f"renderer={b}"]).renderer) for b in ("torch", "gsplat")}
 
 
 def object_gaussians(n: int, seed: int, device: str) -> Gaussians:
@@ -49,8 +52,7 @@ def psnr(a: torch.Tensor, b: torch.Tensor) -> float:
 
 def grads(g: Gaussians, vm, cam, backend: str, w: torch.Tensor) -> dict[str, torch.Tensor]:
     g = Gaussians(**{k: v.detach().clone().requires_grad_(True) for k, v in g.tensors().items()})
-    out = rasterize(g, vm, cam, 2, torch.tensor([0.2, 0.3, 0.4], device=vm.device),
-                    backend=backend)
+    out = RASTER[backend](g, vm, cam, 2, torch.tensor([0.2, 0.3, 0.4], device=vm.device))
     ((out.rgb * w).sum() + (out.alpha * w[..., :1]).sum()).backward()
     return {"means": g.means.grad, "colours": g.sh.grad, "opacities": g.opacity_logits.grad,
             "scales": g.log_scales.grad}
@@ -83,15 +85,15 @@ def main() -> int:
         vm[:, :3, 3] = torch.as_tensor(t, dtype=torch.float32, device=dev)
         bg = torch.tensor([0.2, 0.3, 0.4], device=dev)
         with torch.no_grad():
-            a = rasterize(g, vm[:8], cam, 2, bg, backend="torch")
-            b = rasterize(g, vm[:8], cam, 2, bg, backend="gsplat")
+            a = RASTER["torch"](g, vm[:8], cam, 2, bg)
+            b = RASTER["gsplat"](g, vm[:8], cam, 2, bg)
             times = {}
             for be, chunk in (("gsplat", len(vm)), ("torch", 8)):  # torch: bounded memory
                 for _ in range(2):  # warm-up, then timed
                     torch.cuda.synchronize()
                     t0 = time.perf_counter()
                     for s in range(0, len(vm), chunk):
-                        rasterize(g, vm[s:s + chunk], cam, 2, bg, backend=be)
+                        RASTER[be](g, vm[s:s + chunk], cam, 2, bg)
                     torch.cuda.synchronize()
                     times[be] = time.perf_counter() - t0
         m = (a.alpha > 0.5) & (b.alpha > 0.5)

@@ -1,7 +1,7 @@
 # gsplat (CUDA only; pip extra `gsplat`), classic EWA mode.
 backend: gsplat
+_target_: pipeline.gaussians.rasterize.GsplatRasterizer
 eps2d: 0.3
-near_plane: 0.01
-tile_size: 16            # torch fall-back settings, unused by gsplat
-max_chunk_elems: 16777216
-compositor: sparse       # torch fall-back setting, unused by gsplat
+near_plane: 0.01         # mm
+far_plane: 1.0e10        # mm
+packed: false            # gsplat's packed mode

@@ -7,13 +7,14 @@ import torch
 
 from pipeline.gaussians.losses import masked_psnr
 from pipeline.gaussians.model import Gaussians
-from pipeline.gaussians.rasterize import raster_options, rasterize
+from pipeline.gaussians.rasterize import Rasterizer
 from pipeline.gaussians.views import OnboardingView
 from pipeline.masks import mask_iou
 
 
 @torch.no_grad()
-def evaluate_views(g: Gaussians, views: list[OnboardingView], onb, renderer, device: str,
+def evaluate_views(g: Gaussians, views: list[OnboardingView], onb, renderer: Rasterizer,
+                   device: str,
                    gray: bool = False) -> dict:
     """Masked PSNR (dB) and alpha-mask IoU (alpha > ``onb.eval_alpha_threshold``) per view
     and their means."""
@@ -23,8 +24,8 @@ def evaluate_views(g: Gaussians, views: list[OnboardingView], onb, renderer, dev
     bg = torch.as_tensor(list(onb.background), dtype=torch.float32, device=device)
     psnrs, ious = [], []
     for v in views:
-        out = rasterize(gd, torch.as_tensor(v.T_m2c, dtype=torch.float32, device=device)[None],
-                        v.camera, g.sh_degree, bg, **raster_options(renderer))
+        out = renderer(gd, torch.as_tensor(v.T_m2c, dtype=torch.float32, device=device)[None],
+                       v.camera, g.sh_degree, bg)
         rgb = out.rgb[0].clamp(0, 1)
         if gray:
             rgb = rgb.mean(-1, keepdim=True).expand_as(rgb)

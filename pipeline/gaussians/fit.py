@@ -26,7 +26,7 @@ import torch.nn.functional as F
 
 from pipeline.gaussians.losses import ssim
 from pipeline.gaussians.model import Gaussians
-from pipeline.gaussians.rasterize import raster_options, rasterize
+from pipeline.gaussians.rasterize import Rasterizer
 from pipeline.gaussians.seeding import init_gaussians, visual_hull
 from pipeline.gaussians.trainer import GaussianTrainer
 from pipeline.gaussians.views import OnboardingView
@@ -44,7 +44,7 @@ def _to_torch(views: list[OnboardingView], device: str):
 def fit_gaussians(
     train: list[OnboardingView],
     onb,
-    renderer,     # cfg.renderer
+    renderer: Rasterizer,  # build_rasterizer(cfg.renderer)
     device: str,
     seed: int,
     gray: bool = False,
@@ -77,7 +77,7 @@ def fit_gaussians(
         v = train[i]
         deg = min(onb.sh_degree, step // max(onb.sh_increase_every, 1))
         tr.set_means_lr(step, onb.iterations)
-        out = rasterize(tr.gaussians(), vms[i], v.camera, deg, bg, **raster_options(renderer))
+        out = renderer(tr.gaussians(), vms[i], v.camera, deg, bg)
         means2d = out.meta["means2d"]
         if means2d.requires_grad:
             means2d.retain_grad()

@@ -13,6 +13,7 @@ from pipeline.formats.gaussians import write_gaussians_ply
 from pipeline.gaussians.evaluate import evaluate_views
 from pipeline.gaussians.fit import fit_gaussians
 from pipeline.gaussians.model import Gaussians
+from pipeline.gaussians.rasterize import build_rasterizer
 from pipeline.gaussians.views import load_onboarding_views, split_holdout
 from pipeline.layout import Layout, obj_key
 from pipeline.utils.files import read_json, write_json
@@ -33,10 +34,11 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
     train, test = split_holdout(views, int(onb.holdout_every))
     gray = str(cfg.dataset.get("color", "rgb")) == "gray"
     t_load = time.perf_counter() - t0
-    g, stats = fit_gaussians(train, onb, cfg.renderer, str(cfg.device), int(cfg.seed) + obj_id,
+    raster = build_rasterizer(cfg.renderer)
+    g, stats = fit_gaussians(train, onb, raster, str(cfg.device), int(cfg.seed) + obj_id,
                              gray=gray, log_every=int(onb.get("log_every", 0)),
                              log_name=obj_key(obj_id))
-    ev = evaluate_views(g, test, onb, cfg.renderer, str(cfg.device), gray=gray)
+    ev = evaluate_views(g, test, onb, raster, str(cfg.device), gray=gray)
     name = obj_key(obj_id)
     write_gaussians_ply(Path(out_dir) / f"{name}.ply", g)
     metrics = {"obj_id": obj_id, "psnr_masked": _finite(ev["psnr_masked"]),

@@ -1,12 +1,13 @@
-"""One rasterizer interface over two back-ends: ``torch`` (pure PyTorch, CPU or GPU) and
-``gsplat`` (CUDA).
+"""One rasterizer interface over two back-ends: ``TorchRasterizer`` (pure PyTorch, CPU or GPU)
+and ``GsplatRasterizer`` (CUDA), built from ``conf/renderer/<backend>.yaml`` by its
+``_target_`` (``build_rasterizer(cfg.renderer)``).
 
-``rasterize(gaussians, viewmats, camera, sh_degree, background, backend)`` renders the
-Gaussians of one object, seen by C cameras sharing the intrinsics ``camera``, and returns
-``RenderOut(rgb [C,H,W,3], alpha [C,H,W,1], depth [C,H,W,1])`` with depth the expected camera z
-(mm) of the rendered surface (valid where alpha > 0). Colours come from the SH coefficients
-(degree ``sh_degree``) evaluated along the ray from the camera centre ``-R^T t`` to each mean,
-offset by 0.5 and clamped at 0 (3DGS). Both back-ends are differentiable.
+``rasterizer(gaussians, viewmats, camera, sh_degree, background)`` renders the Gaussians of one
+object, seen by C cameras sharing the intrinsics ``camera``, and returns ``RenderOut(rgb
+[C,H,W,3], alpha [C,H,W,1], depth [C,H,W,1])`` with depth the expected camera z (mm) of the
+rendered surface (valid where alpha > 0). Colours come from the SH coefficients (degree
+``sh_degree``) evaluated along the ray from the camera centre ``-R^T t`` to each mean, offset by
+0.5 and clamped at 0 (3DGS). Both back-ends are differentiable.
 """
 
 from __future__ import annotations
@@ -16,10 +17,9 @@ from dataclasses import dataclass, field
 import torch
 
 from pipeline.bop.camera import Camera
+from pipeline.config import build
 from pipeline.gaussians.model import Gaussians, eval_sh
 from pipeline.gaussians.raster_torch import rasterize_torch
-
-BACKENDS = ("torch", "gsplat")
 
 
 @dataclass
@@ -41,58 +41,89 @@ def sh_colors(g: Gaussians, viewmats: torch.Tensor, sh_degree: int) -> torch.Ten
     return (eval_sh(sh_degree, sh, dirs) + 0.5).clamp_min(0.0)
 
 
-def raster_options(renderer) -> dict:
-    """Keyword arguments of ``rasterize`` from a ``conf/renderer/*.yaml`` node."""
-    return {"backend": str(renderer.backend), "eps2d": float(renderer.eps2d),
-            "near_plane": float(renderer.near_plane), "tile_size": int(renderer.tile_size),
-            "max_chunk_elems": int(renderer.max_chunk_elems),
-            "compositor": str(renderer.get("compositor", "sparse"))}
+class Rasterizer:
+    """A rasterizer back-end (module docstring); ``backend`` names it (``renderer.backend``)."""
+
+    backend: str
+
+    def __call__(self, gaussians: Gaussians, viewmats: torch.Tensor, camera: Camera,
+                 sh_degree: int, background: torch.Tensor) -> RenderOut:
+        """Render ``gaussians`` from C viewpoints: ``viewmats [C, 4, 4]`` object-to-camera
+        (T_m2c, mm), ``background [3]`` in [0, 1]."""
+        raise NotImplementedError
 
 
-def rasterize(
-    gaussians: Gaussians,
-    viewmats: torch.Tensor,    # [C, 4, 4] object-to-camera (T_m2c), mm
-    camera: Camera,
-    sh_degree: int,
-    background: torch.Tensor,  # [3] in [0, 1]
-    backend: str = "torch",
-    eps2d: float = 0.3,
-    near_plane: float = 0.01,
-    far_plane: float = 1e10,
-    tile_size: int = 16,
-    max_chunk_elems: int = 1 << 24,
-    compositor: str = "sparse",
-    packed: bool = False,
-) -> RenderOut:
-    """Render ``gaussians`` from C viewpoints (module docstring).
+def build_rasterizer(cfg_renderer) -> Rasterizer:
+    """The ``Rasterizer`` of ``cfg.renderer`` (its ``_target_``; ``backend`` names it)."""
+    return build(cfg_renderer, "renderer", name="backend")
+
+
+def _on_device(g: Gaussians, viewmats: torch.Tensor, background: torch.Tensor):
+    return (viewmats.to(device=g.means.device, dtype=g.means.dtype),
+            background.to(device=g.means.device, dtype=g.means.dtype))
+
+
+class TorchRasterizer(Rasterizer):
+    """The pure-PyTorch EWA rasterizer (``pipeline.gaussians.raster_torch``), pinhole and
+    equidistant fisheye, CPU or GPU.
 
     Args:
-        eps2d: low-pass added to the 2D covariance's diagonal (px^2), both back-ends.
+        eps2d: low-pass added to the 2D covariance's diagonal (px^2).
         near_plane, far_plane: Gaussians outside (near, far) camera z (mm) are culled.
-        compositor, tile_size, max_chunk_elems: torch back-end only (``compositor``:
-            ``sparse`` | ``tiled`` | ``dense`` = the reference).
-        packed: gsplat back-end only.
+        tile_size: tile side (px) of the ``tiled`` compositor.
+        max_chunk_elems: pixel x Gaussian pairs blended at once (memory bound).
+        compositor: ``sparse`` | ``tiled`` | ``dense`` (the reference): the same image.
     """
-    g = gaussians
-    viewmats = viewmats.to(device=g.means.device, dtype=g.means.dtype)
-    background = background.to(device=g.means.device, dtype=g.means.dtype)
-    if backend == "torch":
+
+    backend = "torch"
+
+    def __init__(self, *, eps2d: float, near_plane: float, far_plane: float, tile_size: int,
+                 max_chunk_elems: int, compositor: str) -> None:
+        self.eps2d, self.near_plane, self.far_plane = float(eps2d), float(near_plane), \
+            float(far_plane)
+        self.tile_size, self.max_chunk_elems = int(tile_size), int(max_chunk_elems)
+        self.compositor = str(compositor)
+
+    def __call__(self, gaussians, viewmats, camera, sh_degree, background) -> RenderOut:
+        g = gaussians
+        viewmats, background = _on_device(g, viewmats, background)
         colors = sh_colors(g, viewmats, sh_degree)
         rgb, alpha, depth, proj = rasterize_torch(
             g.means, g.quats, g.scales, g.opacities, colors, viewmats, camera, background,
-            eps2d=eps2d, near_plane=near_plane, far_plane=far_plane, tile_size=tile_size,
-            compositor=compositor, max_chunk_elems=max_chunk_elems)
+            eps2d=self.eps2d, near_plane=self.near_plane, far_plane=self.far_plane,
+            tile_size=self.tile_size, compositor=self.compositor,
+            max_chunk_elems=self.max_chunk_elems)
         return RenderOut(rgb, alpha, depth,
                          {"means2d": proj.means2d, "radii": proj.radii.amax(-1)})
-    if backend == "gsplat":
+
+
+class GsplatRasterizer(Rasterizer):
+    """gsplat's CUDA rasterizer in its classic EWA mode (``pipeline.gaussians.raster_gsplat``;
+    the ``gsplat`` extra).
+
+    Args:
+        eps2d, near_plane, far_plane: as ``TorchRasterizer``'s.
+        packed: gsplat's packed mode (less memory for sparse views).
+    """
+
+    backend = "gsplat"
+
+    def __init__(self, *, eps2d: float, near_plane: float, far_plane: float,
+                 packed: bool) -> None:
+        self.eps2d, self.near_plane, self.far_plane = float(eps2d), float(near_plane), \
+            float(far_plane)
+        self.packed = bool(packed)
+
+    def __call__(self, gaussians, viewmats, camera, sh_degree, background) -> RenderOut:
         from pipeline.gaussians.raster_gsplat import rasterize_gsplat
 
+        g = gaussians
+        viewmats, background = _on_device(g, viewmats, background)
         rgb, alpha, depth, meta = rasterize_gsplat(
             g.means, g.quats, g.scales, g.opacities, g.sh, sh_degree, viewmats, camera,
-            background, eps2d=eps2d, near_plane=near_plane, far_plane=far_plane, packed=packed)
+            background, eps2d=self.eps2d, near_plane=self.near_plane, far_plane=self.far_plane,
+            packed=self.packed)
         radii = meta["radii"]
         if radii.dim() == 3:  # gsplat >= 1.5 returns per-axis radii [C, N, 2]
             radii = radii.amax(-1)
         return RenderOut(rgb, alpha, depth, {"means2d": meta["means2d"], "radii": radii})
-    raise ValueError(f"unknown renderer backend {backend!r}; expected one of {BACKENDS} "
-                     "(conf/renderer/*.yaml, key 'backend')")

@@ -37,13 +37,15 @@ class RenderObjects:
         t0 = time.perf_counter()
         if self.source == "static":
             from pipeline.formats.gaussians import read_gaussians_ply
+            from pipeline.gaussians.rasterize import build_rasterizer
 
             ply = self.paths.gaussian(key)
             if not ply.is_file():
                 raise FileFormatError(f"Gaussian object not found: {ply} (run "
                                       "`python -m stages.fit_gaussians` first)")
             ts = tmpl.render_gaussian_templates(read_gaussians_ply(ply), tcfg,
-                                                str(tcfg.camera_model), cfg.renderer,
+                                                str(tcfg.camera_model),
+                                                build_rasterizer(cfg.renderer),
                                                 str(cfg.device), tuple(cfg.fit.background))
         else:
             from pipeline.render.mesh import load_textured_mesh

@@ -42,9 +42,9 @@ def render_gaussian_templates(g, tcfg, camera_model: str, renderer, device: str 
                               background: tuple[float, float, float] = (0.0, 0.0, 0.0)
                               ) -> TemplateSet:
     """Templates of Gaussians ``g`` (``pipeline.gaussians.model.Gaussians``) with the
-    configured rasterizer back-end (``renderer.backend``), ``tcfg.batch`` views per call."""
+    rasterizer ``renderer`` (``pipeline.gaussians.rasterize.build_rasterizer(cfg.renderer)``),
+    ``tcfg.batch`` views per call."""
     from pipeline.gaussians.model import bounding_sphere
-    from pipeline.gaussians.rasterize import raster_options, rasterize
 
     centre, radius = bounding_sphere(g, float(tcfg.min_opacity_extent))
     R, t = template_poses(tcfg, centre, radius)
@@ -57,8 +57,7 @@ def render_gaussian_templates(g, tcfg, camera_model: str, renderer, device: str 
     rgbs, alphas, depths = [], [], []
     with torch.no_grad():
         for s in range(0, len(R), int(tcfg.batch)):
-            out = rasterize(gd, vm_t[s:s + int(tcfg.batch)], cam, g.sh_degree, bg,
-                            **raster_options(renderer))
+            out = renderer(gd, vm_t[s:s + int(tcfg.batch)], cam, g.sh_degree, bg)
             rgbs.append(out.rgb.clamp(0, 1).cpu())
             alphas.append(out.alpha[..., 0].cpu())
             depths.append(out.depth[..., 0].cpu())

@@ -13,6 +13,7 @@ import pipeline.gaussians.fit as fit_mod
 from pipeline.config import load_config
 from pipeline.engine import run_units
 from pipeline.gaussians.views import load_onboarding_views
+from pipeline.gaussians.rasterize import TorchRasterizer, build_rasterizer
 from tests.faults.conftest import overrides
 
 FIT = ["fit=demo", "fit.masks=gt", "fit.iterations=8",
@@ -22,10 +23,10 @@ FIT = ["fit=demo", "fit.masks=gt", "fit.iterations=8",
 
 
 def _poisoning_rasterize(bad: dict):
-    """``rasterize`` that makes the loss NaN at steps ``bad["loss"]``, the gradient inf at
-    steps ``bad["grad"]`` (through a hook on the rendered colours), or everything NaN when
-    ``bad["always"]``; counts calls in ``bad["step"]``."""
-    real = fit_mod.rasterize
+    """``TorchRasterizer.__call__`` that makes the loss NaN at steps ``bad["loss"]``, the
+    gradient inf at steps ``bad["grad"]`` (through a hook on the rendered colours), or
+    everything NaN when ``bad["always"]``; counts calls in ``bad["step"]``."""
+    real = TorchRasterizer.__call__
 
     def raster(*args, **kwargs):
         out = real(*args, **kwargs)
@@ -54,14 +55,14 @@ def views(tiny):
 def test_nonfinite_steps_are_skipped_and_counted(views, monkeypatch):
     cfg, _, v = views
     bad = {"step": 0, "loss": {2}, "grad": {5}}
-    monkeypatch.setattr(fit_mod, "rasterize", _poisoning_rasterize(bad))
-    g, stats = fit_mod.fit_gaussians(v[1], cfg.fit, cfg.renderer, "cpu", 0)
+    monkeypatch.setattr(TorchRasterizer, "__call__", _poisoning_rasterize(bad))
+    g, stats = fit_mod.fit_gaussians(v[1], cfg.fit, build_rasterizer(cfg.renderer), "cpu", 0)
     assert stats["skipped_steps"] == 2 and stats["iterations"] == 8
     for t in (g.means, g.sh, g.log_scales, g.opacity_logits, g.quats):
         assert torch.isfinite(t).all()  # no bad update reached the parameters
     # the same fit without faults: skipping two steps changed the result, but not its health
-    monkeypatch.setattr(fit_mod, "rasterize", _poisoning_rasterize({"step": 0}))
-    g2, stats2 = fit_mod.fit_gaussians(v[1], cfg.fit, cfg.renderer, "cpu", 0)
+    monkeypatch.setattr(TorchRasterizer, "__call__", _poisoning_rasterize({"step": 0}))
+    g2, stats2 = fit_mod.fit_gaussians(v[1], cfg.fit, build_rasterizer(cfg.renderer), "cpu", 0)
     assert stats2["skipped_steps"] == 0 and g2.n == g.n
 
 
@@ -70,7 +71,7 @@ def test_persistent_nan_fails_that_object_only(views, monkeypatch, tmp_path):
 
     cfg, ds, _ = views
     bad = {"step": 0}
-    monkeypatch.setattr(fit_mod, "rasterize", _poisoning_rasterize(bad))
+    monkeypatch.setattr(TorchRasterizer, "__call__", _poisoning_rasterize(bad))
 
     def work(key: str) -> None:
         bad["always"] = key == "obj_000001"  # object 1's fit is poisoned at every step

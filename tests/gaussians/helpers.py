@@ -6,9 +6,24 @@ import math
 
 import numpy as np
 import torch
+from omegaconf import OmegaConf
 
 from pipeline.bop.camera import Camera
+from pipeline.config import CONF_DIR
 from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
+from pipeline.gaussians.rasterize import Rasterizer, RenderOut, build_rasterizer
+
+
+def rasterizer(backend: str = "torch", **options) -> Rasterizer:
+    """The rasterizer of ``conf/renderer/<backend>.yaml`` with ``options`` changed."""
+    node = OmegaConf.load(CONF_DIR / "renderer" / f"{backend}.yaml")
+    return build_rasterizer(OmegaConf.merge(node, options))
+
+
+def rasterize(gaussians: Gaussians, viewmats: torch.Tensor, camera: Camera, sh_degree: int,
+              background: torch.Tensor, backend: str = "torch", **options) -> RenderOut:
+    """One render by ``rasterizer(backend, **options)``."""
+    return rasterizer(backend, **options)(gaussians, viewmats, camera, sh_degree, background)
 
 
 def random_gaussians(n: int, seed: int = 0, sh_degree: int = 2, spread: float = 30.0,

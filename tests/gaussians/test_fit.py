@@ -9,11 +9,12 @@ from pipeline.bop.camera import Camera
 from pipeline.config import load_config
 from pipeline.gaussians.evaluate import evaluate_views
 from pipeline.gaussians.fit import fit_gaussians
-from pipeline.gaussians.rasterize import rasterize
 from pipeline.gaussians.seeding import init_gaussians, visual_hull
 from pipeline.gaussians.views import OnboardingView, make_crop, split_holdout
 from pipeline.onboarding.geometry import farthest_point_sampling, rotation_angles
-from tests.gaussians.helpers import box_object, look_at
+from tests.gaussians.helpers import box_object, look_at, rasterize, rasterizer
+
+RASTER = rasterizer("torch")  # conf/renderer/torch.yaml
 
 
 @pytest.fixture(scope="module")
@@ -61,9 +62,9 @@ def test_fit_recovers_held_out_views(cfg, model):
     assert len(test) == 4 and not {v.im_id for v in test} & {v.im_id for v in train}
     rng = np.random.default_rng(0)
     init = init_gaussians(*visual_hull(train, cfg.fit, rng), cfg.fit)
-    before = evaluate_views(init, test, cfg.fit, cfg.renderer, "cpu")
-    g, stats = fit_gaussians(train, cfg.fit, cfg.renderer, "cpu", seed=0, init=init)
-    after = evaluate_views(g, test, cfg.fit, cfg.renderer, "cpu")
+    before = evaluate_views(init, test, cfg.fit, RASTER, "cpu")
+    g, stats = fit_gaussians(train, cfg.fit, RASTER, "cpu", seed=0, init=init)
+    after = evaluate_views(g, test, cfg.fit, RASTER, "cpu")
     assert stats["skipped_steps"] == 0 and g.n == init.n
     # 60 steps on 40 px crops: a smoke test of the whole path (the thresholds of the paper are
     # checked by bench/bench_onboarding.py)
@@ -169,7 +170,7 @@ def test_densification_and_opacity_reset_keep_the_optimiser_consistent(cfg):
     onb.iterations, onb.densify_until, onb.opacity_reset_every = 40, 35, 30
     onb.densify.start, onb.densify.every, onb.densify.grow_grad2d = 10, 10, 1e-7
     views = _views("pinhole", n=8)
-    g, stats = fit_gaussians(views, onb, cfg.renderer, "cpu", seed=1)
+    g, stats = fit_gaussians(views, onb, RASTER, "cpu", seed=1)
     assert [d["step"] for d in stats["densify"]] == [10, 20, 30]
     first = stats["densify"][0]
     assert first["clone"] + first["split"] > 0 and first["n_after"] > first["n_before"] - \
@@ -185,7 +186,7 @@ def test_non_finite_steps_are_skipped_then_fail_clearly(cfg, monkeypatch):
     onb.iterations, onb.max_bad_steps = 30, 3
     monkeypatch.setattr(fit_mod, "ssim", lambda a, b: torch.tensor(float("nan")))
     with pytest.raises(FloatingPointError, match="non-finite"):
-        fit_gaussians(_views("pinhole", n=6), onb, cfg.renderer, "cpu", seed=0)
+        fit_gaussians(_views("pinhole", n=6), onb, RASTER, "cpu", seed=0)
 
 
 def rotation_fps(Rs: np.ndarray, k: int) -> list[int]:

@@ -7,10 +7,11 @@ import pytest
 import torch
 
 from pipeline.bop.camera import Camera
+from pipeline.config import ConfigError, load_config
 from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
 from pipeline.gaussians.raster_torch import projection_jacobian
-from pipeline.gaussians.rasterize import rasterize
-from tests.gaussians.helpers import random_gaussians
+from pipeline.gaussians.rasterize import GsplatRasterizer, TorchRasterizer, build_rasterizer
+from tests.gaussians.helpers import random_gaussians, rasterize
 
 CAMS = {
     "pinhole": Camera("pinhole", 90.0, 95.0, 23.5, 20.0, 48, 40),
@@ -113,10 +114,18 @@ def test_behind_camera_and_transparent_gaussians_are_culled():
     assert torch.allclose(out.rgb, torch.tensor([0.3, 0.3, 0.3]).expand_as(out.rgb))
 
 
-def test_unknown_backend_names_the_config_key():
-    with pytest.raises(ValueError, match="conf/renderer"):
-        rasterize(random_gaussians(3), torch.eye(4)[None], CAMS["pinhole"], 0, torch.zeros(3),
-                  backend="optix")
+def test_renderer_configs_build_their_backends():
+    assert isinstance(build_rasterizer(load_config([]).renderer), TorchRasterizer)
+    gs = build_rasterizer(load_config(["renderer=gsplat"]).renderer)
+    assert isinstance(gs, GsplatRasterizer) and gs.backend == "gsplat"
+    # every setting comes from the YAML: one the back-end does not take, or lacks, is named
+    node = load_config(["renderer=gsplat"]).renderer
+    with pytest.raises(ConfigError, match="renderer=gsplat.*'compositor'"):
+        build_rasterizer({**node, "compositor": "sparse"})  # a torch setting
+    with pytest.raises(ConfigError, match="renderer=torch.*'far_plane'"):
+        build_rasterizer({k: v for k, v in load_config([]).renderer.items() if k != "far_plane"})
+    with pytest.raises(ConfigError, match="renderer.*_target_"):
+        build_rasterizer({"backend": "optix"})
 
 
 def test_gsplat_backend_refuses_cpu_tensors():

@@ -15,6 +15,9 @@ from pipeline.render.templates import (
     render_gaussian_templates,
     template_camera,
 )
+from tests.gaussians.helpers import rasterizer
+
+RASTER = rasterizer("torch")  # conf/renderer/torch.yaml
 
 
 @pytest.fixture(scope="module")
@@ -35,7 +38,7 @@ def _sphere_gaussians(radius=40.0, n=800) -> Gaussians:
 
 @pytest.mark.parametrize("model", ["pinhole", "equidistant"])
 def test_gaussian_templates_fill_the_view_and_round_trip(cfg, tmp_path, model):
-    ts = render_gaussian_templates(_sphere_gaussians(), cfg.templates, model, cfg.renderer)
+    ts = render_gaussian_templates(_sphere_gaussians(), cfg.templates, model, RASTER)
     assert ts.rgb.shape == (42, 48, 48, 3) and ts.camera.model == model
     frac = ts.mask.reshape(42, -1).mean(1)
     assert (frac > 0.3).all() and (frac < 0.9).all()  # object fills the template
@@ -58,7 +61,7 @@ def test_cad_templates_match_gaussian_sphere_geometry(cfg):
     mesh = TexturedMesh(mesh_tm.vertices, mesh_tm.faces,
                         vertex_colors=np.full((len(mesh_tm.vertices), 3), 180, np.uint8))
     cad = render_cad_templates(mesh, cfg.templates, "pinhole")
-    gs = render_gaussian_templates(_sphere_gaussians(), cfg.templates, "pinhole", cfg.renderer)
+    gs = render_gaussian_templates(_sphere_gaussians(), cfg.templates, "pinhole", RASTER)
     assert cad.mask.shape == gs.mask.shape
     inter = (cad.mask & gs.mask).sum()
     assert inter / (cad.mask | gs.mask).sum() > 0.75  # same poses, same silhouettes
