@@ -39,7 +39,6 @@ REPORT = "report.json"     # every stage folder's report (pipeline.engine.write_
 METRICS = "metrics.json"   # a stage's aggregate metrics (onboarding masks, fit, scores)
 TEMPLATE_DESCRIPTORS = "templates.parquet"  # a descriptors folder's merged table
 TEMPLATE_POSES = "poses.json"  # written last into an object's templates (pipeline.render.templates)
-SOURCES: tuple[str, ...] = ("static", "cad")
 
 
 # ---- unit keys --------------------------------------------------------------------------

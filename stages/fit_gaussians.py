@@ -21,6 +21,7 @@ from pipeline.cli import entry
 from pipeline.engine import Stage
 from pipeline.gaussians.onboard import fit_metrics, onboard_object
 from pipeline.layout import METRICS, obj_key, parse_obj_key
+from pipeline.render.sources import source_class
 from pipeline.utils.files import write_json
 
 log = logging.getLogger("stages.fit_gaussians")
@@ -52,8 +53,8 @@ def summary(run, report, rep) -> None:
 
 STAGE = Stage(
     "fit_gaussians", factory="stages.fit_gaussians:make_work", parallel=True, distributed=True,
-    skip=lambda run: (f"templates.source={run.paths.source}: no Gaussian fit needed"
-                      if run.paths.source != "static" else None),
+    skip=lambda run: (None if source_class(run.cfg).needs_fit else
+                      f"templates.source={run.paths.source}: no Gaussian fit needed"),
     folder=lambda run: run.paths.gaussians,
     config=lambda run: {"fit": {k: v for k, v in OmegaConf.to_container(run.cfg.fit).items()
                                 if k != "log_every"},  # logging only

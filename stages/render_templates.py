@@ -3,12 +3,12 @@
     python -m stages.render_templates dataset=synth_hopev2 fit=demo renderer=torch
     python -m stages.render_templates dataset=synth_hopev2 templates.source=cad
 
-``templates.source=static`` renders the Gaussian objects of ``outputs/<ds>/gaussians/``
-(``renderer.backend``); ``cad`` ray-casts the dataset's ``models/obj_XXXXXX.ply``
-(``pipeline.render.objects``). Writes ``outputs/<ds>/templates/<source>/obj_XXXXXX/
-{rgb,depth,mask}/NNNNNN.png`` + ``poses.json`` (work units = objects, resumable on
-``poses.json``), ``report.json`` and ``contact_sheet.png`` (a few objects' templates; the two
-sources' sheets show the same objects and views).
+``templates.source`` picks the template source (``pipeline.render.sources``): ``static``
+renders the Gaussian objects of ``outputs/<ds>/gaussians/`` (``cfg.renderer``); ``cad``
+ray-casts the dataset's ``models/obj_XXXXXX.ply`` (``pipeline.render.objects``). Writes
+``outputs/<ds>/templates/<source>/obj_XXXXXX/{rgb,depth,mask}/NNNNNN.png`` + ``poses.json``
+(work units = objects, resumable on ``poses.json``), ``report.json`` and ``contact_sheet.png``
+(a few objects' templates; the two sources' sheets show the same objects and views).
 
 An object whose Gaussian fit failed (``gaussians/report.json``, counted there) is left out
 here and listed under ``left_out_upstream`` instead of failing a second time; a missing
@@ -24,8 +24,9 @@ from omegaconf import OmegaConf
 
 from pipeline.cli import entry
 from pipeline.engine import Stage, Upstream
-from pipeline.layout import REPORT, obj_key, parse_obj_key, run_paths
+from pipeline.layout import REPORT, obj_key, run_paths
 from pipeline.render.objects import CONTACT_SHEET, RenderObjects, write_contact_sheet
+from pipeline.render.sources import source_class
 from pipeline.utils.files import FileFormatError, read_json
 
 log = logging.getLogger("stages.render_templates")
@@ -38,26 +39,25 @@ def make_work(cfg):
     return RenderObjects(BopDataset.from_config(cfg.dataset), cfg, run_paths(cfg))
 
 
-def static(run) -> bool:
-    return run.paths.source == "static"
+def fitted(run) -> bool:
+    """The template source renders the fit stage's Gaussians (``needs_fit``)."""
+    return source_class(run.cfg).needs_fit
 
 
 def unit_size(run, key: str) -> int:
     """Bytes of the unit's input (the Gaussians' or the mesh's .ply): the engine hands the
     largest objects out first; a render's time grows with the Gaussians / triangles."""
     try:
-        p = (run.paths.gaussian(key) if static(run)
-             else run.dataset.model_path(parse_obj_key(key)))
-        return p.stat().st_size
+        return run.work.source.input_file(key).stat().st_size
     except (OSError, FileFormatError):  # the unit itself reports the missing file
         return 0
 
 
 def config(run) -> dict:
     tcfg = OmegaConf.to_container(run.cfg.templates)
-    dep = {"templates": {k: v for k, v in tcfg.items() if k != "source"},
-           "source": run.paths.source}
-    if static(run):
+    dep = {"templates": {k: v for k, v in tcfg.items() if k not in ("source", "sources")},
+           "source": run.paths.source}  # (sources: the classes, by name)
+    if fitted(run):
         dep["gaussians"] = {p.name: p.stat().st_mtime_ns
                             for p in sorted(run.paths.gaussians.glob("*.ply"))}
         dep["renderer"] = run.cfg.renderer.backend
@@ -86,10 +86,10 @@ STAGE = Stage(
     # objects the fit stage failed (and counted): not rendered
     upstream=lambda run: Upstream(run.paths.gaussians / REPORT,
                                   lambda k: run.paths.gaussian(k).is_file(),
-                                  "Gaussian fit") if static(run) else None,
+                                  "Gaussian fit") if fitted(run) else None,
     is_done=lambda run, key: run.paths.template_poses(key).is_file(),
     reads=lambda run: [Path(run.cfg.dataset.root)]
-    + ([run.paths.gaussians] if static(run) else []),
+    + ([run.paths.gaussians] if fitted(run) else []),
     cost=unit_size, finish=finish, summary=summary)
 main = STAGE.main
 

@@ -28,6 +28,7 @@ from pipeline.engine import Stage
 from pipeline.engine.stage import one_line
 from pipeline.metrics.evaluate import format_report
 from pipeline.metrics.score_run import score_run, upstream_reads
+from pipeline.render.sources import source_class
 from pipeline.utils.files import FileFormatError
 
 
@@ -86,7 +87,8 @@ STAGE = Stage(
     "score", factory="stages.score:make_work", skip=no_gt, record=False, progress=False,
     folder=lambda run: run.paths.scores,  # locked: one scoring of this run at a time
     units=lambda run: [f"{run.paths.ds}/{run.paths.run}"],
-    reads=lambda run: [*upstream_reads(run.paths), Path(run.cfg.dataset.root)],
+    reads=lambda run: [*upstream_reads(run.paths, source_class(run.cfg).needs_fit),
+                       Path(run.cfg.dataset.root)],
     summary=summary,
     exit_code=lambda run, report, rc: 0 if result(report) is not None else 1)
 main = STAGE.main

@@ -1,6 +1,9 @@
 # Template viewpoints and rendering (CNOS / SAM-6D: icosphere level 1 = 162 views).
 source: static           # static: rendered from the Gaussian objects (fit) | cad: ray-cast from the
                          # dataset's models/obj_XXXXXX.ply (the CNOS baseline; no fit needed)
+sources:                 # the class of each source, by name (pipeline/render/sources.py)
+  static: {_target_: pipeline.render.sources.GaussianTemplates}
+  cad: {_target_: pipeline.render.sources.CadTemplates}
 level: 1                 # 0: 42, 1: 162, 2: 642 viewpoints
 size: 224                # template width = height (px)
 fov_deg: 40.0            # full field of view of the template camera

@@ -1,11 +1,12 @@
 """Scoring one run (stage ``score``): its results file against the dataset's GT, with the
 failures of the stages that made it.
 
-``upstream_reports(paths)`` lists the ``report.json`` of every stage whose outputs
+``upstream_reports(paths, fitted)`` lists the ``report.json`` of every stage whose outputs
 reached these results -- proposals, match, templates and descriptors of this run's segmenter,
-method, source and descriptor; for Gaussian templates also the fit and, when the fit used the
-estimated masks (``masks`` of ``gaussians/metrics.json``), the onboarding masks --, in path
-order. Their failed units and skipped items are the scores' ``pipeline_failures``
+method, source and descriptor; for a template source of fitted Gaussians (``fitted``:
+``pipeline.render.sources``' ``needs_fit``) also the fit and, when the fit used the estimated
+masks (``masks`` of ``gaussians/metrics.json``), the onboarding masks --, in path order.
+Their failed units and skipped items are the scores' ``pipeline_failures``
 (``pipeline_problems`` the same split by kind and reason), with the target images whose GT
 files are broken under ``score`` (``score.skip_broken_gt=true``).
 """
@@ -17,6 +18,7 @@ from typing import Any
 
 from pipeline.layout import METRICS, REPORT, RunPaths
 from pipeline.metrics.evaluate import problems_of_reports, score_results_file, write_scores
+from pipeline.render.sources import source_class
 from pipeline.utils.files import FileFormatError, read_json
 
 
@@ -31,22 +33,22 @@ def fit_masks(paths: RunPaths) -> str:
         return "estimated"
 
 
-def upstream_reports(paths: RunPaths, read_fit: bool = True) -> list[Path]:
+def upstream_reports(paths: RunPaths, fitted: bool, read_fit: bool = True) -> list[Path]:
     """The reports whose failures reached this run's results (module docstring), sorted;
     ``read_fit=False``: the onboarding masks' report too, without reading the fit's metrics
     (what the stage may read)."""
     reps = [paths.proposals, paths.match, paths.templates, paths.descriptors]
-    if paths.source == "static":
+    if fitted:
         reps.append(paths.gaussians)
         if not read_fit or fit_masks(paths) == "estimated":
             reps.append(paths.onboarding_masks)
     return sorted(p / REPORT for p in reps)
 
 
-def upstream_reads(paths: RunPaths) -> list[Path]:
+def upstream_reads(paths: RunPaths, fitted: bool) -> list[Path]:
     """Every file the scoring of ``paths`` reads from the stages before it."""
-    fit = [paths.gaussians / METRICS] if paths.source == "static" else []
-    return [paths.results_file, *upstream_reports(paths, read_fit=False), *fit]
+    fit = [paths.gaussians / METRICS] if fitted else []
+    return [paths.results_file, *upstream_reports(paths, fitted, read_fit=False), *fit]
 
 
 def _reasons(errors: list[dict]) -> dict[str, int]:
@@ -68,7 +70,7 @@ def score_run(dataset, cfg, paths: RunPaths) -> tuple[Any, dict[str, int]]:
         str(sc.evaluator), list(sc.iou_thresholds), list(sc.max_dets),
         float(sc.time_tolerance_s), gt_cache_dir=paths.gt_cache if sc.gt_cache else None,
         skip_broken_gt=bool(sc.get("skip_broken_gt", False)))
-    problems = problems_of_reports(upstream_reports(paths))
+    problems = problems_of_reports(upstream_reports(paths, source_class(cfg).needs_fit))
     if scores.gt_errors:  # target images whose GT files are broken: not scored
         problems["score"] = {"failed_units": 0, "skipped_items": len(scores.gt_errors),
                              "skipped_by_reason": _reasons(scores.gt_errors)}

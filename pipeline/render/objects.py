@@ -1,10 +1,10 @@
 """Rendering one object's templates (stage ``render_templates``) and the stage's contact sheet.
 
-``templates.source=static`` renders the object's Gaussians (``<gaussians>/obj_XXXXXX.ply``,
-``renderer.backend``, on the fit's background); ``cad`` ray-casts the dataset's
-``models/obj_XXXXXX.ply``. The templates go to ``<templates>/<source>/obj_XXXXXX/``
-(``pipeline.formats.templates.write_template_views``, ``poses.json`` last, with the seconds taken);
-``contact_sheet.png`` there shows a few objects' templates.
+The object's templates come from the run's template source (``pipeline.render.sources``:
+``templates.source=static`` the fitted Gaussians, ``cad`` the dataset's CAD mesh) and go to
+``<templates>/<source>/obj_XXXXXX/`` (``pipeline.formats.templates.write_template_views``,
+``poses.json`` last, with the seconds taken); ``contact_sheet.png`` there shows a few objects'
+templates.
 """
 
 from __future__ import annotations
@@ -16,48 +16,30 @@ import cv2
 
 from pipeline.engine import commit_inputs
 from pipeline.formats import templates as template_files
-from pipeline.layout import SOURCES, TEMPLATE_POSES, RunPaths, parse_obj_key
+from pipeline.layout import TEMPLATE_POSES, RunPaths, parse_obj_key
 from pipeline.render import templates as tmpl
-from pipeline.utils.files import FileFormatError, write_bytes
+from pipeline.render.sources import build_template_source
+from pipeline.utils.files import write_bytes
 
 CONTACT_SHEET = "contact_sheet.png"
 
 
 class RenderObjects:
-    """``work(key)`` of the render_templates stage: one object's templates."""
+    """``work(key)`` of the render_templates stage: one object's templates, by the source of
+    ``cfg.templates.source``."""
 
     def __init__(self, dataset, cfg, paths: RunPaths) -> None:
-        self.ds, self.cfg, self.paths = dataset, cfg, paths
-        self.source = paths.source
-        if self.source not in SOURCES:
-            raise ValueError(f"templates.source must be 'static' or 'cad', got {self.source!r}")
+        self.paths, self.tcfg = paths, cfg.templates
+        self.source = build_template_source(cfg, dataset, paths)
 
     def __call__(self, key: str) -> None:
-        cfg, tcfg = self.cfg, self.cfg.templates
         t0 = time.perf_counter()
-        if self.source == "static":
-            from pipeline.formats.gaussians import read_gaussians_ply
-            from pipeline.gaussians.rasterize import build_rasterizer
-
-            ply = self.paths.gaussian(key)
-            if not ply.is_file():
-                raise FileFormatError(f"Gaussian object not found: {ply} (run "
-                                      "`python -m stages.fit_gaussians` first)")
-            ts = tmpl.render_gaussian_templates(read_gaussians_ply(ply), tcfg,
-                                                str(tcfg.camera_model),
-                                                build_rasterizer(cfg.renderer),
-                                                str(cfg.device), tuple(cfg.fit.background))
-        else:
-            from pipeline.render.mesh import load_textured_mesh
-
-            ts = tmpl.render_cad_templates(
-                load_textured_mesh(self.ds.model_path(parse_obj_key(key))), tcfg,
-                str(tcfg.camera_model))
+        ts = self.source.render(key)
         seconds = round(time.perf_counter() - t0, 3)
         commit_inputs()  # before poses.json, the output is_done looks for
         template_files.write_template_views(
-            self.paths.template_object(key), ts, float(tcfg.depth_scale_mm),
-            {"obj_id": parse_obj_key(key), "source": self.source, "render_seconds": seconds})
+            self.paths.template_object(key), ts, float(self.tcfg.depth_scale_mm),
+            {"obj_id": parse_obj_key(key), "source": self.paths.source, "render_seconds": seconds})
 
 
 def write_contact_sheet(folder: str | Path, source: str, tcfg) -> Path | None:

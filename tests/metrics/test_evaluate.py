@@ -39,7 +39,7 @@ def test_pipeline_failures_count_this_runs_reports(tmp_path):
     lay.match(ds, "x").mkdir(parents=True)
     (lay.match(ds, "x") / REPORT).write_text("not json")
     got = {k: v["failed_units"] + v["skipped_items"]
-           for k, v in problems_of_reports(upstream_reports(paths)).items()}
+           for k, v in problems_of_reports(upstream_reports(paths, fitted=True)).items()}
     assert got == {"onboard_masks": 1, "fit_gaussians": 2, "render_templates": 4,
                    "describe_templates": 8, "propose": 16}
     assert problems_of_reports([tmp_path / "none" / REPORT]) == {}

@@ -69,11 +69,14 @@ def test_failures_of_stages_the_results_did_not_use_are_not_counted(tmp_path):
     from pipeline.config import load_config
     from pipeline.layout import run_paths
     from pipeline.metrics.score_run import upstream_reports
+    from pipeline.render.sources import source_class
     from pipeline.utils.files import write_json
 
     def folders(*ov):
-        paths = run_paths(load_config([f"outputs_root={tmp_path}", *ov]))
-        return {p.relative_to(tmp_path / paths.ds).parts[0] for p in upstream_reports(paths)}
+        cfg = load_config([f"outputs_root={tmp_path}", *ov])
+        paths = run_paths(cfg)
+        return {p.relative_to(tmp_path / paths.ds).parts[0]
+                for p in upstream_reports(paths, source_class(cfg).needs_fit)}
 
     common = {"proposals", "results", "templates", "descriptors"}
     assert folders("templates.source=cad") == common

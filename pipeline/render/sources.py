@@ -1,0 +1,112 @@
+"""Template sources: where an object's templates are rendered from (``templates.source``).
+
+``templates.source`` (``static`` | ``cad``, as the command line and the DAG write it) picks
+one entry of ``templates.sources`` (``conf/templates/default.yaml``), whose ``_target_`` is
+the source's class:
+- ``GaussianTemplates`` (``static``): the object's Gaussians fitted by the fit stage
+  (``<gaussians>/obj_XXXXXX.ply``), rasterized by ``cfg.renderer`` on the fit's background;
+- ``CadTemplates`` (``cad``): the dataset's CAD mesh (``models/obj_XXXXXX.ply``), ray-cast
+  (the CNOS baseline; no fit).
+
+What the stages ask of a source without building it is a class attribute, ``needs_fit``
+(``source_class(cfg)``): the fit stage runs only for such a source, the render stage then
+reads the fit's Gaussians and leaves out the objects the fit failed, and the scores count the
+fit's and the onboarding masks' failures. The source's name stays the name of its folders
+and runs (``pipeline.layout``: ``templates/<source>/``, ``gfreedet-`` / ``cnos-<seg>``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hydra.utils import get_class
+
+from pipeline.config import ConfigError, build
+from pipeline.layout import RunPaths, parse_obj_key
+from pipeline.render import templates as tmpl
+from pipeline.utils.files import FileFormatError
+
+
+class TemplateSource:
+    """An object's templates from one kind of object model: ``input_file(key)`` (what one
+    object's templates are rendered from) and ``render(key) -> TemplateSet``."""
+
+    needs_fit: bool = False  # its objects are the fit stage's Gaussians
+
+    def input_file(self, key: str) -> Path:
+        raise NotImplementedError
+
+    def render(self, key: str) -> tmpl.TemplateSet:
+        raise NotImplementedError
+
+
+def _entry(cfg):
+    tcfg = cfg.templates
+    name = str(tcfg.source)
+    if name not in tcfg.sources:
+        raise ConfigError(f"templates.source={name!r}: expected one of "
+                          f"{', '.join(sorted(tcfg.sources))} (templates.sources)")
+    return name, tcfg.sources[name]
+
+
+def source_class(cfg) -> type[TemplateSource]:
+    """The class of ``cfg.templates.source`` (its ``templates.sources`` entry's ``_target_``),
+    for what it is without building it (``needs_fit``)."""
+    name, node = _entry(cfg)
+    if "_target_" not in node:
+        raise ConfigError(f"templates.sources.{name} has no `_target_`")
+    return get_class(str(node._target_))
+
+
+def build_template_source(cfg, dataset, paths: RunPaths) -> TemplateSource:
+    """The ``TemplateSource`` of ``cfg.templates.source`` for ``dataset``, writing under
+    ``paths`` (``cfg.templates``, ``cfg.renderer``, ``cfg.device``, ``cfg.fit.background`` for
+    the sources that use them)."""
+    name, node = _entry(cfg)
+    return build(node, "templates.source", cfg=cfg, dataset=dataset, paths=paths)
+
+
+class GaussianTemplates(TemplateSource):
+    """``templates.source=static``: the fitted Gaussian object (``pipeline.render.templates.
+    render_gaussian_templates``), by the ``cfg.renderer`` rasterizer on ``cfg.device``, on the
+    fit's background."""
+
+    needs_fit = True
+
+    def __init__(self, *, cfg, dataset, paths: RunPaths) -> None:
+        from pipeline.gaussians.rasterize import build_rasterizer
+
+        self.paths, self.tcfg, self.device = paths, cfg.templates, str(cfg.device)
+        self.rasterizer = build_rasterizer(cfg.renderer)
+        self.background = tuple(cfg.fit.background)
+
+    def input_file(self, key: str) -> Path:
+        return self.paths.gaussian(key)
+
+    def render(self, key: str) -> tmpl.TemplateSet:
+        from pipeline.formats.gaussians import read_gaussians_ply
+
+        ply = self.input_file(key)
+        if not ply.is_file():
+            raise FileFormatError(f"Gaussian object not found: {ply} (run "
+                                  "`python -m stages.fit_gaussians` first)")
+        return tmpl.render_gaussian_templates(read_gaussians_ply(ply), self.tcfg,
+                                              str(self.tcfg.camera_model), self.rasterizer,
+                                              self.device, self.background)
+
+
+class CadTemplates(TemplateSource):
+    """``templates.source=cad``: the dataset's CAD mesh, ray-cast (``pipeline.render.templates.
+    render_cad_templates``)."""
+
+    def __init__(self, *, cfg, dataset, paths: RunPaths) -> None:
+        self.ds, self.tcfg = dataset, cfg.templates
+
+    def input_file(self, key: str) -> Path:
+        return self.ds.model_path(parse_obj_key(key))
+
+    def render(self, key: str) -> tmpl.TemplateSet:
+        from pipeline.render.mesh import load_textured_mesh
+
+        return tmpl.render_cad_templates(load_textured_mesh(self.input_file(key)), self.tcfg,
+                                         str(self.tcfg.camera_model))
