@@ -5,6 +5,10 @@ visib_gt_min: 0.1        # GT with visib_fract below this: ignore=True, iscrowd=
 iou_thresholds: [0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9, 0.95]  # COCO 0.50:0.05:0.95
 max_dets: [1, 10, 100]   # per image and object id; AP uses the last, AR1/AR10/AR100 each
 evaluator: numpy         # numpy (vectorised, default) | faster (faster-coco-eval) | pycocotools (reference)
+evaluators:              # the class of each evaluator, by name (pipeline/metrics/cocoeval_bop.py)
+  numpy: {_target_: pipeline.metrics.cocoeval_bop.NumpyEvaluator}
+  faster: {_target_: pipeline.metrics.cocoeval_bop.FasterEvaluator}
+  pycocotools: {_target_: pipeline.metrics.cocoeval_bop.PycocotoolsEvaluator}
 time_tolerance_s: 0.001  # records of one image must agree on `time` within this (BOP: 1 ms)
 plots: true              # per_object_ap.png, pr_curve.png
 gt_cache: true           # keep the COCO GT in outputs/<ds>/scores/gt_cache/ (keyed by settings + file stamps)

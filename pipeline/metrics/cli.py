@@ -26,7 +26,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from pipeline.metrics.cocoeval_bop import EVALUATORS
+from pipeline.metrics.cocoeval_bop import evaluator_names
 from pipeline.metrics.evaluate import format_report, score_results_file, write_scores
 from pipeline.metrics.results import parse_result_filename
 from pipeline.utils.files import FileFormatError
@@ -56,7 +56,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--modalities", default=None,
                    help="comma-separated per-modality file suffixes to try per scene "
                         "(default: detected from the scene_camera_<modality>.json files)")
-    p.add_argument("--evaluator", choices=EVALUATORS, default="numpy")
+    p.add_argument("--evaluator", choices=evaluator_names(), default="numpy")
     p.add_argument("--visib-gt-min", type=float, default=0.1,
                    help="GT with visib_fract below this is ignored (default: %(default)s)")
     p.add_argument("--time-tolerance-s", type=float, default=0.001)

@@ -33,27 +33,31 @@ Three implementations:
   less CPU than faster-coco-eval and ~14x less than pycocotools
   (``bench/bench_score.py``); the default (``score.evaluator``).
 
-``make_coco`` builds a COCO API object from an in-memory dict (stock ``COCO()`` takes only a
-file path) and ``evaluate_bbox`` runs any evaluator and returns the accumulated arrays
-(``pipeline.metrics.coco_arrays``: the parameters and arrays all three share, so that
-``fast_eval`` never imports this module).
+Each is an ``Evaluator`` (``NumpyEvaluator``, ``FasterEvaluator``, ``PycocotoolsEvaluator``),
+named in ``conf/score/default.yaml``: ``score.evaluator`` is a key of ``score.evaluators``,
+whose ``_target_`` is the class (``build_evaluator``). ``make_coco`` builds a COCO API object
+from an in-memory dict (stock ``COCO()`` takes only a file path) and ``evaluate_bbox`` runs an
+evaluator and returns the accumulated arrays (``pipeline.metrics.coco_arrays``: the parameters
+and arrays all three share, so that ``fast_eval`` never imports this module).
 """
 
 from __future__ import annotations
 
 import contextlib
 import io
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
+from omegaconf import OmegaConf
 from pycocotools.coco import COCO as PyCOCO
 from pycocotools.cocoeval import COCOeval as PyCOCOeval
 
+from pipeline.config import CONF_DIR, ConfigError, build
 from pipeline.metrics.coco_arrays import CocoEvalArrays, Detections, coco_iou_thresholds
 from pipeline.metrics.fast_eval import accumulate_arrays, match_arrays
 
-EVALUATORS = ("numpy", "faster", "pycocotools")
 
 def _restore_ignore(anns: dict[int, dict], flags: dict[int, Any]) -> None:
     """Apply the BOP fork's rule to every GT annotation dict, in place."""
@@ -111,18 +115,12 @@ def _bop_fast_class() -> type:
     return BopCOCOevalFast
 
 
-def make_coco(dataset: dict, evaluator: str = "pycocotools") -> Any:
-    """COCO API object (of the evaluator's library) over an in-memory COCO dict.
+def make_coco(dataset: dict, coco_class: type = PyCOCO) -> Any:
+    """COCO API object (of ``coco_class``: an evaluator's library) over an in-memory COCO dict.
 
     The dict is indexed, not copied: the evaluators write into its annotation dicts.
     """
-    if evaluator == "pycocotools":
-        coco = PyCOCO()
-    elif evaluator == "faster":
-        FastCOCO, _ = _faster_classes()
-        coco = FastCOCO()
-    else:
-        raise ValueError(f"unknown evaluator {evaluator!r}: choose one of {EVALUATORS}")
+    coco = coco_class()
     coco.dataset = dataset
     with contextlib.redirect_stdout(io.StringIO()):
         coco.createIndex()
@@ -132,7 +130,7 @@ def make_coco(dataset: dict, evaluator: str = "pycocotools") -> Any:
 def evaluate_bbox(
     gt: dict,
     dets: list[dict] | Detections,
-    evaluator: str = "numpy",
+    evaluator: Evaluator | str = "numpy",
     iou_thrs: Sequence[float] | None = None,
     max_dets: Sequence[int] = (1, 10, 100),
 ) -> CocoEvalArrays:
@@ -143,8 +141,8 @@ def evaluate_bbox(
             ``bbox``, ``categories``); the COCO evaluators modify its annotation dicts.
         dets: non-empty detections ``{image_id, category_id, bbox [4], score}`` whose image ids
             are all in ``gt`` (dicts are modified in place by ``loadRes``).
-        evaluator: ``numpy`` (``fast_eval``), ``faster`` (faster-coco-eval) or
-            ``pycocotools`` (the reference).
+        evaluator: an ``Evaluator``, or its name in ``conf/score/default.yaml`` (``numpy``,
+            ``faster``, ``pycocotools``: the reference).
         iou_thrs: IoU thresholds [T]; None: COCO's 0.50:0.05:0.95.
         max_dets: [M] detections kept per image and category (sorted by score).
     """
@@ -152,10 +150,27 @@ def evaluate_bbox(
         raise ValueError("evaluate_bbox needs at least one detection (the toolkit scores -1)")
     if len(max_dets) != 3:
         raise ValueError(f"score.max_dets must have three values like [1, 10, 100], got {max_dets}")
-    if evaluator not in EVALUATORS:
-        raise ValueError(f"unknown evaluator {evaluator!r}: choose one of {EVALUATORS} "
-                         "(score.evaluator)")
-    if evaluator == "numpy":
+    return as_evaluator(evaluator)(gt, dets, iou_thrs, max_dets)
+
+
+class Evaluator:
+    """One implementation of the bbox COCOeval with BOP's ignore flag (module docstring):
+    ``evaluator(gt, dets, iou_thrs, max_dets) -> CocoEvalArrays`` (``evaluate_bbox``'s
+    arguments, checked there); ``name`` as ``score.evaluator`` and ``scores.json`` say it."""
+
+    name: str
+
+    def __call__(self, gt: dict, dets: list[dict] | Detections, iou_thrs: Sequence[float] | None,
+                 max_dets: Sequence[int]) -> CocoEvalArrays:
+        raise NotImplementedError
+
+
+class NumpyEvaluator(Evaluator):
+    """``numpy``: evaluate + accumulate on flat arrays (``pipeline.metrics.fast_eval``)."""
+
+    name = "numpy"
+
+    def __call__(self, gt, dets, iou_thrs, max_dets) -> CocoEvalArrays:
         d = dets if isinstance(dets, Detections) else Detections.from_dicts(dets)
         anns = gt["annotations"]
         if any(a.get("iscrowd", 0) for a in anns):
@@ -171,34 +186,103 @@ def evaluate_bbox(
             img_ids=[im["id"] for im in gt["images"]],
             cat_ids=[c["id"] for c in gt["categories"]],
             iou_thrs=iou_thrs, max_dets=max_dets))
-    if isinstance(dets, Detections):
-        dets = dets.to_dicts()
-    coco_gt = make_coco(gt, evaluator)
-    quiet = contextlib.redirect_stdout(io.StringIO())
-    with quiet:
-        coco_dt = coco_gt.loadRes(dets)
-    if evaluator == "pycocotools":
-        ev = BopCOCOeval(coco_gt, coco_dt, "bbox")
-    else:
-        ev = _bop_fast_class()(coco_gt, coco_dt, "bbox", print_function=lambda *a, **k: None)
-    ev.params.imgIds = sorted(coco_gt.getImgIds())
-    ev.params.iouThrs = coco_iou_thresholds(iou_thrs)
-    ev.params.maxDets = [int(m) for m in max_dets]
-    with contextlib.redirect_stdout(io.StringIO()):
-        ev.evaluate()
-        ev.accumulate()
-        stats = None
-        if evaluator == "pycocotools":
-            ev.summarize()
-            stats = np.asarray(ev.stats, dtype=np.float64)
-    p = ev.params
-    return CocoEvalArrays(
-        precision=np.asarray(ev.eval["precision"], dtype=np.float64),
-        recall=np.asarray(ev.eval["recall"], dtype=np.float64),
-        iou_thrs=np.asarray(p.iouThrs, dtype=np.float64),
-        rec_thrs=np.asarray(p.recThrs, dtype=np.float64),
-        cat_ids=[int(c) for c in p.catIds],
-        area_labels=list(p.areaRngLbl),
-        max_dets=[int(m) for m in p.maxDets],
-        stats=stats,
-    )
+
+
+class CocoApiEvaluator(Evaluator):
+    """An evaluator of a COCO API library: its COCO object over the GT dict, ``loadRes``, its
+    COCOeval with the ignore flag kept (``cocoeval``); the ``reference`` one also runs its own
+    ``summarize`` (``CocoEvalArrays.stats``)."""
+
+    reference = False
+
+    def coco_class(self) -> type:
+        raise NotImplementedError
+
+    def cocoeval(self, coco_gt: Any, coco_dt: Any) -> Any:
+        raise NotImplementedError
+
+    def coco(self, dataset: dict) -> Any:
+        """``make_coco`` of this evaluator's library."""
+        return make_coco(dataset, self.coco_class())
+
+    def __call__(self, gt, dets, iou_thrs, max_dets) -> CocoEvalArrays:
+        if isinstance(dets, Detections):
+            dets = dets.to_dicts()
+        coco_gt = self.coco(gt)
+        quiet = contextlib.redirect_stdout(io.StringIO())
+        with quiet:
+            coco_dt = coco_gt.loadRes(dets)
+        ev = self.cocoeval(coco_gt, coco_dt)
+        ev.params.imgIds = sorted(coco_gt.getImgIds())
+        ev.params.iouThrs = coco_iou_thresholds(iou_thrs)
+        ev.params.maxDets = [int(m) for m in max_dets]
+        with contextlib.redirect_stdout(io.StringIO()):
+            ev.evaluate()
+            ev.accumulate()
+            stats = None
+            if self.reference:
+                ev.summarize()
+                stats = np.asarray(ev.stats, dtype=np.float64)
+        p = ev.params
+        return CocoEvalArrays(
+            precision=np.asarray(ev.eval["precision"], dtype=np.float64),
+            recall=np.asarray(ev.eval["recall"], dtype=np.float64),
+            iou_thrs=np.asarray(p.iouThrs, dtype=np.float64),
+            rec_thrs=np.asarray(p.recThrs, dtype=np.float64),
+            cat_ids=[int(c) for c in p.catIds],
+            area_labels=list(p.areaRngLbl),
+            max_dets=[int(m) for m in p.maxDets],
+            stats=stats,
+        )
+
+
+class PycocotoolsEvaluator(CocoApiEvaluator):
+    """``pycocotools``: stock pycocotools with ``BopCOCOeval`` (the reference)."""
+
+    name, reference = "pycocotools", True
+
+    def coco_class(self) -> type:
+        return PyCOCO
+
+    def cocoeval(self, coco_gt, coco_dt):
+        return BopCOCOeval(coco_gt, coco_dt, "bbox")
+
+
+class FasterEvaluator(CocoApiEvaluator):
+    """``faster``: faster-coco-eval's C++ COCOeval, ignore flag kept (``BopCOCOevalFast``)."""
+
+    name = "faster"
+
+    def coco_class(self) -> type:
+        return _faster_classes()[0]
+
+    def cocoeval(self, coco_gt, coco_dt):
+        return _bop_fast_class()(coco_gt, coco_dt, "bbox", print_function=lambda *a, **k: None)
+
+
+SCORE_CONF = CONF_DIR / "score" / "default.yaml"
+
+
+@lru_cache(maxsize=1)
+def _default_evaluators() -> Mapping:
+    return OmegaConf.load(SCORE_CONF).evaluators
+
+
+def evaluator_names() -> tuple[str, ...]:
+    """The evaluators ``conf/score/default.yaml`` names (``score.evaluators``)."""
+    return tuple(str(k) for k in _default_evaluators())
+
+
+def build_evaluator(name: str, evaluators: Mapping | None = None) -> Evaluator:
+    """The evaluator called ``name`` in ``evaluators`` (``cfg.score.evaluators``; by default
+    those of ``conf/score/default.yaml``), built by its ``_target_``."""
+    evaluators = _default_evaluators() if evaluators is None else evaluators
+    if name not in evaluators:
+        raise ConfigError(f"score.evaluator={name!r}: expected one of "
+                          f"{', '.join(str(k) for k in evaluators)} (score.evaluators)")
+    return build(evaluators[name], "score.evaluator")
+
+
+def as_evaluator(evaluator: Evaluator | str) -> Evaluator:
+    """``evaluator``, or the one of that name (``build_evaluator``)."""
+    return evaluator if isinstance(evaluator, Evaluator) else build_evaluator(str(evaluator))

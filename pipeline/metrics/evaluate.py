@@ -19,6 +19,7 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
+from pipeline.metrics.cocoeval_bop import Evaluator
 from pipeline.metrics.gt import build_coco_gt
 from pipeline.metrics.results import load_results_json, parse_result_filename
 from pipeline.metrics.scorer import DetectionScores, score_results
@@ -85,7 +86,7 @@ def score_results_file(
     results_path: str | Path,
     targets_filename: str = "test_targets_bop24.json",
     visib_gt_min: float = 0.1,
-    evaluator: str = "numpy",
+    evaluator: Evaluator | str = "numpy",
     iou_thresholds: Sequence[float] | None = None,
     max_dets: Sequence[int] = (1, 10, 100),
     time_tolerance_s: float = 0.001,

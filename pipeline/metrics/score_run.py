@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from pipeline.layout import METRICS, REPORT, RunPaths
+from pipeline.metrics.cocoeval_bop import build_evaluator
 from pipeline.metrics.evaluate import problems_of_reports, score_results_file, write_scores
 from pipeline.render.sources import source_class
 from pipeline.utils.files import FileFormatError, read_json
@@ -67,7 +68,8 @@ def score_run(dataset, cfg, paths: RunPaths) -> tuple[Any, dict[str, int]]:
     sc = cfg.score
     scores = score_results_file(
         dataset, paths.results_file, cfg.dataset.targets_file, float(sc.visib_gt_min),
-        str(sc.evaluator), list(sc.iou_thresholds), list(sc.max_dets),
+        build_evaluator(str(sc.evaluator), sc.evaluators), list(sc.iou_thresholds),
+        list(sc.max_dets),
         float(sc.time_tolerance_s), gt_cache_dir=paths.gt_cache if sc.gt_cache else None,
         skip_broken_gt=bool(sc.get("skip_broken_gt", False)))
     problems = problems_of_reports(upstream_reports(paths, source_class(cfg).needs_fit))

@@ -38,7 +38,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from pipeline.metrics.coco_arrays import CocoEvalArrays, Detections, summarize
-from pipeline.metrics.cocoeval_bop import evaluate_bbox
+from pipeline.metrics.cocoeval_bop import Evaluator, as_evaluator, evaluate_bbox
 from pipeline.metrics.results import average_time_per_image, read_results_table
 
 log = logging.getLogger(__name__)
@@ -112,7 +112,7 @@ def _pr_curves(arr: CocoEvalArrays) -> tuple[np.ndarray, np.ndarray]:
 def score_results(
     gt: dict,
     records: list[dict],
-    evaluator: str = "numpy",
+    evaluator: Evaluator | str = "numpy",
     iou_thresholds: Sequence[float] | None = None,
     max_dets: Sequence[int] = (1, 10, 100),
     time_tolerance_s: float = 0.001,
@@ -124,10 +124,12 @@ def score_results(
         gt: COCO GT dict from ``pipeline.metrics.gt.build_coco_gt`` (images carry
             ``scene_id``/``im_id``); it is copied, not modified.
         records: parsed BOP results (list of dicts); not modified.
-        evaluator: ``numpy`` (``fast_eval``), ``faster`` (faster-coco-eval, C++) or
-            ``pycocotools`` (the reference).
+        evaluator: an ``Evaluator`` or its name (``pipeline.metrics.cocoeval_bop``: ``numpy``
+            (``fast_eval``), ``faster`` (faster-coco-eval, C++) or ``pycocotools``, the
+            reference).
         source: the file name, for error messages.
     """
+    evaluator = as_evaluator(evaluator)
     table = read_results_table(records, source, time_tolerance_s)
     img_of = {(im["scene_id"], im["im_id"]): im["id"] for im in gt["images"]}
     cat_ids = {c["id"] for c in gt["categories"]}
@@ -161,7 +163,7 @@ def score_results(
             gt_counts[a["category_id"]][1 if a.get("ignore", 0) else 0] += 1
     common = dict(n_images=len(gt["images"]), n_records=len(records), n_scored=len(dets),
                   n_dropped_not_target=n_not_target, n_dropped_empty_bbox=n_empty,
-                  n_unknown_category=n_unknown, evaluator=evaluator,
+                  n_unknown_category=n_unknown, evaluator=evaluator.name,
                   unknown_objects=list(gt.get("unknown_objects", [])),
                   gt_errors=list(gt.get("gt_errors", [])))
     if not dets:

@@ -14,7 +14,7 @@ from pycocotools.coco import COCO
 from pycocotools.cocoeval import COCOeval
 
 from pipeline.metrics.coco_arrays import summarize
-from pipeline.metrics.cocoeval_bop import evaluate_bbox, make_coco
+from pipeline.metrics.cocoeval_bop import FasterEvaluator, evaluate_bbox
 from pipeline.metrics.scorer import BOP_STATS, score_results
 
 
@@ -112,7 +112,7 @@ def test_summarize_equals_pycocotools_summarize():
 def _stock_faster_ap(gt, dets):
     from faster_coco_eval import COCOeval_faster
 
-    coco_gt = make_coco(copy.deepcopy(gt), "faster")
+    coco_gt = FasterEvaluator().coco(copy.deepcopy(gt))
     coco_dt = coco_gt.loadRes(copy.deepcopy(dets))
     ev = COCOeval_faster(coco_gt, coco_dt, "bbox", print_function=lambda *a, **k: None)
     ev.evaluate()

@@ -66,3 +66,21 @@ def test_artifacts_text():
     text = format_report(s, "x")
     assert "AP 100.0" in text and "time/image 0.200 s" in text
     assert s.average_time_per_image == pytest.approx(0.2)
+
+
+def test_evaluators_are_built_by_name_from_the_score_config():
+    from pipeline.config import ConfigError, load_config
+    from pipeline.metrics.cocoeval_bop import (
+        NumpyEvaluator,
+        PycocotoolsEvaluator,
+        build_evaluator,
+        evaluator_names,
+    )
+
+    assert evaluator_names() == ("numpy", "faster", "pycocotools")
+    sc = load_config(["score.evaluator=pycocotools"]).score
+    ev = build_evaluator(str(sc.evaluator), sc.evaluators)
+    assert isinstance(ev, PycocotoolsEvaluator) and ev.reference
+    assert isinstance(build_evaluator("numpy"), NumpyEvaluator)
+    with pytest.raises(ConfigError, match="score.evaluator='cocoapi'.*numpy, faster, pycocotools"):
+        build_evaluator("cocoapi", sc.evaluators)

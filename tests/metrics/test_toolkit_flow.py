@@ -13,7 +13,7 @@ import io
 import numpy as np
 import pytest
 
-from pipeline.metrics.cocoeval_bop import BopCOCOeval, make_coco
+from pipeline.metrics.cocoeval_bop import BopCOCOeval, PycocotoolsEvaluator
 from pipeline.metrics.gt import target_images
 from pipeline.metrics.scorer import BOP_STATS, score_results
 
@@ -93,7 +93,7 @@ def toolkit_flow(scenes, targets, recs, cats) -> np.ndarray:
         for r in res:
             r["image_id"] += img_off
         dataset_res += res
-    coco_gt = make_coco(dataset_ann, "pycocotools")
+    coco_gt = PycocotoolsEvaluator().coco(dataset_ann)
     with contextlib.redirect_stdout(io.StringIO()):
         coco_dt = coco_gt.loadRes(dataset_res)
         ev = BopCOCOeval(coco_gt, coco_dt, "bbox")
