@@ -59,12 +59,12 @@ def build(node: Mapping, what: str, name: str = "name", pass_name: bool = False,
         ConfigError: no ``_target_``, or the keys do not fit the constructor's arguments.
         MissingBackendPackage: the class's module needs a package that is not installed.
     """
-    if "_target_" not in node:
-        raise ConfigError(f"config group `{what}` has no `_target_`: cannot build the back-end "
-                          f"(keys: {sorted(node.keys())})")
     d = OmegaConf.to_container(node, resolve=True) if isinstance(node, DictConfig) \
         else dict(node)
-    choice = str(d.get(name, "?"))  # (a back-end of another kind's group may have none)
+    if "_target_" not in d:
+        raise ConfigError(f"config group `{what}` has no `_target_`: cannot build the back-end "
+                          f"(keys: {sorted(d)})")
+    label = f"{what}={d[name]}" if name in d else what  # (a group may have no name key)
     if not pass_name:
         d.pop(name, None)
     target = str(d.pop("_target_"))
@@ -74,11 +74,11 @@ def build(node: Mapping, what: str, name: str = "name", pass_name: bool = False,
         try:
             inspect.signature(cls).bind(**d)
         except TypeError as e:
-            raise ConfigError(f"{what}={choice} ({target}): {e} (the keys of the group are "
+            raise ConfigError(f"{label} ({target}): {e} (the keys of the group are "
                               "the constructor's arguments)") from None
         return cls(**d)
     except ImportError as e:  # a package of the models extra is not installed
         raise MissingBackendPackage(
-            f"{what}={choice} needs the Python package {e.name or ''!r}, which is not installed "
+            f"{label} needs the Python package {e.name or ''!r}, which is not installed "
             f"({e}): it comes with the project's 'models' extra: "
             f"pip install -e '.[models]' (make test's .venv-test has it)") from e

@@ -1,6 +1,7 @@
 # The Gaussian fit of model-free onboarding at the paper's settings (GFreeDet / GaussianObject):
 # one Gaussian object per object fitted to the static onboarding frames (up + down), which
 # render_templates then renders (templates.source=static).
+_target_: pipeline.gaussians.onboard.GaussianFit
 masks: estimated        # estimated (onboard_masks stage) | gt (the dataset's mask_visib)
 sides: [up, down]
 crop_size: 256          # masked, zoomed square crops (px)

@@ -1,22 +1,139 @@
 """Onboard one object of a BOP dataset: load its crops, fit its Gaussians, evaluate, save; and
-the fit stage's ``metrics.json`` over all objects (``fit_metrics``)."""
+the fit stage's ``metrics.json`` over all objects (``fit_metrics``).
+
+The fit is ``GaussianFit``, built from ``conf/fit/<name>.yaml`` by its ``_target_``
+(``build_fit(cfg.fit)``): every setting a field (``pipeline.gaussians.fit`` reads them by
+name), the groups ``loss``, ``lr``, ``densify`` their own records; a key the YAML lacks or the
+fit does not take is a ``ConfigError`` naming it.
+"""
 
 from __future__ import annotations
 
 import math
 import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 import numpy as np
 
+from pipeline.config import ConfigError, build
 from pipeline.formats.gaussians import write_gaussians_ply
 from pipeline.gaussians.evaluate import evaluate_views
 from pipeline.gaussians.fit import fit_gaussians
 from pipeline.gaussians.model import Gaussians
-from pipeline.gaussians.rasterize import build_rasterizer
+from pipeline.gaussians.rasterize import Rasterizer, build_rasterizer
 from pipeline.gaussians.views import load_onboarding_views, split_holdout
 from pipeline.layout import Layout, obj_key
 from pipeline.utils.files import read_json, write_json
+
+MASKS = ("estimated", "gt")  # fit.masks: the onboard_masks stage's masks, or the shipped ones
+
+
+@dataclass(frozen=True, kw_only=True)
+class LossWeights:
+    """``fit.loss``: weights of the L1, D-SSIM and silhouette (alpha BCE) terms."""
+
+    l1: float
+    ssim: float
+    silhouette: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class LearningRates:
+    """``fit.lr``: Adam's per-parameter rates (``means`` x the scene scale, decayed to
+    ``means_final_factor`` of it)."""
+
+    means: float
+    means_final_factor: float
+    quats: float
+    scales: float
+    opacities: float
+    sh0: float
+    shN: float
+
+
+@dataclass(frozen=True, kw_only=True)
+class Densify:
+    """``fit.densify``: 3DGS densification (``pipeline.gaussians.fit``)."""
+
+    start: int
+    every: int
+    grow_grad2d: float
+    grow_scale3d: float
+    prune_opacity: float
+    prune_scale3d: float
+    max_gaussians: int
+
+
+@dataclass(frozen=True, kw_only=True)
+class GaussianFit:
+    """The Gaussian fit of an object's static onboarding frames (the settings are those of
+    ``conf/fit/default.yaml``, described there): ``load_views``, ``fit``, ``evaluate``."""
+
+    masks: str
+    sides: Sequence[str]
+    crop_size: int
+    crop_pad: float
+    min_mask_px: int
+    holdout_every: int
+    background: Sequence[float]
+    hull_views: int
+    hull_tolerance: int
+    hull_coarse_res: int
+    hull_res: int
+    hull_box_margin: float
+    init_max_points: int
+    init_scale: float
+    init_opacity: float
+    iterations: int
+    log_every: int
+    sh_degree: int
+    sh_increase_every: int
+    opacity_reset_every: int
+    densify_until: int
+    max_bad_steps: int
+    loss: LossWeights
+    lr: LearningRates
+    densify: Densify
+    eval_alpha_threshold: float
+
+    def __post_init__(self) -> None:
+        if self.masks not in MASKS:
+            raise ConfigError(f"fit.masks must be one of {', '.join(MASKS)}, got {self.masks!r}")
+        set_ = object.__setattr__  # (frozen)
+        set_(self, "sides", tuple(self.sides))
+        set_(self, "background", tuple(self.background))
+        for f in fields(self):
+            group = {"loss": LossWeights, "lr": LearningRates, "densify": Densify}.get(f.name)
+            value = getattr(self, f.name)
+            if group is not None and isinstance(value, Mapping):
+                try:
+                    set_(self, f.name, group(**value))
+                except TypeError as e:
+                    raise ConfigError(f"fit.{f.name}: {e}") from None
+
+    def load_views(self, dataset, obj_id: int, masks_dir: Path | None) -> list:
+        """The crops of every onboarding frame of ``obj_id`` (``load_onboarding_views``), on
+        the fit's background."""
+        return load_onboarding_views(dataset, obj_id, self, masks_dir,
+                                     np.asarray(self.background, dtype=np.float32))
+
+    def fit(self, train: list, rasterizer: Rasterizer, device: str, seed: int,
+            gray: bool = False, log_name: str = "fit") -> tuple[Gaussians, dict]:
+        """Gaussians fitted to the ``train`` views (``fit_gaussians``)."""
+        return fit_gaussians(train, self, rasterizer, device, seed, gray=gray,
+                             log_every=int(self.log_every), log_name=log_name)
+
+    def evaluate(self, g: Gaussians, views: list, rasterizer: Rasterizer, device: str,
+                 gray: bool = False) -> dict:
+        """Masked PSNR and alpha IoU on the held-out ``views`` (``evaluate_views``)."""
+        return evaluate_views(g, views, self, rasterizer, device, gray=gray)
+
+
+def build_fit(cfg_fit) -> GaussianFit:
+    """The fit of ``cfg.fit`` (its ``_target_``)."""
+    return build(cfg_fit, "fit")
 
 
 def _finite(x: float) -> float | None:
@@ -27,18 +144,16 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
     """Fit ``obj_id`` with ``cfg.fit`` / ``cfg.renderer`` on ``cfg.device``; write
     ``obj_XXXXXX.ply`` and ``obj_XXXXXX.json`` (metrics) into ``out_dir``."""
     t0 = time.perf_counter()
-    onb = cfg.fit
-    bg = np.asarray(list(onb.background), dtype=np.float32)
-    views = load_onboarding_views(dataset, obj_id, onb,
-                                  Layout.from_config(cfg).onboarding_masks(cfg.dataset.name), bg)
+    onb = build_fit(cfg.fit)
+    views = onb.load_views(dataset, obj_id,
+                           Layout.from_config(cfg).onboarding_masks(cfg.dataset.name))
     train, test = split_holdout(views, int(onb.holdout_every))
-    gray = str(cfg.dataset.get("color", "rgb")) == "gray"
+    gray = str(cfg.dataset.color) == "gray"
     t_load = time.perf_counter() - t0
     raster = build_rasterizer(cfg.renderer)
-    g, stats = fit_gaussians(train, onb, raster, str(cfg.device), int(cfg.seed) + obj_id,
-                             gray=gray, log_every=int(onb.get("log_every", 0)),
-                             log_name=obj_key(obj_id))
-    ev = evaluate_views(g, test, onb, raster, str(cfg.device), gray=gray)
+    g, stats = onb.fit(train, raster, str(cfg.device), int(cfg.seed) + obj_id, gray=gray,
+                       log_name=obj_key(obj_id))
+    ev = onb.evaluate(g, test, raster, str(cfg.device), gray=gray)
     name = obj_key(obj_id)
     write_gaussians_ply(Path(out_dir) / f"{name}.ply", g)
     metrics = {"obj_id": obj_id, "psnr_masked": _finite(ev["psnr_masked"]),
