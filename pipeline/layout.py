@@ -125,7 +125,7 @@ def default_method(segmentor: str, source: str) -> str:
 
 def method_name(cfg) -> str:
     """``matching.method_name``, or ``default_method`` of the segmenter and template source."""
-    if cfg.matching.get("method_name"):
+    if cfg.matching.method_name:
         return str(cfg.matching.method_name)
     return default_method(str(cfg.segmentor.name), str(cfg.templates.source))
 
@@ -173,10 +173,8 @@ class Layout:
 
     @classmethod
     def from_config(cls, cfg) -> Layout:
-        """``cfg.outputs_root`` with ``cfg.paths`` (the defaults where a config has none)."""
-        paths = cfg.get("paths") if hasattr(cfg, "get") else None
-        return cls(cfg.outputs_root, None if paths is None else
-                   {str(k): str(v) for k, v in paths.items()})
+        """``cfg.outputs_root`` with ``cfg.paths`` (``conf/paths/``)."""
+        return cls(cfg.outputs_root, {str(k): str(v) for k, v in cfg.paths.items()})
 
     @classmethod
     def at(cls, root: str | Path) -> Layout:

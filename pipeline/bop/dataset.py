@@ -29,7 +29,7 @@ Real downloads: a split may be spread over several folders (HOT3D ships ``test_q
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from pathlib import Path
@@ -274,19 +274,23 @@ class BopDataset:
         self._scene_dirs: dict[int, Path] | None = None
 
     @staticmethod
-    def from_config(ds_cfg: Any) -> BopDataset:
-        """From a ``conf/dataset/*.yaml`` node (``root, split, modalities, image_ext, ...``)."""
-        g = ds_cfg.get if hasattr(ds_cfg, "get") else lambda k, d=None: getattr(ds_cfg, k, d)
-        root = Path(g("root"))
+    def from_config(ds_cfg: Mapping[str, Any]) -> BopDataset:
+        """From a ``conf/dataset/*.yaml`` node (``root, split, modalities, image_ext, ...``).
+
+        Every dataset config sets ``name, kind, root, split, modalities, image_ext,
+        onboarding_split, onboarding_modalities``; ``split_folders`` (HOT3D's per-device test
+        folders), ``models_dir`` (a real dataset's CAD folder, e.g. ``models_eval``) and
+        ``max_image_pixels`` only some do (``BopDataset``'s defaults otherwise)."""
+        c = ds_cfg
+        root = Path(c["root"])
         if not root.is_dir():
-            kind = g("kind", "real")
-            hint = ("build it first: python -m stages.data dataset=" + str(g("name"))
-                    if kind == "synthetic" else
+            hint = ("build it first: python -m stages.data dataset=" + str(c["name"])
+                    if c["kind"] == "synthetic" else
                     "set BOP_ROOT (the folder holding the BOP datasets) or dataset.root=<path>")
-            raise FileFormatError(f"dataset {g('name')!r}: root {root} not found; {hint}")
-        return BopDataset(root, g("split", "test"), g("modalities"), g("image_ext"),
-                          g("onboarding_split", "onboarding_static"), g("onboarding_modalities"),
-                          g("split_folders"), g("models_dir", "models"), g("max_image_pixels"))
+            raise FileFormatError(f"dataset {c['name']!r}: root {root} not found; {hint}")
+        return BopDataset(root, c["split"], c["modalities"], c["image_ext"],
+                          c["onboarding_split"], c["onboarding_modalities"],
+                          c.get("split_folders"), c.get("models_dir"), c.get("max_image_pixels"))
 
     @property
     def split_dir(self) -> Path:

@@ -71,8 +71,8 @@ def unit_options(cfg) -> dict:
     ``factory`` (the runner passes it for a ``distributed`` stage)."""
     e = cfg.engine
     out = {"fail_fast": bool(e.fail_fast), "progress": bool(e.progress),
-           "redo": bool(e.get("redo", False))}
-    if e.get("name") == "ray":
+           "redo": bool(e.redo)}
+    if e.name == "ray":
         out["ray"] = ray_options(cfg)
     return out
 
@@ -84,7 +84,7 @@ def ray_options(cfg) -> dict:
 
     opts = OmegaConf.to_container(cfg.engine.ray, resolve=True)
     if opts.get("num_gpus_per_actor") is None:
-        opts["num_gpus_per_actor"] = 1 if str(cfg.get("device", "cpu")).startswith("cuda") else 0
+        opts["num_gpus_per_actor"] = 1 if str(cfg.device).startswith("cuda") else 0
     return opts
 
 
@@ -128,7 +128,7 @@ class StageRun:
 
     @property
     def strict(self) -> bool:
-        return bool(self.cfg.engine.get("strict", False))
+        return bool(self.cfg.engine.strict)
 
 
 @dataclass
@@ -192,7 +192,7 @@ class Stage:
         else:
             from pipeline.engine.lock import lock_dir
 
-            lock_dir(folder, float(cfg.engine.get("lock_wait_s", 0)))
+            lock_dir(folder, float(cfg.engine.lock_wait_s))
             run.out = Path(folder)
         run.work = self.make_work(cfg)
         run.keys = list(self.units(run))
@@ -207,7 +207,7 @@ class Stage:
         if self.parallel or "ray" in opts:
             opts["factory"] = (str(self.factory), argv)
             if self.parallel:
-                opts["workers"] = int(cfg.engine.get("workers", 1))
+                opts["workers"] = int(cfg.engine.workers)
             if self.cost is not None:
                 opts["cost"] = lambda k: self.cost(run, k)
         report = run_units(self.name, [k for k in run.keys if k not in run.left_out], run.work,

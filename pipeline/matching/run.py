@@ -58,7 +58,7 @@ def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
         return ImageMatch(det, time.perf_counter() - t0, 0)
     cls_l, pat_l, val_l = [], [], []
     step = int(mcfg.proposal_batch)
-    backend = str(mcfg.get("crop_backend", "auto"))
+    backend = str(mcfg.crop_backend)
     if backend not in ("auto", "cv2", "torch"):
         raise ValueError(f"matching.crop_backend={backend!r}: expected auto, cv2 or torch")
     on_device = backend == "torch" or (backend == "auto" and dev.type == "cuda")

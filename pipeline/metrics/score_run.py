@@ -71,7 +71,7 @@ def score_run(dataset, cfg, paths: RunPaths) -> tuple[Any, dict[str, int]]:
         build_evaluator(str(sc.evaluator), sc.evaluators), list(sc.iou_thresholds),
         list(sc.max_dets),
         float(sc.time_tolerance_s), gt_cache_dir=paths.gt_cache if sc.gt_cache else None,
-        skip_broken_gt=bool(sc.get("skip_broken_gt", False)))
+        skip_broken_gt=bool(sc.skip_broken_gt))
     problems = problems_of_reports(upstream_reports(paths, source_class(cfg).needs_fit))
     if scores.gt_errors:  # target images whose GT files are broken: not scored
         problems["score"] = {"failed_units": 0, "skipped_items": len(scores.gt_errors),

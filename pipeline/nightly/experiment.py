@@ -52,9 +52,21 @@ KEYS = ("name", "description", "device", "datasets", "splits", "dataset_override
         "checkpoints_sha256", "regression")
 STAGES = ("data", "dataset_index", "onboard_masks", "fit_gaussians", "render_static_templates",
           "render_cad_templates", "describe_templates", "propose", "match", "score")
-# the stage configs' own defaults (conf/config.yaml): only a different choice is passed on
-DEFAULTS = {"device": "cpu", "onboard_masks": "grabcut_hull", "renderer": "torch",
-            "templates": "default", "workers": 1, "engine": "local"}
+
+
+def stage_defaults() -> dict[str, Any]:
+    """The stage configs' own choices: ``conf/config.yaml``'s ``device`` and group defaults
+    (onboard_masks, fit, renderer, templates, engine) and its engine's ``workers``. An
+    experiment that names none of them runs these; only a different choice is passed on to a
+    command."""
+    top = yaml.safe_load((CONF_DIR / "config.yaml").read_text())
+    groups = {k: v for item in top["defaults"] if isinstance(item, dict) for k, v in item.items()}
+    engine = yaml.safe_load((CONF_DIR / "engine" / f"{groups['engine']}.yaml").read_text())
+    return {"device": top["device"], "workers": engine["workers"],
+            **{g: groups[g] for g in ("onboard_masks", "fit", "renderer", "templates", "engine")}}
+
+
+DEFAULTS = stage_defaults()
 
 
 class ExperimentError(FileFormatError):
@@ -90,12 +102,12 @@ def load_experiment(name: str, overrides: Sequence[str] = ()) -> dict[str, Any]:
         raise ExperimentError(f"{path}: {', '.join(missing)} must be set and non-empty")
     if exp["name"] != name:
         raise ExperimentError(f"{path}: name is {exp['name']!r}, the file says {name!r}")
-    exp.setdefault("device", "cpu")
+    exp.setdefault("device", DEFAULTS["device"])
     for k in ("splits", "segmentor_overrides", "stage_overrides"):
         exp[k] = exp.get(k) or {}
     exp["dataset_overrides"] = list(exp.get("dataset_overrides") or [])
     exp.setdefault("onboard_masks", DEFAULTS["onboard_masks"])
-    exp.setdefault("fit", "demo")
+    exp.setdefault("fit", DEFAULTS["fit"])
     exp.setdefault("renderer", DEFAULTS["renderer"])
     exp.setdefault("templates", DEFAULTS["templates"])
     exp["workers"] = int(exp.get("workers") or DEFAULTS["workers"])
@@ -163,7 +175,7 @@ def dataset_kind(name: str) -> str:
         conf = yaml.safe_load((CONF_DIR / "dataset" / f"{name}.yaml").read_text()) or {}
     except (OSError, yaml.YAMLError) as e:
         raise ExperimentError(f"conf/dataset/{name}.yaml: {e}") from e
-    return "synthetic" if conf.get("kind") == "synthetic" else "real"
+    return "synthetic" if conf["kind"] == "synthetic" else "real"
 
 
 def _args(*groups: Sequence[str]) -> str:
@@ -179,10 +191,10 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
     om = ([f"onboard_masks={exp['onboard_masks']}"]
           if exp["onboard_masks"] != DEFAULTS["onboard_masks"] else [])
     tp = [f"templates={exp['templates']}"] if exp["templates"] != DEFAULTS["templates"] else []
-    # engine workers for the CPU-bound per-unit stages (1 on a GPU: one model per card)
-    wk = [f"engine.workers={exp['workers']}"] if exp["workers"] != 1 else []
     # engine=ray: the per-unit stages on a Ray cluster (pipeline.engine.ray_pool)
     en = [f"engine={exp['engine']}"] if exp["engine"] != DEFAULTS["engine"] else []
+    # engine workers for the CPU-bound per-unit stages (1 on a GPU: one model per card)
+    wk = [f"engine.workers={exp['workers']}"] if exp["workers"] != DEFAULTS["workers"] else []
     synthetic = dataset_kind(exp["datasets"][0]) == "synthetic"
     sources = [{"name": s, "index": i, **SOURCES[s]} for i, s in enumerate(exp["sources"])]
 

@@ -203,7 +203,7 @@ def dataset_records(exp: Mapping[str, Any], outputs_root: Path) -> dict[str, Any
             if idx.is_file():
                 out[d] = read_json(idx, "dataset index")
                 continue
-            cfg = load_config([f"dataset={d}", *exp.get("dataset_overrides", [])])
+            cfg = load_config([f"dataset={d}", *exp["dataset_overrides"]])
             out[d] = {"dataset": d, "split": str(cfg.dataset.split),
                       **file_list_digest(cfg.dataset.root)}
         except FileFormatError as e:
@@ -269,7 +269,7 @@ def copy_run_outputs(exp: Mapping[str, Any], outputs_root: Path, run_dir: Path
     entries = []
     outs, copy = Layout.at(outputs_root), Layout.at(run_dir)  # the copy keeps the layout
     for d in exp["datasets"]:
-        split = (exp.get("splits") or {}).get(d) or "test"
+        split = exp["splits"].get(d) or "test"
         gt_done = False
         for seg in exp["segmentors"]:
             for src in exp["sources"]:
@@ -308,8 +308,8 @@ def _copy_gt(exp: Mapping[str, Any], d: str, outs: Layout, run_dir: Path, load_c
     from pipeline.bop.dataset import BopDataset
     from pipeline.config import load_config
 
-    split = (exp.get("splits") or {}).get(d)
-    ov = [f"dataset={d}", *exp.get("dataset_overrides", [])]
+    split = exp["splits"].get(d)
+    ov = [f"dataset={d}", *exp["dataset_overrides"]]
     if split and split != "test":
         ov += [f"dataset.split={split}", "dataset.targets_file=null"]
     try:

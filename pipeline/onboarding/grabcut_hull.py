@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
+from omegaconf import OmegaConf
 
 from pipeline.bop.camera import Camera
 from pipeline.masks import fill_holes, mask_iou
@@ -246,9 +247,9 @@ class GrabCutHull:
         self.half = field_half_width_mm(self.fr.cameras, self.fr.t_mm)
         desk = cfg.desk
         self.k_ex = _odd_kernel(int(desk.exclude_dilate_px))
-        self.front_cos = desk.get("front_cos", None)
-        self.front_min_r = float(desk.get("front_min_r", 0.0)) * self.half
-        self.hidden_unknown = bool(desk.get("hidden_unknown", False))
+        self.front_cos = desk.front_cos
+        self.front_min_r = float(desk.front_min_r) * self.half
+        self.hidden_unknown = bool(desk.hidden_unknown)
 
     def _seconds(self) -> float:
         return round(time.perf_counter() - self.t0, 3)
@@ -261,7 +262,7 @@ class GrabCutHull:
         sweep = fr.subset(farthest_views(fr.R, fr.t_mm, int(cfg.desk.n_views)))
         fit = fit_desk_plane(sweep, self.up, half, cfg.desk)
         plane_ok = fit.contrast >= cfg.desk.min_contrast
-        wide = cfg.desk.get("retry_sweep_extent", None)
+        wide = cfg.desk.retry_sweep_extent
         if not plane_ok and wide:
             # little desk texture around the object (large uniform tiles): the object's own
             # surface wins the sweep; a wider patch takes in more desk. The sweep's cost leans
@@ -269,7 +270,7 @@ class GrabCutHull:
             # so the wider sweep is trusted only when it finds the desk lower: the desk is the
             # lowest surface around the object
             fit2 = fit_desk_plane(sweep, self.up, half,
-                                  _Cfg({**dict(cfg.desk), "sweep_extent": wide}))
+                                  OmegaConf.merge(cfg.desk, {"sweep_extent": wide}))
             info.update(plane_contrast_narrow=round(fit.contrast, 4),
                         plane_h_wide_mm=round(fit2.plane.h, 3))
             if fit2.contrast >= cfg.desk.min_contrast and fit2.plane.h < fit.plane.h:
@@ -349,8 +350,8 @@ class GrabCutHull:
     def find_slab(self, hull: VoxelHull | None) -> tuple[VoxelHull | None, dict]:
         """A flat object is part of the desk to the desk model: its footprint in the mosaic
         gives a slab (None when the footprint is off, the desk unused or nothing found)."""
-        fcfg = self.cfg.get("footprint", None)
-        if fcfg is None or not fcfg.get("enabled", False) or not self.plane_ok:
+        fcfg = self.cfg.footprint
+        if not fcfg.enabled or not self.plane_ok:
             return None, {}
         slab, finfo = flat_prior(self.fr, self.fit.plane, self.half, hull, fcfg, self.front_cos,
                                  self.seed)
@@ -364,8 +365,8 @@ class GrabCutHull:
         the hull's), repeat ``iterations`` times (module docstring)."""
         cfg, seq = self.cfg, self.seq
         n_it = int(cfg.iterations)
-        min_sil_iou = float(cfg.grabcut.get("min_sil_iou", 0.0))
-        min_agree = float(cfg.hull.get("min_agree_iou", 0.0))
+        min_sil_iou = float(cfg.grabcut.min_sil_iou)
+        min_agree = float(cfg.hull.min_agree_iou)
         rinfo: dict = {"hull_mask_iou": [], "n_kept_sil": 0}
         masks: list[np.ndarray] = []
         for it in range(n_it):
@@ -420,14 +421,14 @@ class GrabCutHull:
         """GrabCut / hull iterations from the seed hull; from the footprint slab where the seed
         hull missed a flat object, or where the seed hull's masks disagree across the frames
         (the run whose masks agree best with their re-carved hull is kept)."""
-        fcfg, info = self.cfg.get("footprint", None), self.info
+        fcfg, info = self.cfg.footprint, self.info
         if hull is None or (slab is not None and finfo.get("hull_cover", 1.0)
                             < fcfg.min_hull_cover):
             masks, hull, rinfo = self.refine(slab, self.prior_silhouettes(slab), "slab")
             info["footprint_used"] = True
             return masks, hull, rinfo
         masks, hull, rinfo = self.refine(hull, sils, "hull")
-        retry = float(fcfg.get("retry_below_agree", 0.0)) if slab is not None else 0.0
+        retry = float(fcfg.retry_below_agree) if slab is not None else 0.0
         if _agreement(rinfo) < retry:
             slab_sils = [a | b for a, b in zip(self.prior_silhouettes(slab), sils, strict=True)]
             (slo, shi), (hlo, hhi) = slab.bounds(), hull.bounds()
@@ -472,12 +473,6 @@ def _agreement(rinfo: dict) -> float:
     return rinfo["hull_mask_iou"][0] if rinfo["hull_mask_iou"] else 1.0
 
 
-class _Cfg(dict):
-    """Attribute access to a plain dict (a config node with one value overridden)."""
-
-    __getattr__ = dict.__getitem__
-
-
 def _carve_twice(lo: np.ndarray, hi: np.ndarray, masks: list[np.ndarray], fr: Frames,
                  plane: Plane | None, basis: np.ndarray, cfg, coarse: bool = True,
                  miss_frac: float | None = None, valid: list[np.ndarray] | None = None
@@ -487,13 +482,13 @@ def _carve_twice(lo: np.ndarray, hi: np.ndarray, masks: list[np.ndarray], fr: Fr
     Boxes are in the desk frame (``basis`` rows); with a plane, the fine box reaches down to
     the desk so that the hull can be extruded onto it.
     """
-    hc = dict(cfg.hull)
+    hc = {}
     if miss_frac is not None:
         hc["miss_frac"] = float(miss_frac)
     # a voxel seen by a handful of frames only is not carved by the others: ask for a share
-    hc["min_seen"] = max(int(hc["min_seen"]),
-                         int(np.floor(float(hc.get("min_seen_share", 0.0)) * len(masks))))
-    hc = _Cfg(hc)
+    hc["min_seen"] = max(int(cfg.hull.min_seen),
+                         int(np.floor(float(cfg.hull.min_seen_share) * len(masks))))
+    hc = OmegaConf.merge(cfg.hull, hc)
     valid = fr.valid if valid is None else valid
     if coarse:
         h0 = carve(lo, hi, int(hc.coarse_n), masks, fr.cameras, fr.R, fr.t_mm, plane, hc,

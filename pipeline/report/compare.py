@@ -111,6 +111,7 @@ def compare(dataset: str, overrides: Sequence[str] = (), methods: list[str] | No
         per_image_ap,
         target_detections,
     )
+    from pipeline.metrics.cocoeval_bop import build_evaluator
     from pipeline.metrics.gt import build_coco_gt
     from pipeline.metrics.proposals import proposal_recall
     from pipeline.metrics.results import load_results_json
@@ -140,9 +141,12 @@ def compare(dataset: str, overrides: Sequence[str] = (), methods: list[str] | No
                            "n_images": len(gt["images"]), "reference": next(iter(files)),
                            "n_boot": n_boot, "seed": seed, "level": level, "methods": {}}
     matchings, dets_of, recall_cache = {}, {}, {}
+    sc = cfg.score  # scored as the score stage scores
+    evaluator = build_evaluator(str(sc.evaluator), sc.evaluators)
     for m, path in files.items():
         records = load_results_json(path)
-        s = score_results(gt, records, source=str(path))
+        s = score_results(gt, records, evaluator, list(sc.iou_thresholds), list(sc.max_dets),
+                          float(sc.time_tolerance_s), source=str(path))
         dets_of[m] = target_detections(gt, records, str(path))
         matchings[m] = image_matching(gt, dets_of[m])
         seg = segmentor_of(m)

@@ -80,7 +80,7 @@ def build_once(d, engine) -> int:
         t0 = time.perf_counter()
         report = build_dataset(d.synth, root, fail_fast=bool(engine.fail_fast),
                                progress=bool(engine.progress),
-                               workers=int(d.synth.get("workers", 1)))
+                               workers=int(d.synth.workers))
         write_json(root / "report.json", report.to_dict())
         if not report.ok:
             log.error("%s: %d work units failed (see %s)", root, len(report.failed),

@@ -66,7 +66,7 @@ def resolve_size(synth: Mapping[str, Any]) -> dict[str, Any]:
     """The synth config with ``sizes[size]`` merged over its top level (``size: demo|large``)."""
     s = dict(_plain(synth))
     sizes = s.pop("sizes", {}) or {}
-    size = s.get("size", "demo")
+    size = s["size"]
     if size not in sizes:
         raise ValueError(f"synth.size={size!r} is not one of synth.sizes {sorted(sizes)}")
     for k, v in sizes[size].items():
@@ -318,7 +318,7 @@ class SceneWriter:
         self.dir = scene_dir
         self.cfg = cam_cfg
         self.mod = cam_cfg.get("modality")
-        self.color = str(cam_cfg.get("color", "rgb"))
+        self.color = str(cam_cfg["color"])
         self.ext = image_ext if image_ext.startswith(".") else "." + image_ext
         self.write_depth, self.depth_scale, self.jpg_quality = write_depth, depth_scale, jpg_quality
         self.camera: dict[int, dict] = {}
@@ -384,7 +384,7 @@ def onboarding_views(o: SynthObject, side: str, s: Mapping[str, Any]) -> list[Vi
     """Static onboarding: object on a desk (upside down for ``down``), orbiting camera."""
     oc = s["onboarding"]
     rng = _rng(int(s["seed"]), f"onboarding-{side}", o.obj_id)
-    cam = make_camera(oc["camera"], float(s.get("image_scale", 1.0)))
+    cam = make_camera(oc["camera"], float(s["image_scale"]))
     R_m2w = (_rot_x(np.pi) if side == "down" else np.eye(3)) @ o.R_up
     R_m2w = _rot_z(rng.uniform(0, 2 * np.pi)) @ R_m2w
     t_m2w = _rest_on_table(o.mesh, R_m2w, np.zeros(2))
@@ -463,7 +463,7 @@ def scene_views(scene_id: int, objects: Sequence[SynthObject], s: Mapping[str, A
     """The views of one test scene (each image its own arrangement, like HOT3D's moving
     objects; the camera pose is stored as cam_R_w2c / cam_t_w2c)."""
     tc = s["test"]
-    cam = make_camera(cam_cfg, float(s.get("image_scale", 1.0)))
+    cam = make_camera(cam_cfg, float(s["image_scale"]))
     n_img = int(tc["images_per_scene"])
     n_empty = int(tc["empty_images_per_scene"])
     views = []

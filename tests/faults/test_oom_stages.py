@@ -6,7 +6,9 @@ from __future__ import annotations
 
 import cv2
 import numpy as np
+from omegaconf import OmegaConf
 
+from pipeline.config import load_config
 from pipeline.engine import run_units
 from pipeline.engine.batching import simulate_oom_above
 from pipeline.matching.run import match_image
@@ -16,10 +18,6 @@ from pipeline.models.describe import describe_object_templates
 from pipeline.models.descriptors.classical import ClassicalDescriptor
 from pipeline.models.segmenters.base import Proposals
 from pipeline.utils.files import write_json
-
-
-class _Cfg(dict):
-    __getattr__ = dict.__getitem__
 
 
 def _image_and_proposals(n: int = 9):
@@ -41,8 +39,9 @@ def test_match_halves_the_proposal_batch_and_gives_the_same_detections():
                                               desc.crop_size))
     bank = TemplateBank.build(np.array([1, 1, 2, 2]), np.arange(4), cls.numpy(),
                               pat.half().numpy(), val.numpy(), device="cpu")
-    mcfg = _Cfg(proposal_batch=8, crop_backend="cv2", top_k=2, visible_ratio=False,
-                score_threshold=0.0, nms_iou=0.25, max_dets=100)
+    mcfg = OmegaConf.merge(load_config([]).matching,  # conf/matching/default.yaml, then:
+                           {"proposal_batch": 8, "crop_backend": "cv2", "top_k": 2,
+                            "score_threshold": 0.0})
     ref = match_image(img, props, desc, bank, mcfg).detections
     assert len(ref.obj_ids) > 0
     with simulate_oom_above(2):  # every call with more than 2 proposals runs out of memory
