@@ -116,3 +116,14 @@ def test_masks_are_binary_png(bop_root, tmp_path):
         assert set(np.unique(raw).tolist()) == {0, 255}
         gt = scene.read_mask(im_id, scene.gt(im_id)[0].gt_id, visib=True)
         np.testing.assert_array_equal(raw == 255, gt)
+
+
+def test_a_setting_the_yaml_lacks_is_named_not_defaulted():
+    from omegaconf.errors import ConfigAttributeError
+
+    gh = OmegaConf.to_container(load_config([]).onboard_masks)  # grabcut_hull
+    del gh["footprint"]["retry_below_agree"]
+    method = build_mask_method(OmegaConf.create(gh))
+    seq, _ = render_sequence(n_frames=6, width=64, height=48, seed=1)
+    with pytest.raises(ConfigAttributeError, match="footprint.retry_below_agree"):
+        method.estimate(seq)
