@@ -14,8 +14,7 @@ from pipeline.masks import mask_iou
 
 @torch.no_grad()
 def evaluate_views(g: Gaussians, views: list[OnboardingView], onb, renderer: Rasterizer,
-                   device: str,
-                   gray: bool = False) -> dict:
+                   device: str, gray: bool = False) -> dict:
     """Masked PSNR (dB) and alpha-mask IoU (alpha > ``onb.eval_alpha_threshold``) per view
     and their means."""
     if not views:
