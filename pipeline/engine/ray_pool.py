@@ -122,7 +122,7 @@ def connect(opts: Mapping[str, Any]):
         log.info("engine=ray: starting a local Ray instance (no RAY_ADDRESS)")
         ray.init(address="local", num_cpus=opts.get("num_cpus"), num_gpus=opts.get("num_gpus"),
                  object_store_memory=None if mem is None else int(float(mem) * 1e6),
-                 include_dashboard=bool(opts.get("dashboard", False)), **kw)
+                 include_dashboard=bool(opts["dashboard"]), **kw)
     return ray
 
 
@@ -184,9 +184,9 @@ def run_units_ray(stage: str, keys: Sequence[str], pending: Sequence[str],
 
     n = pool_size(ray, opts, len(pending))
     cpus, gpus = _per_actor(opts)
-    retries = int(opts.get("max_task_retries", 3))
+    retries = int(opts["max_task_retries"])
     options: dict[str, Any] = {"num_cpus": cpus, "num_gpus": gpus,
-                               "max_restarts": int(opts.get("max_restarts", 3)),
+                               "max_restarts": int(opts["max_restarts"]),
                                "max_task_retries": retries}
     env = _env_vars(opts)
     if env:
