@@ -30,8 +30,8 @@ from pipeline.bop.dataset import BopDataset  # noqa: E402
 from pipeline.config import load_config  # noqa: E402
 from pipeline.gaussians.evaluate import evaluate_views  # noqa: E402
 from pipeline.gaussians.fit import fit_gaussians  # noqa: E402
-from pipeline.gaussians.views import load_onboarding_views, split_holdout  # noqa: E402
 from pipeline.gaussians.rasterize import build_rasterizer  # noqa: E402
+from pipeline.gaussians.views import load_onboarding_views, split_holdout  # noqa: E402
 from pipeline.layout import Layout  # noqa: E402
 from pipeline.render.templates import render_gaussian_templates  # noqa: E402
 from pipeline.utils.files import write_json  # noqa: E402

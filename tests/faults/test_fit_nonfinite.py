@@ -12,8 +12,8 @@ import torch
 import pipeline.gaussians.fit as fit_mod
 from pipeline.config import load_config
 from pipeline.engine import run_units
-from pipeline.gaussians.views import load_onboarding_views
 from pipeline.gaussians.rasterize import TorchRasterizer, build_rasterizer
+from pipeline.gaussians.views import load_onboarding_views
 from tests.faults.conftest import overrides
 
 FIT = ["fit=demo", "fit.masks=gt", "fit.iterations=8",
