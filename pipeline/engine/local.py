@@ -89,6 +89,28 @@ class RunReport:
             return 0
         return 1 if strict or not (self.done or self.resumed) else 0
 
+    def gather(self, keys: Sequence[str], todo: set[str], parts: Mapping[str, RunReport],
+               load_skips: Callable[[str], list], t0: float) -> RunReport:
+        """Merge the per-unit reports of a pool run (``parts``) into this one in key order, as
+        a serial run reports: a unit not in ``todo`` (resumed) brings its recorded skips."""
+        for k in keys:
+            if k not in todo:
+                self.skipped += load_skips(k)
+            elif k in parts:
+                self.done += parts[k].done
+                self.failed += parts[k].failed
+                self.skipped += parts[k].skipped
+                self.returned.update(parts[k].returned)
+        return self.finish(len(keys), t0)
+
+    def finish(self, n_units: int, t0: float) -> RunReport:
+        """Set the run's seconds since ``t0``; warn of failed units."""
+        self.seconds = time.perf_counter() - t0
+        if self.failed:
+            log.warning("%s: %d of %d units failed (see the stage report)", self.stage,
+                        len(self.failed), n_units)
+        return self
+
     def skipped_by_reason(self) -> dict[str, int]:
         out: dict[str, int] = {}
         for s in self.skipped:
@@ -369,10 +391,7 @@ def run_units(
             _CURRENT.reset(token)
             bar.update(key)
     bar.close()
-    report.seconds = time.perf_counter() - t0
-    if report.failed:
-        log.warning("%s: %d of %d units failed (see the stage report)", stage,
-                    len(report.failed), len(keys))
+    report.finish(len(keys), t0)
     if report.skipped:
         log.warning("%s: %d items skipped inside finished units (see the stage report)",
                     stage, len(report.skipped))

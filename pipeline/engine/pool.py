@@ -183,16 +183,4 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
         pool.close()
         pool.join()
     bar.close()
-    for k in keys:  # key order, as a serial run reports
-        if k not in todo:
-            report.skipped += load_skips(k)
-        elif k in parts:
-            report.done += parts[k].done
-            report.failed += parts[k].failed
-            report.skipped += parts[k].skipped
-            report.returned.update(parts[k].returned)
-    report.seconds = time.perf_counter() - t0
-    if report.failed:
-        log.warning("%s: %d of %d units failed (see the stage report)", stage,
-                    len(report.failed), len(keys))
-    return report
+    return report.gather(keys, todo, parts, load_skips, t0)
