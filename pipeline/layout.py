@@ -47,12 +47,16 @@ def obj_key(obj_id: int) -> str:
     return f"obj_{int(obj_id):06d}"
 
 
+def _parse_key(prefix: str, key: str, what: str, form: str) -> int:
+    m = re.fullmatch(rf"{prefix}_(\d+)", key)
+    if m is None:
+        raise ValueError(f"not {what}: {key!r} (expected {form})")
+    return int(m.group(1))
+
+
 def parse_obj_key(key: str) -> int:
     """Inverse of ``obj_key``: ``"obj_000003" -> 3``."""
-    m = re.fullmatch(r"obj_(\d+)", key)
-    if m is None:
-        raise ValueError(f"not an object key: {key!r} (expected obj_XXXXXX)")
-    return int(m.group(1))
+    return _parse_key("obj", key, "an object key", "obj_XXXXXX")
 
 
 def scene_key(scene_id: int) -> str:
@@ -62,10 +66,7 @@ def scene_key(scene_id: int) -> str:
 
 def parse_scene_key(key: str) -> int:
     """Inverse of ``scene_key``: ``"scene_000048" -> 48``."""
-    m = re.fullmatch(r"scene_(\d+)", key)
-    if m is None:
-        raise ValueError(f"not a scene key: {key!r} (expected scene_NNNNNN)")
-    return int(m.group(1))
+    return _parse_key("scene", key, "a scene key", "scene_NNNNNN")
 
 
 def sequence_key(obj_id: int, side: str) -> str:

@@ -9,8 +9,10 @@ naming the config key, the path, the official file name and where it is publishe
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from pipeline.utils.files import SetupError
 
@@ -92,3 +94,21 @@ def require_checkpoint(path: str | Path, config_key: str, known: str) -> Path:
     if info.note:
         msg += f" Note: {info.note}."
     raise MissingCheckpointError(msg)
+
+
+def load_checkpoint(path: str | Path, config_key: str, known: str, expected: str,
+                    ok: Callable[[Any], bool]) -> tuple[Path, Any]:
+    """``(path, contents)`` of a checkpoint file loaded on the CPU (weights only, memory-mapped).
+
+    A missing file is ``require_checkpoint``'s error; contents that ``ok`` refuses are a
+    ``RuntimeError`` naming the file, ``expected`` (e.g. "the official DINOv2 state dict") and
+    what the file holds instead.
+    """
+    import torch
+
+    path = require_checkpoint(path, config_key, known)
+    state = torch.load(path, map_location="cpu", weights_only=True, mmap=True)
+    if not ok(state):
+        raise RuntimeError(f"{path}: expected {expected}, got {type(state).__name__} with keys "
+                           f"{list(state)[:5] if isinstance(state, dict) else '-'}")
+    return path, state

@@ -6,8 +6,11 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
+import pytest
 import torch
 import torch.nn.functional as F
+
+from pipeline.models.checkpoints import MissingCheckpointError
 
 IMAGENET_MEAN = torch.tensor([0.485, 0.456, 0.406]).view(1, 3, 1, 1)
 IMAGENET_STD = torch.tensor([0.229, 0.224, 0.225]).view(1, 3, 1, 1)
@@ -59,3 +62,21 @@ def check_describe(desc, sd: dict, forward: Callable, heads: int, n_prefix: int,
     torch.testing.assert_close(cls, F.normalize(ref[:, 0], dim=-1), atol=2e-4, rtol=0)
     torch.testing.assert_close(patches, F.normalize(ref[:, n_prefix:], dim=-1), atol=2e-4, rtol=0)
     return valid[0].reshape(desc.grid, desc.grid)
+
+
+def check_checkpoint_errors(tmp_path, load: Callable, random_state: Callable, small: str,
+                            other: str, missing: str, official: str, missing_key: str) -> None:
+    """A loader's three errors: a missing file of model ``missing`` names the config key, the
+    official file and where to get it (``official``: a regex of both); a state dict without a
+    block's key names that key as the converter calls it (``missing_key``); the state dict of
+    ``small`` loaded as ``other`` says which architecture it does not match."""
+    with pytest.raises(MissingCheckpointError, match=r"descriptor.checkpoint.*" + official):
+        load(missing, str(tmp_path / "none.pth"))
+    sd = random_state(small, fill="empty")
+    del sd["blocks.3.ls1.gamma"]
+    torch.save(sd, tmp_path / "broken.pth")
+    with pytest.raises(RuntimeError, match=missing_key):
+        load(small, str(tmp_path / "broken.pth"))
+    torch.save(random_state(small, fill="empty"), tmp_path / "s.pth")
+    with pytest.raises(RuntimeError, match=f"does not match {other}"):
+        load(other, str(tmp_path / "s.pth"))

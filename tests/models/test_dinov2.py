@@ -9,7 +9,6 @@ import pytest
 import torch
 import torch.nn.functional as F
 
-from pipeline.models.checkpoints import MissingCheckpointError
 from pipeline.models.descriptors.dinov2 import (
     DINOV2_ARCHS,
     Dinov2Descriptor,
@@ -17,7 +16,7 @@ from pipeline.models.descriptors.dinov2 import (
     load_dinov2,
 )
 from pipeline.models.random_checkpoints import dinov2_layout, dinov2_random_state
-from tests.models.dino_reference import check_describe, reference_blocks
+from tests.models.dino_reference import check_checkpoint_errors, check_describe, reference_blocks
 
 
 def reference_forward(sd: dict, x: torch.Tensor, heads: int) -> torch.Tensor:
@@ -71,14 +70,6 @@ def test_every_arch_key_layout_matches_timm(name):
 
 
 def test_wrong_or_missing_checkpoint(tmp_path):
-    with pytest.raises(MissingCheckpointError, match=r"descriptor.checkpoint.*"
-                       r"dinov2_vitl14_pretrain.pth.*dl.fbaipublicfiles.com"):
-        load_dinov2("dinov2_vitl14", str(tmp_path / "none.pth"))
-    sd = dinov2_random_state("dinov2_vits14", fill="empty")
-    del sd["blocks.3.ls1.gamma"]
-    torch.save(sd, tmp_path / "broken.pth")
-    with pytest.raises(RuntimeError, match="ls1.gamma"):
-        load_dinov2("dinov2_vits14", str(tmp_path / "broken.pth"))
-    torch.save(dinov2_random_state("dinov2_vits14", fill="empty"), tmp_path / "s.pth")
-    with pytest.raises(RuntimeError, match="does not match dinov2_vitb14"):
-        load_dinov2("dinov2_vitb14", str(tmp_path / "s.pth"))
+    check_checkpoint_errors(tmp_path, load_dinov2, dinov2_random_state, "dinov2_vits14",
+                            "dinov2_vitb14", "dinov2_vitl14",
+                            r"dinov2_vitl14_pretrain.pth.*dl.fbaipublicfiles.com", "ls1.gamma")

@@ -13,7 +13,6 @@ import pytest
 import torch
 import torch.nn.functional as F
 
-from pipeline.models.checkpoints import MissingCheckpointError
 from pipeline.models.descriptors.dinov3 import (
     DINOV3_ARCHS,
     Dinov3Descriptor,
@@ -24,6 +23,7 @@ from pipeline.models.random_checkpoints import dinov3_layout, dinov3_periods, di
 from tests.models.dino_reference import (
     IMAGENET_MEAN,
     IMAGENET_STD,
+    check_checkpoint_errors,
     check_describe,
     reference_blocks,
 )
@@ -118,17 +118,9 @@ def test_every_arch_key_layout_matches_timm(name):
 
 
 def test_wrong_or_missing_checkpoint(tmp_path):
-    with pytest.raises(MissingCheckpointError, match=r"descriptor.checkpoint.*"
-                       r"dinov3_vitl16_pretrain_lvd1689m-8aa4cbdd.pth.*dinov3"):
-        load_dinov3("dinov3_vitl16", str(tmp_path / "none.pth"))
-    sd = dinov3_random_state("dinov3_vits16", fill="empty")
-    del sd["blocks.3.ls1.gamma"]
-    torch.save(sd, tmp_path / "broken.pth")
-    with pytest.raises(RuntimeError, match="gamma_1"):
-        load_dinov3("dinov3_vits16", str(tmp_path / "broken.pth"))
-    torch.save(dinov3_random_state("dinov3_vits16", fill="empty"), tmp_path / "s.pth")
-    with pytest.raises(RuntimeError, match="does not match dinov3_vitb16"):
-        load_dinov3("dinov3_vitb16", str(tmp_path / "s.pth"))
+    check_checkpoint_errors(tmp_path, load_dinov3, dinov3_random_state, "dinov3_vits16",
+                            "dinov3_vitb16", "dinov3_vitl16",
+                            r"dinov3_vitl16_pretrain_lvd1689m-8aa4cbdd.pth.*dinov3", "gamma_1")
     sd = dinov3_random_state("dinov3_vits16", fill="empty")
     sd["blocks.0.attn.qkv.bias_mask"][:] = 1  # an unmasked k bias: not DINOv3's attention
     torch.save(sd, tmp_path / "k.pth")

@@ -31,7 +31,7 @@ from __future__ import annotations
 import torch
 import torch.nn.functional as F
 
-from pipeline.models.checkpoints import require_checkpoint
+from pipeline.models.checkpoints import load_checkpoint
 from pipeline.models.descriptors.base import Descriptor, as_tensor, valid_patches
 
 IMAGENET_MEAN = (0.485, 0.456, 0.406)
@@ -79,12 +79,10 @@ def load_dinov2(name: str, checkpoint: str, crop_size: int = 224, device: str = 
     if name not in DINOV2_ARCHS:
         raise ValueError(f"descriptor {name!r}: expected one of {sorted(DINOV2_ARCHS)}")
     timm_name, _, _ = DINOV2_ARCHS[name]
-    path = require_checkpoint(checkpoint, config_key, name)
-    state = torch.load(path, map_location="cpu", weights_only=True, mmap=True)
-    if not isinstance(state, dict) or "cls_token" not in state:
-        raise RuntimeError(f"{path}: expected the official DINOv2 state dict (keys cls_token, "
-                           f"pos_embed, blocks.*), got {type(state).__name__} with keys "
-                           f"{list(state)[:5] if isinstance(state, dict) else '-'}")
+    path, state = load_checkpoint(
+        checkpoint, config_key, name,
+        "the official DINOv2 state dict (keys cls_token, pos_embed, blocks.*)",
+        lambda s: isinstance(s, dict) and "cls_token" in s)
     with torch.device("meta"):
         model = timm.create_model(timm_name, pretrained=False, img_size=crop_size,
                                   num_classes=0)

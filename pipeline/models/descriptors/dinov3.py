@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import torch
 
-from pipeline.models.checkpoints import require_checkpoint
+from pipeline.models.checkpoints import load_checkpoint
 from pipeline.models.descriptors.dinov2 import Dinov2Descriptor
 
 PATCH = 16
@@ -94,12 +94,10 @@ def load_dinov3(name: str, checkpoint: str, crop_size: int = 224, device: str = 
     if timm_name not in timm.list_models(timm_name):
         raise ImportError(f"descriptor={name} needs timm>=1.0.20 (DINOv3 models); installed "
                           f"timm {timm.__version__}: pip install '.[models]'")
-    path = require_checkpoint(checkpoint, config_key, name)
-    state = torch.load(path, map_location="cpu", weights_only=True, mmap=True)
-    if not isinstance(state, dict) or "storage_tokens" not in state:
-        raise RuntimeError(f"{path}: expected the official DINOv3 state dict (keys cls_token, "
-                           f"storage_tokens, blocks.*), got {type(state).__name__} with keys "
-                           f"{list(state)[:5] if isinstance(state, dict) else '-'}")
+    path, state = load_checkpoint(
+        checkpoint, config_key, name,
+        "the official DINOv3 state dict (keys cls_token, storage_tokens, blocks.*)",
+        lambda s: isinstance(s, dict) and "storage_tokens" in s)
     # built on the CPU, not the meta device: timm's RoPE periods and k biases are
     # non-persistent buffers that a state dict does not carry
     model = timm.create_model(timm_name, pretrained=False, img_size=crop_size, num_classes=0)

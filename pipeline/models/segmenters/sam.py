@@ -15,7 +15,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from pipeline.models.checkpoints import require_checkpoint
+from pipeline.models.checkpoints import load_checkpoint
 from pipeline.models.segmenters.base import (
     ImageContext,
     Proposals,
@@ -41,11 +41,9 @@ def load_sam(model_type: str, checkpoint: str, device: str = "cpu",
 
     if model_type not in SAM_MODEL_TYPES:
         raise ValueError(f"segmentor.model_type={model_type!r}: expected one of {SAM_MODEL_TYPES}")
-    path = require_checkpoint(checkpoint, config_key, f"sam_{model_type}")
-    state = torch.load(path, map_location="cpu", weights_only=True, mmap=True)
-    if not isinstance(state, dict):
-        raise RuntimeError(f"{path}: expected a state dict (the official SAM file), got "
-                           f"{type(state).__name__}")
+    path, state = load_checkpoint(checkpoint, config_key, f"sam_{model_type}",
+                                  "a state dict (the official SAM file)",
+                                  lambda s: isinstance(s, dict))
     with torch.device("meta"):
         sam = sam_model_registry[model_type](checkpoint=None)
     try:

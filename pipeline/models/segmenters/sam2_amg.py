@@ -28,7 +28,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from pipeline.models.checkpoints import require_checkpoint
+from pipeline.models.checkpoints import load_checkpoint
 from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter, rgb_work_image
 
 SAM2_SIZES = {"tiny": "t", "small": "s", "base_plus": "b+", "large": "l"}
@@ -80,12 +80,9 @@ def build_sam2_model(size: str):
 def load_sam2(size: str, checkpoint: str, device: str = "cpu",
               config_key: str = "segmentor.checkpoint"):
     """``SAM2Base`` of ``size`` with the official SAM 2.1 weights, strictly loaded."""
-    path = require_checkpoint(checkpoint, config_key, f"sam2.1_hiera_{size}")
-    ck = torch.load(path, map_location="cpu", weights_only=True, mmap=True)
-    if not isinstance(ck, dict) or not isinstance(ck.get("model"), dict):
-        raise RuntimeError(f"{path}: expected the official SAM 2.1 file, a dict with a 'model' "
-                           f"state dict, got {type(ck).__name__} with keys "
-                           f"{list(ck)[:5] if isinstance(ck, dict) else '-'}")
+    path, ck = load_checkpoint(checkpoint, config_key, f"sam2.1_hiera_{size}",
+                               "the official SAM 2.1 file, a dict with a 'model' state dict",
+                               lambda c: isinstance(c, dict) and isinstance(c.get("model"), dict))
     # built on the CPU: several SAM 2 modules hold plain (non-buffer) tensors made in __init__
     model = build_sam2_model(size)
     try:
