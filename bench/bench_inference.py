@@ -187,6 +187,23 @@ def main(argv: list[str]) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         ckpt = Path(args.ckpt_dir) if args.ckpt_dir else None
+
+        def weights(fname: str, random_state) -> tuple[Path, bool]:
+            """``(file, official)``: ``--ckpt-dir``'s official file, else random weights of the
+            exact architecture and format in the temporary folder (never in ``--ckpt-dir``,
+            where they would pass for the official file next time)."""
+            if ckpt is not None and (ckpt / fname).is_file():
+                return ckpt / fname, True
+            torch.save(random_state(), tmp / fname)
+            return tmp / fname, False
+
+        def amg_weights(official: bool) -> tuple[str, dict]:
+            """The note and the AMG's thresholds: random weights pass no quality threshold."""
+            if official:
+                return "official weights", {}
+            return "random weights (AMG thresholds 0)", dict(pred_iou_thresh=0.0,
+                                                             stability_score_thresh=0.0)
+
         # --- DINOv2 / DINOv3 + matching ---------------------------------------------------
         from pipeline.models.checkpoints import KNOWN_CHECKPOINTS
         from pipeline.models.descriptors.dinov2 import Dinov2Descriptor
@@ -200,12 +217,9 @@ def main(argv: list[str]) -> int:
                 add("descriptor", name, None, "skipped: needs CUDA (minutes on a CPU)")
                 continue
             v3 = name.startswith("dinov3")
-            fname = KNOWN_CHECKPOINTS[name].official_name
-            path = ckpt / fname if ckpt else tmp / fname
-            note = "official weights"
-            if not path.is_file():
-                torch.save((dinov3_random_state if v3 else dinov2_random_state)(name), path)
-                note = "random weights, exact architecture"
+            path, official = weights(KNOWN_CHECKPOINTS[name].official_name, lambda n=name, v=v3:
+                                     (dinov3_random_state if v else dinov2_random_state)(n))
+            note = "official weights" if official else "random weights, exact architecture"
             cls_ = Dinov3Descriptor if v3 else Dinov2Descriptor
             desc = cls_(str(path), model=name, batch_size=args.proposals,
                         device=dev if cuda else "cpu")
@@ -232,13 +246,8 @@ def main(argv: list[str]) -> int:
             from pipeline.models.random_checkpoints import sam_random_state
             from pipeline.models.segmenters.sam import SamSegmenter
 
-            path = ckpt / "sam_vit_h_4b8939.pth" if ckpt else tmp / "sam_vit_h_4b8939.pth"
-            note = "official weights"
-            if not path.is_file():
-                torch.save(sam_random_state("vit_h"), path)
-                note = "random weights (AMG thresholds 0)"
-            kw = {} if note == "official weights" else dict(pred_iou_thresh=0.0,
-                                                            stability_score_thresh=0.0)
+            path, official = weights("sam_vit_h_4b8939.pth", lambda: sam_random_state("vit_h"))
+            note, kw = amg_weights(official)
             sam = SamSegmenter(str(path), model_type="vit_h", device="cuda", **kw)
             add("proposals", "SAM ViT-H AMG 32x32 @640w",
                 timeit(lambda: sam.propose(img, ImageContext(0, 0)), "cuda", 3), note)
@@ -257,13 +266,9 @@ def main(argv: list[str]) -> int:
                 from pipeline.models.random_checkpoints import sam2_random_state
                 from pipeline.models.segmenters.sam2_amg import Sam2Segmenter
 
-                path = ckpt / "sam2.1_hiera_large.pt" if ckpt else tmp / "sam2.1_hiera_large.pt"
-                note = "official weights"
-                if not path.is_file():
-                    torch.save(sam2_random_state("large"), path)
-                    note = "random weights (AMG thresholds 0)"
-                kw = {} if note == "official weights" else dict(pred_iou_thresh=0.0,
-                                                                stability_score_thresh=0.0)
+                path, official = weights("sam2.1_hiera_large.pt",
+                                         lambda: sam2_random_state("large"))
+                note, kw = amg_weights(official)
                 for amp in (None, "bf16"):
                     s2 = Sam2Segmenter(str(path), model_size="large", device="cuda",
                                        autocast=amp, **kw)
