@@ -66,3 +66,15 @@ def test_every_stage_answers_help(stage):
     assert r.returncode == 0, r.stderr
     assert f"stages.{stage}" in r.stdout and "--multirun" in r.stdout
     assert "Config groups" in r.stdout and "segmentor" in r.stdout
+
+
+@pytest.mark.parametrize("stage", ["score", "leaderboard", "data"])
+def test_light_stages_do_not_import_torch(stage):
+    """score runs 12 times in the demo (and leaderboard and data once per dataset): torch's
+    import is 1.5 s of a core per start, so the modules these stages import leave it out."""
+    code = (f"import sys, stages.{stage}; "
+            "print(sorted(m for m in ('torch', 'matplotlib', 'ray') if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "[]", f"stages.{stage} imports {r.stdout.strip()}"

@@ -23,8 +23,11 @@ from hydra.utils import get_class
 
 from pipeline.config import ConfigError, build
 from pipeline.layout import RunPaths, parse_obj_key
-from pipeline.render import templates as tmpl
+from pipeline.formats.templates import TemplateSet
 from pipeline.utils.files import FileFormatError
+
+# pipeline.render.templates (torch) is imported where templates are rendered: the score stage
+# asks source_class(cfg).needs_fit and must not pay torch's import (1.5 s a start)
 
 
 class TemplateSource:
@@ -36,7 +39,7 @@ class TemplateSource:
     def input_file(self, key: str) -> Path:
         raise NotImplementedError
 
-    def render(self, key: str) -> tmpl.TemplateSet:
+    def render(self, key: str) -> TemplateSet:
         raise NotImplementedError
 
 
@@ -83,8 +86,9 @@ class GaussianTemplates(TemplateSource):
     def input_file(self, key: str) -> Path:
         return self.paths.gaussian(key)
 
-    def render(self, key: str) -> tmpl.TemplateSet:
+    def render(self, key: str) -> TemplateSet:
         from pipeline.formats.gaussians import read_gaussians_ply
+        from pipeline.render import templates as tmpl
 
         ply = self.input_file(key)
         if not ply.is_file():
@@ -105,7 +109,8 @@ class CadTemplates(TemplateSource):
     def input_file(self, key: str) -> Path:
         return self.ds.model_path(parse_obj_key(key))
 
-    def render(self, key: str) -> tmpl.TemplateSet:
+    def render(self, key: str) -> TemplateSet:
+        from pipeline.render import templates as tmpl
         from pipeline.render.mesh import load_textured_mesh
 
         return tmpl.render_cad_templates(load_textured_mesh(self.input_file(key)), self.tcfg,
