@@ -22,8 +22,8 @@ from pathlib import Path
 from hydra.utils import get_class
 
 from pipeline.config import ConfigError, build
-from pipeline.layout import RunPaths, parse_obj_key
 from pipeline.formats.templates import TemplateSet
+from pipeline.layout import RunPaths, parse_obj_key
 from pipeline.utils.files import FileFormatError
 
 # pipeline.render.templates (torch) is imported where templates are rendered: the score stage
