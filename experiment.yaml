@@ -5,6 +5,7 @@ descriptor: classical
 onboard_masks: grabcut_hull
 renderer: torch
 templates: demo
+jobs: 2
 data:
   synth_hopev2:
     ds: synth_hopev2

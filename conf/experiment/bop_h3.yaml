@@ -16,6 +16,7 @@ fit: default                # the paper's fit settings (conf/fit/default.yaml)
 renderer: gsplat
 templates: default          # 162 views at 224 px (DINOv2's crop)
 workers: 1                  # one process a stage on the GPU
+jobs: 1                     # one stage at a time: the measured s / image are the stage's alone
 engine: local               # ray: the per-unit stages across a Ray cluster's GPUs (README)
 segmentor_overrides: {}
 stage_overrides: {}

@@ -116,7 +116,7 @@ def run(args: argparse.Namespace) -> int:
           + (f", {' '.join(exp['overrides'])}" if exp["overrides"] else "") + ")", flush=True)
     old = signal.signal(signal.SIGTERM, _on_sigterm)
     try:
-        res = run_dag(list(args.dvc_args), timings=layout.dag_timings())
+        res = run_dag(list(args.dvc_args), timings=layout.dag_timings(), jobs=exp["jobs"])
     finally:
         signal.signal(signal.SIGTERM, old)
     cmds = record.stage_commands(Path.cwd())  # the DAG dvc ran

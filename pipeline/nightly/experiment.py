@@ -48,7 +48,7 @@ SOURCES = {"static": {"method": "gfreedet", "run": "", "args": ""},
            "cad": {"method": "cnos", "run": "-cad", "args": " templates.source=cad"}}
 KEYS = ("name", "description", "device", "datasets", "splits", "dataset_overrides",
         "segmentors", "sources", "descriptor", "onboard_masks", "fit", "renderer",
-        "templates", "workers", "engine", "segmentor_overrides", "stage_overrides",
+        "templates", "workers", "jobs", "engine", "segmentor_overrides", "stage_overrides",
         "checkpoints_sha256", "regression")
 STAGES = ("data", "dataset_index", "onboard_masks", "fit_gaussians", "render_static_templates",
           "render_cad_templates", "describe_templates", "propose", "match", "score")
@@ -111,6 +111,10 @@ def load_experiment(name: str, overrides: Sequence[str] = ()) -> dict[str, Any]:
     exp.setdefault("renderer", DEFAULTS["renderer"])
     exp.setdefault("templates", DEFAULTS["templates"])
     exp["workers"] = int(exp.get("workers") or DEFAULTS["workers"])
+    exp["jobs"] = int(1 if exp.get("jobs") is None else exp["jobs"])
+    if exp["jobs"] < 1:
+        raise ExperimentError(f"{path}: jobs must be >= 1 (stages run at once), not "
+                              f"{exp['jobs']}")
     exp["engine"] = str(exp.get("engine") or DEFAULTS["engine"])
     exp.setdefault("checkpoints_sha256", True)
     exp["regression"] = {"margin_ap": 0.01, "time_ratio": 1.5, "n_boot": 1000, "level": 0.95,
@@ -209,7 +213,9 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
     dsi = {d: ds_item(d) for d in exp["datasets"]}
     out: dict[str, Any] = {"experiment": exp["name"], "descriptor": exp["descriptor"],
                            "onboard_masks": exp["onboard_masks"], "renderer": exp["renderer"],
-                           "templates": exp["templates"]}
+                           "templates": exp["templates"],
+                           # stages dvc runs at once (pipeline.report.dag_run; no stage reads it)
+                           "jobs": exp["jobs"]}
 
     def per_ds(stage: str, extra: Sequence[str] = ()) -> dict[str, Any]:
         return {d: {"ds": d, "data": it["data"],

@@ -15,6 +15,20 @@ end it prints each stage's wall time (sorted, with its share), the total, and wr
 samples the resident memory of dvc's process tree (every 0.25 s, summed over the processes:
 a stage with ``engine.workers=2`` counts both workers) and returns per stage its wall time,
 peak memory and whether it ran, was unchanged or failed.
+
+``--jobs N`` (default: ``jobs`` of ``experiment.yaml``, which the experiment sets; else 1)
+runs up to N stages at once, as DVC's docs run parallel branches: one ``dvc --wait-for-lock
+repro --single-item <stage>`` per stage, each started once every stage it depends on has
+finished (DVC releases its repo lock while a stage's command runs, and takes it again to
+record the stage in ``dvc.lock``), the stages on the longest remaining path (by the previous
+run's times) first. A stage whose inputs ``dvc status`` finds unchanged, and nothing upstream
+of it to run, is not started at all. Each line of a stage's output is prefixed with its name;
+the outputs are those of a serial ``dvc repro`` (every stage's outputs depend only on its
+inputs and seed). The stages' own timings overlap, so the measured seconds per image of a
+parallel run include the other stages' load: experiments that compare times run ``jobs: 1``.
+The first failing stage stops new starts; the running ones finish (their work is kept), and
+the exit status is 1. Only stage names, stage groups (``match``) and ``-f/--force`` are
+understood in parallel; other ``dvc repro`` options run serially.
 """
 
 from __future__ import annotations
@@ -57,16 +71,23 @@ def _fmt(s: float) -> str:
     return f"{s // 60}:{s % 60:02d}"
 
 
-def timing_table(times: dict[str, float], total: float) -> str:
-    """Stages by wall time, longest first, grouped by stage name (``match@...``)."""
+def timing_table(times: dict[str, float], total: float, jobs: int = 1) -> str:
+    """Stages by wall time, longest first, grouped by stage name (``match@...``); the share
+    is of the stages' summed time (which exceeds the total when stages overlap, ``jobs`` > 1).
+    """
     groups: dict[str, list[float]] = {}
     for name, t in times.items():
         groups.setdefault(name.split("@")[0], []).append(t)
+    busy = max(sum(times.values()), 1e-9)
     lines = [f"{'stage':<28} {'runs':>4} {'wall':>7} {'share':>6}"]
     for g, ts in sorted(groups.items(), key=lambda kv: -sum(kv[1])):
         lines.append(f"{g:<28} {len(ts):>4} {_fmt(sum(ts)):>7} "
-                     f"{100 * sum(ts) / max(total, 1e-9):>5.0f}%")
-    lines.append(f"{'total (dvc repro)':<28} {len(times):>4} {_fmt(total):>7}")
+                     f"{100 * sum(ts) / busy:>5.0f}%")
+    if jobs > 1:
+        lines.append(f"{'stages summed':<28} {len(times):>4} {_fmt(busy):>7}")
+        lines.append(f"{f'total (up to {jobs} at once)':<28} {'':>4} {_fmt(total):>7}")
+    else:
+        lines.append(f"{'total (dvc repro)':<28} {len(times):>4} {_fmt(total):>7}")
     return "\n".join(lines)
 
 
@@ -83,22 +104,30 @@ class DagResult:
 
 
 class _MemorySampler(threading.Thread):
-    """Peak resident memory of a process and its descendants, attributed to ``self.stage``."""
+    """Peak resident memory of process trees (each a process and its descendants), each
+    attributed to a stage: ``watch(stage, pid)`` while it runs, ``unwatch(stage)`` after."""
 
-    def __init__(self, pid: int, period_s: float = 0.25):
+    def __init__(self, period_s: float = 0.25):
         super().__init__(daemon=True)
-        self.pid, self.period_s = pid, period_s
-        self.stage: str | None = None
+        self.period_s = period_s
+        self.watched: dict[str, int] = {}
         self.peaks: dict[str, float] = {}
         self._stop = threading.Event()
 
-    def _rss(self) -> float:
+    def watch(self, stage: str, pid: int) -> None:
+        self.watched = {**self.watched, stage: pid}
+
+    def unwatch(self, stage: str) -> None:
+        self.watched = {k: v for k, v in self.watched.items() if k != stage}
+
+    @staticmethod
+    def _rss(pid: int) -> float:
         try:
             import psutil
         except ImportError:  # psutil comes with dvc; without it no memory is recorded
             return 0.0
         try:
-            root = psutil.Process(self.pid)
+            root = psutil.Process(pid)
             procs = [root, *root.children(recursive=True)]
         except psutil.Error:
             return 0.0
@@ -112,9 +141,8 @@ class _MemorySampler(threading.Thread):
 
     def run(self) -> None:
         while not self._stop.wait(self.period_s):
-            st = self.stage
-            if st is not None:
-                self.peaks[st] = max(self.peaks.get(st, 0.0), self._rss())
+            for st, pid in self.watched.items():
+                self.peaks[st] = max(self.peaks.get(st, 0.0), self._rss(pid))
 
     def stop(self) -> None:
         self._stop.set()
@@ -127,23 +155,64 @@ def _signal_group(pid: int, sig: int) -> None:
         pass
 
 
-def run_dag(args: list[str], timings: Path = TIMINGS, out=None) -> DagResult:
-    """``dvc repro args`` with the progress lines, the timing table and ``dag_timings.json``
-    (the module docstring); returns what happened per stage. A KeyboardInterrupt (Ctrl-C,
-    or SIGTERM turned into one by the caller) stops dvc and returns ``interrupted``."""
-    out = sys.stdout if out is None else out  # looked up per call (a replaced stdout too)
-    plan = planned_stages(args)
-    previous: dict[str, float] = {}
-    own: dict[str, float] = {}  # this checkout's own last timings: kept in the file
-    for source in (timings, REFERENCE):  # this checkout's last run, else the reference run
+def _previous_timings(timings: Path) -> tuple[dict[str, float], dict[str, float]]:
+    """The stage times of the last run (this checkout's, else the reference run's) and this
+    checkout's own (kept in the file for stages that do not run this time)."""
+    for source in (timings, REFERENCE):
         if source.is_file():
             try:
                 previous = json.loads(source.read_text()).get("stages", {})
             except (json.JSONDecodeError, AttributeError):
                 previous = {}
             if previous:
-                own = previous if source == timings else {}
-                break
+                return previous, (previous if source == timings else {})
+    return {}, {}
+
+
+def experiment_jobs(path: Path = Path("experiment.yaml")) -> int:
+    """``jobs`` of the DAG's vars (``experiment.yaml``: the experiment's setting), else 1."""
+    import yaml
+
+    try:
+        jobs = (yaml.safe_load(path.read_text()) or {}).get("jobs", 1)
+        return max(1, int(jobs))
+    except (OSError, yaml.YAMLError, AttributeError, TypeError, ValueError):
+        return 1  # no such file, or one dvc itself will report
+
+
+PARALLEL_OPTIONS = {"-f", "--force"}
+
+
+def run_dag(args: list[str], timings: Path = TIMINGS, out=None,
+            jobs: int | None = None) -> DagResult:
+    """``dvc repro args`` with the progress lines, the timing table and ``dag_timings.json``
+    (the module docstring); with ``jobs`` > 1 (default: ``experiment_jobs()``) up to that
+    many stages at once. Returns what happened per stage. A KeyboardInterrupt (Ctrl-C, or
+    SIGTERM turned into one by the caller) stops dvc and returns ``interrupted``."""
+    out = sys.stdout if out is None else out  # looked up per call (a replaced stdout too)
+    jobs = experiment_jobs() if jobs is None else max(1, int(jobs))
+    previous, own = _previous_timings(timings)
+    unsupported = [a for a in args if a.startswith("-") and a not in PARALLEL_OPTIONS]
+    if jobs > 1 and unsupported:
+        print(f"dag_run: running serially: {' '.join(unsupported)} is a dvc repro option "
+              "the parallel run does not take", file=out, flush=True)
+        jobs = 1
+    if jobs > 1:
+        res = _run_parallel(args, jobs, previous, out)
+    else:
+        res = _run_serial(args, previous, out)
+    print("\nWhere the time went:\n" + timing_table(res.times, res.total_s, jobs), file=out,
+          flush=True)
+    if res.times:
+        merged = {**own, **{k: round(v, 2) for k, v in res.times.items()}}
+        write_json(timings, {"total_seconds_last_run": round(res.total_s, 2),
+                             "jobs": jobs, "exit_status": res.rc, "stages": merged})
+    return res
+
+
+def _run_serial(args: list[str], previous: dict[str, float], out) -> DagResult:
+    """One ``dvc repro args``, its output echoed with a [k/N] line at each stage."""
+    plan = planned_stages(args)
     print(f"dag_run: {len(plan)} stages in the DAG", file=out, flush=True)
     t_start = time.perf_counter()
     res = DagResult(rc=0, total_s=0.0, plan=plan)
@@ -154,6 +223,7 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=None) -> DagResult:
         nonlocal current
         if current is not None:
             res.times[current] = now - t_cur
+            sampler.unwatch(current)
             current = None
 
     def eta(now: float) -> str:
@@ -172,7 +242,7 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=None) -> DagResult:
                             stderr=subprocess.STDOUT, text=True, bufsize=1,
                             start_new_session=True)
     assert proc.stdout is not None
-    sampler = _MemorySampler(proc.pid)
+    sampler = _MemorySampler()
     sampler.start()
     try:
         for line in proc.stdout:
@@ -182,13 +252,12 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=None) -> DagResult:
             if m:
                 close(now)
                 current, t_cur = m.group(1), now
-                sampler.stage = current
+                sampler.watch(current, proc.pid)
                 seen.add(current)
                 print(f"[{len(seen)}/{len(plan)}] {current}  elapsed {_fmt(now - t_start)}, "
                       f"ETA {eta(now)}", file=out, flush=True)
             elif u:
                 close(now)
-                sampler.stage = None
                 seen.add(u.group(1))
                 res.unchanged.append(u.group(1))
             out.write(line)
@@ -210,18 +279,209 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=None) -> DagResult:
     close(end)
     res.total_s = end - t_start
     res.peak_rss_mb = {k: round(v, 1) for k, v in sampler.peaks.items()}
-    print("\nWhere the time went:\n" + timing_table(res.times, res.total_s), file=out,
+    return res
+
+
+def stage_graph(targets: list[str]) -> tuple[list[str], dict[str, set[str]]]:
+    """The stages ``dvc repro targets`` visits (all without targets; a target is a stage name
+    or a ``foreach`` group's name) in an order that puts every stage after those it depends on,
+    and per stage the stages it depends on. Raises ``ValueError`` for an unknown target."""
+    import networkx as nx
+    from dvc.repo import Repo
+
+    repo = Repo()
+    try:
+        g = repo.index.graph  # edges: stage -> a stage whose outputs it depends on
+        name = {st: st.addressing for st in g.nodes}
+        order = [st.addressing for st in repo.index.stages]  # dvc.yaml's order
+        ups = {name[st]: {name[d] for d in g.successors(st)} for st in g.nodes}
+    finally:
+        repo.close()
+    inplan = set(order)
+    if targets:
+        graph = nx.DiGraph()
+        graph.add_nodes_from(order)
+        graph.add_edges_from((n, u) for n in order for u in ups[n])
+        keep: set[str] = set()
+        for t in targets:
+            hit = [n for n in order if n == t or n.split("@")[0] == t]
+            if not hit:
+                raise ValueError(f"no stage or stage group {t!r} in dvc.yaml")
+            for n in hit:
+                keep |= {n, *nx.descendants(graph, n)}  # the target and what it depends on
+        inplan = keep
+        order = [n for n in order if n in keep]
+    placed: list[str] = []
+    done: set[str] = set()
+    left = list(order)
+    while left:  # dvc.yaml's order, each stage after those it depends on
+        n = next(n for n in left if (ups[n] & inplan) <= done)
+        placed.append(n)
+        done.add(n)
+        left.remove(n)
+    return placed, {n: ups[n] & inplan for n in placed}
+
+
+def changed_stages() -> set[str] | None:
+    """The stages ``dvc status`` finds changed (their inputs or outputs differ from
+    ``dvc.lock``), or None when it cannot tell."""
+    r = subprocess.run(["dvc", "status", "--json"], capture_output=True, text=True)
+    if r.returncode != 0:
+        return None
+    try:
+        return set(json.loads(r.stdout or "{}"))
+    except (json.JSONDecodeError, TypeError):
+        return None
+
+
+def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out) -> DagResult:
+    """Up to ``jobs`` ``dvc --wait-for-lock repro -s <stage>`` at once (the module
+    docstring)."""
+    force = bool(set(args) & PARALLEL_OPTIONS)
+    targets = [a for a in args if not a.startswith("-")]
+    t_start = time.perf_counter()
+    try:
+        plan, ups = stage_graph(targets)
+    except ValueError as e:
+        print(f"dag_run: error: {e}", file=out, flush=True)
+        return DagResult(rc=1, total_s=0.0)
+    downs: dict[str, set[str]] = {n: set() for n in plan}
+    for n in plan:
+        for u in ups[n]:
+            downs[u].add(n)
+    mean = sum(previous.values()) / len(previous) if previous else 10.0
+    rank: dict[str, float] = {}
+    for n in reversed(plan):  # the longest path from a stage to the end, by the last times
+        rank[n] = previous.get(n, mean) + max((rank[d] for d in downs[n]), default=0.0)
+    res = DagResult(rc=0, total_s=0.0, plan=plan)
+    print(f"dag_run: {len(plan)} stages in the DAG, up to {jobs} at once", file=out,
           flush=True)
-    if res.times:
-        merged = {**own, **{k: round(v, 2) for k, v in res.times.items()}}
-        write_json(timings, {"total_seconds_last_run": round(res.total_s, 2),
-                             "exit_status": res.rc, "stages": merged})
+    # not started: a stage dvc status finds unchanged with nothing to run upstream of it
+    to_run = set(plan)
+    if not force:
+        changed = changed_stages()
+        if changed is not None:
+            dirty: set[str] = set()
+            for n in plan:
+                if n in changed or ups[n] & dirty:
+                    dirty.add(n)
+            for n in plan:
+                if n not in dirty:
+                    res.unchanged.append(n)
+                    out.write(f"Stage '{n}' didn't change, skipping\n")
+            to_run = dirty
+    finished: set[str] = set(plan) - to_run
+    started: dict[str, tuple[subprocess.Popen, float, threading.Thread]] = {}
+    done_q: list[str] = []
+    cond = threading.Condition()
+    lock = threading.Lock()  # one line at a time on out
+    sampler = _MemorySampler()
+    sampler.start()
+    seen = len(finished)
+    width = max((len(n) for n in plan), default=0)
+
+    def pump(stage: str, proc: subprocess.Popen) -> None:
+        assert proc.stdout is not None
+        for line in proc.stdout:
+            u = UNCHANGED.match(line)
+            with lock:
+                if u:
+                    res.unchanged.append(stage)
+                out.write(f"{stage:<{width}}| {line}")
+                out.flush()
+        proc.wait()
+        with cond:
+            done_q.append(stage)
+            cond.notify_all()
+
+    def eta(now: float) -> str:
+        left = [n for n in to_run if n not in finished]
+        todo = sum(previous.get(n, mean) for n in left if n not in started) + sum(
+            max(previous.get(n, mean) - (now - started[n][1]), 0.0) for n in left
+            if n in started)
+        return f"~{_fmt(todo / jobs)}"
+
+    def start(stage: str) -> None:
+        nonlocal seen
+        now = time.perf_counter()
+        cmd = ["dvc", "--wait-for-lock", "repro", "--single-item", *(["-f"] if force else []),
+               stage]
+        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                text=True, bufsize=1, start_new_session=True)
+        th = threading.Thread(target=pump, args=(stage, proc), daemon=True)
+        started[stage] = (proc, now, th)
+        sampler.watch(stage, proc.pid)
+        seen += 1
+        with lock:
+            out.write(f"[{seen}/{len(plan)}] {stage}  elapsed {_fmt(now - t_start)}, "
+                      f"ETA {eta(now)}\n")
+            out.flush()
+        th.start()
+
+    running: set[str] = set()
+    try:
+        while True:
+            if res.failed_stage is None:
+                ready = sorted((n for n in plan if n in to_run and n not in started
+                                and ups[n] <= finished), key=lambda n: -rank[n])
+                for n in ready[:max(jobs - len(running), 0)]:
+                    running.add(n)
+                    start(n)
+            if not running:
+                break
+            with cond:
+                cond.wait_for(lambda: bool(done_q))
+                ended, done_q[:] = list(done_q), []
+            for n in ended:
+                proc, t0, th = started[n]
+                th.join()
+                res.times[n] = time.perf_counter() - t0
+                sampler.unwatch(n)
+                running.discard(n)
+                if n in res.unchanged:
+                    res.times.pop(n)
+                if proc.returncode != 0:
+                    res.rc = res.rc or proc.returncode
+                    if res.failed_stage is None:
+                        res.failed_stage = n
+                        with lock:
+                            out.write(f"dag_run: stage {n} failed (exit {proc.returncode}); "
+                                      f"no new stage starts, {len(running)} running "
+                                      "finish\n")
+                            out.flush()
+                else:
+                    finished.add(n)
+    except KeyboardInterrupt:
+        res.interrupted = True
+        for n in running:
+            _signal_group(started[n][0].pid, signal.SIGINT)  # the stage stops, then dvc
+        for n in running:
+            proc = started[n][0]
+            try:
+                proc.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                _signal_group(proc.pid, signal.SIGKILL)
+                proc.wait()
+            res.rc = res.rc or proc.returncode or 1
+    finally:
+        sampler.stop()
+    res.total_s = time.perf_counter() - t_start
+    res.peak_rss_mb = {k: round(v, 1) for k, v in sampler.peaks.items()}
     return res
 
 
 def main(argv: list[str] | None = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
-    return run_dag(args).rc
+    jobs = None
+    for flag in ("--jobs", "-j"):
+        while flag in args:
+            i = args.index(flag)
+            if i + 1 >= len(args) or not args[i + 1].isdigit() or int(args[i + 1]) < 1:
+                print(f"dag_run: error: {flag} takes a number of stages >= 1", file=sys.stderr)
+                return 2
+            jobs = int(args[i + 1])
+            del args[i:i + 2]
+    return run_dag(args, jobs=jobs).rc
 
 
 if __name__ == "__main__":

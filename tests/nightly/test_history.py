@@ -94,6 +94,11 @@ def test_overrides_and_bad_experiments():
         load_experiment("demo", ["segmentors=[nosuch]"])
     with pytest.raises(ExperimentError, match="unknown keys"):
         load_experiment("demo", ["bogus=1"])
+    # stages at once: the demo's 2 (a CPU machine's two cores), one on the GPU (clean timings)
+    assert dag_vars(load_experiment("demo"))["jobs"] == 2
+    assert dag_vars(load_experiment("bop_h3"))["jobs"] == 1
+    with pytest.raises(ExperimentError, match="jobs must be >= 1"):
+        load_experiment("demo", ["jobs=0"])
     bop = dag_vars(load_experiment("bop_h3"))
     assert bop["data"] == {} and set(bop["dataset_index"]) == {"hot3d", "hopev2", "handal"}
     m = bop["match"]["hot3d-sam-source0"]

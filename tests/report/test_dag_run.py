@@ -54,3 +54,101 @@ def test_timing_table_groups_matrix_stages():
     lines = text.splitlines()
     assert lines[1].split()[:3] == ["match", "2", "1:00"] and "75%" in lines[1]
     assert lines[2].split()[:3] == ["data", "1", "0:20"]
+
+
+# two branches that can only both finish when they run at the same time: each waits for the
+# other's start marker (a serial run fails at the first, which waits in vain)
+PARALLEL_YAML = """
+stages:
+  left:
+    cmd: {py} wait.py l.start r.start l.txt {timeout}
+    outs: [l.txt]
+  right:
+    cmd: {py} wait.py r.start l.start r.txt {timeout}
+    outs: [r.txt]
+  join:
+    cmd: {py} -c "open('j.txt', 'w').write(open('l.txt').read() + open('r.txt').read())"
+    deps: [l.txt, r.txt]
+    outs: [j.txt]
+  broken:
+    cmd: {py} -c "import sys; sys.exit(3)"
+    deps: [l.txt]
+    outs: [never.txt]
+  after_broken:
+    cmd: {py} -c "open('n2.txt', 'w').write('x')"
+    deps: [never.txt]
+    outs: [n2.txt]
+"""
+WAIT = """import pathlib, sys, time
+mine, other, out, timeout = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+pathlib.Path(mine).touch()
+t = time.time()
+while not pathlib.Path(other).exists():
+    if time.time() - t > timeout:
+        sys.exit(1)
+    time.sleep(0.05)
+pathlib.Path(out).write_text(mine)
+"""
+
+
+def _parallel_dag(repo: Path, timeout: float) -> None:
+    (repo / "wait.py").write_text(WAIT)
+    (repo / "dvc.yaml").write_text(PARALLEL_YAML.format(py=sys.executable, timeout=timeout))
+
+
+def _status(repo: Path) -> set[str]:
+    r = subprocess.run(["dvc", "status", "--json"], cwd=repo, capture_output=True, text=True,
+                       check=True)
+    return set(json.loads(r.stdout or "{}"))
+
+
+def test_parallel_runs_independent_stages_at_once(repo, capsys):
+    _parallel_dag(repo, timeout=60)
+    assert dag_run.main(["--jobs", "2", "join"]) == 0
+    out = capsys.readouterr().out
+    assert "3 stages in the DAG, up to 2 at once" in out
+    assert (repo / "j.txt").read_text() == "l.startr.start"
+    assert "left | Running stage 'left'" in out  # each line names its stage
+    # recorded in dvc.lock as a serial run records them: nothing of the target left to do
+    assert _status(repo) == {"broken", "after_broken"}
+    t = json.loads((repo / "outputs" / "dag_timings.json").read_text())
+    assert set(t["stages"]) == {"left", "right", "join"} and t["jobs"] == 2
+    assert "total (up to 2 at once)" in out
+    # unchanged: dvc status says so and no stage starts
+    assert dag_run.main(["--jobs", "2", "join"]) == 0
+    out = capsys.readouterr().out
+    assert "Stage 'join' didn't change, skipping" in out and "[1/3]" not in out
+
+
+def test_serial_run_of_waiting_branches_fails(repo, capsys):
+    """What makes the check above able to fail: one stage at a time, the first branch waits
+    in vain."""
+    _parallel_dag(repo, timeout=1)
+    assert dag_run.main(["--jobs", "1", "join"]) != 0
+    assert not (repo / "j.txt").exists()
+
+
+def test_parallel_failure_stops_new_starts(repo, capsys):
+    _parallel_dag(repo, timeout=60)
+    rc = dag_run.main(["-j", "2"])
+    out = capsys.readouterr().out
+    assert rc != 0
+    assert "dag_run: stage broken failed" in out
+    assert not (repo / "n2.txt").exists() and "after_broken  elapsed" not in out
+    # the stages that finished are recorded: only the broken one and its downstream are left
+    assert _status(repo) == {"broken", "after_broken"}
+
+
+def test_parallel_unknown_target(repo, capsys):
+    _parallel_dag(repo, timeout=60)
+    assert dag_run.main(["-j", "2", "nosuch"]) == 1
+    assert "no stage or stage group 'nosuch' in dvc.yaml" in capsys.readouterr().out
+
+
+def test_jobs_default_from_experiment_yaml(tmp_path):
+    p = tmp_path / "experiment.yaml"
+    assert dag_run.experiment_jobs(p) == 1
+    p.write_text("jobs: 2\n")
+    assert dag_run.experiment_jobs(p) == 2
+    p.write_text("jobs: [\n")
+    assert dag_run.experiment_jobs(p) == 1
