@@ -28,7 +28,8 @@ inputs and seed). The stages' own timings overlap, so the measured seconds per i
 parallel run include the other stages' load: experiments that compare times run ``jobs: 1``.
 The first failing stage stops new starts; the running ones finish (their work is kept), and
 the exit status is 1. Only stage names, stage groups (``match``) and ``-f/--force`` are
-understood in parallel; other ``dvc repro`` options run serially.
+understood in parallel; other ``dvc repro`` options run serially. Each stage gets the
+machine's threads divided by N (``stage_threads``).
 """
 
 from __future__ import annotations
@@ -334,6 +335,18 @@ def changed_stages() -> set[str] | None:
         return None
 
 
+THREAD_VARS = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")
+
+
+def stage_threads(jobs: int) -> dict[str, str]:
+    """The thread settings of each of ``jobs`` stages at once: the machine's threads
+    (``OMP_NUM_THREADS``, else the CPU count) divided among them, as the engine divides a
+    stage's among its workers. OpenMP / BLAS threads of two stages on the same cores spin
+    against each other: two match stages with 2 threads each on 2 cores took 4x as long."""
+    total = int(os.environ.get("OMP_NUM_THREADS") or 0) or os.cpu_count() or 1
+    return dict.fromkeys(THREAD_VARS, str(max(1, total // jobs)))
+
+
 def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out) -> DagResult:
     """Up to ``jobs`` ``dvc --wait-for-lock repro -s <stage>`` at once (the module
     docstring)."""
@@ -358,7 +371,7 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out) -
           flush=True)
     # not started: a stage dvc status finds unchanged with nothing to run upstream of it
     to_run = set(plan)
-    if not force:
+    if not force and Path("dvc.lock").is_file():  # (without it every stage runs)
         changed = changed_stages()
         if changed is not None:
             dirty: set[str] = set()
@@ -401,13 +414,15 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out) -
             if n in started)
         return f"~{_fmt(todo / jobs)}"
 
+    env = {**os.environ, **stage_threads(jobs)}
+
     def start(stage: str) -> None:
         nonlocal seen
         now = time.perf_counter()
         cmd = ["dvc", "--wait-for-lock", "repro", "--single-item", *(["-f"] if force else []),
                stage]
         proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                text=True, bufsize=1, start_new_session=True)
+                                text=True, bufsize=1, start_new_session=True, env=env)
         th = threading.Thread(target=pump, args=(stage, proc), daemon=True)
         started[stage] = (proc, now, th)
         sampler.watch(stage, proc.pid)
