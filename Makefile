@@ -10,13 +10,18 @@ TEST_VENV := .venv-test
 # 2.14.1 here, so the model back-ends' venv pins that pair.
 DEMO_TORCH := torch==2.13.0
 TEST_TORCH := torch==2.14.1 torchvision==0.29.1
-export OMP_NUM_THREADS ?= 2
+# one thread a process: the demo runs two stages at once (conf/experiment/demo.yaml jobs), the
+# tests two pytest workers; and torch's CPU reductions round differently with another thread
+# count, so results are the same bytes on any machine
+export OMP_NUM_THREADS ?= 1
 export PYTHONHASHSEED := 0
 
 EXPERIMENT ?= demo
 # one experiment setting per word, e.g. SET='segmentor_overrides.classical=[segmentor.max_proposals=5]'
 SET ?=
 NIGHTLY_ARGS ?=
+# stages at once in make demo (default: the experiment's jobs, demo: 2), e.g. JOBS=1
+JOBS ?=
 
 .PHONY: demo nightly test lint metrics plots clean-outputs
 
@@ -41,7 +46,8 @@ $(TEST_VENV)/.installed: pyproject.toml
 # the time went; the leaderboard once at the end
 demo: $(VENV)/.installed
 	$(VENV)/bin/python -m pipeline.nightly.experiment demo
-	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/python -m pipeline.report.dag_run
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/python -m pipeline.report.dag_run \
+		$(if $(JOBS),--jobs $(JOBS))
 	@echo; cat outputs/leaderboard.md; echo "(also outputs/leaderboard.html; make metrics, make plots)"
 
 # one experiment (conf/experiment/$(EXPERIMENT).yaml) end to end with a progress line per stage

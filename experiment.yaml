@@ -24,54 +24,54 @@ onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
-    args: ' engine.workers=2'
+    args: ''
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
-    args: ' engine.workers=2'
+    args: ''
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
-    args: ' engine.workers=2'
+    args: ''
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
-    args: ' engine.workers=2'
+    args: ''
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
-    args: ' engine.workers=2'
+    args: ''
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
-    args: ' engine.workers=2'
+    args: ''
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
-    args: ' templates=demo engine.workers=2'
+    args: ' templates=demo'
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
-    args: ' templates=demo engine.workers=2'
+    args: ' templates=demo'
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
-    args: ' templates=demo engine.workers=2'
+    args: ' templates=demo'
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
-    args: ' templates=demo engine.workers=2'
+    args: ' templates=demo'
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
-    args: ' templates=demo engine.workers=2'
+    args: ' templates=demo'
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
-    args: ' templates=demo engine.workers=2'
+    args: ' templates=demo'
 fit: demo
 describe:
   synth_hopev2-source0:
