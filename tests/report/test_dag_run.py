@@ -152,3 +152,11 @@ def test_jobs_default_from_experiment_yaml(tmp_path):
     assert dag_run.experiment_jobs(p) == 2
     p.write_text("jobs: [\n")
     assert dag_run.experiment_jobs(p) == 1
+
+
+def test_stage_threads_share_the_machine(monkeypatch):
+    monkeypatch.setenv("OMP_NUM_THREADS", "4")
+    assert dag_run.stage_threads(2) == dict.fromkeys(dag_run.THREAD_VARS, "2")
+    assert dag_run.stage_threads(8)["OMP_NUM_THREADS"] == "1"
+    monkeypatch.delenv("OMP_NUM_THREADS")
+    assert dag_run.stage_threads(1)["OMP_NUM_THREADS"] == str(os.cpu_count() or 1)
