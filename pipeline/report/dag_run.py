@@ -156,6 +156,16 @@ def _signal_group(pid: int, sig: int) -> None:
         pass
 
 
+def _wait_or_kill(proc: subprocess.Popen, timeout_s: float = 60.0) -> int:
+    """``proc``'s exit status once it has ended; after ``timeout_s`` its process group (dvc
+    and the stage) is killed."""
+    try:
+        return proc.wait(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        _signal_group(proc.pid, signal.SIGKILL)
+        return proc.wait()
+
+
 def _previous_timings(timings: Path) -> tuple[dict[str, float], dict[str, float]]:
     """The stage times of the last run (this checkout's, else the reference run's) and this
     checkout's own (kept in the file for stages that do not run this time)."""
@@ -267,11 +277,7 @@ def _run_serial(args: list[str], previous: dict[str, float], out) -> DagResult:
     except KeyboardInterrupt:
         res.interrupted = True
         _signal_group(proc.pid, signal.SIGINT)  # the stage stops, then dvc
-        try:
-            res.rc = proc.wait(timeout=60)
-        except subprocess.TimeoutExpired:
-            _signal_group(proc.pid, signal.SIGKILL)
-            res.rc = proc.wait()
+        res.rc = _wait_or_kill(proc)
     finally:
         sampler.stop()
     end = time.perf_counter()
@@ -285,42 +291,31 @@ def _run_serial(args: list[str], previous: dict[str, float], out) -> DagResult:
 
 def stage_graph(targets: list[str]) -> tuple[list[str], dict[str, set[str]]]:
     """The stages ``dvc repro targets`` visits (all without targets; a target is a stage name
-    or a ``foreach`` group's name) in an order that puts every stage after those it depends on,
-    and per stage the stages it depends on. Raises ``ValueError`` for an unknown target."""
+    or a ``foreach`` group's name) in an order that puts every stage after those it depends on
+    (dvc.yaml's order where that leaves a choice), and per stage the stages it depends on.
+    Raises ``ValueError`` for an unknown target."""
     import networkx as nx
     from dvc.repo import Repo
 
     repo = Repo()
     try:
         g = repo.index.graph  # edges: stage -> a stage whose outputs it depends on
-        name = {st: st.addressing for st in g.nodes}
-        order = [st.addressing for st in repo.index.stages]  # dvc.yaml's order
-        ups = {name[st]: {name[d] for d in g.successors(st)} for st in g.nodes}
+        index = {st: i for i, st in enumerate(repo.index.stages)}  # dvc.yaml's order
     finally:
         repo.close()
-    inplan = set(order)
+    keep = set(g.nodes)
     if targets:
-        graph = nx.DiGraph()
-        graph.add_nodes_from(order)
-        graph.add_edges_from((n, u) for n in order for u in ups[n])
-        keep: set[str] = set()
+        keep = set()
         for t in targets:
-            hit = [n for n in order if n == t or n.split("@")[0] == t]
+            hit = [st for st in g.nodes if t in (st.addressing, st.addressing.split("@")[0])]
             if not hit:
                 raise ValueError(f"no stage or stage group {t!r} in dvc.yaml")
-            for n in hit:
-                keep |= {n, *nx.descendants(graph, n)}  # the target and what it depends on
-        inplan = keep
-        order = [n for n in order if n in keep]
-    placed: list[str] = []
-    done: set[str] = set()
-    left = list(order)
-    while left:  # dvc.yaml's order, each stage after those it depends on
-        n = next(n for n in left if (ups[n] & inplan) <= done)
-        placed.append(n)
-        done.add(n)
-        left.remove(n)
-    return placed, {n: ups[n] & inplan for n in placed}
+            for st in hit:
+                keep |= {st, *nx.descendants(g, st)}  # the target and what it depends on
+    sub = g.subgraph(keep)
+    order = nx.lexicographical_topological_sort(sub.reverse(copy=False), key=index.get)
+    return ([st.addressing for st in order],
+            {st.addressing: {d.addressing for d in sub.successors(st)} for st in sub.nodes})
 
 
 def changed_stages() -> set[str] | None:
@@ -471,13 +466,7 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out) -
         for n in running:
             _signal_group(started[n][0].pid, signal.SIGINT)  # the stage stops, then dvc
         for n in running:
-            proc = started[n][0]
-            try:
-                proc.wait(timeout=60)
-            except subprocess.TimeoutExpired:
-                _signal_group(proc.pid, signal.SIGKILL)
-                proc.wait()
-            res.rc = res.rc or proc.returncode or 1
+            res.rc = res.rc or _wait_or_kill(started[n][0]) or 1
     finally:
         sampler.stop()
     res.total_s = time.perf_counter() - t_start
