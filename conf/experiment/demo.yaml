@@ -15,10 +15,11 @@ fit: demo                   # the Gaussian fit of the static source (conf/fit/de
 renderer: torch
 templates: demo             # 162 views at 160 px (conf/templates/demo.yaml; the descriptor crops 112)
 workers: 1                  # engine workers of onboard_masks, fit_gaussians, render_templates
-jobs: 2                     # stages run at once (pipeline.report.dag_run), one process each: on
-                            # 2 cores this beats 2 workers a stage (no worker start-up, no
-                            # idle core in a stage's tail or in the small stages); the s / image
-                            # column then includes the other stage's load (1: one at a time)
+jobs: 2                     # stages run at once (pipeline.report.dag_run), one process each:
+                            # no worker start-up, no idle core in a stage's tail or in the small
+                            # stages (2 cores: DAG 9:19, 9:37 with 2 workers a stage, 11:34+
+                            # serially); the s / image column then includes the other stage's
+                            # load (1: one at a time)
 segmentor_overrides: {}     # segmenter -> Hydra overrides of its propose stage
 stage_overrides: {}         # stage -> Hydra overrides, e.g. {match: [matching.top_k=3]}
 checkpoints_sha256: true    # the run record hashes every checkpoint file a stage names
