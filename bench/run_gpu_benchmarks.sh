@@ -3,6 +3,8 @@
 # is billed while held). Usage, from the repository root on a CUDA machine:
 #   bash bench/run_gpu_benchmarks.sh [gputests] [parity] [onboarding[:N][@DATASET]] [inference]
 #   (default: all; onboarding's N = first N objects, 0 = all; DATASET defaults to synth_hopev2)
+# Each job runs under its own time limit (LIMIT_<job> seconds, e.g. LIMIT_gputests=300), so that
+# a hang in one leaves the others their figures; each job's JSON is copied to $OUT as it ends.
 # Python packages missing on the machine may be carried as wheels in .whl/ (installed to
 # /tmp/site). Results: bench/results/*.json (and copies in $OUT when that is set).
 set -uo pipefail
@@ -26,9 +28,18 @@ for m in ["torch", "cv2", "gsplat", "hydra", "trimesh", "embreex", "timm", "segm
         print(f"{m:18s} MISSING ({type(e).__name__}: {e})")
 PY
 jobs=("$@"); [ ${#jobs[@]} -eq 0 ] && jobs=(gputests parity onboarding inference)
+: "${LIMIT_gputests:=300}" "${LIMIT_parity:=150}" "${LIMIT_onboarding:=300}" "${LIMIT_inference:=240}"
 status=0
-for job in "${jobs[@]}"; do
-  echo "=== $job"; t0=$(date +%s)
+# the job's commands in a child shell under `timeout` (SIGTERM at the limit, SIGKILL 10 s later)
+run_job() {
+  local job="$1" limit="$2"
+  timeout --kill-after=10 "$limit" bash -c "$(declare -f job_body); job_body '$job'"
+  local rc=$?
+  [ $rc -eq 124 ] || [ $rc -eq 137 ] && echo "=== $job: stopped at its limit of $limit s"
+  return $rc
+}
+job_body() {
+  local job="$1" status=0
   case "$job" in
     gputests)  # the CUDA tests: none may skip on a GPU machine (-rs lists any skip)
       python3 -m pytest -q -rs -m gpu -p no:cacheprovider \
@@ -46,7 +57,13 @@ for job in "${jobs[@]}"; do
         $( [ -z "${FASTSAM_GRAPH:-}" ] && [ -f $g ] && echo --fastsam-graph $g ) || status=1 ;;
     *) echo "unknown job $job"; status=1 ;;
   esac
+  return $status
+}
+for job in "${jobs[@]}"; do
+  echo "=== $job"; t0=$(date +%s)
+  name="${job%%[:@]*}"; limit_var="LIMIT_$name"
+  run_job "$job" "${!limit_var:-300}" || status=1
   echo "=== $job took $(( $(date +%s) - t0 )) s"
+  if [ -n "${OUT:-}" ]; then cp bench/results/*.json "$OUT"/ 2>/dev/null; fi
 done
-if [ -n "${OUT:-}" ]; then cp bench/results/*.json "$OUT"/ 2>/dev/null; fi
 exit $status
