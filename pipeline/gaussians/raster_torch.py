@@ -31,6 +31,7 @@ Gaussian in the 16x16 tiles its extent touches, so it equals the dense reference
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import torch
@@ -40,6 +41,21 @@ from pipeline.bop.camera import Camera
 ALPHA_MIN = 1.0 / 255.0
 ALPHA_MAX = 0.999
 T_MIN = 1e-4
+
+
+def view_cameras(camera: Camera | Sequence[Camera], n: int) -> list[Camera]:
+    """The camera of each of ``n`` views: one shared ``Camera`` or a sequence of ``n`` (one
+    projection model and image size: one rasterization call renders them together)."""
+    cams = [camera] * n if isinstance(camera, Camera) else list(camera)
+    if len(cams) != n:
+        raise ValueError(f"{len(cams)} cameras for {n} views: pass one Camera or one per view")
+    c0 = cams[0]
+    for c in cams[1:]:
+        if (c.model, c.width, c.height) != (c0.model, c0.width, c0.height):
+            raise ValueError(f"the views of one render share a camera model and image size: "
+                             f"{c0.model} {c0.width}x{c0.height} and {c.model} "
+                             f"{c.width}x{c.height}")
+    return cams
 
 
 def quat_to_rotmat(quats: torch.Tensor) -> torch.Tensor:
@@ -393,7 +409,7 @@ def rasterize_torch(
     opacities: torch.Tensor,   # [N]
     colors: torch.Tensor,      # [C, N, 3] post-activation colours
     viewmats: torch.Tensor,    # [C, 4, 4]
-    camera: Camera,
+    camera: Camera | Sequence[Camera],  # shared, or one per view
     background: torch.Tensor,  # [3]
     eps2d: float = 0.3,
     near_plane: float = 0.01,
@@ -408,10 +424,19 @@ def rasterize_torch(
     (16x16 tiles, padded lists) or ``dense`` (the reference, tests only); all three give the
     same image.
     Returns also the ``Projected`` Gaussians (its ``means2d`` carries the view-space gradient
-    used by densification).
+    used by densification). Views with their own intrinsics are projected one by one and
+    composited together (one image size and model).
     """
-    proj = project_gaussians(means, quats, scales, opacities, viewmats, camera, eps2d,
-                             near_plane, far_plane)
+    cams = view_cameras(camera, viewmats.shape[0])
+    camera = cams[0]
+    if all(c == camera for c in cams):
+        proj = project_gaussians(means, quats, scales, opacities, viewmats, camera, eps2d,
+                                 near_plane, far_plane)
+    else:
+        parts = [project_gaussians(means, quats, scales, opacities, viewmats[i:i + 1], c,
+                                   eps2d, near_plane, far_plane) for i, c in enumerate(cams)]
+        proj = Projected(*(torch.cat([getattr(p, k) for p in parts]) for k in
+                           ("means2d", "conics", "depths", "radii")), opacities)
     feats = torch.cat([colors, proj.depths[..., None]], dim=-1)          # [C, N, 4]
     if compositor == "dense":
         f, alpha = composite_dense(proj, feats, camera.width, camera.height)
