@@ -1,12 +1,22 @@
 """gsplat vs the pure-PyTorch rasterizer on the same Gaussians (CUDA only).
 
     python bench/bench_raster_parity.py [--n 20000] [--size 256]
+    python bench/bench_raster_parity.py --cpu-reference [--n 300] [--size 48]
 
 Pinhole and equidistant fisheye: PSNR between the two renders (RGB, alpha), and the agreement
 of their gradients w.r.t. means, colours (SH), opacities and scales of one random loss
 (cosine similarity and relative L2 error). Also times both back-ends for 162 views. Prints a
 table and writes ``bench/results/raster_parity.json``. Skips with a message without CUDA or
 gsplat. Target (issue 4): PSNR >= 40 dB, gradients agree.
+
+``--cpu-reference`` (no GPU needed; issue 27): the project's gsplat call (``GsplatRasterizer``)
+run through gsplat's own pure-PyTorch references on the CPU
+(``tests/gaussians/gsplat_reference.py``), step by step against the torch rasterizer, pinhole
+(two fit crops, per-view intrinsics) and the equidistant template camera, dense and packed;
+also with the two convention bugs put in (principal points not shifted by +0.5, camera-to-world
+view matrices), which must fail. Prints the table and writes
+``bench/results/raster_parity_cpu_reference.json``. Target: >= 40 dB, gradients within 1e-3
+relative (the test ``tests/gaussians/test_gsplat_reference.py`` asserts them).
 """
 
 from __future__ import annotations
@@ -30,6 +40,7 @@ from pipeline.render.viewpoints import icosphere, look_at_poses  # noqa: E402
 from pipeline.utils.files import write_json  # noqa: E402
 
 OUT = Path(__file__).resolve().parent / "results" / "raster_parity.json"
+OUT_CPU = Path(__file__).resolve().parent / "results" / "raster_parity_cpu_reference.json"
 # the rasterizers of conf/renderer/<backend>.yaml, built once (not inside the timed loops)
 RASTER = {b: build_rasterizer(load_config([f"renderer={b}"]).renderer) for b in ("torch", "gsplat")}
 
@@ -58,11 +69,65 @@ def grads(g: Gaussians, vm, cam, backend: str, w: torch.Tensor) -> dict[str, tor
             "scales": g.log_scales.grad}
 
 
+def cpu_reference(n: int, size: int) -> int:
+    """The --cpu-reference table (module docstring)."""
+    from unittest import mock
+
+    from pipeline.gaussians import raster_gsplat
+    from tests.gaussians.gsplat_reference import parity
+
+    torch.set_num_threads(1)
+    keys = ("rgb_psnr_db", "alpha_psnr_db", "depth_max_rel", "means2d_max_px", "conics_max_rel",
+            "depths_max_rel", "radii_mismatch", "sh_colours_max", "grad_means_rel",
+            "grad_scales_rel", "grad_colours_rel", "grad_opacities_rel", "grad_means2d_rel")
+    orig_ks, orig_args = raster_gsplat.gsplat_Ks, raster_gsplat.gsplat_arguments
+
+    def unshifted(camera, c, device):
+        K = orig_ks(camera, c, device)
+        K[:, :2, 2] -= 0.5
+        return K
+
+    def inverted(*a, **kw):
+        d = orig_args(*a, **kw)
+        return {**d, "viewmats": torch.inverse(d["viewmats"])}
+
+    cases = [(m, p, None) for m in ("pinhole", "equidistant") for p in (False, True)]
+    cases += [("pinhole", False, "bug: cx, cy not shifted"),
+              ("pinhole", False, "bug: camera-to-world viewmats")]
+    rows = []
+    for model, packed, bug in cases:
+        patch = (mock.patch.object(raster_gsplat, "gsplat_Ks", unshifted) if bug and "cx" in bug
+                 else mock.patch.object(raster_gsplat, "gsplat_arguments", inverted) if bug
+                 else mock.patch.object(raster_gsplat, "gsplat_Ks", orig_ks))
+        with patch:
+            f = parity(model, packed, size=size, n=n)
+        ok = (f["rgb_psnr_db"] >= 40 and f["alpha_psnr_db"] >= 40
+              and all(f[k] <= 1e-3 for k in keys if k.startswith("grad_")))
+        rows.append({"case": f"{model}{' packed' if packed else ''}" + (f" ({bug})" if bug
+                                                                        else ""),
+                     **{k: f[k] for k in keys}, "pass": ok, "expected_pass": bug is None})
+    print(" | ".join(["case", *keys, "pass"]))
+    for r in rows:
+        print(" | ".join([r["case"], *(f"{r[k]:.3g}" if isinstance(r[k], float) else str(r[k])
+                                       for k in keys), str(r["pass"])]))
+    import gsplat
+
+    write_json(OUT_CPU, {"n_gaussians": n, "size": size, "views": 2, "device": "cpu",
+                         "gsplat": gsplat.__version__, "rows": rows})
+    print(f"wrote {OUT_CPU}")
+    return 0 if all(r["pass"] == r["expected_pass"] for r in rows) else 1
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--n", type=int, default=20000)
-    ap.add_argument("--size", type=int, default=256)
+    ap.add_argument("--n", type=int, default=None, help="Gaussians (20000; --cpu-reference 300)")
+    ap.add_argument("--size", type=int, default=None, help="image side (256; --cpu-reference 48)")
+    ap.add_argument("--cpu-reference", action="store_true",
+                    help="the gsplat call through gsplat's torch references on the CPU")
     args = ap.parse_args()
+    if args.cpu_reference:
+        return cpu_reference(args.n or 300, args.size or 48)
+    args.n, args.size = args.n or 20000, args.size or 256
     if not torch.cuda.is_available():
         print("bench_raster_parity: skipped: no CUDA device (gsplat is CUDA only)")
         return 0
