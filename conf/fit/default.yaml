@@ -20,6 +20,8 @@ init_scale: 0.7         # initial std, in voxels
 init_opacity: 0.1
 # optimisation
 iterations: 10000
+views_per_step: 1       # views rendered per step, in one rasterizer call (each its own crop
+                        # camera); the loss is their mean. 1: one view a step (3DGS)
 log_every: 1000          # a progress line (step, loss, Gaussians, seconds) every this many steps; 0: none
 sh_degree: 2
 sh_increase_every: 1000  # SH degree raised by one every this many steps

@@ -13,6 +13,11 @@ Adam with per-parameter learning rates, 3DGS densification (clone small / split 
 Gaussians whose accumulated view-space gradient is high, prune transparent or huge ones) until
 ``densify_until`` and an opacity reset every ``opacity_reset_every`` steps
 (``pipeline.gaussians.trainer``). Every number is a key of ``conf/fit/*.yaml``.
+
+Each step renders ``views_per_step`` views (B) in one rasterizer call, each with its own crop
+camera, the next B of a fresh random order of the training views per pass; the loss is the
+mean over them and the densification statistics count each view (the view-space gradient
+scaled by B, as gsplat's strategy does for a batch of cameras). B = 1 is one view a step.
 """
 
 from __future__ import annotations
@@ -26,7 +31,7 @@ import torch.nn.functional as F
 
 from pipeline.gaussians.losses import ssim
 from pipeline.gaussians.model import Gaussians
-from pipeline.gaussians.rasterize import Rasterizer
+from pipeline.gaussians.rasterize import Rasterizer, view_space_grad
 from pipeline.gaussians.seeding import init_gaussians, visual_hull
 from pipeline.gaussians.trainer import GaussianTrainer
 from pipeline.gaussians.views import OnboardingView
@@ -35,9 +40,12 @@ log = logging.getLogger(__name__)
 
 
 def _to_torch(views: list[OnboardingView], device: str):
-    imgs = [torch.as_tensor(v.image, device=device) for v in views]
-    masks = [torch.as_tensor(v.mask, device=device, dtype=torch.float32) for v in views]
-    vms = [torch.as_tensor(v.T_m2c, dtype=torch.float32, device=device)[None] for v in views]
+    """Images [V, S, S, 3], masks [V, S, S] and object-to-camera poses [V, 4, 4]."""
+    imgs = torch.stack([torch.as_tensor(v.image, device=device) for v in views])
+    masks = torch.stack([torch.as_tensor(v.mask, device=device, dtype=torch.float32)
+                         for v in views])
+    vms = torch.stack([torch.as_tensor(v.T_m2c, dtype=torch.float32, device=device)
+                       for v in views])
     return imgs, masks, vms
 
 
@@ -67,28 +75,38 @@ def fit_gaussians(
     imgs, masks, vms = _to_torch(train, device)
     bg = torch.as_tensor(list(onb.background), dtype=torch.float32, device=device)
     order = rng.permutation(len(train))
+    pos = 0  # the next view of ``order``; a new order once all were seen
+    B = int(onb.views_per_step)
+    if B < 1:
+        raise ValueError(f"fit.views_per_step must be >= 1, got {B}")
+    B = min(B, len(train))
     skipped = consecutive = 0
     dens_log = []
     t_hull = time.perf_counter() - t0
     for step in range(onb.iterations):
-        i = int(order[step % len(order)])
-        if step % len(order) == len(order) - 1:
-            order = rng.permutation(len(train))
-        v = train[i]
+        batch = []
+        for _ in range(B):
+            batch.append(int(order[pos]))
+            pos += 1
+            if pos == len(order):
+                order, pos = rng.permutation(len(train)), 0
+        cams = [train[i].camera for i in batch]
+        idx = torch.as_tensor(batch, device=device)
         deg = min(onb.sh_degree, step // max(onb.sh_increase_every, 1))
         tr.set_means_lr(step, onb.iterations)
-        out = renderer(tr.gaussians(), vms[i], v.camera, deg, bg)
+        out = renderer(tr.gaussians(), vms[idx], cams, deg, bg)
         means2d = out.meta["means2d"]
         if means2d.requires_grad:
             means2d.retain_grad()
-        rgb = out.rgb[0]
+        rgb = out.rgb
         if gray:
             rgb = rgb.mean(-1, keepdim=True).expand_as(rgb)
-        a = out.alpha[0, ..., 0].clamp(1e-6, 1 - 1e-6)
-        pred, gt = rgb.permute(2, 0, 1)[None], imgs[i].permute(2, 0, 1)[None]
-        loss = (onb.loss.l1 * (rgb - imgs[i]).abs().mean()
+        a = out.alpha[..., 0].clamp(1e-6, 1 - 1e-6)
+        img = imgs[idx]
+        pred, gt = rgb.permute(0, 3, 1, 2), img.permute(0, 3, 1, 2)
+        loss = (onb.loss.l1 * (rgb - img).abs().mean()
                 + onb.loss.ssim * (1 - ssim(pred, gt))
-                + onb.loss.silhouette * F.binary_cross_entropy(a, masks[i]))
+                + onb.loss.silhouette * F.binary_cross_entropy(a, masks[idx]))
         tr.opt.zero_grad(set_to_none=True)
         loss.backward()
         # one device sync per step: loss and every gradient finite
@@ -107,14 +125,16 @@ def fit_gaussians(
             continue
         consecutive = 0
         with torch.no_grad():
-            if means2d.grad is not None and step < onb.densify_until:
-                # NDC-scaled view-space gradient, as 3DGS / gsplat accumulate it
-                g2 = means2d.grad[0].clone()
-                g2[:, 0] *= v.camera.width / 2
-                g2[:, 1] *= v.camera.height / 2
-                vis = (out.meta["radii"][0] > 0).float()
-                tr.grad2d += g2.norm(dim=-1) * vis
-                tr.count += vis
+            g2 = view_space_grad(out.meta, len(batch), tr.n)
+            if g2 is not None and step < onb.densify_until:
+                # NDC-scaled view-space gradient, as 3DGS / gsplat accumulate it (x B: the
+                # loss is the mean over the B views)
+                g2 = g2.clone()
+                g2[..., 0] *= cams[0].width / 2 * B
+                g2[..., 1] *= cams[0].height / 2 * B
+                vis = (out.meta["radii"] > 0).float()
+                tr.grad2d += (g2.norm(dim=-1) * vis).sum(0)
+                tr.count += vis.sum(0)
         tr.opt.step()
         d = onb.densify
         if (d.start <= step < onb.densify_until and step % d.every == 0 and step > 0):
@@ -128,7 +148,7 @@ def fit_gaussians(
     g = tr.gaussians().detach().to("cpu")
     if gray:  # 3 equal channels
         g.sh[:] = g.sh.mean(-1, keepdim=True)
-    stats = {"iterations": int(onb.iterations), "skipped_steps": skipped,
+    stats = {"iterations": int(onb.iterations), "views_per_step": B, "skipped_steps": skipped,
              "n_gaussians": g.n, "n_init": init.n, "scene_scale_mm": scene_scale,
              "hull_seconds": round(t_hull, 3), "densify": dens_log,
              "fit_seconds": round(time.perf_counter() - t0, 3)}

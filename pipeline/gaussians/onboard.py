@@ -87,6 +87,7 @@ class GaussianFit:
     init_scale: float
     init_opacity: float
     iterations: int
+    views_per_step: int
     log_every: int
     sh_degree: int
     sh_increase_every: int
