@@ -2,13 +2,14 @@
 
     python bench/bench_fit_batch.py [--batches 1 2 4 8] [--steps 20] [--repeats 3]
                                     [--crop 64] [--points 3000] [--renderer torch]
+                                    [--device cpu]   # cuda: --renderer gsplat, wall seconds
 
 The fit (``fit_gaussians``, conf/fit/demo.yaml at ``--crop`` px crops) of a synthetic box
 object seen from 24 views, each its own crop camera, from the same initial Gaussians
 (``--points``), ``--steps`` steps at each ``views_per_step`` B: the median over ``--repeats``
 runs of the CPU seconds per step (the process's CPU time of the fit call / steps: the box is
 shared, so wall time also counts the others' load; the wall figure is recorded too), and per
-view. "Before" is B
+view (on ``--device cuda`` the wall seconds: the fit syncs at its end). "Before" is B
 views one at a time (B steps of B = 1), "after" B views in one call (one step of B). Prints a
 table and writes ``bench/results/fit_batch.json``.
 """
@@ -72,8 +73,12 @@ def main() -> int:
     ap.add_argument("--crop", type=int, default=64)
     ap.add_argument("--points", type=int, default=3000)
     ap.add_argument("--renderer", default="torch")
+    ap.add_argument("--device", default="cpu")
     args = ap.parse_args()
-    cfg = load_config(["fit=demo", f"renderer={args.renderer}"])
+    if args.device == "cuda" and not torch.cuda.is_available():
+        print("bench_fit_batch: skipped: no CUDA device")
+        return 0
+    cfg = load_config(["fit=demo", f"renderer={args.renderer}", f"device={args.device}"])
     raster = build_rasterizer(cfg.renderer)
     onb = cfg.fit
     onb.crop_size, onb.iterations, onb.log_every = args.crop, args.steps, 0
@@ -87,8 +92,9 @@ def main() -> int:
             c0 = time.process_time()
             _, st = fit_gaussians(train, onb, raster, str(cfg.device), seed=r, init=init)
             if r:
-                per_step.append((time.process_time() - c0) / args.steps)
                 wall.append((st["fit_seconds"] - st["hull_seconds"]) / args.steps)
+                per_step.append((time.process_time() - c0) / args.steps
+                                if args.device == "cpu" else wall[-1])
         rows.append({"views_per_step": b, "s_per_step": statistics.median(per_step),
                      "runs_s_per_step": [round(x, 5) for x in per_step],
                      "wall_s_per_step": statistics.median(wall)})
@@ -101,7 +107,8 @@ def main() -> int:
             r["speedup_per_view"] = one * b / r["s_per_step"]
     keys = ["views_per_step", "s_per_step", "s_per_view", "before_s_b_views_one_at_a_time",
             "speedup_per_view", "wall_s_per_step"]
-    print(f"fit step, CPU seconds, {torch.get_num_threads()} threads, crop {args.crop} px, "
+    print(f"fit step, {'CPU' if args.device == 'cpu' else 'wall'} seconds on {args.device}, "
+          f"{torch.get_num_threads()} threads, crop {args.crop} px, "
           f"{args.points} Gaussians, renderer {args.renderer} (medians of {args.repeats})")
     print(" | ".join(keys))
     for r in rows:
