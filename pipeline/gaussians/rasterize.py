@@ -30,7 +30,8 @@ class RenderOut:
     alpha: torch.Tensor  # [C, H, W, 1]
     depth: torch.Tensor  # [C, H, W, 1] mm, expected depth
     # back-end extras: "means2d" [C, N, 2] (view-space positions whose .grad drives
-    # densification; call retain_grad before backward; gsplat's packed mode: [nnz, 2] with
+    # densification, in the back-end's pixels: gsplat's are ours + 0.5; call retain_grad
+    # before backward; gsplat's packed mode: [nnz, 2] with
     # "camera_ids" / "gaussian_ids" [nnz], see view_space_grad) and "radii" [C, N] (0 = not
     # visible)
     meta: dict = field(default_factory=dict)
