@@ -18,6 +18,14 @@ the data stage's units ``models``, ``onboarding/obj_XXXXXX_<side>``, ``test/NNNN
 templates), its BOP results file ``<method>_<ds>-<split>.json`` and its scores folder
 (``<seg>``, ``<seg>-<source>``).
 
+Nothing outside the outputs root: every pattern, once filled, is a path *below* the root (no
+absolute path, no ``..``, not the root itself) and every name filled in (dataset, segmenter,
+descriptor, source, method, split) is one plain path component; anything else raises
+``OutsideOutputsError`` (a ``SetupError``: one line, exit 2) naming the setting.
+``check_config_paths(cfg)`` checks all of a config's at once, before a stage touches anything:
+the patterns, the names, an outputs root that would hold the checkout, and a synthetic
+dataset's root (the data stage writes it) outside the outputs root.
+
 Inside a stage folder, the engine keeps its own records (``.stage_config.json``, ``.done/``,
 ``.skipped/``, ``.stage.lock``: ``pipeline.engine``) and each file format's writer names the
 files of one unit (``pipeline.render.templates``: ``rgb/ depth/ mask/``).
@@ -25,6 +33,7 @@ files of one unit (``pipeline.render.templates``: ``rgb/ depth/ mask/``).
 
 from __future__ import annotations
 
+import os
 import re
 import string
 from collections.abc import Mapping
@@ -32,6 +41,8 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
+
+from pipeline.utils.files import SetupError
 
 PATHS_FILE = Path(__file__).resolve().parent.parent / "conf" / "paths" / "default.yaml"
 SIDES: tuple[str, ...] = ("up", "down")
@@ -157,6 +168,39 @@ def run_name(segmentor: str, source: str) -> str:
 
 
 # ---- paths ------------------------------------------------------------------------------
+REPO = PATHS_FILE.parents[2]
+NAME_FIELDS = {"ds": "dataset.name", "segmentor": "segmentor.name",
+               "descriptor": "descriptor.name", "source": "templates.source",
+               "method": "matching.method_name", "run": "the scores folder (segmentor.name)",
+               "split": "dataset.split"}
+
+
+class OutsideOutputsError(SetupError, ValueError):
+    """A configured path or name that would lead outside the outputs root (the message names
+    the setting and where it leads): refused before anything is written or deleted."""
+
+
+def check_name(value: Any, what: str) -> str:
+    """``value`` as a name that is one plain path component (no ``/``, not ``.`` / ``..``,
+    not empty); else ``OutsideOutputsError`` naming ``what``."""
+    text = str(value)
+    if (not text.strip() or text in (".", "..") or "/" in text or "\\" in text
+            or "\x00" in text):
+        raise OutsideOutputsError(f"{what}={text!r} is not a plain name (one path component: no "
+                                  "'/', not '.' or '..'): it would lead outside the outputs "
+                                  "folder; refused")
+    return text
+
+
+def _relative_below(rel: str, what: str) -> str:
+    """``rel`` (a filled pattern) if it is a relative path below the root, else refused."""
+    norm = os.path.normpath(rel) if rel else "."
+    if os.path.isabs(rel) or norm == "." or norm == ".." or norm.startswith("../"):
+        raise OutsideOutputsError(f"{what}={rel!r} leads outside the outputs root (a path below "
+                                  "it is expected, relative, without '..'): refused")
+    return rel
+
+
 @lru_cache(maxsize=1)
 def default_patterns() -> dict[str, str]:
     """``conf/paths/default.yaml`` as a dict (for callers without a composed config)."""
@@ -183,12 +227,31 @@ class Layout:
         return cls(root)
 
     def path(self, name: str, **fields: Any) -> Path:
-        """``root / patterns[name]`` with the placeholders filled."""
+        """``root / patterns[name]`` with the placeholders filled; a pattern or a name that
+        leads outside the root raises ``OutsideOutputsError`` (module docstring)."""
+        vals = {k: check_name(v, NAME_FIELDS.get(k, k)) for k, v in fields.items()}
         try:
-            return self.root / self.patterns[name].format(**{k: str(v) for k, v in
-                                                              fields.items()})
+            rel = self.patterns[name].format(**vals)
         except KeyError as e:
             raise KeyError(f"paths.{name}: no value for {e} (have {sorted(fields)})") from None
+        return self.root / _relative_below(rel, f"paths.{name}")
+
+    def check(self) -> None:
+        """Every pattern, filled with plain names, stays below the root (else
+        ``OutsideOutputsError`` naming it); the root does not hold this checkout."""
+        for name, fmt in self.patterns.items():
+            fields = {f for _, f, _, _ in string.Formatter().parse(fmt) if f}
+            _relative_below(fmt.format(**dict.fromkeys(fields, "x")), f"paths.{name}")
+        root = self.root.resolve()
+        if REPO.resolve().is_relative_to(root):
+            raise OutsideOutputsError(f"outputs_root={str(self.root)!r} ({root}) holds the "
+                                      f"checkout {REPO}: stages empty folders under it; refused "
+                                      "(a folder of its own, e.g. outputs, is expected)")
+
+    def contains(self, path: str | Path) -> bool:
+        """Whether ``path`` (symlinks resolved) lies below the root."""
+        root, p = self.root.resolve(), Path(path).resolve()
+        return p != root and p.is_relative_to(root)
 
     def glob(self, name: str, **fields: Any) -> list[Path]:
         """Existing paths of pattern ``name``, placeholders not given matching anything."""
@@ -402,9 +465,33 @@ class RunPaths:
         return self.layout.gt_cache(self.ds)
 
 
+def check_config_paths(cfg) -> None:
+    """Refuse (``OutsideOutputsError``) a config whose paths or names lead outside its outputs
+    root (module docstring): before a stage touches anything."""
+    layout = Layout.from_config(cfg)
+    layout.check()
+    d = cfg.dataset
+    check_name(d.name, "dataset.name")
+    check_name(d.split, "dataset.split")
+    for key, node in (("segmentor.name", cfg.get("segmentor")),
+                      ("descriptor.name", cfg.get("descriptor"))):
+        if node is not None and "name" in node:
+            check_name(node.name, key)
+    if "templates" in cfg:
+        check_name(cfg.templates.source, "templates.source")
+    if "matching" in cfg and cfg.matching.get("method_name"):
+        check_name(cfg.matching.method_name, "matching.method_name")
+    if str(d.get("kind")) == "synthetic" and not layout.contains(d.root):
+        raise OutsideOutputsError(f"dataset.root={str(d.root)!r}: the data stage builds a "
+                                  f"synthetic dataset there, outside the outputs root "
+                                  f"{layout.root}: refused (it belongs under {layout.bop_root()})")
+
+
 def run_paths(cfg) -> RunPaths:
     """The paths of ``cfg``'s run: ``cfg.dataset``, ``cfg.templates.source``,
-    ``cfg.descriptor``, ``cfg.segmentor``, the method and the split."""
+    ``cfg.descriptor``, ``cfg.segmentor``, the method and the split; checked first
+    (``check_config_paths``: nothing outside the outputs root)."""
+    check_config_paths(cfg)
     return RunPaths(Layout.from_config(cfg), str(cfg.dataset.name), str(cfg.templates.source),
                     str(cfg.descriptor.name), str(cfg.segmentor.name), method_name(cfg),
                     str(cfg.dataset.split))

@@ -78,12 +78,26 @@ def undistort_maps(src: Fisheye624, dst: Camera) -> tuple[np.ndarray, np.ndarray
             uv[:, 1].reshape(dst.height, dst.width).astype(np.float32))
 
 
+def inside_root(base: Path, path: Path) -> Path:
+    """``path`` if it (symlinks resolved) lies inside the dataset root ``base`` (resolved); a
+    file that is a link to somewhere else raises ``FileFormatError`` naming it: dataset reads
+    stay inside the dataset root (a missing file passes here and is reported where it is
+    read)."""
+    real = path.resolve()
+    if not real.is_relative_to(base):
+        raise FileFormatError(f"{path} leads to {real}, outside the dataset root {base} (a "
+                              "symlink out of the dataset): refused")
+    return path
+
+
 class BopScene:
     """One scene folder (a test scene or an onboarding sequence), in one modality."""
 
     def __init__(self, scene_dir: str | Path, modality: str | None = None,
-                 image_ext: str | None = None, max_image_pixels: int | None = None) -> None:
+                 image_ext: str | None = None, max_image_pixels: int | None = None,
+                 root: str | Path | None = None) -> None:
         self.dir = Path(scene_dir)
+        self.root = Path(root if root is not None else scene_dir).resolve()  # reads stay in it
         self.modality = modality
         self.image_ext = image_ext
         self.max_image_pixels = int(max_image_pixels) if max_image_pixels else None
@@ -98,7 +112,7 @@ class BopScene:
 
     def file(self, stem: str) -> Path:
         """``<dir>/<stem>[_<modality>].json``, e.g. ``file("scene_gt")``."""
-        return self.dir / f"{stem}{self._suffix()}.json"
+        return inside_root(self.root, self.dir / f"{stem}{self._suffix()}.json")
 
     def folder(self, stem: str) -> Path:
         """``<dir>/<stem>[_<modality>]``, e.g. ``folder("mask_visib")``."""
@@ -118,10 +132,11 @@ class BopScene:
         raise FileFormatError(f"no image folder ({' or '.join(IMAGE_DIRS)}) in {self.dir}")
 
     def image_path(self, im_id: int) -> Path:
-        return io.find_image(self.image_dir, im_id, self.image_ext)
+        return inside_root(self.root, io.find_image(self.image_dir, im_id, self.image_ext))
 
     def mask_path(self, im_id: int, gt_id: int, visib: bool) -> Path:
-        return self.folder("mask_visib" if visib else "mask") / f"{im_id:06d}_{gt_id:06d}.png"
+        return inside_root(self.root, self.folder("mask_visib" if visib else "mask")
+                           / f"{im_id:06d}_{gt_id:06d}.png")
 
     # ---- annotations -----------------------------------------------------------------
     @cached_property
@@ -243,7 +258,8 @@ class BopScene:
 
     def read_depth(self, im_id: int, undistort: bool = True) -> np.ndarray:
         """float32 ``[H, W]`` depth in mm (0 = none); nearest resampling when undistorting."""
-        d = io.read_depth(io.find_image(self.folder("depth"), im_id, ".png"),
+        d = io.read_depth(inside_root(self.root, io.find_image(self.folder("depth"), im_id,
+                                                               ".png")),
                           self.depth_scale(im_id), self.max_image_pixels)
         return self._maybe_undistort(im_id, d, undistort, cv2.INTER_NEAREST)
 
@@ -258,6 +274,7 @@ class BopDataset:
                  split_folders: Sequence[str] | None = None, models_dir: str = "models",
                  max_image_pixels: int | None = None) -> None:
         self.root = Path(root)
+        self._real_root = self.root.resolve()  # every file read lies inside it
         self.max_image_pixels = max_image_pixels
         self.split = split
         self.modalities = list(modalities) if modalities else None
@@ -363,7 +380,7 @@ class BopDataset:
         if scene_id not in self._scenes:
             d = self.scene_dir(scene_id)
             self._scenes[scene_id] = BopScene(d, self._pick_modality(d, self.modalities),
-                                              self.image_ext, self.max_image_pixels)
+                                              self.image_ext, self.max_image_pixels, self.root)
         return self._scenes[scene_id]
 
     def open_scene(self, scene_id: int, gt: bool = False) -> BopScene:
@@ -415,14 +432,14 @@ class BopDataset:
         if not filename:
             return [{"scene_id": s, "im_id": i} for s in self.scene_ids()
                     for i in self.image_ids(s)]
-        p = self.root / filename
+        p = inside_root(self._real_root, self.root / filename)
         if not p.is_file():
             raise FileFormatError(f"test targets file not found: {p} (dataset.targets_file; "
                                   "set it to null to process every image of the split)")
         return io.load_targets(p)
 
     def models_info(self) -> dict[int, dict] | None:
-        p = self.root / self.models_dir / "models_info.json"
+        p = inside_root(self._real_root, self.root / self.models_dir / "models_info.json")
         return io.load_models_info(p) if p.is_file() else None
 
     @property
@@ -448,7 +465,7 @@ class BopDataset:
         return sorted(ids)
 
     def model_path(self, obj_id: int) -> Path:
-        p = self.root / self.models_dir / f"obj_{int(obj_id):06d}.ply"
+        p = inside_root(self._real_root, self.root / self.models_dir / f"obj_{int(obj_id):06d}.ply")
         if not p.is_file():
             raise FileFormatError(f"object model not found: {p} (dataset.models_dir names the "
                                   "CAD folder)")
@@ -462,4 +479,4 @@ class BopDataset:
         if not d.is_dir():
             raise FileFormatError(f"onboarding sequence not found: {d}")
         return BopScene(d, self._pick_modality(d, self.onboarding_modalities), self.image_ext,
-                        self.max_image_pixels)
+                        self.max_image_pixels, self.root)

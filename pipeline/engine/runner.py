@@ -188,7 +188,7 @@ class Stage:
             return 0
         folder = self.folder(run)
         if self.config is not None:
-            run.out = open_stage_dir(folder, self.config(run), cfg.engine)
+            run.out = open_stage_dir(folder, self.config(run), cfg.engine, run.layout.root)
         else:
             from pipeline.engine.lock import lock_dir
 

@@ -4,7 +4,10 @@ DVC deletes a stage's outputs before re-running it unless they are declared ``pe
 heavy stages declare them persistent so that an interrupted run resumes where it stopped. A
 persisted folder made under a *different* config must not be resumed from, so every stage
 opens its output folder with ``open_stage_dir``: the folder keeps ``.stage_config.json`` (the
-config values its outputs depend on) and is emptied when they change.
+config values its outputs depend on) and is emptied when they change. Only a folder that
+marker says a stage made is ever emptied: a folder that holds other files and no marker (a
+user's folder named by a mistyped ``paths.*``) is refused (``ForeignFolderError``, exit 2)
+with nothing touched, and so is a folder that resolves outside the outputs root (``root``).
 
 Before it looks at the folder, ``open_stage_dir`` locks it (``pipeline.engine.lock``): a
 second run of a stage on the same folder waits ``engine.lock_wait_s`` and then stops with a
@@ -27,11 +30,16 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 from pipeline.engine.lock import LOCK_NAME, lock_dir
-from pipeline.utils.files import write_json
+from pipeline.utils.files import SetupError, write_json
 
 log = logging.getLogger(__name__)
 STAGE_CONFIG = ".stage_config.json"
 RESERVE = ".report_reserve"
+
+
+class ForeignFolderError(SetupError):
+    """A stage folder this pipeline did not make (no marker), or outside the outputs root:
+    it is never emptied (the message names it and what to do)."""
 
 
 def config_digest(config: Any) -> str:
@@ -99,14 +107,37 @@ def write_report(path: str | Path, report: Any, run: Any = None) -> Path:
     return write_json(path, report)
 
 
-def open_stage_dir(path: str | Path, config: Any, engine: Any = None) -> Path:
+def _foreign(path: Path, root: str | Path | None) -> None:
+    """Refuse ``path`` (before it is created or locked) when it resolves outside ``root``, or
+    holds files and no marker of a stage."""
+    if root is not None:
+        base, p = Path(root).resolve(), path.resolve()
+        if p == base or not p.is_relative_to(base):
+            raise ForeignFolderError(f"stage folder {path} resolves to {p}, outside the outputs "
+                                     f"root {base}: refused, nothing touched")
+    if not path.is_dir() or (path / STAGE_CONFIG).is_file():
+        return
+    other = sorted(p.name for p in path.iterdir() if p.name not in (LOCK_NAME, RESERVE))
+    if other:
+        more = f" and {len(other) - 3} more" if len(other) > 3 else ""
+        raise ForeignFolderError(
+            f"stage folder {path} holds files a stage did not make ({', '.join(other[:3])}"
+            f"{more}; no {STAGE_CONFIG}): refused to empty it, nothing touched. Move them "
+            "away, or point the paths.* setting at a folder of its own under outputs_root")
+
+
+def open_stage_dir(path: str | Path, config: Any, engine: Any = None,
+                   root: str | Path | None = None) -> Path:
     """Lock ``path`` and create it for outputs that depend on ``config``; empty it if made
-    under another.
+    under another (its marker says so).
 
     ``engine`` (``cfg.engine``): ``lock_wait_s`` (how long to wait for another run's lock;
-    ``StageLockedError`` after that) and ``report_reserve_mb``.
+    ``StageLockedError`` after that) and ``report_reserve_mb``. ``root`` (the outputs root):
+    a folder resolving outside it is refused. A folder with files but no marker is refused
+    (``ForeignFolderError``), never emptied.
     """
     path = Path(path)
+    _foreign(path, root)
     lock_dir(path, _opt(engine, "lock_wait_s", 0.0))
     digest = config_digest(config)
     marker = path / STAGE_CONFIG
@@ -120,9 +151,8 @@ def open_stage_dir(path: str | Path, config: Any, engine: Any = None) -> Path:
             return path
         log.warning("%s was made under another config: its outputs are discarded", path)
         clear_dir(path)
-    elif any(p.name not in (LOCK_NAME, RESERVE) for p in path.iterdir()):
-        log.warning("%s holds outputs of unknown config: they are discarded", path)
-        clear_dir(path)
+    else:
+        _foreign(path, None)  # files may have come while we waited for the lock
     path.mkdir(parents=True, exist_ok=True)
     reserve_report_space(path, _opt(engine, "report_reserve_mb", 0.0))
     if isinstance(config, DictConfig):

@@ -3,7 +3,9 @@
     python -m pipeline.nightly.dataset_index dataset=hopev2 [overrides]   # a DAG stage (bop_h3)
 
 ``file_list_digest(root)`` = sha256 over the sorted ``relative path, size`` lines of every file
-under ``root`` (symlinks followed, nothing read): two copies of one BOP dataset give the same
+under ``root`` (symlinked files and folders followed, each real folder once: a link
+back to a folder above it -- a loop -- or out of the root is listed as a link and not
+entered; nothing read): two copies of one BOP dataset give the same
 digest, a replaced, added or removed file another one. The stage writes
 ``outputs/bop_index/<name>.json`` (``{dataset, root, split, n_files, bytes, digest}``), which the
 later stages of a real-data DAG depend on instead of the dataset folder itself (hashing
@@ -30,8 +32,24 @@ def file_list_digest(root: str | Path) -> dict[str, Any]:
         raise FileFormatError(f"dataset root {root} is not a folder (set BOP_ROOT or "
                               "dataset.root)")
     entries = []
+    base = root.resolve()
+    seen: set[tuple[int, int]] = set()
     for dirpath, dirnames, filenames in os.walk(root, followlinks=True):
+        st = os.stat(dirpath)
+        if (st.st_dev, st.st_ino) in seen:  # a folder reached again through a link: a loop
+            dirnames[:] = []
+            continue
+        seen.add((st.st_dev, st.st_ino))
         dirnames.sort()
+        for d in list(dirnames):
+            p = Path(dirpath) / d
+            try:
+                dst = p.stat()
+            except OSError:
+                continue
+            if (dst.st_dev, dst.st_ino) in seen or not p.resolve().is_relative_to(base):
+                dirnames.remove(d)  # a link to a folder listed already, or out of the root
+                entries.append((p.relative_to(root).as_posix() + "/", -1))
         for f in filenames:
             p = Path(dirpath) / f
             try:
