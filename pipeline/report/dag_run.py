@@ -47,6 +47,7 @@ from pathlib import Path
 
 from pipeline.layout import Layout
 from pipeline.utils.files import write_json
+from pipeline.utils.reaper import GroupReaper
 
 RUNNING = re.compile(r"^Running stage '([^']+)'")
 UNCHANGED = re.compile(r"^Stage '([^']+)' didn't change, skipping")
@@ -208,10 +209,14 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=None,
         print(f"dag_run: running serially: {' '.join(unsupported)} is a dvc repro option "
               "the parallel run does not take", file=out, flush=True)
         jobs = 1
-    if jobs > 1:
-        res = _run_parallel(args, jobs, previous, out)
-    else:
-        res = _run_serial(args, previous, out)
+    reaper = GroupReaper()  # dvc's groups end with this process, even on a SIGKILL
+    try:
+        if jobs > 1:
+            res = _run_parallel(args, jobs, previous, out, reaper)
+        else:
+            res = _run_serial(args, previous, out, reaper)
+    finally:
+        reaper.close()
     print("\nWhere the time went:\n" + timing_table(res.times, res.total_s, jobs), file=out,
           flush=True)
     if res.times:
@@ -221,7 +226,8 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=None,
     return res
 
 
-def _run_serial(args: list[str], previous: dict[str, float], out) -> DagResult:
+def _run_serial(args: list[str], previous: dict[str, float], out, reaper: GroupReaper
+                ) -> DagResult:
     """One ``dvc repro args``, its output echoed with a [k/N] line at each stage."""
     plan = planned_stages(args)
     print(f"dag_run: {len(plan)} stages in the DAG", file=out, flush=True)
@@ -252,6 +258,7 @@ def _run_serial(args: list[str], previous: dict[str, float], out) -> DagResult:
     proc = subprocess.Popen(["dvc", "repro", *args], stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True, bufsize=1,
                             start_new_session=True)
+    reaper.add(proc.pid)
     assert proc.stdout is not None
     sampler = _MemorySampler()
     sampler.start()
@@ -280,6 +287,8 @@ def _run_serial(args: list[str], previous: dict[str, float], out) -> DagResult:
         res.rc = _wait_or_kill(proc)
     finally:
         sampler.stop()
+        if proc.poll() is not None:
+            reaper.remove(proc.pid)
     end = time.perf_counter()
     if res.rc != 0 and current is not None:
         res.failed_stage = current
@@ -342,7 +351,8 @@ def stage_threads(jobs: int) -> dict[str, str]:
     return dict.fromkeys(THREAD_VARS, str(max(1, total // jobs)))
 
 
-def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out) -> DagResult:
+def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out,
+                  reaper: GroupReaper) -> DagResult:
     """Up to ``jobs`` ``dvc --wait-for-lock repro -s <stage>`` at once (the module
     docstring)."""
     force = bool(set(args) & PARALLEL_OPTIONS)
@@ -418,6 +428,7 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out) -
                stage]
         proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                 text=True, bufsize=1, start_new_session=True, env=env)
+        reaper.add(proc.pid)
         th = threading.Thread(target=pump, args=(stage, proc), daemon=True)
         started[stage] = (proc, now, th)
         sampler.watch(stage, proc.pid)
@@ -445,6 +456,7 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out) -
             for n in ended:
                 proc, t0, th = started[n]
                 th.join()
+                reaper.remove(proc.pid)
                 res.times[n] = time.perf_counter() - t0
                 sampler.unwatch(n)
                 running.discard(n)

@@ -160,3 +160,55 @@ def test_stage_threads_share_the_machine(monkeypatch):
     assert dag_run.stage_threads(8)["OMP_NUM_THREADS"] == "1"
     monkeypatch.delenv("OMP_NUM_THREADS")
     assert dag_run.stage_threads(1)["OMP_NUM_THREADS"] == str(os.cpu_count() or 1)
+
+
+# a stage that says its pid and then runs for minutes: what a SIGKILL of the run must not leave
+LONG_YAML = """
+stages:
+  long:
+    cmd: {py} -c "import os, time; open('stage.pid', 'w').write(str(os.getpid())); time.sleep(300)"
+    outs: [never.txt]
+"""
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    try:  # a zombie (dead, not yet reaped by its new parent) counts as gone
+        return Path(f"/proc/{pid}/stat").read_text().split(") ")[1][0] != "Z"
+    except (OSError, IndexError):
+        return True
+
+
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_sigkill_of_the_run_ends_dvc_and_its_stage(repo, jobs):
+    import signal
+    import time
+
+    (repo / "dvc.yaml").write_text(LONG_YAML.format(py=sys.executable))
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])}
+    p = subprocess.Popen([sys.executable, "-m", "pipeline.report.dag_run", "--jobs", jobs],
+                         cwd=repo, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    pid_file = repo / "stage.pid"
+    t0 = time.monotonic()
+    while not (pid_file.is_file() and pid_file.read_text()) and time.monotonic() - t0 < 120:
+        time.sleep(0.2)
+    assert pid_file.is_file(), "the stage did not start"
+    stage = int(pid_file.read_text())
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    t0 = time.monotonic()
+    while _alive(stage) and time.monotonic() - t0 < 40:
+        time.sleep(0.2)
+    try:
+        assert not _alive(stage), "the stage dvc ran outlived the killed run"
+    finally:
+        if _alive(stage):
+            os.kill(stage, signal.SIGKILL)
+    # DVC's lock is free again: the next run starts (and is stopped here)
+    (repo / "dvc.yaml").write_text(DVC_YAML.format(py=sys.executable))
+    r = subprocess.run([sys.executable, "-m", "pipeline.report.dag_run", "--jobs", jobs],
+                       cwd=repo, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
