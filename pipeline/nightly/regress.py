@@ -10,6 +10,17 @@ flagged when
   0.01 = one AP point), so neither noise nor a tiny real change raises an alarm;
 - time: ``s/image`` grew past ``time_ratio`` times the baseline's (both measured).
 
+A row passes (``ok``) only when its interval rules a drop past ``margin_ap`` out (``lo >=
+-margin_ap``). A row neither flagged nor ruled out is ``undecided``: its images are too few
+(or its change too concentrated on a few of them) to tell, and the check says so with the
+interval instead of passing it -- the ``ci`` experiment's 4 images gave a 16-point drop the
+interval [-48.2, +0.0], which is no evidence either way. ``--fail-on-regression`` fails on an
+undecided row whose AP dropped past the margin (it may be a regression nobody can rule out).
+
+The baseline is the previous complete run of the same experiment with no failures: a run
+whose stages failed units or items, or that lacks a scores file, is no baseline (a worse run
+would become the bar); ``--baseline`` naming one is refused.
+
 Settings come from the experiment's ``regression`` block (``n_boot``, ``level``, ``seed``).
 Written to ``<run>/regressions.json``.
 """
@@ -42,7 +53,13 @@ class RegressionRow:
     time_ratio: float | None = None
     flag_ap: bool = False
     flag_time: bool = False
+    undecided: bool = False  # the interval neither flags a drop nor rules one out
     note: str = ""
+
+    def fails(self, margin_ap: float) -> bool:
+        """Flagged, or undecided with a drop past the margin (``--fail-on-regression``)."""
+        return self.flag_ap or self.flag_time or (
+            self.undecided and self.delta is not None and -self.delta > margin_ap)
 
     def text(self) -> str:
         pct = lambda v: "-" if v is None else f"{100 * v:+.2f}"  # noqa: E731
@@ -71,6 +88,13 @@ class Check:
     def flagged(self) -> list[RegressionRow]:
         return [r for r in self.rows if r.flag_ap or r.flag_time]
 
+    def undecided(self) -> list[RegressionRow]:
+        return [r for r in self.rows if r.undecided]
+
+    def failing(self) -> list[RegressionRow]:
+        """The rows ``--fail-on-regression`` exits 1 on (``RegressionRow.fails``)."""
+        return [r for r in self.rows if r.fails(float(self.settings["margin_ap"]))]
+
     def summary(self) -> str:
         if self.baseline_id is None:
             return f"regression check of {self.run_id}: {self.note}"
@@ -82,6 +106,7 @@ class Check:
         lines = [head]
         for r in self.rows:
             mark = ("REGRESSION " if r.flag_ap else "") + ("SLOWER " if r.flag_time else "")
+            mark += "UNDECIDED " if r.undecided else ""
             lines.append(f"  {mark or 'ok '}{r.text()}")
         return "\n".join(lines)
 
@@ -89,12 +114,13 @@ class Check:
         return {"run_id": self.run_id, "baseline_id": self.baseline_id,
                 "experiment": self.experiment, "settings": self.settings, "note": self.note,
                 "rows": [asdict(r) for r in self.rows],
-                "flagged": [f"{r.dataset}/{r.method}" for r in self.flagged()]}
+                "flagged": [f"{r.dataset}/{r.method}" for r in self.flagged()],
+                "undecided": [f"{r.dataset}/{r.method}" for r in self.undecided()]}
 
 
 def format_flags(rows: list[RegressionRow]) -> str:
-    return "; ".join(("AP " if r.flag_ap else "") + ("TIME " if r.flag_time else "") + r.text()
-                     for r in rows)
+    return "; ".join(("AP " if r.flag_ap else "") + ("TIME " if r.flag_time else "")
+                     + ("UNDECIDED " if r.undecided else "") + r.text() for r in rows)
 
 
 def _load_gz_json(path: Path, what: str) -> Any:
@@ -153,7 +179,13 @@ def check_runs(run: dict[str, Any], base: dict[str, Any], settings: dict[str, An
                                       float(settings["level"]))
                 d = pb.metrics["AP"]
                 row.delta, row.lo, row.hi, row.n_images = d.delta, d.lo, d.hi, d.n_images
-                row.flag_ap = bool(d.hi < 0 and -d.delta > float(settings["margin_ap"]))
+                margin = float(settings["margin_ap"])
+                row.flag_ap = bool(d.hi < 0 and -d.delta > margin)
+                if not row.flag_ap and d.lo < -margin:
+                    row.undecided = True
+                    row.note = (f"undecided: {d.n_images} images are too few to tell (the "
+                                f"interval allows a drop past {100 * margin:.1f} points and "
+                                "does not show one)")
         row.t_base, row.t_run = _time(base, b), _time(run, e)
         if row.t_base and row.t_run:
             row.time_ratio = row.t_run / row.t_base
@@ -165,6 +197,19 @@ def check_runs(run: dict[str, Any], base: dict[str, Any], settings: dict[str, An
 def complete_runs(outputs: Path, experiment: str | None = None) -> list[dict[str, Any]]:
     runs = [m for m in read_manifests(Layout.at(outputs).runs()) if m.get("status") == "complete"]
     return [m for m in runs if experiment is None or m["experiment"]["name"] == experiment]
+
+
+def run_failures(man: dict[str, Any]) -> str | None:
+    """Why a complete run is no baseline (failed units or items, a missing scores file), or
+    None for a clean one."""
+    f = man.get("failures") or {}
+    scored = {k: v for k, v in (f.get("scored") or {}).items() if any((v or {}).values())}
+    if scored:
+        return "its stages failed units or items (" + ", ".join(
+            f"{k}: {sum(v.values())}" for k, v in sorted(scored.items())) + ")"
+    if f.get("missing_scores"):
+        return f"scores files are missing ({', '.join(f['missing_scores'])})"
+    return None
 
 
 def check_latest(outputs: Path, experiment: str | None = None, baseline: str | None = None
@@ -187,13 +232,16 @@ def check_latest(outputs: Path, experiment: str | None = None, baseline: str | N
         if base.get("status") != "complete":
             raise FileFormatError(f"--baseline {baseline}: that run is {base.get('status')}, "
                                   "not complete")
+        if (why := run_failures(base)) is not None:
+            raise FileFormatError(f"--baseline {baseline}: no baseline: {why}")
     else:
-        same = [m for m in runs[:-1] if m["experiment"]["name"] == exp["name"]]
+        same = [m for m in runs[:-1] if m["experiment"]["name"] == exp["name"]
+                and run_failures(m) is None]
         base = same[-1] if same else None
     if base is None:
         chk = Check(run["run_id"], None, exp["name"], settings,
-                    note=f"no earlier complete run of experiment {exp['name']}: nothing to "
-                         "compare with")
+                    note=f"no earlier complete run of experiment {exp['name']} without "
+                         "failures: nothing to compare with")
     else:
         chk = check_runs(run, base, settings)
     write_json(Path(run["_dir"]) / "regressions.json", chk.to_dict())

@@ -192,8 +192,11 @@ def write_nightly_pages(outputs: Path, check: Check | None) -> tuple[Path, Path]
             flagged = check.flagged()
             verdict = (f"{len(flagged)} flagged: " + "; ".join(
                 f"{r.dataset} {r.method}" for r in flagged)) if flagged else "nothing flagged"
+            if undecided := check.undecided():
+                verdict += (f"; {len(undecided)} undecided (too few images to rule a drop "
+                            "out): " + "; ".join(f"{r.dataset} {r.method}" for r in undecided))
             md += [f"**{verdict}**", ""]
-            hp.append(f"<p class=\"{'bad' if flagged else 'ok'}\">{e(verdict)}</p>")
+            hp.append(f"<p class=\"{'bad' if flagged or undecided else 'ok'}\">{e(verdict)}</p>")
         md += ["## AP and s/image over runs", ""]
         hp.append("<h2>AP and s/image over runs</h2>")
         for ds in latest["experiment"]["resolved"]["datasets"]:
