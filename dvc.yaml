@@ -39,6 +39,7 @@ stages:
         - assets/objects
       params:
         - conf/dataset/${item.ds}.yaml:
+        - conf/dataset/${item.base}.yaml:  # the config a variant extends (else the same file)
       outs:
         - outputs/bop/${item.ds}:
             cache: false

@@ -11,14 +11,17 @@ data:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
     args: ''
+    base: synth_hopev2
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
     args: ''
+    base: synth_handal
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ''
+    base: synth_hot3d
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:

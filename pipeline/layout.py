@@ -388,6 +388,11 @@ class Layout:
     def dag_timings(self) -> Path:
         return self.path("dag_timings")
 
+    def experiments(self) -> Path:
+        """Per dataset name, the settings of every experiment whose DAG wrote its outputs
+        (``pipeline.nightly.experiment.claim_outputs``)."""
+        return self.path("experiments")
+
 
 @dataclass(frozen=True)
 class RunPaths:

@@ -3,9 +3,9 @@
 name: ci
 description: one tiny synthetic dataset, weight-free back-ends, CPU (tests)
 device: cpu
-datasets: [synth_hopev2]
-splits: {}
-dataset_overrides: [dataset.synth.size=tiny]
+datasets: [synth_hopev2_tiny]   # synth_hopev2 at size tiny, under a name of its own: its
+splits: {}                      # outputs do not overwrite the demo's synth_hopev2
+dataset_overrides: []
 segmentors: [classical]
 sources: [static, cad]
 descriptor: classical

@@ -20,4 +20,5 @@ history: history.parquet
 nightly: nightly                              # nightly.md, nightly.html, nightly/<ds>.png
 compare: compare/{ds}
 submission: submission/{method}
+experiments: experiments.json               # which experiments' settings made each dataset's outputs
 dag_timings: dag_timings.json                 # make demo's stage times (the next run's ETA)

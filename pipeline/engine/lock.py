@@ -83,11 +83,13 @@ def _command() -> str:
     return shlex.join(args) if args else "?"
 
 
-def lock_dir(folder: str | Path, wait_s: float = 0.0, what: str = "") -> Path:
+def lock_dir(folder: str | Path, wait_s: float = 0.0, what: str = "",
+             hint: str | None = None) -> Path:
     """Lock ``folder`` (created if missing) for this process; the lock file's path.
 
     Re-entrant within a process. Raises ``StageLockedError`` when another live process holds
-    it for longer than ``wait_s`` seconds.
+    it for longer than ``wait_s`` seconds; ``hint`` replaces the message's advice (a stage's:
+    wait for it or pass ``engine.lock_wait_s``).
     """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
@@ -106,11 +108,12 @@ def lock_dir(folder: str | Path, wait_s: float = 0.0, what: str = "") -> Path:
                 raise
             holder = _read_holder(path)
             if time.monotonic() >= deadline:
+                advice = hint or ("a second run would mix its outputs with that one's; wait "
+                                  "for it to finish (or stop it), or pass "
+                                  "engine.lock_wait_s=<seconds> to wait")
                 raise StageLockedError(
-                    f"{folder} is being written by {_describe(holder)}: a second run would mix "
-                    f"its outputs with that one's; wait for it to finish (or stop it), or pass "
-                    f"engine.lock_wait_s=<seconds> to wait{' (' + what + ')' if what else ''}"
-                ) from None
+                    f"{folder} is being written by {_describe(holder)}: {advice}"
+                    f"{' (' + what + ')' if what else ''}") from None
             if not said_waiting:
                 log.warning("%s is locked by %s: waiting up to %.0f s", folder,
                             _describe(holder), wait_s)

@@ -5,19 +5,27 @@ and report.
         [--fail-on-regression] [--no-report] [-- DVC REPRO ARGS]
     python -m pipeline.nightly --report-only [--baseline RUN_ID] [--fail-on-regression]
 
-1. writes ``experiment.yaml`` (the DAG's matrix) from ``conf/experiment/<name>.yaml``;
-2. opens ``outputs/runs/<utc>_<commit>/manifest.json`` as ``running`` (records that an earlier
-   run left ``running`` with its process gone become ``interrupted``);
+1. locks ``outputs/runs/`` (one nightly at a time: a second one is refused in one line, exit
+   1, before it writes anything), checks that no other experiment made the datasets' outputs
+   with other settings (``experiment.claim_outputs``: exit 2), then writes
+   ``experiment.yaml`` (the DAG's matrix) from ``conf/experiment/<name>.yaml``;
+2. opens ``outputs/runs/<utc>_<commit>/manifest.json`` as ``running`` in a folder of its own
+   (``-2``, ``-3``... for a second run in the same second; records that an earlier run left
+   ``running`` with its process gone become ``interrupted``, and the history follows the
+   records: ``pipeline.nightly.history.sync_with_runs``);
 3. runs ``dvc repro`` with a progress line per stage and an ETA (``pipeline.report.dag_run``),
    sampling each stage's wall time and peak memory; Ctrl-C or SIGTERM stops dvc and records
    the run ``interrupted``, a failing stage records it ``failed`` (exit status dvc's);
-4. complete: copies the scores, results and GT beside the manifest, appends the run to
-   ``outputs/history.parquet``, checks it against the previous complete run of the same
-   experiment (or ``--baseline``): per dataset and method the AP difference with its 95%
-   paired bootstrap interval over the test images, time per image against a ratio
+4. complete: copies the scores, results and GT beside the manifest, records it ``complete``,
+   then adds its rows to ``outputs/history.parquet`` from that record (the manifest is the
+   source of truth: a kill in between is mended by the next run), checks it against the
+   previous complete run of the same experiment without failures (or ``--baseline``): per
+   dataset and method the AP difference with its 95% paired bootstrap interval over the test
+   images (``undecided`` where too few images cannot tell), time per image against a ratio
    (``pipeline.nightly.regress``; margin, ratio and resamples from the experiment's
    ``regression`` block), and writes ``outputs/nightly.{html,md}``;
-5. ``--fail-on-regression``: exit 1 when a row is flagged, naming each one.
+5. ``--fail-on-regression``: exit 1 when a row is flagged, naming each one, or undecided with
+   an AP drop past the margin (too few images to rule a regression out).
 """
 
 from __future__ import annotations
@@ -31,9 +39,15 @@ import time
 from pathlib import Path
 from typing import Any
 
+from pipeline.engine.lock import StageLockedError, lock_dir, release
 from pipeline.layout import Layout
 from pipeline.nightly import record
-from pipeline.nightly.experiment import ExperimentError, load_experiment, write_vars
+from pipeline.nightly.experiment import (
+    ExperimentError,
+    claim_outputs,
+    load_experiment,
+    write_vars,
+)
 from pipeline.utils.files import FileFormatError, read_json, write_json
 
 REPO = Path(__file__).resolve().parents[2]
@@ -62,43 +76,56 @@ def _on_sigterm(signum, frame):  # noqa: ARG001
     raise KeyboardInterrupt
 
 
-def _metrics_of(entries: list[dict[str, Any]], run_dir: Path) -> dict[tuple[str, str], dict]:
-    from pipeline.report.leaderboard import scores_time
+def hold_runs_lock(runs_root: Path) -> None:
+    """One nightly at a time on an outputs root: ``StageLockedError`` naming the running one
+    (its pid, command and start) when another holds ``runs/``."""
+    lock_dir(runs_root, 0.0, hint="another nightly is running on these outputs: this one is "
+                                  "refused, nothing written; wait for it to finish (or stop it)")
 
-    out = {}
-    for e in entries:
-        if "scores" not in e:
-            continue
-        p = run_dir / e["scores"]
-        s = read_json(p, "scores file")
-        out[(e["dataset"], e["method"])] = {
-            "segmentor": e["segmentor"], "source": e["source"], "descriptor": e["descriptor"],
-            "AP": s.get("AP"), "AP50": s.get("AP50"), "AP75": s.get("AP75"),
-            "AR100": s.get("AR100"), "s_per_image": scores_time(s, p, run_dir),
-            "failures": int(sum((s.get("pipeline_failures") or {}).values()))}
-    return out
+
+def sync_history(layout: Layout) -> None:
+    """The history follows the run records (``history.sync_with_runs``), said when it changed."""
+    from pipeline.nightly.history import sync_with_runs
+
+    dropped, added = sync_with_runs(layout.history(), record.read_manifests(layout.runs()))
+    if dropped:
+        print(f"nightly: history: dropped the rows of {', '.join(dropped)} (not complete in "
+              "their records)")
+    if added:
+        print(f"nightly: history: added the rows of {', '.join(added)} (complete in their "
+              "records, stopped before their rows were written)")
+
+
+def new_run_dir(runs_root: Path, run_id: str) -> Path:
+    """``runs_root/run_id`` made now, or ``run_id-2``, ``-3``... when taken: ``mkdir`` without
+    ``exist_ok`` is atomic, so two runs of the same second never share a folder."""
+    k = 1
+    while True:
+        d = runs_root / (run_id if k == 1 else f"{run_id}-{k}")
+        try:
+            d.mkdir(parents=True)
+            return d
+        except FileExistsError:
+            k += 1
 
 
 def run(args: argparse.Namespace) -> int:
     from pipeline.report.dag_run import run_dag
 
     exp = load_experiment(args.experiment, args.overrides)
-    write_vars(exp)
     outputs = args.outputs_root
     layout = Layout.at(outputs)
     runs_root = layout.runs()
-    runs_root.mkdir(parents=True, exist_ok=True)
+    hold_runs_lock(runs_root)  # before anything is written: a refused run changes nothing
+    claim_outputs(exp, outputs)  # refused when another experiment made them differently
+    write_vars(exp)
     for r in record.mark_stale_runs(runs_root):
         print(f"nightly: run {r} was left running by a process that is gone: recorded as "
               "interrupted")
+    sync_history(layout)
     code = record.code_version(REPO)
     t0 = time.time()
-    run_id = f"{record.utc_stamp(t0)}_{code['commit'][:10]}"
-    run_dir = runs_root / run_id
-    k = 1
-    while run_dir.exists():
-        k += 1
-        run_dir = runs_root / f"{run_id}-{k}"
+    run_dir = new_run_dir(runs_root, f"{record.utc_stamp(t0)}_{code['commit'][:10]}")
     run_id = run_dir.name
     man: dict[str, Any] = {
         "run_id": run_id, "status": "running", "started_utc": record.utc_stamp(t0),
@@ -163,10 +190,11 @@ def run(args: argparse.Namespace) -> int:
     if missing:
         man["failures"]["missing_scores"] = missing
     man["status"] = "complete"
-    from pipeline.nightly.history import append_rows, rows_of_run
+    from pipeline.nightly.history import read_history, sync_with_runs
 
-    n = append_rows(layout.history(), rows_of_run(man, _metrics_of(entries, run_dir)))
-    write_json(mpath, man)
+    write_json(mpath, man)  # the record first: the history follows it, rows added from it
+    sync_with_runs(layout.history(), record.read_manifests(runs_root))
+    n = len(read_history(layout.history()))
     print(f"nightly: run {run_id} complete in {res.total_s / 60:.1f} min; history "
           f"{layout.history()} has {n} rows; record {mpath}", flush=True)
     return 0
@@ -177,15 +205,23 @@ def check_and_report(args: argparse.Namespace, exp_name: str | None) -> int:
     from pipeline.nightly.report import write_nightly_pages
 
     outputs = args.outputs_root
+    if args.report_only:
+        hold_runs_lock(Layout.at(outputs).runs())
+        sync_history(Layout.at(outputs))
     check = check_latest(outputs, exp_name, args.baseline)
     if check is not None:
         print(check.summary())
     if not args.no_report:
         md, page = write_nightly_pages(outputs, check)
         print(f"nightly: report {page} (and {md.name})")
-    flagged = check.flagged() if check is not None else []
-    if flagged and args.fail_on_regression:
-        print("nightly: regression: " + format_flags(flagged), file=sys.stderr)
+    failing = check.failing() if check is not None else []
+    if failing and args.fail_on_regression:
+        flagged = [r for r in failing if not r.undecided]
+        if flagged:
+            print("nightly: regression: " + format_flags(flagged), file=sys.stderr)
+        if len(flagged) < len(failing):
+            print("nightly: an AP drop too few images can decide (no regression ruled out): "
+                  + format_flags([r for r in failing if r.undecided]), file=sys.stderr)
         return 1
     return 0
 
@@ -203,6 +239,11 @@ def main(argv: list[str] | None = None) -> int:
     except (ExperimentError, FileFormatError) as e:
         print(f"nightly: error: {e}", file=sys.stderr)
         return 2
+    except StageLockedError as e:
+        print(f"nightly: {' '.join(str(e).split())}", file=sys.stderr)
+        return 1
+    finally:
+        release(Layout.at(args.outputs_root).runs())
 
 
 if __name__ == "__main__":

@@ -17,6 +17,20 @@ Every extra override is appended to a command as `` key=value`` (a leading space
 any (the ``demo`` experiment) each command carries only the stage's own choices, so
 ``make demo`` runs the same stages on the same outputs.
 
+Experiments do not share outputs that differ: ``claim_outputs`` (before ``experiment.yaml``
+is written, by ``make demo`` and the nightly) keeps in ``outputs/experiments.json`` the
+settings each experiment ran each dataset with (``dataset_settings``: dataset overrides,
+split, device, onboarding masks, fit, renderer, templates, descriptor, stage overrides and
+the overrides of the segmenters both run), and refuses (exit 2, nothing written) an
+experiment whose settings for a dataset name differ from another experiment's that made its
+outputs, naming both and what differs. A variant of a dataset is a dataset config of its own
+(``conf/dataset/synth_hopev2_tiny.yaml``, ``ci``'s: ``synth_hopev2`` at size tiny under its
+own name), so both experiments run in one checkout. This needs no change to the DAG's paths
+(a per-experiment outputs root would move every path of ``dvc.yaml``, the leaderboard and
+``make demo``'s ``outputs/``), and experiments that agree on a dataset (another segmenter
+over the demo's datasets) still share its fits and templates. The same experiment run with
+``--set`` overrides may change its own outputs (the next plain run rebuilds them).
+
 ``--set`` changes the experiment for one run with OmegaConf's dot-list syntax, e.g.
 ``--set 'segmentor_overrides.classical=[segmentor.max_proposals=5]'``; the run record keeps
 both the name and the overrides.
@@ -36,7 +50,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 from pipeline import layout as L
 from pipeline.config import CONF_DIR
-from pipeline.utils.files import FileFormatError, write_text
+from pipeline.utils.files import FileFormatError, read_json, write_json, write_text
 
 EXPERIMENT_DIR = CONF_DIR / "experiment"
 VARS_FILE = Path("experiment.yaml")
@@ -173,13 +187,27 @@ def _check(exp: dict[str, Any], path: Path) -> None:
                                   "characters are not allowed in a DAG command")
 
 
-def dataset_kind(name: str) -> str:
-    """``synthetic`` (built by the data stage) or ``real`` (read from its root)."""
+def _dataset_conf(name: str) -> dict[str, Any]:
+    """``conf/dataset/<name>.yaml`` as plain data, its first ``defaults`` entry (a variant such
+    as ``synth_hopev2_tiny`` extends ``synth_hopev2``) under it."""
     try:
         conf = yaml.safe_load((CONF_DIR / "dataset" / f"{name}.yaml").read_text()) or {}
     except (OSError, yaml.YAMLError) as e:
         raise ExperimentError(f"conf/dataset/{name}.yaml: {e}") from e
-    return "synthetic" if conf["kind"] == "synthetic" else "real"
+    base = [d for d in conf.pop("defaults", []) or [] if isinstance(d, str) and d != "_self_"]
+    return {**(_dataset_conf(base[0]) if base else {}), **conf, "_base": base[0] if base
+            else name}
+
+
+def dataset_kind(name: str) -> str:
+    """``synthetic`` (built by the data stage) or ``real`` (read from its root)."""
+    return "synthetic" if _dataset_conf(name)["kind"] == "synthetic" else "real"
+
+
+def dataset_base(name: str) -> str:
+    """The dataset config ``name`` extends (``synth_hopev2`` for ``synth_hopev2_tiny``), else
+    ``name``: the data stage's params name both files."""
+    return str(_dataset_conf(name)["_base"])
 
 
 def _args(*groups: Sequence[str]) -> str:
@@ -222,7 +250,8 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
                     "args": _args(it["base"], extra, so.get(stage, []))}
                 for d, it in dsi.items()}
 
-    out["data"] = per_ds("data") if synthetic else {}
+    out["data"] = ({d: {**it, "base": dataset_base(d)} for d, it in per_ds("data").items()}
+                   if synthetic else {})
     out["dataset_index"] = {} if synthetic else per_ds("dataset_index")
     has_static = "static" in exp["sources"]
     has_cad = "cad" in exp["sources"]
@@ -271,6 +300,61 @@ def fit_reads(ds: str, source: str) -> list[str]:
             str(OUTPUTS.onboarding_masks(ds) / L.REPORT)]
 
 
+def dataset_settings(exp: dict[str, Any], ds: str) -> dict[str, Any]:
+    """What of experiment ``exp`` goes into the outputs of dataset ``ds`` (module docstring);
+    ``segmentor_overrides`` per segmenter the experiment runs."""
+    return {"dataset_overrides": list(exp["dataset_overrides"]),
+            "split": exp["splits"].get(ds) or "test", "device": exp["device"],
+            **{k: exp[k] for k in ("onboard_masks", "fit", "renderer", "templates",
+                                   "descriptor", "stage_overrides")},
+            "segmentor_overrides": {g: list(exp["segmentor_overrides"].get(g, []))
+                                    for g in exp["segmentors"]}}
+
+
+def _differences(a: dict[str, Any], b: dict[str, Any]) -> list[str]:
+    """The settings in which ``a`` (this experiment's) and ``b`` differ; segmenter overrides
+    only where both run the segmenter (each has its own proposals folder)."""
+    out = [f"{k}: {b.get(k)!r} there, {a[k]!r} here" for k in a
+           if k != "segmentor_overrides" and a[k] != b.get(k)]
+    sa, sb = a["segmentor_overrides"], b.get("segmentor_overrides") or {}
+    out += [f"segmentor_overrides.{g}: {sb[g]!r} there, {sa[g]!r} here"
+            for g in sorted(set(sa) & set(sb)) if sa[g] != sb[g]]
+    return out
+
+
+def claim_outputs(exp: dict[str, Any], outputs_root: str | Path = "outputs") -> Path:
+    """Record that ``exp`` writes its datasets' outputs under ``outputs_root``; refuse
+    (``ExperimentError``, nothing written) when another experiment made one of them with other
+    settings (module docstring). Returns the record's path."""
+    layout = L.Layout.at(outputs_root)
+    path = layout.experiments()
+    owners: dict[str, Any] = {}
+    if path.is_file():
+        try:
+            owners = read_json(path, "experiments record")
+        except FileFormatError:
+            owners = {}
+    owners = owners if isinstance(owners, dict) else {}
+    for d in exp["datasets"]:
+        mine = dataset_settings(exp, d)
+        for other, theirs in sorted((owners.get(d) or {}).items()):
+            if other == exp["name"] or not isinstance(theirs, dict):
+                continue
+            diff = _differences(mine, theirs)
+            if diff:
+                raise ExperimentError(
+                    f"experiment {exp['name']} would overwrite the outputs of dataset {d} "
+                    f"({layout.root / d}) that experiment {other} made with other settings "
+                    f"({'; '.join(diff)}): experiments do not share outputs that differ. Give "
+                    f"{exp['name']} a dataset of its own (a conf/dataset/<name>.yaml with its "
+                    f"own name that extends {d}, as ci's synth_hopev2_tiny does), or remove "
+                    f"{layout.root / d} (and {layout.synth_dataset(d)}) and the {d} entry of "
+                    f"{path} to hand them over")
+    for d in exp["datasets"]:
+        owners.setdefault(d, {})[exp["name"]] = dataset_settings(exp, d)
+    return write_json(path, owners)
+
+
 def write_vars(exp: dict[str, Any], path: Path = VARS_FILE) -> Path:
     """Write ``experiment.yaml`` (the DAG's vars) for ``exp``; returns its path."""
     head = (f"# Written by python -m pipeline.nightly.experiment from conf/experiment/"
@@ -292,6 +376,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         exp = load_experiment(args.name, args.overrides)
     except ExperimentError as e:
         print(f"experiment: error: {e}", file=sys.stderr)
+        return 2
+    try:
+        claim_outputs(exp)
+    except ExperimentError as e:
+        print(f"experiment: error: {' '.join(str(e).split())}", file=sys.stderr)
         return 2
     print(f"experiment {exp['name']}: wrote {write_vars(exp, args.out)}")
     return 0

@@ -6,6 +6,14 @@ as BOP reports them), ``s_per_image`` (the match stage's measured mean, -1 unkno
 ``failures`` (units and items the stages recorded as failed). Only complete runs are
 appended: a failed or interrupted run's score files may be an earlier run's.
 
+One source of truth: the run's manifest. The nightly records a run ``complete`` in its
+manifest first and appends its rows after; ``sync_with_runs`` (at the start of every nightly
+and report) makes the table follow the manifests again wherever a run was killed in between:
+the rows of a run whose manifest is not ``complete`` are dropped (a run folder
+removed to save space keeps its rows), a complete run
+without rows gets them, from the scores copied into its run folder. So history never says
+``complete`` of a run whose manifest says ``interrupted``.
+
 Appending is atomic and safe for concurrent runs: an exclusive ``flock`` on
 ``history.parquet.lock`` serialises read-concatenate-write, the new table is written to a
 temporary file in the same folder and renamed over the old one, so a reader sees the old or
@@ -62,18 +70,77 @@ def append_rows(path: Path, rows: Iterable[Mapping[str, Any]]) -> int:
     with locked(path):
         old = read_history(path)
         table = new if old.empty else pd.concat([old, new], ignore_index=True)
-        table["dirty"] = table["dirty"].astype("boolean")
-        fd, tmp = tempfile.mkstemp(prefix=".history.", suffix=".parquet", dir=path.parent)
-        os.close(fd)
-        try:
-            table.to_parquet(tmp, index=False)
-            with open(tmp, "rb") as f:
-                os.fsync(f.fileno())
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
+        _write(path, table)
     return len(table)
+
+
+def _write(path: Path, table: pd.DataFrame) -> None:
+    """``table`` to ``path`` through a temporary file and a rename (call under ``locked``)."""
+    table["dirty"] = table["dirty"].astype("boolean")
+    fd, tmp = tempfile.mkstemp(prefix=".history.", suffix=".parquet", dir=path.parent)
+    os.close(fd)
+    try:
+        table.to_parquet(tmp, index=False)
+        with open(tmp, "rb") as f:
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def metrics_of_run(man: Mapping[str, Any]) -> dict[tuple[str, str], dict[str, Any]]:
+    """``{(dataset, method): entry}`` of a run folder's copied scores (``man["_dir"]`` or
+    ``run_dir``), the metrics ``rows_of_run`` takes."""
+    from pipeline.report.leaderboard import scores_time
+    from pipeline.utils.files import read_json
+
+    run_dir = Path(man["_dir"])
+    out = {}
+    for e in man.get("scored") or []:
+        if "scores" not in e:
+            continue
+        p = run_dir / e["scores"]
+        s = read_json(p, "scores file")
+        out[(e["dataset"], e["method"])] = {
+            "segmentor": e["segmentor"], "source": e["source"], "descriptor": e["descriptor"],
+            "AP": s.get("AP"), "AP50": s.get("AP50"), "AP75": s.get("AP75"),
+            "AR100": s.get("AR100"), "s_per_image": scores_time(s, p, run_dir),
+            "failures": int(sum((s.get("pipeline_failures") or {}).values()))}
+    return out
+
+
+def sync_with_runs(path: Path, manifests: Iterable[Mapping[str, Any]]
+                   ) -> tuple[list[str], list[str]]:
+    """Make the table follow the run manifests (module docstring): ``(dropped, added)`` run
+    ids. ``manifests`` carry ``_dir`` (``pipeline.nightly.record.read_manifests``)."""
+    mans = {m["run_id"]: m for m in manifests if "run_id" in m}
+    with locked(path):
+        old = read_history(path)
+        have = set(old["run_id"]) if not old.empty else set()
+        # a run folder removed to save space keeps its rows; a record not complete loses them
+        dropped = sorted(r for r in have if r in mans and mans[r].get("status") != "complete")
+        new = []
+        added = []
+        for rid, m in sorted(mans.items()):
+            if m.get("status") == "complete" and rid not in have:
+                try:
+                    rows = rows_of_run(m, metrics_of_run(m))
+                except FileFormatError:
+                    continue  # its copied scores are gone: nothing to add
+                if rows:
+                    new.extend(rows)
+                    added.append(rid)
+        if not dropped and not new:
+            return [], []
+        table = old[~old["run_id"].isin(dropped)] if dropped else old
+        if new:
+            add = pd.DataFrame([{c: r.get(c) for c in COLUMNS} for r in new],
+                               columns=list(COLUMNS))
+            add["value"] = add["value"].astype(float)
+            table = add if table.empty else pd.concat([table, add], ignore_index=True)
+        _write(path, table.reset_index(drop=True))
+    return dropped, added
 
 
 def rows_of_run(manifest: Mapping[str, Any], metrics: Mapping[tuple[str, str], Mapping[str, Any]]

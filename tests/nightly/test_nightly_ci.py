@@ -86,17 +86,17 @@ def test_run_record(repo, runs):
     assert first["experiment"]["name"] == "ci" and len(first["code"]["commit"]) == 40
     assert first["code"]["dirty"] is False
     st = first["stages"]
-    assert st["propose@synth_hopev2-classical"]["status"] == "ran"
-    assert st["propose@synth_hopev2-classical"]["wall_s"] > 0
-    assert st["propose@synth_hopev2-classical"]["peak_rss_mb"] > 0
-    assert len(st["propose@synth_hopev2-classical"]["config_digest"]) == 64
-    assert first["datasets"]["synth_hopev2"]["n_files"] > 0
-    assert len(first["datasets"]["synth_hopev2"]["digest"]) == 64
+    assert st["propose@synth_hopev2_tiny-classical"]["status"] == "ran"
+    assert st["propose@synth_hopev2_tiny-classical"]["wall_s"] > 0
+    assert st["propose@synth_hopev2_tiny-classical"]["peak_rss_mb"] > 0
+    assert len(st["propose@synth_hopev2_tiny-classical"]["config_digest"]) == 64
+    assert first["datasets"]["synth_hopev2_tiny"]["n_files"] > 0
+    assert len(first["datasets"]["synth_hopev2_tiny"]["digest"]) == 64
     assert first["device"]["kind"] in ("cpu", "cuda") and first["packages"]["numpy"]
     run_dir = repo / "outputs/runs" / first["run_id"]
-    assert (run_dir / "synth_hopev2/scores/classical/scores.json").is_file()
-    assert (run_dir / "gt/synth_hopev2.json.gz").is_file()
-    assert (run_dir / "results/gfreedet-classical_synth_hopev2-test.json.gz").is_file()
+    assert (run_dir / "synth_hopev2_tiny/scores/classical/scores.json").is_file()
+    assert (run_dir / "gt/synth_hopev2_tiny.json.gz").is_file()
+    assert (run_dir / "results/gfreedet-classical_synth_hopev2_tiny-test.json.gz").is_file()
 
 
 def test_history_and_regressions(repo, runs):
@@ -106,7 +106,7 @@ def test_history_and_regressions(repo, runs):
     assert same.returncode == 0, same.stdout[-3000:] + same.stderr[-3000:]
     assert "REGRESSION" not in same.stdout
     assert fewer.returncode == 1, fewer.stdout[-3000:] + fewer.stderr[-3000:]
-    assert "nightly: regression: AP synth_hopev2 gfreedet-classical" in fewer.stderr
+    assert "nightly: regression: AP synth_hopev2_tiny gfreedet-classical" in fewer.stderr
     assert "95% CI" in fewer.stderr
     h = pd.read_parquet(repo / "outputs/history.parquet")
     assert h["run_id"].nunique() == 3
@@ -171,15 +171,15 @@ def test_a_killed_run_is_marked_interrupted_by_the_next(repo, runs, tmp_path):
                     "(apt-get install chromium): the pages are not opened in a browser")
 def test_pages_in_headless_chromium(repo, runs, tmp_path):
     env = _env(repo)
-    r = subprocess.run([sys.executable, "-m", "stages.compare", "--dataset", "synth_hopev2",
-                        "--set", "dataset.synth.size=tiny", "--n-boot", "200"], cwd=repo,
+    r = subprocess.run([sys.executable, "-m", "stages.compare", "--dataset", "synth_hopev2_tiny",
+                        "--n-boot", "200"], cwd=repo,
                        env=env, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
     shots = Path(os.environ.get("NIGHTLY_SCREENSHOT_DIR", tmp_path))
     shots.mkdir(parents=True, exist_ok=True)
     for page, n_tables, shot in (
             (repo / "outputs/nightly.html", 3, "nightly.png"),
-            (repo / "outputs/compare/synth_hopev2/compare.html", 2, "compare.png")):
+            (repo / "outputs/compare/synth_hopev2_tiny/compare.html", 2, "compare.png")):
         res = inspect_page(page, shots / shot)
         assert res["errors"] == [] and res["console_errors"] == [], res
         assert res["tables"] >= n_tables, res
