@@ -175,7 +175,7 @@ def main(argv: list[str] | None = None) -> int:
         per_ds = -(-a.images // len(datasets))
         data.append(f"dataset.synth.sizes.{a.size}.test.scenes={-(-per_ds // 10)}")
         data.append(f"dataset.synth.sizes.{a.size}.test.images_per_scene=10")
-    bop = work / "bop"
+    bop = work / "data" / "bop"  # inside the data stage's outputs root (it writes only there)
     log = open(work / "log.txt", "a")
     t0 = time.perf_counter()
     for ds in datasets:

@@ -23,8 +23,9 @@ absolute path, no ``..``, not the root itself) and every name filled in (dataset
 descriptor, source, method, split) is one plain path component; anything else raises
 ``OutsideOutputsError`` (a ``SetupError``: one line, exit 2) naming the setting.
 ``check_config_paths(cfg)`` checks all of a config's at once, before a stage touches anything:
-the patterns, the names, an outputs root that would hold the checkout, and a synthetic
-dataset's root (the data stage writes it) outside the outputs root.
+the patterns, the names and an outputs root that would hold the checkout; the data stage also
+refuses a synthetic dataset root outside the outputs root (``check_synth_root``: it writes
+there).
 
 Inside a stage folder, the engine keeps its own records (``.stage_config.json``, ``.done/``,
 ``.skipped/``, ``.stage.lock``: ``pipeline.engine``) and each file format's writer names the
@@ -486,10 +487,17 @@ def check_config_paths(cfg) -> None:
         check_name(cfg.templates.source, "templates.source")
     if "matching" in cfg and cfg.matching.get("method_name"):
         check_name(cfg.matching.method_name, "matching.method_name")
-    if str(d.get("kind")) == "synthetic" and not layout.contains(d.root):
-        raise OutsideOutputsError(f"dataset.root={str(d.root)!r}: the data stage builds a "
-                                  f"synthetic dataset there, outside the outputs root "
-                                  f"{layout.root}: refused (it belongs under {layout.bop_root()})")
+
+
+def check_synth_root(cfg) -> None:
+    """The data stage writes ``cfg.dataset.root``: refused (``OutsideOutputsError``) unless it
+    lies below the outputs root (other stages only read a dataset and may find it anywhere)."""
+    layout = Layout.from_config(cfg)
+    if not layout.contains(cfg.dataset.root):
+        raise OutsideOutputsError(
+            f"dataset.root={str(cfg.dataset.root)!r}: the data stage would build a synthetic "
+            f"dataset there, outside the outputs root {layout.root}: refused (bop_root belongs "
+            f"under outputs_root, e.g. {layout.bop_root()})")
 
 
 def run_paths(cfg) -> RunPaths:

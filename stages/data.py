@@ -26,8 +26,16 @@ def scans(run) -> list[Path]:
     return [objects_dir(run.cfg.dataset.synth)] if "synth" in run.cfg.dataset else []
 
 
-STAGE = Stage("data", body=lambda run: build_once(run.cfg.dataset, run.cfg.engine),
-              reads=scans)
+def build(run) -> int:
+    """The build, where it may write: a dataset root outside the outputs root is refused."""
+    from pipeline.layout import check_synth_root
+
+    if run.cfg.dataset.kind == "synthetic":
+        check_synth_root(run.cfg)
+    return build_once(run.cfg.dataset, run.cfg.engine)
+
+
+STAGE = Stage("data", body=build, reads=scans)
 main = STAGE.main
 
 if __name__ == "__main__":
