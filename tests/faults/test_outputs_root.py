@@ -164,3 +164,26 @@ def test_dataset_index_follows_no_symlink_loop(tmp_path):
 
     info = json.loads(r.stdout)
     assert info["n_files"] == 4  # the file and the three links, listed once each
+
+
+def test_a_stage_folder_linked_out_of_the_outputs_root_is_refused(tmp_path):
+    from pipeline.engine.lock import release
+    from pipeline.engine.state import STAGE_CONFIG, ForeignFolderError, open_stage_dir
+
+    out = tmp_path / "outputs"
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    (elsewhere / STAGE_CONFIG).write_text('{"digest": "old"}')  # even one a stage made
+    (elsewhere / "kept.txt").write_text("x")
+    (out / DS / "proposals").mkdir(parents=True)
+    (out / DS / "proposals" / "oracle").symlink_to(elsewhere)
+    with pytest.raises(ForeignFolderError, match="outside the outputs root"):
+        open_stage_dir(out / DS / "proposals" / "oracle", {"a": 1}, root=out)
+    assert (elsewhere / "kept.txt").is_file()
+    # inside the root, a folder a stage made under another config is emptied
+    own = out / DS / "proposals" / "classical"
+    open_stage_dir(own, {"a": 1}, root=out)
+    (own / "part.parquet").write_text("x")
+    open_stage_dir(own, {"a": 2}, root=out)
+    assert not (own / "part.parquet").exists()
+    release(own)
