@@ -325,6 +325,10 @@ class Layout:
     def dag_timings(self) -> Path:
         return self.path("dag_timings")
 
+    def code_cache(self) -> Path:
+        """The parsed-code cache of ``pipeline.engine.code`` (by file content)."""
+        return self.path("code_cache")
+
 
 @dataclass(frozen=True)
 class RunPaths:

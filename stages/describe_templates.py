@@ -68,6 +68,7 @@ def summary(run, report, rep) -> None:
 
 STAGE = Stage(
     "describe_templates", factory="stages.describe_templates:make_work", distributed=True,
+    builds=("descriptor",),  # config groups whose back-end classes it builds (its code)
     folder=lambda run: run.paths.descriptors, config=config, units=objects,
     # a folder the render stage failed to finish (and counted): left out here
     upstream=lambda run: Upstream(run.paths.templates / REPORT,

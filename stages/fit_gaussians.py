@@ -53,6 +53,7 @@ def summary(run, report, rep) -> None:
 
 STAGE = Stage(
     "fit_gaussians", factory="stages.fit_gaussians:make_work", parallel=True, distributed=True,
+    builds=("fit", "renderer"),  # config groups whose back-end classes it builds (its code)
     skip=lambda run: (None if source_class(run.cfg).needs_fit else
                       f"templates.source={run.paths.source}: no Gaussian fit needed"),
     folder=lambda run: run.paths.gaussians,

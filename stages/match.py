@@ -81,6 +81,7 @@ def summary(run, report, rep) -> None:
 
 STAGE = Stage(
     "match", factory="stages.match:make_work", distributed=True,
+    builds=("descriptor",),  # config groups whose back-end classes it builds (its code)
     folder=lambda run: run.paths.match, config=config,
     units=lambda run: scene_keys(run.work.scenes),
     # scenes the propose stage failed (and counted): left out here, not failed a second time

@@ -58,6 +58,7 @@ def summary(run, report, rep) -> None:
 
 STAGE = Stage(
     "onboard_masks", factory="stages.onboard_masks:make_work", parallel=True,
+    builds=("onboard_masks",),  # config groups whose back-end classes it builds (its code)
     distributed=True,
     folder=lambda run: run.paths.onboarding_masks,
     config=lambda run: {"dataset": OmegaConf.to_container(run.cfg.dataset),

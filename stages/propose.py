@@ -48,6 +48,7 @@ def summary(run, report, rep) -> None:
 
 STAGE = Stage(
     "propose", factory="stages.propose:make_work", distributed=True,
+    builds=("segmentor",),  # config groups whose back-end classes it builds (its code)
     folder=lambda run: run.paths.proposals,
     config=lambda run: {"dataset": OmegaConf.to_container(run.cfg.dataset),
                         "segmentor": OmegaConf.to_container(run.cfg.segmentor)},

@@ -80,6 +80,7 @@ def summary(run, report, rep) -> None:
 
 STAGE = Stage(
     "render_templates", factory="stages.render_templates:make_work", parallel=True,
+    builds=("templates", "renderer"),  # config groups whose back-end classes it builds (its code)
     distributed=True,
     folder=lambda run: run.paths.templates, config=config,
     units=lambda run: [obj_key(o) for o in run.dataset.obj_ids()],

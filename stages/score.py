@@ -85,6 +85,7 @@ def summary(run, report, rep) -> None:
 
 STAGE = Stage(
     "score", factory="stages.score:make_work", skip=no_gt, record=False, progress=False,
+    builds=("score",),  # config groups whose back-end classes it builds (its code)
     folder=lambda run: run.paths.scores,  # locked: one scoring of this run at a time
     units=lambda run: [f"{run.paths.ds}/{run.paths.run}"],
     reads=lambda run: [*upstream_reads(run.paths, source_class(run.cfg).needs_fit),

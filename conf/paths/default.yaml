@@ -21,3 +21,4 @@ nightly: nightly                              # nightly.md, nightly.html, nightl
 compare: compare/{ds}
 submission: submission/{method}
 dag_timings: dag_timings.json                 # make demo's stage times (the next run's ETA)
+code_cache: .cache/code.json                  # the parsed code of the stages (pipeline.engine.code)

@@ -14,12 +14,16 @@ skip is also written at once to ``<record_dir>/.skipped/<unit key>.json`` (atomi
 before the unit's own outputs exist, so a resumed unit reports the items its first run
 skipped, and a unit killed mid-run starts from a clean record when redone.
 
-Inputs: with ``record_dir`` given, every file a unit read (``pipeline.utils.inputs``: the
-dataset's JSON files and images, meshes, upstream artifacts), with a digest of each, is kept
-in ``<record_dir>/.done/<unit key>.json`` once the unit finished. A unit is done only if
-``is_done(key)`` (its outputs exist) *and* that record exists and every file in it is as it
-was: an input that changed since (an image restored after a first run skipped it, a model
-edited) makes the unit redo. ``redo=True`` (``engine.redo``) redoes every unit; deleting one
+Records: with ``record_dir`` given (the stage folder, or a ``unit_record.Records`` that also
+carries the stage's code digest and the roots that paths are relative to), every finished unit
+keeps ``<record_dir>/.done/<unit key>.json``: every file it read (``pipeline.utils.inputs``:
+the dataset's JSON files and images, meshes, upstream artifacts) and every file it wrote, with
+a digest of each, and the digest of the code that made it (``pipeline.engine.unit_record``).
+A unit is done only if ``is_done(key)`` (its outputs exist) *and* that record exists, was made
+by the stage's code as it is now, and every file in it is as it was: an input that changed
+since (an image restored after a first run skipped it, a model edited), a truncated or edited
+output, or a change to the stage's code makes the unit redo. A unit that failed has no record:
+the next run retries it. ``redo=True`` (``engine.redo``) redoes every unit; deleting one
 ``.done/<unit key>.json`` redoes that unit.
 
 Downstream stages read what an upstream stage left out through ``skipped_items`` (the items a
@@ -40,12 +44,11 @@ from pathlib import Path
 from typing import Any
 
 from pipeline.engine.progress import Progress
+from pipeline.engine.unit_record import SKIP_DIR, Records
 from pipeline.utils.files import FileFormatError, SetupError, read_json, write_json
-from pipeline.utils.inputs import recording, stale_inputs
+from pipeline.utils.inputs import recording, recording_outputs
 
 log = logging.getLogger(__name__)
-SKIP_DIR = ".skipped"
-DONE_DIR = ".done"
 
 
 @dataclass
@@ -139,8 +142,9 @@ class _UnitContext:
     key: str
     items: list[SkippedItem]
     record: Path | None
-    done_record: Path | None = None
+    records: Records | None = None
     inputs: dict | None = None
+    outputs: dict | None = None
     committed: bool = False
 
 
@@ -176,56 +180,32 @@ def _safe_name(key: str) -> str:
 
 
 def commit_inputs() -> None:
-    """Write the running unit's record of its inputs now (``.done/<key>.json``).
+    """Write the running unit's record now (``.done/<key>.json``: its inputs, its code and
+    the outputs written so far; ``complete`` false).
 
     A unit's ``work`` calls it just before it writes its last output (the one ``is_done``
     looks for), so that a kill between the two cannot leave finished outputs without their
     record (which would redo the unit). Without the call, ``run_units`` writes the record
-    once ``work`` returns. Reads after the call are not recorded.
+    once ``work`` returns; either way it is written again, complete, with every output, once
+    ``work`` returns. Reads after the call are not recorded.
     """
     ctx = _CURRENT.get()
-    if ctx is None or ctx.done_record is None or ctx.committed:
+    if ctx is None or ctx.records is None or ctx.committed:
         return
-    write_json(ctx.done_record, {"unit": ctx.key,
-                                 "inputs": dict(sorted((ctx.inputs or {}).items()))})
+    ctx.records.write(ctx.key, ctx.inputs or {}, ctx.outputs or {}, complete=False)
     ctx.committed = True
 
 
-def _record_path(record_dir: str | Path | None, key: str) -> Path | None:
+def _record_path(record_dir: str | Path | Records | None, key: str) -> Path | None:
     if record_dir is None:
         return None
-    return Path(record_dir) / SKIP_DIR / f"{_safe_name(key)}.json"
+    folder = record_dir.dir if isinstance(record_dir, Records) else record_dir
+    return Path(folder) / SKIP_DIR / f"{_safe_name(key)}.json"
 
 
-def done_record_path(record_dir: str | Path, key: str) -> Path:
-    """``<record_dir>/.done/<key>.json``: the inputs unit ``key`` was made from."""
-    return Path(record_dir) / DONE_DIR / f"{_safe_name(key)}.json"
-
-
-def _inputs_unchanged(stage: str, path: Path | None, key: str) -> bool:
-    """True when the unit's done-record exists and none of its inputs changed (logged)."""
-    if path is None:
-        return True
-    if not path.is_file():
-        log.info("%s: %s has outputs but no record of its inputs (%s): redone", stage, key,
-                 path)
-        return False
-    try:
-        rec = read_json(path, "unit inputs record")
-        inputs = rec["inputs"]
-        refreshed: dict[str, dict] = {}
-        changed = stale_inputs(inputs, refreshed)
-    except (FileFormatError, KeyError, TypeError, AttributeError) as e:
-        log.warning("%s: unreadable inputs record %s (%s): %s is redone", stage, path, e, key)
-        return False
-    if changed:
-        more = f" and {len(changed) - 3} more" if len(changed) > 3 else ""
-        log.info("%s: %s is redone: its input %s changed since it was made", stage, key,
-                 ", ".join(changed[:3]) + more)
-        return False
-    if refreshed:  # same content, new mtime (a copy, a checkout): no re-hash next time
-        write_json(path, {**rec, "inputs": {**inputs, **refreshed}})
-    return True
+def done_record_path(record_dir: str | Path | Records, key: str) -> Path:
+    """``<record_dir>/.done/<key>.json``: what unit ``key`` was made from and wrote."""
+    return Records.of(record_dir).path(key)
 
 
 def _load_skips(path: Path | None, key: str) -> list[SkippedItem]:
@@ -280,7 +260,7 @@ def run_units(
     is_done: Callable[[str], bool] | None = None,
     fail_fast: bool = False,
     progress: bool = True,
-    record_dir: str | Path | None = None,
+    record_dir: str | Path | Records | None = None,
     redo: bool = False,
     workers: int = 1,
     factory: tuple[str, Sequence[str] | Mapping[str, Any]] | None = None,
@@ -296,10 +276,11 @@ def run_units(
             ``skip_item`` for items it leaves out.
         is_done: True when the unit's outputs already exist (resume); None: never.
         fail_fast: re-raise the first failure (for debugging) instead of recording it.
-        record_dir: the stage's output folder: skipped items persist under ``.skipped/``
-            there (resumed units report them again) and the inputs of each finished unit
-            under ``.done/`` (a unit whose inputs changed is redone). None: kept in memory
-            only, and ``is_done`` alone decides.
+        record_dir: the stage's output folder, or its ``Records`` (with the code digest
+            and the roots of relative paths): skipped items persist under ``.skipped/``
+            there (resumed units report them again) and each finished unit's record under
+            ``.done/`` (a unit whose inputs, outputs or code changed is redone). None: kept
+            in memory only, and ``is_done`` alone decides.
         redo: redo every unit, done or not (``engine.redo``).
         workers: with ``factory``, run the pending units in that many spawned processes
             (``pipeline.engine.pool``); the report is the same as a serial run's.
@@ -316,11 +297,11 @@ def run_units(
             factory; ``workers`` does not apply.
     """
     keys = list(keys)
+    records = Records.of(record_dir)
 
-    def resumable(key: str) -> bool:  # finished, and made from the inputs that are there now
+    def resumable(key: str) -> bool:  # finished, by this code, from the inputs there now
         return (not redo and is_done is not None and is_done(key)
-                and _inputs_unchanged(stage, done_record_path(record_dir, key)
-                                      if record_dir is not None else None, key))
+                and (records is None or records.check(stage, key)))
 
     if factory is not None and (ray is not None or workers > 1):
         pending = [k for k in keys if not resumable(k)]
@@ -348,7 +329,7 @@ def run_units(
     bar = Progress(stage, len(keys), enabled=progress)
     for key in keys:
         rec = _record_path(record_dir, key)
-        done_rec = done_record_path(record_dir, key) if record_dir is not None else None
+        done_rec = records.path(key) if records is not None else None
         if resumable(key):
             report.resumed.append(key)
             report.skipped += _load_skips(rec, key)
@@ -358,13 +339,14 @@ def run_units(
             rec.unlink()  # left by a run killed inside this unit: the unit is redone
         if done_rec is not None and done_rec.exists():
             done_rec.unlink()  # the unit is redone: done again only once it finishes
-        ctx = _UnitContext(stage, key, [], rec, done_rec)
+        ctx = _UnitContext(stage, key, [], rec, records)
         token = _CURRENT.set(ctx)
         try:
-            with recording() as inputs:
-                ctx.inputs = inputs
+            with recording() as inputs, recording_outputs() as outputs:
+                ctx.inputs, ctx.outputs = inputs, outputs
                 value = work(key)
-                commit_inputs()
+            if records is not None:
+                records.write(key, inputs, outputs, complete=True)
         except (KeyboardInterrupt, SetupError):
             raise  # a stage that cannot run at all stops at its first unit, said once
         except Exception as e:  # one bad unit must not kill the run

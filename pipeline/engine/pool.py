@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from pipeline.engine.progress import Progress
+from pipeline.engine.unit_record import Records
 
 log = logging.getLogger(__name__)
 _WORKER: dict[str, Any] = {}
@@ -74,7 +75,7 @@ def _init(factory: str, args: Any, threads: int | None, parent: int) -> None:
     _WORKER["work"] = factory_work((factory, args))
 
 
-def _one(args: tuple[str, str, str | None]):
+def _one(args: tuple[str, str, Records | None]):
     from pipeline.engine.local import run_units
 
     stage, key, record_dir = args
@@ -128,7 +129,7 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
         import torch
 
         threads = max(1, torch.get_num_threads() // n)
-    rec = None if record_dir is None else str(record_dir)
+    rec = Records.of(record_dir)  # the code digest and the roots travel with the folder
     parts: dict[str, Any] = {}
     queue = deque(pending)
     cond = threading.Condition()

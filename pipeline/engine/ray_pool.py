@@ -48,6 +48,7 @@ from pathlib import Path
 from typing import Any
 
 from pipeline.engine.progress import Progress
+from pipeline.engine.unit_record import Records
 from pipeline.utils.files import SetupError
 
 log = logging.getLogger(__name__)
@@ -87,7 +88,7 @@ class UnitWorker:
         """(host, pid): sent first, so that units go only to actors that have started."""
         return socket.gethostname(), os.getpid()
 
-    def run(self, stage: str, key: str, record_dir: str | None):
+    def run(self, stage: str, key: str, record_dir: Records | None):
         from pipeline.engine.local import run_units
 
         if self.error is not None:
@@ -195,7 +196,7 @@ def run_units_ray(stage: str, keys: Sequence[str], pending: Sequence[str],
     args = (factory[0], dict(factory[1]) if mapping else list(factory[1]), os.getcwd(),
             None if mapping else max(1, int(cpus)))
     cls = _actor_class(ray).options(**options)
-    rec = None if record_dir is None else str(record_dir)
+    rec = Records.of(record_dir)  # the code digest and the roots travel with the folder
     log.info("%s: %d units on %d Ray actors (%g CPUs, %g GPUs each)", stage, len(pending), n,
              cpus, gpus)
 

@@ -11,9 +11,13 @@ held lock, a full disk):
 
 1. logging, ``cfg = load_config(argv)``, ``run = StageRun(...)`` (config, layout, dataset);
 2. ``skip(run)``: a reason to do nothing (logged, exit 0), e.g. no fit for CAD templates;
-3. ``open_stage_dir(folder(run), config(run), cfg.engine)``: lock, config marker (outputs made
-   under another config are emptied), disk reserve for the report; without ``config`` the
-   folder is only locked;
+3. ``open_stage_dir(folder(run), config(run), cfg.engine, code)``: lock, config marker
+   (outputs made under another config are emptied; the marker also names the stage's code),
+   disk reserve for the report; without ``config`` the folder is only locked. ``code``
+   (``run.code``): the stage's code, the import closure of its module (``stages.<name>``)
+   and of the ``_target_`` classes of the config groups it ``builds``, as parsed
+   (``pipeline.engine.code``); every unit's record carries its digest, so a unit made by
+   other code is redone;
 4. ``run.work = make_work(cfg)`` of the ``factory`` module; the units ``units(run)``, less
    those ``upstream(run)`` (an ``Upstream``) says an earlier stage failed and counted: left
    out, listed under ``left_out_upstream``;
@@ -22,6 +26,8 @@ held lock, a full disk):
    stage runs its units in ``engine.workers`` processes, each building its work through the
    factory (``pipeline.engine.pool``); with ``engine=ray`` a ``distributed`` stage runs them
    on Ray actors, each building its work through the factory (``pipeline.engine.ray_pool``).
+   The records (``pipeline.engine.unit_record.Records``) hold paths relative to the dataset
+   root, the outputs root and the checkout.
    What the work returns per unit comes back in ``RunReport.returned`` from wherever the
    unit ran: a stage reads its per-unit results there, never from its own ``run.work``
    (which ran none of the units a worker or an actor did);
@@ -113,6 +119,31 @@ class StageRun:
         self.state: dict[str, Any] = {}
 
     @cached_property
+    def code(self):
+        """The stage's ``Code`` (``pipeline.engine.code``): its module's import closure and
+        that of the back-ends its ``builds`` groups name, as parsed; cached by file content
+        under the outputs root."""
+        from pipeline.engine.code import Analyser, stage_code, targets
+
+        an = Analyser(self.layout.code_cache())
+        names = set().union(*(targets(self.cfg[g]) for g in self.stage.builds
+                              if g in self.cfg)) if self.stage.builds else set()
+        out = stage_code(self.stage.module, sorted(names), an)
+        an.save()
+        return out
+
+    def records(self):
+        """The ``Records`` of the stage folder: this code's digest, paths relative to the
+        dataset root, the outputs root and the checkout."""
+        from pipeline.engine.code import ROOT
+        from pipeline.engine.unit_record import Records
+
+        ds_root = self.cfg.dataset.get("root") if "dataset" in self.cfg else None
+        return Records.make(self.out, self.code.digest,
+                            {"dataset": ds_root, "outputs": self.cfg.outputs_root,
+                             "repo": ROOT})
+
+    @cached_property
     def dataset(self):
         """``BopDataset`` of ``cfg.dataset`` (opened on first use)."""
         from pipeline.bop.dataset import BopDataset
@@ -153,8 +184,11 @@ class Stage:
     distributed: bool = False       # engine=ray: the units on Ray actors through the factory
     record: bool = True             # the folder keeps the units' records (resume, inputs)
     progress: bool = True           # a progress bar (engine.progress)
+    builds: tuple[str, ...] = ()    # config groups whose ``_target_`` classes it builds (code)
+    module: str = ""                # its entry point (default ``stages.<name>``)
 
     def __post_init__(self) -> None:
+        self.module = self.module or f"stages.{self.name}"
         self.main = stage_main(self.name)(self._main)
         self.main.__name__ = "main"
 
@@ -188,7 +222,7 @@ class Stage:
             return 0
         folder = self.folder(run)
         if self.config is not None:
-            run.out = open_stage_dir(folder, self.config(run), cfg.engine)
+            run.out = open_stage_dir(folder, self.config(run), cfg.engine, code=run.code)
         else:
             from pipeline.engine.lock import lock_dir
 
@@ -213,7 +247,7 @@ class Stage:
         report = run_units(self.name, [k for k in run.keys if k not in run.left_out], run.work,
                            is_done=None if self.is_done is None else
                            (lambda k: self.is_done(run, k)),
-                           record_dir=run.out if self.record else None, **opts)
+                           record_dir=run.records() if self.record else None, **opts)
         fin = Finishing(self.name)
         rep = report.to_dict()
         if self.finish is not None:

@@ -4,7 +4,10 @@ DVC deletes a stage's outputs before re-running it unless they are declared ``pe
 heavy stages declare them persistent so that an interrupted run resumes where it stopped. A
 persisted folder made under a *different* config must not be resumed from, so every stage
 opens its output folder with ``open_stage_dir``: the folder keeps ``.stage_config.json`` (the
-config values its outputs depend on) and is emptied when they change.
+config values its outputs depend on) and is emptied when they change. The marker also names the
+code the stage runs (``code``: its digest and each module's, ``pipeline.engine.code``); a code
+change does not empty the folder: each unit's record (``pipeline.engine.unit_record``) carries
+the digest of the code that made it, and the units made by other code are redone.
 
 Before it looks at the folder, ``open_stage_dir`` locks it (``pipeline.engine.lock``): a
 second run of a stage on the same folder waits ``engine.lock_wait_s`` and then stops with a
@@ -99,24 +102,29 @@ def write_report(path: str | Path, report: Any, run: Any = None) -> Path:
     return write_json(path, report)
 
 
-def open_stage_dir(path: str | Path, config: Any, engine: Any = None) -> Path:
+def open_stage_dir(path: str | Path, config: Any, engine: Any = None, code: Any = None) -> Path:
     """Lock ``path`` and create it for outputs that depend on ``config``; empty it if made
     under another.
 
     ``engine`` (``cfg.engine``): ``lock_wait_s`` (how long to wait for another run's lock;
-    ``StageLockedError`` after that) and ``report_reserve_mb``.
+    ``StageLockedError`` after that) and ``report_reserve_mb``. ``code``: the stage's
+    ``pipeline.engine.code.Code``, kept in the marker (rewritten when it changed).
     """
     path = Path(path)
     lock_dir(path, _opt(engine, "lock_wait_s", 0.0))
     digest = config_digest(config)
     marker = path / STAGE_CONFIG
+    code_rec = None if code is None else {"digest": code.digest, "files": code.files}
     if marker.exists():
         try:
-            old = json.loads(marker.read_text()).get("digest")
+            prev = json.loads(marker.read_text())
+            old = prev.get("digest")
         except (json.JSONDecodeError, AttributeError):
-            old = None
+            prev, old = {}, None
         if old == digest:
             reserve_report_space(path, _opt(engine, "report_reserve_mb", 0.0))
+            if code_rec is not None and prev.get("code") != code_rec:
+                write_json(marker, {**prev, "code": code_rec})
             return path
         log.warning("%s was made under another config: its outputs are discarded", path)
         clear_dir(path)
@@ -127,5 +135,6 @@ def open_stage_dir(path: str | Path, config: Any, engine: Any = None) -> Path:
     reserve_report_space(path, _opt(engine, "report_reserve_mb", 0.0))
     if isinstance(config, DictConfig):
         config = OmegaConf.to_container(config, resolve=True)
-    write_json(marker, {"digest": digest, "config": config})
+    rec = {"digest": digest, "config": config}
+    write_json(marker, rec if code_rec is None else {**rec, "code": code_rec})
     return path

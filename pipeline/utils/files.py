@@ -14,7 +14,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from pipeline.utils.inputs import note_input, note_missing
+from pipeline.utils.inputs import note_input, note_missing, note_output
 
 
 def _read_umask() -> int:
@@ -28,7 +28,8 @@ FILE_MODE = 0o666 & ~_read_umask()
 
 
 def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:
-    """Call ``write(tmp_path)`` then rename tmp_path to ``path`` atomically."""
+    """Call ``write(tmp_path)`` then rename tmp_path to ``path`` atomically; the running unit
+    records it as an output (``pipeline.utils.inputs.note_output``)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp" + path.suffix,
@@ -42,6 +43,7 @@ def atomic_write(path: str | Path, write: Callable[[Path], None]) -> Path:
     finally:
         if tmp_path.exists():
             tmp_path.unlink()
+    note_output(path)
     return path
 
 
@@ -51,6 +53,7 @@ def write_bytes(path: str | Path, data: bytes) -> Path:
     path = Path(path)
     try:
         if path.stat().st_size == len(data) and path.read_bytes() == data:
+            note_output(path, data)
             return path
     except OSError:
         pass

@@ -11,6 +11,11 @@ collected; outside one they cost nothing.
 ``open``) and every ``note_input`` (readers in C: parquet, images): what a stage read, which
 ``pipeline.engine.runner`` writes out for ``tests/test_dvc_reads.py`` (``GFREEDET_TRACE_READS``).
 
+Outputs likewise: every atomic write (``pipeline.utils.files``) calls ``note_output(path,
+data)``; while ``recording_outputs()`` is active the written files are collected with their
+digests, which the unit's record keeps so that a resumed unit's outputs are checked too (a
+truncated or edited output redoes its unit).
+
 A digest is ``{"size", "mtime_ns", "sha256"}`` (``{"missing": true}`` for an absent file).
 ``stale_inputs(recorded)`` compares a recorded set with the files as they are now: a file is
 unchanged when its size and mtime are the same, or, when only the mtime moved (a copy, a
@@ -31,6 +36,8 @@ from typing import Any
 
 _CURRENT: contextvars.ContextVar[dict[str, dict[str, Any]] | None] = contextvars.ContextVar(
     "pipeline_inputs", default=None)
+_OUTPUTS: contextvars.ContextVar[dict[str, dict[str, Any]] | None] = contextvars.ContextVar(
+    "pipeline_outputs", default=None)
 _CHUNK = 1 << 20
 _TRACES: list[set[str]] = []  # the sets of the active tracing() blocks
 _HOOKED: list[bool] = []      # the audit hook is installed (once per process)
@@ -74,6 +81,28 @@ def note_input(path: str | Path, data: bytes | memoryview | None = None) -> None
             rec[k] = file_digest(path, data)
         except OSError:  # unreadable now: recorded as absent, so it is checked again
             rec[k] = {"missing": True}
+
+
+def note_output(path: str | Path, data: bytes | memoryview | None = None) -> None:
+    """Record that the running unit wrote ``path`` (``data``: the bytes written); the last
+    write of a path is the one recorded."""
+    rec = _OUTPUTS.get()
+    if rec is not None:
+        try:
+            rec[_key(path)] = file_digest(path, data)
+        except OSError:
+            rec[_key(path)] = {"missing": True}
+
+
+@contextlib.contextmanager
+def recording_outputs() -> Iterator[dict[str, dict[str, Any]]]:
+    """Collect the files written inside the block: ``{absolute path: digest}``."""
+    rec: dict[str, dict[str, Any]] = {}
+    token = _OUTPUTS.set(rec)
+    try:
+        yield rec
+    finally:
+        _OUTPUTS.reset(token)
 
 
 def note_missing(path: str | Path) -> None:

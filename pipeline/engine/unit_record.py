@@ -1,0 +1,139 @@
+"""A finished unit's record: what it was made from (inputs, code) and what it wrote.
+
+``<stage folder>/.done/<unit key>.json``, written by ``pipeline.engine.local.run_units`` when
+the unit finishes (and first by ``commit_inputs``, just before the unit's last output)::
+
+    {"unit": "scene_000001",
+     "code": "<sha256>",                  # the stage's code (pipeline.engine.code), as parsed
+     "inputs":  {"dataset:test/000001/rgb/000001.png": {"size", "mtime_ns", "sha256"}, ...},
+     "outputs": {"outputs:synth_hopev2/proposals/classical/scene_000001.parquet": {...}},
+     "complete": true}                    # false: written by commit_inputs, before the last output
+
+Paths are relative to their root, ``<root>:<path>``: ``dataset`` (the dataset's root),
+``outputs`` (the outputs root), ``repo`` (the checkout: scanned models, assets), the most
+specific first; a path under none stays absolute. So a ``cp -a`` or rsync copy of a finished
+checkout checks its own files, not the original's.
+
+The unit is resumed only when all of these hold (``check``), else it is redone and the log
+says why: the record is there and readable; its code digest is the stage's code now; every
+input is as it was (size and mtime, or sha256 when only the mtime moved); every output is
+still there with its size and sha256 (a truncated, edited or unreadable output redoes it).
+A unit that failed has no record (``run_units`` removes it), so the next run retries it.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from pipeline.utils.files import FileFormatError, read_json, write_json
+from pipeline.utils.inputs import stale_inputs
+
+log = logging.getLogger(__name__)
+DONE_DIR = ".done"
+SKIP_DIR = ".skipped"
+
+
+def _safe_name(key: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in key)
+
+
+@dataclass(frozen=True)
+class Records:
+    """Where a stage keeps its units' records, and what they are checked against.
+
+    ``dir``: the stage folder; ``code``: the digest of the stage's code now (None: not
+    checked); ``roots``: ``(name, folder)`` pairs that recorded paths are relative to.
+    """
+
+    dir: str
+    code: str | None = None
+    roots: tuple[tuple[str, str], ...] = field(default=())
+
+    @classmethod
+    def of(cls, record_dir: str | Path | Records | None) -> Records | None:
+        if record_dir is None or isinstance(record_dir, Records):
+            return record_dir
+        return cls(str(record_dir))
+
+    @classmethod
+    def make(cls, record_dir: str | Path, code: str | None,
+             roots: Mapping[str, str | Path]) -> Records:
+        """``roots`` ``{name: folder}``; the longest folder is tried first."""
+        pairs = [(str(n), os.path.abspath(os.fspath(p))) for n, p in roots.items() if p]
+        pairs.sort(key=lambda np: -len(np[1]))
+        return cls(str(record_dir), code, tuple(pairs))
+
+    def path(self, key: str) -> Path:
+        """``<dir>/.done/<key>.json``."""
+        return Path(self.dir) / DONE_DIR / f"{_safe_name(key)}.json"
+
+    def rel(self, path: str) -> str:
+        """``<root>:<path relative to it>`` for an absolute path under a root, else ``path``."""
+        for name, root in self.roots:
+            if path == root or path.startswith(root.rstrip(os.sep) + os.sep):
+                return f"{name}:{os.path.relpath(path, root)}"
+        return path
+
+    def resolve(self, key: str) -> str:
+        """The absolute path of a recorded key (``rel``'s inverse); an unknown root: as is."""
+        name, sep, rest = key.partition(":")
+        if sep and not os.path.isabs(key):
+            for n, root in self.roots:
+                if n == name:
+                    return os.path.join(root, rest)
+        return key
+
+    def write(self, key: str, inputs: Mapping[str, Any], outputs: Mapping[str, Any],
+              complete: bool) -> None:
+        """Write unit ``key``'s record (atomic); the engine's own records in the folder
+        (``.done/``, ``.skipped/``) are not outputs."""
+        own = tuple(os.path.join(os.path.abspath(self.dir), d) + os.sep
+                    for d in (DONE_DIR, SKIP_DIR))
+        outputs = {p: d for p, d in outputs.items() if not p.startswith(own)}
+        write_json(self.path(key), {
+            "unit": key, "code": self.code,
+            "inputs": dict(sorted((self.rel(p), d) for p, d in inputs.items())),
+            "outputs": dict(sorted((self.rel(p), d) for p, d in outputs.items())),
+            "complete": bool(complete)})
+
+    def check(self, stage: str, key: str) -> bool:
+        """True when unit ``key`` may be resumed: its record is there, made by this code, from
+        these inputs, and its outputs are as it wrote them (each reason to redo is logged)."""
+        path = self.path(key)
+        if not path.is_file():
+            log.info("%s: %s has outputs but no record of its inputs (%s): redone", stage, key,
+                     path)
+            return False
+        try:
+            rec = read_json(path, "unit record")
+            inputs, outputs = dict(rec["inputs"]), dict(rec.get("outputs", {}))
+            made_by = rec.get("code")
+            now_in = {self.resolve(k): v for k, v in inputs.items()}
+            now_out = {self.resolve(k): v for k, v in outputs.items()}
+            refreshed: dict[str, dict] = {}
+            changed_in = stale_inputs(now_in, refreshed)
+            changed_out = stale_inputs(now_out, refreshed)
+        except (FileFormatError, KeyError, TypeError, AttributeError, ValueError) as e:
+            log.warning("%s: unreadable unit record %s (%s): %s is redone", stage, path, e, key)
+            return False
+        if self.code is not None and made_by != self.code:
+            log.info("%s: %s is redone: it was made by other code (%s, now %s)", stage, key,
+                     str(made_by)[:12], self.code[:12])
+            return False
+        for what, changed in (("input", changed_in), ("output", changed_out)):
+            if changed:
+                more = f" and {len(changed) - 3} more" if len(changed) > 3 else ""
+                log.info("%s: %s is redone: its %s %s changed since it was made", stage, key,
+                         what, ", ".join(changed[:3]) + more)
+                return False
+        if refreshed:  # same content, new mtime (a copy, a checkout): no re-hash next time
+            back = {**now_in, **now_out, **refreshed}
+            write_json(path, {**rec,
+                              "inputs": {k: back[self.resolve(k)] for k in inputs},
+                              "outputs": {k: back[self.resolve(k)] for k in outputs}})
+        return True

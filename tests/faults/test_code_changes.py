@@ -1,0 +1,165 @@
+"""Results follow the checked-out code, and outputs are checked before they are trusted.
+
+The issue's reproduction (#24): a line appended to ``pipeline/models/segmenters/classical.py``
+makes ``ClassicalSegmenter.propose`` keep two proposals per image; the next ``propose`` run
+must remake every scene (not ``2 resumed`` from the old code's parquet files), and reverting
+the line gives back the original proposals (every column but the measured ``time_s``). A
+docstring or comment edit remakes nothing. The stage runs in a copy of the checkout's code
+(``pipeline/``, ``stages/``, ``conf/``), so the edits never touch this checkout.
+
+Faults (#28, part 2): a truncated proposals parquet is redone on resume; a copy of a finished
+outputs folder checks its own files (records hold paths relative to their root); a unit that
+failed is retried by the next run.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from pipeline.engine.code import ROOT
+
+from .conftest import DS, INFER, fresh_copy, load, overrides
+
+TWO_PROPOSALS = ("\nClassicalSegmenter.propose = (lambda f: lambda self, image, ctx: "
+                 "f(self, image, ctx).select(np.arange(2)))(ClassicalSegmenter.propose)\n")
+CLASSICAL = Path("pipeline/models/segmenters/classical.py")
+
+
+def _checkout(dest: Path) -> Path:
+    """A copy of the code a stage runs: ``pipeline/``, ``stages/``, ``conf/``."""
+    for d in ("pipeline", "stages", "conf"):
+        shutil.copytree(ROOT / d, dest / d, ignore=shutil.ignore_patterns("__pycache__"))
+    return dest
+
+
+def _propose(repo: Path, out: Path) -> tuple[int, str, dict]:
+    """``python -m stages.propose`` run from ``repo``: exit code, log, report."""
+    env = {**os.environ, "PYTHONPATH": str(repo), "OMP_NUM_THREADS": "1"}
+    p = subprocess.run([sys.executable, "-m", "stages.propose", *overrides(out, *INFER)],
+                       cwd=repo, env=env, capture_output=True, text=True, timeout=300)
+    rep = out / DS / "proposals" / "classical" / "report.json"
+    return p.returncode, p.stdout + p.stderr, load(rep) if rep.is_file() else {}
+
+
+def _parquets(out: Path) -> dict[str, str]:
+    """Each scene's proposals, every column but the measured ``time_s``."""
+    import pandas as pd
+
+    folder = out / DS / "proposals" / "classical"
+    return {p.name: pd.read_parquet(p).drop(columns="time_s").to_json()
+            for p in sorted(folder.glob("scene_*.parquet"))}
+
+
+def _rows_per_image(out: Path) -> int:
+    import pandas as pd
+
+    folder = out / DS / "proposals" / "classical"
+    df = pd.concat([pd.read_parquet(p) for p in sorted(folder.glob("scene_*.parquet"))])
+    return int(df.groupby(["scene_id", "im_id"]).size().max())
+
+
+def test_changed_segmenter_code_remakes_proposals_and_revert_restores_bytes(tiny, tmp_path):
+    repo = _checkout(tmp_path / "repo")
+    d = fresh_copy(tiny, tmp_path / "out", with_descriptors=False)
+    rc, log, rep = _propose(repo, d["out"])
+    assert rc == 0 and rep["n_done"] >= 1, log
+    first, n_units = _parquets(d["out"]), rep["n_done"]
+    assert _rows_per_image(d["out"]) > 2  # the change below is seen in the outputs
+
+    src = repo / CLASSICAL
+    original = src.read_text()
+    src.write_text(original + TWO_PROPOSALS)
+    rc, log, rep = _propose(repo, d["out"])
+    assert rc == 0, log
+    assert rep["n_done"] == n_units and rep["n_resumed"] == 0, log
+    assert "made by other code" in log
+    assert _rows_per_image(d["out"]) == 2
+    assert _parquets(d["out"]) != first
+
+    src.write_text(original)  # revert: the original code remakes the original bytes
+    rc, log, rep = _propose(repo, d["out"])
+    assert rc == 0 and rep["n_done"] == n_units, log
+    assert _parquets(d["out"]) == first
+
+    # a docstring and a comment: the same parsed code, every scene resumed, no file rewritten
+    src.write_text(original.replace('"""', '"""Edited. ', 1) + "\n# a comment\n")
+    before = {p: p.stat().st_mtime_ns for p in (d["out"] / DS).rglob("*.parquet")}
+    rc, log, rep = _propose(repo, d["out"])
+    assert rc == 0 and f"0 scenes done, {n_units} resumed" in log, log  # (report kept as it is)
+    assert {p: p.stat().st_mtime_ns for p in before} == before
+
+
+def test_truncated_proposals_are_redone_on_resume(tiny, baseline, tmp_path):
+    from stages import propose
+
+    d = fresh_copy(tiny, tmp_path, with_descriptors=False)
+    assert propose.main(overrides(d["out"], *INFER)) == 0
+    good = _parquets(d["out"])
+    name = sorted(good)[0]
+    part = d["out"] / DS / "proposals" / "classical" / name
+    os.truncate(part, part.stat().st_size // 2)  # truncate -s 50%
+    assert propose.main(overrides(d["out"], *INFER)) == 0
+    rep = load(d["out"] / DS / "proposals" / "classical" / "report.json")
+    assert rep["done"] == [Path(name).stem] and rep["n_failed"] == 0
+    assert _parquets(d["out"]) == good
+
+
+def test_copied_outputs_check_their_own_files(tiny, tmp_path, monkeypatch):
+    """A ``cp -a`` copy of a finished checkout (outputs under the relative ``outputs``): its
+    records point at the copy's files, so an input changed in the copy redoes the unit there,
+    and only there."""
+    from stages import propose
+
+    rel = Path("outputs")
+    fresh_copy(tiny, tmp_path / "a" / rel, with_descriptors=False)
+    monkeypatch.chdir(tmp_path / "a")
+    assert propose.main(overrides(rel, *INFER)) == 0
+    rec = load(next((rel / DS / "proposals" / "classical" / ".done").glob("*.json")))
+    assert rec["inputs"] and all(k.split(":")[0] in ("dataset", "outputs", "repo")
+                                 for k in [*rec["inputs"], *rec["outputs"]])
+    assert str(tmp_path) not in str(rec)  # no absolute path of this checkout in a record
+    shutil.copytree(tmp_path / "a", tmp_path / "b", symlinks=True)
+    monkeypatch.chdir(tmp_path / "b")
+    img = sorted((rel / "bop" / DS).glob("test/*/rgb/*"))[0]
+    img.write_bytes(img.read_bytes()[:-1] + b"\0")  # the copy's image changes, not the original
+    assert propose.main(overrides(rel, *INFER)) == 0
+    rep = load(rel / DS / "proposals" / "classical" / "report.json")
+    assert rep["n_done"] == 1 and rep["n_resumed"] == 1, rep
+    monkeypatch.chdir(tmp_path / "a")
+    assert propose.main(overrides(rel, *INFER)) == 0
+    assert load(rel / DS / "proposals" / "classical" / "report.json")["n_done"] == 2  # unchanged
+
+
+def test_a_failed_unit_is_retried_by_the_next_run(tmp_path):
+    from pipeline.engine.local import run_units
+    from pipeline.engine.unit_record import Records
+    from pipeline.utils.files import write_json
+
+    out = tmp_path / "out"
+    fail = {"u2"}
+
+    def work(key: str) -> None:
+        if key in fail:
+            raise ValueError(f"{key}: bad input")
+        write_json(out / f"{key}.json", {"key": key})
+
+    recs = Records.make(out, "code-1", {"outputs": tmp_path})
+    done = lambda k: (out / f"{k}.json").is_file()  # noqa: E731
+    r = run_units("s", ["u1", "u2"], work, is_done=done, progress=False, record_dir=recs)
+    assert r.done == ["u1"] and [f.key for f in r.failed] == ["u2"]
+    fail.clear()
+    r = run_units("s", ["u1", "u2"], work, is_done=done, progress=False, record_dir=recs)
+    assert r.resumed == ["u1"] and r.done == ["u2"] and not r.failed
+    # other code: both redone; an edited output: that unit redone
+    r = run_units("s", ["u1", "u2"], work, is_done=done, progress=False,
+                  record_dir=Records.make(out, "code-2", {"outputs": tmp_path}))
+    assert r.done == ["u1", "u2"]
+    (out / "u1.json").write_text('{"key": "edited"}\n')
+    r = run_units("s", ["u1", "u2"], work, is_done=done, progress=False,
+                  record_dir=Records.make(out, "code-2", {"outputs": tmp_path}))
+    assert r.done == ["u1"] and r.resumed == ["u2"]
+    assert list(load(out / ".done" / "u1.json")["outputs"]) == ["outputs:out/u1.json"]
