@@ -19,7 +19,9 @@ them (scene, image, -score, category, box): everything but ``time`` is determini
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -125,6 +127,28 @@ class MergedResults:
                 "n_images_time_split": len(self.split)}
 
 
+def check_part(part: Any, path: Path) -> None:
+    """A match part as ``MatchScenes`` writes it: ``n_images`` and ``records`` whose score,
+    box and time are finite numbers; else ``FileFormatError`` naming the file and the record
+    (JSON readers accept ``NaN`` / ``Infinity``, which the results file must not hold)."""
+    if not isinstance(part, dict) or not isinstance(part.get("records"), list) \
+            or "n_images" not in part:
+        raise FileFormatError(f"match part {path} is not a match part (expected n_images and "
+                              "records): delete it and re-run the match stage")
+    for i, r in enumerate(part["records"]):
+        try:
+            values = {"score": r["score"], "time": r["time"], "bbox": r["bbox"]}
+            nums = [float(values["score"]), float(values["time"]),
+                    *(float(v) for v in values["bbox"])]
+        except (KeyError, TypeError, ValueError) as e:
+            raise FileFormatError(f"match part {path}: record {i} is malformed ({e}): delete "
+                                  "it and re-run the match stage") from None
+        if not all(math.isfinite(v) for v in nums) or len(nums) != 6:
+            raise FileFormatError(f"match part {path}: record {i} holds a non-finite or "
+                                  f"malformed number ({values}): delete it and re-run the "
+                                  "match stage")
+
+
 def merge_scenes(paths: RunPaths, keys: list[str], fixed_time: float | None) -> MergedResults:
     """The parts of ``keys`` that exist, merged (see the module docstring)."""
     m = MergedResults()
@@ -133,6 +157,7 @@ def merge_scenes(paths: RunPaths, keys: list[str], fixed_time: float | None) -> 
         if not p.is_file():
             continue
         part = read_json(p, "match part")
+        check_part(part, p)
         m.n_images += int(part["n_images"])
         m.split += [row[1:] for row in part.get("time_split", [])]
         for r in part["records"]:

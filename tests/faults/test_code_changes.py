@@ -14,6 +14,7 @@ failed is retried by the next run.
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
@@ -163,3 +164,44 @@ def test_a_failed_unit_is_retried_by_the_next_run(tmp_path):
                   record_dir=Records.make(out, "code-2", {"outputs": tmp_path}))
     assert r.done == ["u1"] and r.resumed == ["u2"]
     assert list(load(out / ".done" / "u1.json")["outputs"]) == ["outputs:out/u1.json"]
+
+
+def test_truncated_gaussian_ply_is_redone_on_resume(tiny, tmp_path):
+    from stages import fit_gaussians
+    from tests.faults.test_fit_nonfinite import FIT
+
+    d = fresh_copy(tiny, tmp_path, with_descriptors=False)
+    args = overrides(d["out"], *FIT)
+    assert fit_gaussians.main(args) == 0
+    gdir = d["out"] / DS / "gaussians"
+    ply = sorted(gdir.glob("obj_*.ply"))[0]
+    good = ply.read_bytes()
+    os.truncate(ply, len(good) // 2)
+    assert fit_gaussians.main(args) == 0
+    rep = load(gdir / "report.json")
+    assert rep["done"] == [ply.stem] and rep["n_failed"] == 0
+    assert ply.read_bytes() == good  # the same fit again (config + seed)
+
+
+def test_nonfinite_number_in_a_results_part_is_named_with_its_file(tmp_path):
+    import pytest
+
+    from pipeline.config import load_config
+    from pipeline.layout import run_paths
+    from pipeline.matching.scene import merge_scenes
+    from pipeline.utils.files import FileFormatError
+
+    paths = run_paths(load_config(overrides(tmp_path, *INFER)))
+    part = paths.match_part("scene_000001")
+    part.parent.mkdir(parents=True)
+    rec = {"scene_id": 1, "image_id": 0, "category_id": 1, "score": 0.5,
+           "bbox": [1.0, 2.0, 3.0, 4.0], "time": -1.0}
+    for bad in ('"score": NaN', '"time": Infinity'):
+        text = json.dumps({"n_images": 1, "records": [rec]})
+        key = bad.split(":")[0]
+        text = text.replace(f'{key}: {json.dumps(rec[key.strip(chr(34))])}', bad)
+        part.write_text(text)
+        with pytest.raises(FileFormatError, match=str(part)):
+            merge_scenes(paths, ["scene_000001"], None)
+    part.write_text(json.dumps({"n_images": 1, "records": [rec]}))
+    assert len(merge_scenes(paths, ["scene_000001"], None).records) == 1
