@@ -14,6 +14,12 @@
 # dataset_index lists each one's files under its root instead, and the later stages depend on
 # that list (`${item.data}`).
 #
+# Code: no stage lists its code files. Each item's `code` in experiment.yaml (a param here) is
+# the digest of the code the stage runs: the import closure of its module and of the back-end
+# classes its config groups name, as parsed (pipeline.engine.code), so a code change reruns the
+# stages that import it and a comment or docstring edit none; inside a rerun stage, each unit's
+# record holds the digest too, and only the units made by other code are redone.
+#
 # Template sources: `static` = Gaussian objects fitted on the static onboarding videos
 # (GFreeDet, results `gfreedet-<seg>`), `cad` = the dataset's CAD mesh (the CNOS baseline,
 # results `cnos-<seg>`); their scores land in scores/<seg>/ and scores/<seg>-cad/.
@@ -29,16 +35,11 @@ stages:
     do:
       cmd: python -m stages.data dataset=${item.ds}${item.args}
       deps:
-        - stages/data.py
-        - pipeline/synth
-        - pipeline/bop
-        - pipeline/render/raycast.py
-        - pipeline/render/mesh.py
-        - pipeline/masks.py
-        - pipeline/report/dataset_summary.py
         - assets/objects
       params:
         - conf/dataset/${item.ds}.yaml:
+        - experiment.yaml:
+            - data.${key}.code
       outs:
         - outputs/bop/${item.ds}:
             cache: false
@@ -48,10 +49,10 @@ stages:
     do:
       cmd: python -m pipeline.nightly.dataset_index dataset=${item.ds}${item.args}
       always_changed: true
-      deps:
-        - pipeline/nightly/dataset_index.py
       params:
         - conf/dataset/${item.ds}.yaml:
+        - experiment.yaml:
+            - dataset_index.${key}.code
       outs:
         - ${item.data}:
             cache: false
@@ -62,12 +63,10 @@ stages:
       cmd: python -m stages.onboard_masks dataset=${item.ds}${item.args}
       deps:
         - ${item.data}
-        - stages/onboard_masks.py
-        - pipeline/onboarding
-        - pipeline/masks.py
-        - pipeline/formats
       params:
         - conf/onboard_masks/${onboard_masks}.yaml:
+        - experiment.yaml:
+            - onboard_masks_units.${key}.code
       outs:
         - outputs/${item.ds}/onboarding_masks:
             persist: true
@@ -82,15 +81,12 @@ stages:
       deps:
         - ${item.data}
         - outputs/${item.ds}/onboarding_masks
-        - stages/fit_gaussians.py
-        - pipeline/gaussians
-        - pipeline/onboarding/hull.py
-        - pipeline/onboarding/geometry.py
-        - pipeline/formats
       params:
         - conf/fit/default.yaml:
         - conf/fit/${fit}.yaml:
         - conf/renderer/${renderer}.yaml:
+        - experiment.yaml:
+            - fit_gaussians.${key}.code
       outs:
         - outputs/${item.ds}/gaussians:
             persist: true
@@ -103,13 +99,12 @@ stages:
       deps:
         - ${item.data}
         - outputs/${item.ds}/gaussians
-        - stages/render_templates.py
-        - pipeline/render
-        - pipeline/gaussians
-        - pipeline/formats
       params:
         - conf/templates/default.yaml:
         - conf/templates/${templates}.yaml:
+        - conf/renderer/${renderer}.yaml:
+        - experiment.yaml:
+            - render_static_templates.${key}.code
       outs:
         - outputs/${item.ds}/templates/static:
             persist: true
@@ -121,12 +116,11 @@ stages:
       cmd: python -m stages.render_templates dataset=${item.ds} templates.source=cad${item.args}
       deps:
         - ${item.data}
-        - stages/render_templates.py
-        - pipeline/render
-        - pipeline/formats
       params:
         - conf/templates/default.yaml:
         - conf/templates/${templates}.yaml:
+        - experiment.yaml:
+            - render_cad_templates.${key}.code
       outs:
         - outputs/${item.ds}/templates/cad:
             persist: true
@@ -140,11 +134,10 @@ stages:
         descriptor=${descriptor}${item.source.args}${item.args}
       deps:
         - outputs/${item.ds}/templates/${item.source.name}
-        - stages/describe_templates.py
-        - pipeline/models
-        - pipeline/formats
       params:
         - conf/descriptor/${descriptor}.yaml:
+        - experiment.yaml:
+            - describe.${key}.code
       outs:
         - outputs/${item.ds}/descriptors/${descriptor}/${item.source.name}:
             cache: false
@@ -155,12 +148,10 @@ stages:
       cmd: python -m stages.propose dataset=${item.ds} segmentor=${item.seg}${item.args}
       deps:
         - ${item.data}
-        - stages/propose.py
-        - pipeline/models
-        - pipeline/formats
-        - pipeline/masks.py
       params:
         - conf/segmentor/${item.seg}.yaml:
+        - experiment.yaml:
+            - propose.${key}.code
       outs:
         - outputs/${item.ds}/proposals/${item.seg}:
             persist: true
@@ -176,12 +167,11 @@ stages:
         - ${item.data}
         - outputs/${item.ds}/proposals/${item.seg}
         - outputs/${item.ds}/descriptors/${descriptor}/${item.source.name}
-        - stages/match.py
-        - pipeline/matching
-        - pipeline/formats
-        - pipeline/masks.py
       params:
         - conf/matching/default.yaml:
+        - conf/descriptor/${descriptor}.yaml:
+        - experiment.yaml:
+            - match.${key}.code
       outs:
         - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-${item.split}.json:
             cache: false
@@ -207,12 +197,10 @@ stages:
         - ${item.fit[0]}
         - ${item.fit[1]}
         - ${item.fit[2]}
-        - stages/score.py
-        - pipeline/metrics
-        - pipeline/masks.py
-        - pipeline/report/plots.py
       params:
         - conf/score/default.yaml:
+        - experiment.yaml:
+            - score.${key}.code
       metrics:  # the headline numbers (dvc metrics show / diff); scores.json holds them all
         - outputs/${item.ds}/scores/${item.seg}${item.source.run}/metrics.json:
             cache: false
@@ -252,9 +240,10 @@ stages:
       - ${leaderboard_results[3]}
       - ${leaderboard_results[4]}
       - ${leaderboard_results[5]}
-      - stages/leaderboard.py
-      - pipeline/report/leaderboard.py
       - docs/PAPER_NUMBERS.md
+    params:
+      - experiment.yaml:
+          - leaderboard_code
     outs:
       - outputs/leaderboard.md:
           cache: false

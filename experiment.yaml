@@ -11,67 +11,82 @@ data:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
     args: ''
+    code: 14d85063514bb9cbf5890aea6e9d59ee327896647e087343889545970dd0446d
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
     args: ''
+    code: 14d85063514bb9cbf5890aea6e9d59ee327896647e087343889545970dd0446d
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ''
+    code: 14d85063514bb9cbf5890aea6e9d59ee327896647e087343889545970dd0446d
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
     args: ''
+    code: 36d9b14448b1d49056dc78f994425a377e8b3718d31ec88e67998558da9fdd01
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
     args: ''
+    code: 36d9b14448b1d49056dc78f994425a377e8b3718d31ec88e67998558da9fdd01
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ''
+    code: 36d9b14448b1d49056dc78f994425a377e8b3718d31ec88e67998558da9fdd01
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
     args: ''
+    code: 13ab09a77c92c70243babae871130d6c61f72946c77d6e5ecc57da1d494d0f64
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
     args: ''
+    code: 13ab09a77c92c70243babae871130d6c61f72946c77d6e5ecc57da1d494d0f64
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ''
+    code: 13ab09a77c92c70243babae871130d6c61f72946c77d6e5ecc57da1d494d0f64
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
     args: ' templates=demo'
+    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
     args: ' templates=demo'
+    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ' templates=demo'
+    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
     args: ' templates=demo'
+    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
     args: ' templates=demo'
+    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ' templates=demo'
+    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -83,6 +98,7 @@ describe:
       run: ''
       args: ''
     args: ''
+    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -92,53 +108,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
+    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
+    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
+    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
+    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
+    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2
     args: ''
+    code: dbf68bd38876e7e07f68d7fd9657d9b999968430cf3ca656e98df4550c877473
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2
     args: ''
+    code: 95e3c9f744278cad8ba70fe0f38a1b91ad90c53b172090656ed04448be7c8d5d
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal
     args: ''
+    code: dbf68bd38876e7e07f68d7fd9657d9b999968430cf3ca656e98df4550c877473
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal
     args: ''
+    code: 95e3c9f744278cad8ba70fe0f38a1b91ad90c53b172090656ed04448be7c8d5d
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d
     args: ''
+    code: dbf68bd38876e7e07f68d7fd9657d9b999968430cf3ca656e98df4550c877473
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d
     args: ''
+    code: 95e3c9f744278cad8ba70fe0f38a1b91ad90c53b172090656ed04448be7c8d5d
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -147,6 +174,7 @@ match:
     split: test
     data: outputs/bop/synth_hopev2
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -154,6 +182,7 @@ match:
     split: test
     data: outputs/bop/synth_hopev2
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -161,6 +190,7 @@ match:
     split: test
     data: outputs/bop/synth_hopev2
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -168,6 +198,7 @@ match:
     split: test
     data: outputs/bop/synth_hopev2
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -175,6 +206,7 @@ match:
     split: test
     data: outputs/bop/synth_handal
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -182,6 +214,7 @@ match:
     split: test
     data: outputs/bop/synth_handal
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -189,6 +222,7 @@ match:
     split: test
     data: outputs/bop/synth_handal
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -196,6 +230,7 @@ match:
     split: test
     data: outputs/bop/synth_handal
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -203,6 +238,7 @@ match:
     split: test
     data: outputs/bop/synth_hot3d
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -210,6 +246,7 @@ match:
     split: test
     data: outputs/bop/synth_hot3d
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -217,6 +254,7 @@ match:
     split: test
     data: outputs/bop/synth_hot3d
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -224,6 +262,7 @@ match:
     split: test
     data: outputs/bop/synth_hot3d
     args: ''
+    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -236,6 +275,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -247,6 +287,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -258,6 +299,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -269,6 +311,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -280,6 +323,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -291,6 +335,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -302,6 +347,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -313,6 +359,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -324,6 +371,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -335,6 +383,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -346,6 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -357,6 +407,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
+    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -371,3 +422,4 @@ leaderboard_results:
 - outputs/synth_hot3d/results
 - outputs/synth_hot3d/results
 - outputs/synth_hot3d/results
+leaderboard_code: 1007af53d7024a392da6494a6b199ddeff861bc42bc89c01b73ef54613e544e2

@@ -170,7 +170,9 @@ class Analyser:
 
     def closure(self, modules: Iterable[str]) -> list[str]:
         """Every project module that importing ``modules`` may run, sorted."""
-        todo = [m for m in modules if module_file(m) is not None]
+        start = {".".join(m.split(".")[:i]) for m in modules
+                 for i in range(1, len(m.split(".")) + 1)}  # a module runs its packages too
+        todo = sorted(m for m in start if module_file(m) is not None)
         seen = set(todo)
         while todo:
             for m in self.imports(todo.pop()):
@@ -235,8 +237,13 @@ def group_targets(group: str, choice: str) -> set[str]:
     node = yaml.safe_load(path.read_text()) or {}
     out = targets({k: v for k, v in node.items() if k != "defaults"})
     for d in node.get("defaults", []) or []:
-        if isinstance(d, str) and d != "_self_":
-            out |= group_targets(group, d)
+        if isinstance(d, str) and d != "_self_":  # a file of the group (``name@package``)
+            out |= group_targets(group, d.split("@")[0])
+        elif isinstance(d, dict):  # ``{other_group: choice}``
+            for g, c in d.items():
+                g = str(g).removeprefix("optional ").split("@")[0].strip("/")
+                if c is not None and (CONF / g / f"{c}.yaml").is_file():
+                    out |= group_targets(g, str(c))
     return out
 
 

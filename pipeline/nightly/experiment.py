@@ -13,6 +13,12 @@ and whose items carry everything a stage's command, deps and outs need. Nothing 
 ``dvc.yaml`` changes between experiments; ``dvc repro``, ``dvc status``, ``dvc metrics
 diff`` / ``dvc plots diff`` read the DAG as usual.
 
+Each item also carries ``code``: the digest of the code its stage runs (``pipeline.engine.code``:
+the import closure of the stage's module and of the back-end classes its config groups name, as
+parsed), and ``leaderboard_code`` the leaderboard's; ``dvc.yaml`` declares them as the stages'
+params, so that ``dvc status`` / ``dvc repro`` rerun exactly the stages whose code changed (a
+comment or docstring edit reruns none) and no list of code files is kept by hand.
+
 Every extra override is appended to a command as `` key=value`` (a leading space); without
 any (the ``demo`` experiment) each command carries only the stage's own choices, so
 ``make demo`` runs the same stages on the same outputs.
@@ -50,6 +56,15 @@ KEYS = ("name", "description", "device", "datasets", "splits", "dataset_override
         "segmentors", "sources", "descriptor", "onboard_masks", "fit", "renderer",
         "templates", "workers", "jobs", "engine", "segmentor_overrides", "stage_overrides",
         "checkpoints_sha256", "regression")
+# the DAG's foreach groups (and the leaderboard) -> the module its command runs
+STAGE_MODULES = {"data": "stages.data", "dataset_index": "pipeline.nightly.dataset_index",
+                 "onboard_masks_units": "stages.onboard_masks",
+                 "fit_gaussians": "stages.fit_gaussians",
+                 "render_static_templates": "stages.render_templates",
+                 "render_cad_templates": "stages.render_templates",
+                 "describe": "stages.describe_templates", "propose": "stages.propose",
+                 "match": "stages.match", "score": "stages.score",
+                 "leaderboard": "stages.leaderboard"}
 STAGES = ("data", "dataset_index", "onboard_masks", "fit_gaussians", "render_static_templates",
           "render_cad_templates", "describe_templates", "propose", "match", "score")
 
@@ -254,7 +269,50 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
         for d, it in dsi.items() for g in exp["segmentors"] for s in sources}
     out["leaderboard_deps"] = _slots([str(OUTPUTS.scores_root(d)) for d in exp["datasets"]])
     out["leaderboard_results"] = _slots([str(OUTPUTS.results_dir(d)) for d in exp["datasets"]])
+    add_code(out, exp)
     return out
+
+
+def group_choices(exp: dict[str, Any], item: dict[str, Any]) -> dict[str, str]:
+    """The file of each config group a stage item composes: ``conf/config.yaml``'s defaults,
+    the experiment's choices, the item's segmenter."""
+    top = yaml.safe_load((CONF_DIR / "config.yaml").read_text())
+    out = {k: str(v) for d in top["defaults"] if isinstance(d, dict) for k, v in d.items()}
+    out.update({g: str(exp[g]) for g in ("descriptor", "onboard_masks", "fit", "renderer",
+                                          "templates", "engine") if exp.get(g)})
+    if "seg" in item:
+        out["segmentor"] = str(item["seg"])
+    return out
+
+
+def stage_code(group: str, exp: dict[str, Any], item: dict[str, Any], cache: dict,
+               analyser: Any) -> Any:
+    """``pipeline.engine.code.Code`` of one item of DAG group ``group`` (the stage's module
+    and the ``_target_`` classes of the config groups its ``Stage`` builds)."""
+    from pipeline.engine.code import group_targets, stage_builds
+    from pipeline.engine.code import stage_code as code_of
+
+    module = STAGE_MODULES[group]
+    choices = group_choices(exp, item)
+    names = sorted({t for g in stage_builds(module) for t in group_targets(g, choices[g])})
+    key = (module, tuple(names))
+    if key not in cache:
+        cache[key] = code_of(module, names, analyser)
+    return cache[key]
+
+
+def add_code(out: dict[str, Any], exp: dict[str, Any]) -> None:
+    """Each item's ``code`` and ``leaderboard_code`` (see the module docstring)."""
+    from pipeline.engine.code import Analyser
+
+    analyser, cache = Analyser(OUTPUTS.code_cache()), {}
+    for group in STAGE_MODULES:
+        if group == "leaderboard":
+            out["leaderboard_code"] = stage_code(group, exp, {}, cache, analyser).digest
+            continue
+        for item in out[group].values():
+            item["code"] = stage_code(group, exp, item, cache, analyser).digest
+    analyser.save()
 
 
 def _slots(paths: list[str]) -> list[str]:
