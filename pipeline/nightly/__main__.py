@@ -129,15 +129,18 @@ def run(args: argparse.Namespace) -> int:
     man["checkpoints"] = record.checkpoints(configs, bool(exp["checkpoints_sha256"]), cache)
     write_json(cache_p, cache)
     man["stages"] = {}
+    codes = record.stage_code_digests(Path.cwd() / "experiment.yaml")  # what DVC compared
     for s in res.plan:
         st = ("failed" if s == res.failed_stage else "ran" if s in res.times
               else "unchanged" if s in res.unchanged else "not reached")
         c = configs.get(s, {})
         man["stages"][s] = {"status": st, "cmd": cmds.get(s),
                             "config_digest": c.get("config_digest"),
+                            "code_digest": codes.get(s),
                             "wall_s": round(res.times[s], 2) if s in res.times else None,
                             "peak_rss_mb": res.peak_rss_mb.get(s),
                             **({"config_error": c["error"]} if "error" in c else {})}
+    man["code_changed"] = record.changed_stages(man, record.last_with_code(runs_root, run_id))
     man["wall_s"] = round(res.total_s, 1)
     man["finished_utc"] = record.utc_stamp()
     man["datasets"] = record.dataset_records(exp, outputs)

@@ -9,8 +9,12 @@ a record left ``running`` by a process that is gone -- a SIGKILL, a power cut --
   changed paths;
 - ``experiment``: name, ``--set`` overrides, the resolved experiment, its file's sha256;
 - ``stages``: per DVC stage its command, the sha256 of the resolved Hydra config the command
-  composes (``pipeline.engine.state.config_digest``), wall time, sampled peak memory of the
-  process tree, and ``ran`` / ``unchanged`` / ``failed`` / ``not reached``;
+  composes (``pipeline.engine.state.config_digest``), the digest of the code it runs
+  (``code_digest``: the stage's import closure as parsed, ``pipeline.engine.code``, as
+  ``experiment.yaml`` gave it to DVC), wall time, sampled peak memory of the process tree, and
+  ``ran`` / ``unchanged`` / ``failed`` / ``not reached``; ``code_changed``: the stages whose
+  code digest differs from the previous run that recorded one (``changed_stages``), so the
+  history tells which stages a commit changed;
 - ``checkpoints``: every checkpoint file a stage config names, with size and sha256;
 - ``datasets``: root, number of files, bytes and the digest of the file list
   (``pipeline.nightly.dataset_index``);
@@ -140,6 +144,65 @@ def stage_commands(repo: Path) -> dict[str, str]:
     except yaml.YAMLError as e:
         raise FileFormatError(f"{lock_path}: not YAML: {e}") from e
     return {k: str(v.get("cmd", "")) for k, v in (lock.get("stages") or {}).items()}
+
+
+# DAG stage names whose foreach dict in experiment.yaml has another name
+VARS_GROUP = {"onboard_masks": "onboard_masks_units", "describe_templates": "describe"}
+
+
+def stage_code_digests(vars_path: Path) -> dict[str, str]:
+    """Stage name -> the digest of its code, from the DAG's vars (``experiment.yaml``:
+    ``pipeline.nightly.experiment`` writes one per item and ``leaderboard_code``)."""
+    try:
+        v = yaml.safe_load(Path(vars_path).read_text()) or {}
+    except (OSError, yaml.YAMLError) as e:
+        raise FileFormatError(f"{vars_path}: cannot read the DAG's vars: {e}") from e
+    out = {"leaderboard": v["leaderboard_code"]} if v.get("leaderboard_code") else {}
+    stages = ("data", "dataset_index", "onboard_masks", "fit_gaussians",
+              "render_static_templates", "render_cad_templates", "describe_templates",
+              "propose", "match", "score")
+    for stage in stages:
+        for key, item in (v.get(VARS_GROUP.get(stage, stage)) or {}).items():
+            if isinstance(item, dict) and item.get("code"):
+                out[f"{stage}@{key}"] = str(item["code"])
+    return out
+
+
+def changed_stages(manifest: Mapping[str, Any], previous: Mapping[str, Any] | None
+                   ) -> dict[str, Any]:
+    """``{"since": run id, "commit", "stages": [...]}``: the stages of ``manifest`` whose code
+    digest differs from ``previous``'s (new stages included); ``since`` None without a
+    previous run that recorded code digests."""
+    old = {s: d.get("code_digest") for s, d in ((previous or {}).get("stages") or {}).items()}
+    if not any(old.values()):
+        return {"since": None, "commit": None, "stages": []}
+    now = {s: d.get("code_digest") for s, d in (manifest.get("stages") or {}).items()}
+    return {"since": previous.get("run_id"), "commit": (previous.get("code") or {}).get("commit"),
+            "stages": sorted(s for s, d in now.items() if d is not None and old.get(s) != d)}
+
+
+def _has_code(man: Mapping[str, Any]) -> bool:
+    return any((d or {}).get("code_digest") for d in (man.get("stages") or {}).values())
+
+
+def last_with_code(runs_root: Path, exclude: str) -> dict[str, Any] | None:
+    """The latest manifest (but run ``exclude``) that recorded code digests, else None."""
+    runs = [m for m in read_manifests(runs_root) if m.get("run_id") != exclude and _has_code(m)]
+    return runs[-1] if runs else None
+
+
+def code_history(runs_root: Path) -> list[dict[str, Any]]:
+    """Per run with code digests, oldest first: its id, commit and the stages whose code
+    changed since the run before it (``changed_stages``)."""
+    out, prev = [], None
+    for man in read_manifests(runs_root):
+        if not _has_code(man):
+            continue
+        ch = changed_stages(man, prev)
+        out.append({"run_id": man.get("run_id"), "commit": (man.get("code") or {}).get("commit"),
+                    "since": ch["since"], "stages": ch["stages"]})
+        prev = man
+    return out
 
 
 def hydra_overrides(cmd: str) -> tuple[str, list[str]] | None:

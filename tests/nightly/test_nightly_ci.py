@@ -90,6 +90,11 @@ def test_run_record(repo, runs):
     assert st["propose@synth_hopev2-classical"]["wall_s"] > 0
     assert st["propose@synth_hopev2-classical"]["peak_rss_mb"] > 0
     assert len(st["propose@synth_hopev2-classical"]["config_digest"]) == 64
+    assert all(len(s["code_digest"]) == 64 for s in st.values())  # the code each stage ran
+    assert first["code_changed"]["since"] is None
+    second = _manifests(repo)[1]  # the same commit: no stage's code changed
+    assert second["code_changed"] == {"since": first["run_id"],
+                                      "commit": first["code"]["commit"], "stages": []}
     assert first["datasets"]["synth_hopev2"]["n_files"] > 0
     assert len(first["datasets"]["synth_hopev2"]["digest"]) == 64
     assert first["device"]["kind"] in ("cpu", "cuda") and first["packages"]["numpy"]
