@@ -35,12 +35,14 @@ from pipeline.nightly.experiment import (  # noqa: E402
 )
 
 
-def _median_ms(f, repeats: int) -> float:
+def _median_ms(f, repeats: int, cpu: bool = False) -> float:
+    """Median wall (``cpu``: process CPU) milliseconds of ``f()``."""
+    clock = time.process_time if cpu else time.perf_counter
     out = []
     for _ in range(repeats):
-        t = time.perf_counter()
+        t = clock()
         f()
-        out.append((time.perf_counter() - t) * 1e3)
+        out.append((clock() - t) * 1e3)
     return statistics.median(out)
 
 
@@ -65,21 +67,27 @@ def main(argv: list[str] | None = None) -> int:
 
             warm()
             rows.append({"stage module": module, "modules": n, "cold_ms": round(cold, 1),
-                         "warm_ms": round(_median_ms(warm, args.repeats), 1)})
+                         "warm_ms": round(_median_ms(warm, args.repeats), 1),
+                         "warm_cpu_ms": round(_median_ms(warm, args.repeats, cpu=True), 1)})
         vars_ = dag_vars(exp)  # (warms the cache under outputs/)
         dag_ms = _median_ms(lambda: dag_vars(exp), args.repeats)
         code_ms = _median_ms(lambda: add_code(copy.deepcopy(vars_), exp), args.repeats)
-    print(f"{'stage module':34s} {'modules':>7s} {'cold ms':>8s} {'warm ms':>8s}")
+        code_cpu_ms = _median_ms(lambda: add_code(copy.deepcopy(vars_), exp), args.repeats,
+                                 cpu=True)
+    print(f"{'stage module':34s} {'modules':>7s} {'cold ms':>8s} {'warm ms':>8s} "
+          f"{'warm CPU ms':>11s}")
     for r in rows:
-        print(f"{r['stage module']:34s} {r['modules']:7d} {r['cold_ms']:8.1f} {r['warm_ms']:8.1f}")
+        print(f"{r['stage module']:34s} {r['modules']:7d} {r['cold_ms']:8.1f} "
+              f"{r['warm_ms']:8.1f} {r['warm_cpu_ms']:11.1f}")
     print(f"experiment.yaml's vars of the demo DAG: {dag_ms:.0f} ms, of which the 52 stage "
-          f"digests (warm cache) {code_ms:.0f} ms")
+          f"digests (warm cache) {code_ms:.0f} ms ({code_cpu_ms:.0f} ms CPU)")
     out = ROOT / "bench" / "results" / "bench_code_digest.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"machine": platform.platform(), "processor": platform.processor(),
                                "repeats": args.repeats, "stages": rows,
                                "dag_vars_demo_ms": round(dag_ms, 1),
-                               "add_code_demo_ms": round(code_ms, 1)}, indent=2) + "\n")
+                               "add_code_demo_ms": round(code_ms, 1),
+                               "add_code_demo_cpu_ms": round(code_cpu_ms, 1)}, indent=2) + "\n")
     print(f"wrote {out}")
     return 0
 

@@ -26,7 +26,8 @@ def scans(run) -> list[Path]:
     return [objects_dir(run.cfg.dataset.synth)] if "synth" in run.cfg.dataset else []
 
 
-STAGE = Stage("data", body=lambda run: build_once(run.cfg.dataset, run.cfg.engine),
+STAGE = Stage("data", body=lambda run: build_once(run.cfg.dataset, run.cfg.engine,
+                                                  code=run.code.digest),
               reads=scans)
 main = STAGE.main
 

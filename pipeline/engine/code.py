@@ -117,6 +117,10 @@ class Analyser:
         self.path = None if cache is None else Path(cache)
         self.entries: dict[str, list] = {}
         self.dirty = False
+        # per module, once per Analyser (the files do not change while it is used)
+        self._analysed: dict[str, tuple[str, list[str]]] = {}
+        self._imports: dict[str, set[str]] = {}
+        self._files: dict[str, Path | None] = {}
         if self.path is not None and self.path.is_file():
             try:
                 data = json.loads(self.path.read_text())
@@ -125,8 +129,20 @@ class Analyser:
             except (OSError, ValueError):
                 self.entries = {}
 
+    def file(self, name: str) -> Path | None:
+        if name not in self._files:
+            self._files[name] = module_file(name)
+        return self._files[name]
+
     def analyse(self, name: str) -> tuple[str, list[str]]:
-        path = module_file(name)
+        """(sha256 of the parsed code, imported names) of module ``name``."""
+        if name in self._analysed:
+            return self._analysed[name]
+        self._analysed[name] = out = self._analyse(name)
+        return out
+
+    def _analyse(self, name: str) -> tuple[str, list[str]]:
+        path = self.file(name)
         source = path.read_bytes()
         key = hashlib.sha256(source).hexdigest() + ("/pkg " if path.name == "__init__.py"
                                                     else " ") + name
@@ -153,26 +169,29 @@ class Analyser:
     def imports(self, name: str) -> set[str]:
         """The project modules that module ``name`` imports (anywhere in it), parents
         included."""
-        if module_file(name) is None:
+        if name in self._imports:
+            return self._imports[name]
+        if self.file(name) is None:
             return set()
         out: set[str] = set()
         for m in self.analyse(name)[1]:
             if m.endswith(".*"):
                 mods = _package_modules(m[:-2])
-            elif module_file(m) is not None:
+            elif self.file(m) is not None:
                 mods = [m]
             else:  # ``from a.b import name``: a name of a.b, not a module
                 continue
             for mod in mods:
                 parts = mod.split(".")
                 out.update(".".join(parts[:i]) for i in range(1, len(parts) + 1))
-        return {m for m in out if module_file(m) is not None}
+        self._imports[name] = found = {m for m in out if self.file(m) is not None}
+        return found
 
     def closure(self, modules: Iterable[str]) -> list[str]:
         """Every project module that importing ``modules`` may run, sorted."""
         start = {".".join(m.split(".")[:i]) for m in modules
                  for i in range(1, len(m.split(".")) + 1)}  # a module runs its packages too
-        todo = sorted(m for m in start if module_file(m) is not None)
+        todo = sorted(m for m in start if self.file(m) is not None)
         seen = set(todo)
         while todo:
             for m in self.imports(todo.pop()):
@@ -183,7 +202,7 @@ class Analyser:
 
     def code(self, modules: Iterable[str]) -> Code:
         """``Code`` of the closure of ``modules``."""
-        files = {module_file(m).relative_to(ROOT).as_posix(): self.analyse(m)[0]
+        files = {self.file(m).relative_to(ROOT).as_posix(): self.analyse(m)[0]
                  for m in self.closure(modules)}
         blob = "\n".join(f"{k} {v}" for k, v in sorted(files.items()))
         return Code(hashlib.sha256(blob.encode()).hexdigest(), dict(sorted(files.items())))

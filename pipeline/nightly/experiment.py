@@ -273,11 +273,15 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def group_choices(exp: dict[str, Any], item: dict[str, Any]) -> dict[str, str]:
-    """The file of each config group a stage item composes: ``conf/config.yaml``'s defaults,
-    the experiment's choices, the item's segmenter."""
-    top = yaml.safe_load((CONF_DIR / "config.yaml").read_text())
-    out = {k: str(v) for d in top["defaults"] if isinstance(d, dict) for k, v in d.items()}
+def group_choices(exp: dict[str, Any], item: dict[str, Any],
+                  defaults: dict[str, str] | None = None) -> dict[str, str]:
+    """The file of each config group a stage item composes: ``conf/config.yaml``'s defaults
+    (``defaults``: read once by the caller), the experiment's choices, the item's segmenter."""
+    if defaults is None:
+        top = yaml.safe_load((CONF_DIR / "config.yaml").read_text())
+        defaults = {k: str(v) for d in top["defaults"] if isinstance(d, dict)
+                    for k, v in d.items()}
+    out = dict(defaults)
     out.update({g: str(exp[g]) for g in ("descriptor", "onboard_masks", "fit", "renderer",
                                           "templates", "engine") if exp.get(g)})
     if "seg" in item:
@@ -285,33 +289,36 @@ def group_choices(exp: dict[str, Any], item: dict[str, Any]) -> dict[str, str]:
     return out
 
 
-def stage_code(group: str, exp: dict[str, Any], item: dict[str, Any], cache: dict,
-               analyser: Any) -> Any:
-    """``pipeline.engine.code.Code`` of one item of DAG group ``group`` (the stage's module
-    and the ``_target_`` classes of the config groups its ``Stage`` builds)."""
-    from pipeline.engine.code import group_targets, stage_builds
-    from pipeline.engine.code import stage_code as code_of
-
-    module = STAGE_MODULES[group]
-    choices = group_choices(exp, item)
-    names = sorted({t for g in stage_builds(module) for t in group_targets(g, choices[g])})
-    key = (module, tuple(names))
-    if key not in cache:
-        cache[key] = code_of(module, names, analyser)
-    return cache[key]
-
-
 def add_code(out: dict[str, Any], exp: dict[str, Any]) -> None:
-    """Each item's ``code`` and ``leaderboard_code`` (see the module docstring)."""
-    from pipeline.engine.code import Analyser
+    """Each item's ``code`` and ``leaderboard_code`` (see the module docstring): the
+    ``pipeline.engine.code`` digest of the stage's module and of the ``_target_`` classes of
+    the config groups its ``Stage`` builds."""
+    from pipeline.engine.code import Analyser, group_targets, stage_builds, stage_code
 
-    analyser, cache = Analyser(OUTPUTS.code_cache()), {}
+    analyser, digests, targets, builds = Analyser(OUTPUTS.code_cache()), {}, {}, {}
+    defaults = group_choices({}, {})
+
+    def digest(group: str, item: dict[str, Any]) -> str:
+        module = STAGE_MODULES[group]
+        choices = group_choices(exp, item, defaults)
+        names: set[str] = set()
+        if module not in builds:
+            builds[module] = stage_builds(module)
+        for g in builds[module]:
+            if (g, choices[g]) not in targets:
+                targets[(g, choices[g])] = group_targets(g, choices[g])
+            names |= targets[(g, choices[g])]
+        key = (module, tuple(sorted(names)))
+        if key not in digests:
+            digests[key] = stage_code(module, key[1], analyser).digest
+        return digests[key]
+
     for group in STAGE_MODULES:
         if group == "leaderboard":
-            out["leaderboard_code"] = stage_code(group, exp, {}, cache, analyser).digest
+            out["leaderboard_code"] = digest(group, {})
             continue
         for item in out[group].values():
-            item["code"] = stage_code(group, exp, item, cache, analyser).digest
+            item["code"] = digest(group, item)
     analyser.save()
 
 

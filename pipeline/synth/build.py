@@ -44,9 +44,11 @@ def synth_hash(synth_cfg) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
-def build_once(d, engine) -> int:
+def build_once(d, engine, code: str | None = None) -> int:
     """Build (or keep) the synthetic dataset of dataset config ``d``, then summarise it;
-    returns the data stage's exit status (2: a real dataset or a missing scan)."""
+    returns the data stage's exit status (2: a real dataset or a missing scan). ``code``: the
+    digest of the data stage's code (``pipeline.engine.code``), part of the marker's hash, so
+    a dataset made by other code is rebuilt, not kept."""
     from pipeline.bop.dataset import BopDataset
     from pipeline.report.dataset_summary import write_summary
 
@@ -58,6 +60,8 @@ def build_once(d, engine) -> int:
     root = Path(d.root)
     try:
         h = synth_hash(d.synth)
+        if code is not None:
+            h = hashlib.sha256(f"{h} {code}".encode()).hexdigest()[:16]
     except FileFormatError as e:  # a missing models folder or scan: one line, bad input
         log.error("%s", e)
         return 2
@@ -74,7 +78,8 @@ def build_once(d, engine) -> int:
         stale = marker.is_file() or (building.is_file() and
                                      json.loads(building.read_text()).get("synth_hash") != h)
         if stale:  # built (or half built) from another config: resuming would mix the two
-            log.warning("%s: built from another synth config; removing it and rebuilding", root)
+            log.warning("%s: built from another synth config or code; removing it and "
+                        "rebuilding", root)
             shutil.rmtree(root)
         write_json(building, {"synth_hash": h})
         t0 = time.perf_counter()

@@ -205,3 +205,18 @@ def test_nonfinite_number_in_a_results_part_is_named_with_its_file(tmp_path):
             merge_scenes(paths, ["scene_000001"], None)
     part.write_text(json.dumps({"n_images": 1, "records": [rec]}))
     assert len(merge_scenes(paths, ["scene_000001"], None).records) == 1
+
+
+def test_a_dataset_made_by_other_code_is_rebuilt(tiny, tmp_path):
+    from pipeline.config import load_config
+    from pipeline.synth.build import build_once
+    from stages import data
+
+    d = fresh_copy(tiny, tmp_path, with_descriptors=False)
+    gt = d["root"] / "test" / "000001" / "scene_gt.json"
+    mtime = gt.stat().st_mtime_ns
+    assert data.main(overrides(d["out"])) == 0  # the code that built it: kept
+    assert gt.stat().st_mtime_ns == mtime
+    cfg = load_config(overrides(d["out"]))
+    assert build_once(cfg.dataset, cfg.engine, code="0" * 64) == 0  # other code: rebuilt
+    assert gt.stat().st_mtime_ns != mtime
