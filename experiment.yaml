@@ -11,82 +11,82 @@ data:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
     args: ''
-    code: 14d85063514bb9cbf5890aea6e9d59ee327896647e087343889545970dd0446d
+    code: f6d1b80e5c8e4faee59f317a4b697cdcf719d0871ad2022c72df33e6b24f9e73
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
     args: ''
-    code: 14d85063514bb9cbf5890aea6e9d59ee327896647e087343889545970dd0446d
+    code: f6d1b80e5c8e4faee59f317a4b697cdcf719d0871ad2022c72df33e6b24f9e73
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ''
-    code: 14d85063514bb9cbf5890aea6e9d59ee327896647e087343889545970dd0446d
+    code: f6d1b80e5c8e4faee59f317a4b697cdcf719d0871ad2022c72df33e6b24f9e73
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
     args: ''
-    code: 36d9b14448b1d49056dc78f994425a377e8b3718d31ec88e67998558da9fdd01
+    code: 2719d40eeb9b990dd6b4e05cc441f41800c6c750d6496edd789d70b5a214330f
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
     args: ''
-    code: 36d9b14448b1d49056dc78f994425a377e8b3718d31ec88e67998558da9fdd01
+    code: 2719d40eeb9b990dd6b4e05cc441f41800c6c750d6496edd789d70b5a214330f
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ''
-    code: 36d9b14448b1d49056dc78f994425a377e8b3718d31ec88e67998558da9fdd01
+    code: 2719d40eeb9b990dd6b4e05cc441f41800c6c750d6496edd789d70b5a214330f
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
     args: ''
-    code: 13ab09a77c92c70243babae871130d6c61f72946c77d6e5ecc57da1d494d0f64
+    code: 761774484aa802d397ed1baf10f8fbc455a1d19ee392ae64b74e0ce0c2c5d4fd
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
     args: ''
-    code: 13ab09a77c92c70243babae871130d6c61f72946c77d6e5ecc57da1d494d0f64
+    code: 761774484aa802d397ed1baf10f8fbc455a1d19ee392ae64b74e0ce0c2c5d4fd
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ''
-    code: 13ab09a77c92c70243babae871130d6c61f72946c77d6e5ecc57da1d494d0f64
+    code: 761774484aa802d397ed1baf10f8fbc455a1d19ee392ae64b74e0ce0c2c5d4fd
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
     args: ' templates=demo'
-    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
+    code: 21ab1d842e4ea9ef23261d76bf0f966c07bb99557a051f553da43eb61fb41400
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
     args: ' templates=demo'
-    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
+    code: 21ab1d842e4ea9ef23261d76bf0f966c07bb99557a051f553da43eb61fb41400
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ' templates=demo'
-    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
+    code: 21ab1d842e4ea9ef23261d76bf0f966c07bb99557a051f553da43eb61fb41400
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2
     args: ' templates=demo'
-    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
+    code: 21ab1d842e4ea9ef23261d76bf0f966c07bb99557a051f553da43eb61fb41400
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal
     args: ' templates=demo'
-    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
+    code: 21ab1d842e4ea9ef23261d76bf0f966c07bb99557a051f553da43eb61fb41400
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d
     args: ' templates=demo'
-    code: 9485a42ec71e9ab134934a96e71f7a1805c434b643bd4a5eb6828b6ee84e0fcc
+    code: 21ab1d842e4ea9ef23261d76bf0f966c07bb99557a051f553da43eb61fb41400
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -98,7 +98,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
+    code: fb37f45875d09f12e6d86fea109cd4793cf106d93edcc1ad9d4641c996f51dfc
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -108,64 +108,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
+    code: fb37f45875d09f12e6d86fea109cd4793cf106d93edcc1ad9d4641c996f51dfc
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
+    code: fb37f45875d09f12e6d86fea109cd4793cf106d93edcc1ad9d4641c996f51dfc
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
+    code: fb37f45875d09f12e6d86fea109cd4793cf106d93edcc1ad9d4641c996f51dfc
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
+    code: fb37f45875d09f12e6d86fea109cd4793cf106d93edcc1ad9d4641c996f51dfc
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: 89274b1d10d284dcf21c9cad7724a4a62490637038be9070b3faa53903c0d181
+    code: fb37f45875d09f12e6d86fea109cd4793cf106d93edcc1ad9d4641c996f51dfc
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2
     args: ''
-    code: dbf68bd38876e7e07f68d7fd9657d9b999968430cf3ca656e98df4550c877473
+    code: 6196e1c49def4303f0d507c5369b39ab656ff53bf1c885ca26d53fae41c6bcbc
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2
     args: ''
-    code: 95e3c9f744278cad8ba70fe0f38a1b91ad90c53b172090656ed04448be7c8d5d
+    code: 14cb8344c9f0d7edfb60b240b76a110cffda3b0dafbbe136c8936731ad340901
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal
     args: ''
-    code: dbf68bd38876e7e07f68d7fd9657d9b999968430cf3ca656e98df4550c877473
+    code: 6196e1c49def4303f0d507c5369b39ab656ff53bf1c885ca26d53fae41c6bcbc
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal
     args: ''
-    code: 95e3c9f744278cad8ba70fe0f38a1b91ad90c53b172090656ed04448be7c8d5d
+    code: 14cb8344c9f0d7edfb60b240b76a110cffda3b0dafbbe136c8936731ad340901
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d
     args: ''
-    code: dbf68bd38876e7e07f68d7fd9657d9b999968430cf3ca656e98df4550c877473
+    code: 6196e1c49def4303f0d507c5369b39ab656ff53bf1c885ca26d53fae41c6bcbc
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d
     args: ''
-    code: 95e3c9f744278cad8ba70fe0f38a1b91ad90c53b172090656ed04448be7c8d5d
+    code: 14cb8344c9f0d7edfb60b240b76a110cffda3b0dafbbe136c8936731ad340901
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -174,7 +174,7 @@ match:
     split: test
     data: outputs/bop/synth_hopev2
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -182,7 +182,7 @@ match:
     split: test
     data: outputs/bop/synth_hopev2
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -190,7 +190,7 @@ match:
     split: test
     data: outputs/bop/synth_hopev2
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -198,7 +198,7 @@ match:
     split: test
     data: outputs/bop/synth_hopev2
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -206,7 +206,7 @@ match:
     split: test
     data: outputs/bop/synth_handal
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     split: test
     data: outputs/bop/synth_handal
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -222,7 +222,7 @@ match:
     split: test
     data: outputs/bop/synth_handal
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -230,7 +230,7 @@ match:
     split: test
     data: outputs/bop/synth_handal
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -238,7 +238,7 @@ match:
     split: test
     data: outputs/bop/synth_hot3d
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -246,7 +246,7 @@ match:
     split: test
     data: outputs/bop/synth_hot3d
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -254,7 +254,7 @@ match:
     split: test
     data: outputs/bop/synth_hot3d
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -262,7 +262,7 @@ match:
     split: test
     data: outputs/bop/synth_hot3d
     args: ''
-    code: d387fc03fd406714839e97efc16870314b5a6af1460e4951c4a5fefac9dc4afa
+    code: 1b24812a34ca998bbbc28dc18c16e1eb812ca8c8dddbf640a65cb152b173c3a7
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -275,7 +275,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -287,7 +287,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -299,7 +299,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -311,7 +311,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -323,7 +323,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -335,7 +335,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -347,7 +347,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -359,7 +359,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -371,7 +371,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -383,7 +383,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -407,7 +407,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: 4dd7f59d04b709c82cb7f68cc827a28de2a6b0b7c2ad84b0cb4c4abfa02d58cf
+    code: 224f15393a106aa6c1f2fefeb190ef39ef0450a377899d418f9df288a97b59fb
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -422,4 +422,4 @@ leaderboard_results:
 - outputs/synth_hot3d/results
 - outputs/synth_hot3d/results
 - outputs/synth_hot3d/results
-leaderboard_code: 1007af53d7024a392da6494a6b199ddeff861bc42bc89c01b73ef54613e544e2
+leaderboard_code: 30fd9bb64ee270fb36daebedb47189d1fdc22d44017eb50cb7052913bbe91901
