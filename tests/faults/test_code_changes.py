@@ -94,7 +94,7 @@ def test_changed_segmenter_code_remakes_proposals_and_revert_restores_bytes(tiny
     assert {p: p.stat().st_mtime_ns for p in before} == before
 
 
-def test_truncated_proposals_are_redone_on_resume(tiny, baseline, tmp_path):
+def test_truncated_proposals_are_redone_on_resume(tiny, tmp_path):
     from stages import propose
 
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
