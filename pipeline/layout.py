@@ -394,6 +394,10 @@ class Layout:
         (``pipeline.nightly.experiment.claim_outputs``)."""
         return self.path("experiments")
 
+    def code_cache(self) -> Path:
+        """The parsed-code cache of ``pipeline.engine.code`` (by file content)."""
+        return self.path("code_cache")
+
 
 @dataclass(frozen=True)
 class RunPaths:

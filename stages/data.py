@@ -32,7 +32,7 @@ def build(run) -> int:
 
     if run.cfg.dataset.kind == "synthetic":
         check_synth_root(run.cfg)
-    return build_once(run.cfg.dataset, run.cfg.engine)
+    return build_once(run.cfg.dataset, run.cfg.engine, code=run.code.digest)
 
 
 STAGE = Stage("data", body=build, reads=scans)

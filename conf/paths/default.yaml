@@ -22,3 +22,4 @@ compare: compare/{ds}
 submission: submission/{method}
 experiments: experiments.json               # which experiments' settings made each dataset's outputs
 dag_timings: dag_timings.json                 # make demo's stage times (the next run's ETA)
+code_cache: .cache/code.json                  # the parsed code of the stages (pipeline.engine.code)

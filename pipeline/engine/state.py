@@ -8,6 +8,10 @@ config values its outputs depend on) and is emptied when they change. Only a fol
 marker says a stage made is ever emptied: a folder that holds other files and no marker (a
 user's folder named by a mistyped ``paths.*``) is refused (``ForeignFolderError``, exit 2)
 with nothing touched, and so is a folder that resolves outside the outputs root (``root``).
+The marker also names the code the stage runs (``code``: its digest and each module's,
+``pipeline.engine.code``); a code change does not empty the folder: each unit's record
+(``pipeline.engine.unit_record``) carries the digest of the code that made it, and the units
+made by other code are redone.
 
 Before it looks at the folder, ``open_stage_dir`` locks it (``pipeline.engine.lock``): a
 second run of a stage on the same folder waits ``engine.lock_wait_s`` and then stops with a
@@ -127,27 +131,32 @@ def _foreign(path: Path, root: str | Path | None) -> None:
 
 
 def open_stage_dir(path: str | Path, config: Any, engine: Any = None,
-                   root: str | Path | None = None) -> Path:
+                   root: str | Path | None = None, code: Any = None) -> Path:
     """Lock ``path`` and create it for outputs that depend on ``config``; empty it if made
     under another (its marker says so).
 
     ``engine`` (``cfg.engine``): ``lock_wait_s`` (how long to wait for another run's lock;
     ``StageLockedError`` after that) and ``report_reserve_mb``. ``root`` (the outputs root):
     a folder resolving outside it is refused. A folder with files but no marker is refused
-    (``ForeignFolderError``), never emptied.
+    (``ForeignFolderError``), never emptied. ``code``: the stage's
+    ``pipeline.engine.code.Code``, kept in the marker (rewritten when it changed).
     """
     path = Path(path)
     _foreign(path, root)
     lock_dir(path, _opt(engine, "lock_wait_s", 0.0))
     digest = config_digest(config)
     marker = path / STAGE_CONFIG
+    code_rec = None if code is None else {"digest": code.digest, "files": code.files}
     if marker.exists():
         try:
-            old = json.loads(marker.read_text()).get("digest")
+            prev = json.loads(marker.read_text())
+            old = prev.get("digest")
         except (json.JSONDecodeError, AttributeError):
-            old = None
+            prev, old = {}, None
         if old == digest:
             reserve_report_space(path, _opt(engine, "report_reserve_mb", 0.0))
+            if code_rec is not None and prev.get("code") != code_rec:
+                write_json(marker, {**prev, "code": code_rec})
             return path
         log.warning("%s was made under another config: its outputs are discarded", path)
         clear_dir(path)
@@ -157,5 +166,6 @@ def open_stage_dir(path: str | Path, config: Any, engine: Any = None,
     reserve_report_space(path, _opt(engine, "report_reserve_mb", 0.0))
     if isinstance(config, DictConfig):
         config = OmegaConf.to_container(config, resolve=True)
-    write_json(marker, {"digest": digest, "config": config})
+    rec = {"digest": digest, "config": config}
+    write_json(marker, rec if code_rec is None else {**rec, "code": code_rec})
     return path
