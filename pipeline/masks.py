@@ -1,4 +1,4 @@
-"""Masks: compressed RLE (pycocotools), tight boxes, box and mask IoU, hole filling.
+"""Masks: compressed and uncompressed RLE, tight boxes, box and mask IoU, hole filling.
 
 The one owner of these: every stage, the synthetic generator and the scorer use them.
 
@@ -26,6 +26,22 @@ def rle_encode(mask: np.ndarray) -> dict:
     rle = mask_utils.encode(np.asfortranarray(mask.astype(np.uint8)))
     return {"size": [int(rle["size"][0]), int(rle["size"][1])],
             "counts": rle["counts"].decode("ascii")}
+
+
+def rle_uncompressed(mask: np.ndarray) -> dict:
+    """bool [H, W] -> ``{"counts": [int, ...], "size": [H, W]}``: COCO's uncompressed RLE,
+    the form the BOP toolkit's ``calc_gt_coco.py`` writes into ``scene_gt_coco.json``.
+
+    ``counts`` are the lengths of alternating runs of 0s and 1s over the pixels in column-major
+    order, starting with a run of 0s (of length 0 when the first pixel is set).
+    """
+    flat = np.asarray(mask, dtype=bool).ravel(order="F")
+    edges = np.flatnonzero(flat[1:] != flat[:-1]) + 1  # where a new run starts
+    bounds = np.concatenate(([0], edges, [flat.size])) if flat.size else np.zeros(1, int)
+    counts = np.diff(bounds).tolist()
+    if flat.size and flat[0]:
+        counts.insert(0, 0)
+    return {"counts": [int(c) for c in counts], "size": [int(mask.shape[0]), int(mask.shape[1])]}
 
 
 def rle_decode(counts: str, height: int, width: int) -> np.ndarray:

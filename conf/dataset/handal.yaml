@@ -3,6 +3,7 @@
 # GT: the results file is the product (`score` says so and skips). Local scoring on `val/`
 # (scenes 1-10, with GT, no targets file): dataset.split=val dataset.targets_file=null.
 name: handal
+bop_name: ${.name}                # results / submission file names (no '_' or '-': the BOP toolkit's)
 kind: real
 root: ${oc.env:BOP_ROOT,/data/bop}/handal
 split: test

@@ -10,6 +10,7 @@
 # Test GT is private: the results file is the product (`score` says so and skips). Local
 # scoring on the training clips (with GT): dataset.split=train dataset.targets_file=null.
 name: hot3d
+bop_name: ${.name}                # results / submission file names (no '_' or '-': the BOP toolkit's)
 kind: real
 root: ${oc.env:BOP_ROOT,/data/bop}/hot3d
 split: test

@@ -4,6 +4,7 @@
 # lmo/test/000002, lmo/test_targets_bop19.json). Test GT is public: `score` scores it.
 # Copy this file for another classic dataset: name, root, split, models_dir, targets_file.
 name: lmo
+bop_name: ${.name}                # results / submission file names (no '_' or '-': the BOP toolkit's)
 kind: real
 root: ${oc.env:BOP_ROOT,/data/bop}/lmo
 split: test

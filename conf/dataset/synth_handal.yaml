@@ -1,6 +1,8 @@
 # Built-in synthetic HANDAL-like dataset: graspable tools and kitchen objects in pinhole RGB (JPEG).
 # Build: python -m stages.data dataset=synth_handal [dataset.synth.size=large]
 name: synth_handal
+bop_name: handal                  # in the files a user hands to the BOP toolkit: the dataset folder
+                                  # (bop/handal), results and submission names (toolkit's dataset_params)
 kind: synthetic
 root: ${bop_root}/${.name}
 split: test
@@ -14,6 +16,7 @@ onboarding_modalities: null
 max_image_pixels: 50000000   # an image (or mask) with more pixels is refused from its header, before decoding
 synth:
   name: ${..name}
+  bop_name: ${..bop_name}
   split: ${..split}
   onboarding_split: ${..onboarding_split}
   seed: 2

@@ -1,6 +1,8 @@
 # Built-in synthetic HOPEv2-like dataset: toy groceries (boxes, cans, bottles) in pinhole RGB.
 # Build: python -m stages.data dataset=synth_hopev2 [dataset.synth.size=large]
 name: synth_hopev2
+bop_name: hopev2                  # in the files a user hands to the BOP toolkit: the dataset folder
+                                  # (bop/hopev2), results and submission names (toolkit's dataset_params)
 kind: synthetic
 root: ${bop_root}/${.name}
 split: test
@@ -14,6 +16,7 @@ onboarding_modalities: null
 max_image_pixels: 50000000   # an image (or mask) with more pixels is refused from its header, before decoding
 synth:
   name: ${..name}
+  bop_name: ${..bop_name}
   split: ${..split}
   onboarding_split: ${..onboarding_split}
   seed: 1

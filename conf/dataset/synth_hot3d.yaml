@@ -7,6 +7,8 @@
 # (pipeline.synth.verify.raw_vs_ideal_box_shift), so a raw / ideal frame mix-up cannot hide.
 # Build: python -m stages.data dataset=synth_hot3d [dataset.synth.size=large]
 name: synth_hot3d
+bop_name: hot3d                  # in the files a user hands to the BOP toolkit: the dataset folder
+                                  # (bop/hot3d), results and submission names (toolkit's dataset_params)
 kind: synthetic
 root: ${bop_root}/${.name}
 split: test
@@ -24,6 +26,7 @@ onboarding_modalities: [gray1]
 max_image_pixels: 50000000   # an image (or mask) with more pixels is refused from its header, before decoding
 synth:
   name: ${..name}
+  bop_name: ${..bop_name}
   split: ${..split}
   onboarding_split: ${..onboarding_split}
   seed: 3

@@ -5,6 +5,7 @@
 # The CAD meshes are in models_cad/ (as the toolkit reads them); the split folder
 # test_primesense gives results files named <method>_tless-test-primesense.json.
 name: tless
+bop_name: ${.name}                # results / submission file names (no '_' or '-': the BOP toolkit's)
 kind: real
 root: ${oc.env:BOP_ROOT,/data/bop}/tless
 split: test_primesense

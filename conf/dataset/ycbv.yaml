@@ -4,6 +4,7 @@
 # ycbv/test/000048..000059, ycbv/test_targets_bop19.json). Test GT is public: `score` scores it.
 # Copy this file for another classic dataset: name, root, split, models_dir, targets_file.
 name: ycbv
+bop_name: ${.name}                # results / submission file names (no '_' or '-': the BOP toolkit's)
 kind: real
 root: ${oc.env:BOP_ROOT,/data/bop}/ycbv
 split: test

@@ -11,6 +11,8 @@ Formats (see ``docs/BOP_FORMAT.md``; units: millimetres, OpenCV camera frame):
   ``[x_min, y_min, x_max - x_min, y_max - y_min]``.
 - ``test_targets_bop19.json`` (``[{scene_id, im_id, obj_id, inst_count}]``) and
   ``test_targets_bop24.json`` (``[{scene_id, im_id}]``).
+- ``scene_gt_coco[_<modality>].json``: COCO GT of a scene as the toolkit's ``calc_gt_coco.py``
+  writes it (``pipeline.synth.gt.scene_coco``), in its layout: one top-level key a line.
 - ``models_info.json``: ``{obj_id: {diameter, min_x, min_y, min_z, size_x, size_y, size_z}}``.
 - Images: 8-bit PNG or JPEG, RGB (3 channels) or gray; masks: 8-bit PNG, 0 / 255; depth:
   16-bit PNG, ``depth_mm = value * depth_scale``.
@@ -21,6 +23,7 @@ atomic (``pipeline.utils.files``) and deterministic (same input, same bytes).
 
 from __future__ import annotations
 
+import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -29,7 +32,13 @@ import cv2
 import numpy as np
 
 from pipeline.bop.camera import Camera, Fisheye624
-from pipeline.utils.files import FileFormatError, atomic_write, read_json, write_json
+from pipeline.utils.files import (
+    FileFormatError,
+    atomic_write,
+    read_json,
+    write_json,
+    write_text,
+)
 from pipeline.utils.inputs import note_input, note_missing
 
 IMAGE_EXTS: tuple[str, ...] = (".png", ".jpg", ".jpeg", ".tif")
@@ -303,6 +312,16 @@ def load_targets(path: str | Path) -> list[dict[str, int]]:
 
 def save_targets(path: str | Path, records: Sequence[Mapping[str, int]]) -> Path:
     return write_json(path, [{k: int(v) for k, v in r.items()} for r in records])
+
+
+# ---- scene_gt_coco ----------------------------------------------------------------------
+def save_scene_gt_coco(path: str | Path, coco: Mapping[str, Any]) -> Path:
+    """``scene_gt_coco.json`` in the toolkit's layout (``inout.save_json``): the top-level keys
+    sorted, one a line, each value compact with sorted keys (an uncompressed RLE mask stays
+    one line, not one line per run)."""
+    lines = [f"  {json.dumps(k)}: {json.dumps(coco[k], sort_keys=True, allow_nan=False)}"
+             for k in sorted(coco)]
+    return write_text(path, "{\n" + ",\n".join(lines) + "\n}\n")
 
 
 # ---- models_info ------------------------------------------------------------------------

@@ -369,14 +369,15 @@ class SceneWriter:
                                  "instances": coco_inst})
         return infos
 
-    def finish(self, dataset_name: str, obj_ids: Sequence[int], coco: bool,
+    def finish(self, bop_name: str, split: str, obj_ids: Sequence[int], coco: bool,
                ignore_visib_fract: float) -> None:
         io.save_scene_camera(self.dir / f"{self._name('scene_camera')}.json", self.camera)
         io.save_scene_gt(self.dir / f"{self._name('scene_gt')}.json", self.gt)
         io.save_scene_gt_info(self.dir / f"{self._name('scene_gt_info')}.json", self.info)
         if coco:  # written last: marks the scene as complete
-            write_json(self.dir / f"{self._name('scene_gt_coco')}.json",
-                       scene_coco(dataset_name, obj_ids, self.coco_images, ignore_visib_fract))
+            io.save_scene_gt_coco(self.dir / f"{self._name('scene_gt_coco')}.json",
+                                  scene_coco(bop_name, split, obj_ids, self.coco_images,
+                                             ignore_visib_fract))
 
 
 # ---- onboarding ----------------------------------------------------------------------------
@@ -421,7 +422,7 @@ def build_onboarding(root: Path, o: SynthObject, side: str, s: Mapping[str, Any]
                     float(s["depth_scale"]), int(s["jpg_quality"]))
     for i, v in enumerate(onboarding_views(o, side, s)):
         w.add(i, v)
-    w.finish(s["name"], [o.obj_id], coco=False, ignore_visib_fract=0.1)
+    w.finish(s["bop_name"], s["onboarding_split"], [o.obj_id], coco=False, ignore_visib_fract=0.1)
 
 
 def onboarding_done(root: Path, o_id: int, side: str, s: Mapping[str, Any]) -> bool:
@@ -538,7 +539,7 @@ def build_test_scene(root: Path, scene_id: int, objects: Sequence[SynthObject],
                     bool(s["test"]["write_depth"]), float(s["depth_scale"]), int(s["jpg_quality"]))
     for i, v in enumerate(scene_views(scene_id, objects, s, cc)):
         w.add(i, v)
-    w.finish(s["name"], [o.obj_id for o in objects], coco=True,
+    w.finish(s["bop_name"], s["split"], [o.obj_id for o in objects], coco=True,
              ignore_visib_fract=float(s["ignore_visib_fract"]))
 
 

@@ -15,10 +15,27 @@ For target instance k of a view (``bop_toolkit`` ``calc_gt_masks.py`` / ``calc_g
   ``bbox_visib`` from mask_visib; BOP boxes ``[x_min, y_min, x_max - x_min, y_max - y_min]``
   (``pipeline.masks.bbox_no_plus1``).
 
-COCO records (``scene_gt_coco.json``): category = obj_id, ``bbox`` = tight +1 box of the
-amodal ``mask`` PNG (``pipeline.masks.bbox_plus1``), ``area`` and compressed RLE
-``segmentation`` from ``mask_visib``, ``iscrowd`` 0, ``ignore`` = visib_fract <
-``ignore_visib_fract`` (0.1); instances with an empty visible mask are left out.
+COCO records (``scene_gt_coco[_<modality>].json``), field for field what the toolkit's
+``calc_gt_coco.py`` (``bbox_type = amodal``, all GT of the targets' images) writes, so the
+toolkit's ``eval_bop22_coco.py`` scores the shipped files as it scores its own GT
+(``tests/synth/test_synth.py`` rebuilds them by the toolkit's rules and compares):
+
+- ``info``: ``description`` ``<bop_name>_<split>``, the toolkit's ``url`` and ``version``,
+  ``contributor`` ""; ``licenses`` ``[]``; ``categories`` ``{id: obj_id, name: str(obj_id),
+  supercategory: <bop_name>}`` for every object of the dataset;
+- ``images``: ``{id: im_id, file_name: <image folder>/<im_id>.<ext>`` (relative to the scene
+  folder), ``width, height, license 1, coco_url "", flickr_url "", date_captured}``;
+- ``annotations``: ids from 1 in each scene, in the order of the images and their
+  ``scene_gt`` records (pycocotools stores the matched GT's id as the match, so an id 0 reads
+  as no match); ``category_id`` = obj_id, ``bbox`` = tight +1 box of the amodal ``mask``
+  (``pipeline.masks.bbox_plus1``), ``area`` and uncompressed RLE ``segmentation``
+  (``pipeline.masks.rle_uncompressed``) of ``mask_visib``, ``iscrowd`` 0, ``width, height``
+  of the mask, ``ignore`` = visib_fract < ``ignore_visib_fract`` (0.1); an instance whose
+  visible or amodal mask is empty is left out (and takes no id).
+
+The time stamps (``info.year``, ``info.date_created``, ``images.date_captured``) are the only
+fields not taken from the toolkit: it writes the time of writing; here they are fixed
+(``GT_YEAR``, ``""``) so that a build is the same bytes from its config and seed.
 """
 
 from __future__ import annotations
@@ -29,9 +46,13 @@ from typing import Any
 
 import numpy as np
 
-from pipeline.masks import bbox_no_plus1, bbox_plus1, rle_encode
+from pipeline.masks import bbox_no_plus1, bbox_plus1, rle_uncompressed
 from pipeline.render.mesh import TexturedMesh
 from pipeline.render.raycast import AnyCamera, MeshRender, projected_box, render_silhouette
+
+TOOLKIT_URL = "https://github.com/thodan/bop_toolkit"  # calc_gt_coco.py's info.url / version
+TOOLKIT_COCO_VERSION = "0.1.0"
+GT_YEAR = 2026  # info.year: fixed (the toolkit writes the current year), see the docstring
 
 
 @dataclass
@@ -78,17 +99,20 @@ def instance_gt(
 
 
 def scene_coco(
-    dataset_name: str, obj_ids: Sequence[int], images: Sequence[dict[str, Any]],
+    bop_name: str, split: str, obj_ids: Sequence[int], images: Sequence[dict[str, Any]],
     ignore_visib_fract: float = 0.1,
 ) -> dict[str, Any]:
-    """``scene_gt_coco.json`` of one scene.
+    """``scene_gt_coco.json`` of one scene, as ``calc_gt_coco.py`` writes it (module docstring).
 
     Args:
-        images: per image ``{"im_id", "file_name", "width", "height", "instances": [
-            {"obj_id", "mask" bool [H, W], "mask_visib" bool [H, W], "visib_fract"}]}``.
+        bop_name: the dataset's BOP name (``dataset.bop_name``: no ``_``), as the toolkit's
+            ``--dataset``.
+        split: the split folder (``test``).
+        images: per image, in ``scene_gt`` order, ``{"im_id", "file_name", "width", "height",
+            "instances": [{"obj_id", "mask" bool [H, W], "mask_visib" bool [H, W],
+            "visib_fract"}]}`` (instances in ``scene_gt`` order).
     """
     coco_images, anns = [], []
-    ann_id = 0
     for im in images:
         coco_images.append({"id": int(im["im_id"]), "file_name": im["file_name"],
                             "width": int(im["width"]), "height": int(im["height"]),
@@ -97,18 +121,19 @@ def scene_coco(
             area = int(inst["mask_visib"].sum())
             if area < 1 or not inst["mask"].any():
                 continue
-            anns.append({"id": ann_id, "image_id": int(im["im_id"]),
+            h, w = inst["mask_visib"].shape
+            anns.append({"id": len(anns) + 1, "image_id": int(im["im_id"]),
                          "category_id": int(inst["obj_id"]), "iscrowd": 0, "area": area,
                          "bbox": bbox_plus1(inst["mask"]),
-                         "segmentation": rle_encode(inst["mask_visib"]),
-                         "width": int(im["width"]), "height": int(im["height"]),
+                         "segmentation": rle_uncompressed(inst["mask_visib"]),
+                         "width": int(w), "height": int(h),
                          "ignore": bool(inst["visib_fract"] < ignore_visib_fract)})
-            ann_id += 1
     return {
-        "info": {"description": dataset_name, "url": "", "version": "1.0", "year": 2026,
-                 "contributor": "pipeline.synth", "date_created": ""},
-        "licenses": [{"id": 1, "name": "MIT", "url": ""}],
-        "categories": [{"id": int(o), "name": str(int(o)), "supercategory": dataset_name}
+        "info": {"description": f"{bop_name}_{split}", "url": TOOLKIT_URL,
+                 "version": TOOLKIT_COCO_VERSION, "year": GT_YEAR, "contributor": "",
+                 "date_created": ""},
+        "licenses": [],
+        "categories": [{"id": int(o), "name": str(int(o)), "supercategory": bop_name}
                        for o in sorted(obj_ids)],
         "images": coco_images,
         "annotations": anns,

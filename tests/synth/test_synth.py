@@ -83,29 +83,106 @@ def test_layout_targets_and_coco(built, name):
         assert n == t["inst_count"] > 0
     # an image without any dataset object
     assert any(not ds.gt(sid, im) for sid, im in all_imgs)
-    # COCO GT: +1 boxes of the amodal mask, area / RLE of mask_visib, ignore below 0.1
-    from pycocotools import mask as mask_utils
 
+
+# ---- scene_gt_coco as the BOP toolkit writes it ---------------------------------------------
+# Written from the toolkit's source (scripts/calc_gt_coco.py with bbox_type amodal,
+# bop_toolkit_lib/pycoco_utils.py create_image_info / create_annotation_info /
+# bbox_from_binary_mask / binary_mask_to_rle, dataset_params.get_split_params' path templates),
+# not from pipeline.synth.gt: it reads the files on disk back.
+TOOLKIT_IMAGE_EXT = {"hopev2": ".png", "handal": ".jpg", "hot3d": ".jpg"}  # dataset_params
+TIME_STAMPS = {("info", "year"), ("info", "date_created"), ("images", "date_captured")}
+
+
+def _runs(mask: np.ndarray) -> list[int]:
+    """COCO uncompressed RLE counts (column-major runs, a 0s run first), by groupby."""
+    import itertools
+
+    flat = mask.ravel(order="F").tolist()
+    counts = [len(list(g)) for _, g in itertools.groupby(flat)]
+    return ([0] if flat and flat[0] else []) + counts
+
+
+def toolkit_scene_coco(split_dir: Path, scene_id: int, bop_name: str, split: str,
+                       obj_ids: list[int], target_ims: set[int], modality: str | None) -> dict:
+    import cv2
+
+    sd = split_dir / f"{scene_id:06d}"
+    sfx = f"_{modality}" if modality else ""
+    scene_gt = {int(k): v for k, v in json.loads((sd / f"scene_gt{sfx}.json").read_text()).items()}
+    gt_info = {int(k): v for k, v in
+               json.loads((sd / f"scene_gt_info{sfx}.json").read_text()).items()}
+    folder = modality if bop_name == "hot3d" else "rgb"  # hot3d: {modality}/, else rgb/
+    out = {"info": {"description": f"{bop_name}_{split}",
+                    "url": "https://github.com/thodan/bop_toolkit", "version": "0.1.0",
+                    "contributor": ""},
+           "licenses": [],
+           "categories": [{"id": o, "name": str(o), "supercategory": bop_name} for o in obj_ids],
+           "images": [], "annotations": []}
+    seg_id = 1
+    for im_id, insts in scene_gt.items():
+        if im_id not in target_ims:
+            continue
+        first = cv2.imread(str(sd / folder / f"{im_id:06d}{TOOLKIT_IMAGE_EXT[bop_name]}"),
+                           cv2.IMREAD_UNCHANGED)
+        out["images"].append({"id": im_id, "file_name": f"{folder}/{im_id:06d}"
+                              f"{TOOLKIT_IMAGE_EXT[bop_name]}", "width": first.shape[1],
+                              "height": first.shape[0], "license": 1, "coco_url": "",
+                              "flickr_url": ""})
+        for idx, inst in enumerate(insts):
+            visib = cv2.imread(str(sd / f"mask_visib{sfx}" / f"{im_id:06d}_{idx:06d}.png"),
+                               cv2.IMREAD_UNCHANGED).astype(bool)
+            if visib.sum() < 1:
+                continue
+            full = cv2.imread(str(sd / f"mask{sfx}" / f"{im_id:06d}_{idx:06d}.png"),
+                              cv2.IMREAD_UNCHANGED).astype(bool)
+            if full.sum() < 1:
+                continue
+            rows, cols = np.where(full.any(axis=1))[0], np.where(full.any(axis=0))[0]
+            out["annotations"].append({
+                "id": seg_id, "image_id": im_id, "category_id": inst["obj_id"], "iscrowd": 0,
+                "area": int(visib.sum()),
+                "bbox": [int(cols[0]), int(rows[0]), int(cols[-1] - cols[0] + 1),
+                         int(rows[-1] - rows[0] + 1)],
+                "segmentation": {"counts": _runs(visib), "size": list(visib.shape)},
+                "width": visib.shape[1], "height": visib.shape[0],
+                "ignore": gt_info[im_id][idx]["visib_fract"] < 0.1})
+            seg_id += 1
+    return out
+
+
+@pytest.mark.parametrize("name", FLAVOURS)
+def test_scene_gt_coco_is_what_the_toolkit_writes(built, name):
+    """Every field of every shipped scene_gt_coco*.json equals the toolkit's rebuild, but the
+    time stamps (the toolkit writes the time of writing; fixed here, of the same types)."""
+    d, ds, _ = built[name]
+    root = Path(d.root)
+    targets = json.loads((root / str(d.targets_file)).read_text())
+    n_ann = 0
     for sid in ds.scene_ids():
         sc = ds.scene(sid)
-        coco = json.loads(sc.file("scene_gt_coco").read_text())
-        anns = iter(coco["annotations"])
-        assert {c["id"] for c in coco["categories"]} == set(ds.obj_ids())
-        for im in ds.image_ids(sid):
-            for g in ds.gt(sid, im):
-                if g.info["px_count_visib"] == 0:
-                    continue
-                a = next(anns)
-                assert a["image_id"] == im and a["category_id"] == g.obj_id
-                m = ds.read_mask(sid, im, g.gt_id, visib=False, undistort=False)
-                ys, xs = np.nonzero(m)
-                assert a["bbox"] == [xs.min(), ys.min(), xs.max() - xs.min() + 1,
-                                     ys.max() - ys.min() + 1]
-                mv = ds.read_mask(sid, im, g.gt_id, visib=True, undistort=False)
-                rle = dict(a["segmentation"], counts=a["segmentation"]["counts"].encode())
-                assert np.array_equal(mask_utils.decode(rle).astype(bool), mv)
-                assert a["area"] == mv.sum() and a["ignore"] == (g.info["visib_fract"] < 0.1)
-        assert next(anns, None) is None
+        path = sc.file("scene_gt_coco")
+        shipped = json.loads(path.read_text())
+        want = toolkit_scene_coco(root / d.split, sid, str(d.bop_name), str(d.split),
+                                  ds.obj_ids(), {t["im_id"] for t in targets
+                                                 if t["scene_id"] == sid},
+                                  ds.scene_modality(sid))
+        assert sorted(shipped) == sorted(want)
+        for key in ("licenses", "categories", "annotations"):
+            assert shipped[key] == want[key], (path, key)
+        assert isinstance(shipped["info"].pop("year"), int)
+        assert isinstance(shipped["info"].pop("date_created"), str)
+        assert shipped["info"] == want["info"]
+        for im in shipped["images"]:
+            assert isinstance(im.pop("date_captured"), str)
+        assert shipped["images"] == want["images"]
+        assert [a["id"] for a in shipped["annotations"]] == list(
+            range(1, len(shipped["annotations"]) + 1))
+        n_ann += len(shipped["annotations"])
+        # the toolkit's layout (inout.save_json): one top-level key a line, sorted
+        lines = path.read_text().splitlines()
+        assert lines[0] == "{" and [ln.split('"')[1] for ln in lines[1:-1]] == sorted(want)
+    assert n_ann > 0
 
 
 def test_lookalikes_share_shape_not_label(built):
