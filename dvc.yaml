@@ -40,7 +40,7 @@ stages:
       params:
         - conf/dataset/${item.ds}.yaml:
       outs:
-        - outputs/bop/${item.ds}:
+        - ${item.data}:  # outputs/bop/<bop name> (pipeline.layout.synth_dataset)
             cache: false
 
   dataset_index:  # real datasets: the file list of the dataset's root (sizes, mtimes, digest)
@@ -183,7 +183,7 @@ stages:
       params:
         - conf/matching/default.yaml:
       outs:
-        - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-${item.split}.json:
+        - ${item.results}:  # <method>_<bop name>-<split>.json (pipeline.layout)
             cache: false
         - outputs/${item.ds}/results/${item.source.method}-${item.seg}:  # parts, report.json
             persist: true
@@ -196,7 +196,7 @@ stages:
         python -m stages.score dataset=${item.ds} segmentor=${item.seg}
         descriptor=${descriptor}${item.source.args} score.write_leaderboard=false${item.args}
       deps:
-        - outputs/${item.ds}/results/${item.source.method}-${item.seg}_${item.ds}-${item.split}.json
+        - ${item.results}
         - ${item.data}
         # the reports whose failures the scores count (pipeline.metrics.score_run); item.fit:
         # the fit's report and metrics and the onboarding masks' report for Gaussian templates

@@ -9,68 +9,68 @@ jobs: 2
 data:
   synth_hopev2:
     ds: synth_hopev2
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
     args: ''
   synth_handal:
     ds: synth_handal
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
     args: ''
   synth_hot3d:
     ds: synth_hot3d
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
     args: ''
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
     args: ''
   synth_handal:
     ds: synth_handal
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
     args: ''
   synth_hot3d:
     ds: synth_hot3d
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
     args: ''
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
     args: ''
   synth_handal:
     ds: synth_handal
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
     args: ''
   synth_hot3d:
     ds: synth_hot3d
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
     args: ''
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
     args: ' templates=demo'
   synth_handal:
     ds: synth_handal
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
     args: ' templates=demo'
   synth_hot3d:
     ds: synth_hot3d
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
     args: ' templates=demo'
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
     args: ' templates=demo'
   synth_handal:
     ds: synth_handal
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
     args: ' templates=demo'
   synth_hot3d:
     ds: synth_hot3d
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
     args: ' templates=demo'
 fit: demo
 describe:
@@ -112,32 +112,32 @@ propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
     args: ''
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
     args: ''
   synth_handal-classical:
     ds: synth_handal
     seg: classical
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
     args: ''
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
     args: ''
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
     args: ''
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
     args: ''
 match:
   synth_hopev2-classical-source0:
@@ -145,84 +145,96 @@ match:
     seg: classical
     source: *id001
     split: test
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
+    results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
     source: *id002
     split: test
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
+    results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
     source: *id001
     split: test
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
+    results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
     source: *id002
     split: test
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
+    results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
     source: *id001
     split: test
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
+    results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
     source: *id002
     split: test
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
+    results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
     source: *id001
     split: test
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
+    results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
     source: *id002
     split: test
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
+    results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
     source: *id001
     split: test
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
+    results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
     source: *id002
     split: test
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
+    results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
     source: *id001
     split: test
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
+    results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
     source: *id002
     split: test
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
+    results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
 score:
   synth_hopev2-classical-source0:
@@ -230,7 +242,8 @@ score:
     seg: classical
     source: *id001
     split: test
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
+    results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     fit:
     - outputs/synth_hopev2/gaussians/report.json
     - outputs/synth_hopev2/gaussians/metrics.json
@@ -241,7 +254,8 @@ score:
     seg: classical
     source: *id002
     split: test
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
+    results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     fit:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
@@ -252,7 +266,8 @@ score:
     seg: oracle
     source: *id001
     split: test
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
+    results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     fit:
     - outputs/synth_hopev2/gaussians/report.json
     - outputs/synth_hopev2/gaussians/metrics.json
@@ -263,7 +278,8 @@ score:
     seg: oracle
     source: *id002
     split: test
-    data: outputs/bop/synth_hopev2
+    data: outputs/bop/hopev2
+    results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     fit:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
@@ -274,7 +290,8 @@ score:
     seg: classical
     source: *id001
     split: test
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
+    results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     fit:
     - outputs/synth_handal/gaussians/report.json
     - outputs/synth_handal/gaussians/metrics.json
@@ -285,7 +302,8 @@ score:
     seg: classical
     source: *id002
     split: test
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
+    results: outputs/synth_handal/results/cnos-classical_handal-test.json
     fit:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
@@ -296,7 +314,8 @@ score:
     seg: oracle
     source: *id001
     split: test
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
+    results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     fit:
     - outputs/synth_handal/gaussians/report.json
     - outputs/synth_handal/gaussians/metrics.json
@@ -307,7 +326,8 @@ score:
     seg: oracle
     source: *id002
     split: test
-    data: outputs/bop/synth_handal
+    data: outputs/bop/handal
+    results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     fit:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
@@ -318,7 +338,8 @@ score:
     seg: classical
     source: *id001
     split: test
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
+    results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     fit:
     - outputs/synth_hot3d/gaussians/report.json
     - outputs/synth_hot3d/gaussians/metrics.json
@@ -329,7 +350,8 @@ score:
     seg: classical
     source: *id002
     split: test
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
+    results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     fit:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
@@ -340,7 +362,8 @@ score:
     seg: oracle
     source: *id001
     split: test
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
+    results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     fit:
     - outputs/synth_hot3d/gaussians/report.json
     - outputs/synth_hot3d/gaussians/metrics.json
@@ -351,7 +374,8 @@ score:
     seg: oracle
     source: *id002
     split: test
-    data: outputs/bop/synth_hot3d
+    data: outputs/bop/hot3d
+    results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     fit:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json

@@ -15,8 +15,15 @@ Unit keys (folder and file names too): objects ``obj_XXXXXX``, onboarding sequen
 ``obj_XXXXXX_<side>``, scenes ``scene_NNNNNN``, items of a unit ``scene_NNNNNN/im_NNNNNN``;
 the data stage's units ``models``, ``onboarding/obj_XXXXXX_<side>``, ``test/NNNNNN``,
 ``targets``. Names of a run: the method (``gfreedet-<seg>``, ``cnos-<seg>`` for CAD
-templates), its BOP results file ``<method>_<ds>-<split>.json`` and its scores folder
+templates), its BOP results file ``<method>_<bop>-<split>.json`` and its scores folder
 (``<seg>``, ``<seg>-<source>``).
+
+A dataset has two names: ``ds``, its config (``conf/dataset/<ds>.yaml``: folders under
+``outputs/``, the leaderboard), and ``bop``, its BOP name (``dataset.bop_name``, ``bop_name``
+here) in every file a user may hand to the BOP toolkit: results and submission files
+(the toolkit splits ``METHOD_DATASET-SPLIT`` at ``_`` and ``-``, so a BOP name has neither)
+and a built-in dataset's folder ``bop/<bop>`` (the toolkit finds ``$BOP_PATH/<dataset>``
+and knows only BOP's dataset names: ``synth_hopev2`` is ``hopev2`` there).
 
 Inside a stage folder, the engine keeps its own records (``.stage_config.json``, ``.done/``,
 ``.skipped/``, ``.stage.lock``: ``pipeline.engine``) and each file format's writer names the
@@ -29,7 +36,7 @@ import re
 import string
 from collections.abc import Mapping
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache, lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -139,10 +146,33 @@ def bop_split_name(split: str) -> str:
     return str(split).replace("_", "-")
 
 
-def results_file_name(method: str, ds: str, split: str) -> str:
-    """``<method>_<ds>-<split>.json``: only a results file of the test split is named ``-test``
-    and can be submitted (``stages.submission``); a val run is ``-val``."""
-    return f"{method}_{ds}-{bop_split_name(split)}.json"
+def results_file_name(method: str, bop: str, split: str) -> str:
+    """``<method>_<bop>-<split>.json`` (``bop``: the dataset's BOP name, ``bop_name``): only a
+    results file of the test split is named ``-test`` and can be submitted
+    (``stages.submission``); a val run is ``-val``."""
+    return f"{method}_{bop}-{bop_split_name(split)}.json"
+
+
+def check_bop_name(bop: str, where: str) -> str:
+    """``bop`` if it can stand in a BOP file name (non-empty, no ``_``, ``-``, ``/`` or ``.``:
+    the toolkit splits ``METHOD_DATASET-SPLIT.json`` there), else ``ValueError``."""
+    if not bop or re.search(r"[_\-/.\s]", bop):
+        raise ValueError(f"{where}: bop_name {bop!r} cannot go into a BOP file name (no '_', "
+                         "'-', '/', '.' or space: the BOP toolkit splits METHOD_DATASET-SPLIT"
+                         ".json at '_' and '-'); set dataset.bop_name, e.g. hopev2")
+    return bop
+
+
+@cache
+def bop_name(ds: str) -> str:
+    """The BOP name of dataset config ``ds``: its ``bop_name`` (``conf/dataset/<ds>.yaml``);
+    ``ds`` itself for a name without a config file (an ad-hoc dataset), if it is a valid one."""
+    from omegaconf import OmegaConf
+
+    path = PATHS_FILE.parent.parent / "dataset" / f"{ds}.yaml"
+    if not path.is_file():
+        return check_bop_name(str(ds), f"dataset {ds!r} (no {path.name} config)")
+    return check_bop_name(str(OmegaConf.load(path).get("bop_name", ds)), str(path))
 
 
 def segmentor_of(method: str) -> str:
@@ -168,14 +198,24 @@ def default_patterns() -> dict[str, str]:
 class Layout:
     """The folders under one ``outputs_root``, from the ``paths`` patterns."""
 
-    def __init__(self, root: str | Path, patterns: Mapping[str, str] | None = None) -> None:
+    def __init__(self, root: str | Path, patterns: Mapping[str, str] | None = None,
+                 bop_names: Mapping[str, str] | None = None) -> None:
         self.root = Path(root)
         self.patterns = dict(default_patterns() if patterns is None else patterns)
+        self.bop_names = dict(bop_names or {})  # ds -> BOP name where the config says it
 
     @classmethod
     def from_config(cls, cfg) -> Layout:
-        """``cfg.outputs_root`` with ``cfg.paths`` (``conf/paths/``)."""
-        return cls(cfg.outputs_root, {str(k): str(v) for k, v in cfg.paths.items()})
+        """``cfg.outputs_root`` with ``cfg.paths`` (``conf/paths/``); ``cfg.dataset``'s
+        ``bop_name`` (command-line overrides included) for its dataset."""
+        ds = cfg.get("dataset")
+        names = ({str(ds.name): check_bop_name(str(ds.bop_name), f"dataset {ds.name}")}
+                 if ds is not None and ds.get("bop_name") else {})
+        return cls(cfg.outputs_root, {str(k): str(v) for k, v in cfg.paths.items()}, names)
+
+    def bop_name(self, ds: str) -> str:
+        """``ds``'s BOP name (``bop_name``): results and submission files, ``bop/<bop>``."""
+        return self.bop_names.get(ds) or bop_name(ds)
 
     @classmethod
     def at(cls, root: str | Path) -> Layout:
@@ -259,11 +299,12 @@ class Layout:
         return self.path("results", ds=ds)
 
     def results_file(self, ds: str, method: str, split: str) -> Path:
-        return self.results_dir(ds) / results_file_name(method, ds, split)
+        """``<ds>/results/<method>_<bop>-<split>.json`` (``bop``: ``ds``'s BOP name)."""
+        return self.results_dir(ds) / results_file_name(method, self.bop_name(ds), split)
 
     def results_methods(self, ds: str, split: str) -> list[str]:
         """The methods with a results file of ``ds`` / ``split``, sorted."""
-        suffix = results_file_name("", ds, split)
+        suffix = results_file_name("", self.bop_name(ds), split)
         return [p.name[:-len(suffix)] for p in sorted(self.results_dir(ds).glob(f"*{suffix}"))]
 
     def match(self, ds: str, method: str) -> Path:
@@ -290,7 +331,9 @@ class Layout:
         return self.path("bop")
 
     def synth_dataset(self, ds: str) -> Path:
-        return self.bop_root() / ds
+        """``bop/<bop>``: a built-in dataset's folder under its BOP name, so the toolkit finds
+        it with ``BOP_PATH=<outputs>/bop`` (``dataset.root`` of the synth configs)."""
+        return self.bop_root() / self.bop_name(ds)
 
     def bop_index(self, ds: str) -> Path:
         return self.path("bop_index", ds=ds)

@@ -6,7 +6,8 @@ here, and where they come from (bop_toolkit ``bop_toolkit_lib/inout.py``
 ``check_coco_results`` / ``check_consistent_timings``, ``scripts/eval_bop22_coco.py``
 ``parse_result_filename``):
 
-- name: ``METHOD_DATASET-test.json``; the method holds no ``_`` (the toolkit splits the name
+- name: ``METHOD_DATASET-test.json`` with the dataset's BOP name (``dataset.bop_name``:
+  ``synth_hopev2`` -> ``hopev2``); the method holds no ``_`` (the toolkit splits the name
   at the first ``_``) and the dataset no ``_`` or ``-`` (it splits ``DATASET-SPLIT`` at
   ``-``), and the split is ``test`` (a ``-val`` file is a local run, not a submission);
 - records: everything ``pipeline.metrics.results.validate_results`` checks (the toolkit's
@@ -54,7 +55,7 @@ class SubmissionError(FileFormatError):
 class CheckedFile:
     """One results file that passed every rule, ready to be written."""
 
-    dataset: str
+    dataset: str  # the dataset config (manifest key)
     source: Path
     records: list[dict]
     n_images: int
@@ -63,6 +64,11 @@ class CheckedFile:
     segmentation_removed: int = 0
     targets_checked: bool = False
     notes: list[str] = field(default_factory=list)
+    bop: str = ""  # its BOP name in the file name (``dataset.bop_name``; default: ``dataset``)
+
+    @property
+    def bop_name(self) -> str:
+        return self.bop or self.dataset
 
 
 def submission_name(method: str, dataset: str) -> str:
@@ -75,8 +81,8 @@ def check_name(method: str, dataset: str, where: str) -> None:
                               "'/' (the BOP toolkit splits the file name at the first '_')")
     if not dataset or "_" in dataset or "-" in dataset:
         raise SubmissionError(f"{where}: dataset {dataset!r} cannot go into a BOP file name "
-                              "(no '_' or '-'; the built-in synth_* datasets are not "
-                              "submittable)")
+                              "(no '_' or '-'; a dataset config names its BOP name in "
+                              "bop_name)")
 
 
 def _bad(path: Path, what: str, bad: list[str], n_bad: int, n: int) -> SubmissionError:
@@ -130,9 +136,11 @@ def check_records(path: Path, records: Any, dataset: str,
 def load_checked(path: Path, method: str, dataset: str,
                  targets: Iterable[Mapping[str, Any]] | None = None,
                  obj_ids: Iterable[int] | None = None,
-                 time_tolerance_s: float = 0.001) -> CheckedFile:
-    """Read and check one results file (``FileFormatError`` when it is missing or broken)."""
-    check_name(method, dataset, str(path))
+                 time_tolerance_s: float = 0.001, bop: str | None = None) -> CheckedFile:
+    """Read and check one results file (``FileFormatError`` when it is missing or broken);
+    ``bop``: the dataset's BOP name for the written file (default ``dataset``)."""
+    bop = bop or dataset
+    check_name(method, bop, str(path))
     if not path.is_file():
         raise SubmissionError(f"results file not found: {path} (run stages.propose and "
                               f"stages.match with dataset={dataset} on its test split)")
@@ -140,7 +148,9 @@ def load_checked(path: Path, method: str, dataset: str,
         records = load_results_json(path)
     except ResultsFormatError as e:
         raise SubmissionError(str(e)) from e
-    return check_records(path, records, dataset, targets, obj_ids, time_tolerance_s)
+    checked = check_records(path, records, dataset, targets, obj_ids, time_tolerance_s)
+    checked.bop = bop
+    return checked
 
 
 def _sha256(path: Path) -> str:
@@ -181,16 +191,25 @@ def checkpoints_of(config: Mapping[str, Any], hash_files: bool = False) -> list[
 def write_submission(out_dir: Path, method: str, files: list[CheckedFile],
                      stage_configs: Mapping[str, Mapping[str, Any]], repo: Path,
                      hash_checkpoints: bool = False) -> Path:
-    """Write ``<method>_<dataset>-test.json`` per checked file and ``manifest.json``."""
+    """Write ``<method>_<bop name>-test.json`` per checked file and ``manifest.json``."""
     from pipeline.engine.state import config_digest
 
+    seen: dict[str, str] = {}
+    for f in files:
+        if f.bop_name in seen:
+            raise SubmissionError(f"datasets {seen[f.bop_name]} and {f.dataset} have the same "
+                                  f"BOP name {f.bop_name!r}: one file "
+                                  f"{submission_name(method, f.bop_name)} cannot hold both; "
+                                  "submit them apart (--datasets, --out)")
+        seen[f.bop_name] = f.dataset
     out_dir.mkdir(parents=True, exist_ok=True)
     entries = {}
     for f in files:
-        p = write_json(out_dir / submission_name(method, f.dataset), f.records, indent=None)
+        p = write_json(out_dir / submission_name(method, f.bop_name), f.records, indent=None)
         cfg = stage_configs.get(f.dataset) or {}
         entries[f.dataset] = {
-            "file": p.name, "sha256": _sha256(p), "source": str(f.source),
+            "file": p.name, "bop_name": f.bop_name, "sha256": _sha256(p),
+            "source": str(f.source),
             "n_records": len(f.records), "n_images": f.n_images,
             "times_available": f.times_available,
             "average_time_per_image": f.average_time_per_image,

@@ -4,12 +4,13 @@
         [--outputs-root outputs] [--out outputs/submission/<method>] [--bop-root DIR]
         [--hash-checkpoints]
 
-Reads ``<outputs-root>/<ds>/results/<method>_<ds>-test.json`` of each dataset (the match
+Reads ``<outputs-root>/<ds>/results/<method>_<bop>-test.json`` of each dataset (``bop``: its
+BOP name, ``dataset.bop_name``; the match
 stage's file of the test split; a ``-val`` file is a local run and is not taken), checks it
 with the BOP server's rules (``pipeline.submission``: the toolkit's results checks, one time
 per image, non-empty boxes, records on the test targets and categories of the dataset where
-the dataset folder -- ``--bop-root``/<ds>, else the dataset config's root (``BOP_ROOT``) --
-is at hand) and writes ``<out>/<method>_<ds>-test.json`` with ``<out>/manifest.json``:
+the dataset folder -- ``--bop-root``/<bop>, else the dataset config's root (``BOP_ROOT``) --
+is at hand) and writes ``<out>/<method>_<bop>-test.json`` with ``<out>/manifest.json``:
 method, per file its sha256, counts, times, the digest of the match stage's config
 (``results/<method>/.stage_config.json``: dataset, segmentor, descriptor, matching, template
 source) and the checkpoints it names, an overall config digest and the code version (git
@@ -27,7 +28,7 @@ from pathlib import Path
 
 from pipeline.config import CONF_DIR, load_config
 from pipeline.engine.state import STAGE_CONFIG
-from pipeline.layout import Layout
+from pipeline.layout import Layout, bop_name
 from pipeline.submission import BOP_H3, SubmissionError, load_checked, write_submission
 from pipeline.utils.files import FileFormatError, read_json
 
@@ -60,7 +61,7 @@ def _dataset_facts(name: str, outputs_root: Path | None, bop_root: Path | None):
     if outputs_root is not None:
         ov.append(f"outputs_root={outputs_root}")
     if bop_root is not None:
-        ov.append(f"dataset.root={bop_root / name}")
+        ov.append(f"dataset.root={bop_root / bop_name(name)}")
     cfg = load_config(ov)
     layout = Layout.from_config(cfg)
     if str(cfg.dataset.split) != "test":
@@ -88,7 +89,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             layout, targets, obj_ids, note = _dataset_facts(name, args.outputs_root,
                                                             args.bop_root)
             path = layout.results_file(name, args.method, "test")
-            f = load_checked(path, args.method, name, targets, obj_ids)
+            f = load_checked(path, args.method, name, targets, obj_ids,
+                             bop=layout.bop_name(name))
             if note:
                 f.notes.append(note)
             marker = layout.match(name, args.method) / STAGE_CONFIG
@@ -103,8 +105,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     layout = Layout.from_config(load_config([] if args.outputs_root is None else
                                             [f"outputs_root={args.outputs_root}"]))
     out = args.out or layout.submission(args.method)
-    manifest = write_submission(out, args.method, checked, configs, CONF_DIR.parent,
-                                args.hash_checkpoints)
+    try:
+        manifest = write_submission(out, args.method, checked, configs, CONF_DIR.parent,
+                                    args.hash_checkpoints)
+    except FileFormatError as e:
+        print(f"submission: error: {e}", file=sys.stderr)
+        return 2
     for f in checked:
         print(f"{f.dataset}: {len(f.records)} detections on {f.n_images} images"
               + (f" ({'; '.join(f.notes)})" if f.notes else ""))

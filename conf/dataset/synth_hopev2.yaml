@@ -4,7 +4,7 @@ name: synth_hopev2
 bop_name: hopev2                  # in the files a user hands to the BOP toolkit: the dataset folder
                                   # (bop/hopev2), results and submission names (toolkit's dataset_params)
 kind: synthetic
-root: ${bop_root}/${.name}
+root: ${bop_root}/${.bop_name}
 split: test
 modalities: null
 image_ext: png

@@ -244,13 +244,17 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
                                                  exp["segmentor_overrides"].get(g, []),
                                                  so.get("propose", []))}
                       for d, it in dsi.items() for g in exp["segmentors"]}
+    def results(d: str, g: str, s: dict[str, Any]) -> str:  # named by the BOP name (layout)
+        return str(OUTPUTS.results_file(d, f"{s['method']}-{g}", dsi[d]["split"]))
+
     out["match"] = {f"{d}-{g}-source{s['index']}": {
         "ds": d, "seg": g, "source": s, "split": it["split"], "data": it["data"],
-        "args": _args(it["base"], en, dev, so.get("match", []))}
+        "results": results(d, g, s), "args": _args(it["base"], en, dev, so.get("match", []))}
         for d, it in dsi.items() for g in exp["segmentors"] for s in sources}
     out["score"] = {f"{d}-{g}-source{s['index']}": {
         "ds": d, "seg": g, "source": s, "split": it["split"], "data": it["data"],
-        "fit": fit_reads(d, s["name"]), "args": _args(it["base"], so.get("score", []))}
+        "results": results(d, g, s), "fit": fit_reads(d, s["name"]),
+        "args": _args(it["base"], so.get("score", []))}
         for d, it in dsi.items() for g in exp["segmentors"] for s in sources}
     out["leaderboard_deps"] = _slots([str(OUTPUTS.scores_root(d)) for d in exp["datasets"]])
     out["leaderboard_results"] = _slots([str(OUTPUTS.results_dir(d)) for d in exp["datasets"]])

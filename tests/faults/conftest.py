@@ -16,7 +16,10 @@ from typing import Any
 
 import pytest
 
+from pipeline.layout import bop_name
+
 DS = "synth_hopev2"
+BOP = bop_name(DS)  # its BOP name: the dataset folder bop/<BOP>, the results file names
 TEMPLATE_OVERRIDES = ["templates.level=0", "templates.size=64"]  # 42 views, small: fast
 # inference on CAD templates; results with time -1 are byte-identical across runs
 INFER = ["templates.source=cad", "matching.fixed_time=-1", "score.plots=false",
@@ -39,12 +42,12 @@ def tiny(tmp_path_factory) -> dict:
     assert data.main(overrides(out)) == 0
     assert render_templates.main(overrides(out, "templates.source=cad", *TEMPLATE_OVERRIDES)) == 0
     assert describe_templates.main(overrides(out, "templates.source=cad")) == 0
-    return {"out": out, "root": out / "bop" / DS}
+    return {"out": out, "root": out / "bop" / BOP}
 
 
 def fresh_copy(tiny: dict, dest: Path, with_descriptors: bool = True) -> dict:
     """A private copy of the dataset (and the CAD template descriptors) under ``dest``."""
-    root = dest / "bop" / DS
+    root = dest / "bop" / BOP
     shutil.copytree(tiny["root"], root)
     if with_descriptors:
         shutil.copytree(tiny["out"] / DS / "descriptors", dest / DS / "descriptors")
@@ -70,7 +73,7 @@ def infer(out: Path, *extra: str, stages=("propose", "match", "score")) -> dict[
         rc = importlib.import_module(f"stages.{name}").main(overrides(out, *INFER, *extra))
         got[name] = {"rc": rc, "report": load(paths[name]) if paths[name].is_file() else None}
     sc = ds / "scores" / "classical-cad" / "scores.json"
-    res = ds / "results" / f"cnos-classical_{DS}-test.json"
+    res = ds / "results" / f"cnos-classical_{BOP}-test.json"
     got["scores"] = load(sc) if sc.is_file() else None
     got["results"] = load(res) if res.is_file() else None
     return got

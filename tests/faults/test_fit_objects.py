@@ -10,7 +10,7 @@ import cv2
 import numpy as np
 
 from stages import describe_templates, fit_gaussians, match, propose, render_templates, score
-from tests.faults.conftest import DS, TEMPLATE_OVERRIDES, fresh_copy, infer, load, overrides
+from tests.faults.conftest import BOP, DS, TEMPLATE_OVERRIDES, fresh_copy, infer, load, overrides
 from tests.faults.test_fit_nonfinite import FIT
 
 STATIC = [*FIT, *TEMPLATE_OVERRIDES, "matching.fixed_time=-1", "score.plots=false",
@@ -67,7 +67,7 @@ def test_unfittable_objects_fail_alone_and_the_rest_goes_on(tiny, tmp_path):
     assert rep["n_failed"] == 0 and len(rep["done"]) == 4
 
     assert propose.main(args) == 0 and match.main(args) == 0
-    results = load(out / "results" / f"gfreedet-classical_{DS}-test.json")
+    results = load(out / "results" / f"gfreedet-classical_{BOP}-test.json")
     assert results and {r["category_id"] for r in results} <= {3, 4, 5, 6}
     assert score.main(args) == 0
     sc = json.loads((out / "scores" / "classical" / "scores.json").read_text())

@@ -9,7 +9,7 @@ import shutil
 
 import pytest
 
-from tests.faults.conftest import DS, fresh_copy, infer
+from tests.faults.conftest import BOP, DS, fresh_copy, infer
 
 UNKNOWN = 42
 
@@ -18,7 +18,7 @@ UNKNOWN = 42
 def test_undefined_object_ids_are_left_out_named_and_counted(tiny, baseline, tmp_path, caplog,
                                                              where):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
-    res = d["out"] / DS / "results" / f"cnos-classical_{DS}-test.json"
+    res = d["out"] / DS / "results" / f"cnos-classical_{BOP}-test.json"
     res.parent.mkdir(parents=True)
     shutil.copy(baseline["dir"]["out"] / DS / "results" / res.name, res)
     extra: tuple[str, ...] = ()

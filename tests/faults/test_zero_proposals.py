@@ -8,7 +8,7 @@ import numpy as np
 
 from pipeline.bop import io
 from pipeline.formats.proposals import read_proposal_table
-from tests.faults.conftest import DS, fresh_copy, infer
+from tests.faults.conftest import BOP, DS, fresh_copy, infer
 
 
 def test_blank_image_gives_an_empty_proposal_set(tiny, baseline, tmp_path):
@@ -50,4 +50,4 @@ def test_thresholds_that_remove_every_proposal(tiny, tmp_path):
     assert got["score"]["rc"] == 1 and got["scores"] is None
     [f] = got["score"]["report"]["failed"]
     assert f["error"] == "ResultsFormatError"
-    assert f"cnos-classical_{DS}-test.json: empty results" in f["message"]
+    assert f"cnos-classical_{BOP}-test.json: empty results" in f["message"]

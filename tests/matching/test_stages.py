@@ -13,7 +13,8 @@ from tests.matching.conftest import ABSENT_GROUPS, SCENE
 
 def _overrides(t: dict, *extra: str) -> list[str]:
     return [f"outputs_root={t['outputs']}", f"dataset.root={t['root']}", "dataset.name=tiny",
-            "engine.progress=false", "descriptor=classical", *ABSENT_GROUPS, *extra]
+            "dataset.bop_name=tiny", "engine.progress=false", "descriptor=classical",
+            *ABSENT_GROUPS, *extra]
 
 
 def _gt_boxes(t: dict) -> dict:

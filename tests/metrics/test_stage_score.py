@@ -24,7 +24,8 @@ def run(bop_root, tmp_path):
                    "AP HANDAL | AP H3 | s / image |\n|---|---|---|---|---|---|---|---|\n"
                    "| GFreeDet | SAM | static | 30.9 | 38.4 | 26.4 | 31.9 | 2.136 |\n")
     args = ["dataset=synth_hopev2", "segmentor=classical", f"outputs_root={out}",
-            f"dataset.root={bop_root}", "dataset.name=tiny", f"score.reference_md={ref}"]
+            f"dataset.root={bop_root}", "dataset.name=tiny", "dataset.bop_name=tiny",
+            f"score.reference_md={ref}"]
     return out, args
 
 

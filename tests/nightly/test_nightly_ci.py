@@ -96,7 +96,7 @@ def test_run_record(repo, runs):
     run_dir = repo / "outputs/runs" / first["run_id"]
     assert (run_dir / "synth_hopev2/scores/classical/scores.json").is_file()
     assert (run_dir / "gt/synth_hopev2.json.gz").is_file()
-    assert (run_dir / "results/gfreedet-classical_synth_hopev2-test.json.gz").is_file()
+    assert (run_dir / "results/gfreedet-classical_hopev2-test.json.gz").is_file()
 
 
 def test_history_and_regressions(repo, runs):

@@ -18,6 +18,7 @@ import pytest
 from omegaconf import OmegaConf
 
 from pipeline.bop.dataset import BopDataset
+from pipeline.layout import Layout
 from pipeline.synth.verify import raw_vs_ideal_box_shift
 
 REPO = Path(__file__).resolve().parents[2]
@@ -52,7 +53,8 @@ def run(tmp_path_factory):
     for stage in (render_templates, describe_templates, propose, match, score):
         assert stage.main(ov) == 0, stage.__name__
     out = base / "outputs" / "synth_hot3d"
-    recs = json.loads((out / "results" / "cnos-oracle_synth_hot3d-test.json").read_text())
+    recs = json.loads(Layout.at(base / "outputs").results_file("synth_hot3d", "cnos-oracle",
+                                                              "test").read_text())
     scores = json.loads((out / "scores" / "oracle-cad" / "scores.json").read_text())
     return BopDataset(root, "test", ["rgb", "gray1"]), recs, scores
 
