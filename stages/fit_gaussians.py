@@ -21,7 +21,7 @@ from pipeline.cli import entry
 from pipeline.engine import Stage
 from pipeline.gaussians.onboard import fit_metrics, onboard_object
 from pipeline.layout import METRICS, obj_key, parse_obj_key
-from pipeline.render.sources import source_class
+from pipeline.render.sources import require_onboarding, source_class
 from pipeline.utils.files import write_json
 
 log = logging.getLogger("stages.fit_gaussians")
@@ -53,7 +53,8 @@ def summary(run, report, rep) -> None:
 
 STAGE = Stage(
     "fit_gaussians", factory="stages.fit_gaussians:make_work", parallel=True, distributed=True,
-    skip=lambda run: (None if source_class(run.cfg).needs_fit else
+    skip=lambda run: (require_onboarding(run.cfg, run.dataset)
+                      if source_class(run.cfg).needs_fit else
                       f"templates.source={run.paths.source}: no Gaussian fit needed"),
     folder=lambda run: run.paths.gaussians,
     config=lambda run: {"fit": {k: v for k, v in OmegaConf.to_container(run.cfg.fit).items()

@@ -10,9 +10,11 @@ ray-casts the dataset's ``models/obj_XXXXXX.ply`` (``pipeline.render.objects``).
 (work units = objects, resumable on ``poses.json``), ``report.json`` and ``contact_sheet.png``
 (a few objects' templates; the two sources' sheets show the same objects and views).
 
-An object whose Gaussian fit failed (``gaussians/report.json``, counted there) is left out
-here and listed under ``left_out_upstream`` instead of failing a second time; a missing
-``.ply`` the fit stage does not account for fails the object's unit.
+A fitted source (``static``) on a dataset without onboarding videos (LM-O) stops at once with
+one line naming ``templates.source=cad`` (exit 2). An object whose Gaussian fit failed
+(``gaussians/report.json``, counted there) is left out here and listed under
+``left_out_upstream`` instead of failing a second time; a missing ``.ply`` the fit stage does
+not account for fails the object's unit.
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ from pipeline.cli import entry
 from pipeline.engine import Stage, Upstream
 from pipeline.layout import REPORT, obj_key, run_paths
 from pipeline.render.objects import CONTACT_SHEET, RenderObjects, write_contact_sheet
-from pipeline.render.sources import source_class
+from pipeline.render.sources import require_onboarding, source_class
 from pipeline.utils.files import FileFormatError, read_json
 
 log = logging.getLogger("stages.render_templates")
@@ -81,6 +83,8 @@ def summary(run, report, rep) -> None:
 STAGE = Stage(
     "render_templates", factory="stages.render_templates:make_work", parallel=True,
     distributed=True,
+    # a fitted source on a dataset without onboarding videos: one line naming templates.source=cad
+    skip=lambda run: require_onboarding(run.cfg, run.dataset),
     folder=lambda run: run.paths.templates, config=config,
     units=lambda run: [obj_key(o) for o in run.dataset.obj_ids()],
     # objects the fit stage failed (and counted): not rendered

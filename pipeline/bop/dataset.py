@@ -433,6 +433,10 @@ class BopDataset:
                 return f
         return self.onboarding_splits[0]
 
+    def has_onboarding(self) -> bool:
+        """Whether one of the ``onboarding_split`` folders exists (a CAD-only dataset: no)."""
+        return any((self.root / f).is_dir() for f in self.onboarding_splits)
+
     def obj_ids(self) -> list[int]:
         """Object ids from ``models_info.json``, else from the onboarding folder names."""
         info = self.models_info()

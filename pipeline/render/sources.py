@@ -24,7 +24,7 @@ from hydra.utils import get_class
 from pipeline.config import ConfigError, build
 from pipeline.formats.templates import TemplateSet
 from pipeline.layout import RunPaths, parse_obj_key
-from pipeline.utils.files import FileFormatError
+from pipeline.utils.files import FileFormatError, SetupError
 
 # pipeline.render.templates (torch) is imported where templates are rendered: the score stage
 # asks source_class(cfg).needs_fit and must not pay torch's import (1.5 s a start)
@@ -59,6 +59,18 @@ def source_class(cfg) -> type[TemplateSource]:
     if "_target_" not in node:
         raise ConfigError(f"templates.sources.{name} has no `_target_`")
     return get_class(str(node._target_))
+
+
+def require_onboarding(cfg, dataset) -> None:
+    """``SetupError`` when ``cfg.templates.source`` fits its objects to onboarding videos and
+    ``dataset`` has none (a CAD-only dataset such as LM-O): one line naming the cure instead of
+    a run of zero objects."""
+    if source_class(cfg).needs_fit and not dataset.has_onboarding():
+        raise SetupError(
+            f"dataset {cfg.dataset.name} has no onboarding videos (no "
+            f"{' / '.join(dataset.onboarding_splits)} folder under {dataset.root}): "
+            f"templates.source={cfg.templates.source} fits Gaussians to them; render the CAD "
+            "models instead with templates.source=cad")
 
 
 def build_template_source(cfg, dataset, paths: RunPaths) -> TemplateSource:

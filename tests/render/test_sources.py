@@ -26,3 +26,22 @@ def test_a_source_renders_from_its_own_inputs(tmp_path):
     g = build_template_source(cfg, None, paths)  # the static source needs no dataset
     assert g.input_file("obj_000003") == paths.gaussians / "obj_000003.ply"
     assert g.rasterizer.backend == "torch" and g.background == tuple(cfg.fit.background)
+
+
+@pytest.mark.parametrize("stage", ["render_templates", "fit_gaussians"])
+def test_a_fitted_source_on_a_cad_only_dataset_names_the_cad_source(stage, tmp_path, capsys):
+    """LM-O has CAD models and no onboarding videos: the default (static) source stops with
+    one line saying so and naming templates.source=cad, instead of "0 objects, 0 failed"."""
+    import importlib
+
+    from pipeline.bop import io
+
+    root, out = tmp_path / "lmo", tmp_path / "outputs"
+    io.save_models_info(root / "models" / "models_info.json", {1: {"diameter": 10.0}})
+    (root / "test" / "000002").mkdir(parents=True)
+    rc = importlib.import_module(f"stages.{stage}").main(
+        ["dataset=lmo", f"dataset.root={root}", f"outputs_root={out}"])
+    err = [ln for ln in capsys.readouterr().err.splitlines() if ln.strip()]
+    assert rc == 2 and len(err) == 1, err
+    assert "no onboarding videos" in err[0] and "templates.source=cad" in err[0], err
+    assert not (out / "lmo").exists()  # no stage folder made
