@@ -365,6 +365,13 @@ class Layout:
     def submission(self, method: str) -> Path:
         return self.path("submission", method=method)
 
+    def photos(self, name: str) -> Path:
+        """``photos/<name>``: ``stages.photos``' detections and pictures of a photo folder."""
+        if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]*", str(name)):
+            raise ValueError(f"photos name {name!r}: letters, digits, '.', '_', '-' only "
+                             "(it names a folder under outputs/photos/)")
+        return self.path("photos", folder=name)
+
     def dag_timings(self) -> Path:
         return self.path("dag_timings")
 

@@ -20,4 +20,5 @@ history: history.parquet
 nightly: nightly                              # nightly.md, nightly.html, nightly/<ds>.png
 compare: compare/{ds}
 submission: submission/{method}
+photos: photos/{folder}                       # stages.photos: a user's own photos' detections, pictures/
 dag_timings: dag_timings.json                 # make demo's stage times (the next run's ETA)

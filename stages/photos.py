@@ -1,0 +1,75 @@
+"""``python -m stages.photos``: a folder of your own photos -> BOP detections and pictures.
+
+    python -m stages.photos DIR --objects synth_hopev2 [--intrinsics K.json] [--name NAME]
+        [--draw-top 5] [segmentor=classical descriptor=classical templates.source=static ...]
+
+``DIR`` holds the images (png, jpg, ...; no BOP files). ``--objects`` names the dataset config
+whose objects to look for: its template descriptors must exist (onboarded by the DAG or the
+stages; ``templates.source=cad`` for its CAD models). The other arguments are the stages'
+Hydra overrides (segmenter, descriptor, template source, device, outputs_root). Writes
+``<outputs_root>/photos/<NAME>/`` (default NAME: the folder's name): the results file, a
+picture per image with the labelled boxes, ``images.json`` and ``report.json``
+(``pipeline.photos``). Nothing is scored and ``outputs/leaderboard.md`` is not touched.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from pipeline.config import CONF_DIR, load_config
+from pipeline.layout import Layout
+from pipeline.photos import detect_photos
+from pipeline.utils.files import FileFormatError, SetupError
+
+log = logging.getLogger("stages.photos")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m stages.photos",
+                                description=__doc__.split("\n\n")[0])
+    p.add_argument("folder", type=Path, help="folder of images")
+    p.add_argument("--objects", required=True,
+                   help="dataset config of the objects (conf/dataset/<name>.yaml)")
+    p.add_argument("--intrinsics", type=Path, default=None,
+                   help='JSON: {"cam_K": [9]} or {"fx","fy","cx","cy"} for all photos, or one '
+                        "such entry per file name (kept with the results; 2D detection does "
+                        "not need them)")
+    p.add_argument("--name", default=None, help="output folder name (default: the folder's)")
+    p.add_argument("--draw-top", type=int, default=5,
+                   help="detections boxed per picture, best first (default: %(default)s)")
+    p.add_argument("overrides", nargs="*", help="Hydra overrides, e.g. segmentor=sam")
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    args = build_parser().parse_intermixed_args(argv)
+    try:
+        if not (CONF_DIR / "dataset" / f"{args.objects}.yaml").is_file():
+            raise FileFormatError(f"--objects {args.objects}: no dataset config "
+                                  f"conf/dataset/{args.objects}.yaml")
+        bad = [o for o in args.overrides if "=" not in o]
+        if bad:
+            raise FileFormatError(f"not an override (key=value): {' '.join(bad)}")
+        cfg = load_config([f"dataset={args.objects}", *args.overrides])
+        try:
+            out = Layout.from_config(cfg).photos(args.name or args.folder.resolve().name)
+        except ValueError as e:
+            raise FileFormatError(f"{e}: pass --name") from None
+        rep = detect_photos(cfg, args.folder, out, args.intrinsics, args.draw_top)
+    except (FileFormatError, SetupError) as e:
+        line = " | ".join(s.strip() for s in str(e).splitlines() if s.strip())
+        print(f"photos: error: {line}", file=sys.stderr)
+        return 2
+    print(f"photos: {rep['n_images']} images, {rep['n_detections']} detections of "
+          f"{rep['objects']} ({rep['method']}, {rep['source']} templates): {rep['results']}; "
+          f"pictures in {out / 'pictures'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
