@@ -72,7 +72,7 @@ STAGE_COMMANDS = _stage_commands()
 @pytest.mark.parametrize("argv", STAGE_COMMANDS, ids=[" ".join(a) for a in STAGE_COMMANDS])
 def test_stage_commands_compose(argv):
     module, *args = argv
-    if module in ("stages.submission", "stages.compare"):  # argparse commands
+    if module in ("stages.submission", "stages.compare", "stages.photos"):  # argparse commands
         r = subprocess.run([sys.executable, "-m", module, "--help"], cwd=ROOT,
                            capture_output=True, text=True, timeout=120)
         assert r.returncode == 0, r.stderr
