@@ -76,11 +76,14 @@ synth:
     look_jitter_mm: 50
     image_ext: jpg
     write_depth: false
-    cameras:                      # cycled over scenes: Quest3-like gray, Aria-like RGB
+    cameras:                      # cycled over scenes: Quest3-like gray, Aria-like RGB; scene ids
+                                  # in HOT3D's ranges (the toolkit picks each scene's stream by id)
       - {modality: gray1, color: gray, model: fisheye624, width: 512, height: 512, fov_deg: 110,
+         first_scene_id: 1288,
          k: [0.25, -0.07, 0.01, -0.001, 0.0, 0.0], p: [2.0e-4, -1.0e-4],
          s: [3.0e-4, -1.0e-4, 2.0e-4, -1.0e-4], fy_ratio: 1.002}
       - {modality: rgb, color: rgb, model: fisheye624, aria: true, width: 512, height: 512,
+         first_scene_id: 3365,
          fov_deg: 120, k: [0.3, -0.09, 0.012, -0.001, 0.0, 0.0], p: [-1.5e-4, 2.0e-4],
          s: [-2.0e-4, 1.0e-4, 1.0e-4, -2.0e-4]}
   sizes:

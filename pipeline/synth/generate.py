@@ -459,7 +459,7 @@ def _place(rng: np.random.Generator, radii: Sequence[float], spread: float,
     return pos
 
 
-def scene_views(scene_id: int, objects: Sequence[SynthObject], s: Mapping[str, Any],
+def scene_views(index: int, objects: Sequence[SynthObject], s: Mapping[str, Any],
                cam_cfg: Mapping[str, Any]) -> list[ViewSpec]:
     """The views of one test scene (each image its own arrangement, like HOT3D's moving
     objects; the camera pose is stored as cam_R_w2c / cam_t_w2c)."""
@@ -469,7 +469,7 @@ def scene_views(scene_id: int, objects: Sequence[SynthObject], s: Mapping[str, A
     n_empty = int(tc["empty_images_per_scene"])
     views = []
     for i in range(n_img):
-        rng = _rng(int(s["seed"]), "test", scene_id, i)
+        rng = _rng(int(s["seed"]), "test", index, i)
         empty = i >= n_img - n_empty
         k = 0 if empty else int(rng.integers(tc["objects_per_image"][0],
                                              tc["objects_per_image"][1] + 1))
@@ -527,29 +527,48 @@ def scene_views(scene_id: int, objects: Sequence[SynthObject], s: Mapping[str, A
     return views
 
 
-def _scene_cam_cfg(s: Mapping[str, Any], scene_id: int) -> Mapping[str, Any]:
+def _scene_cam_cfg(s: Mapping[str, Any], index: int) -> Mapping[str, Any]:
     cams = s["test"]["cameras"]
-    return cams[(scene_id - 1) % len(cams)]
+    return cams[(index - 1) % len(cams)]
 
 
-def build_test_scene(root: Path, scene_id: int, objects: Sequence[SynthObject],
+def scene_numbers(s: Mapping[str, Any]) -> dict[int, int]:
+    """``{scene_id: index}`` of the test scenes. The index (1, 2, ...) picks the camera (cycled)
+    and seeds the scene's random draws; the id is the index, or the camera's
+    ``first_scene_id`` plus the camera's earlier scenes (synth_hot3d: Quest3-like scenes from
+    1288, Aria-like from 3365, the ranges in which the BOP toolkit's dataset_params finds each
+    HOT3D device's stream)."""
+    cams = s["test"]["cameras"]
+    out: dict[int, int] = {}
+    for k in range(1, int(s["test"]["scenes"]) + 1):
+        c = cams[(k - 1) % len(cams)]
+        first = c.get("first_scene_id")
+        sid = k if first is None else int(first) + (k - 1) // len(cams)
+        if sid in out:
+            raise ValueError(f"synth test scenes {out[sid]} and {k} both get scene id {sid} "
+                             "(test.cameras' first_scene_id ranges overlap)")
+        out[sid] = k
+    return out
+
+
+def build_test_scene(root: Path, scene_id: int, index: int, objects: Sequence[SynthObject],
                      s: Mapping[str, Any]) -> None:
-    cc = _scene_cam_cfg(s, scene_id)
+    cc = _scene_cam_cfg(s, index)
     w = SceneWriter(root / s["split"] / f"{scene_id:06d}", cc, str(s["test"]["image_ext"]),
                     bool(s["test"]["write_depth"]), float(s["depth_scale"]), int(s["jpg_quality"]))
-    for i, v in enumerate(scene_views(scene_id, objects, s, cc)):
+    for i, v in enumerate(scene_views(index, objects, s, cc)):
         w.add(i, v)
     w.finish(s["bop_name"], s["split"], [o.obj_id for o in objects], coco=True,
              ignore_visib_fract=float(s["ignore_visib_fract"]))
 
 
-def scene_done(root: Path, scene_id: int, s: Mapping[str, Any]) -> bool:
-    mod = _scene_cam_cfg(s, scene_id).get("modality")
+def scene_done(root: Path, scene_id: int, index: int, s: Mapping[str, Any]) -> bool:
+    mod = _scene_cam_cfg(s, index).get("modality")
     name = f"scene_gt_coco_{mod}.json" if mod else "scene_gt_coco.json"
     return (root / s["split"] / f"{scene_id:06d}" / name).is_file()
 
 
-def write_targets(root: Path, s: Mapping[str, Any], n_scenes: int) -> None:
+def write_targets(root: Path, s: Mapping[str, Any], scene_ids: Sequence[int]) -> None:
     """``test_targets_bop24.json`` (all images) and ``test_targets_bop19.json``."""
     from pipeline.bop.dataset import BopDataset
 
@@ -557,7 +576,7 @@ def write_targets(root: Path, s: Mapping[str, Any], n_scenes: int) -> None:
     ds = BopDataset(root, s["split"], mods or None)
     t24, t19 = [], []
     thr = float(s["targets_min_visib_fract"])
-    for sid in range(1, n_scenes + 1):
+    for sid in scene_ids:
         for im in ds.image_ids(sid):
             t24.append({"scene_id": sid, "im_id": im})
             counts: dict[int, int] = {}
@@ -578,13 +597,13 @@ class _Build:
         self.s, self.root = s, root
         self.objects = build_objects(s)
         self.by_id = {o.obj_id: o for o in self.objects}
-        self.n_scenes = int(s["test"]["scenes"])
+        self.scenes = scene_numbers(s)  # {scene_id: index}
 
     def keys(self) -> list[str]:
         keys = [layout.SYNTH_MODELS]
         keys += [layout.synth_sequence_key(o.obj_id, side) for o in self.objects
                  for side in ("up", "down")]
-        keys += [layout.synth_scene_key(sid) for sid in range(1, self.n_scenes + 1)]
+        keys += [layout.synth_scene_key(sid) for sid in self.scenes]
         return keys + [layout.SYNTH_TARGETS]
 
     def work(self, key: str) -> None:
@@ -595,9 +614,9 @@ class _Build:
         elif kind == "onboarding":
             build_onboarding(root, self.by_id[ids[0]], ids[1], s)
         elif kind == "test":
-            build_test_scene(root, ids[0], self.objects, s)
+            build_test_scene(root, ids[0], self.scenes[ids[0]], self.objects, s)
         else:
-            write_targets(root, s, self.n_scenes)
+            write_targets(root, s, list(self.scenes))
 
     def done(self, key: str) -> bool:
         s, root = self.s, self.root
@@ -608,7 +627,7 @@ class _Build:
         if kind == "onboarding":
             return onboarding_done(root, ids[0], ids[1], s)
         if kind == "test":
-            return scene_done(root, ids[0], s)
+            return scene_done(root, ids[0], self.scenes[ids[0]], s)
         return False  # targets: cheap, always rewritten from the scenes on disk
 
 

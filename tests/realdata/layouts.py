@@ -39,8 +39,8 @@ DATASETS = ("hot3d", "hopev2", "handal")
 # real name -> (synth flavour, {synth scene: (gt split folder, id)}, {synth scene: (test
 # split folder, id)})
 LAYOUT = {
-    "hot3d": ("synth_hot3d", {1: ("train_quest3", 7), 2: ("train_aria", 1849)},
-              {1: ("test_quest3", 1288), 2: ("test_aria", 3365)}),
+    "hot3d": ("synth_hot3d", {1288: ("train_quest3", 7), 3365: ("train_aria", 1849)},
+              {1288: ("test_quest3", 1288), 3365: ("test_aria", 3365)}),
     "hopev2": ("synth_hopev2", {1: ("val", 3)}, {2: ("test", 12)}),
     "handal": ("synth_handal", {1: ("val", 2)}, {2: ("test", 11)}),
 }

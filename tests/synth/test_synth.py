@@ -199,7 +199,8 @@ def test_lookalikes_share_shape_not_label(built):
 def test_hot3d_modalities_and_cameras(built):
     d, ds, _ = built["synth_hot3d"]
     assert [ds.scene_modality(s) for s in ds.scene_ids()] == ["gray1", "rgb"]
-    s1, s2 = ds.scene(1), ds.scene(2)
+    assert ds.scene_ids() == [1288, 3365]  # HOT3D's Quest3 and Aria test ranges (the toolkit)
+    s1, s2 = ds.scene(1288), ds.scene(3365)
     for sc, n_params in ((s1, 16), (s2, 15)):
         for stem in ("scene_camera", "scene_gt", "scene_gt_info", "scene_gt_coco"):
             assert sc.file(stem).is_file()
@@ -213,7 +214,7 @@ def test_hot3d_modalities_and_cameras(built):
         assert isinstance(cam, Fisheye624)
         ideal = sc.ideal_camera(0)
         assert isinstance(ideal, Camera) and ideal.model == "equidistant"
-    assert ds.read_image(1, 0).ndim == 2 and ds.read_image(2, 0).ndim == 3
+    assert ds.read_image(1288, 0).ndim == 2 and ds.read_image(3365, 0).ndim == 3
     onb = ds.onboarding(1, "up")
     assert onb.modality == "gray1" and onb.read_image(0).ndim == 2
     # undistorted GT masks stay binary and map back onto the raw ones (the pixel count itself
