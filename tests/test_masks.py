@@ -74,3 +74,18 @@ def test_mask_iou_and_fill_holes():
     np.testing.assert_array_equal(fill_holes(notched), notched)
     assert mask_iou(ring, filled) == 24 / 25
     assert mask_iou(np.zeros((3, 3), bool), np.zeros((3, 3), bool)) == 1.0
+
+
+def test_uncompressed_rle_decodes_back_through_pycocotools():
+    """The toolkit's scene_gt_coco form: pycocotools' frPyObjects reads it back exactly."""
+    from pipeline.masks import rle_uncompressed
+
+    rng = np.random.default_rng(0)
+    for _ in range(100):
+        h, w = (int(v) for v in rng.integers(1, 12, 2))
+        m = rng.random((h, w)) < rng.random()
+        rle = rle_uncompressed(m)
+        assert rle["size"] == [h, w] and sum(rle["counts"]) == h * w
+        back = mask_utils.decode(mask_utils.frPyObjects(rle, h, w)).astype(bool)
+        np.testing.assert_array_equal(back, m)
+    assert rle_uncompressed(np.ones((2, 2), bool))["counts"] == [0, 4]  # a 0s run first
