@@ -7,8 +7,10 @@
 # (pipeline.synth.verify.raw_vs_ideal_box_shift), so a raw / ideal frame mix-up cannot hide.
 # Build: python -m stages.data dataset=synth_hot3d [dataset.synth.size=large]
 name: synth_hot3d
+bop_name: hot3d                  # in the files a user hands to the BOP toolkit: the dataset folder
+                                  # (bop/hot3d), results and submission names (toolkit's dataset_params)
 kind: synthetic
-root: ${bop_root}/${.name}
+root: ${bop_root}/${.name}/${.bop_name}   # BOP_PATH=${bop_root}/${.name} for the toolkit
 split: test
 modalities: [rgb, gray1]          # per scene: the first whose scene_camera_<m>.json exists
 image_ext: jpg
@@ -24,6 +26,7 @@ onboarding_modalities: [gray1]
 max_image_pixels: 50000000   # an image (or mask) with more pixels is refused from its header, before decoding
 synth:
   name: ${..name}
+  bop_name: ${..bop_name}
   split: ${..split}
   onboarding_split: ${..onboarding_split}
   seed: 3
@@ -73,11 +76,14 @@ synth:
     look_jitter_mm: 50
     image_ext: jpg
     write_depth: false
-    cameras:                      # cycled over scenes: Quest3-like gray, Aria-like RGB
+    cameras:                      # cycled over scenes: Quest3-like gray, Aria-like RGB; scene ids
+                                  # in HOT3D's ranges (the toolkit picks each scene's stream by id)
       - {modality: gray1, color: gray, model: fisheye624, width: 512, height: 512, fov_deg: 110,
+         first_scene_id: 1288,
          k: [0.25, -0.07, 0.01, -0.001, 0.0, 0.0], p: [2.0e-4, -1.0e-4],
          s: [3.0e-4, -1.0e-4, 2.0e-4, -1.0e-4], fy_ratio: 1.002}
       - {modality: rgb, color: rgb, model: fisheye624, aria: true, width: 512, height: 512,
+         first_scene_id: 3365,
          fov_deg: 120, k: [0.3, -0.09, 0.012, -0.001, 0.0, 0.0], p: [-1.5e-4, 2.0e-4],
          s: [-2.0e-4, 1.0e-4, 1.0e-4, -2.0e-4]}
   sizes:

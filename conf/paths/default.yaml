@@ -21,5 +21,6 @@ nightly: nightly                              # nightly.md, nightly.html, nightl
 compare: compare/{ds}
 submission: submission/{method}
 experiments: experiments.json               # which experiments' settings made each dataset's outputs
+photos: photos/{folder}                       # stages.photos: a user's own photos' detections, pictures/
 dag_timings: dag_timings.json                 # make demo's stage times (the next run's ETA)
 code_cache: .cache/code.json                  # the parsed code of the stages (pipeline.engine.code)

@@ -101,7 +101,7 @@ def test_run_record(repo, runs):
     run_dir = repo / "outputs/runs" / first["run_id"]
     assert (run_dir / "synth_hopev2_tiny/scores/classical/scores.json").is_file()
     assert (run_dir / "gt/synth_hopev2_tiny.json.gz").is_file()
-    assert (run_dir / "results/gfreedet-classical_synth_hopev2_tiny-test.json.gz").is_file()
+    assert (run_dir / "results/gfreedet-classical_hopev2-test.json.gz").is_file()
 
 
 def test_history_and_regressions(repo, runs):
