@@ -14,25 +14,94 @@ from pipeline.models.descriptors.dinov2 import (
     Dinov2Descriptor,
     convert_official_state_dict,
     load_dinov2,
+    resample_pos_embed,
 )
 from pipeline.models.random_checkpoints import dinov2_layout, dinov2_random_state
-from tests.models.dino_reference import check_checkpoint_errors, check_describe, reference_blocks
+from tests.models.dino_reference import (
+    IMAGENET_MEAN,
+    IMAGENET_STD,
+    check_checkpoint_errors,
+    check_describe,
+    reference_blocks,
+)
 
 
-def reference_forward(sd: dict, x: torch.Tensor, heads: int) -> torch.Tensor:
+def reference_pos_encoding(pe: torch.Tensor, h: int, w: int, patch: int = 14,
+                           interpolate_offset: float = 0.1) -> torch.Tensor:
+    """Written from facebookresearch/dinov2 b8931f7 ``DinoVisionTransformer.
+    interpolate_pos_encoding`` (hub defaults: ``interpolate_offset`` 0.1, ``interpolate_antialias``
+    False): the input's (h, w) -> (h // 14, w // 14) patches; float32; bicubic with
+    ``scale_factor = ((h0 + offset) / M, (w0 + offset) / M)``, or ``size`` when the offset is 0."""
+    n = pe.shape[1] - 1
+    m, d = int(n ** 0.5), pe.shape[-1]
+    h0, w0 = h // patch, w // patch
+    if n == h0 * w0 and h == w:
+        return pe
+    pe = pe.float()
+    if interpolate_offset:
+        kw = {"scale_factor": (float(h0 + interpolate_offset) / m,
+                               float(w0 + interpolate_offset) / m)}
+    else:
+        kw = {"size": (h0, w0)}
+    grid = F.interpolate(pe[:, 1:].reshape(1, m, m, d).permute(0, 3, 1, 2), mode="bicubic",
+                         antialias=False, **kw)
+    assert grid.shape[-2:] == (h0, w0)
+    return torch.cat([pe[:, :1], grid.permute(0, 2, 3, 1).reshape(1, -1, d)], dim=1)
+
+
+def reference_forward(sd: dict, x: torch.Tensor, heads: int,
+                      interpolate_offset: float = 0.1) -> torch.Tensor:
     """DINOv2 ViT forward in plain torch from the official state dict: tokens [B, 1 + P, D]
-    after the final LayerNorm (eps 1e-6, exact GELU, pos_embed bicubic to the patch grid)."""
+    after the final LayerNorm (eps 1e-6, exact GELU, ``reference_pos_encoding``)."""
     b = x.shape[0]
-    d = sd["cls_token"].shape[-1]
     t = F.conv2d(x, sd["patch_embed.proj.weight"], sd["patch_embed.proj.bias"], stride=14)
-    g = t.shape[-1]
     t = t.flatten(2).transpose(1, 2)
-    pe = sd["pos_embed"]
-    grid = pe[:, 1:].reshape(1, 37, 37, d).permute(0, 3, 1, 2)
-    grid = F.interpolate(grid, size=(g, g), mode="bicubic", align_corners=False)
-    grid = grid.permute(0, 2, 3, 1).reshape(1, g * g, d)
-    t = torch.cat([sd["cls_token"].expand(b, -1, -1), t], 1) + torch.cat([pe[:, :1], grid], 1)
+    pe = reference_pos_encoding(sd["pos_embed"], x.shape[2], x.shape[3],
+                                interpolate_offset=interpolate_offset)
+    t = torch.cat([sd["cls_token"].expand(b, -1, -1), t], 1) + pe
     return reference_blocks(sd, t, heads, eps=1e-6)
+
+
+def test_pos_embed_resampled_as_dinov2_interpolate_pos_encoding():
+    """The position embedding equals DINOv2's own at 224 px (offset 0.1: 16.1 / 37) and at
+    other crop sizes; offset 0 is the reference's size branch = timm's resampling, bit for bit;
+    the two differ by far more than rounding (the sub-pixel shift is real)."""
+    from timm.layers import resample_abs_pos_embed
+
+    pe = torch.randn(1, 1 + 37 * 37, 64, generator=torch.Generator().manual_seed(0))
+    for size in (224, 448, 98):
+        g = size // 14
+        ours = resample_pos_embed(pe, g)
+        torch.testing.assert_close(ours, reference_pos_encoding(pe, size, size), atol=1e-6,
+                                   rtol=0)
+        size0 = resample_pos_embed(pe, g, interpolate_offset=0)
+        assert torch.equal(size0, reference_pos_encoding(pe, size, size, interpolate_offset=0))
+        assert torch.equal(size0, resample_abs_pos_embed(
+            pe, new_size=[g, g], num_prefix_tokens=1, interpolation="bicubic", antialias=False,
+            verbose=False))
+        assert (ours - size0).abs().max() > 0.05
+    assert torch.equal(resample_pos_embed(pe, 37), pe)  # 518 px: the trained grid, unchanged
+
+
+@pytest.mark.parametrize("offset", [0.1, 0.0])
+def test_descriptor_tokens_equal_the_reference_with_its_offset(tmp_path, offset):
+    """CLS and patch tokens of the descriptor (timm + resampled pos_embed) against the
+    reference forward with DINOv2's resampling, for the default offset and for 0."""
+    sd = dinov2_random_state("dinov2_vits14")
+    path = tmp_path / "dinov2_vits14_pretrain.pth"
+    torch.save(sd, path)
+    desc = Dinov2Descriptor(str(path), model="dinov2_vits14", batch_size=2,
+                            interpolate_offset=offset)
+    x = torch.rand(2, 3, 224, 224, generator=torch.Generator().manual_seed(1))
+    with torch.no_grad():
+        ref = reference_forward(sd, (x - IMAGENET_MEAN) / IMAGENET_STD, 6,
+                                interpolate_offset=offset)
+        other = reference_forward(sd, (x - IMAGENET_MEAN) / IMAGENET_STD, 6,
+                                  interpolate_offset=0.1 - offset)
+    cls, patches, _ = desc.describe(x, torch.ones(2, 224, 224, dtype=torch.bool))
+    torch.testing.assert_close(cls, F.normalize(ref[:, 0], dim=-1), atol=1e-6, rtol=0)
+    torch.testing.assert_close(patches, F.normalize(ref[:, 1:], dim=-1), atol=1e-6, rtol=0)
+    assert (patches - F.normalize(other[:, 1:], dim=-1)).abs().max() > 1e-3
 
 
 def test_vits14_official_file_loads_and_matches_reference_forward(tmp_path):

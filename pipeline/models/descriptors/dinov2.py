@@ -13,11 +13,15 @@ checkpoint read with ``torch.load(weights_only=True, mmap=True)`` and assigned w
 
 - ``mask_token`` is dropped (used only by DINOv2's masked-image training; timm has no slot);
 - ViT-g: ``mlp.w12`` -> ``mlp.fc1``, ``mlp.w3`` -> ``mlp.fc2`` (same tensors, timm's names);
-- ``pos_embed``'s 37 x 37 patch grid is resampled once, bicubically without antialiasing
-  (timm ``resample_abs_pos_embed``), to the grid of ``crop_size`` (16 x 16 at 224), the
-  class-token embedding kept as is. DINOv2's own hub model interpolates at every forward the
-  same way (bicubic, no antialias; it passes a scale factor with a 0.1 offset instead of the
-  output size, a sub-pixel difference).
+- ``pos_embed``'s 37 x 37 patch grid is resampled once to the grid g of ``crop_size`` (16 x 16
+  at 224), the class-token embedding kept as is, exactly as DINOv2's own
+  ``DinoVisionTransformer.interpolate_pos_encoding`` (facebookresearch/dinov2 b8931f7) does at
+  every forward of a ``crop_size`` input: in float32, ``F.interpolate(mode="bicubic",
+  antialias=False, scale_factor=((g + o) / 37, (g + o) / 37))`` with its hub models'
+  ``interpolate_offset`` o = 0.1 (PyTorch then samples the source at (i + 0.5) * 37 / (g + o)
+  - 0.5, not at (i + 0.5) * 37 / g - 0.5: the published descriptors are those). Offset 0 gives
+  the reference's other branch (``size=(g, g)``), which is timm's ``resample_abs_pos_embed``.
+  The crop is square and fixed, so resampling once equals resampling at every forward.
 
 Tensors are cast to float32 after loading (a half-precision copy of the checkpoint loads too).
 
@@ -27,6 +31,8 @@ mean/std. Valid patch: crop-mask mean over the 14 x 14 patch > ``valid_thresh``.
 """
 
 from __future__ import annotations
+
+import math
 
 import torch
 import torch.nn.functional as F
@@ -47,10 +53,32 @@ DINOV2_ARCHS: dict[str, tuple[str, int, int]] = {
 DROPPED_KEYS = ("mask_token",)
 
 
-def convert_official_state_dict(state: dict, model) -> dict:
-    """Official DINOv2 state dict -> timm ``VisionTransformer`` keys (see the module doc)."""
-    from timm.layers import resample_abs_pos_embed
+def resample_pos_embed(pe: torch.Tensor, grid: int, interpolate_offset: float = 0.1
+                       ) -> torch.Tensor:
+    """``pos_embed`` [1, 1 + M * M, D] -> float32 [1, 1 + grid * grid, D] as DINOv2's
+    ``interpolate_pos_encoding`` (see the module doc): bicubic, no antialias, scale factor
+    (grid + offset) / M, or the output size when the offset is 0."""
+    pe = pe.float()
+    n, d = pe.shape[1] - 1, pe.shape[2]
+    m = int(math.isqrt(n))
+    if m * m != n:
+        raise ValueError(f"pos_embed {tuple(pe.shape)}: {n} patch positions are not a square")
+    if m == grid:
+        return pe
+    src = pe[:, 1:].reshape(1, m, m, d).permute(0, 3, 1, 2)
+    if interpolate_offset:
+        s = float(grid + interpolate_offset) / m
+        out = F.interpolate(src, scale_factor=(s, s), mode="bicubic", antialias=False)
+    else:
+        out = F.interpolate(src, size=(grid, grid), mode="bicubic", antialias=False)
+    if tuple(out.shape[-2:]) != (grid, grid):
+        raise ValueError(f"interpolate_offset={interpolate_offset}: {m} x {m} positions resample "
+                         f"to {tuple(out.shape[-2:])}, not {grid} x {grid}")
+    return torch.cat([pe[:, :1], out.permute(0, 2, 3, 1).reshape(1, grid * grid, d)], dim=1)
 
+
+def convert_official_state_dict(state: dict, model, interpolate_offset: float = 0.1) -> dict:
+    """Official DINOv2 state dict -> timm ``VisionTransformer`` keys (see the module doc)."""
     out = {}
     for k, v in state.items():
         if k in DROPPED_KEYS:
@@ -62,17 +90,16 @@ def convert_official_state_dict(state: dict, model) -> dict:
         out[k] = v
     if "pos_embed" in out:
         pe = out["pos_embed"]
-        grid = model.patch_embed.grid_size
-        n_old = pe.shape[1] - 1
-        if n_old != grid[0] * grid[1]:
-            out["pos_embed"] = resample_abs_pos_embed(
-                pe.float(), new_size=list(grid), num_prefix_tokens=1, interpolation="bicubic",
-                antialias=False, verbose=False)
+        gh, gw = model.patch_embed.grid_size
+        if gh != gw:
+            raise ValueError(f"patch grid {gh} x {gw}: DINOv2 crops are square")
+        if pe.shape[1] - 1 != gh * gw:
+            out["pos_embed"] = resample_pos_embed(pe, gh, interpolate_offset)
     return out
 
 
 def load_dinov2(name: str, checkpoint: str, crop_size: int = 224, device: str = "cpu",
-                config_key: str = "descriptor.checkpoint"):
+                config_key: str = "descriptor.checkpoint", interpolate_offset: float = 0.1):
     """timm DINOv2 ViT with the official weights, strictly loaded (see the module doc)."""
     import timm
 
@@ -86,7 +113,7 @@ def load_dinov2(name: str, checkpoint: str, crop_size: int = 224, device: str = 
     with torch.device("meta"):
         model = timm.create_model(timm_name, pretrained=False, img_size=crop_size,
                                   num_classes=0)
-    conv = convert_official_state_dict(state, model)
+    conv = convert_official_state_dict(state, model, interpolate_offset)
     try:
         model.load_state_dict(conv, strict=True, assign=True)
     except RuntimeError as e:
@@ -104,14 +131,13 @@ class Dinov2Descriptor(Descriptor):
 
     A subclass (``Dinov3Descriptor``) changes only what differs between the DINO versions:
     ``patch`` (px), ``n_prefix`` (tokens before the patches), ``archs`` (model name ->
-    (timm name, D, ...)), ``default_model`` and ``load`` (the checkpoint loader).
+    (timm name, D, ...)), ``default_model`` and ``load_model`` (the checkpoint loader).
     """
 
     patch = 14        # ViT patch side (px)
     n_prefix = 1      # tokens before the patch tokens: CLS
     archs = DINOV2_ARCHS
     default_model = "dinov2_vitl14"
-    load = staticmethod(load_dinov2)
 
     def __init__(
         self,
@@ -123,6 +149,7 @@ class Dinov2Descriptor(Descriptor):
         amp_dtype: str | None = "bfloat16",
         crop_fill: int = 0,
         device: str = "cpu",
+        interpolate_offset: float = 0.1,
     ) -> None:
         """
         Args:
@@ -139,6 +166,9 @@ class Dinov2Descriptor(Descriptor):
             crop_fill: grey value (0-255) of its crops outside the mask and in the padding
                 (``make_crops``; follows ``dataset.crop_fill``; 0 = black, CNOS).
             device: ``cpu`` or ``cuda``.
+            interpolate_offset: DINOv2 only: the offset of the position-embedding resampling
+                (DINOv2's hub models: 0.1, the default; 0: resample to the grid size, timm's
+                way; see the module doc). DINOv3 has no absolute position embedding.
         """
         model = model or self.default_model
         if crop_size % self.patch:
@@ -146,7 +176,8 @@ class Dinov2Descriptor(Descriptor):
                              f"{self.patch}")
         self.name = model
         self.device = torch.device(device)
-        self.model = self.load(model, checkpoint, crop_size, str(self.device))
+        self.interpolate_offset = float(interpolate_offset)
+        self.model = self.load_model(model, checkpoint, crop_size)
         self.crop_size = int(crop_size)
         self.crop_fill = int(crop_fill)
         self.grid = crop_size // self.patch
@@ -156,6 +187,10 @@ class Dinov2Descriptor(Descriptor):
         self.amp_dtype = getattr(torch, amp_dtype) if amp_dtype else None
         self._mean = torch.tensor(IMAGENET_MEAN, device=self.device).view(1, 3, 1, 1)
         self._std = torch.tensor(IMAGENET_STD, device=self.device).view(1, 3, 1, 1)
+
+    def load_model(self, model: str, checkpoint: str, crop_size: int):
+        return load_dinov2(model, checkpoint, crop_size, str(self.device),
+                           interpolate_offset=self.interpolate_offset)
 
     @torch.inference_mode()
     def describe(self, crops, masks):

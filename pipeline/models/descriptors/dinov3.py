@@ -126,4 +126,8 @@ class Dinov3Descriptor(Dinov2Descriptor):
     n_prefix = 1 + N_REGISTERS  # CLS + registers
     archs = DINOV3_ARCHS
     default_model = "dinov3_vitl16"
-    load = staticmethod(load_dinov3)
+
+    def load_model(self, model: str, checkpoint: str, crop_size: int):
+        # RoPE on the crop's own patch grid: no position embedding to resample
+        # (``interpolate_offset`` does not apply)
+        return load_dinov3(model, checkpoint, crop_size, str(self.device))
