@@ -8,3 +8,4 @@ valid_thresh: 0.5            # valid patch: crop-mask mean over the patch > this
 batch_size: 64
 amp_dtype: bfloat16          # CUDA autocast dtype; null = fp32 (the CPU is always fp32)
 crop_fill: ${oc.select:dataset.crop_fill,0}  # grey outside the mask in crops: dataset.crop_fill
+crop_style: cnos             # crops as CNOS makes them; project: the earlier way (docs/PARITY.md)

@@ -27,7 +27,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from pipeline.models.descriptors.base import Descriptor, as_tensor, valid_patches
+from pipeline.models.descriptors.base import Descriptor, as_tensor, check_crop_style, valid_patches
 
 
 def rgb_to_hsv(rgb: torch.Tensor) -> torch.Tensor:
@@ -80,6 +80,7 @@ class ClassicalDescriptor(Descriptor):
         valid_thresh: float = 0.5,
         batch_size: int = 32,
         crop_fill: int = 0,
+        crop_style: str = "cnos",
         device: str = "cpu",
     ) -> None:
         """
@@ -98,8 +99,12 @@ class ClassicalDescriptor(Descriptor):
             shape_grid: side of the silhouette occupancy grid (divides crop_size).
             valid_thresh: a patch is valid when the crop mask covers more than this of it.
             batch_size: crops per batch (memory).
-            crop_fill: grey value (0-255) of its crops outside the mask and in the padding
-                (``make_crops``; follows ``dataset.crop_fill``; 0 = black, CNOS).
+            crop_fill: grey value (0-255) outside the mask and in the padding of the
+                ``project`` style's crops and of CNOS's template crops (``make_crops``; follows
+                ``dataset.crop_fill``; CNOS's templates: 0 = black, grey on HOT3D; its
+                proposals carry the ImageNet mean whatever this is).
+            crop_style: ``cnos`` (CNOS's crops, the default) or ``project``
+                (``pipeline.models.crops``; docs/PARITY.md).
             device: ``cpu`` or ``cuda``.
         """
         if crop_size % patch_size:
@@ -107,6 +112,7 @@ class ClassicalDescriptor(Descriptor):
                              f"descriptor.patch_size={patch_size}")
         self.crop_size, self.patch_size = int(crop_size), int(patch_size)
         self.crop_fill = int(crop_fill)
+        self.crop_style = check_crop_style(crop_style)
         self.grid = crop_size // patch_size
         if self.grid % layout:
             raise ValueError(f"descriptor.layout={layout} must divide the patch grid {self.grid}")
