@@ -44,10 +44,22 @@ def _sync(device: torch.device) -> None:
         torch.cuda.synchronize(device)
 
 
+def resolve_scoring(scoring: str, source: str) -> str:
+    """``matching.scoring``: ``auto`` is ``cnos`` for CAD templates (the ``cnos-*`` rows: CNOS's
+    method) and ``gfreedet`` otherwise (the paper's global + local score)."""
+    if scoring == "auto":
+        return "cnos" if source == "cad" else "gfreedet"
+    if scoring not in ("gfreedet", "cnos"):
+        raise ValueError(f"matching.scoring={scoring!r}: expected auto, gfreedet or cnos")
+    return scoring
+
+
 def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
-                bank: TemplateBank, mcfg, what: str = "an image") -> ImageMatch:
+                bank: TemplateBank, mcfg, what: str = "an image",
+                source: str = "static") -> ImageMatch:
     """Detections of one image (``image`` uint8 [H, W, 3], already colour-converted);
-    ``what`` names the image in error messages."""
+    ``what`` names the image in error messages, ``source`` the template source
+    (``matching.scoring`` auto)."""
     dev = bank.cls.device
     _sync(dev)
     t0 = time.perf_counter()
@@ -84,11 +96,13 @@ def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
         val_l.append(v)
     _sync(dev)
     t_desc = time.perf_counter() - t0
+    scoring = resolve_scoring(str(mcfg.scoring), source)
     ms = score_proposals(torch.cat(cls_l), torch.cat(pat_l), torch.cat(val_l), bank,
-                         top_k=int(mcfg.top_k), visible_ratio=bool(mcfg.visible_ratio))
+                         top_k=int(mcfg.top_k), visible_ratio=bool(mcfg.visible_ratio),
+                         scoring=scoring, local_rule=str(mcfg.local_rule))
     boxes = torch.from_numpy(np.array(props.boxes_xywh, np.float32)).to(dev)
     det = select_detections(boxes, ms.score, ms.obj_id, float(mcfg.score_threshold),
-                            float(mcfg.nms_iou), int(mcfg.max_dets))
+                            float(mcfg.nms_iou), int(mcfg.max_dets), style=scoring)
     _sync(dev)
     return ImageMatch(det, time.perf_counter() - t0, n, t_desc)
 

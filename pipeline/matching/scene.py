@@ -83,7 +83,8 @@ class MatchScenes:
                 skip_item(image_item(sid, ip.im_id), e)
                 continue
             m = match_image(img, ip.proposals, self.state["desc"], self.state["bank"],
-                            cfg.matching, what=f"scene {sid} image {ip.im_id}")
+                            cfg.matching, what=f"scene {sid} image {ip.im_id}",
+                            source=str(cfg.templates.source))
             segs = None
             if cfg.matching.write_segmentation:
                 segs = [rle_encode(ip.proposals.masks[i]) for i in m.detections.proposal_index]

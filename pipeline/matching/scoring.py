@@ -12,6 +12,17 @@ templates t of object o (descriptors c_t, patches c_t,r, valid sets W_t), all un
                          ``visible_ratio`` is on (SAM-6D-style visible-ratio weighting;
                          the exact SAM-6D form is unconfirmed, off by default).
 
+``local_rule`` ``sam6d`` (default; SAM-6D 1c2543b ``Instance_Segmentation_Model/model/loss.py``
+``Similarity.compute_straight``, the closest published code of the local score): invalid
+patches are zero vectors, so an invalid template patch scores 0 in the max (max_r is then
+>= 0 whenever the template has one) and the mean over valid proposal patches is clamped to
+[0, 1]: l_n >= 0. ``masked``: the project's earlier rule, invalid template patches left out of
+the max and no clamp (l_n could be negative).
+
+``scoring`` ``cnos`` (CNOS bfa5a25 ``src/model/detector.py`` ``find_matched_proposals`` with
+``src/model/loss.py`` ``PairwiseSimilarity``): cosines clamped to [0, 1] before the top-K mean,
+and s_n = g_n,o* alone (no local score). ``gfreedet``: the paper's (g + l) / 2 above.
+
 ``score_reference`` computes the same with Python loops, for the tests.
 """
 
@@ -21,6 +32,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import torch
+
+SCORINGS = ("gfreedet", "cnos")
+LOCAL_RULES = ("sam6d", "masked")
 
 
 @dataclass
@@ -79,12 +93,22 @@ def score_proposals(
     top_k: int = 5,
     visible_ratio: bool = False,
     chunk: int = 64,
+    scoring: str = "gfreedet",
+    local_rule: str = "sam6d",
 ) -> MatchScores:
+    """Scores of every proposal (module doc); ``scoring`` gfreedet or cnos, ``local_rule``
+    sam6d or masked."""
+    if scoring not in SCORINGS:
+        raise ValueError(f"matching.scoring={scoring!r}: expected one of {SCORINGS}")
+    if local_rule not in LOCAL_RULES:
+        raise ValueError(f"matching.local_rule={local_rule!r}: expected one of {LOCAL_RULES}")
     dev = bank.cls.device
     q_cls = q_cls.to(dev, torch.float32)
     n = q_cls.shape[0]
     O, tmax = bank.index.shape
     sims = q_cls @ bank.cls.T  # [N, T]
+    if scoring == "cnos":
+        sims = sims.clamp(0.0, 1.0)
     pad = bank.index < 0
     idx = bank.index.clamp_min(0)
     s_obj = sims[:, idx]  # [N, O, Tmax]
@@ -102,18 +126,24 @@ def score_proposals(
     q_valid = q_valid.to(dev)
     local = torch.zeros(n, device=dev)
     ratio = torch.ones(n, device=dev)
+    if scoring == "cnos":
+        return MatchScores(o_idx, bank.obj_ids[o_idx], best_t, g, local, g, per_object)
     for i0 in range(0, n, chunk):
         qp = q_patches[i0:i0 + chunk].to(dev, torch.float32)
         qv = q_valid[i0:i0 + chunk]
         tp = bank.patches[best_t[i0:i0 + chunk]].float()  # [c, Q, Dp]
         tv = bank.valid[best_t[i0:i0 + chunk]]  # [c, Q]
         s = torch.bmm(qp, tp.transpose(1, 2))  # [c, P, Q]
-        s = s.masked_fill(~tv[:, None, :], float("-inf"))
+        if local_rule == "sam6d":  # invalid template patches: zero vectors, cosine 0
+            s = s.masked_fill(~tv[:, None, :], 0.0)
+        else:
+            s = s.masked_fill(~tv[:, None, :], float("-inf"))
         best = s.max(dim=2).values  # [c, P]; -inf when the template has no valid patch
         best = torch.where(torch.isfinite(best), best, torch.zeros_like(best))
         nv = qv.sum(dim=1)
-        local[i0:i0 + chunk] = torch.where(
+        loc = torch.where(
             nv > 0, (best * qv).sum(dim=1) / nv.clamp_min(1), torch.zeros_like(best[:, 0]))
+        local[i0:i0 + chunk] = loc.clamp(0.0, 1.0) if local_rule == "sam6d" else loc
         ratio[i0:i0 + chunk] = (nv.float() / tv.sum(dim=1).clamp_min(1).float()).clamp(max=1.0)
     final = (g + local) / 2
     if visible_ratio:
@@ -123,29 +153,40 @@ def score_proposals(
 
 def score_reference(q_cls: np.ndarray, q_patches: np.ndarray, q_valid: np.ndarray,
                     obj_of_row: np.ndarray, cls: np.ndarray, patches: np.ndarray,
-                    valid: np.ndarray, top_k: int = 5, visible_ratio: bool = False):
+                    valid: np.ndarray, top_k: int = 5, visible_ratio: bool = False,
+                    scoring: str = "gfreedet", local_rule: str = "sam6d"):
     """Loop version of ``score_proposals``: returns (obj_id [N], global [N], local [N],
     final [N], best_template [N]) as numpy arrays (float64)."""
+    clamp = (lambda v: min(max(v, 0.0), 1.0)) if scoring == "cnos" else (lambda v: v)
     objs = sorted(set(int(o) for o in obj_of_row))
     out = []
     for n in range(len(q_cls)):
         best_g, best_o = -np.inf, None
         for o in objs:
             rows = [i for i in range(len(obj_of_row)) if obj_of_row[i] == o]
-            s = sorted((float(np.dot(q_cls[n], cls[i])) for i in rows), reverse=True)
+            s = sorted((clamp(float(np.dot(q_cls[n], cls[i]))) for i in rows), reverse=True)
             g = sum(s[:top_k]) / min(top_k, len(s))
             if g > best_g:
                 best_g, best_o = g, o
         rows = [i for i in range(len(obj_of_row)) if obj_of_row[i] == best_o]
-        t = max(rows, key=lambda i: (float(np.dot(q_cls[n], cls[i])), -i))
+        t = max(rows, key=lambda i: (clamp(float(np.dot(q_cls[n], cls[i]))), -i))
+        if scoring == "cnos":
+            out.append((best_o, best_g, 0.0, best_g, t))
+            continue
         vals = []
         for p in range(q_patches.shape[1]):
             if not q_valid[n, p]:
                 continue
-            m = [float(np.dot(q_patches[n, p], patches[t, r])) for r in range(patches.shape[1])
-                 if valid[t, r]]
+            if local_rule == "sam6d":  # an invalid template patch is a zero vector: 0
+                m = [float(np.dot(q_patches[n, p], patches[t, r])) if valid[t, r] else 0.0
+                     for r in range(patches.shape[1])]
+            else:
+                m = [float(np.dot(q_patches[n, p], patches[t, r]))
+                     for r in range(patches.shape[1]) if valid[t, r]]
             vals.append(max(m) if m else 0.0)
         loc = sum(vals) / len(vals) if vals else 0.0
+        if local_rule == "sam6d":
+            loc = min(max(loc, 0.0), 1.0)
         fin = (best_g + loc) / 2
         if visible_ratio:
             fin *= min(1.0, q_valid[n].sum() / max(valid[t].sum(), 1))

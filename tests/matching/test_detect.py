@@ -55,3 +55,52 @@ def test_records_and_sorting():
     mixed = [dict(r, image_id=i) for i in (2, 1) for r in recs]
     s = sort_records(mixed)
     assert [(r["image_id"], r["category_id"]) for r in s] == [(1, 2), (1, 4), (2, 2), (2, 4)]
+
+
+def cnos_select(boxes_xyxy: torch.Tensor, scores: torch.Tensor, objs: torch.Tensor,
+                thr: float, nms_iou: float, max_n: int):
+    """Written from CNOS bfa5a25 ``src/model/detector.py`` (``find_matched_proposals``: score >
+    ``confidence_thresh``, ``torch.topk`` of ``max_num_instances`` when more) and
+    ``src/model/utils.py`` (``Detections``: boxes ``.long()``; ``apply_nms_per_object_id``:
+    torchvision NMS per object; ``save_to_file``: ``xyxy_to_xywh`` = [x1, y1, x2 - x1, y2 - y1]):
+    the set of (object, score, box) it writes."""
+    import torchvision
+
+    idx = torch.arange(len(scores))[scores > thr]
+    if len(idx) > max_n:
+        idx = idx[torch.topk(scores[idx], k=max_n)[1]]
+    b, s, o = boxes_xyxy[idx].long(), scores[idx], objs[idx]
+    keep = []
+    for oid in torch.unique(o):
+        sel = torch.arange(len(o))[o == oid]
+        keep.append(sel[torchvision.ops.nms(b[sel].float(), s[sel].float(), nms_iou)])
+    keep = torch.cat(keep)
+    b = b[keep].numpy()
+    xywh = np.stack([b[:, 0], b[:, 1], b[:, 2] - b[:, 0], b[:, 3] - b[:, 1]], axis=1)
+    return sorted(zip(o[keep].tolist(), s[keep].tolist(), map(tuple, xywh.tolist()),
+                      strict=True))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_cnos_selection_equals_cnos(seed):
+    """``style`` cnos against CNOS's selection on tight mask boxes (BOP xywh, w = max - min + 1;
+    CNOS's inclusive xyxy = segment-anything's mask box): 160 proposals (more than 100 pass
+    the threshold, so the top 100 are taken before the NMS), distinct scores."""
+    rng = np.random.default_rng(seed)
+    n = 160
+    x0 = rng.integers(0, 200, (n, 2))
+    wh = rng.integers(1, 60, (n, 2))
+    x0[n // 2:] = x0[:n // 2] + rng.integers(-3, 4, (n // 2, 2))  # near-duplicates
+    xywh = torch.from_numpy(np.concatenate([x0, wh], 1)).float()
+    inclusive = torch.cat([xywh[:, :2], xywh[:, :2] + xywh[:, 2:] - 1], 1)
+    scores = torch.from_numpy(rng.permutation(n) / n * 0.8 + 0.1).float()
+    objs = torch.from_numpy(rng.integers(0, 4, n))
+    det = select_detections(xywh, scores, objs, 0.15, 0.25, 100, style="cnos")
+    got = sorted(zip(det.obj_ids.tolist(), det.scores.tolist(),
+                     map(tuple, det.boxes_xywh.tolist()), strict=True))
+    assert got == cnos_select(inclusive, scores, objs, 0.15, 0.25, 100)
+    assert int((scores > 0.15).sum()) > 100
+    bop = select_detections(xywh, scores, objs, 0.15, 0.25, 100)  # the gfreedet rows
+    assert sorted(bop.proposal_index.tolist()) != sorted(det.proposal_index.tolist())
+    np.testing.assert_array_equal(det.boxes_xywh[:, 2:] + 1,
+                                  xywh[det.proposal_index, 2:].numpy())  # 1 px narrower
