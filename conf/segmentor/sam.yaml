@@ -18,3 +18,5 @@ resize_width: 640            # CNOS runs SAM at width 640; null = full resolutio
 min_box_frac: 0.05           # drop box area fraction <= 0.05^2 (CNOS)
 min_mask_frac: 3.0e-4        # drop mask area fraction <= 3e-4 (CNOS)
 max_proposals: null
+mask_upsample: bilinear      # masks back to the image as CNOS: bilinear (nearest: the earlier way)
+mask_threshold: 0.5          # CNOS keeps soft values; binary here: > 0.5 (0: CNOS's saved masks)

@@ -53,10 +53,9 @@ def test_vit_b_loader_equals_library_loader_and_amg_runs(vit_b_file):
                                                             interpolation=cv2.INTER_LINEAR))
     out = seen["out"]
     assert len(out) > 0 and all(o["segmentation"].shape == (96, 160) for o in out)
-    # ... and the proposals are its masks upsampled nearest to the image, size-filtered (CNOS)
-    # and sorted by predicted IoU, each with its mask's tight +1 box
-    up = np.stack([cv2.resize(o["segmentation"].astype(np.uint8), (200, 120),
-                              interpolation=cv2.INTER_NEAREST) for o in out]) > 0
+    # ... and the proposals are its masks upsampled bilinearly to the image (> 0.5), size-filtered
+    # (CNOS) and sorted by predicted IoU, each with its mask's tight +1 box
+    up = cnos_upsample(np.stack([o["segmentation"] for o in out]), 120, 200) > 0.5
     ref = size_filter(Proposals.from_masks(up, np.array([o["predicted_iou"] for o in out],
                                                         np.float32)), 0.05, 3e-4)
     ref = ref.select(np.argsort(-ref.scores, kind="stable"))
@@ -65,6 +64,32 @@ def test_vit_b_loader_equals_library_loader_and_amg_runs(vit_b_file):
     np.testing.assert_array_equal(props.scores, ref.scores)
     assert np.all(np.diff(props.scores) <= 0)
     np.testing.assert_array_equal(props.boxes_xywh, bboxes_plus1(props.masks))
+
+
+def cnos_upsample(masks: np.ndarray, h: int, w: int) -> np.ndarray:
+    """Written from CNOS bfa5a25 ``src/model/sam.py`` ``postprocess_resize``: the soft masks
+    CNOS keeps (bilinear, align_corners False), float [M, h, w]."""
+    return torch.nn.functional.interpolate(torch.from_numpy(masks)[:, None].float(), size=(h, w),
+                                           mode="bilinear", align_corners=False)[:, 0].numpy()
+
+
+def test_mask_upsampling_as_cnos_and_the_earlier_nearest():
+    """``upsample_masks``: bilinear > threshold equals CNOS's soft masks thresholded (0.5, and
+    0 = CNOS's saved masks); ``nearest`` is the earlier way and differs on the edges."""
+    from pipeline.models.segmenters.sam import upsample_masks
+
+    rng = np.random.default_rng(2)
+    m = np.zeros((20, 48, 80), bool)
+    for i in range(20):
+        cv2.circle(m[i].view(np.uint8), (int(rng.integers(0, 80)), int(rng.integers(0, 48))),
+                   int(rng.integers(2, 20)), 1, -1)
+    soft = cnos_upsample(m, 120, 200)
+    assert ((soft > 0) & (soft < 1)).any()  # CNOS's masks are soft on the edges
+    for thr in (0.5, 0.0):
+        np.testing.assert_array_equal(upsample_masks(m, 120, 200, "bilinear", thr, chunk=7),
+                                      soft > thr)
+    near = upsample_masks(m, 120, 200, "nearest")
+    assert (near != (soft > 0)).any() and (near != (soft > 0.5)).any()
 
 
 class _Generator:
@@ -98,13 +123,13 @@ def test_propose_resizes_filters_and_sorts_the_generator_masks(vit_b_file):
     props = seg.propose(img, ImageContext(1, 0))
     np.testing.assert_array_equal(seg.amg.images[0], cv2.resize(img, (80, 48),
                                                                 interpolation=cv2.INTER_LINEAR))
-    # kept by predicted IoU, upsampled nearest (x 2.5) to the image
-    up = np.stack([cv2.resize(records[k]["segmentation"].astype(np.uint8), (200, 120),
-                              interpolation=cv2.INTER_NEAREST) > 0 for k in (1, 4, 0)])
+    # kept by predicted IoU, upsampled (x 2.5) to the image as CNOS (bilinear, > 0.5)
+    up = cnos_upsample(np.stack([records[k]["segmentation"] for k in (1, 4, 0)]), 120,
+                       200) > 0.5
     np.testing.assert_array_equal(props.masks, up)
     np.testing.assert_array_equal(props.scores, np.float32([0.9, 0.7, 0.5]))
     np.testing.assert_array_equal(props.boxes_xywh, bboxes_plus1(up))
-    assert props.boxes_xywh[1].tolist() == [113, 50, 75, 63]  # cols 45..74 -> 113..187
+    assert props.boxes_xywh[1].tolist() == [113, 50, 74, 62]  # cols 45..74 -> 113..186 (> 0.5)
     seg.max_proposals = 2  # the best two
     np.testing.assert_array_equal(seg.propose(img, ImageContext(1, 0)).masks, up[:2])
     gray = seg.propose(img[..., 0], ImageContext(1, 0))  # gray: three equal channels

@@ -8,6 +8,13 @@ checkpoint key used, every model key present). The two non-persistent buffers
 
 CNOS runs SAM on the image resized to a width of 640 px (``resize_width``) and upsamples the
 masks back; the thresholds default to CNOS's (``conf/segmentor/sam.yaml``).
+
+Upsampling (``mask_upsample``): ``bilinear`` (default) as CNOS bfa5a25 ``src/model/sam.py``
+``postprocess_resize``: ``F.interpolate(masks.float(), size=(H, W), mode="bilinear",
+align_corners=False)``. CNOS keeps the soft values (its crops multiply the image by them, its
+saved masks are the values > 0); a proposal here is a binary mask, the values >
+``mask_threshold`` (0.5: the binary mask nearest to the soft weights its crops use; 0: the
+masks CNOS saves). ``nearest``: the earlier nearest-neighbour upsampling (cv2).
 """
 
 from __future__ import annotations
@@ -27,6 +34,24 @@ from pipeline.models.segmenters.base import (
 SAM_PIXEL_MEAN = (123.675, 116.28, 103.53)
 SAM_PIXEL_STD = (58.395, 57.12, 57.375)
 SAM_MODEL_TYPES = ("vit_h", "vit_l", "vit_b")
+MASK_UPSAMPLES = ("bilinear", "nearest")
+
+
+def upsample_masks(masks: np.ndarray, height: int, width: int, mode: str = "bilinear",
+                   threshold: float = 0.5, chunk: int = 16) -> np.ndarray:
+    """Work-resolution masks bool [M, h, w] -> bool [M, height, width] (module doc)."""
+    if mode == "nearest":
+        return np.stack([cv2.resize(m.astype(np.uint8), (width, height),
+                                    interpolation=cv2.INTER_NEAREST) for m in masks]) > 0
+    import torch
+    import torch.nn.functional as F
+
+    out = np.empty((len(masks), height, width), bool)
+    for i in range(0, len(masks), chunk):
+        m = torch.from_numpy(np.ascontiguousarray(masks[i:i + chunk]))[:, None].float()
+        up = F.interpolate(m, size=(height, width), mode="bilinear", align_corners=False)
+        out[i:i + chunk] = (up[:, 0] > threshold).numpy()
+    return out
 
 
 def load_sam(model_type: str, checkpoint: str, device: str = "cpu",
@@ -81,6 +106,8 @@ class SamSegmenter(Segmenter):
         min_box_frac: float = 0.05,
         min_mask_frac: float = 3e-4,
         max_proposals: int | None = None,
+        mask_upsample: str = "bilinear",
+        mask_threshold: float = 0.5,
         device: str = "cpu",
     ) -> None:
         """
@@ -102,6 +129,9 @@ class SamSegmenter(Segmenter):
             min_box_frac: CNOS box filter, box area fraction must exceed min_box_frac ** 2.
             min_mask_frac: CNOS mask filter, mask area fraction must exceed this.
             max_proposals: keep at most this many (highest predicted IoU); None = all.
+            mask_upsample: ``bilinear`` (CNOS) or ``nearest`` (module doc).
+            mask_threshold: bilinear only: a pixel is in the mask when its upsampled value
+                exceeds this.
             device: ``cpu`` or ``cuda``.
         """
         from segment_anything import SamAutomaticMaskGenerator
@@ -119,6 +149,11 @@ class SamSegmenter(Segmenter):
         self.min_box_frac = float(min_box_frac)
         self.min_mask_frac = float(min_mask_frac)
         self.max_proposals = max_proposals
+        if mask_upsample not in MASK_UPSAMPLES:
+            raise ValueError(f"segmentor.mask_upsample={mask_upsample!r}: expected one of "
+                             f"{MASK_UPSAMPLES}")
+        self.mask_upsample = mask_upsample
+        self.mask_threshold = float(mask_threshold)
 
     def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:
         import torch
@@ -131,8 +166,7 @@ class SamSegmenter(Segmenter):
             return Proposals.empty(H, W)
         masks = np.stack([o["segmentation"] for o in out])
         if masks.shape[1:] != (H, W):
-            masks = np.stack([cv2.resize(m.astype(np.uint8), (W, H),
-                                         interpolation=cv2.INTER_NEAREST) for m in masks]) > 0
+            masks = upsample_masks(masks, H, W, self.mask_upsample, self.mask_threshold)
         scores = np.array([o["predicted_iou"] for o in out], np.float32)
         props = size_filter(Proposals.from_masks(masks, scores), self.min_box_frac,
                             self.min_mask_frac)
