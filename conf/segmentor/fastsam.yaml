@@ -20,3 +20,5 @@ runtime: auto                # onnxruntime | torch | auto (see above)
 autocast: null               # null | bf16 | fp16 (runtime torch on CUDA)
 min_box_frac: 0.05
 min_mask_frac: 3.0e-4
+box_source: regressed        # CNOS: the network's boxes (as integers); mask: the mask's tight box
+cnos_bgr_quirk: false        # true: channels reversed as CNOS's call feeds ultralytics (docs/PARITY.md)

@@ -70,7 +70,7 @@ def test_fastsam_onnx_end_to_end(fastsam_like_onnx):
     from pipeline.models.segmenters.fastsam import FastSamSegmenter
 
     seg = FastSamSegmenter(str(fastsam_like_onnx), conf=0.5, iou=0.9, max_det=50,
-                           intra_op_threads=1)
+                           intra_op_threads=1, box_source="mask")
     rng = np.random.default_rng(0)
     img = rng.integers(0, 255, (300, 400, 3)).astype(np.uint8)
     out0, out1, lb = seg.raw(img)
@@ -291,3 +291,107 @@ def test_fastsam_torch_runtime_cuda_matches_cpu_onnxruntime(fastsam_like_onnx, m
                            autocast="bf16", **kw)
     out0, out1, _ = amp.raw(_images()[0])
     assert out0.dtype == np.float32 and out0.shape == (1, 37, 8400)
+
+
+def ul84_decode_geometry(out0: np.ndarray, protos: np.ndarray, h: int, w: int, size: int,
+                         keep: np.ndarray):
+    """Written from ultralytics 8.4.190 ``ultralytics/utils/ops.py``: ``scale_boxes`` (the
+    LetterBox's rounded size new_h, new_w; gains new / old per axis; pad round(d / 2 - 0.1);
+    clip) and ``process_mask_native`` (f = 4 // gcd(4, pad | pad // 2) bilinear upsampling,
+    ``scale_masks``' content crop and bilinear resize, > 0, ``crop_mask`` x1 <= col < x2) for
+    the anchors ``keep``: (boxes xyxy [K, 4], masks bool [K, h, w])."""
+    import math
+
+    import torch.nn.functional as F
+
+    pred = torch.from_numpy(out0[0].T[keep]).double()
+    xy, wh = pred[:, :2], pred[:, 2:4]
+    b = torch.cat([xy - wh / 2, xy + wh / 2], 1)
+    gain = min(size / h, size / w)
+    new_h, new_w = (max(round(x * gain), 1) for x in (h, w))
+    pad_x, pad_y = round((size - new_w) / 2 - 0.1), round((size - new_h) / 2 - 0.1)
+    b[:, [0, 2]] = ((b[:, [0, 2]] - pad_x) / (new_w / w)).clamp(0, w)
+    b[:, [1, 3]] = ((b[:, [1, 3]] - pad_y) / (new_h / h)).clamp(0, h)
+    p = torch.from_numpy(protos[0]).float()
+    c, mh, mw = p.shape
+    m = (pred[:, 5:].float() @ p.view(c, -1)).view(1, -1, mh, mw)
+    g = min(4 * mh / h, 4 * mw / w)
+    pad = (4 * mh - max(round(h * g), 1)) | (4 * mw - max(round(w * g), 1))
+    f = 4 // math.gcd(4, pad | pad // 2)
+    if f > 1:
+        m = F.interpolate(m, scale_factor=f, mode="bilinear")
+    i1h, i1w = m.shape[2:]
+    g = min(i1h / h, i1w / w)
+    ch, cw = max(round(h * g), 1), max(round(w * g), 1)
+    top, left = round((i1h - ch) / 2 - 0.1), round((i1w - cw) / 2 - 0.1)
+    m = F.interpolate(m[..., top:top + ch, left:left + cw], (h, w), mode="bilinear")[0] > 0
+    bf = b.float()
+    r = torch.arange(w, dtype=torch.float32)[None, None]
+    cc = torch.arange(h, dtype=torch.float32)[None, :, None]
+    m &= (r >= bf[:, 0, None, None]) & (r < bf[:, 2, None, None])
+    m &= (cc >= bf[:, 1, None, None]) & (cc < bf[:, 3, None, None])
+    return b.float(), m
+
+
+@pytest.mark.parametrize("hw", [(480, 640), (500, 700), (563, 1000), (720, 1280)])
+def test_decode_equals_ultralytics_84_geometry(hw):
+    """Boxes and masks of ``decode`` against ultralytics 8.4's box scaling and prototype crop on
+    random outputs, for letterbox paddings that are a multiple of 4 px (640 x 480, 1280 x 720)
+    and that are not (700 x 500: 183 px, prototypes upsampled 4x); at 1000 x 563 the letterbox
+    rounds 360.32 px to 360, so its y gain is 360 / 563, not 0.64 (the boxes)."""
+    h, w = hw
+    rng = np.random.default_rng(h)
+    _, lb = letterbox(np.zeros((h, w, 3), np.uint8), 640)
+    n = 8400
+    out0 = np.zeros((1, 37, n), np.float32)
+    k = 40
+    idx = rng.choice(n, k, replace=False)
+    cx, cy = rng.uniform(50, 590, k), rng.uniform(lb.pad_y + 10, 640 - lb.pad_y - 10, k)
+    out0[0, 0, idx], out0[0, 1, idx] = cx, cy
+    out0[0, 2, idx], out0[0, 3, idx] = rng.uniform(20, 300, k), rng.uniform(20, 300, k)
+    out0[0, 4, idx] = np.sort(rng.uniform(0.3, 0.99, k))[::-1]
+    out0[0, 5:, idx] = rng.normal(size=(k, 32))
+    protos = rng.normal(size=(1, 32, 160, 160)).astype(np.float32)
+    det = decode(torch.from_numpy(out0), torch.from_numpy(protos), lb, conf=0.25, iou=0.99,
+                 max_det=200)
+    order = idx[np.argsort(-out0[0, 4, idx], kind="stable")]
+    assert len(det.scores) == k
+    ref_b, ref_m = ul84_decode_geometry(out0, protos, h, w, 640, order)
+    assert (det.boxes_xyxy - ref_b).abs().max() < 1e-3
+    assert torch.equal(det.masks, ref_m)
+
+
+def test_fastsam_boxes_and_channel_quirk(fastsam_like_onnx):
+    """``box_source`` regressed (default): the network's boxes truncated to integers as CNOS's
+    ``Detections`` does, in BOP's +1 convention; ``mask``: the masks' tight boxes. The
+    ``cnos_bgr_quirk`` reverses the channels the graph gets (off by default)."""
+    from pipeline.masks import bboxes_plus1
+    from pipeline.models.segmenters.fastsam import FastSamSegmenter, integer_boxes_xywh
+    from pipeline.models.segmenters.yolo_seg import decode as decode_
+
+    seg = FastSamSegmenter(str(fastsam_like_onnx), imgsz=640, conf=0.0, iou=0.9,
+                           min_box_frac=0.0, min_mask_frac=0.0, runtime="onnxruntime")
+    assert seg.box_source == "regressed" and not seg.cnos_bgr_quirk
+    rng = np.random.default_rng(1)
+    img = rng.integers(0, 255, (300, 400, 3)).astype(np.uint8)
+    props = seg.propose(img, ImageContext(1, 0))
+    out0, out1, lb = seg._graph(img)
+    det = decode_(out0, out1, lb, conf=0.0, iou=0.9, max_det=seg.max_det)
+    b = det.boxes_xyxy.numpy().astype(np.int64)  # torch .long(): truncation (boxes >= 0)
+    want = np.stack([b[:, 0], b[:, 1], b[:, 2] - b[:, 0] + 1, b[:, 3] - b[:, 1] + 1], 1)
+    nonempty = np.flatnonzero(det.masks.numpy().any(axis=(1, 2)))  # the size filter's > 0
+    keep = nonempty[np.argsort(-det.scores.numpy()[nonempty], kind="stable")]
+    assert len(props) > 0
+    np.testing.assert_array_equal(props.boxes_xywh, want[keep].astype(np.float32))
+    np.testing.assert_array_equal(integer_boxes_xywh(np.array([[1.9, 2.2, 10.99, 4.0]])),
+                                  [[1, 2, 10, 3]])
+    seg.box_source = "mask"
+    props_m = seg.propose(img, ImageContext(1, 0))
+    np.testing.assert_array_equal(props_m.boxes_xywh, bboxes_plus1(props_m.masks))
+    seen = []
+    run = seg.session.run
+    seg.session.run = lambda names, feed: (seen.append(feed["images"]), run(names, feed))[1]
+    seg.propose(img, ImageContext(1, 0))
+    seg.cnos_bgr_quirk = True
+    seg.propose(img, ImageContext(1, 0))
+    np.testing.assert_array_equal(seen[1], seen[0][:, ::-1])

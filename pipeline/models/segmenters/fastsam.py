@@ -19,6 +19,20 @@ Runtimes (``runtime``), both giving the graph's raw ``output0`` / ``output1``:
   ``CUDAExecutionProvider``, else ``onnxruntime``.
 
 Post-processing runs in torch on the same device.
+
+Boxes (``box_source``): ``regressed`` (default) as CNOS bfa5a25 uses FastSAM
+(``src/model/fast_sam.py`` keeps ``boxes.data[:, :4]``, the network's regressed boxes, and
+``src/model/utils.py`` ``Detections`` truncates them to integers): the proposal box is that
+integer box ``(x1, y1, x2, y2)`` written in BOP's convention ``[x1, y1, x2 - x1 + 1,
+y2 - y1 + 1]``, so that CNOS's crop and NMS (``descriptor.crop_style`` cnos,
+``matching.scoring`` cnos) see CNOS's ``x2, y2``. ``mask``: the tight box of the mask (the
+earlier way; REFERENCE.md section 2.9). The proposals of one segmenter serve both rows: the
+``gfreedet-*`` rows get the regressed box too unless ``box_source: mask``.
+
+``cnos_bgr_quirk`` (default off): CNOS hands ultralytics its RGB array, which ultralytics takes
+for BGR and flips, so CNOS's FastSAM sees the image's channels reversed. On, the image's
+channels are reversed before the letterbox, to reproduce CNOS's published FastSAM numbers;
+off, the network gets RGB as it was trained.
 """
 
 from __future__ import annotations
@@ -35,8 +49,17 @@ from pipeline.models.segmenters.yolo_seg import decode, letterbox, to_input
 INPUT_NAME = "images"
 OUTPUT_NAMES = ("output0", "output1")
 RUNTIMES = ("onnxruntime", "torch", "auto")
+BOX_SOURCES = ("regressed", "mask")
 AUTOCAST_DTYPES = {"bf16": "bfloat16", "bfloat16": "bfloat16", "fp16": "float16",
                    "float16": "float16"}
+
+
+def integer_boxes_xywh(boxes_xyxy: np.ndarray) -> np.ndarray:
+    """float [K, 4] xyxy -> float32 [K, 4]: CNOS's integer box (``.long()``: truncated) in BOP's
+    convention ``[x1, y1, x2 - x1 + 1, y2 - y1 + 1]``."""
+    b = np.trunc(np.asarray(boxes_xyxy, np.float64)).reshape(-1, 4)
+    return np.stack([b[:, 0], b[:, 1], b[:, 2] - b[:, 0] + 1, b[:, 3] - b[:, 1] + 1],
+                    axis=1).astype(np.float32)
 
 
 def ort_has_cuda() -> bool:
@@ -175,6 +198,8 @@ class FastSamSegmenter(Segmenter):
         min_mask_frac: float = 3e-4,
         runtime: str = "auto",
         autocast: str | None = None,
+        box_source: str = "regressed",
+        cnos_bgr_quirk: bool = False,
         device: str = "cpu",
     ) -> None:
         """
@@ -194,6 +219,10 @@ class FastSamSegmenter(Segmenter):
             runtime: ``onnxruntime``, ``torch`` (onnx2torch) or ``auto`` (module docstring).
             autocast: ``None`` (float32), ``bf16`` or ``fp16``: CUDA autocast of the torch
                 runtime (ignored with a warning elsewhere).
+            box_source: ``regressed`` (CNOS: the network's boxes, as integers) or ``mask``
+                (the tight box of the mask); module doc.
+            cnos_bgr_quirk: reverse the image's channels first, as CNOS's call feeds
+                ultralytics (module doc; off by default).
             device: ``cpu`` or ``cuda``.
         """
         path = require_checkpoint(checkpoint, "segmentor.checkpoint", model_name)
@@ -222,6 +251,11 @@ class FastSamSegmenter(Segmenter):
         self.letterbox_fill = int(letterbox_fill)
         self.min_box_frac = float(min_box_frac)
         self.min_mask_frac = float(min_mask_frac)
+        if box_source not in BOX_SOURCES:
+            raise ValueError(f"segmentor.box_source={box_source!r}: expected one of "
+                             f"{BOX_SOURCES}")
+        self.box_source = box_source
+        self.cnos_bgr_quirk = bool(cnos_bgr_quirk)
 
     def _graph(self, image: np.ndarray):
         """Letterbox + graph: output0, output1 as torch tensors on ``self.device``, Letterbox."""
@@ -229,6 +263,8 @@ class FastSamSegmenter(Segmenter):
 
         if image.ndim == 2:
             image = np.repeat(image[..., None], 3, axis=2)
+        if self.cnos_bgr_quirk:
+            image = np.ascontiguousarray(image[..., ::-1])
         lb_img, lb = letterbox(image, self.imgsz, self.letterbox_fill)
         x = to_input(lb_img)
         if self.runtime == "torch":
@@ -251,7 +287,11 @@ class FastSamSegmenter(Segmenter):
                      mask_threshold=self.mask_threshold, num_masks=self.num_masks,
                      agnostic=self.agnostic)
         masks = det.masks.cpu().numpy()
-        props = Proposals.from_masks(masks, det.scores.cpu().numpy())
+        if self.box_source == "regressed":
+            props = Proposals(masks, integer_boxes_xywh(det.boxes_xyxy.cpu().numpy()),
+                              det.scores.cpu().numpy().astype(np.float32))
+        else:
+            props = Proposals.from_masks(masks, det.scores.cpu().numpy())
         props = self.filter(props)
         return props.select(np.argsort(-props.scores, kind="stable"))
 

@@ -9,16 +9,23 @@ letterboxed, / 255) to
   A = (S/8)^2 + (S/16)^2 + (S/32)^2 = 8400 at S = 640.
 - ``output1`` [1, nm, S/4, S/4]: mask prototypes P.
 
-Decoding (ultralytics ``non_max_suppression`` + ``process_mask_native``):
+Decoding (ultralytics 8.4.190 ``non_max_suppression``, ``scale_boxes`` and
+``process_mask_native`` / ``scale_masks``, ``ultralytics/utils/ops.py``):
 
 1. keep anchors with conf = max_c p_c > ``conf``; box xywh -> xyxy;
 2. greedy NMS at IoU ``iou``, class-agnostic (``agnostic``, always so for nc = 1) or, as
    ultralytics' default, only between boxes of the same best class; the ``max_det`` best
    remain;
-3. mask logits L_k = c_k . P (over the nm channels) at S/4 resolution; the letterbox padding is
-   cut away, L_k is resized bilinearly to the original image, zeroed outside the detection's
-   box (in image pixels), and the mask is sigmoid(L_k) > ``mask_threshold``;
-4. boxes un-letterboxed: x = (x' - pad_x) / r, clipped to the image.
+3. boxes un-letterboxed with the letterbox's own per-axis gains: x = (x' - pad_x) / g_x,
+   g_x = round(W r) / W (g_y likewise), clipped to [0, W] x [0, H];
+4. mask logits L_k = c_k . P (over the nm channels) at S/4 resolution; when the letterbox
+   padding (S - round(W r)) | (S - round(H r)) is not a multiple of 4 px the logits are first
+   upsampled bilinearly by f = 4 // gcd(4, pad | pad // 2) (2 or 4) so that the padding is cut
+   on whole pixels; the content rows top = round(pad_h - 0.1) .. top + round(H g) (g = the
+   prototype-to-image gain, columns likewise) are kept, resized bilinearly to the original
+   image, zeroed outside the detection's box (x1 <= col < x2), and the mask is sigmoid(L_k) >
+   ``mask_threshold``. (Up to ultralytics 8.3 the padding was cut at int(pad) / int(S/4 - pad)
+   on the prototypes themselves, which differs for such paddings.)
 """
 
 from __future__ import annotations
@@ -75,6 +82,23 @@ class SegDetections:
     masks: torch.Tensor  # bool [K, H, W]
 
 
+def proto_crop(sm_h: int, sm_w: int, height: int, width: int
+               ) -> tuple[int, tuple[int, int, int, int]]:
+    """ultralytics 8.4 ``process_mask_native`` + ``scale_masks`` geometry (module doc, step 4):
+    the upsampling f of the prototypes and the content rows / columns (top, bottom, left,
+    right) of the f-times upsampled prototypes, for an image of ``height`` x ``width``."""
+    import math
+
+    gain = min(4 * sm_h / height, 4 * sm_w / width)
+    pad = (4 * sm_h - max(round(height * gain), 1)) | (4 * sm_w - max(round(width * gain), 1))
+    f = 4 // math.gcd(4, pad | pad // 2)
+    h1, w1 = f * sm_h, f * sm_w
+    g = min(h1 / height, w1 / width)
+    ch, cw = max(round(height * g), 1), max(round(width * g), 1)
+    top, left = round((h1 - ch) / 2 - 0.1), round((w1 - cw) / 2 - 0.1)
+    return f, (top, top + ch, left, left + cw)
+
+
 def decode(
     output0: torch.Tensor,  # [1, 4 + nc + nm, A]
     output1: torch.Tensor,  # [1, nm, Sm, Sm]
@@ -102,14 +126,36 @@ def decode(
                max_keep=max_det)
     boxes, score, coef = boxes[keep], score[keep], pred[keep, 4 + nc:]
     H, W = lb.height, lb.width
-    # un-letterbox the boxes
+    # un-letterbox the boxes (scale_boxes: the letterbox's rounded size gives per-axis gains)
+    gx = max(int(round(W * lb.ratio)), 1) / W
+    gy = max(int(round(H * lb.ratio)), 1) / H
     bx = boxes.clone()
-    bx[:, [0, 2]] = ((bx[:, [0, 2]] - lb.pad_x) / lb.ratio).clamp(0, W)
-    bx[:, [1, 3]] = ((bx[:, [1, 3]] - lb.pad_y) / lb.ratio).clamp(0, H)
+    bx[:, [0, 2]] = ((bx[:, [0, 2]] - lb.pad_x) / gx).clamp(0, W)
+    bx[:, [1, 3]] = ((bx[:, [1, 3]] - lb.pad_y) / gy).clamp(0, H)
     k = bx.shape[0]
     masks = torch.zeros((k, H, W), dtype=torch.bool, device=output0.device)
     if k == 0:
         return SegDetections(bx, score, masks)
+    protos = output1[0].float()  # [nm, Sm, Sm]
+    nm, sm_h, sm_w = protos.shape
+    f, (top, bottom, left, right) = proto_crop(sm_h, sm_w, H, W)
+    logit_thr = float(np.log(mask_threshold / (1.0 - mask_threshold)))
+    cols = torch.arange(W, device=output0.device, dtype=torch.float32)[None, None, :]
+    rows = torch.arange(H, device=output0.device, dtype=torch.float32)[None, :, None]
+    for i0 in range(0, k, chunk):
+        c = coef[i0:i0 + chunk]  # [c, nm]
+        logits = (c @ protos.reshape(nm, -1)).reshape(1, -1, sm_h, sm_w)
+        if f > 1:
+            logits = F.interpolate(logits, scale_factor=f, mode="bilinear")
+        if logits.shape[-2:] != (H, W):
+            logits = F.interpolate(logits[..., top:bottom, left:right], size=(H, W),
+                                   mode="bilinear", align_corners=False)
+        logits = logits[0]
+        b = bx[i0:i0 + chunk]
+        inside = ((cols >= b[:, 0, None, None]) & (cols < b[:, 2, None, None])
+                  & (rows >= b[:, 1, None, None]) & (rows < b[:, 3, None, None]))
+        masks[i0:i0 + chunk] = (logits > logit_thr) & inside
+    return SegDetections(bx, score, masks)
     protos = output1[0].float()  # [nm, Sm, Sm]
     nm, sm_h, sm_w = protos.shape
     s = sm_h / lb.size  # prototype pixels per letterbox pixel

@@ -88,7 +88,8 @@ class YoloeSegmenter(FastSamSegmenter):
                          max_det=max_det, mask_threshold=mask_threshold, num_masks=num_masks,
                          letterbox_fill=letterbox_fill, intra_op_threads=intra_op_threads,
                          min_box_frac=min_box_frac, min_mask_frac=min_mask_frac,
-                         runtime=runtime, autocast=autocast, device=device)
+                         runtime=runtime, autocast=autocast, device=device,
+                         box_source="mask")  # CNOS25's box rule is not read here: the mask's
         self.agnostic = bool(agnostic_nms)
         self.max_mask_frac = float(max_mask_frac)
 
