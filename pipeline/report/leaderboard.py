@@ -179,8 +179,10 @@ DETAIL_HEADER = ("dataset", "method", "seg.", "onboarding", "AP", "AP50", "AP75"
 PLOTS = (("PR curve", "pr_curve.png"), ("per-object AP", "per_object_ap.png"))
 LEGEND = [
     "gfreedet-<seg>: templates rendered from Gaussian objects fitted on the static onboarding "
-    "videos (model-free, the GFreeDet method); cnos-<seg>: templates rendered from the CAD "
-    "mesh (the CNOS baseline).",
+    "videos (model-free, the GFreeDet method), scored as the paper does ((global top-5 + local "
+    "patch score) / 2, the local score as SAM-6D's); cnos-<seg>: templates rendered from the "
+    "CAD mesh, matched as CNOS's code does (clamped cosines, global top-5 score alone, CNOS's "
+    "NMS and boxes: the CNOS baseline). Both crop as CNOS does (docs/PARITY.md).",
     "Segmenters: sam / fastsam / sam2 / yoloe = the foundation models; classical = the "
     "weight-free proposals; oracle = the GT visible masks as proposals, so proposals are "
     "perfect but the descriptor must still pick the object: an upper bound of the proposal "
