@@ -104,3 +104,21 @@ def test_cnos_selection_equals_cnos(seed):
     assert sorted(bop.proposal_index.tolist()) != sorted(det.proposal_index.tolist())
     np.testing.assert_array_equal(det.boxes_xywh[:, 2:] + 1,
                                   xywh[det.proposal_index, 2:].numpy())  # 1 px narrower
+
+
+def test_scoring_auto_is_cnos_for_cad_templates():
+    """``matching.scoring`` auto: CNOS's matching for the cnos-* rows (CAD templates), the
+    paper's for the gfreedet-* rows; a wrong name is refused."""
+    from pipeline.config import load_config
+    from pipeline.matching.run import resolve_scoring
+
+    assert load_config([]).matching.scoring == "auto"
+    assert load_config([]).matching.local_rule == "sam6d"
+    assert resolve_scoring("auto", "cad") == "cnos"
+    assert resolve_scoring("auto", "static") == "gfreedet"
+    assert resolve_scoring("gfreedet", "cad") == "gfreedet"
+    with pytest.raises(ValueError, match="matching.scoring"):
+        resolve_scoring("other", "cad")
+    with pytest.raises(ValueError, match="matching.scoring"):
+        select_detections(torch.zeros(1, 4), torch.ones(1), torch.zeros(1, dtype=torch.long),
+                          style="other")
