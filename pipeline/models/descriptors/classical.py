@@ -99,12 +99,8 @@ class ClassicalDescriptor(Descriptor):
             shape_grid: side of the silhouette occupancy grid (divides crop_size).
             valid_thresh: a patch is valid when the crop mask covers more than this of it.
             batch_size: crops per batch (memory).
-            crop_fill: grey value (0-255) outside the mask and in the padding of the
-                ``project`` style's crops and of CNOS's template crops (``make_crops``; follows
-                ``dataset.crop_fill``; CNOS's templates: 0 = black, grey on HOT3D; its
-                proposals carry the ImageNet mean whatever this is).
-            crop_style: ``cnos`` (CNOS's crops, the default) or ``project``
-                (``pipeline.models.crops``; docs/PARITY.md).
+            crop_fill, crop_style: how its crops are made, as for ``Dinov2Descriptor``
+                (``pipeline.models.crops``; follow ``dataset.crop_fill`` and the config).
             device: ``cpu`` or ``cuda``.
         """
         if crop_size % patch_size:
