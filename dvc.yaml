@@ -68,6 +68,7 @@ stages:
         - pipeline/formats
       params:
         - conf/onboard_masks/${onboard_masks}.yaml:
+        - conf/mask_check/default.yaml:
       outs:
         - outputs/${item.ds}/onboarding_masks:
             persist: true

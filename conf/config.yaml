@@ -6,6 +6,7 @@ defaults:
   - descriptor: classical
   - renderer: torch
   - onboard_masks: grabcut_hull
+  - mask_check: default   # the GT-free check of the onboarding masks (issue 26)
   - fit: demo
   - templates: default
   - matching: default

@@ -6,7 +6,8 @@ Reads each ``onboarding_static/obj_XXXXXX_<side>`` through ``BopDataset`` (image
 and object poses only; never the models), estimates the masks with ``cfg.onboard_masks`` and
 writes ``outputs/<ds>/onboarding_masks/obj_XXXXXX_<side>/NNNNNN.png`` + ``iou.json`` (one work
 unit per sequence, resumable; ``pipeline.onboarding.masks``), then ``metrics.json`` (IoU vs
-the shipped masks where they exist) and ``report.json``.
+the shipped masks where they exist, and the GT-free check of ``cfg.mask_check`` per sequence)
+and ``report.json``. A sequence the check flags is named in a warning.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from pipeline.engine import Stage
 from pipeline.layout import METRICS, Layout
 from pipeline.onboarding.masks import (
     EstimateSequences,
+    check_warnings,
     format_table,
     sequence_done,
     sequence_keys,
@@ -37,7 +39,7 @@ def make_work(cfg):
 
     return EstimateSequences(BopDataset.from_config(cfg.dataset), cfg.onboard_masks,
                              Layout.from_config(cfg).onboarding_masks(cfg.dataset.name),
-                             str(cfg.device), int(cfg.seed))
+                             str(cfg.device), int(cfg.seed), cfg.mask_check)
 
 
 def finish(run, report, fin) -> dict:
@@ -51,6 +53,8 @@ def finish(run, report, fin) -> dict:
 
 def summary(run, report, rep) -> None:
     print(format_table(run.state["metrics"]))
+    for w in check_warnings(run.state["metrics"], run.cfg.dataset.name):
+        log.warning("onboard_masks %s", w)
     log.info("onboard_masks %s (%s): %d sequences done, %d resumed, %d failed",
              run.cfg.dataset.name, run.cfg.onboard_masks.method, len(report.done),
              len(report.resumed), len(report.failed))
@@ -62,6 +66,7 @@ STAGE = Stage(
     folder=lambda run: run.paths.onboarding_masks,
     config=lambda run: {"dataset": OmegaConf.to_container(run.cfg.dataset),
                         "onboard_masks": OmegaConf.to_container(run.cfg.onboard_masks),
+                        "mask_check": OmegaConf.to_container(run.cfg.mask_check),
                         "seed": int(run.cfg.seed)},
     units=lambda run: sequence_keys(run.dataset),
     is_done=lambda run, key: sequence_done(run.out, key),

@@ -8,7 +8,8 @@ each a ``MaskMethod`` whose ``estimate(seq, seed)`` gives the masks of every fra
 
 Outputs of a sequence ``obj_XXXXXX_<side>`` under the stage folder: ``NNNNNN.png`` per frame
 (``pipeline.formats.onboarding_masks``: uint8 0 / 255, ideal-camera pixels) and ``iou.json``
-(per-frame IoU vs GT where GT exists, plus the method's diagnostics). ``iou.json`` is written
+(per-frame IoU vs GT where GT exists, the GT-free check's ``quality``:
+``pipeline.onboarding.quality``, plus the method's diagnostics). ``iou.json`` is written
 last: its presence marks the unit done.
 """
 
@@ -27,6 +28,7 @@ from pipeline.formats.onboarding_masks import write_onboarding_mask
 from pipeline.layout import frame_file, parse_sequence_key, sequence_key
 from pipeline.masks import mask_iou
 from pipeline.onboarding.grabcut_hull import MaskEstimate, estimate_grabcut_hull
+from pipeline.onboarding.quality import QualityCheck, mask_quality
 from pipeline.onboarding.sequence import OnboardingSequence, load_sequence
 from pipeline.utils.files import FileFormatError, read_json, write_json
 
@@ -106,9 +108,15 @@ def sequence_keys(ds: BopDataset) -> list[str]:
     return keys
 
 
+def build_check(cfg_mask_check) -> QualityCheck:
+    """The GT-free check of ``cfg.mask_check`` (its ``_target_``)."""
+    return build(cfg_mask_check, "mask_check")
+
+
 def run_sequence(ds: BopDataset, obj_id: int, side: str, method: MaskMethod,
-                 out_dir: str | Path, seed: int = 0) -> dict:
-    """Estimate and write the masks of one sequence; returns the ``iou.json`` record."""
+                 out_dir: str | Path, seed: int = 0, check: QualityCheck | None = None) -> dict:
+    """Estimate and write the masks of one sequence, scored by the GT-free ``check`` (None or
+    disabled: none); returns the ``iou.json`` record."""
     seq_dir = Path(out_dir) / sequence_key(obj_id, side)
     t0 = time.perf_counter()
     seq = load_sequence(ds.onboarding(obj_id, side), obj_id, side, with_gt=True,
@@ -125,6 +133,9 @@ def run_sequence(ds: BopDataset, obj_id: int, side: str, method: MaskMethod,
         ious = [mask_iou(m, g) for m, g in zip(est.masks, seq.gt_masks, strict=True)]
         rec.update(iou=[round(v, 6) for v in ious], mean_iou=float(np.mean(ious)),
                    min_iou=float(np.min(ious)))
+    if check is not None and check.enabled:
+        rec["quality"] = mask_quality(seq.images, est.masks, seq.cameras, seq.R, seq.t_mm,
+                                      check)
     rec["info"] = _jsonable(est.info)
     write_json(seq_dir / RECORD, rec)
     return rec
@@ -149,18 +160,23 @@ def summarize(out_dir: str | Path, keys: list[str]) -> dict:
     the per-sequence means, ``overall.mean_iou_frames`` the mean over all frames.
     """
     per_seq, per_obj, frames = {}, {}, []
-    secs = []
+    secs, checked = [], []
     for k in keys:
         p = Path(out_dir) / k / RECORD
         if not p.is_file():
             continue
         r = read_json(p, "onboarding mask record")
         secs.append(float(r["seconds"]))
+        q = r.get("quality")
+        qv = {} if q is None else {"check_score": q["score"], "flagged": bool(q["flagged"]),
+                                   "check_reason": q.get("reason")}
+        if q is not None:
+            checked.append((k, r["obj_id"], r["side"], q))
         if not r.get("has_gt"):
-            per_seq[k] = {"has_gt": False, "seconds": r["seconds"]}
+            per_seq[k] = {"has_gt": False, "seconds": r["seconds"], **qv}
             continue
         per_seq[k] = {"mean_iou": round(r["mean_iou"], 6), "min_iou": round(r["min_iou"], 6),
-                      "n_frames": r["n_frames"], "seconds": r["seconds"]}
+                      "n_frames": r["n_frames"], "seconds": r["seconds"], **qv}
         per_obj.setdefault(str(r["obj_id"]), []).extend(r["iou"])
         frames.extend(r["iou"])
     objects = {o: {"mean_iou": round(float(np.mean(v)), 6), "min_iou": round(float(np.min(v)), 6),
@@ -172,17 +188,36 @@ def summarize(out_dir: str | Path, keys: list[str]) -> dict:
                "min_iou": round(float(np.min(frames)), 6) if frames else None,
                "mean_iou_frames": round(float(np.mean(frames)), 6) if frames else None,
                "mean_seconds_per_sequence": round(float(np.mean(secs)), 3) if secs else None}
+    if checked:
+        overall["check"] = {
+            "threshold": checked[0][3]["threshold"],
+            "min_score": round(float(min(q["score"] for *_, q in checked)), 4),
+            "n_flagged": sum(bool(q["flagged"]) for *_, q in checked),
+            "flagged": [{"sequence": k, "obj_id": o, "side": sd, "score": q["score"],
+                         "reason": q.get("reason")}
+                        for k, o, sd, q in checked if q["flagged"]]}
     return {"overall": overall, "objects": objects, "sequences": per_seq}
+
+
+def check_warnings(metrics: dict, dataset: str) -> list[str]:
+    """One line per sequence the GT-free check flagged, naming dataset, object and sequence."""
+    chk = metrics["overall"].get("check") or {}
+    return [f"{dataset}: object {f['obj_id']} sequence {f['sequence']}: the masks look wrong "
+            f"(GT-free check {f['score']:.3f} < {chk['threshold']}: {f['reason']})"
+            for f in chk.get("flagged", [])]
 
 
 def format_table(metrics: dict) -> str:
     """A small plain-text table of ``summarize``'s output."""
-    lines = [f"{'sequence':<18} {'mean IoU':>9} {'min IoU':>9} {'s':>7}"]
+    lines = [f"{'sequence':<18} {'mean IoU':>9} {'min IoU':>9} {'s':>7} {'check':>6}"]
     for k, v in metrics["sequences"].items():
+        chk = "" if "check_score" not in v else (
+            f" {v['check_score']:>6.3f}" + ("  FLAGGED" if v["flagged"] else ""))
         if "mean_iou" in v:
-            lines.append(f"{k:<18} {v['mean_iou']:>9.4f} {v['min_iou']:>9.4f} {v['seconds']:>7.2f}")
+            lines.append(f"{k:<18} {v['mean_iou']:>9.4f} {v['min_iou']:>9.4f} "
+                         f"{v['seconds']:>7.2f}{chk}")
         else:
-            lines.append(f"{k:<18} {'(no GT)':>9} {'':>9} {v['seconds']:>7.2f}")
+            lines.append(f"{k:<18} {'(no GT)':>9} {'':>9} {v['seconds']:>7.2f}{chk}")
     o = metrics["overall"]
     if o["mean_iou"] is not None:
         lines.append(f"{'overall':<18} {o['mean_iou']:>9.4f} {o['min_iou']:>9.4f} "
@@ -200,10 +235,11 @@ class EstimateSequences:
     by the configured method (built once: the SAM predictor is loaded once)."""
 
     def __init__(self, dataset: BopDataset, cfg_onboard_masks, out: str | Path, device: str,
-                 seed: int) -> None:
+                 seed: int, cfg_mask_check=None) -> None:
         self.ds, self.out, self.seed = dataset, out, seed
         self.method = build_mask_method(cfg_onboard_masks, device)
+        self.check = None if cfg_mask_check is None else build_check(cfg_mask_check)
 
     def __call__(self, key: str) -> None:
         obj_id, side = parse_sequence_key(key)
-        run_sequence(self.ds, obj_id, side, self.method, self.out, self.seed)
+        run_sequence(self.ds, obj_id, side, self.method, self.out, self.seed, self.check)

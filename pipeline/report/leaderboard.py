@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from pipeline.layout import REPORT, Layout
+from pipeline.layout import METRICS, REPORT, Layout
 from pipeline.utils.files import FileFormatError, read_json, write_text
 
 log = logging.getLogger(__name__)
@@ -307,6 +307,28 @@ def render_html(ours: list[LeaderRow], paper: list[LeaderRow], note: str = "",
             "</body></html>\n")
 
 
+def mask_check_note(layout: Layout, datasets: list[str]) -> str:
+    """Footnote: per dataset, the GT-free check of its onboarding masks (the onboard_masks
+    stage's ``metrics.json``): sequences checked, lowest score, and each flagged one."""
+    parts = []
+    for ds in datasets:
+        p = layout.onboarding_masks(ds) / METRICS
+        try:
+            chk = read_json(p, "onboard_masks metrics")["overall"].get("check")
+        except (FileFormatError, KeyError, TypeError, AttributeError):
+            continue
+        if not chk:
+            continue
+        flagged = ", ".join(f"{f['sequence']} ({f['score']:.2f})" for f in chk["flagged"])
+        parts.append(f"{ds}: lowest {chk['min_score']:.2f}, "
+                     + (f"{chk['n_flagged']} flagged: {flagged}" if chk["n_flagged"]
+                        else "none flagged"))
+    if not parts:
+        return ""
+    return ("Onboarding masks, GT-free check (under the threshold: flagged, the fit leaves the "
+            "sequence out): " + "; ".join(parts) + ".")
+
+
 def write_leaderboard(outputs_root: str | Path | Layout, reference_md: str | Path | None
                       ) -> tuple[Path, Path]:
     """Re-render ``<outputs_root>/leaderboard.md`` and ``.html`` from every scores file."""
@@ -321,6 +343,8 @@ def write_leaderboard(outputs_root: str | Path | Layout, reference_md: str | Pat
             note = f"Paper rows unavailable: {e}"
             log.warning("leaderboard: %s", note)
     details = collect_details(layout)
+    check = mask_check_note(layout, sorted({r[0] for r in details}))
+    note = "\n\n".join(n for n in (note, check) if n)
     md, page = layout.leaderboard()
     return (write_text(md, render_markdown(ours, paper, note, details)),
             write_text(page, render_html(ours, paper, note, details)))

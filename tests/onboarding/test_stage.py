@@ -62,6 +62,11 @@ def test_stage_writes_masks_metrics_and_resumes(bop_root, tmp_path, capsys):
     assert metrics["objects"]["1"]["mean_iou"] == pytest.approx(rec["mean_iou"], abs=1e-6)
     assert "2" not in metrics["objects"]
     assert "obj_000001_up" in capsys.readouterr().out  # the table
+    # the GT-free check, per sequence, also where no GT exists
+    assert set(rec["quality"]) >= {"score", "flagged", "consistency", "area_cv", "reason"}
+    chk = metrics["overall"]["check"]
+    assert chk["threshold"] == load_config([]).mask_check.threshold
+    assert "check_score" in metrics["sequences"]["obj_000002_down"]
     report = json.loads((d / "report.json").read_text())
     assert report["n_done"] == 2 and report["n_failed"] == 0
     # resume: nothing redone, nothing rewritten (the report describes the run that made them)
@@ -127,3 +132,18 @@ def test_a_setting_the_yaml_lacks_is_named_not_defaulted():
     seq, _ = render_sequence(n_frames=6, width=64, height=48, seed=1)
     with pytest.raises(ConfigAttributeError, match="footprint.retry_below_agree"):
         method.estimate(seq)
+
+
+def test_flagged_sequences_are_named_in_a_warning(bop_root, tmp_path, capsys, caplog):
+    """A threshold no mask set reaches: every sequence is flagged, the table marks it and a
+    warning names dataset, object and sequence."""
+    out = tmp_path / "out"
+    with caplog.at_level("WARNING"):
+        assert stage.main(_args(bop_root, out, "mask_check.threshold=2.0")) == 0
+    table = capsys.readouterr().out
+    assert table.count("FLAGGED") == 2
+    warned = [r.getMessage() for r in caplog.records if r.levelname == "WARNING"]
+    assert any("synth_hopev2: object 2 sequence obj_000002_down: the masks look wrong" in w
+               for w in warned), warned
+    m = json.loads((out / "synth_hopev2" / "onboarding_masks" / "metrics.json").read_text())
+    assert m["overall"]["check"]["n_flagged"] == 2

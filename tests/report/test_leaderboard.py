@@ -136,3 +136,21 @@ def test_leaderboard_command(tmp_path, capsys):
     # each run links its plots (relative to the page) and the legend says what oracle means
     assert 'href="synth_hopev2/scores/classical/pr_curve.png"' in page
     assert "oracle = the GT visible masks" in page
+
+
+def test_mask_check_footnote_names_flagged_sequences(tmp_path):
+    write_scores(tmp_path, "synth_hard", "gfreedet-classical", 0.5, 0.1)
+    write_scores(tmp_path, "synth_hopev2", "gfreedet-classical", 0.6, 0.1)
+    write_json(tmp_path / "synth_hard" / "onboarding_masks" / "metrics.json",
+               {"overall": {"check": {"threshold": 0.9, "min_score": 0.41, "n_flagged": 1,
+                                      "flagged": [{"sequence": "obj_000004_down", "obj_id": 4,
+                                                   "side": "down", "score": 0.41,
+                                                   "reason": "..."}]}}})
+    write_json(tmp_path / "synth_hopev2" / "onboarding_masks" / "metrics.json",
+               {"overall": {"check": {"threshold": 0.9, "min_score": 0.95, "n_flagged": 0,
+                                      "flagged": []}}})
+    md, page = write_leaderboard(tmp_path, None)
+    text = md.read_text()
+    assert "synth_hard: lowest 0.41, 1 flagged: obj_000004_down (0.41)" in text
+    assert "synth_hopev2: lowest 0.95, none flagged" in text
+    assert "obj_000004_down (0.41)" in page.read_text()

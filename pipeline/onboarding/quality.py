@@ -1,0 +1,186 @@
+"""A GT-free check of one sequence's onboarding masks, from its images and poses alone.
+
+Real onboarding data ships no object masks, so the IoU the stage prints on the built-in
+datasets is not there to warn a user. This check scores a mask set with what is there:
+
+- ``consistency`` (leave-one-out reprojection): the masks of an object seen from known poses
+  must be the silhouettes of one solid. Per frame ``i``, the visual hull carved from the other
+  frames' masks (``pipeline.onboarding.hull``: per-frame votes on one grid, so that leaving a
+  frame out is a subtraction) is projected into frame ``i`` and compared with its mask (IoU).
+  A mask that leaks onto the desk, or misses a part, in a way the other views do not repeat
+  disagrees with the hull of the others. The sequence's value is the mean over its frames.
+- ``area_cv``: the coefficient of variation, over the frames, of the ratio mask area / hull
+  silhouette area (a mask set that swings between leaking and shrinking).
+- ``separability``: 1 - the Bhattacharyya coefficient between the colour histograms of a band
+  just inside each mask and a band just outside it (mean over the frames): near 0 where the
+  desk around the object has the object's colours, which is where estimated masks go wrong.
+  Recorded beside the score (a good mask on a look-alike desk is still a good mask).
+
+The ``score`` is ``consistency - area_cv_weight * area_cv``; a sequence is flagged when it is
+under ``threshold`` (``conf/mask_check/default.yaml``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from pipeline.bop.camera import Camera
+from pipeline.masks import mask_iou
+from pipeline.onboarding.geometry import field_half_width_mm, scaled_camera
+from pipeline.onboarding.hull import (
+    VoxelHull,
+    carve_votes,
+    grid_centers,
+    keep_rule,
+    largest_components,
+    mask_distances,
+    silhouette,
+)
+
+
+@dataclass(frozen=True, kw_only=True)
+class QualityCheck:
+    """``mask_check``: the settings of ``mask_quality`` (``conf/mask_check/default.yaml``
+    describes each one; its ``_target_`` builds this)."""
+
+    enabled: bool
+    threshold: float
+    work_max_side: int
+    coarse_n: int
+    fine_n: int
+    tol_px: float
+    footprint: bool
+    miss_frac: float
+    min_miss: int
+    min_seen_share: float
+    area_cv_weight: float
+    band_px: int
+    bins: int
+
+
+def _working(masks: list[np.ndarray], images: list[np.ndarray], cams: list[Camera],
+             max_side: int) -> tuple[list[np.ndarray], list[np.ndarray], list[Camera]]:
+    ms, ims, cs = [], [], []
+    for m, im, cam in zip(masks, images, cams, strict=True):
+        s = min(1.0, max_side / max(cam.width, cam.height))
+        c = scaled_camera(cam, s)
+        if s < 1:
+            m = cv2.resize(m.astype(np.float32), c.size, interpolation=cv2.INTER_AREA) > 0.5
+            im = cv2.resize(im, c.size, interpolation=cv2.INTER_AREA)
+        ms.append(np.asarray(m, bool))
+        ims.append(im)
+        cs.append(c)
+    return ms, ims, cs
+
+
+def _votes(pts: np.ndarray, s: float, dists: list[np.ndarray], cams: list[Camera],
+           R: np.ndarray, t_mm: np.ndarray, tol_px: float, footprint: bool
+           ) -> tuple[np.ndarray, np.ndarray]:
+    """Per frame and voxel: seen [V, N] and inside [V, N] (bool)."""
+    seen, ins = [], []
+    for i in range(len(cams)):
+        a, b = carve_votes(pts, s, dists[i:i + 1], cams[i:i + 1], R[i:i + 1], t_mm[i:i + 1],
+                           tol_px, footprint=footprint)
+        seen.append(a > 0)
+        ins.append(b > 0)
+    return np.stack(seen), np.stack(ins)
+
+
+def _hull(occ: np.ndarray, pts: np.ndarray, s: float, g0: np.ndarray) -> VoxelHull:
+    return VoxelHull(pts[occ.reshape(-1)], s, g0, np.eye(3), occ)
+
+
+def _separability(image: np.ndarray, mask: np.ndarray, band_px: int, bins: int) -> float | None:
+    """1 - Bhattacharyya coefficient of the colour histograms of the bands inside / outside."""
+    if not mask.any():
+        return None
+    k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * band_px + 1, 2 * band_px + 1))
+    m8 = mask.astype(np.uint8)
+    inner = mask & ~(cv2.erode(m8, k) > 0)
+    outer = (cv2.dilate(m8, k) > 0) & ~mask
+    if inner.sum() < 8 or outer.sum() < 8:
+        return None
+    im = image if image.ndim == 3 else image[..., None]
+    q = (im.astype(np.int64) * bins) // 256
+    code = np.zeros(q.shape[:2], np.int64)
+    for c in range(q.shape[2]):
+        code = code * bins + q[..., c]
+    n = bins ** q.shape[2]
+    h1 = np.bincount(code[inner], minlength=n).astype(np.float64)
+    h2 = np.bincount(code[outer], minlength=n).astype(np.float64)
+    bc = float(np.sqrt(h1 / h1.sum() * h2 / h2.sum()).sum())
+    return 1.0 - min(1.0, bc)
+
+
+def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: list[Camera],
+                 R: np.ndarray, t_mm: np.ndarray, cfg: QualityCheck) -> dict:
+    """The GT-free check of one sequence's masks (module docstring).
+
+    Args:
+        images: V uint8 [H, W(, 3)]; masks: V bool [H, W]; cameras: V ideal cameras;
+        R: [V, 3, 3], t_mm: [V, 3] model-to-camera poses (mm).
+    Returns:
+        ``score``, ``flagged``, ``consistency``, ``area_cv``, ``separability``, per-frame
+        ``frame_consistency`` and the ``reason`` of a flag (or None).
+    """
+    V = len(masks)
+    ms, ims, cams = _working(masks, images, cameras, int(cfg.work_max_side))
+    empty = [i for i, m in enumerate(ms) if not m.any()]
+    out: dict = {"threshold": float(cfg.threshold)}
+    if V < 3 or len(empty) > V // 2:
+        out.update(score=0.0, flagged=True, consistency=0.0, area_cv=None, separability=None,
+                   frame_consistency=[], reason=f"{len(empty)} of {V} masks empty")
+        return out
+    dists = mask_distances(ms)
+    half = field_half_width_mm(cams, t_mm)
+    lo, hi = np.full(3, -half), np.full(3, half)
+    need = max(3, int(np.floor(cfg.min_seen_share * V)))
+    # coarse: the box of the hull of all masks (tolerant), then the fine grid over it
+    G, s, g0 = grid_centers(lo, hi, int(cfg.coarse_n))
+    pts = G.reshape(-1, 3)
+    seen, ins = carve_votes(pts, s, dists, cams, R, t_mm, float(cfg.tol_px))
+    keep = keep_rule(seen, ins, need, float(cfg.miss_frac), int(cfg.min_miss))
+    if not keep.any():
+        out.update(score=0.0, flagged=True, consistency=0.0, area_cv=None, separability=None,
+                   frame_consistency=[], reason="the masks carve an empty hull")
+        return out
+    kp = pts[keep]
+    lo, hi = kp.min(0) - 1.5 * s, kp.max(0) + 1.5 * s
+    G, s, g0 = grid_centers(lo, hi, int(cfg.fine_n))
+    shape, pts = G.shape[:3], G.reshape(-1, 3)
+    Sv, Iv = _votes(pts, s, dists, cams, R, t_mm, float(cfg.tol_px), bool(cfg.footprint))
+    S_all, I_all = Sv.sum(0), Iv.sum(0)
+    cons, ratios, seps, prec = [], [], [], []
+    for i in range(V):
+        keep = keep_rule(S_all - Sv[i], I_all - Iv[i], need - 1, float(cfg.miss_frac),
+                         int(cfg.min_miss))
+        occ = keep.reshape(shape)
+        if occ.any():
+            occ = largest_components(occ, 0.2)
+        sil = silhouette(_hull(occ, pts, s, g0), cams[i], R[i], t_mm[i])
+        cons.append(mask_iou(ms[i], sil))
+        prec.append(float((ms[i] & sil).sum() / max(1, ms[i].sum())) if ms[i].any() else 0.0)
+        if sil.sum() > 0:
+            ratios.append(ms[i].sum() / sil.sum())
+        sp = _separability(ims[i], ms[i], int(cfg.band_px), int(cfg.bins))
+        if sp is not None:
+            seps.append(sp)
+    consistency = float(np.mean(cons))
+    area_cv = float(np.std(ratios) / np.mean(ratios)) if len(ratios) > 1 and np.mean(ratios) > 0 \
+        else 1.0
+    score = consistency - float(cfg.area_cv_weight) * area_cv
+    flagged = bool(score < float(cfg.threshold))
+    reason = None
+    if flagged:
+        reason = (f"masks disagree with the hull of the other views (consistency "
+                  f"{consistency:.2f}, area spread {area_cv:.2f}"
+                  + (f", {len(empty)} empty" if empty else "") + ")")
+    out.update(score=round(score, 4), flagged=flagged, consistency=round(consistency, 4),
+               area_cv=round(area_cv, 4),
+               separability=round(float(np.mean(seps)), 4) if seps else None,
+               inside=round(float(np.mean(prec)), 4), min_inside=round(float(np.min(prec)), 4),
+               frame_consistency=[round(c, 4) for c in cons], reason=reason)
+    return out
