@@ -398,6 +398,11 @@ def onboarding_views(o: SynthObject, side: str, s: Mapping[str, Any]) -> list[Vi
     else:
         dist = radius / np.sin(min(fill * half, 1.2))
     desk = _plane(1500.0, int(rng.integers(0, 2**31)), 4.0)
+    hard = s.get("hard") or {}
+    if hard.get("enabled"):  # own rng: the default datasets' draws are left as they were
+        desk, light_cfg = _hard_desk(o, side, s, hard), {**s["lighting"], **hard["lighting"]}
+    else:
+        light_cfg = s["lighting"]
     n = int(oc["frames"])
     el_lo, el_hi = oc["elevation_deg"]
     az0 = rng.uniform(0, 2 * np.pi)
@@ -409,9 +414,56 @@ def onboarding_views(o: SynthObject, side: str, s: Mapping[str, Any]) -> list[Vi
         eye = centre + d * np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
         R_w2c, t_w2c = look_at(eye, centre + rng.normal(0, 0.03 * radius, 3))
         views.append(ViewSpec(cam, R_w2c, t_w2c, [(o, R_m2w, t_m2w)],
-                              [(desk, np.eye(3), np.zeros(3))], _light(rng, R_w2c, s["lighting"]),
+                              [(desk, np.eye(3), np.zeros(3))], _light(rng, R_w2c, light_cfg),
                               _background(rng, cam.width, cam.height)))
     return views
+
+
+def object_colors(mesh: TexturedMesh, k: int = 2) -> np.ndarray:
+    """uint8 [k, 3]: the object's most frequent colours (its texture sampled at the vertices'
+    uv, or its vertex colours), coarsely binned (32 levels a channel), most frequent first."""
+    if mesh.uv is not None:
+        th, tw = mesh.texture.shape[:2]
+        u = np.clip((mesh.uv[:, 0] % 1.0) * (tw - 1), 0, tw - 1).astype(int)
+        v = np.clip((1.0 - mesh.uv[:, 1] % 1.0) * (th - 1), 0, th - 1).astype(int)
+        cols = mesh.texture[v, u]
+    elif mesh.vertex_colors is not None:
+        cols = mesh.vertex_colors
+    else:
+        return np.full((k, 3), 128, np.uint8)
+    q = cols.astype(np.int64) // 32
+    keys, inv, cnt = np.unique(q[:, 0] * 64 + q[:, 1] * 8 + q[:, 2], return_inverse=True,
+                               return_counts=True)
+    order = np.argsort(-cnt)[:k]
+    out = [np.median(cols[inv.ravel() == j], axis=0) for j in order]
+    while len(out) < k:
+        out.append(out[-1])
+    return np.asarray(out, np.uint8)
+
+
+def _hard_desk(o: SynthObject, side: str, s: Mapping[str, Any], hard: Mapping[str, Any]
+               ) -> TexturedMesh:
+    """``synth.hard``: a desk whose texture takes, with probability ``close_prob``, the
+    object's own colours (jittered by ``close_jitter`` levels, so that desk and object are
+    hard to tell apart), else a random pattern of any saturation; tiled ``repeats`` times."""
+    rng = _rng(int(s["seed"]), f"hard-desk-{side}", o.obj_id)
+    tex = proc.pattern_texture(rng, 256)
+    if rng.uniform() < float(hard["close_prob"]):
+        cols = object_colors(o.mesh)
+        c1 = proc.jitter_color(rng, cols[0], float(hard["close_jitter"]))
+        c2 = proc.jitter_color(rng, cols[int(rng.integers(0, len(cols)))],
+                               float(hard["close_jitter"]))
+        t = (tex.astype(np.float32).mean(2) - tex.mean()) / max(float(tex.std()), 1.0)
+        t = np.clip(0.5 + 0.25 * t, 0, 1)[..., None]
+        tex = np.clip(c1 * (1 - t) + c2 * t + rng.normal(0, 4, tex.shape), 0, 255)
+        tex = tex.astype(np.uint8)
+    else:
+        tex = np.clip(tex.astype(np.float32) * rng.uniform(0.6, 1.4, 3), 0, 255).astype(np.uint8)
+    h, rep = 1500.0, float(rng.uniform(*hard["repeats"]))
+    v = np.array([[-h, -h, 0], [h, -h, 0], [h, h, 0], [-h, h, 0]], dtype=np.float64)
+    uv = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=np.float64) * rep
+    return TexturedMesh(v, np.array([[0, 1, 2], [0, 2, 3]]), uv, tex, name="plane",
+                        texture_filter="nearest")
 
 
 def build_onboarding(root: Path, o: SynthObject, side: str, s: Mapping[str, Any]) -> None:

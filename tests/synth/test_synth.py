@@ -221,3 +221,30 @@ def test_parallel_build_gives_the_same_bytes(built, tmp_path):
     rep = build_dataset(d.synth, d.root, fail_fast=True, progress=False, workers=2)
     assert rep.ok and rep.done[0] == "models" and rep.done[-1] == "targets"
     assert tree_digest(Path(d.root)) == tree_digest(Path(d0.root))
+
+
+def test_hard_variant_changes_only_the_onboarding_images(tmp_path):
+    """``synth.hard`` (synth_hard): other desks and lighting in the onboarding frames, drawn
+    from their own random stream: the poses, GT masks and test scenes are those of the same
+    config without it, and the desk takes the object's colours where it is meant to."""
+    from pipeline.config import load_config
+    from pipeline.synth.generate import build_objects, object_colors
+
+    digests = {}
+    for on in (True, False):
+        cfg = load_config(["dataset=synth_hard", "dataset.synth.size=tiny",
+                           f"dataset.synth.hard.enabled={str(on).lower()}",
+                           f"bop_root={tmp_path / str(on)}"])
+        cfg.dataset.synth.objects = [{"name": "box", "kind": "box"},
+                                     {"name": "can", "kind": "can"}]  # (seconds)
+        assert build_dataset(cfg.dataset.synth, cfg.dataset.root, fail_fast=True,
+                             progress=False).ok
+        digests[on] = tree_digest(Path(cfg.dataset.root))
+    hard, plain = digests[True], digests[False]
+    assert hard.keys() == plain.keys()
+    differ = {k for k in hard if hard[k] != plain[k]}
+    assert differ and all(k.startswith("onboarding_static/") and "/rgb/" in k for k in differ)
+    assert any("/rgb/" in k for k in differ)
+    objs = build_objects(resolve_size(load_config(["dataset=synth_hard"]).dataset.synth))
+    cols = object_colors(objs[1].mesh)  # the cereal box
+    assert cols.shape == (2, 3) and cols.dtype == np.uint8
