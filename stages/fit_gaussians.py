@@ -7,7 +7,10 @@ metrics: held-out masked PSNR, alpha IoU, seconds, Gaussian count) per object
 (``pipeline.gaussians.onboard``), then ``metrics.json`` (all objects) and ``report.json``.
 Work units = objects; an object whose ``.json`` exists is skipped (resume). The masks are
 ``outputs/<ds>/onboarding_masks/`` (``fit.masks=estimated``) or the dataset's
-(``fit.masks=gt``). ``templates.source=cad`` needs no fit: the stage does nothing.
+(``fit.masks=gt``); with estimated masks, a sequence their GT-free check flagged is left out
+while the object's other one passes (a warning says so), and an object whose fit fails is
+tried from each sequence alone before it fails. ``templates.source=cad`` needs no fit: the
+stage does nothing.
 """
 
 from __future__ import annotations
@@ -49,6 +52,10 @@ def summary(run, report, rep) -> None:
     log.info("fit_gaussians %s: %d objects, mean held-out PSNR %s dB, IoU %s, %d failed",
              run.cfg.dataset.name, m["n_objects"], m["psnr_masked_mean"], m["iou_mean"],
              len(report.failed))
+    for k, v in m["objects"].items():
+        if v.get("left_out"):
+            log.warning("fit_gaussians %s: %s fitted from %s only (left out: %s)",
+                        run.cfg.dataset.name, k, "+".join(v["sides_used"]), v["left_out"])
 
 
 STAGE = Stage(

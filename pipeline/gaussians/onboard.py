@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +24,8 @@ from pipeline.gaussians.fit import fit_gaussians
 from pipeline.gaussians.model import Gaussians
 from pipeline.gaussians.rasterize import Rasterizer, build_rasterizer
 from pipeline.gaussians.views import load_onboarding_views, split_holdout
-from pipeline.layout import Layout, obj_key
+from pipeline.layout import Layout, obj_key, sequence_key
+from pipeline.onboarding.masks import RECORD
 from pipeline.utils.files import read_json, write_json
 
 MASKS = ("estimated", "gt")  # fit.masks: the onboard_masks stage's masks, or the shipped ones
@@ -140,13 +141,81 @@ def _finite(x: float) -> float | None:
     return None if x is None or not math.isfinite(x) else round(float(x), 4)
 
 
+def mask_checks(masks_dir: Path | None, obj_id: int, sides: Sequence[str]) -> dict:
+    """Per side, the GT-free check of its estimated masks (``quality`` of the onboard_masks
+    record ``<masks_dir>/obj_XXXXXX_<side>/iou.json``): ``{side: {score, flagged, reason}}``;
+    empty for shipped masks or records without a check."""
+    out = {}
+    for side in sides:
+        p = None if masks_dir is None else Path(masks_dir) / sequence_key(obj_id, side) / RECORD
+        if p is None or not p.is_file():
+            continue
+        q = read_json(p, "onboarding mask record").get("quality")
+        if q is not None:
+            out[side] = {"score": q["score"], "flagged": bool(q["flagged"]),
+                         "reason": q.get("reason")}
+    return out
+
+
+def side_attempts(sides: Sequence[str], checks: dict) -> list[tuple[str, ...]]:
+    """The sides to fit from, in the order to try: the sequences the check passed (all of them
+    when it passed none or there is no check), then each sequence alone, best score first."""
+    sides = tuple(sides)
+    good = tuple(s for s in sides if not checks.get(s, {}).get("flagged", False))
+    first = good or sides
+    by_score = sorted(sides, key=lambda s: -float(checks.get(s, {}).get("score", 1.0)))
+    out = [first]
+    for s in by_score:
+        if (s,) not in out and len(sides) > 1:
+            out.append((s,))
+    return out
+
+
+class ObjectFitError(RuntimeError):
+    """No onboarding sequence of the object gave a fit: the one-line reason per attempt."""
+
+
 def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians, dict]:
     """Fit ``obj_id`` with ``cfg.fit`` / ``cfg.renderer`` on ``cfg.device``; write
-    ``obj_XXXXXX.ply`` and ``obj_XXXXXX.json`` (metrics) into ``out_dir``."""
+    ``obj_XXXXXX.ply`` and ``obj_XXXXXX.json`` (metrics) into ``out_dir``.
+
+    With estimated masks, a sequence the GT-free check flagged is left out while another one
+    passes, and a fit that fails is tried again from each sequence alone (``side_attempts``);
+    the object fails (``ObjectFitError``, one line naming each attempt's reason) only when no
+    attempt fits.
+    """
     t0 = time.perf_counter()
-    onb = build_fit(cfg.fit)
-    views = onb.load_views(dataset, obj_id,
-                           Layout.from_config(cfg).onboarding_masks(cfg.dataset.name))
+    onb0 = build_fit(cfg.fit)
+    masks_dir = (Layout.from_config(cfg).onboarding_masks(cfg.dataset.name)
+                 if onb0.masks == "estimated" else None)
+    checks = mask_checks(masks_dir, obj_id, onb0.sides)
+    errors = []
+    for sides in side_attempts(onb0.sides, checks):
+        onb = replace(onb0, sides=sides)
+        try:
+            g, metrics = _fit_object(dataset, obj_id, cfg, onb, masks_dir, t0)
+        except ValueError as e:  # no frame with a mask, an empty visual hull
+            errors.append(f"{'+'.join(sides)}: {e}")
+            continue
+        metrics["sides_used"] = list(sides)
+        metrics["mask_check"] = checks
+        left = [s for s in onb0.sides if s not in sides]
+        metrics["left_out"] = (None if not left else "; ".join(
+            f"{s}: " + (f"flagged by the mask check ({checks[s]['score']:.3f})"
+                        if checks.get(s, {}).get("flagged") else "its fit failed")
+            for s in left))
+        metrics["failed_attempts"] = errors
+        name = obj_key(obj_id)
+        write_gaussians_ply(Path(out_dir) / f"{name}.ply", g)
+        write_json(Path(out_dir) / f"{name}.json", metrics)
+        return g, metrics
+    raise ObjectFitError(f"object {obj_id}: no onboarding sequence gave a fit ("
+                         + "; ".join(errors) + ")")
+
+
+def _fit_object(dataset, obj_id: int, cfg, onb: GaussianFit, masks_dir: Path | None,
+                t0: float) -> tuple[Gaussians, dict]:
+    views = onb.load_views(dataset, obj_id, masks_dir)
     train, test = split_holdout(views, int(onb.holdout_every))
     gray = str(cfg.dataset.color) == "gray"
     t_load = time.perf_counter() - t0
@@ -154,8 +223,6 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
     g, stats = onb.fit(train, raster, str(cfg.device), int(cfg.seed) + obj_id, gray=gray,
                        log_name=obj_key(obj_id))
     ev = onb.evaluate(g, test, raster, str(cfg.device), gray=gray)
-    name = obj_key(obj_id)
-    write_gaussians_ply(Path(out_dir) / f"{name}.ply", g)
     metrics = {"obj_id": obj_id, "psnr_masked": _finite(ev["psnr_masked"]),
                "iou": _finite(ev["iou"]), "psnr_min": _finite(ev.get("psnr_min")),
                "iou_min": _finite(ev.get("iou_min")), "n_train": len(train),
@@ -166,7 +233,6 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
                "iterations": stats["iterations"], "masks": str(onb.masks),
                "device": str(cfg.device), "backend": str(cfg.renderer.backend),
                "densify": stats["densify"]}
-    write_json(Path(out_dir) / f"{name}.json", metrics)
     return g, metrics
 
 
@@ -186,6 +252,8 @@ def fit_metrics(out_dir: str | Path, keys: list[str], masks: str) -> dict:
         "psnr_masked_mean": mean("psnr_masked"),
         "iou_mean": mean("iou"), "fit_seconds_mean": mean("fit_seconds"),
         "n_gaussians_mean": mean("n_gaussians"),
+        "n_objects_partial": sum(bool(v.get("left_out")) for v in vals),
         "objects": {k: {m: v.get(m) for m in ("psnr_masked", "iou", "fit_seconds",
-                                                "n_gaussians", "n_train", "n_heldout")}
+                                                "n_gaussians", "n_train", "n_heldout",
+                                                "sides_used", "left_out", "mask_check")}
                     for k, v in per_obj.items()}}
