@@ -5,9 +5,12 @@
 
 Runs the configured method (default the weight-free ``grabcut_hull``) on every onboarding
 sequence of each dataset (built with ``python -m stages.data dataset=<ds>``; a missing dataset
-is skipped with the reason), prints a table per dataset and writes
-``bench/results/onboard_masks.json``. The target (issue 4): mean IoU >= 0.90 on each dataset;
-seconds per sequence are reported beside it.
+is skipped with the reason), with the GT-free check and its retries as the stage runs them
+(``pipeline.onboarding.masks.estimate_checked``), prints a table per dataset and writes
+``bench/results/onboard_masks.json``. Targets (issue 26): on the built-in datasets no object
+under IoU 0.85 and mean >= 0.95; on ``synth_hard`` mean >= 0.90, and the check flags every
+sequence under IoU ``--bad-iou`` (0.8; recall 100%) with precision >= 0.8. Seconds per
+sequence (estimate, check and retries) are reported beside it.
 """
 
 from __future__ import annotations
@@ -29,6 +32,7 @@ def main() -> int:
                     default=["synth_hopev2", "synth_handal", "synth_hot3d"])
     ap.add_argument("--max-sequences", type=int, default=None)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--bad-iou", type=float, default=0.8)
     ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "onboard_masks.json"))
     args, overrides = ap.parse_known_args()
     for v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
@@ -40,7 +44,12 @@ def main() -> int:
     from pipeline.config import load_config
     from pipeline.layout import parse_sequence_key
     from pipeline.masks import mask_iou
-    from pipeline.onboarding.masks import build_mask_method, sequence_keys
+    from pipeline.onboarding.masks import (
+        build_check,
+        build_mask_method,
+        estimate_checked,
+        sequence_keys,
+    )
     from pipeline.onboarding.sequence import load_sequence
 
     cv2.setNumThreads(args.threads)
@@ -57,15 +66,17 @@ def main() -> int:
             continue
         keys = keys[: args.max_sequences] if args.max_sequences else keys
         rows, method = [], build_mask_method(cfg.onboard_masks, str(cfg.device))
+        check = build_check(cfg.mask_check)
         print(f"\n{name} ({cfg.onboard_masks.method})")
-        print(f"{'sequence':<18} {'frames':>6} {'mean IoU':>9} {'min IoU':>9} {'s':>7}")
+        print(f"{'sequence':<18} {'frames':>6} {'mean IoU':>9} {'min IoU':>9} {'s':>7} "
+              f"{'check':>6} {'retries':>7}")
         for key in keys:
             obj_id, side = parse_sequence_key(key)
             seq = load_sequence(ds.onboarding(obj_id, side), obj_id, side,
                                 max_frames=method.max_frames)
             t0 = time.perf_counter()
             try:
-                est = method.estimate(seq, int(cfg.seed))
+                est, q, retries = estimate_checked(seq, method, int(cfg.seed), check)
             except Exception as e:
                 dt = time.perf_counter() - t0
                 print(f"{key:<18} {len(seq):>6} {'FAILED':>9} {'':>9} {dt:>7.2f}  {e}")
@@ -78,10 +89,12 @@ def main() -> int:
             row = {"sequence": key, "frames": len(seq), "seconds": round(dt, 3),
                    "mean_iou": float(np.mean(ious)) if ious else None,
                    "min_iou": float(np.min(ious)) if ious else None,
-                   "plane_contrast": est.info.get("plane_contrast")}
+                   "plane_contrast": est.info.get("plane_contrast"),
+                   "check_score": q["score"], "flagged": q["flagged"], "retries": retries}
             rows.append(row)
             mi = f"{row['mean_iou']:>9.4f} {row['min_iou']:>9.4f}" if ious else f"{'(no GT)':>19}"
-            print(f"{key:<18} {len(seq):>6} {mi} {dt:>7.2f}", flush=True)
+            print(f"{key:<18} {len(seq):>6} {mi} {dt:>7.2f} {q['score']:>6.3f} "
+                  f"{len(retries):>7}" + ("  FLAGGED" if q["flagged"] else ""), flush=True)
         scored = [r for r in rows if r["mean_iou"] is not None]
         summ = {"n_sequences": len(rows), "n_failed": sum("failed" in r for r in rows),
                 "mean_iou": float(np.mean([r["mean_iou"] for r in scored])) if scored else None,
@@ -90,10 +103,21 @@ def main() -> int:
                 "seconds_per_sequence": float(np.mean([r["seconds"] for r in rows]))
                 if rows else None,
                 "target_mean_iou": 0.90, "sequences": rows}
+        bad = [r for r in scored if r["mean_iou"] < args.bad_iou]
+        flagged = [r for r in rows if r.get("flagged") or "failed" in r]
+        hit = [r for r in bad if r.get("flagged") or "failed" in r]
+        summ.update(bad_iou=args.bad_iou, n_bad=len(bad), n_flagged=len(flagged),
+                    check_recall=len(hit) / len(bad) if bad else None,
+                    check_precision=(sum(r["mean_iou"] is not None and r["mean_iou"] <
+                                         args.bad_iou for r in flagged) / len(flagged)
+                                     if flagged else None))
         results["datasets"][name] = summ
         if scored:
             print(f"{'mean':<18} {'':>6} {summ['mean_iou']:>9.4f} {summ['min_sequence_iou']:>9.4f} "
                   f"{summ['seconds_per_sequence']:>7.2f}")
+            print(f"check: {summ['n_flagged']} flagged, {summ['n_bad']} under IoU "
+                  f"{args.bad_iou}; recall {summ['check_recall']}, precision "
+                  f"{summ['check_precision']}")
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(results, indent=2) + "\n")
     print(f"\nwrote {args.out}")

@@ -1,10 +1,12 @@
 # The GT-free check of the onboarding masks (pipeline/onboarding/quality.py): per sequence, how
-# well each mask agrees with the visual hull carved from the other frames' masks, from the
+# much of each mask falls inside the visual hull carved from the other frames' masks, from the
 # images and poses alone. A sequence scoring under `threshold` is flagged: a warning naming
 # object and sequence, and the fit leaves it out while the object's other sequence passes.
 _target_: pipeline.onboarding.quality.QualityCheck
 enabled: true
-threshold: 0.75         # score (consistency - area_cv_weight * area_cv) under this: flagged
+threshold: 0.975        # score (inside - area_cv_weight * area_cv) under this: flagged (set on
+                        # synth_hard, seed 11: its 5 sequences under IoU 0.8 score <= 0.966,
+                        # its others >= 0.982)
 work_max_side: 160      # masks and images shrunk to this longest side (px) for the check
 coarse_n: 32            # coarse grid (voxels on the longest side of +-field half-width) ...
 fine_n: 64              # ... then the fine grid over the kept voxels' box
@@ -13,6 +15,6 @@ footprint: false        # true: also within the voxel's projected radius (a loos
 miss_frac: 0.15         # a voxel may fall outside this fraction of the masks that see it ...
 min_miss: 1             # ... and at least this many
 min_seen_share: 0.5     # a voxel needs this share of the frames to see it
-area_cv_weight: 0.5     # weight of the spread of mask area / hull silhouette area over frames
+area_cv_weight: 0.1     # weight of the spread of mask area / hull silhouette area over frames
 band_px: 3              # colour separability: bands this wide (working px) in / out the mask
 bins: 8                 # ... histogram bins a channel

@@ -69,6 +69,12 @@ grabcut:
   fill_holes: true
   min_sil_iou: 0.0      # last round: GrabCut mask with IoU < this vs the hull silhouette
                         # collapsed or flipped: keep the silhouette for that frame (0: off)
+retry:                  # the GT-free check (conf/mask_check) flagged the masks, or no hull was
+                        # found: estimate again with each of these merged over the settings
+                        # above, in order, until one passes; the best-scoring masks are kept.
+                        # Lower desk-difference thresholds: a desk near the object's colours
+                        # differs from it by little, and the seeds found only its label
+  - {seed: {tau: 15.0}, grabcut: {tau_desk: 6.0, tau_object: 20.0}}
 footprint:              # flat objects (pipeline/onboarding/footprint.py): GrabCut on the desk mosaic
   enabled: true
   extent: 1.0           # mosaic half-size, in field half-widths

@@ -15,6 +15,7 @@ last: its presence marks the unit done.
 
 from __future__ import annotations
 
+import copy
 import time
 from collections.abc import Mapping
 from pathlib import Path
@@ -27,7 +28,11 @@ from pipeline.config import build
 from pipeline.formats.onboarding_masks import write_onboarding_mask
 from pipeline.layout import frame_file, parse_sequence_key, sequence_key
 from pipeline.masks import mask_iou
-from pipeline.onboarding.grabcut_hull import MaskEstimate, estimate_grabcut_hull
+from pipeline.onboarding.grabcut_hull import (
+    MaskEstimate,
+    NoObjectFoundError,
+    estimate_grabcut_hull,
+)
 from pipeline.onboarding.quality import QualityCheck, mask_quality
 from pipeline.onboarding.sequence import OnboardingSequence, load_sequence
 from pipeline.utils.files import FileFormatError, read_json, write_json
@@ -49,6 +54,11 @@ class MaskMethod:
 
     def estimate(self, seq: OnboardingSequence, seed: int = 0) -> MaskEstimate:
         raise NotImplementedError
+
+    def alternatives(self) -> list[MaskMethod]:
+        """The same method with other settings, tried in order when the GT-free check flags
+        a sequence's masks (none by default)."""
+        return []
 
 
 def build_mask_method(cfg_onboard_masks, device: str = "cpu") -> MaskMethod:
@@ -80,8 +90,9 @@ class GrabCutHullMasks(MaskMethod):
     def __init__(self, *, method: str, max_frames: int | None, iterations: int,
                  work_max_side: int, extrude_to_desk: bool, up_min_spread: float,
                  desk: Mapping, seed: Mapping, hull: Mapping, grabcut: Mapping,
-                 footprint: Mapping, device: str) -> None:
+                 footprint: Mapping, retry: list[Mapping], device: str) -> None:
         self.method, self.max_frames = method, max_frames
+        self.retry = [dict(r) for r in retry]
         self.options = OmegaConf.create({
             "iterations": int(iterations), "work_max_side": int(work_max_side),
             "extrude_to_desk": bool(extrude_to_desk), "up_min_spread": float(up_min_spread),
@@ -91,6 +102,17 @@ class GrabCutHullMasks(MaskMethod):
 
     def estimate(self, seq: OnboardingSequence, seed: int = 0) -> MaskEstimate:
         return estimate_grabcut_hull(seq, self.options, seed=seed)
+
+    def alternatives(self) -> list[MaskMethod]:
+        """One method per ``retry`` entry: its settings merged over these (no retries of its
+        own); a key the settings lack is an error naming it."""
+        out = []
+        for r in self.retry:
+            alt = copy.copy(self)
+            alt.options = OmegaConf.merge(self.options, r)
+            alt.retry = []
+            out.append(alt)
+        return out
 
 
 def sequence_keys(ds: BopDataset) -> list[str]:
@@ -122,7 +144,7 @@ def run_sequence(ds: BopDataset, obj_id: int, side: str, method: MaskMethod,
     seq = load_sequence(ds.onboarding(obj_id, side), obj_id, side, with_gt=True,
                         max_frames=method.max_frames)
     t_load = time.perf_counter() - t0
-    est = method.estimate(seq, seed)
+    est, quality, retries = estimate_checked(seq, method, seed, check)
     t_est = time.perf_counter() - t0 - t_load
     for im_id, m in zip(seq.im_ids, est.masks, strict=True):
         write_onboarding_mask(seq_dir / frame_file(im_id), m)
@@ -133,12 +155,45 @@ def run_sequence(ds: BopDataset, obj_id: int, side: str, method: MaskMethod,
         ious = [mask_iou(m, g) for m, g in zip(est.masks, seq.gt_masks, strict=True)]
         rec.update(iou=[round(v, 6) for v in ious], mean_iou=float(np.mean(ious)),
                    min_iou=float(np.min(ious)))
-    if check is not None and check.enabled:
-        rec["quality"] = mask_quality(seq.images, est.masks, seq.cameras, seq.R, seq.t_mm,
-                                      check)
+    if quality is not None:
+        rec["quality"] = quality
+    if retries:
+        rec["retries"] = retries
     rec["info"] = _jsonable(est.info)
     write_json(seq_dir / RECORD, rec)
     return rec
+
+
+def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
+                      check: QualityCheck | None) -> tuple[MaskEstimate, dict | None, list]:
+    """The method's masks and their GT-free check; where the check flags them (or no hull is
+    found), each of ``method.alternatives()`` in turn until one passes, keeping the best
+    score. Returns the masks kept, their check and one record per retry."""
+    if check is None or not check.enabled:
+        return method.estimate(seq, seed), None, []
+
+    def attempt(m: MaskMethod) -> tuple[MaskEstimate | None, dict, str | None]:
+        try:
+            est = m.estimate(seq, seed)
+        except NoObjectFoundError as e:
+            return None, {"score": -1.0, "flagged": True, "reason": str(e)}, str(e)
+        return est, mask_quality(seq.images, est.masks, seq.cameras, seq.R, seq.t_mm,
+                                 check), None
+
+    best, q, err = attempt(method)
+    retries = []
+    for k, alt in enumerate(method.alternatives() if q["flagged"] else [], start=1):
+        est, q2, err2 = attempt(alt)
+        kept = est is not None and (best is None or q2["score"] > q["score"])
+        retries.append({"retry": k, "score": q2["score"], "flagged": q2["flagged"],
+                        "kept": kept, **({"error": err2} if err2 else {})})
+        if kept:
+            best, q = est, q2
+        if not q["flagged"]:
+            break
+    if best is None:
+        raise NoObjectFoundError(err)
+    return best, q, retries
 
 
 def _jsonable(x):

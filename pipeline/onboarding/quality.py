@@ -3,21 +3,26 @@
 Real onboarding data ships no object masks, so the IoU the stage prints on the built-in
 datasets is not there to warn a user. This check scores a mask set with what is there:
 
-- ``consistency`` (leave-one-out reprojection): the masks of an object seen from known poses
-  must be the silhouettes of one solid. Per frame ``i``, the visual hull carved from the other
+- ``inside`` (leave-one-out reprojection): the masks of an object seen from known poses must
+  be the silhouettes of one solid. Per frame ``i``, the visual hull carved from the other
   frames' masks (``pipeline.onboarding.hull``: per-frame votes on one grid, so that leaving a
-  frame out is a subtraction) is projected into frame ``i`` and compared with its mask (IoU).
-  A mask that leaks onto the desk, or misses a part, in a way the other views do not repeat
-  disagrees with the hull of the others. The sequence's value is the mean over its frames.
+  frame out is a subtraction) is projected into frame ``i``; ``inside`` is the share of the
+  mask that falls inside that projection (mean over the frames). The hull of correct masks
+  holds the object, so a correct mask lies inside it (1.0); a mask that leaks onto the desk,
+  or masks that each lose another part of the object (the hull of the others then shrinks
+  below the part a mask kept), fall outside it.
 - ``area_cv``: the coefficient of variation, over the frames, of the ratio mask area / hull
   silhouette area (a mask set that swings between leaking and shrinking).
+- ``consistency``: the mean IoU of each mask with that projection (recorded; a visual hull of
+  correct masks is larger than the object, so this stays below 1 for them too).
 - ``separability``: 1 - the Bhattacharyya coefficient between the colour histograms of a band
   just inside each mask and a band just outside it (mean over the frames): near 0 where the
   desk around the object has the object's colours, which is where estimated masks go wrong.
   Recorded beside the score (a good mask on a look-alike desk is still a good mask).
 
-The ``score`` is ``consistency - area_cv_weight * area_cv``; a sequence is flagged when it is
-under ``threshold`` (``conf/mask_check/default.yaml``).
+The ``score`` is ``inside - area_cv_weight * area_cv``; a sequence is flagged when it is
+under ``threshold`` (``conf/mask_check/default.yaml``), or when more than half of its masks
+are empty or they carve no hull at all (score 0).
 """
 
 from __future__ import annotations
@@ -123,8 +128,9 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
         images: V uint8 [H, W(, 3)]; masks: V bool [H, W]; cameras: V ideal cameras;
         R: [V, 3, 3], t_mm: [V, 3] model-to-camera poses (mm).
     Returns:
-        ``score``, ``flagged``, ``consistency``, ``area_cv``, ``separability``, per-frame
-        ``frame_consistency`` and the ``reason`` of a flag (or None).
+        ``score``, ``flagged``, ``inside``, ``min_inside``, ``area_cv``, ``consistency``,
+        ``separability``, per-frame ``frame_consistency`` and the ``reason`` of a flag (or
+        None).
     """
     V = len(masks)
     ms, ims, cams = _working(masks, images, cameras, int(cfg.work_max_side))
@@ -171,16 +177,17 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
     consistency = float(np.mean(cons))
     area_cv = float(np.std(ratios) / np.mean(ratios)) if len(ratios) > 1 and np.mean(ratios) > 0 \
         else 1.0
-    score = consistency - float(cfg.area_cv_weight) * area_cv
+    inside = float(np.mean(prec))
+    score = inside - float(cfg.area_cv_weight) * area_cv
     flagged = bool(score < float(cfg.threshold))
     reason = None
     if flagged:
-        reason = (f"masks disagree with the hull of the other views (consistency "
-                  f"{consistency:.2f}, area spread {area_cv:.2f}"
-                  + (f", {len(empty)} empty" if empty else "") + ")")
+        reason = (f"{100 * (1 - inside):.1f}% of the masks fall outside the hull of the other "
+                  f"views, area spread {area_cv:.2f}"
+                  + (f", {len(empty)} empty" if empty else ""))
     out.update(score=round(score, 4), flagged=flagged, consistency=round(consistency, 4),
                area_cv=round(area_cv, 4),
                separability=round(float(np.mean(seps)), 4) if seps else None,
-               inside=round(float(np.mean(prec)), 4), min_inside=round(float(np.min(prec)), 4),
+               inside=round(inside, 4), min_inside=round(float(np.min(prec)), 4),
                frame_consistency=[round(c, 4) for c in cons], reason=reason)
     return out

@@ -46,7 +46,8 @@ def test_masks_leaking_onto_the_desk_are_flagged(toy, check):
             m = np.roll(m, int(rng.integers(-15, 15)), axis=1)
         bad.append(m)
     q = _score(toy, bad, check)
-    assert q["flagged"] and "consistency" in q["reason"], q
+    assert q["flagged"] and "outside the hull of the other views" in q["reason"], q
+    assert q["inside"] < 0.9 and q["min_inside"] <= q["inside"]
     good = _score(toy, toy.gt_masks, check)
     fc = np.array(q["frame_consistency"])
     assert fc[1::2].mean() < fc[0::2].mean() < good["consistency"] + 1e-6
@@ -64,3 +65,58 @@ def test_mostly_empty_masks_say_so(toy, check):
     masks = [np.zeros_like(m) for m in toy.gt_masks]
     q = _score(toy, masks, check)
     assert q["flagged"] and q["score"] == 0.0 and "empty" in q["reason"]
+
+
+class _Fixed:
+    """A mask method giving fixed masks (or no hull), with its own alternatives."""
+
+    method, max_frames = "fixed", None
+
+    def __init__(self, masks, alts=()):
+        self.masks, self.alts, self.calls = masks, list(alts), 0
+
+    def estimate(self, seq, seed=0):
+        from pipeline.onboarding.grabcut_hull import MaskEstimate, NoObjectFoundError
+
+        self.calls += 1
+        if self.masks is None:
+            raise NoObjectFoundError("visual hull is empty")
+        return MaskEstimate([m.copy() for m in self.masks], {})
+
+    def alternatives(self):
+        return self.alts
+
+
+def test_flagged_masks_are_estimated_again_and_the_best_kept(toy, check):
+    from pipeline.onboarding.masks import estimate_checked
+
+    empty = [np.zeros_like(m) for m in toy.gt_masks]
+    good = _Fixed(toy.gt_masks)
+    never = _Fixed(toy.gt_masks)
+    est, q, retries = estimate_checked(toy, _Fixed(empty, [_Fixed(None), good, never]), 0,
+                                       check)
+    assert not q["flagged"]
+    assert all(np.array_equal(a, b) for a, b in zip(est.masks, toy.gt_masks, strict=True))
+    assert [r["retry"] for r in retries] == [1, 2] and retries[0]["error"]
+    assert [r["kept"] for r in retries] == [False, True] and never.calls == 0
+    # a sequence that passes is not estimated again
+    alt = _Fixed(empty)
+    est, q, retries = estimate_checked(toy, _Fixed(toy.gt_masks, [alt]), 0, check)
+    assert retries == [] and alt.calls == 0
+    # nothing found by any setting: the error of the first
+    from pipeline.onboarding.grabcut_hull import NoObjectFoundError
+
+    with pytest.raises(NoObjectFoundError, match="empty"):
+        estimate_checked(toy, _Fixed(None, [_Fixed(None)]), 0, check)
+
+
+def test_grabcut_hull_alternatives_merge_the_retry_settings():
+    from pipeline.onboarding.masks import build_mask_method
+
+    m = build_mask_method(load_config([]).onboard_masks)
+    alts = m.alternatives()
+    assert len(alts) == len(m.retry) >= 1
+    assert alts[0].options.seed.tau < m.options.seed.tau and alts[0].alternatives() == []
+    bad = build_mask_method(load_config(["onboard_masks.retry=[{seed: {nope: 1}}]"]).onboard_masks)
+    with pytest.raises(Exception, match="nope"):
+        bad.alternatives()
