@@ -5,12 +5,13 @@
 _target_: pipeline.onboarding.quality.QualityCheck
 enabled: true
 threshold: 0.975        # score (inside - area_cv_weight * area_cv) under this: flagged (set on
-                        # synth_hard, seed 11: its 5 sequences under IoU 0.8 score <= 0.966,
-                        # its others >= 0.982)
-work_max_side: 160      # masks and images shrunk to this longest side (px) for the check
+                        # synth_hard, seed 11: its 5 sequences under IoU 0.8 score <= 0.970,
+                        # its others >= 0.983)
+work_max_side: 320      # masks and images shrunk to this longest side (px) for the check (160
+                        # flagged thin tools, a few px wide there, that their hull then lost)
 coarse_n: 32            # coarse grid (voxels on the longest side of +-field half-width) ...
 fine_n: 64              # ... then the fine grid over the kept voxels' box
-tol_px: 0.5             # a voxel centre within this many px of a mask is inside it
+tol_px: 1.0             # a voxel centre within this many px of a mask is inside it
 footprint: false        # true: also within the voxel's projected radius (a looser hull)
 miss_frac: 0.15         # a voxel may fall outside this fraction of the masks that see it ...
 min_miss: 1             # ... and at least this many
