@@ -94,7 +94,8 @@ def main() -> int:
             rows.append(row)
             mi = f"{row['mean_iou']:>9.4f} {row['min_iou']:>9.4f}" if ious else f"{'(no GT)':>19}"
             print(f"{key:<18} {len(seq):>6} {mi} {dt:>7.2f} {q['score']:>6.3f} "
-                  f"{len(retries):>7}" + ("  FLAGGED" if q["flagged"] else ""), flush=True)
+                  f"{max(0, len(retries) - 1):>7}" + ("  FLAGGED" if q["flagged"] else ""),
+                  flush=True)
         scored = [r for r in rows if r["mean_iou"] is not None]
         summ = {"n_sequences": len(rows), "n_failed": sum("failed" in r for r in rows),
                 "mean_iou": float(np.mean([r["mean_iou"] for r in scored])) if scored else None,

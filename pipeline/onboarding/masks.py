@@ -168,7 +168,9 @@ def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
                       check: QualityCheck | None) -> tuple[MaskEstimate, dict | None, list]:
     """The method's masks and their GT-free check; where the check flags them (or no hull is
     found), each of ``method.alternatives()`` in turn until one passes, keeping the best
-    score. Returns the masks kept, their check and one record per retry."""
+    score. Returns the masks kept, their check and, where there were retries, one record per
+    attempt (``retry`` 0: the first; with the sequence's GT masks, each one's ``mean_iou``,
+    for the record only: the choice never sees GT)."""
     if check is None or not check.enabled:
         return method.estimate(seq, seed), None, []
 
@@ -180,20 +182,31 @@ def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
         return est, mask_quality(seq.images, est.masks, seq.cameras, seq.R, seq.t_mm,
                                  check), None
 
+    def gt_iou(est: MaskEstimate | None) -> dict:
+        if est is None or seq.gt_masks is None:
+            return {}
+        return {"mean_iou": round(float(np.mean([mask_iou(m, g) for m, g in
+                                                  zip(est.masks, seq.gt_masks, strict=True)])),
+                                  6)}
+
     best, q, err = attempt(method)
-    retries = []
+    retries = [{"retry": 0, "score": q["score"], "flagged": q["flagged"], **gt_iou(best),
+                **({"error": err} if err else {})}]
     for k, alt in enumerate(method.alternatives() if q["flagged"] else [], start=1):
         est, q2, err2 = attempt(alt)
         kept = est is not None and (best is None or q2["score"] > q["score"])
         retries.append({"retry": k, "score": q2["score"], "flagged": q2["flagged"],
-                        "kept": kept, **({"error": err2} if err2 else {})})
+                        **gt_iou(est), **({"error": err2} if err2 else {})})
         if kept:
             best, q = est, q2
         if not q["flagged"]:
             break
     if best is None:
         raise NoObjectFoundError(err)
-    return best, q, retries
+    kept = max((r for r in retries if "error" not in r), key=lambda r: r["score"])["retry"]
+    for r in retries:
+        r["kept"] = r["retry"] == kept
+    return best, q, (retries if len(retries) > 1 else [])
 
 
 def _jsonable(x):

@@ -97,8 +97,9 @@ def test_flagged_masks_are_estimated_again_and_the_best_kept(toy, check):
                                        check)
     assert not q["flagged"]
     assert all(np.array_equal(a, b) for a, b in zip(est.masks, toy.gt_masks, strict=True))
-    assert [r["retry"] for r in retries] == [1, 2] and retries[0]["error"]
-    assert [r["kept"] for r in retries] == [False, True] and never.calls == 0
+    assert [r["retry"] for r in retries] == [0, 1, 2] and retries[1]["error"]
+    assert [r["kept"] for r in retries] == [False, False, True] and never.calls == 0
+    assert retries[0]["mean_iou"] < 0.1 and retries[2]["mean_iou"] == 1.0  # (record only)
     # a sequence that passes is not estimated again
     alt = _Fixed(empty)
     est, q, retries = estimate_checked(toy, _Fixed(toy.gt_masks, [alt]), 0, check)
