@@ -137,8 +137,9 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
     empty = [i for i, m in enumerate(ms) if not m.any()]
     out: dict = {"threshold": float(cfg.threshold)}
     if V < 3 or len(empty) > V // 2:
-        out.update(score=0.0, flagged=True, consistency=0.0, area_cv=None, separability=None,
-                   frame_consistency=[], reason=f"{len(empty)} of {V} masks empty")
+        out.update(score=0.0, flagged=True, inside=0.0, min_inside=0.0, consistency=0.0,
+                   area_cv=None, separability=None, frame_consistency=[],
+                   reason=f"{len(empty)} of {V} masks empty")
         return out
     dists = mask_distances(ms)
     half = field_half_width_mm(cams, t_mm)
@@ -150,8 +151,9 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
     seen, ins = carve_votes(pts, s, dists, cams, R, t_mm, float(cfg.tol_px))
     keep = keep_rule(seen, ins, need, float(cfg.miss_frac), int(cfg.min_miss))
     if not keep.any():
-        out.update(score=0.0, flagged=True, consistency=0.0, area_cv=None, separability=None,
-                   frame_consistency=[], reason="the masks carve an empty hull")
+        out.update(score=0.0, flagged=True, inside=0.0, min_inside=0.0, consistency=0.0,
+                   area_cv=None, separability=None, frame_consistency=[],
+                   reason="the masks carve an empty hull")
         return out
     kp = pts[keep]
     lo, hi = kp.min(0) - 1.5 * s, kp.max(0) + 1.5 * s

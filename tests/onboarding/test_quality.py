@@ -65,6 +65,7 @@ def test_mostly_empty_masks_say_so(toy, check):
     masks = [np.zeros_like(m) for m in toy.gt_masks]
     q = _score(toy, masks, check)
     assert q["flagged"] and q["score"] == 0.0 and "empty" in q["reason"]
+    assert q["inside"] == 0.0 and q["area_cv"] is None  # the same keys as a scored set
 
 
 class _Fixed:
