@@ -4,6 +4,8 @@
 _target_: pipeline.gaussians.onboard.GaussianFit
 masks: estimated        # estimated (onboard_masks stage) | gt (the dataset's mask_visib)
 sides: [up, down]
+skip_flagged: true      # estimated masks: leave out a sequence the GT-free mask check flagged
+                        # while another one passes (conf/mask_check); false: fit from all
 crop_size: 256          # masked, zoomed square crops (px)
 crop_pad: 1.2           # crop side = longest mask bbox side x crop_pad
 min_mask_px: 64         # frames whose mask is smaller are skipped

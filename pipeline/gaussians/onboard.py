@@ -74,6 +74,7 @@ class GaussianFit:
 
     masks: str
     sides: Sequence[str]
+    skip_flagged: bool
     crop_size: int
     crop_pad: float
     min_mask_px: int
@@ -179,10 +180,10 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
     """Fit ``obj_id`` with ``cfg.fit`` / ``cfg.renderer`` on ``cfg.device``; write
     ``obj_XXXXXX.ply`` and ``obj_XXXXXX.json`` (metrics) into ``out_dir``.
 
-    With estimated masks, a sequence the GT-free check flagged is left out while another one
-    passes, and a fit that fails is tried again from each sequence alone (``side_attempts``);
-    the object fails (``ObjectFitError``, one line naming each attempt's reason) only when no
-    attempt fits.
+    With estimated masks (and ``skip_flagged``), a sequence the GT-free check flagged is left
+    out while another one passes, and a fit that fails is tried again from each sequence alone
+    (``side_attempts``); the object fails (``ObjectFitError``, one line naming each attempt's
+    reason) only when no attempt fits.
     """
     t0 = time.perf_counter()
     onb0 = build_fit(cfg.fit)
@@ -190,7 +191,7 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
                  if onb0.masks == "estimated" else None)
     checks = mask_checks(masks_dir, obj_id, onb0.sides)
     errors = []
-    for sides in side_attempts(onb0.sides, checks):
+    for sides in side_attempts(onb0.sides, checks if onb0.skip_flagged else {}):
         onb = replace(onb0, sides=sides)
         try:
             g, metrics = _fit_object(dataset, obj_id, cfg, onb, masks_dir, t0)

@@ -45,3 +45,23 @@ def test_flagged_sequence_left_out_and_failures_say_why(tiny, tmp_path, caplog):
     assert "; up: " in msg and "; down: " in msg and "\n" not in msg
     metrics = json.loads((out / DS / "gaussians" / "metrics.json").read_text())
     assert metrics["n_objects"] == 1 and metrics["n_objects_partial"] == 1
+
+
+def test_skip_flagged_false_fits_from_every_sequence(tiny, tmp_path):
+    from stages import fit_gaussians
+
+    out = tmp_path / "out"
+    shutil.copytree(tiny["root"], out / "bop" / DS)
+    ds = BopDataset(out / "bop" / DS)
+    for side in ("up", "down"):
+        scene = ds.onboarding(1, side)
+        d = out / DS / "onboarding_masks" / sequence_key(1, side)
+        for im_id in scene.image_ids():
+            gt = [g for g in scene.gt(im_id) if g.obj_id == 1][0]
+            write_onboarding_mask(d / frame_file(im_id), scene.read_mask(im_id, gt.gt_id))
+        write_json(d / "iou.json", {"quality": {"score": 0.3, "flagged": side == "up",
+                                                "reason": "test"}})
+    assert fit_gaussians.main(overrides(out, *FIT, "fit.skip_flagged=false")) == 0
+    m = json.loads((out / DS / "gaussians" / "obj_000001.json").read_text())
+    assert m["sides_used"] == ["up", "down"] and m["left_out"] is None
+    assert m["mask_check"]["up"]["flagged"]  # still recorded
