@@ -66,6 +66,7 @@ stages:
         - ${item.data}
       params:
         - conf/onboard_masks/${onboard_masks}.yaml:
+        - conf/mask_check/default.yaml:
         - experiment.yaml:
             - onboard_masks_units.${key}.code
       outs:

@@ -12,52 +12,52 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: 8f63a220f0c7f6017fe7edf4f14b08c2d3745f2fecdda1fc76bf929ecde70a0c
+    code: 321a2dec347914f0695ba7f2d2a00a64162efecc6be2d3e9f7bea77db1f54680
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: 8f63a220f0c7f6017fe7edf4f14b08c2d3745f2fecdda1fc76bf929ecde70a0c
+    code: 321a2dec347914f0695ba7f2d2a00a64162efecc6be2d3e9f7bea77db1f54680
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: 8f63a220f0c7f6017fe7edf4f14b08c2d3745f2fecdda1fc76bf929ecde70a0c
+    code: 321a2dec347914f0695ba7f2d2a00a64162efecc6be2d3e9f7bea77db1f54680
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 02193bdd485e8814b6e88234ef09b3fecdcad83a5ea4cc08a3af785ec8dbdbef
+    code: 127bf4110bbbe1f69345be50622ff76eaf75b6d5d8b7bfe826b3b389e8746146
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 02193bdd485e8814b6e88234ef09b3fecdcad83a5ea4cc08a3af785ec8dbdbef
+    code: 127bf4110bbbe1f69345be50622ff76eaf75b6d5d8b7bfe826b3b389e8746146
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 02193bdd485e8814b6e88234ef09b3fecdcad83a5ea4cc08a3af785ec8dbdbef
+    code: 127bf4110bbbe1f69345be50622ff76eaf75b6d5d8b7bfe826b3b389e8746146
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 88268c4bebf1e1536ea2c6e5e9e1a2600684eedf69e11a7ff237e666ee1ec219
+    code: 0427bd63db5224789386cccca4241428fef4f5b1e66e39dc5ffb510773e90a9a
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 88268c4bebf1e1536ea2c6e5e9e1a2600684eedf69e11a7ff237e666ee1ec219
+    code: 0427bd63db5224789386cccca4241428fef4f5b1e66e39dc5ffb510773e90a9a
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 88268c4bebf1e1536ea2c6e5e9e1a2600684eedf69e11a7ff237e666ee1ec219
+    code: 0427bd63db5224789386cccca4241428fef4f5b1e66e39dc5ffb510773e90a9a
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: 3bf08064c35ab5c6f031d060f7622a98ab7b6e07e5400b947d9ed344daffe2f6
+    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: 3bf08064c35ab5c6f031d060f7622a98ab7b6e07e5400b947d9ed344daffe2f6
+    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: 3bf08064c35ab5c6f031d060f7622a98ab7b6e07e5400b947d9ed344daffe2f6
+    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: 3bf08064c35ab5c6f031d060f7622a98ab7b6e07e5400b947d9ed344daffe2f6
+    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: 3bf08064c35ab5c6f031d060f7622a98ab7b6e07e5400b947d9ed344daffe2f6
+    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: 3bf08064c35ab5c6f031d060f7622a98ab7b6e07e5400b947d9ed344daffe2f6
+    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 670d6526746472e2a20308cd312e123317cf4039b4d4319e5b7b1d9307f9af3b
+    code: c625158c9ed6c8859a80616d29f8d03992db97cfbffcd675246db573a6285cf9
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 3761e0442965d52e4b70342b8415f38dcc7045f119a379aff23f3073a72b82ca
+    code: dc3c78cfd11f86854e29809a7fab9832c2ed2ee2927c498bb63dcd58aaecbb1c
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 670d6526746472e2a20308cd312e123317cf4039b4d4319e5b7b1d9307f9af3b
+    code: c625158c9ed6c8859a80616d29f8d03992db97cfbffcd675246db573a6285cf9
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 3761e0442965d52e4b70342b8415f38dcc7045f119a379aff23f3073a72b82ca
+    code: dc3c78cfd11f86854e29809a7fab9832c2ed2ee2927c498bb63dcd58aaecbb1c
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 670d6526746472e2a20308cd312e123317cf4039b4d4319e5b7b1d9307f9af3b
+    code: c625158c9ed6c8859a80616d29f8d03992db97cfbffcd675246db573a6285cf9
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 3761e0442965d52e4b70342b8415f38dcc7045f119a379aff23f3073a72b82ca
+    code: dc3c78cfd11f86854e29809a7fab9832c2ed2ee2927c498bb63dcd58aaecbb1c
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: 4333fb1f667f5574cfb5db7825278fc8b8b3593e5460251119688253a40046dd
+    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: 253d403da97e8a234fa2fa06a0fe7297c1cb1ae7db8fac329ffd804fcc47b173
+    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -449,4 +449,4 @@ leaderboard_results:
 - outputs/synth_hot3d/results
 - outputs/synth_hot3d/results
 - outputs/synth_hot3d/results
-leaderboard_code: e13da4aa50fed9af324d439c2b3cc62b4bb94de661340033de72ba13abe6e4a3
+leaderboard_code: 149b8f285d43877daad2847a2249b284de7d60bcd73985e8db1058f9a462ac42
