@@ -7,7 +7,7 @@ from pipeline.config import ConfigError, load_config
 from pipeline.gaussians.onboard import Densify, GaussianFit, LearningRates, build_fit
 
 
-@pytest.mark.parametrize("name", ["default", "demo"])
+@pytest.mark.parametrize("name", ["default", "demo", "fast"])
 def test_fit_configs_build_the_fit(name):
     cfg = load_config([f"fit={name}"]).fit
     fit = build_fit(cfg)
