@@ -30,6 +30,12 @@ The first failing stage stops new starts; the running ones finish (their work is
 the exit status is 1. Only stage names, stage groups (``match``) and ``-f/--force`` are
 understood in parallel; other ``dvc repro`` options run serially. Each stage gets the
 machine's threads divided by N (``stage_threads``).
+
+A stage whose last run failed some of its units (``n_failed`` in the ``report.json`` of one of
+its output folders) is run again although DVC records it as up to date (its inputs did not
+change): ``dvc repro --single-item -f`` of that stage, whose finished units resume and whose
+failed ones are retried, before (serial) or in place of (parallel) its own start; what it
+changes then reruns downstream as usual (``stages_with_failures``).
 """
 
 from __future__ import annotations
@@ -253,6 +259,19 @@ def _run_serial(args: list[str], previous: dict[str, float], out, reaper: GroupR
         mean = (now - t_start) / max(len(res.times) + (current is not None), 1)
         return f"~{_fmt(mean * len(left))}"
 
+    # a stage dvc finds up to date whose last run failed units: run again first (forced,
+    # alone; its finished units resume), so that the repro below sees what it changed
+    if "-f" not in args and "--force" not in args and Path("dvc.lock").is_file():
+        for n in stages_with_failures(plan):
+            print(f"Stage '{n}' failed units in its last run: running it again", file=out,
+                  flush=True)
+            pre = subprocess.Popen(["dvc", "repro", "--single-item", "-f", n],
+                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                   start_new_session=True)
+            reaper.add(pre.pid)
+            out.write(pre.communicate()[0])
+            out.flush()
+            reaper.remove(pre.pid)
     # its own process group: an interrupt reaches dvc *and* the stage it runs (dvc ignores
     # SIGINT while a stage runs, counting on the terminal to signal the whole group)
     proc = subprocess.Popen(["dvc", "repro", *args], stdout=subprocess.PIPE,
@@ -339,6 +358,30 @@ def changed_stages() -> set[str] | None:
         return None
 
 
+def stages_with_failures(plan: list[str]) -> list[str]:
+    """The stages of ``plan`` (in its order) whose last run failed units: a ``report.json``
+    with ``n_failed`` > 0 in one of their output folders (or beside an output file)."""
+    from dvc.repo import Repo
+
+    repo = Repo()
+    try:
+        outs = {st.addressing: [Path(str(o.fs_path)) for o in st.outs]
+                for st in repo.index.stages}
+    finally:
+        repo.close()
+    failed = []
+    for n in plan:
+        reports = {(o if o.is_dir() else o.parent) / "report.json" for o in outs.get(n, [])}
+        for rep in sorted(reports):
+            try:
+                if int(json.loads(rep.read_text()).get("n_failed", 0)) > 0:
+                    failed.append(n)
+                    break
+            except (OSError, ValueError, TypeError, AttributeError):
+                continue  # no report (never ran) or an unreadable one: dvc decides
+    return failed
+
+
 THREAD_VARS = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")
 
 
@@ -376,12 +419,16 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out,
           flush=True)
     # not started: a stage dvc status finds unchanged with nothing to run upstream of it
     to_run = set(plan)
+    retry: set[str] = set()  # up to date for dvc, but its last run failed units
     if not force and Path("dvc.lock").is_file():  # (without it every stage runs)
         changed = changed_stages()
         if changed is not None:
+            retry = set(stages_with_failures(plan)) - changed
+            for n in sorted(retry, key=plan.index):
+                out.write(f"Stage '{n}' failed units in its last run: running it again\n")
             dirty: set[str] = set()
             for n in plan:
-                if n in changed or ups[n] & dirty:
+                if n in changed or n in retry or ups[n] & dirty:
                     dirty.add(n)
             for n in plan:
                 if n not in dirty:
@@ -424,8 +471,8 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out,
     def start(stage: str) -> None:
         nonlocal seen
         now = time.perf_counter()
-        cmd = ["dvc", "--wait-for-lock", "repro", "--single-item", *(["-f"] if force else []),
-               stage]
+        cmd = ["dvc", "--wait-for-lock", "repro", "--single-item",
+               *(["-f"] if force or stage in retry else []), stage]
         proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                 text=True, bufsize=1, start_new_session=True, env=env)
         reaper.add(proc.pid)

@@ -212,3 +212,46 @@ def test_sigkill_of_the_run_ends_dvc_and_its_stage(repo, jobs):
     r = subprocess.run([sys.executable, "-m", "pipeline.report.dag_run", "--jobs", jobs],
                        cwd=repo, env=env, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+
+
+FLAKY_YAML = """
+stages:
+  units:
+    cmd: {py} units.py
+    outs: [u]
+  down:
+    cmd: {py} -c "open('d.txt', 'w').write(open('u/data.txt').read())"
+    deps: [u]
+    outs: [d.txt]
+"""
+# a stage of units, one of which fails while fail.flag exists (a flaky input DVC does not see)
+FLAKY = """
+import json, os, pathlib
+o = pathlib.Path("u")
+o.mkdir(exist_ok=True)
+bad = os.path.exists("fail.flag")
+(o / "data.txt").write_text("some units" if bad else "every unit")
+(o / "report.json").write_text(json.dumps({"n_done": 2 - bad, "n_failed": int(bad)}))
+"""
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_a_stage_that_failed_units_runs_again(repo, capsys, jobs):
+    """DVC records a stage that failed some units as up to date (its inputs did not change);
+    the next run starts it again, and what it then makes reruns downstream."""
+    (repo / "dvc.yaml").write_text(FLAKY_YAML.format(py=sys.executable))
+    (repo / "units.py").write_text(FLAKY)
+    (repo / "fail.flag").write_text("")
+    assert dag_run.main(["--jobs", str(jobs)]) == 0
+    assert (repo / "d.txt").read_text() == "some units"
+    assert _status(repo) == set()  # dvc: nothing to do
+    capsys.readouterr()
+    (repo / "fail.flag").unlink()  # the flaky unit would pass now
+    assert dag_run.main(["--jobs", str(jobs)]) == 0
+    out = capsys.readouterr().out
+    assert "Stage 'units' failed units in its last run: running it again" in out
+    assert (repo / "d.txt").read_text() == "every unit"
+    assert _status(repo) == set()
+    assert dag_run.main(["--jobs", str(jobs)]) == 0  # no failures left: nothing runs
+    out = capsys.readouterr().out
+    assert "running it again" not in out and "Running stage" not in out
