@@ -291,3 +291,74 @@ def test_fastsam_torch_runtime_cuda_matches_cpu_onnxruntime(fastsam_like_onnx, m
                            autocast="bf16", **kw)
     out0, out1, _ = amp.raw(_images()[0])
     assert out0.dtype == np.float32 and out0.shape == (1, 37, 8400)
+
+
+def test_torch_graph_initializer_aliases_external_data(tmp_path):
+    """torch's exporter names equal weights through Identity nodes (FastSAM-x's architecture
+    graph: 103 Conv biases); onnx2torch takes a Conv bias only from an initializer. The loader
+    inlines the aliases; weights in an external-data file are read as in-graph ones."""
+    import onnx
+    import onnxruntime as ort
+    from onnx import TensorProto, helper, numpy_helper
+
+    from pipeline.models.segmenters.fastsam import TorchGraph, inline_initializer_aliases
+
+    rng = np.random.default_rng(4)
+    inits = [numpy_helper.from_array(rng.normal(0, 0.5, s).astype(np.float32), name)
+             for name, s in (("w1", (8, 3, 3, 3)), ("w2", (8, 8, 1, 1)), ("b", (8,)))]
+    n = helper.make_node
+    nodes = [n("Identity", ["b"], ["b_alias"]), n("Identity", ["b_alias"], ["b_alias2"]),
+             n("Conv", ["images", "w1", "b"], ["c1"], kernel_shape=[3, 3], pads=[1, 1, 1, 1]),
+             n("Conv", ["c1", "w2", "b_alias"], ["output0"], kernel_shape=[1, 1]),
+             n("Conv", ["c1", "w2", "b_alias2"], ["output1"], kernel_shape=[1, 1])]
+    graph = helper.make_graph(
+        nodes, "aliases",
+        [helper.make_tensor_value_info("images", TensorProto.FLOAT, [1, 3, 16, 16])],
+        [helper.make_tensor_value_info(o, TensorProto.FLOAT, [1, 8, 16, 16])
+         for o in ("output0", "output1")], inits)
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+    path = tmp_path / "aliases.onnx"
+    onnx.save_model(model, str(path), save_as_external_data=True, location="aliases.onnx.data",
+                    size_threshold=0)
+    assert (tmp_path / "aliases.onnx.data").is_file()
+    proto = onnx.load(str(path))
+    assert inline_initializer_aliases(proto) == 2
+    assert not [x for x in proto.graph.node if x.op_type == "Identity"]
+    onnx.checker.check_model(proto)
+    x = rng.random((1, 3, 16, 16), dtype=np.float32)
+    ref = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"]).run(
+        ["output0", "output1"], {"images": x})
+    for o, r in zip(TorchGraph(str(path))(x), ref, strict=True):
+        np.testing.assert_allclose(o.numpy(), r, atol=1e-5, rtol=1e-5)
+
+
+def test_fastsam_x_architecture_random_weights_both_runtimes(tmp_path):
+    """FastSAM-x's real graph (ultralytics 8.4.190 export, weights external and absent:
+    scripts/export_fastsam_arch_graph.py), filled as bench/bench_inference.py --fastsam-graph
+    fills it, through the real segmenter on ONNX Runtime and on torch (onnx2torch): the graph
+    that stopped the first GPU run at onnx2torch.convert (KeyError: 'model.2.cv1.conv.bias')."""
+    import importlib.util
+    from pathlib import Path
+
+    from pipeline.models.segmenters.fastsam import FastSamSegmenter
+
+    root = Path(__file__).resolve().parents[2]
+    spec = importlib.util.spec_from_file_location("bench_inference",
+                                                  root / "bench" / "bench_inference.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    path = bench.random_weights_onnx(root / "tests" / "models" / "assets" / "fastsam_x_arch.onnx",
+                                     tmp_path / "fastsam_x.onnx")
+    kw = dict(conf=0.0, iou=0.9, max_det=50)  # random weights score every anchor ~0.01
+    ort_seg = FastSamSegmenter(str(path), runtime="onnxruntime", intra_op_threads=1, **kw)
+    torch_seg = FastSamSegmenter(str(path), runtime="torch", **kw)
+    img = _images()[0]
+    a, b = ort_seg.raw(img), torch_seg.raw(img)
+    assert a[0].shape == (1, 37, 8400) and a[1].shape == (1, 32, 160, 160)
+    assert np.isfinite(a[0]).all() and np.isfinite(a[1]).all()
+    _assert_same_raw(a, b)
+    p, q = ort_seg.propose(img, ImageContext(1, 0)), torch_seg.propose(img, ImageContext(1, 0))
+    # random weights tie the scores (their order, hence NMS's picks, is float noise): the
+    # proposals agree as a set of scores, the raw outputs above are the parity check
+    assert len(p) == len(q) > 0 and p.masks.shape == q.masks.shape
+    np.testing.assert_allclose(np.sort(p.scores), np.sort(q.scores), atol=1e-5)

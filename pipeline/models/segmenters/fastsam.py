@@ -95,6 +95,35 @@ def make_session(path: str, device: str = "cpu", intra_op_threads: int = 0,
     return sess
 
 
+def inline_initializer_aliases(proto) -> int:
+    """Replace every ``Identity`` node whose input is an initializer by a copy of it.
+
+    torch's ONNX exporter stores equal weights once and names the duplicates through
+    ``Identity`` nodes (a freshly initialised YOLOv8 has all-zero fused biases: FastSAM-x's
+    architecture graph has 103 such aliases). onnx2torch takes a Conv bias only from an
+    initializer (``KeyError: 'model.2.cv1.conv.bias'``), so the aliases are turned into
+    initializers of their own, in place. Aliases that are graph outputs are kept. Returns how
+    many were inlined.
+    """
+    inits = {t.name: t for t in proto.graph.initializer}
+    graph_outputs = {o.name for o in proto.graph.output}
+    keep, n = [], 0
+    for node in proto.graph.node:  # topological order: chains of aliases resolve in one pass
+        if (node.op_type == "Identity" and node.input[0] in inits
+                and node.output[0] not in graph_outputs):
+            t = proto.graph.initializer.add()
+            t.CopyFrom(inits[node.input[0]])
+            t.name = node.output[0]
+            inits[t.name] = t
+            n += 1
+        else:
+            keep.append(node)
+    if n:
+        del proto.graph.node[:]
+        proto.graph.node.extend(keep)
+    return n
+
+
 class TorchGraph:
     """The ONNX graph converted by ``onnx2torch``: ``x [1, 3, S, S] -> (output0, output1)``.
 
@@ -127,6 +156,7 @@ class TorchGraph:
                             for d in inputs[0].type.tensor_type.shape.dim]
         self.n_outputs = len(outputs)
         self.device = torch.device(device)
+        inline_initializer_aliases(proto)  # onnx2torch needs Conv biases as initializers
         self.module = onnx2torch.convert(proto).to(self.device).eval()
         del proto
         self.autocast = None
