@@ -1,7 +1,8 @@
 """Inference timings per image: proposals, crops, descriptors, matching (paper-size models).
 
     python bench/bench_inference.py [--device cuda] [--ckpt-dir DIR] [--fastsam-onnx FILE]
-                                    [--fastsam-graph FILE] [--yoloe-onnx FILE]
+                                    [--fastsam-graph FILE] [--fastsam-runtime RT]
+                                    [--yoloe-onnx FILE]
                                     [--proposals 150] [--objects 28] [--templates 162]
 
 Without real checkpoints the networks are randomly initialised in the exact architectures
@@ -15,8 +16,8 @@ and fills every weight with random values (fan-in scaled) before the real FastSA
 it. Without ``--fastsam-onnx`` / ``--fastsam-graph`` / ``--yoloe-onnx`` only FastSAM's and
 YOLOE-seg's decoding (NMS, masks at image size) is timed, on YOLOv8-seg-shaped test graphs
 (YOLOE's with its 4585 prompt-free classes); both run on ONNX Runtime on the CPU and through
-onnx2torch (``segmentor.runtime=torch``) on CUDA. Parts that need CUDA are skipped on the CPU
-with the reason. Prints a table; writes
+onnx2torch (``segmentor.runtime=torch``) on CUDA (``--fastsam-runtime`` picks FastSAM's). Parts
+that need CUDA are skipped on the CPU with the reason. Prints a table; writes
 bench/results/bench_inference.json.
 """
 
@@ -140,6 +141,8 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--fastsam-graph", default=None,
                     help="FastSAM-x ONNX graph whose weights are external and absent")
     ap.add_argument("--yoloe-onnx", default=None, help="yoloe-11l-seg-pf.onnx")
+    ap.add_argument("--fastsam-runtime", default=None, choices=["onnxruntime", "torch"],
+                    help="FastSAM's runtime (default: torch on CUDA, onnxruntime on the CPU)")
     ap.add_argument("--proposals", type=int, default=150)
     ap.add_argument("--objects", type=int, default=28)
     ap.add_argument("--templates", type=int, default=162)
@@ -294,13 +297,14 @@ def main(argv: list[str]) -> int:
             onnx_path = str(build_yolov8_seg_onnx(tmp / "fastsam_like.onnx"))
             note = "test graph: decoding cost only"
         runtime = "torch" if cuda else "onnxruntime"  # CUDA: onnx2torch, no onnxruntime-gpu
+        fs_runtime = args.fastsam_runtime or runtime
         tdev = "cuda" if cuda else "cpu"
-        note = f"{note}, runtime {runtime}"
+        note = f"{note}, runtime {fs_runtime}"
         try:
             # random weights score every anchor ~0.01: conf 0 keeps the decode at max_det masks
             conf = 0.0 if "random weights" in note else 0.25
             fs = FastSamSegmenter(onnx_path, device="cuda" if cuda else "cpu", conf=conf,
-                                  max_det=200, runtime=runtime)
+                                  max_det=200, runtime=fs_runtime)
         except (RuntimeError, ImportError) as e:  # no onnx2torch
             add("proposals", "FastSAM", None, f"skipped: {e}")
         else:
