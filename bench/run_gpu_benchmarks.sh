@@ -54,7 +54,7 @@ job_body() {
         dataset.synth.workers="$(nproc)" || status=1
       python3 bench/bench_onboarding.py --dataset "$ds" --objects "${spec:-0}" || status=1 ;;
     inference)  # FastSAM-x's weightless graph (scripts/export_fastsam_arch_graph.py) if carried
-      g=.bench_assets/fastsam_x_arch.onnx
+      g=tests/models/assets/fastsam_x_arch.onnx  # the weightless FastSAM-x graph (145 kB)
       python3 bench/bench_inference.py ${FASTSAM_GRAPH:+--fastsam-graph "$FASTSAM_GRAPH"} \
         $( [ -z "${FASTSAM_GRAPH:-}" ] && [ -f $g ] && echo --fastsam-graph $g ) || status=1 ;;
     *) echo "unknown job $job"; status=1 ;;
