@@ -201,7 +201,8 @@ def detect_photos(cfg, folder: str | Path, out_dir: str | Path,
         t0 = time.perf_counter()
         props = seg.propose(img, ImageContext(PHOTO_SCENE_ID, ph.image_id, None))
         t_seg = time.perf_counter() - t0
-        m = match_image(img, props, desc, bank, cfg.matching, what=str(ph.path))
+        m = match_image(img, props, desc, bank, cfg.matching, what=str(ph.path),
+                        source=paths.source)
         recs = bop_records(PHOTO_SCENE_ID, ph.image_id, m.detections, t_seg + m.seconds)
         records += recs
         seconds.append(t_seg + m.seconds)

@@ -16,14 +16,19 @@ from typing import Any
 
 import pytest
 
-from pipeline.layout import bop_name
+from pipeline.layout import Layout, bop_name
 
 DS = "synth_hopev2"
-BOP = bop_name(DS)  # its BOP name: the dataset folder bop/<BOP>, the results file names
+BOP = bop_name(DS)  # its BOP name: the dataset folder bop/<DS>/<BOP>, the results file names
 TEMPLATE_OVERRIDES = ["templates.level=0", "templates.size=64"]  # 42 views, small: fast
 # inference on CAD templates; results with time -1 are byte-identical across runs
 INFER = ["templates.source=cad", "matching.fixed_time=-1", "score.plots=false",
          "score.write_leaderboard=false"]
+
+
+def bop_dir(outputs_root: Path) -> Path:
+    """The tiny dataset's folder under ``outputs_root`` (``Layout.synth_dataset``)."""
+    return Layout.at(outputs_root).synth_dataset(DS)
 
 
 def overrides(outputs_root: Path, *extra: str) -> list[str]:
@@ -42,12 +47,12 @@ def tiny(tmp_path_factory) -> dict:
     assert data.main(overrides(out)) == 0
     assert render_templates.main(overrides(out, "templates.source=cad", *TEMPLATE_OVERRIDES)) == 0
     assert describe_templates.main(overrides(out, "templates.source=cad")) == 0
-    return {"out": out, "root": out / "bop" / BOP}
+    return {"out": out, "root": bop_dir(out)}
 
 
 def fresh_copy(tiny: dict, dest: Path, with_descriptors: bool = True) -> dict:
     """A private copy of the dataset (and the CAD template descriptors) under ``dest``."""
-    root = dest / "bop" / BOP
+    root = bop_dir(dest)
     shutil.copytree(tiny["root"], root)
     if with_descriptors:
         shutil.copytree(tiny["out"] / DS / "descriptors", dest / DS / "descriptors")

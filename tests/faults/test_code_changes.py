@@ -23,7 +23,7 @@ from pathlib import Path
 
 from pipeline.engine.code import ROOT
 
-from .conftest import DS, INFER, fresh_copy, load, overrides
+from .conftest import DS, INFER, bop_dir, fresh_copy, load, overrides
 
 TWO_PROPOSALS = ("\nClassicalSegmenter.propose = (lambda f: lambda self, image, ctx: "
                  "f(self, image, ctx).select(np.arange(2)))(ClassicalSegmenter.propose)\n")
@@ -125,7 +125,7 @@ def test_copied_outputs_check_their_own_files(tiny, tmp_path, monkeypatch):
     assert str(tmp_path) not in str(rec)  # no absolute path of this checkout in a record
     shutil.copytree(tmp_path / "a", tmp_path / "b", symlinks=True)
     monkeypatch.chdir(tmp_path / "b")
-    img = sorted((rel / "bop" / DS).glob("*/test/*/rgb/*"))[0]  # bop/<ds>/<bop name>/
+    img = sorted(bop_dir(rel).glob("test/*/rgb/*"))[0]
     img.write_bytes(img.read_bytes()[:-1] + b"\0")  # the copy's image changes, not the original
     assert propose.main(overrides(rel, *INFER)) == 0
     rep = load(rel / DS / "proposals" / "classical" / "report.json")

@@ -10,7 +10,7 @@ from pipeline.formats.onboarding_masks import write_onboarding_mask
 from pipeline.layout import frame_file, sequence_key
 from pipeline.utils.files import write_json
 
-from .conftest import DS, overrides
+from .conftest import DS, bop_dir, overrides
 
 FIT = ["fit=demo", "fit.iterations=12", "fit.log_every=0", "fit.masks=estimated"]
 
@@ -19,8 +19,8 @@ def test_flagged_sequence_left_out_and_failures_say_why(tiny, tmp_path, caplog):
     from stages import fit_gaussians
 
     out = tmp_path / "out"
-    shutil.copytree(tiny["root"], out / "bop" / DS)
-    ds = BopDataset(out / "bop" / DS)
+    shutil.copytree(tiny["root"], bop_dir(out))
+    ds = BopDataset(bop_dir(out))
     masks = out / DS / "onboarding_masks"
     for side, flagged in (("up", True), ("down", False)):  # object 1: the shipped masks
         scene = ds.onboarding(1, side)
@@ -51,8 +51,8 @@ def test_skip_flagged_false_fits_from_every_sequence(tiny, tmp_path):
     from stages import fit_gaussians
 
     out = tmp_path / "out"
-    shutil.copytree(tiny["root"], out / "bop" / DS)
-    ds = BopDataset(out / "bop" / DS)
+    shutil.copytree(tiny["root"], bop_dir(out))
+    ds = BopDataset(bop_dir(out))
     for side in ("up", "down"):
         scene = ds.onboarding(1, side)
         d = out / DS / "onboarding_masks" / sequence_key(1, side)

@@ -5,7 +5,7 @@ import json
 import shutil
 from pathlib import Path
 
-from .conftest import BOP, DS, overrides
+from .conftest import DS, bop_dir, overrides
 
 FIT = ["fit=demo", "fit.iterations=12", "fit.log_every=0",
        "templates.level=0"]
@@ -22,7 +22,7 @@ def test_fit_and_masks_with_two_workers_equal_one(tiny, tmp_path):
     got = {}
     for w in (1, 2):
         out = tmp_path / f"w{w}"
-        shutil.copytree(tiny["root"], out / "bop" / BOP)
+        shutil.copytree(tiny["root"], bop_dir(out))
         args = overrides(out, *FIT, f"engine.workers={w}", "fit.masks=gt")
         # the tiny dataset's 3 frames a sequence are too few for a visual hull: every unit
         # fails, in both runs alike (the factory and the failure path of the workers)
@@ -42,8 +42,8 @@ def test_a_failing_unit_in_a_worker_is_reported_as_in_one_process(tiny, tmp_path
     from stages import fit_gaussians
 
     out = tmp_path / "bad"
-    shutil.copytree(tiny["root"], out / "bop" / BOP)
-    seq = out / "bop" / BOP / "onboarding_static" / "obj_000002_up"
+    shutil.copytree(tiny["root"], bop_dir(out))
+    seq = bop_dir(out) / "onboarding_static" / "obj_000002_up"
     shutil.rmtree(seq)
     shutil.rmtree(seq.with_name("obj_000002_down"))
     assert fit_gaussians.main(overrides(out, *FIT, "engine.workers=2",
@@ -62,7 +62,7 @@ def test_workers_die_with_a_killed_stage(tiny, tmp_path):
     import time
 
     out = tmp_path / "kill"
-    shutil.copytree(tiny["root"], out / "bop" / BOP)
+    shutil.copytree(tiny["root"], bop_dir(out))
     args = overrides(out, "fit=demo", "fit.iterations=100000",
                      "fit.masks=gt", "engine.workers=2")
     p = subprocess.Popen([sys.executable, "-m", "stages.fit_gaussians", *args],

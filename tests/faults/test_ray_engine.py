@@ -19,7 +19,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from tests.faults.conftest import BOP, DS, fresh_copy, infer, load, overrides
+from tests.faults.conftest import BOP, DS, bop_dir, fresh_copy, infer, load, overrides
 from tests.faults.test_sigkill import N_SCENES, more_scenes, table
 
 ray = pytest.importorskip("ray", reason="engine=ray needs the ray extra (pip install '.[ray]')")
@@ -66,7 +66,7 @@ def unit_lists(rep: dict) -> dict:
 
 def test_tiny_dag_with_engine_ray_equals_engine_local(tiny, tmp_path):
     out = tmp_path / "o"
-    shutil.copytree(tiny["root"], out / "bop" / BOP)
+    shutil.copytree(tiny["root"], bop_dir(out))
     assert run_dag(out) == dict.fromkeys(STAGES, 0)
     shutil.move(out / DS, tmp_path / "local")  # the same paths for both runs
     assert run_dag(out, *RAY) == dict.fromkeys(STAGES, 0)
