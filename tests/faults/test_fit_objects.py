@@ -49,7 +49,7 @@ def test_unfittable_objects_fail_alone_and_the_rest_goes_on(tiny, tmp_path):
     for key, what in (("obj_000001", "no frames"), ("obj_000002", "3 of 3 frames with a smaller "
                                                                     "mask")):
         f = fails[key]
-        assert f["error"] == "ValueError"
+        assert f["error"] == "ObjectFitError"  # every attempt (up + down, then each alone) failed
         assert f"object {int(key[4:])}: no onboarding frame with a mask" in f["message"]
         for side in ("up", "down"):
             assert f"{onb / f'{key}_{side}'}: {what}" in f["message"]
