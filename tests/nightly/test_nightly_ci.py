@@ -111,17 +111,21 @@ def test_history_and_regressions(repo, runs):
     assert same.returncode == 0, same.stdout[-3000:] + same.stderr[-3000:]
     assert "REGRESSION" not in same.stdout
     assert fewer.returncode == 1, fewer.stdout[-3000:] + fewer.stderr[-3000:]
-    assert "nightly: regression: AP synth_hopev2_tiny gfreedet-classical" in fewer.stderr
+    # fewer proposals: a drop the check can call on 4 images (which rows: the matching decides;
+    # since CNOS's own scoring for CAD templates, cnos-classical's drop is the clear one)
+    assert "nightly: regression: AP synth_hopev2_tiny " in fewer.stderr
     assert "95% CI" in fewer.stderr
     h = pd.read_parquet(repo / "outputs/history.parquet")
     assert h["run_id"].nunique() == 3
-    ap = h[(h.metric == "AP") & (h.method == "gfreedet-classical")].sort_values("run_id")
-    assert ap["value"].iloc[0] == ap["value"].iloc[1] > ap["value"].iloc[2]
     mans = _manifests(repo)
     reg = json.loads((repo / "outputs/runs" / mans[-1]["run_id"] / "regressions.json")
                      .read_text())
-    row = next(r for r in reg["rows"] if r["method"] == "gfreedet-classical")
-    assert row["flag_ap"] and row["hi"] < 0 and row["delta"] < -0.01
+    flagged = [r for r in reg["rows"] if r["flag_ap"]]
+    assert flagged and all(r["hi"] < 0 and r["delta"] < -0.01 for r in flagged)
+    for r in flagged:
+        assert f"nightly: regression: AP synth_hopev2_tiny {r['method']}" in fewer.stderr
+        ap = h[(h.metric == "AP") & (h.method == r["method"])].sort_values("run_id")
+        assert ap["value"].iloc[0] == ap["value"].iloc[1] > ap["value"].iloc[2]
     assert mans[-1]["experiment"]["overrides"] == [FEWER]
     reg_same = json.loads((repo / "outputs/runs" / mans[1]["run_id"] / "regressions.json")
                           .read_text())
