@@ -227,8 +227,9 @@ stages:
 
   leaderboard:
     cmd: python -m stages.leaderboard
-    # the experiment's score folders and results folders (s / image from the match reports);
-    # experiment.yaml repeats the last dataset's to fill the slots
+    # the experiment's score folders, results folders (s / image from the match reports) and
+    # onboarding masks' metrics (the GT-free check's footnote); experiment.yaml repeats the
+    # last dataset's to fill the slots
     deps:
       - ${leaderboard_deps[0]}
       - ${leaderboard_deps[1]}
@@ -242,6 +243,12 @@ stages:
       - ${leaderboard_results[3]}
       - ${leaderboard_results[4]}
       - ${leaderboard_results[5]}
+      - ${leaderboard_masks[0]}
+      - ${leaderboard_masks[1]}
+      - ${leaderboard_masks[2]}
+      - ${leaderboard_masks[3]}
+      - ${leaderboard_masks[4]}
+      - ${leaderboard_masks[5]}
       - docs/PAPER_NUMBERS.md
     params:
       - experiment.yaml:

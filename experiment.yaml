@@ -449,4 +449,11 @@ leaderboard_results:
 - outputs/synth_hot3d/results
 - outputs/synth_hot3d/results
 - outputs/synth_hot3d/results
-leaderboard_code: 149b8f285d43877daad2847a2249b284de7d60bcd73985e8db1058f9a462ac42
+leaderboard_masks:
+- outputs/synth_hopev2/onboarding_masks/metrics.json
+- outputs/synth_handal/onboarding_masks/metrics.json
+- outputs/synth_hot3d/onboarding_masks/metrics.json
+- outputs/synth_hot3d/onboarding_masks/metrics.json
+- outputs/synth_hot3d/onboarding_masks/metrics.json
+- outputs/synth_hot3d/onboarding_masks/metrics.json
+leaderboard_code: caa3d74c34ced59dbfd6106c4260c46b9f6b04bbaf560fbe12ae583efd5eaf11

@@ -8,7 +8,8 @@ is external data that is not written (274 kB instead of 287 MB). ``bench/bench_i
 --fastsam-graph FILE`` fills the weights with random values and runs it through the real
 FastSAM loader. The exporter stores equal weights once (a fresh model's fused biases are all
 zero) and names the duplicates through ``Identity`` nodes; the torch runtime's loader inlines
-them (``pipeline.models.segmenters.fastsam.inline_initializer_aliases``). Run in an export environment that has ultralytics::
+them (``pipeline.models.segmenters.fastsam.inline_initializer_aliases``). Run in an export
+environment that has ultralytics::
 
     pip install "ultralytics>=8.1" onnx
     python scripts/export_fastsam_arch_graph.py --out .bench_assets/fastsam_x_arch.onnx

@@ -4,7 +4,8 @@
 
 Reads every ``outputs/<ds>/scores/<run>/scores.json`` present, the match reports beside the
 results (``outputs/<ds>/results/<method>/report.json``: the measured s / image of results
-written with ``matching.fixed_time``) and the paper's table (``score.reference_md``, relative
+written with ``matching.fixed_time``), the onboarding masks' ``metrics.json`` (the GT-free
+mask check's footnote) and the paper's table (``score.reference_md``, relative
 to the repository root), and writes ``outputs/leaderboard.{md,html}``
 (``pipeline.report.leaderboard``). ``make demo`` prints the Markdown once, at its end.
 """
@@ -16,7 +17,7 @@ from pathlib import Path
 from pipeline.cli import entry
 from pipeline.config import CONF_DIR
 from pipeline.engine import Stage
-from pipeline.layout import REPORT
+from pipeline.layout import METRICS, REPORT
 
 
 def reference(run) -> Path:
@@ -36,7 +37,7 @@ STAGE = Stage(
     "leaderboard", body=body,
     # every dataset's scored runs (the "*" right under outputs/ stands for each dataset)
     reads=lambda run: [run.layout.scores("*", "*"), run.layout.match("*", "*") / REPORT,
-                       reference(run)])
+                       run.layout.onboarding_masks("*") / METRICS, reference(run)])
 main = STAGE.main
 
 if __name__ == "__main__":

@@ -164,5 +164,8 @@ def check_traced_reads(repo: Path, trace: Path, experiment: str, tmp: Path) -> l
                 continue
             if Layout.at("outputs").parse("gt_cache", Path(r).parent) is not None:
                 continue  # the COCO GT cache of the dataset's scored runs
+            if r == Layout.at("outputs").code_cache().as_posix():
+                continue  # the parsed-code cache (pipeline.engine.code): keyed by each file's
+                # content, what it gives is the code's digest, not an input of the results
             problems.append(f"{st.name} read {r}, not a declared dependency")
     return problems

@@ -302,6 +302,11 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
         for d, it in dsi.items() for g in exp["segmentors"] for s in sources}
     out["leaderboard_deps"] = _slots([str(OUTPUTS.scores_root(d)) for d in exp["datasets"]])
     out["leaderboard_results"] = _slots([str(OUTPUTS.results_dir(d)) for d in exp["datasets"]])
+    # the onboarding masks' GT-free check of each dataset (the leaderboard's footnote), where
+    # the experiment fits Gaussians; else a path already among the deps fills the slots
+    masks = [str(OUTPUTS.onboarding_masks(d) / L.METRICS) for d in exp["datasets"]
+             if "static" in exp["sources"]]
+    out["leaderboard_masks"] = _slots(masks or out["leaderboard_deps"][:1])
     add_code(out, exp)
     return out
 
