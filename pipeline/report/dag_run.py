@@ -262,7 +262,7 @@ def _run_serial(args: list[str], previous: dict[str, float], out, reaper: GroupR
     # a stage dvc finds up to date whose last run failed units: run again first (forced,
     # alone; its finished units resume), so that the repro below sees what it changed
     if "-f" not in args and "--force" not in args and Path("dvc.lock").is_file():
-        for n in stages_with_failures(plan):
+        for n in stages_with_failures(plan, stage_outputs()):
             print(f"Stage '{n}' failed units in its last run: running it again", file=out,
                   flush=True)
             pre = subprocess.Popen(["dvc", "repro", "--single-item", "-f", n],
@@ -317,10 +317,12 @@ def _run_serial(args: list[str], previous: dict[str, float], out, reaper: GroupR
     return res
 
 
-def stage_graph(targets: list[str]) -> tuple[list[str], dict[str, set[str]]]:
+def stage_graph(targets: list[str]
+                ) -> tuple[list[str], dict[str, set[str]], dict[str, list[Path]]]:
     """The stages ``dvc repro targets`` visits (all without targets; a target is a stage name
     or a ``foreach`` group's name) in an order that puts every stage after those it depends on
     (dvc.yaml's order where that leaves a choice), and per stage the stages it depends on.
+    Also each stage's outputs (``stages_with_failures``), from the same load of the repository.
     Raises ``ValueError`` for an unknown target."""
     import networkx as nx
     from dvc.repo import Repo
@@ -329,6 +331,7 @@ def stage_graph(targets: list[str]) -> tuple[list[str], dict[str, set[str]]]:
     try:
         g = repo.index.graph  # edges: stage -> a stage whose outputs it depends on
         index = {st: i for i, st in enumerate(repo.index.stages)}  # dvc.yaml's order
+        outs = stage_outputs(repo)
     finally:
         repo.close()
     keep = set(g.nodes)
@@ -343,7 +346,8 @@ def stage_graph(targets: list[str]) -> tuple[list[str], dict[str, set[str]]]:
     sub = g.subgraph(keep)
     order = nx.lexicographical_topological_sort(sub.reverse(copy=False), key=index.get)
     return ([st.addressing for st in order],
-            {st.addressing: {d.addressing for d in sub.successors(st)} for st in sub.nodes})
+            {st.addressing: {d.addressing for d in sub.successors(st)} for st in sub.nodes},
+            outs)
 
 
 def changed_stages() -> set[str] | None:
@@ -358,17 +362,21 @@ def changed_stages() -> set[str] | None:
         return None
 
 
-def stages_with_failures(plan: list[str]) -> list[str]:
-    """The stages of ``plan`` (in its order) whose last run failed units: a ``report.json``
-    with ``n_failed`` > 0 in one of their output folders (or beside an output file)."""
-    from dvc.repo import Repo
+def stage_outputs(repo=None) -> dict[str, list[Path]]:
+    """Per stage of the DVC repository (``repo``, else the one here, opened and closed), the
+    paths of its outputs."""
+    if repo is None:
+        from dvc.repo import Repo
 
-    repo = Repo()
-    try:
-        outs = {st.addressing: [Path(str(o.fs_path)) for o in st.outs]
-                for st in repo.index.stages}
-    finally:
-        repo.close()
+        with Repo() as r:
+            return stage_outputs(r)
+    return {st.addressing: [Path(str(o.fs_path)) for o in st.outs] for st in repo.index.stages}
+
+
+def stages_with_failures(plan: list[str], outs: dict[str, list[Path]]) -> list[str]:
+    """The stages of ``plan`` (in its order) whose last run failed units: a ``report.json``
+    with ``n_failed`` > 0 in one of their output folders (or beside an output file; ``outs``:
+    ``stage_outputs``)."""
     failed = []
     for n in plan:
         reports = {(o if o.is_dir() else o.parent) / "report.json" for o in outs.get(n, [])}
@@ -402,7 +410,7 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out,
     targets = [a for a in args if not a.startswith("-")]
     t_start = time.perf_counter()
     try:
-        plan, ups = stage_graph(targets)
+        plan, ups, outs = stage_graph(targets)
     except ValueError as e:
         print(f"dag_run: error: {e}", file=out, flush=True)
         return DagResult(rc=1, total_s=0.0)
@@ -423,7 +431,7 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out,
     if not force and Path("dvc.lock").is_file():  # (without it every stage runs)
         changed = changed_stages()
         if changed is not None:
-            retry = set(stages_with_failures(plan)) - changed
+            retry = set(stages_with_failures(plan, outs)) - changed
             for n in sorted(retry, key=plan.index):
                 out.write(f"Stage '{n}' failed units in its last run: running it again\n")
             dirty: set[str] = set()
