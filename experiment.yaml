@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: 4b130bd6b0733f58d9760c6067e52f42c11f02e16d3a98a08bda9ed932988a45
+    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2

@@ -55,11 +55,12 @@ def resolve_scoring(scoring: str, source: str) -> str:
 
 
 def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
-                bank: TemplateBank, mcfg, what: str = "an image",
-                source: str = "static") -> ImageMatch:
+                bank: TemplateBank, mcfg, *, source: str, what: str = "an image"
+                ) -> ImageMatch:
     """Detections of one image (``image`` uint8 [H, W, 3], already colour-converted);
-    ``what`` names the image in error messages, ``source`` the template source
-    (``matching.scoring`` auto)."""
+    ``source`` the template source of ``bank`` (``templates.source``: ``matching.scoring``
+    auto picks CNOS's method for ``cad``; no default, so that no caller scores CAD templates
+    the paper's way by leaving it out), ``what`` names the image in error messages."""
     dev = bank.cls.device
     _sync(dev)
     t0 = time.perf_counter()

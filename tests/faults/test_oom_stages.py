@@ -32,6 +32,9 @@ def _image_and_proposals(n: int = 9):
     return img, Proposals(masks=masks, boxes_xywh=boxes, scores=np.ones(n, np.float32))
 
 
+SOURCE = "static"  # the template source the bank stands for (the paper's scoring)
+
+
 def test_match_halves_the_proposal_batch_and_gives_the_same_detections():
     desc = ClassicalDescriptor(device="cpu")
     img, props = _image_and_proposals()
@@ -42,17 +45,18 @@ def test_match_halves_the_proposal_batch_and_gives_the_same_detections():
     mcfg = OmegaConf.merge(load_config([]).matching,  # conf/matching/default.yaml, then:
                            {"proposal_batch": 8, "crop_backend": "cv2", "top_k": 2,
                             "score_threshold": 0.0})
-    ref = match_image(img, props, desc, bank, mcfg).detections
+    ref = match_image(img, props, desc, bank, mcfg, source=SOURCE).detections
     assert len(ref.obj_ids) > 0
     with simulate_oom_above(2):  # every call with more than 2 proposals runs out of memory
-        got = match_image(img, props, desc, bank, mcfg, what="scene 1 image 3").detections
+        got = match_image(img, props, desc, bank, mcfg, source=SOURCE,
+                          what="scene 1 image 3").detections
     np.testing.assert_array_equal(got.obj_ids, ref.obj_ids)
     np.testing.assert_array_equal(got.proposal_index, ref.proposal_index)
     np.testing.assert_allclose(got.scores, ref.scores, rtol=1e-5, atol=1e-6)
 
     def work(key: str) -> None:
         with simulate_oom_above(0):
-            match_image(img, props, desc, bank, mcfg, what="scene 1 image 3")
+            match_image(img, props, desc, bank, mcfg, source=SOURCE, what="scene 1 image 3")
 
     rep = run_units("match", ["scene_000001"], work, progress=False)
     assert rep.failed[0].error == "BatchOOMError"
