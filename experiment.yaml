@@ -12,84 +12,84 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: 321a2dec347914f0695ba7f2d2a00a64162efecc6be2d3e9f7bea77db1f54680
+    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: 321a2dec347914f0695ba7f2d2a00a64162efecc6be2d3e9f7bea77db1f54680
+    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: 321a2dec347914f0695ba7f2d2a00a64162efecc6be2d3e9f7bea77db1f54680
+    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 127bf4110bbbe1f69345be50622ff76eaf75b6d5d8b7bfe826b3b389e8746146
+    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 127bf4110bbbe1f69345be50622ff76eaf75b6d5d8b7bfe826b3b389e8746146
+    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 127bf4110bbbe1f69345be50622ff76eaf75b6d5d8b7bfe826b3b389e8746146
+    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 0427bd63db5224789386cccca4241428fef4f5b1e66e39dc5ffb510773e90a9a
+    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 0427bd63db5224789386cccca4241428fef4f5b1e66e39dc5ffb510773e90a9a
+    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 0427bd63db5224789386cccca4241428fef4f5b1e66e39dc5ffb510773e90a9a
+    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 823f25da41151d207bc437c86b6e54ce97502d8662f545248ebd3742d746ef10
+    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 823f25da41151d207bc437c86b6e54ce97502d8662f545248ebd3742d746ef10
+    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 823f25da41151d207bc437c86b6e54ce97502d8662f545248ebd3742d746ef10
+    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 823f25da41151d207bc437c86b6e54ce97502d8662f545248ebd3742d746ef10
+    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 823f25da41151d207bc437c86b6e54ce97502d8662f545248ebd3742d746ef10
+    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 823f25da41151d207bc437c86b6e54ce97502d8662f545248ebd3742d746ef10
+    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
+    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
+    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
+    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
+    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
+    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: 1553a0c4531eada91dc4dcb9d62f816ba2ed4f761c8e3ef82df9c80fe338a664
+    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: c625158c9ed6c8859a80616d29f8d03992db97cfbffcd675246db573a6285cf9
+    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: dc3c78cfd11f86854e29809a7fab9832c2ed2ee2927c498bb63dcd58aaecbb1c
+    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: c625158c9ed6c8859a80616d29f8d03992db97cfbffcd675246db573a6285cf9
+    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: dc3c78cfd11f86854e29809a7fab9832c2ed2ee2927c498bb63dcd58aaecbb1c
+    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: c625158c9ed6c8859a80616d29f8d03992db97cfbffcd675246db573a6285cf9
+    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: dc3c78cfd11f86854e29809a7fab9832c2ed2ee2927c498bb63dcd58aaecbb1c
+    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: ed4d753f4e5e3bb026353ab6ce5c3b45c9a3f4bf2babd6a17816ac727e545d23
+    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: c6b79660ba1dffe0c5980077e98aa53368fe4be00a911a376ea7e56a1c018b9c
+    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -456,4 +456,4 @@ leaderboard_masks:
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
-leaderboard_code: caa3d74c34ced59dbfd6106c4260c46b9f6b04bbaf560fbe12ae583efd5eaf11
+leaderboard_code: 8a647fbd7a5762286ceb0b0c60520bdfd4f05b9b7e0b08cfbae0b35c6d2a3369

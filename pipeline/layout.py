@@ -181,12 +181,21 @@ def check_bop_name(bop: str, where: str) -> str:
 def bop_name(ds: str) -> str:
     """The BOP name of dataset config ``ds``: its ``bop_name`` (``conf/dataset/<ds>.yaml``);
     ``ds`` itself for a name without a config file (an ad-hoc dataset), if it is a valid one."""
-    from omegaconf import OmegaConf
-
     path = PATHS_FILE.parent.parent / "dataset" / f"{ds}.yaml"
     if not path.is_file():
         return check_bop_name(str(ds), f"dataset {ds!r} (no {path.name} config)")
-    return check_bop_name(str(OmegaConf.load(path).get("bop_name", ds)), str(path))
+    return check_bop_name(str(dataset_file_conf(ds).get("bop_name", ds)), str(path))
+
+
+def dataset_file_conf(ds: str):
+    """``conf/dataset/<ds>.yaml`` with the file its first ``defaults`` entry names merged under
+    it (a variant such as ``synth_hopev2_tiny`` extends ``synth_hopev2``), without composing
+    the whole config (an OmegaConf node: its own interpolations, ``${.name}``, resolve)."""
+    from omegaconf import OmegaConf
+
+    conf = OmegaConf.load(PATHS_FILE.parent.parent / "dataset" / f"{ds}.yaml")
+    base = [d for d in conf.pop("defaults", []) or [] if isinstance(d, str) and d != "_self_"]
+    return OmegaConf.merge(dataset_file_conf(base[0]), conf) if base else conf
 
 
 def segmentor_of(method: str) -> str:

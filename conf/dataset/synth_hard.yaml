@@ -8,7 +8,6 @@ defaults:
   - _self_
 name: synth_hard
 kind: synthetic         # (repeated: the experiment check reads this file alone)
-bop_name: hopev2        # (repeated, as kind: pipeline.layout reads it alone) bop/synth_hard/hopev2
 synth:
   seed: 11
   objects:              # synth_hopev2's, and two more procedural ones (more sequences to score)

@@ -6,7 +6,5 @@ defaults:
   - synth_hopev2
   - _self_
 name: synth_hopev2_tiny
-kind: synthetic         # (repeated, as bop_name: pipeline.layout and the experiment read this file alone)
-bop_name: hopev2        # its folder bop/synth_hopev2_tiny/hopev2, apart from the demo's
 synth:
   size: tiny
