@@ -12,84 +12,84 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
+    code: b94c3d1d4da0d5f15ec713702e8a870b3c2763492b25d5984f2db8b40c16c516
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
+    code: b94c3d1d4da0d5f15ec713702e8a870b3c2763492b25d5984f2db8b40c16c516
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
+    code: b94c3d1d4da0d5f15ec713702e8a870b3c2763492b25d5984f2db8b40c16c516
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: b58627c971e082f7ab9296f5e1709ee1d1b29dc37d2e5255bde9ee54d9a43924
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: b58627c971e082f7ab9296f5e1709ee1d1b29dc37d2e5255bde9ee54d9a43924
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: b58627c971e082f7ab9296f5e1709ee1d1b29dc37d2e5255bde9ee54d9a43924
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: c3b35f45928cd6a36d5d90f4c7329c129151270b017d1c358cf242cd393a76c3
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: c3b35f45928cd6a36d5d90f4c7329c129151270b017d1c358cf242cd393a76c3
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: c3b35f45928cd6a36d5d90f4c7329c129151270b017d1c358cf242cd393a76c3
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: e6f52c2b1de6353c1a86e63b4a9423e32fa0236305ebbdf7562ffbbf8bbac146
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: e6f52c2b1de6353c1a86e63b4a9423e32fa0236305ebbdf7562ffbbf8bbac146
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: e6f52c2b1de6353c1a86e63b4a9423e32fa0236305ebbdf7562ffbbf8bbac146
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: e6f52c2b1de6353c1a86e63b4a9423e32fa0236305ebbdf7562ffbbf8bbac146
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: e6f52c2b1de6353c1a86e63b4a9423e32fa0236305ebbdf7562ffbbf8bbac146
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: e6f52c2b1de6353c1a86e63b4a9423e32fa0236305ebbdf7562ffbbf8bbac146
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 204fc68e859979798209610d3dc43ba6db73d5d0b9ace84bef9b831b541f0ae6
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 204fc68e859979798209610d3dc43ba6db73d5d0b9ace84bef9b831b541f0ae6
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 204fc68e859979798209610d3dc43ba6db73d5d0b9ace84bef9b831b541f0ae6
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 204fc68e859979798209610d3dc43ba6db73d5d0b9ace84bef9b831b541f0ae6
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 204fc68e859979798209610d3dc43ba6db73d5d0b9ace84bef9b831b541f0ae6
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 204fc68e859979798209610d3dc43ba6db73d5d0b9ace84bef9b831b541f0ae6
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
+    code: 7f16423ccaf16b5b58aa0fd298d920b8a6ca88598f428dd9b028db8789be4f4d
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
+    code: e27e73f16078c02071fd6d9ff680e8ba4bcd627134cef2c3767bb1cf7a5d3e73
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
+    code: 7f16423ccaf16b5b58aa0fd298d920b8a6ca88598f428dd9b028db8789be4f4d
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
+    code: e27e73f16078c02071fd6d9ff680e8ba4bcd627134cef2c3767bb1cf7a5d3e73
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
+    code: 7f16423ccaf16b5b58aa0fd298d920b8a6ca88598f428dd9b028db8789be4f4d
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
+    code: e27e73f16078c02071fd6d9ff680e8ba4bcd627134cef2c3767bb1cf7a5d3e73
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: df2d948a1536c61e07bc86310ce56869e92efd1b928636290d1697862ef1d3ac
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: b51691f0b25f81c04b873cabddda37309f2387b9c2549d13a6bae78bb64b9197
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -456,4 +456,4 @@ leaderboard_masks:
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
-leaderboard_code: 8a647fbd7a5762286ceb0b0c60520bdfd4f05b9b7e0b08cfbae0b35c6d2a3369
+leaderboard_code: 54c2dbfa80840bc248a0f8119e036849e016e34b8939f01412d895d611d47a65

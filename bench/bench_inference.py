@@ -232,6 +232,17 @@ def main(argv: list[str]) -> int:
             add("descriptor", f"{name} x{args.proposals} (bf16)" if cuda else name,
                 timeit(lambda d=desc, c=ct, m=mt: d.describe(c, m), dev if cuda else "cpu",
                        args.repeat), note, flops=flops * len(ct))
+            if cuda and name in ("dinov2_vits14", "dinov2_vitl14"):  # descriptor.compile=true
+                comp = cls_(str(path), model=name, batch_size=args.proposals, device=dev,
+                            compile=True)
+                t0 = time.perf_counter()
+                comp.describe(ct, mt)
+                torch.cuda.synchronize()
+                t_compile = time.perf_counter() - t0
+                add("descriptor", f"{name} x{args.proposals} (bf16, compiled)",
+                    timeit(lambda d=comp, c=ct, m=mt: d.describe(c, m), dev, args.repeat),
+                    f"{note}; first call (compiles) {t_compile:.1f} s", flops=flops * len(ct))
+                del comp
             cls, pat, val = desc.describe(ct, mt)
             bank = random_bank(args.objects, args.templates, dim, pat.shape[1],
                                dev if cuda else "cpu")
@@ -251,11 +262,26 @@ def main(argv: list[str]) -> int:
 
             path, official = weights("sam_vit_h_4b8939.pth", lambda: sam_random_state("vit_h"))
             note, kw = amg_weights(official)
-            sam = SamSegmenter(str(path), model_type="vit_h", device="cuda", **kw)
-            add("proposals", "SAM ViT-H AMG 32x32 @640w",
-                timeit(lambda: sam.propose(img, ImageContext(0, 0)), "cuda", 3), note)
-            del sam
-            torch.cuda.empty_cache()
+            # segmentor.amg: device (masks stay on the GPU) vs reference (segment-anything's
+            # generate: RLE + NumPy round trip; with the thresholds at 0 it took 38.6 s an image
+            # on an H200, so it is timed only at the configured thresholds here)
+            runs = [("device", kw, note, 3), ("device", {}, "configured thresholds", 3),
+                    ("reference", {}, "configured thresholds", 3)]
+            if official:
+                runs = [("device", {}, note, 3), ("reference", {}, note, 3)]
+            for amg, kw_, note_, rep in runs:
+                sam = SamSegmenter(str(path), model_type="vit_h", device="cuda", amg=amg, **kw_)
+                n = len(sam.propose(img, ImageContext(0, 0)))
+                add("proposals", f"SAM ViT-H AMG 32x32 @640w amg={amg}",
+                    timeit(lambda s=sam: s.propose(img, ImageContext(0, 0)), "cuda", rep),
+                    f"{note_}, {n} proposals")
+                if amg == "device" and kw_ is kw:  # the image encoder alone: the network's part
+                    work = np.ascontiguousarray(img[::3, ::3])
+                    add("proposals", "SAM ViT-H image encoder (set_image)",
+                        timeit(lambda s=sam, w=work: s.amg.predictor.set_image(w), "cuda", rep),
+                        "1024 px input, fp32")
+                del sam
+                torch.cuda.empty_cache()
         else:
             add("proposals", "SAM ViT-H AMG", None, "skipped: needs CUDA")
         # --- SAM 2.1 hiera-L -----------------------------------------------------------------

@@ -3,6 +3,7 @@
     python bench/bench_onboarding.py                 # paper settings, gsplat on CUDA
     python bench/bench_onboarding.py --demo          # CPU demo settings, torch rasterizer
     python bench/bench_onboarding.py --objects 2 --masks estimated
+    python bench/bench_onboarding.py --fit fast      # the paper's 10k view renders, 8 a step
 
 Per object: fit seconds, held-out masked PSNR and alpha IoU (frames not used in the fit),
 Gaussian count, seconds to render the 162 templates, total. Prints a table and writes
@@ -43,6 +44,8 @@ def main() -> int:
     ap.add_argument("--dataset", default="synth_hopev2")
     ap.add_argument("--objects", type=int, default=0, help="first N objects (0 = all)")
     ap.add_argument("--masks", default="gt", choices=["gt", "estimated"])
+    ap.add_argument("--fit", default="default",
+                    help="fit config on the GPU (conf/fit/<name>.yaml; fast: batched views)")
     ap.add_argument("overrides", nargs="*", help="extra Hydra overrides")
     args = ap.parse_args()
     cuda = torch.cuda.is_available()
@@ -55,7 +58,7 @@ def main() -> int:
         except ImportError:
             print("gsplat not installed: paper settings with the torch rasterizer on CUDA")
             backend = "torch"
-        base = ["fit=default", f"renderer={backend}", "device=cuda"]
+        base = [f"fit={args.fit}", f"renderer={backend}", "device=cuda"]
     else:
         print("bench_onboarding: no CUDA device: paper settings need the GPU; run with --demo "
               "for the CPU demo settings")
@@ -108,6 +111,8 @@ def main() -> int:
                ("psnr_masked_db", "iou", "fit_s", "templates_s", "total_s")} if rows else {}
     print("mean:", summary)
     tag = "_demo" if args.demo else ""
+    if not args.demo and args.fit != "default":
+        tag = f"_{args.fit}"
     out = ROOT / "bench" / "results" / f"onboarding{tag}_{args.dataset}.json"
     write_json(out, {"dataset": args.dataset, "settings": base, "masks": args.masks,
                      "device": torch.cuda.get_device_name() if dev == "cuda" else "cpu",

@@ -8,5 +8,7 @@ interpolate_offset: 0.1      # pos_embed resampled as DINOv2's interpolate_pos_e
 valid_thresh: 0.5            # valid patch: crop-mask mean over the patch > this (SAM-6D)
 batch_size: 64
 amp_dtype: bfloat16          # CUDA autocast dtype; null = fp32 (the CPU is always fp32)
+compile: false               # CUDA: torch.compile the forward (a few static batch shapes; each
+                             # compiles once, tens of seconds); the CPU runs eager
 crop_fill: ${oc.select:dataset.crop_fill,0}  # grey outside the mask in crops: dataset.crop_fill
 crop_style: cnos             # crops as CNOS makes them; project: the earlier way (docs/PARITY.md)

@@ -7,5 +7,7 @@ crop_size: 224               # 14 x 14 patches of 16 px (256 -> 16 x 16, DINOv2'
 valid_thresh: 0.5            # valid patch: crop-mask mean over the patch > this (SAM-6D)
 batch_size: 64
 amp_dtype: bfloat16          # CUDA autocast dtype; null = fp32 (the CPU is always fp32)
+compile: false               # CUDA: torch.compile the forward (a few static batch shapes; each
+                             # compiles once, tens of seconds); the CPU runs eager
 crop_fill: ${oc.select:dataset.crop_fill,0}  # grey outside the mask in crops: dataset.crop_fill
 crop_style: cnos             # crops as CNOS makes them; project: the earlier way (docs/PARITY.md)

@@ -20,3 +20,5 @@ min_mask_frac: 3.0e-4        # drop mask area fraction <= 3e-4 (CNOS)
 max_proposals: null
 mask_upsample: bilinear      # masks back to the image as CNOS: bilinear (nearest: the earlier way)
 mask_threshold: 0.5          # CNOS keeps soft values; binary here: > 0.5 (0: CNOS's saved masks)
+amg: device                  # device: the generator's steps with the masks on the GPU (the same
+                             # proposals, no RLE round trip); reference: segment-anything's generate

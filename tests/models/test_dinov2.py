@@ -142,3 +142,39 @@ def test_wrong_or_missing_checkpoint(tmp_path):
     check_checkpoint_errors(tmp_path, load_dinov2, dinov2_random_state, "dinov2_vits14",
                             "dinov2_vitb14", "dinov2_vitl14",
                             r"dinov2_vitl14_pretrain.pth.*dl.fbaipublicfiles.com", "ls1.gamma")
+
+
+@pytest.mark.gpu
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
+def test_compiled_forward_on_cuda_matches_eager(tmp_path):
+    """``compile=true``: the torch.compile'd forward (chunks padded to a batch bucket) gives
+    the eager descriptors, bf16 autocast both, for a chunk that needs padding and one that does
+    not; the CPU ignores the setting."""
+    from pipeline.models.descriptors.dinov2 import Dinov2Descriptor, batch_bucket
+    from pipeline.models.random_checkpoints import dinov2_random_state
+
+    path = tmp_path / "dinov2_vits14_pretrain.pth"
+    torch.save(dinov2_random_state("dinov2_vits14"), path)
+    g = torch.Generator().manual_seed(0)
+    crops = torch.randint(0, 255, (21, 3, 224, 224), generator=g).float()
+    masks = torch.rand(21, 224, 224, generator=g) > 0.3
+    eager = Dinov2Descriptor(str(path), model="dinov2_vits14", batch_size=16, device="cuda")
+    comp = Dinov2Descriptor(str(path), model="dinov2_vits14", batch_size=16, device="cuda",
+                            compile=True)
+    assert comp.compiled and not eager.compiled and batch_bucket(5, 16) == 8
+    for a, b in zip(eager.describe(crops, masks), comp.describe(crops, masks), strict=True):
+        assert a.shape == b.shape
+        if a.dtype == torch.bool:
+            assert torch.equal(a, b)
+        else:
+            cos = torch.nn.functional.cosine_similarity(a.flatten(1), b.flatten(1), dim=-1)
+            assert cos.min() > 0.995, cos.min()
+    assert not Dinov2Descriptor(str(path), model="dinov2_vits14", compile=True).compiled
+
+
+def test_batch_buckets_bound_the_compiled_shapes():
+    from pipeline.models.descriptors.dinov2 import batch_bucket
+
+    assert [batch_bucket(n, 64) for n in (1, 8, 9, 16, 17, 33, 64)] == [8, 8, 16, 16, 32, 64, 64]
+    assert batch_bucket(150, 150) == 150 and batch_bucket(129, 150) == 150
+    assert len({batch_bucket(n, 64) for n in range(1, 65)}) == 4

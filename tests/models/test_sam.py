@@ -105,7 +105,7 @@ class _Generator:
 
 def test_propose_resizes_filters_and_sorts_the_generator_masks(vit_b_file):
     seg = SamSegmenter(str(vit_b_file), model_type="vit_b", resize_width=80, min_box_frac=0.2,
-                       min_mask_frac=0.01)
+                       min_mask_frac=0.01, amg="reference")  # generate's records, stood in for
 
     def rec(iou, *boxes):  # a work-resolution (48 x 80) mask of the given row/col ranges
         m = np.zeros((48, 80), bool)

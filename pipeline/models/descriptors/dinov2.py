@@ -126,6 +126,15 @@ def load_dinov2(name: str, checkpoint: str, crop_size: int = 224, device: str = 
     return model.float().to(device).eval()
 
 
+def batch_bucket(n: int, batch_size: int) -> int:
+    """The compiled forward's batch for a chunk of ``n`` crops: the next power of two from 8,
+    capped at ``batch_size`` (log2(batch_size) - 2 shapes at most)."""
+    b = 8
+    while b < n:
+        b *= 2
+    return min(b, batch_size)
+
+
 class Dinov2Descriptor(Descriptor):
     """CLS + patch tokens of a DINO ViT, L2-normalised, with the crop mask's valid patches.
 
@@ -151,6 +160,7 @@ class Dinov2Descriptor(Descriptor):
         crop_style: str = "cnos",
         device: str = "cpu",
         interpolate_offset: float = 0.1,
+        compile: bool = False,
     ) -> None:
         """
         Args:
@@ -174,6 +184,11 @@ class Dinov2Descriptor(Descriptor):
             interpolate_offset: DINOv2 only: the offset of the position-embedding resampling
                 (DINOv2's hub models: 0.1, the default; 0: resample to the grid size, timm's
                 way; see the module doc). DINOv3 has no absolute position embedding.
+            compile: CUDA only: the forward through ``torch.compile`` (inductor fuses the
+                norms, GELUs and layer scales around the matmuls), one static graph per
+                batch bucket (``batch_buckets``: a chunk is padded up to the next bucket, so a
+                run compiles a few shapes, not one per proposal count); the first call of
+                each bucket compiles (tens of seconds). The CPU always runs eager.
         """
         model = model or self.default_model
         if crop_size % self.patch:
@@ -191,6 +206,9 @@ class Dinov2Descriptor(Descriptor):
         self.valid_thresh = float(valid_thresh)
         self.batch_size = int(batch_size)
         self.amp_dtype = getattr(torch, amp_dtype) if amp_dtype else None
+        self.compiled = bool(compile) and self.device.type == "cuda"
+        self._forward = (torch.compile(self.model.forward_features, dynamic=False)
+                         if self.compiled else self.model.forward_features)
         self._mean = torch.tensor(IMAGENET_MEAN, device=self.device).view(1, 3, 1, 1)
         self._std = torch.tensor(IMAGENET_STD, device=self.device).view(1, 3, 1, 1)
 
@@ -206,9 +224,12 @@ class Dinov2Descriptor(Descriptor):
         use_amp = self.amp_dtype is not None and self.device.type == "cuda"
         for i in range(0, crops.shape[0], self.batch_size):
             x = (crops[i:i + self.batch_size] - self._mean) / self._std
+            b = x.shape[0]
+            if self.compiled and (pad := batch_bucket(b, self.batch_size) - b):
+                x = torch.cat([x, x.new_zeros((pad,) + x.shape[1:])])
             with torch.autocast(self.device.type, dtype=self.amp_dtype, enabled=use_amp):
-                tok = self.model.forward_features(x)  # [b, prefix + P, D], final norm applied
-            tok = tok.float()
+                tok = self._forward(x)  # [b, prefix + P, D], final norm applied
+            tok = tok[:b].float()
             cls_out.append(F.normalize(tok[:, 0], dim=-1))
             patch_out.append(F.normalize(tok[:, self.n_prefix:], dim=-1))
         p = self.grid * self.grid

@@ -63,12 +63,19 @@ def size_filter(props: Proposals, min_box_frac: float, min_mask_frac: float) -> 
     """
     if len(props) == 0:
         return props
-    h, w = props.masks.shape[1:]
-    area_img = float(h * w)
-    box_frac = props.boxes_xywh[:, 2] * props.boxes_xywh[:, 3] / area_img
-    mask_frac = props.masks.reshape(len(props), -1).sum(axis=1) / area_img
-    keep = (box_frac > min_box_frac**2) & (mask_frac > min_mask_frac) & (mask_frac > 0)
-    return props.select(keep)
+    areas = props.masks.reshape(len(props), -1).sum(axis=1)
+    return props.select(size_keep(props.boxes_xywh, areas, props.masks.shape[1:], min_box_frac,
+                                  min_mask_frac))
+
+
+def size_keep(boxes_xywh: np.ndarray, mask_areas: np.ndarray, image_hw: tuple[int, int],
+              min_box_frac: float, min_mask_frac: float) -> np.ndarray:
+    """``size_filter``'s rule on float32 [M, 4] boxes and int [M] mask areas (pixels) of masks
+    of size ``image_hw``: bool [M], True = kept (for masks that live elsewhere, e.g. a GPU)."""
+    area_img = float(image_hw[0] * image_hw[1])
+    box_frac = boxes_xywh[:, 2] * boxes_xywh[:, 3] / area_img
+    mask_frac = np.asarray(mask_areas, np.int64) / area_img
+    return (box_frac > min_box_frac**2) & (mask_frac > min_mask_frac) & (mask_frac > 0)
 
 
 def rgb_work_image(image: np.ndarray, resize_width: int | None

@@ -29,28 +29,44 @@ from pipeline.models.segmenters.base import (
     Segmenter,
     rgb_work_image,
     size_filter,
+    size_keep,
+)
+from pipeline.models.segmenters.sam_device_amg import (
+    boxes_plus1_torch,
+    check_device_amg,
+    generate_on_device,
 )
 
 SAM_PIXEL_MEAN = (123.675, 116.28, 103.53)
 SAM_PIXEL_STD = (58.395, 57.12, 57.375)
 SAM_MODEL_TYPES = ("vit_h", "vit_l", "vit_b")
 MASK_UPSAMPLES = ("bilinear", "nearest")
+AMG_PATHS = ("device", "reference")
 
 
-def upsample_masks(masks: np.ndarray, height: int, width: int, mode: str = "bilinear",
-                   threshold: float = 0.5, chunk: int = 16) -> np.ndarray:
-    """Work-resolution masks bool [M, h, w] -> bool [M, height, width] (module doc)."""
-    if mode == "nearest":
-        return np.stack([cv2.resize(m.astype(np.uint8), (width, height),
-                                    interpolation=cv2.INTER_NEAREST) for m in masks]) > 0
+def upsample_masks(masks, height: int, width: int, mode: str = "bilinear",
+                   threshold: float = 0.5, chunk: int = 16):
+    """Work-resolution masks bool [M, h, w] -> bool [M, height, width] (module doc).
+
+    NumPy in, NumPy out; a torch tensor (``bilinear``) is upsampled where it lives and comes
+    back as a tensor there (the same ``F.interpolate``, chunk by chunk)."""
     import torch
     import torch.nn.functional as F
 
-    out = np.empty((len(masks), height, width), bool)
+    if mode == "nearest":
+        if isinstance(masks, torch.Tensor):
+            return torch.from_numpy(upsample_masks(masks.cpu().numpy(), height, width, mode)
+                                    ).to(masks.device)
+        return np.stack([cv2.resize(m.astype(np.uint8), (width, height),
+                                    interpolation=cv2.INTER_NEAREST) for m in masks]) > 0
+    tensor = isinstance(masks, torch.Tensor)
+    out = (torch.empty((len(masks), height, width), dtype=torch.bool, device=masks.device)
+           if tensor else np.empty((len(masks), height, width), bool))
     for i in range(0, len(masks), chunk):
-        m = torch.from_numpy(np.ascontiguousarray(masks[i:i + chunk]))[:, None].float()
+        m = (masks[i:i + chunk] if tensor
+             else torch.from_numpy(np.ascontiguousarray(masks[i:i + chunk])))[:, None].float()
         up = F.interpolate(m, size=(height, width), mode="bilinear", align_corners=False)
-        out[i:i + chunk] = (up[:, 0] > threshold).numpy()
+        out[i:i + chunk] = up[:, 0] > threshold if tensor else (up[:, 0] > threshold).numpy()
     return out
 
 
@@ -108,6 +124,7 @@ class SamSegmenter(Segmenter):
         max_proposals: int | None = None,
         mask_upsample: str = "bilinear",
         mask_threshold: float = 0.5,
+        amg: str = "device",
         device: str = "cpu",
     ) -> None:
         """
@@ -132,10 +149,17 @@ class SamSegmenter(Segmenter):
             mask_upsample: ``bilinear`` (CNOS) or ``nearest`` (module doc).
             mask_threshold: bilinear only: a pixel is in the mask when its upsampled value
                 exceeds this.
+            amg: ``device``: the generator's steps with the masks kept on the model's device
+                (``sam_device_amg``; the same proposals); ``reference``: segment-anything's
+                ``generate`` (masks through RLE and NumPy).
             device: ``cpu`` or ``cuda``.
         """
         from segment_anything import SamAutomaticMaskGenerator
 
+        if amg not in AMG_PATHS:
+            raise ValueError(f"segmentor.amg={amg!r}: expected one of {AMG_PATHS}")
+        if amg == "device":
+            check_device_amg(min_mask_region_area)
         self.model = load_sam(model_type, checkpoint, device)
         self.amg = SamAutomaticMaskGenerator(
             self.model, points_per_side=points_per_side, points_per_batch=points_per_batch,
@@ -154,12 +178,15 @@ class SamSegmenter(Segmenter):
                              f"{MASK_UPSAMPLES}")
         self.mask_upsample = mask_upsample
         self.mask_threshold = float(mask_threshold)
+        self.amg_path = amg
 
     def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:
         import torch
 
         image, work = rgb_work_image(image, self.resize_width)
         H, W = image.shape[:2]
+        if self.amg_path == "device":
+            return self._propose_on_device(work, H, W)
         with torch.inference_mode():
             out = self.amg.generate(np.ascontiguousarray(work))
         if not out:
@@ -174,3 +201,28 @@ class SamSegmenter(Segmenter):
         if self.max_proposals is not None:
             order = order[: self.max_proposals]
         return props.select(order)
+
+    def _propose_on_device(self, work: np.ndarray, H: int, W: int) -> Proposals:
+        """``propose`` with the masks on the model's device until the kept ones go to NumPy:
+        the steps of the reference path in its order (upsample, +1 boxes, size filter, stable
+        sort by predicted IoU, ``max_proposals``), the size rule on the same NumPy numbers."""
+        import torch
+
+        with torch.inference_mode():
+            d = generate_on_device(self.amg, np.ascontiguousarray(work))
+            if len(d) == 0:
+                return Proposals.empty(H, W)
+            masks = d.masks
+            if tuple(masks.shape[1:]) != (H, W):
+                masks = upsample_masks(masks, H, W, self.mask_upsample, self.mask_threshold,
+                                       chunk=64 if masks.is_cuda else 16)
+            boxes = boxes_plus1_torch(masks).cpu().numpy()
+            areas = masks.flatten(1).sum(dim=1).cpu().numpy()
+            scores = d.iou_preds.float().cpu().numpy()
+            keep = np.flatnonzero(size_keep(boxes, areas, (H, W), self.min_box_frac,
+                                            self.min_mask_frac))
+            order = keep[np.argsort(-scores[keep], kind="stable")]
+            if self.max_proposals is not None:
+                order = order[: self.max_proposals]
+            sel = torch.as_tensor(order, device=masks.device)
+            return Proposals(masks[sel].cpu().numpy(), boxes[order], scores[order])
