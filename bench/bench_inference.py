@@ -265,20 +265,25 @@ def main(argv: list[str]) -> int:
             # segmentor.amg: device (masks stay on the GPU) vs reference (segment-anything's
             # generate: RLE + NumPy round trip; with the thresholds at 0 it took 38.6 s an image
             # on an H200, so it is timed only at the configured thresholds here)
-            runs = [("device", kw, note, 3), ("device", {}, "configured thresholds", 3),
-                    ("reference", {}, "configured thresholds", 3)]
+            bf16 = {"encoder_autocast": "bf16"}
+            runs = [("device", kw, note), ("device", {**kw, **bf16}, note + ", encoder bf16"),
+                    ("device", {}, "configured thresholds"),
+                    ("device", bf16, "configured thresholds, encoder bf16"),
+                    ("reference", {}, "configured thresholds")]
             if official:
-                runs = [("device", {}, note, 3), ("reference", {}, note, 3)]
-            for amg, kw_, note_, rep in runs:
+                runs = [("device", {}, note), ("device", bf16, note + ", encoder bf16"),
+                        ("reference", {}, note)]
+            for amg, kw_, note_ in runs:
                 sam = SamSegmenter(str(path), model_type="vit_h", device="cuda", amg=amg, **kw_)
                 n = len(sam.propose(img, ImageContext(0, 0)))
-                add("proposals", f"SAM ViT-H AMG 32x32 @640w amg={amg}",
-                    timeit(lambda s=sam: s.propose(img, ImageContext(0, 0)), "cuda", rep),
+                add("proposals", f"SAM ViT-H AMG 32x32 @640w amg={amg}"
+                    f"{' bf16' if 'encoder_autocast' in kw_ else ''}",
+                    timeit(lambda s=sam: s.propose(img, ImageContext(0, 0)), "cuda", 3),
                     f"{note_}, {n} proposals")
                 if amg == "device" and kw_ is kw:  # the image encoder alone: the network's part
                     work = np.ascontiguousarray(img[::3, ::3])
                     add("proposals", "SAM ViT-H image encoder (set_image)",
-                        timeit(lambda s=sam, w=work: s.amg.predictor.set_image(w), "cuda", rep),
+                        timeit(lambda s=sam, w=work: s.amg.predictor.set_image(w), "cuda", 3),
                         "1024 px input, fp32")
                 del sam
                 torch.cuda.empty_cache()

@@ -22,3 +22,4 @@ mask_upsample: bilinear      # masks back to the image as CNOS: bilinear (neares
 mask_threshold: 0.5          # CNOS keeps soft values; binary here: > 0.5 (0: CNOS's saved masks)
 amg: device                  # device: the generator's steps with the masks on the GPU (the same
                              # proposals, no RLE round trip); reference: segment-anything's generate
+encoder_autocast: null       # null (fp32) | bf16: the image encoder under CUDA autocast (amg=device)

@@ -35,7 +35,8 @@ def test_vit_b_loader_equals_library_loader_and_amg_runs(vit_b_file):
                                                                         lib.pixel_std)
     seg = SamSegmenter(str(vit_b_file), model_type="vit_b", points_per_side=2,
                        points_per_batch=4, pred_iou_thresh=0.0, stability_score_thresh=0.0,
-                       resize_width=160, min_box_frac=0.05, min_mask_frac=3e-4)
+                       resize_width=160, min_box_frac=0.05, min_mask_frac=3e-4,
+                       amg="reference")  # generate itself (amg=device: test_sam_device_amg.py)
     # what segment-anything's generator is given and gives back (one ViT-B pass: ~1 min)
     seen: dict = {}
     generate = seg.amg.generate

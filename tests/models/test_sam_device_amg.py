@@ -198,3 +198,37 @@ def test_device_path_on_cuda_gives_the_cpu_reference_proposals(tiny_sam, image, 
     assert (dev.masks != ref.masks).mean() < 1e-4
     np.testing.assert_allclose(dev.boxes_xywh, ref.boxes_xywh, atol=1)
     np.testing.assert_array_equal(dev.scores, ref.scores)
+
+
+def test_encoder_autocast_needs_the_device_path():
+    with pytest.raises(ValueError, match="encoder_autocast needs segmentor.amg=device"):
+        sam_mod.SamSegmenter("unused.pth", amg="reference", encoder_autocast="bf16")
+    with pytest.raises(ValueError, match="encoder_autocast='fp16'"):
+        sam_mod.SamSegmenter("unused.pth", encoder_autocast="fp16")
+
+
+@pytest.mark.gpu
+@pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
+def test_bf16_encoder_keeps_the_embedding_close(tiny_sam, image):
+    """``encoder_autocast=bf16``: the image embedding the decoder gets is float32 and within
+    bf16 rounding of the float32 encoder's; the masks come out as with float32."""
+    import copy
+
+    net = copy.deepcopy(tiny_sam).cuda()
+    seen = {}
+    out = {}
+    for dt in (None, torch.bfloat16):
+        gen = amg(net)
+        predict = gen.predictor.predict_torch
+
+        def spy(*a, predict=predict, g=gen, dt=dt, **k):
+            seen[dt] = g.predictor.features.clone()
+            return predict(*a, **k)
+        gen.predictor.predict_torch = spy
+        out[dt] = generate_on_device(gen, image, dt)
+    assert seen[torch.bfloat16].dtype == torch.float32
+    cos = torch.nn.functional.cosine_similarity(seen[None].flatten(1),
+                                                seen[torch.bfloat16].flatten(1), dim=-1)
+    assert cos.min() > 0.99
+    a, b = out[None].masks, out[torch.bfloat16].masks
+    assert a.shape[0] == b.shape[0] and (a != b).float().mean() < 0.05

@@ -125,6 +125,7 @@ class SamSegmenter(Segmenter):
         mask_upsample: str = "bilinear",
         mask_threshold: float = 0.5,
         amg: str = "device",
+        encoder_autocast: str | None = None,
         device: str = "cpu",
     ) -> None:
         """
@@ -152,14 +153,23 @@ class SamSegmenter(Segmenter):
             amg: ``device``: the generator's steps with the masks kept on the model's device
                 (``sam_device_amg``; the same proposals); ``reference``: segment-anything's
                 ``generate`` (masks through RLE and NumPy).
+            encoder_autocast: ``None`` (float32) or ``bf16``: the image encoder under CUDA
+                autocast (``amg=device`` only; prompt encoder and mask decoder stay float32).
             device: ``cpu`` or ``cuda``.
         """
+        import torch
         from segment_anything import SamAutomaticMaskGenerator
 
         if amg not in AMG_PATHS:
             raise ValueError(f"segmentor.amg={amg!r}: expected one of {AMG_PATHS}")
         if amg == "device":
             check_device_amg(min_mask_region_area)
+        if encoder_autocast not in (None, "bf16", "bfloat16"):
+            raise ValueError(f"segmentor.encoder_autocast={encoder_autocast!r}: expected null "
+                             "or bf16")
+        if encoder_autocast and amg != "device":
+            raise ValueError("segmentor.encoder_autocast needs segmentor.amg=device (the "
+                             "reference generator encodes inside segment-anything)")
         self.model = load_sam(model_type, checkpoint, device)
         self.amg = SamAutomaticMaskGenerator(
             self.model, points_per_side=points_per_side, points_per_batch=points_per_batch,
@@ -179,6 +189,8 @@ class SamSegmenter(Segmenter):
         self.mask_upsample = mask_upsample
         self.mask_threshold = float(mask_threshold)
         self.amg_path = amg
+        self.encoder_autocast = (torch.bfloat16 if encoder_autocast and
+                                 torch.device(device).type == "cuda" else None)
 
     def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:
         import torch
@@ -209,7 +221,7 @@ class SamSegmenter(Segmenter):
         import torch
 
         with torch.inference_mode():
-            d = generate_on_device(self.amg, np.ascontiguousarray(work))
+            d = generate_on_device(self.amg, np.ascontiguousarray(work), self.encoder_autocast)
             if len(d) == 0:
                 return Proposals.empty(H, W)
             masks = d.masks

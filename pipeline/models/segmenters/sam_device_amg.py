@@ -96,9 +96,14 @@ def _process_batch(amg, points: np.ndarray, im_size, crop_box, orig_size) -> Dev
 
 
 @torch.no_grad()
-def generate_on_device(amg, image: np.ndarray) -> DeviceMasks:
+def generate_on_device(amg, image: np.ndarray, encoder_autocast: torch.dtype | None = None
+                       ) -> DeviceMasks:
     """``amg`` (a ``SamAutomaticMaskGenerator``) on ``image`` (uint8 [H, W, 3]): its masks,
-    filters and NMS as ``generate`` (module doc), the results left on the model's device."""
+    filters and NMS as ``generate`` (module doc), the results left on the model's device.
+
+    ``encoder_autocast`` (e.g. ``torch.bfloat16``, CUDA): the image encoder under autocast,
+    its embedding cast back to float32 for the prompt encoder and mask decoder (which stay in
+    float32: the stability score thresholds logits)."""
     from segment_anything.utils.amg import (
         batch_iterator,
         generate_crop_boxes,
@@ -107,7 +112,7 @@ def generate_on_device(amg, image: np.ndarray) -> DeviceMasks:
     from torchvision.ops.boxes import batched_nms, box_area
 
     check_device_amg(amg.min_mask_region_area)
-    dev = amg.predictor.device
+    dev = torch.device(amg.predictor.device)
     orig_h, orig_w = image.shape[:2]
     crop_boxes, layer_idxs = generate_crop_boxes((orig_h, orig_w), amg.crop_n_layers,
                                                  amg.crop_overlap_ratio)
@@ -116,7 +121,12 @@ def generate_on_device(amg, image: np.ndarray) -> DeviceMasks:
         x0, y0, x1, y1 = crop_box
         cropped = image[y0:y1, x0:x1, :]
         size = cropped.shape[:2]
-        amg.predictor.set_image(cropped)
+        if encoder_autocast is None:
+            amg.predictor.set_image(cropped)
+        else:
+            with torch.autocast(dev.type, dtype=encoder_autocast):
+                amg.predictor.set_image(cropped)
+            amg.predictor.features = amg.predictor.features.float()
         points = amg.point_grids[layer_idx] * np.array(size)[None, ::-1]
         batches = [_process_batch(amg, p, size, crop_box, (orig_h, orig_w))
                    for (p,) in batch_iterator(amg.points_per_batch, points)]
