@@ -5,6 +5,8 @@ import json
 import shutil
 from pathlib import Path
 
+from tests.output_lines import OutputLines
+
 from .conftest import DS, bop_dir, overrides
 
 FIT = ["fit=demo", "fit.iterations=12", "fit.log_every=0",
@@ -56,37 +58,43 @@ def test_a_failing_unit_in_a_worker_is_reported_as_in_one_process(tiny, tmp_path
 def test_workers_die_with_a_killed_stage(tiny, tmp_path):
     """SIGKILL of the stage process takes its spawned workers with it."""
     import os
+    import re
     import signal
     import subprocess
     import sys
-    import time
 
     out = tmp_path / "kill"
     shutil.copytree(tiny["root"], bop_dir(out))
-    args = overrides(out, "fit=demo", "fit.iterations=100000",
+    args = overrides(out, "fit=demo", "fit.iterations=100000", "fit.log_every=100000",
                      "fit.masks=gt", "engine.workers=2")
     p = subprocess.Popen([sys.executable, "-m", "stages.fit_gaussians", *args],
-                         cwd=Path(__file__).resolve().parents[2], stderr=subprocess.DEVNULL,
-                         stdout=subprocess.DEVNULL)
+                         cwd=Path(__file__).resolve().parents[2], stderr=subprocess.PIPE,
+                         stdout=subprocess.DEVNULL, text=True)
+    log = OutputLines(p.stderr)  # the stage's and its workers' logs (one inherited pipe)
+    try:
+        # the fit logs its first step: both processes (the stage, one of the 2 workers, and
+        # the spawned one) are past their start and inside a unit, which never ends
+        log.until(lambda lines: len({m.group(1) for x in lines
+                                     if (m := re.search(r"(obj_\d+): step 1/", x))}) >= 2,
+                  600, "two objects were being fitted at once")
+        kids = [int(x) for x in subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True,
+                                               text=True).stdout.split()]
+        workers = [k for k in kids if "spawn_main" in _cmdline(k)]
+        assert workers, f"no spawned worker among the stage's children {kids}"
+        os.kill(p.pid, signal.SIGKILL)
+        p.wait(60)
+        # the log pipe ends when the last process holding it is gone: the workers included
+        assert log.ended(60), f"workers still running 60 s after the stage was killed: " \
+                              f"{[k for k in workers if _cmdline(k)]}"
+        assert not [k for k in workers if "spawn_main" in _cmdline(k)]
+    finally:
+        p.kill()
+        p.wait(60)
 
-    def children() -> list[int]:
-        r = subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True)
-        return [int(x) for x in r.stdout.split()]
 
-    deadline = time.time() + 120
-    while len(children()) < 2 and time.time() < deadline:  # the pool's workers (+ tracker)
-        time.sleep(0.5)
-    kids = children()
-    assert len(kids) >= 2
-    time.sleep(15)  # the workers past their start (imports) and into their first unit
-    os.kill(p.pid, signal.SIGKILL)
-    p.wait()
-
-    def alive() -> list[int]:
-        return [k for k in kids if os.path.exists(f"/proc/{k}") and
-                "spawn_main" in Path(f"/proc/{k}/cmdline").read_text(errors="ignore")]
-
-    deadline = time.time() + 30  # a worker still starting ends when it reaches its init
-    while alive() and time.time() < deadline:
-        time.sleep(0.5)
-    assert not alive(), f"workers still running 30 s after the stage was killed: {alive()}"
+def _cmdline(pid: int) -> str:
+    """A process's command line, '' once it is gone."""
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_text(errors="ignore")
+    except OSError:
+        return ""

@@ -9,16 +9,17 @@ import shutil
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pandas as pd
 
+from pipeline.layout import Layout
 from stages import propose
 from tests.faults.conftest import DS, fresh_copy, load, overrides
+from tests.output_lines import OutputLines
 
 REPO = Path(__file__).resolve().parents[2]
-N_SCENES = 12  # copies of the two tiny scenes: enough units that the kill lands mid-run
+N_SCENES = 4  # the two tiny scenes and two copies: 1 unit done before the kill, 3 after
 
 
 def more_scenes(root: Path) -> None:
@@ -39,26 +40,56 @@ def table(path: Path, scene_id: int | None = None) -> pd.DataFrame:
     return df.reset_index(drop=True)
 
 
+# the propose stage as ``python -m stages.propose`` runs it, its work wrapped to stop at the
+# start of the second unit (the first one's output and unit record written) and say so on
+# stdout: the kill lands mid-run at a known point, however fast or slow the machine
+PAUSED = "first unit done, paused"
+STOP_AT_SECOND_UNIT = f"""
+import signal
+from pipeline.cli import entry
+from stages import propose
+
+make_work = propose.make_work
+
+
+class Pausing:
+    def __init__(self, work):
+        self.work, self.n = work, 0
+
+    def __getattr__(self, name):  # the stage reads its work's scenes
+        return getattr(self.work, name)
+
+    def __call__(self, key):
+        self.n += 1
+        if self.n == 2:
+            print({PAUSED!r}, flush=True)
+            signal.pause()  # until the test's SIGKILL
+        return self.work(key)
+
+
+propose.make_work = lambda cfg: Pausing(make_work(cfg))  # what "stages.propose:make_work" finds
+entry("stages.propose", propose.main)
+"""
+
+
 def test_sigkilled_propose_resumes_and_ends_as_an_uninterrupted_run(tiny, baseline, tmp_path):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     more_scenes(d["root"])
-    pdir = d["out"] / DS / "proposals" / "classical"
+    pdir = Layout.at(d["out"]).proposals(DS, "classical")
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    proc = subprocess.Popen([sys.executable, "-m", "stages.propose", *overrides(d["out"])],
-                            cwd=REPO, env=env, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen([sys.executable, "-c", STOP_AT_SECOND_UNIT, *overrides(d["out"])],
+                            cwd=REPO, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
     try:
-        deadline = time.monotonic() + 60
-        while not list(pdir.glob("scene_*.parquet")):
-            assert proc.poll() is None, "propose ended before its first unit"
-            assert time.monotonic() < deadline, "no unit finished within 60 s"
-            time.sleep(0.002)
+        OutputLines(proc.stdout).line(lambda x: x.strip() == PAUSED, 300,
+                                      "propose finished its first unit")
         proc.send_signal(signal.SIGKILL)
     finally:
-        proc.wait(10)
+        proc.kill()  # (a no-op after the SIGKILL; ends a stage the wait gave up on)
+        proc.wait(60)
     assert proc.returncode == -signal.SIGKILL
     before = {p.name: p.stat().st_mtime_ns for p in pdir.glob("scene_*.parquet")}
-    assert 1 <= len(before) < N_SCENES  # killed mid-run
+    assert len(before) == 1  # killed mid-run, after its first unit
     assert not (pdir / "report.json").exists()  # the killed run wrote no report
 
     assert propose.main(overrides(d["out"])) == 0
@@ -69,7 +100,7 @@ def test_sigkilled_propose_resumes_and_ends_as_an_uninterrupted_run(tiny, baseli
     assert {k: after[k] for k in before} == before  # finished units were not redone
     assert len(after) == N_SCENES
     # the same proposals as an uninterrupted run (scene k is a copy of scene 1 or 2)
-    base = baseline["dir"]["out"] / DS / "proposals" / "classical"
+    base = Layout.at(baseline["dir"]["out"]).proposals(DS, "classical")
     for sid in range(1, N_SCENES + 1):
         src = 1 + (sid - 1) % 2
         pd.testing.assert_frame_equal(table(pdir / f"scene_{sid:06d}.parquet"),
