@@ -16,13 +16,16 @@ from typing import Any
 
 import pytest
 
-from pipeline.layout import Layout, bop_name
+from pipeline.layout import Layout, bop_name, default_method, run_name
 
 DS = "synth_hopev2"
 BOP = bop_name(DS)  # its BOP name: the dataset folder bop/<DS>/<BOP>, the results file names
+# what ``infer`` runs: the weight-free segmenter on CAD templates (the CNOS baseline's names)
+SEGMENTOR, SOURCE, DESCRIPTOR = "classical", "cad", "classical"
+METHOD, RUN = default_method(SEGMENTOR, SOURCE), run_name(SEGMENTOR, SOURCE)
 TEMPLATE_OVERRIDES = ["templates.level=0", "templates.size=64"]  # 42 views, small: fast
 # inference on CAD templates; results with time -1 are byte-identical across runs
-INFER = ["templates.source=cad", "matching.fixed_time=-1", "score.plots=false",
+INFER = [f"templates.source={SOURCE}", "matching.fixed_time=-1", "score.plots=false",
          "score.write_leaderboard=false"]
 
 
@@ -34,7 +37,7 @@ def bop_dir(outputs_root: Path) -> Path:
 def overrides(outputs_root: Path, *extra: str) -> list[str]:
     """Hydra overrides of every fault test: the tiny dataset under ``outputs_root``."""
     return [f"dataset={DS}", "dataset.synth.size=tiny", "dataset.synth.workers=1",
-            f"outputs_root={outputs_root}", "engine.progress=false", "descriptor=classical",
+            f"outputs_root={outputs_root}", "engine.progress=false", f"descriptor={DESCRIPTOR}",
             *extra]
 
 
@@ -45,8 +48,9 @@ def tiny(tmp_path_factory) -> dict:
 
     out = tmp_path_factory.mktemp("faults_tiny")
     assert data.main(overrides(out)) == 0
-    assert render_templates.main(overrides(out, "templates.source=cad", *TEMPLATE_OVERRIDES)) == 0
-    assert describe_templates.main(overrides(out, "templates.source=cad")) == 0
+    cad = f"templates.source={SOURCE}"
+    assert render_templates.main(overrides(out, cad, *TEMPLATE_OVERRIDES)) == 0
+    assert describe_templates.main(overrides(out, cad)) == 0
     return {"out": out, "root": bop_dir(out)}
 
 
@@ -55,7 +59,8 @@ def fresh_copy(tiny: dict, dest: Path, with_descriptors: bool = True) -> dict:
     root = bop_dir(dest)
     shutil.copytree(tiny["root"], root)
     if with_descriptors:
-        shutil.copytree(tiny["out"] / DS / "descriptors", dest / DS / "descriptors")
+        shutil.copytree(Layout.at(tiny["out"]).descriptors(DS, DESCRIPTOR, SOURCE),
+                        Layout.at(dest).descriptors(DS, DESCRIPTOR, SOURCE))
     return {"out": dest, "root": root}
 
 
@@ -69,16 +74,16 @@ def infer(out: Path, *extra: str, stages=("propose", "match", "score")) -> dict[
     results records) where written."""
     import importlib
 
-    ds = out / DS
-    paths = {"propose": ds / "proposals" / "classical" / "report.json",
-             "match": ds / "results" / "cnos-classical" / "report.json",
-             "score": ds / "scores" / "classical-cad" / "report.json"}
+    lay = Layout.at(out)
+    folders = {"propose": lay.proposals(DS, SEGMENTOR), "match": lay.match(DS, METHOD),
+               "score": lay.scores(DS, RUN)}
     got: dict[str, Any] = {}
     for name in stages:
         rc = importlib.import_module(f"stages.{name}").main(overrides(out, *INFER, *extra))
-        got[name] = {"rc": rc, "report": load(paths[name]) if paths[name].is_file() else None}
-    sc = ds / "scores" / "classical-cad" / "scores.json"
-    res = ds / "results" / f"cnos-classical_{BOP}-test.json"
+        rep = folders[name] / "report.json"
+        got[name] = {"rc": rc, "report": load(rep) if rep.is_file() else None}
+    sc = lay.scores(DS, RUN) / "scores.json"
+    res = lay.results_file(DS, METHOD, "test")
     got["scores"] = load(sc) if sc.is_file() else None
     got["results"] = load(res) if res.is_file() else None
     return got

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import pytest
 
+from pipeline.layout import Layout
 from stages import propose
 from tests.faults.conftest import DS, INFER, fresh_copy, infer, load, overrides
 
@@ -69,7 +70,7 @@ def test_bad_scene_gt_is_named_by_the_stages_that_read_it(tiny, baseline, tmp_pa
                for e in sc["gt_errors"])
     # the oracle reads the GT: its scene fails at once (one failure, not one per image)
     propose.main(overrides(d["out"], *INFER, "segmentor=oracle"))
-    rep = load(d["out"] / DS / "proposals" / "oracle" / "report.json")
+    rep = load(Layout.at(d["out"]).proposals(DS, "oracle") / "report.json")
     assert rep["done"] == ["scene_000002"] and rep["n_skipped"] == 0
     assert [f["key"] for f in rep["failed"]] == ["scene_000001"]
     assert str(bad) in rep["failed"][0]["message"]

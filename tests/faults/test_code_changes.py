@@ -22,6 +22,7 @@ import sys
 from pathlib import Path
 
 from pipeline.engine.code import ROOT
+from pipeline.layout import Layout
 
 from .conftest import DS, INFER, bop_dir, fresh_copy, load, overrides
 
@@ -42,7 +43,7 @@ def _propose(repo: Path, out: Path) -> tuple[int, str, dict]:
     env = {**os.environ, "PYTHONPATH": str(repo), "OMP_NUM_THREADS": "1"}
     p = subprocess.run([sys.executable, "-m", "stages.propose", *overrides(out, *INFER)],
                        cwd=repo, env=env, capture_output=True, text=True, timeout=300)
-    rep = out / DS / "proposals" / "classical" / "report.json"
+    rep = Layout.at(out).proposals(DS, "classical") / "report.json"
     return p.returncode, p.stdout + p.stderr, load(rep) if rep.is_file() else {}
 
 
@@ -50,7 +51,7 @@ def _parquets(out: Path) -> dict[str, str]:
     """Each scene's proposals, every column but the measured ``time_s``."""
     import pandas as pd
 
-    folder = out / DS / "proposals" / "classical"
+    folder = Layout.at(out).proposals(DS, "classical")
     return {p.name: pd.read_parquet(p).drop(columns="time_s").to_json()
             for p in sorted(folder.glob("scene_*.parquet"))}
 
@@ -58,7 +59,7 @@ def _parquets(out: Path) -> dict[str, str]:
 def _rows_per_image(out: Path) -> int:
     import pandas as pd
 
-    folder = out / DS / "proposals" / "classical"
+    folder = Layout.at(out).proposals(DS, "classical")
     df = pd.concat([pd.read_parquet(p) for p in sorted(folder.glob("scene_*.parquet"))])
     return int(df.groupby(["scene_id", "im_id"]).size().max())
 
@@ -101,10 +102,10 @@ def test_truncated_proposals_are_redone_on_resume(tiny, tmp_path):
     assert propose.main(overrides(d["out"], *INFER)) == 0
     good = _parquets(d["out"])
     name = sorted(good)[0]
-    part = d["out"] / DS / "proposals" / "classical" / name
+    part = Layout.at(d["out"]).proposals(DS, "classical") / name
     os.truncate(part, part.stat().st_size // 2)  # truncate -s 50%
     assert propose.main(overrides(d["out"], *INFER)) == 0
-    rep = load(d["out"] / DS / "proposals" / "classical" / "report.json")
+    rep = load(Layout.at(d["out"]).proposals(DS, "classical") / "report.json")
     assert rep["done"] == [Path(name).stem] and rep["n_failed"] == 0
     assert _parquets(d["out"]) == good
 
@@ -119,7 +120,7 @@ def test_copied_outputs_check_their_own_files(tiny, tmp_path, monkeypatch):
     fresh_copy(tiny, tmp_path / "a" / rel, with_descriptors=False)
     monkeypatch.chdir(tmp_path / "a")
     assert propose.main(overrides(rel, *INFER)) == 0
-    rec = load(next((rel / DS / "proposals" / "classical" / ".done").glob("*.json")))
+    rec = load(next((Layout.at(rel).proposals(DS, "classical") / ".done").glob("*.json")))
     assert rec["inputs"] and all(k.split(":")[0] in ("dataset", "outputs", "repo")
                                  for k in [*rec["inputs"], *rec["outputs"]])
     assert str(tmp_path) not in str(rec)  # no absolute path of this checkout in a record
@@ -128,11 +129,12 @@ def test_copied_outputs_check_their_own_files(tiny, tmp_path, monkeypatch):
     img = sorted(bop_dir(rel).glob("test/*/rgb/*"))[0]
     img.write_bytes(img.read_bytes()[:-1] + b"\0")  # the copy's image changes, not the original
     assert propose.main(overrides(rel, *INFER)) == 0
-    rep = load(rel / DS / "proposals" / "classical" / "report.json")
+    rep = load(Layout.at(rel).proposals(DS, "classical") / "report.json")
     assert rep["n_done"] == 1 and rep["n_resumed"] == 1, rep
     monkeypatch.chdir(tmp_path / "a")
     assert propose.main(overrides(rel, *INFER)) == 0
-    assert load(rel / DS / "proposals" / "classical" / "report.json")["n_done"] == 2  # unchanged
+    rep = load(Layout.at(rel).proposals(DS, "classical") / "report.json")
+    assert rep["n_done"] == 2  # unchanged
 
 
 def test_a_failed_unit_is_retried_by_the_next_run(tmp_path):
@@ -173,7 +175,7 @@ def test_truncated_gaussian_ply_is_redone_on_resume(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     args = overrides(d["out"], *FIT)
     assert fit_gaussians.main(args) == 0
-    gdir = d["out"] / DS / "gaussians"
+    gdir = Layout.at(d["out"]).gaussians(DS)
     ply = sorted(gdir.glob("obj_*.ply"))[0]
     good = ply.read_bytes()
     os.truncate(ply, len(good) // 2)

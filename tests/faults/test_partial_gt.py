@@ -4,6 +4,7 @@ the rest and the leaderboard marks the row partial with the share of target imag
 
 from __future__ import annotations
 
+from pipeline.layout import Layout
 from pipeline.report.leaderboard import write_leaderboard
 from tests.faults.conftest import DS, fresh_copy, infer
 
@@ -14,7 +15,7 @@ def test_partial_gt_is_refused_by_default_and_marked_when_allowed(tiny, baseline
     assert infer(d["out"], stages=("propose", "match"))["match"]["rc"] == 0
     bad = d["root"] / "test" / "000002" / "scene_camera.json"
     bad.write_text("{\"0\": {")  # invalid after propose and match ran
-    sdir = d["out"] / DS / "scores" / "classical-cad"
+    sdir = Layout.at(d["out"]).scores(DS, "classical-cad")
     capsys.readouterr()
 
     got = infer(d["out"], stages=("score",))

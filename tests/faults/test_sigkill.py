@@ -19,13 +19,14 @@ from tests.faults.conftest import DS, fresh_copy, load, overrides
 from tests.output_lines import OutputLines
 
 REPO = Path(__file__).resolve().parents[2]
-N_SCENES = 4  # the two tiny scenes and two copies: 1 unit done before the kill, 3 after
+N_SCENES = 12  # copies of the two tiny scenes (test_ray_engine: enough units to kill an actor in)
+N_KILLED = 4  # this test's scenes: 1 unit done before the kill, 3 after
 
 
-def more_scenes(root: Path) -> None:
-    """Scenes 3..N_SCENES as copies of scenes 1 and 2 (same images, so the same proposals)."""
+def more_scenes(root: Path, n: int = N_SCENES) -> None:
+    """Scenes 3..n as copies of scenes 1 and 2 (same images, so the same proposals)."""
     targets = json.loads((root / "test_targets_bop24.json").read_text())
-    for sid in range(3, N_SCENES + 1):
+    for sid in range(3, n + 1):
         src = 1 + (sid - 1) % 2
         shutil.copytree(root / "test" / f"{src:06d}", root / "test" / f"{sid:06d}")
         targets += [{"scene_id": sid, "im_id": t["im_id"]} for t in targets
@@ -74,7 +75,7 @@ entry("stages.propose", propose.main)
 
 def test_sigkilled_propose_resumes_and_ends_as_an_uninterrupted_run(tiny, baseline, tmp_path):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
-    more_scenes(d["root"])
+    more_scenes(d["root"], N_KILLED)
     pdir = Layout.at(d["out"]).proposals(DS, "classical")
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
     proc = subprocess.Popen([sys.executable, "-c", STOP_AT_SECOND_UNIT, *overrides(d["out"])],
@@ -95,13 +96,13 @@ def test_sigkilled_propose_resumes_and_ends_as_an_uninterrupted_run(tiny, baseli
     assert propose.main(overrides(d["out"])) == 0
     rep = load(pdir / "report.json")
     assert sorted(f"{k}.parquet" for k in rep["resumed"]) == sorted(before)
-    assert len(rep["done"]) == N_SCENES - len(before) and rep["n_failed"] == 0
+    assert len(rep["done"]) == N_KILLED - len(before) and rep["n_failed"] == 0
     after = {p.name: p.stat().st_mtime_ns for p in pdir.glob("scene_*.parquet")}
     assert {k: after[k] for k in before} == before  # finished units were not redone
-    assert len(after) == N_SCENES
+    assert len(after) == N_KILLED
     # the same proposals as an uninterrupted run (scene k is a copy of scene 1 or 2)
     base = Layout.at(baseline["dir"]["out"]).proposals(DS, "classical")
-    for sid in range(1, N_SCENES + 1):
+    for sid in range(1, N_KILLED + 1):
         src = 1 + (sid - 1) % 2
         pd.testing.assert_frame_equal(table(pdir / f"scene_{sid:06d}.parquet"),
                                       table(base / f"scene_{src:06d}.parquet", sid))

@@ -14,6 +14,7 @@ import torch
 
 from pipeline.formats.gaussians import read_gaussians_ply, write_gaussians_ply
 from pipeline.gaussians.model import Gaussians
+from pipeline.layout import Layout
 from pipeline.utils.files import FileFormatError
 from stages import describe_templates, propose, render_templates
 from tests.faults.conftest import DS, fresh_copy, load, overrides
@@ -36,8 +37,9 @@ def disk_full_except(*names: str):
 def test_describe_templates_on_a_full_disk_writes_its_report(tiny, tmp_path, monkeypatch,
                                                             capsys):
     d = fresh_copy(tiny, tmp_path)
-    shutil.copytree(tiny["out"] / DS / "templates", d["out"] / DS / "templates")
-    out = d["out"] / DS / "descriptors" / "classical" / "cad"
+    shutil.copytree(Layout.at(tiny["out"]).templates(DS, "cad"),
+                    Layout.at(d["out"]).templates(DS, "cad"))
+    out = Layout.at(d["out"]).descriptors(DS, "classical", "cad")
     monkeypatch.setattr(os, "replace", disk_full_except("report.json"))
     capsys.readouterr()
     rc = describe_templates.main(overrides(d["out"], "templates.source=cad", "engine.redo=true"))
@@ -91,14 +93,14 @@ def test_gaussian_ply_with_nan_is_refused_naming_it(tiny, tmp_path):
 
     # in the stage: that object's unit fails at once, naming the file; report.json written
     d = fresh_copy(tiny, tmp_path / "run", with_descriptors=False)
-    gdir = d["out"] / DS / "gaussians"
+    gdir = Layout.at(d["out"]).gaussians(DS)
     gdir.mkdir(parents=True)
     shutil.copy(ply, gdir / "obj_000001.ply")
     t0 = time.perf_counter()
     rc = render_templates.main(overrides(d["out"], "fit=demo",
                                          "templates.level=0", "templates.size=64"))
     assert time.perf_counter() - t0 < 60
-    rep = load(d["out"] / DS / "templates" / "static" / "report.json")
+    rep = load(Layout.at(d["out"]).templates(DS, "static") / "report.json")
     assert rc == 1 and rep["n_done"] == 0  # no object had a usable .ply
     f = {x["key"]: x for x in rep["failed"]}["obj_000001"]
     assert f["error"] == "FileFormatError" and str(gdir / "obj_000001.ply") in f["message"]

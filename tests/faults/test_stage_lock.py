@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 
 from pipeline.engine.lock import LOCK_NAME, StageLockedError, lock_dir, release
+from pipeline.layout import Layout
 from stages import propose
 from tests.faults.conftest import DS, fresh_copy, load, overrides
 
@@ -33,7 +34,7 @@ def hold_lock(folder: Path, seconds: float) -> subprocess.Popen:
 
 def test_second_run_stops_naming_the_first(tiny, tmp_path, capsys):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
-    pdir = d["out"] / DS / "proposals" / "classical"
+    pdir = Layout.at(d["out"]).proposals(DS, "classical")
     holder = hold_lock(pdir, 60)
     try:
         rc = propose.main(overrides(d["out"], "segmentor.max_proposals=3"))
@@ -53,7 +54,7 @@ def test_second_run_stops_naming_the_first(tiny, tmp_path, capsys):
 
 def test_stale_lock_of_a_dead_pid_is_taken_over(tiny, tmp_path, caplog):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
-    pdir = d["out"] / DS / "proposals" / "classical"
+    pdir = Layout.at(d["out"]).proposals(DS, "classical")
     dead = subprocess.Popen([sys.executable, "-c", "pass"])
     dead.wait(10)
     pdir.mkdir(parents=True)

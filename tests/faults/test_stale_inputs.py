@@ -11,6 +11,7 @@ import numpy as np
 
 from pipeline.engine import run_units
 from pipeline.formats.proposals import read_proposal_table
+from pipeline.layout import Layout
 from pipeline.utils.files import read_json, write_json
 from stages import propose, render_templates
 from tests.faults.conftest import DS, TEMPLATE_OVERRIDES, fresh_copy, infer, load, overrides
@@ -28,8 +29,8 @@ def test_restored_image_is_proposed_again(tiny, baseline, tmp_path):
     again = infer(d["out"], stages=("propose",))["propose"]["report"]
     assert again["done"] == ["scene_000001"] and again["resumed"] == ["scene_000002"]
     assert again["n_skipped"] == 0
-    pdir = d["out"] / DS / "proposals" / "classical"
-    base = baseline["dir"]["out"] / DS / "proposals" / "classical"
+    pdir = Layout.at(d["out"]).proposals(DS, "classical")
+    base = Layout.at(baseline["dir"]["out"]).proposals(DS, "classical")
     assert read_proposal_table(pdir / "scene_000001.parquet").drop(columns="time_s").equals(
         read_proposal_table(base / "scene_000001.parquet").drop(columns="time_s"))
 
@@ -56,7 +57,7 @@ def test_changed_model_is_rendered_again(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     args = overrides(d["out"], "templates.source=cad", *TEMPLATE_OVERRIDES)
     assert render_templates.main(args) == 0
-    rep = load(d["out"] / DS / "templates" / "cad" / "report.json")
+    rep = load(Layout.at(d["out"]).templates(DS, "cad") / "report.json")
     n = rep["n_done"]
     assert n >= 2 and rep["n_failed"] == 0
     # a darker texture for object 2: only its templates are rendered again
@@ -64,12 +65,12 @@ def test_changed_model_is_rendered_again(tiny, tmp_path):
     from pipeline.bop.io import read_image, write_image
 
     write_image(tex, (read_image(tex) // 2).astype(np.uint8))
-    before = (d["out"] / DS / "templates" / "cad" / "obj_000002" / "rgb" / "000000.png"
+    before = (Layout.at(d["out"]).templates(DS, "cad") / "obj_000002" / "rgb" / "000000.png"
               ).read_bytes()
     assert render_templates.main(args) == 0
-    rep = load(d["out"] / DS / "templates" / "cad" / "report.json")
+    rep = load(Layout.at(d["out"]).templates(DS, "cad") / "report.json")
     assert rep["done"] == ["obj_000002"] and rep["n_resumed"] == n - 1
-    after = (d["out"] / DS / "templates" / "cad" / "obj_000002" / "rgb" / "000000.png"
+    after = (Layout.at(d["out"]).templates(DS, "cad") / "obj_000002" / "rgb" / "000000.png"
              ).read_bytes()
     assert after != before
 
@@ -79,7 +80,7 @@ def test_forcing_a_redo(tiny, tmp_path):
 
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     assert propose.main(overrides(d["out"])) == 0
-    pdir = d["out"] / DS / "proposals" / "classical"
+    pdir = Layout.at(d["out"]).proposals(DS, "classical")
     # engine.redo=true: every unit of the stage; deleting a unit's record: that unit
     assert propose.main(overrides(d["out"], "engine.redo=true")) == 0
     assert load(pdir / "report.json")["done"] == ["scene_000001", "scene_000002"]

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import pipeline.formats.templates as template_files
 import stages.render_templates as render_stage
+from pipeline.layout import Layout
 from stages import describe_templates
 from tests.faults.conftest import DS, TEMPLATE_OVERRIDES, fresh_copy, infer, load, overrides
 
@@ -24,14 +25,14 @@ def test_half_rendered_object_is_counted_once(tiny, tmp_path, monkeypatch):
     monkeypatch.setattr(template_files, "write_template_views", dies_on_object_3)
     args = overrides(d["out"], "templates.source=cad", *TEMPLATE_OVERRIDES)
     render_stage.main(args)
-    tdir = d["out"] / DS / "templates" / "cad"
+    tdir = Layout.at(d["out"]).templates(DS, "cad")
     rep = load(tdir / "report.json")
     assert [(f["key"], f["error"]) for f in rep["failed"]] == [("obj_000003", "OSError")]
     assert "no space left" in rep["failed"][0]["message"] and len(rep["done"]) == 5
     assert (tdir / "obj_000003").is_dir() and not (tdir / "obj_000003" / "poses.json").exists()
 
     assert describe_templates.main(overrides(d["out"], "templates.source=cad")) == 0
-    rep = load(d["out"] / DS / "descriptors" / "classical" / "cad" / "report.json")
+    rep = load(Layout.at(d["out"]).descriptors(DS, "classical", "cad") / "report.json")
     assert rep["n_failed"] == 0 and len(rep["done"]) == 5
     assert list(rep["left_out_upstream"]["units"]) == ["obj_000003"]
 

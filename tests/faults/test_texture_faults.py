@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from pipeline.layout import Layout
 from pipeline.render.mesh import TexturedMesh, load_textured_mesh, referenced_files
 from pipeline.utils.files import FileFormatError
 from stages import render_templates
@@ -64,7 +65,7 @@ def test_render_templates_fails_the_object_with_a_bad_texture(tiny, tmp_path):
     ply.write_bytes(ply.read_bytes().replace(b"comment TextureFile obj_000004.png",
                                              b"comment texturefile ../../../etc/passwd"))
     rc = render_templates.main(overrides(d["out"], "templates.source=cad", *TEMPLATE_OVERRIDES))
-    rep = load(d["out"] / DS / "templates" / "cad" / "report.json")
+    rep = load(Layout.at(d["out"]).templates(DS, "cad") / "report.json")
     assert rc == 0  # the other objects finished
     failed = {f["key"]: f for f in rep["failed"]}
     assert sorted(failed) == ["obj_000003", "obj_000004"]

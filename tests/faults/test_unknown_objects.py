@@ -9,7 +9,8 @@ import shutil
 
 import pytest
 
-from tests.faults.conftest import BOP, DS, fresh_copy, infer
+from pipeline.layout import Layout
+from tests.faults.conftest import DS, fresh_copy, infer
 
 UNKNOWN = 42
 
@@ -18,9 +19,9 @@ UNKNOWN = 42
 def test_undefined_object_ids_are_left_out_named_and_counted(tiny, baseline, tmp_path, caplog,
                                                              where):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
-    res = d["out"] / DS / "results" / f"cnos-classical_{BOP}-test.json"
+    res = Layout.at(d["out"]).results_file(DS, "cnos-classical", "test")
     res.parent.mkdir(parents=True)
-    shutil.copy(baseline["dir"]["out"] / DS / "results" / res.name, res)
+    shutil.copy(Layout.at(baseline["dir"]["out"]).results_file(DS, "cnos-classical", "test"), res)
     extra: tuple[str, ...] = ()
     if where == "scene_gt":
         f = d["root"] / "test" / "000001" / "scene_gt.json"
@@ -40,7 +41,7 @@ def test_undefined_object_ids_are_left_out_named_and_counted(tiny, baseline, tmp
     assert sc["counts"]["n_gt_unknown_object"] == 1
     assert any(str(f) in r.getMessage() and f"object id {UNKNOWN}" in r.getMessage()
                for r in caplog.records)
-    rows = (d["out"] / DS / "scores" / "classical-cad" / "per_object_ap.csv").read_text()
+    rows = (Layout.at(d["out"]).scores(DS, "classical-cad") / "per_object_ap.csv").read_text()
     per_obj = {int(r.split(",")[0]): r for r in rows.splitlines()[1:]}
     assert sorted(per_obj) == [1, 2, 3, 4, 5, 6]  # the dataset's objects, not the unknown one
     if where == "scene_gt":  # the instance left the GT: object 2 has none left

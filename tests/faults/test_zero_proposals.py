@@ -8,6 +8,7 @@ import numpy as np
 
 from pipeline.bop import io
 from pipeline.formats.proposals import read_proposal_table
+from pipeline.layout import Layout
 from tests.faults.conftest import BOP, DS, fresh_copy, infer
 
 
@@ -19,7 +20,8 @@ def test_blank_image_gives_an_empty_proposal_set(tiny, baseline, tmp_path):
     assert [got[s]["rc"] for s in ("propose", "match", "score")] == [0, 0, 0]
     assert got["propose"]["report"]["n_skipped"] == 0
 
-    df = read_proposal_table(d["out"] / DS / "proposals" / "classical" / "scene_000002.parquet")
+    pdir = Layout.at(d["out"]).proposals(DS, "classical")
+    df = read_proposal_table(pdir / "scene_000002.parquet")
     rows = df[df["im_id"] == 0]
     assert rows["proposal_id"].tolist() == [-1] and rows["rle_counts"].tolist() == [""]
     m = got["match"]["report"]
@@ -40,8 +42,8 @@ def test_thresholds_that_remove_every_proposal(tiny, tmp_path):
     got = infer(d["out"], "segmentor.min_mask_frac=1.0")  # no mask covers > 100 %
     assert [got[s]["rc"] for s in ("propose", "match")] == [0, 0]
     for sid in (1, 2):
-        df = read_proposal_table(d["out"] / DS / "proposals" / "classical" /
-                            f"scene_{sid:06d}.parquet")
+        df = read_proposal_table(Layout.at(d["out"]).proposals(DS, "classical") /
+                                 f"scene_{sid:06d}.parquet")
         assert sorted(df["im_id"]) == [0, 1] and (df["proposal_id"] == -1).all()
     m = got["match"]["report"]
     assert m["n_images"] == 4 and m["n_failed"] == 0 and got["results"] == []
