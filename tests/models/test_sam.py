@@ -9,10 +9,9 @@ import numpy as np
 import pytest
 import torch
 
-from pipeline.masks import bboxes_plus1
 from pipeline.models.checkpoints import MissingCheckpointError
 from pipeline.models.random_checkpoints import sam_random_state
-from pipeline.models.segmenters.base import ImageContext, Proposals, size_filter
+from pipeline.models.segmenters.base import ImageContext
 from pipeline.models.segmenters.sam import SamSegmenter, load_sam
 
 
@@ -23,8 +22,10 @@ def vit_b_file(tmp_path_factory):
     return path
 
 
+@pytest.mark.slow  # one ViT-B pass on the CPU
 def test_vit_b_loader_equals_library_loader_and_amg_runs(vit_b_file):
     from segment_anything import sam_model_registry
+    from segment_anything.utils.amg import batched_mask_to_box
 
     ours = load_sam("vit_b", str(vit_b_file))
     lib = sam_model_registry["vit_b"](checkpoint=str(vit_b_file))  # the library's own path
@@ -53,17 +54,21 @@ def test_vit_b_loader_equals_library_loader_and_amg_runs(vit_b_file):
                                                             interpolation=cv2.INTER_LINEAR))
     out = seen["out"]
     assert len(out) > 0 and all(o["segmentation"].shape == (96, 160) for o in out)
-    # ... and the proposals are its masks upsampled bilinearly to the image (> 0.5), size-filtered
-    # (CNOS) and sorted by predicted IoU, each with its mask's tight +1 box
+    # ... and the proposals are its masks upsampled bilinearly to the image (> 0.5, CNOS),
+    # size-filtered (CNOS: box w * h over the image's above 0.05 ** 2, mask pixels above 3e-4 of
+    # it) and sorted by predicted IoU, each with its mask's tight +1 box: expected values from
+    # segment-anything's own box function and numpy, none of the project's mask helpers
     up = cnos_upsample(np.stack([o["segmentation"] for o in out]), 120, 200) > 0.5
-    ref = size_filter(Proposals.from_masks(up, np.array([o["predicted_iou"] for o in out],
-                                                        np.float32)), 0.05, 3e-4)
-    ref = ref.select(np.argsort(-ref.scores, kind="stable"))
-    assert len(props) == len(ref) > 0
-    np.testing.assert_array_equal(props.masks, ref.masks)
-    np.testing.assert_array_equal(props.scores, ref.scores)
-    assert np.all(np.diff(props.scores) <= 0)
-    np.testing.assert_array_equal(props.boxes_xywh, bboxes_plus1(props.masks))
+    x0, y0, x1, y1 = batched_mask_to_box(torch.from_numpy(up)).numpy().T  # inclusive corners
+    w, h = x1 - x0 + 1, y1 - y0 + 1
+    keep = (w * h / (120 * 200) > 0.05**2) & (up.sum(axis=(1, 2)) / (120 * 200) > 3e-4)
+    iou = np.float32([o["predicted_iou"] for o in out])
+    order = sorted(np.flatnonzero(keep), key=lambda i: -iou[i])  # stable: ties keep SAM's order
+    assert len(props) == len(order) > 0
+    np.testing.assert_array_equal(props.masks, up[order])
+    np.testing.assert_array_equal(props.scores, iou[order])
+    np.testing.assert_array_equal(props.boxes_xywh,
+                                  np.stack([x0, y0, w, h], 1)[order].astype(np.float32))
 
 
 def cnos_upsample(masks: np.ndarray, h: int, w: int) -> np.ndarray:
@@ -128,8 +133,9 @@ def test_propose_resizes_filters_and_sorts_the_generator_masks(vit_b_file):
                        200) > 0.5
     np.testing.assert_array_equal(props.masks, up)
     np.testing.assert_array_equal(props.scores, np.float32([0.9, 0.7, 0.5]))
-    np.testing.assert_array_equal(props.boxes_xywh, bboxes_plus1(up))
-    assert props.boxes_xywh[1].tolist() == [113, 50, 74, 62]  # cols 45..74 -> 113..186 (> 0.5)
+    # the +1 boxes by hand: a work pixel edge e lands at 2.5 e, the bilinear value passes 0.5 on
+    # its side (cols 45..74 -> 113..186; the whole mask stays whole)
+    assert props.boxes_xywh.tolist() == [[0, 0, 200, 120], [113, 50, 74, 62], [25, 25, 75, 50]]
     seg.max_proposals = 2  # the best two
     np.testing.assert_array_equal(seg.propose(img, ImageContext(1, 0)).masks, up[:2])
     gray = seg.propose(img[..., 0], ImageContext(1, 0))  # gray: three equal channels
