@@ -12,12 +12,12 @@ import shutil
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
 
 from tests.nightly.chromium import chromium, inspect_page
+from tests.output_lines import OutputLines
 
 ROOT = Path(__file__).resolve().parents[2]
 # one worker runs the whole module: its tests share the runs of one repository copy
@@ -149,12 +149,16 @@ def test_interrupted_run_is_recorded_as_interrupted(repo, runs):
                           "--set", "stage_overrides.fit_gaussians=[fit.iterations=31]"],
                          cwd=repo, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          text=True)
-    t0 = time.time()
-    for line in p.stdout:
-        if "Running stage 'fit_gaussians" in line or time.time() - t0 > 120:
-            break
-    p.send_signal(signal.SIGTERM)
-    rest = p.communicate(timeout=120)[0]
+    out = OutputLines(p.stdout)
+    try:  # SIGTERM once the changed stage runs (dvc's line), whatever the time it took
+        out.line(lambda x: "Running stage 'fit_gaussians" in x, 600, "fit_gaussians started")
+        p.send_signal(signal.SIGTERM)
+        p.wait(120)
+    finally:
+        p.kill()  # (a no-op once it ended; ends a run the wait gave up on)
+        p.wait(60)
+    assert out.ended(60)
+    rest = out.text
     assert p.returncode == 130, rest[-2000:]
     man = _manifests(repo)[-1]
     assert man["status"] == "interrupted"
