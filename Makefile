@@ -2,7 +2,7 @@
 #   make demo   light venv (.venv: torch CPU, weight-free back-ends), then the whole DVC DAG on the
 #               built-in synthetic datasets, ending in the AP report
 #   make test   full venv (.venv-test: + torchvision, timm, segment-anything, onnx, Ray, dev
-#               tools), then ruff and the test suite
+#               tools), then ruff and the test suite (make test-fast: less the tests marked slow)
 PYTHON ?= python3
 VENV := .venv
 TEST_VENV := .venv-test
@@ -23,7 +23,7 @@ NIGHTLY_ARGS ?=
 # stages at once in make demo (default: the experiment's jobs, demo: 2), e.g. JOBS=1
 JOBS ?=
 
-.PHONY: demo nightly test lint metrics plots clean-outputs
+.PHONY: demo nightly test test-fast lint metrics plots clean-outputs
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -71,6 +71,12 @@ plots: $(VENV)/.installed
 test: $(TEST_VENV)/.installed
 	$(TEST_VENV)/bin/ruff check .
 	$(TEST_VENV)/bin/python -m pytest -q -n 2 --dist loadgroup --durations=15
+
+# the suite less the tests marked slow (pyproject's markers: DAG and nightly runs, Ray, full
+# networks), for the edit-and-test loop; make test, what CI runs, stays the whole suite
+test-fast: $(TEST_VENV)/.installed
+	$(TEST_VENV)/bin/ruff check .
+	$(TEST_VENV)/bin/python -m pytest -q -n 2 --dist loadgroup -m "not slow" --durations=15
 
 lint: $(TEST_VENV)/.installed
 	$(TEST_VENV)/bin/ruff check .

@@ -61,6 +61,7 @@ def test_cfg_job_prints_the_composed_config(capsys):
 
 
 @pytest.mark.parametrize("stage", STAGES)
+@pytest.mark.slow  # a python subprocess per stage (torch imports)
 def test_every_stage_answers_help(stage):
     r = subprocess.run([sys.executable, "-m", f"stages.{stage}", "--help"], cwd=ROOT,
                        capture_output=True, text=True, timeout=120)

@@ -35,6 +35,7 @@ def _targets(module: str, choices: dict[str, str]) -> list[str]:
 
 
 @pytest.mark.parametrize("module", MODULES)
+@pytest.mark.slow  # a python subprocess per stage
 def test_a_stage_imports_only_modules_its_code_covers(module):
     exp = load_experiment("demo")
     names = _targets(module, group_choices(exp, {"seg": exp["segmentors"][0]}))
@@ -145,6 +146,7 @@ def _module(addressing: str) -> str:
     return STAGE_MODULES[_GROUP.get(group, group)]
 
 
+@pytest.mark.slow  # dvc status in a repository copy
 def test_dvc_status_lists_the_stages_that_import_a_changed_module(tmp_path):
     repo = _copy(tmp_path)
     vars_ = _experiment(repo)

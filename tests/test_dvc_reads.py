@@ -106,6 +106,7 @@ def declared_reads(stage, argv: list[str], datasets: list[str], repo: Path) -> l
 
 
 @pytest.mark.parametrize("experiment", EXPERIMENTS)
+@pytest.mark.slow  # traced stage runs per experiment
 def test_every_declared_read_is_a_dvc_dependency(experiment, tmp_path):
     datasets = list(load_experiment(experiment)["datasets"])
     checked = datasets[:EXPERIMENTS[experiment]]

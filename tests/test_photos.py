@@ -46,6 +46,7 @@ def run(tiny, tmp_path_factory):  # noqa: F811
     return d, got, where, rc, Layout.at(d["out"]).photos("mine")
 
 
+@pytest.mark.slow  # the photos stages on real photos
 def test_photos_give_the_stages_detections(run):
     d, got, where, rc, out = run
     assert rc == 0
@@ -66,6 +67,7 @@ def test_photos_give_the_stages_detections(run):
     assert rep["objects"] == DS and rep["source"] == "cad"
 
 
+@pytest.mark.slow  # the photos stages on real photos (shared run)
 def test_a_picture_per_photo_with_the_boxes(run):
     d, _, where, _, out = run
     recs = json.loads(next(out.glob("*-photos.json")).read_text())
@@ -80,6 +82,7 @@ def test_a_picture_per_photo_with_the_boxes(run):
         assert changed == any(r["image_id"] == k for r in recs), n  # boxes drawn where found
 
 
+@pytest.mark.slow  # the photos stages on real photos (shared run)
 def test_the_leaderboard_is_untouched(run):
     d, *_ = run
     assert (d["out"] / "leaderboard.md").read_text() == "| the leaderboard |\n"

@@ -70,6 +70,7 @@ STAGE_COMMANDS = _stage_commands()
 
 
 @pytest.mark.parametrize("argv", STAGE_COMMANDS, ids=[" ".join(a) for a in STAGE_COMMANDS])
+@pytest.mark.slow  # a python subprocess per README command
 def test_stage_commands_compose(argv):
     module, *args = argv
     if module in ("stages.submission", "stages.compare", "stages.photos"):  # argparse commands

@@ -46,6 +46,7 @@ def run(out: Path, keys, ray=None, **kw):
                      record_dir=out, factory=(FACTORY, [f"outputs_root={out}"]), ray=ray, **kw)
 
 
+@pytest.mark.slow  # a Ray instance (actors)
 def test_ray_report_equals_one_process(cluster, tmp_path):
     keys = ["a", "raise", "skip1", "bb", "ccc"]
     reps = {}
@@ -72,6 +73,7 @@ def test_ray_report_equals_one_process(cluster, tmp_path):
     assert [s.item for s in again.skipped] == ["im_000001"]
 
 
+@pytest.mark.slow  # a Ray instance (actors killed and restarted)
 def test_a_worker_dying_beyond_its_retries_fails_that_unit_only(cluster, tmp_path):
     rep = run(tmp_path, ["a", "die", "b", "c"],
               ray=opts(actors=1, max_restarts=1, max_task_retries=1))
@@ -83,11 +85,13 @@ def test_a_worker_dying_beyond_its_retries_fails_that_unit_only(cluster, tmp_pat
     assert read_json(tmp_path / "b.json")["pid"] != read_json(tmp_path / "a.json")["pid"]
 
 
+@pytest.mark.slow  # a Ray instance (actors)
 def test_a_setup_error_in_an_actor_stops_the_run_with_its_message(cluster, tmp_path):
     with pytest.raises(SetupError, match="no checkpoint /nowhere/model.pth"):
         run(tmp_path, ["setup", "a"], ray=opts(actors=1))
 
 
+@pytest.mark.slow  # a Ray instance (actors)
 def test_fail_fast_stops_at_the_first_failed_unit(cluster, tmp_path):
     with pytest.raises(RuntimeError, match="unit raise failed: ValueError"):
         run(tmp_path, ["raise", "a"], ray=opts(actors=1), fail_fast=True)
@@ -118,6 +122,7 @@ def _stage(out: Path, distributed: bool):
 
 
 @pytest.mark.parametrize("distributed", [True, False])
+@pytest.mark.slow  # a Ray instance (actors)
 def test_the_runner_sends_a_distributed_stage_to_ray_and_reads_back_its_returns(
         cluster, tmp_path, distributed):
     argv = [f"outputs_root={tmp_path}", "engine=ray", "engine.progress=false"]

@@ -38,6 +38,7 @@ def mtimes(folder: Path, pattern: str) -> dict[str, int]:
 
 
 @pytest.mark.parametrize("how", ["corrupt", "truncated", "missing"])
+@pytest.mark.slow  # propose, match and score on a damaged copy of the tiny dataset
 def test_bad_image_is_left_out_named_and_counted(tiny, baseline, tmp_path, how):
     d = fresh_copy(tiny, tmp_path)
     img = d["root"] / "test" / "000001" / "rgb" / "000000.png"
@@ -83,6 +84,7 @@ def test_bad_image_is_left_out_named_and_counted(tiny, baseline, tmp_path, how):
     assert again["results"] == got["results"]
 
 
+@pytest.mark.slow  # propose, match and score twice on a copy of the tiny dataset
 def test_image_damaged_after_propose_is_left_out_by_match(tiny, baseline, tmp_path):
     d = fresh_copy(tiny, tmp_path)
     assert infer(d["out"], stages=("propose",))["propose"]["rc"] == 0

@@ -15,6 +15,7 @@ def nonzero(d: dict) -> dict:
 
 
 @pytest.mark.parametrize("how", ["malformed", "missing"])
+@pytest.mark.slow  # propose, match and score on a damaged copy of the tiny dataset
 def test_bad_scene_camera_fails_that_scene_only(tiny, baseline, tmp_path, how):
     d = fresh_copy(tiny, tmp_path)
     bad = d["root"] / "test" / "000002" / "scene_camera.json"
@@ -54,6 +55,7 @@ def test_bad_scene_camera_fails_that_scene_only(tiny, baseline, tmp_path, how):
     assert again["resumed"] == ["scene_000001"] and again["done"] == ["scene_000002"]
 
 
+@pytest.mark.slow  # the stages on a damaged copy of the tiny dataset
 def test_bad_scene_gt_is_named_by_the_stages_that_read_it(tiny, baseline, tmp_path):
     d = fresh_copy(tiny, tmp_path)
     bad = d["root"] / "test" / "000001" / "scene_gt.json"

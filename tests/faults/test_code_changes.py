@@ -21,6 +21,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from pipeline.engine.code import ROOT
 from pipeline.layout import Layout
 
@@ -64,6 +66,7 @@ def _rows_per_image(out: Path) -> int:
     return int(df.groupby(["scene_id", "im_id"]).size().max())
 
 
+@pytest.mark.slow  # propose in subprocesses of a repository copy
 def test_changed_segmenter_code_remakes_proposals_and_revert_restores_bytes(tiny, tmp_path):
     repo = _checkout(tmp_path / "repo")
     d = fresh_copy(tiny, tmp_path / "out", with_descriptors=False)
@@ -95,6 +98,7 @@ def test_changed_segmenter_code_remakes_proposals_and_revert_restores_bytes(tiny
     assert {p: p.stat().st_mtime_ns for p in before} == before
 
 
+@pytest.mark.slow  # propose twice on a copy of the tiny dataset
 def test_truncated_proposals_are_redone_on_resume(tiny, tmp_path):
     from stages import propose
 
@@ -110,6 +114,7 @@ def test_truncated_proposals_are_redone_on_resume(tiny, tmp_path):
     assert _parquets(d["out"]) == good
 
 
+@pytest.mark.slow  # propose on two copies of the tiny dataset
 def test_copied_outputs_check_their_own_files(tiny, tmp_path, monkeypatch):
     """A ``cp -a`` copy of a finished checkout (outputs under the relative ``outputs``): its
     records point at the copy's files, so an input changed in the copy redoes the unit there,
@@ -168,6 +173,7 @@ def test_a_failed_unit_is_retried_by_the_next_run(tmp_path):
     assert list(load(out / ".done" / "u1.json")["outputs"]) == ["outputs:out/u1.json"]
 
 
+@pytest.mark.slow  # fits the tiny dataset's objects twice
 def test_truncated_gaussian_ply_is_redone_on_resume(tiny, tmp_path):
     from stages import fit_gaussians
     from tests.faults.test_fit_nonfinite import FIT
@@ -209,6 +215,7 @@ def test_nonfinite_number_in_a_results_part_is_named_with_its_file(tmp_path):
     assert len(merge_scenes(paths, ["scene_000001"], None).records) == 1
 
 
+@pytest.mark.slow  # rebuilds the tiny dataset
 def test_a_dataset_made_by_other_code_is_rebuilt(tiny, tmp_path):
     from pipeline.config import load_config
     from pipeline.synth.build import build_once

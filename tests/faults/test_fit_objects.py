@@ -8,6 +8,7 @@ import json
 
 import cv2
 import numpy as np
+import pytest
 
 from stages import describe_templates, fit_gaussians, match, propose, render_templates, score
 from tests.faults.conftest import BOP, DS, TEMPLATE_OVERRIDES, fresh_copy, infer, load, overrides
@@ -32,6 +33,7 @@ def empty_masks(seq) -> None:
         cv2.imwrite(str(p), np.zeros_like(m))
 
 
+@pytest.mark.slow  # fits every object of the tiny dataset
 def test_unfittable_objects_fail_alone_and_the_rest_goes_on(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path)  # with the CAD template descriptors (for the end)
     onb = d["root"] / "onboarding_static"

@@ -35,6 +35,7 @@ def _check_skipped_and_rest_proposed(d, words):
     return prop
 
 
+@pytest.mark.slow  # propose, match and score on a damaged copy of the tiny dataset
 def test_image_of_the_wrong_size_is_skipped(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path)
     img = d["root"] / "test" / "000001" / "rgb" / "000000.png"
@@ -43,6 +44,7 @@ def test_image_of_the_wrong_size_is_skipped(tiny, tmp_path):
     _check_skipped_and_rest_proposed(d, [str(img), "1x1", f"{w}x{h}", "scene_camera.json"])
 
 
+@pytest.mark.slow  # propose, match and score on a damaged copy of the tiny dataset
 def test_image_without_a_camera_entry_is_skipped(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path)
     cam = d["root"] / "test" / "000001" / "scene_camera.json"

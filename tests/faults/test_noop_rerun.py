@@ -3,6 +3,8 @@ file of their outputs as it was (bytes and mtime), so ``dvc status`` stays clean
 
 from pathlib import Path
 
+import pytest
+
 from .conftest import fresh_copy, infer
 
 
@@ -11,6 +13,7 @@ def _snapshot(root: Path) -> dict[str, tuple[int, bytes]]:
             for p in sorted(root.rglob("*")) if p.is_file()}
 
 
+@pytest.mark.slow  # the stages twice on a copy of the tiny dataset
 def test_rerun_on_finished_outputs_rewrites_no_file(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path)
     first = infer(d["out"])

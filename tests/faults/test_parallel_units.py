@@ -5,10 +5,14 @@ import json
 import shutil
 from pathlib import Path
 
+import pytest
+
 from pipeline.layout import Layout
 from tests.output_lines import OutputLines
 
 from .conftest import DS, bop_dir, overrides
+
+pytestmark = pytest.mark.slow  # spawned worker processes running fit and masks stages
 
 FIT = ["fit=demo", "fit.iterations=12", "fit.log_every=0",
        "templates.level=0"]

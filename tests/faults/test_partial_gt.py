@@ -4,11 +4,14 @@ the rest and the leaderboard marks the row partial with the share of target imag
 
 from __future__ import annotations
 
+import pytest
+
 from pipeline.layout import Layout
 from pipeline.report.leaderboard import write_leaderboard
 from tests.faults.conftest import DS, fresh_copy, infer
 
 
+@pytest.mark.slow  # the stages on a copy of the tiny dataset
 def test_partial_gt_is_refused_by_default_and_marked_when_allowed(tiny, baseline, tmp_path,
                                                                   capsys):
     d = fresh_copy(tiny, tmp_path)

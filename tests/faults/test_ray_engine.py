@@ -23,7 +23,8 @@ from tests.faults.conftest import BOP, DS, bop_dir, fresh_copy, infer, load, ove
 from tests.faults.test_sigkill import N_SCENES, more_scenes, table
 
 ray = pytest.importorskip("ray", reason="engine=ray needs the ray extra (pip install '.[ray]')")
-pytestmark = pytest.mark.xdist_group("ray")  # one worker, one Ray instance
+pytestmark = [pytest.mark.xdist_group("ray"),  # one worker, one Ray instance
+              pytest.mark.slow]  # a Ray instance and the stages on it
 
 RAY = ["engine=ray", "engine.ray.num_cpus=2", "engine.ray.object_store_memory_mb=200"]
 DAG = ["fit=demo", "fit.iterations=12", "fit.log_every=0",

@@ -32,6 +32,7 @@ def hold_lock(folder: Path, seconds: float) -> subprocess.Popen:
     return proc
 
 
+@pytest.mark.slow  # a stage in a subprocess holding its lock
 def test_second_run_stops_naming_the_first(tiny, tmp_path, capsys):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     pdir = Layout.at(d["out"]).proposals(DS, "classical")
@@ -52,6 +53,7 @@ def test_second_run_stops_naming_the_first(tiny, tmp_path, capsys):
     assert not (pdir / LOCK_NAME).exists()  # released at the end of the run
 
 
+@pytest.mark.slow  # a stage in a subprocess, killed
 def test_stale_lock_of_a_dead_pid_is_taken_over(tiny, tmp_path, caplog):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     pdir = Layout.at(d["out"]).proposals(DS, "classical")

@@ -8,6 +8,7 @@ import os
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from pipeline.engine import run_units
 from pipeline.formats.proposals import read_proposal_table
@@ -17,6 +18,7 @@ from stages import propose, render_templates
 from tests.faults.conftest import DS, TEMPLATE_OVERRIDES, fresh_copy, infer, load, overrides
 
 
+@pytest.mark.slow  # propose three times on a copy of the tiny dataset
 def test_restored_image_is_proposed_again(tiny, baseline, tmp_path):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     img = d["root"] / "test" / "000001" / "rgb" / "000000.png"
@@ -42,6 +44,7 @@ def test_restored_image_is_proposed_again(tiny, baseline, tmp_path):
     assert parquet == {p.name: p.stat().st_mtime_ns for p in pdir.glob("scene_*.parquet")}
 
 
+@pytest.mark.slow  # propose twice on a copy of the tiny dataset
 def test_image_that_was_missing_redoes_its_scene_when_it_appears(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     img = d["root"] / "test" / "000002" / "rgb" / "000000.png"
@@ -53,6 +56,7 @@ def test_image_that_was_missing_redoes_its_scene_when_it_appears(tiny, tmp_path)
     assert again["done"] == ["scene_000002"] and again["n_skipped"] == 0
 
 
+@pytest.mark.slow  # renders the tiny dataset's templates twice
 def test_changed_model_is_rendered_again(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     args = overrides(d["out"], "templates.source=cad", *TEMPLATE_OVERRIDES)
@@ -75,6 +79,7 @@ def test_changed_model_is_rendered_again(tiny, tmp_path):
     assert after != before
 
 
+@pytest.mark.slow  # propose twice on a copy of the tiny dataset
 def test_forcing_a_redo(tiny, tmp_path):
     from pipeline.engine.local import done_record_path
 

@@ -4,6 +4,8 @@ it once."""
 
 from __future__ import annotations
 
+import pytest
+
 import pipeline.formats.templates as template_files
 import stages.render_templates as render_stage
 from pipeline.layout import Layout
@@ -11,6 +13,7 @@ from stages import describe_templates
 from tests.faults.conftest import DS, TEMPLATE_OVERRIDES, fresh_copy, infer, load, overrides
 
 
+@pytest.mark.slow  # renders and describes the tiny dataset's templates
 def test_half_rendered_object_is_counted_once(tiny, tmp_path, monkeypatch):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     real = template_files.write_template_views

@@ -57,6 +57,7 @@ def test_unloadable_texture_is_an_error_naming_it(tmp_path, how):
         load_textured_mesh(ply)
 
 
+@pytest.mark.slow  # renders the tiny dataset's templates
 def test_render_templates_fails_the_object_with_a_bad_texture(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     models = d["root"] / "models"

@@ -5,6 +5,7 @@ the scoring counts its GT as missed; nothing crashes and nothing is reported as 
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from pipeline.bop import io
 from pipeline.formats.proposals import read_proposal_table
@@ -12,6 +13,7 @@ from pipeline.layout import Layout
 from tests.faults.conftest import BOP, DS, fresh_copy, infer
 
 
+@pytest.mark.slow  # propose, match and score on a copy of the tiny dataset
 def test_blank_image_gives_an_empty_proposal_set(tiny, baseline, tmp_path):
     d = fresh_copy(tiny, tmp_path)
     img = d["root"] / "test" / "000002" / "rgb" / "000000.png"  # it shows objects

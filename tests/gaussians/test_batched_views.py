@@ -83,6 +83,7 @@ def _fit_cfg(views_per_step: int):
     return c
 
 
+@pytest.mark.slow  # two Gaussian fits
 def test_fit_with_a_batch_of_views_per_step_is_deterministic():
     from tests.gaussians.test_fit import _views
 

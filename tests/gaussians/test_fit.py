@@ -56,6 +56,7 @@ def test_configs_compose_with_every_key():
 
 
 @pytest.mark.parametrize("model", ["pinhole", "equidistant"])
+@pytest.mark.slow  # a Gaussian fit per camera model
 def test_fit_recovers_held_out_views(cfg, model):
     views = _views(model)
     train, test = split_holdout(views, 4)

@@ -82,6 +82,7 @@ def cnos_select(boxes_xyxy: torch.Tensor, scores: torch.Tensor, objs: torch.Tens
 
 
 @pytest.mark.parametrize("seed", range(3))
+@pytest.mark.slow  # CNOS's reference selection on many proposals
 def test_cnos_selection_equals_cnos(seed):
     """``style`` cnos against CNOS's selection on tight mask boxes (BOP xywh, w = max - min + 1;
     CNOS's inclusive xyxy = segment-anything's mask box): 160 proposals (more than 100 pass

@@ -29,6 +29,7 @@ def run(bop_root, tmp_path):
     return out, args
 
 
+@pytest.mark.slow  # the score stage on a built dataset
 def test_score_stage(run, capsys):
     out, args = run
     recs = [det(1, 0, 1, [20.0, 10.0, 40.0, 20.0], 0.9), det(2, 7, 2, [10.0, 30.0, 60.0, 30.0],
@@ -66,6 +67,7 @@ def test_score_stage_missing_results_fails_cleanly(run, capsys):
     assert "results file not found" in capsys.readouterr().err
 
 
+@pytest.mark.slow  # the score stage on a built dataset
 def test_failures_of_stages_the_results_did_not_use_are_not_counted(tmp_path):
     from pipeline.config import load_config
     from pipeline.layout import run_paths

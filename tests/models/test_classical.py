@@ -138,6 +138,7 @@ def test_build_from_config_and_missing_checkpoints(tmp_path):
         assert official in msg and ("https://" in msg)
 
 
+@pytest.mark.slow  # python subprocesses importing the stages
 def test_weight_free_path_imports_no_model_libraries():
     import subprocess
 

@@ -115,6 +115,7 @@ def test_vits14_official_file_loads_and_matches_reference_forward(tmp_path):
     assert v[2:8, 3:14].all() and not v[0].any() and not v[:, 15].any()
 
 
+@pytest.mark.slow  # a ViT-L state dict
 def test_vitl14_official_layout_strict_load(tmp_path):
     # exact ViT-L/14 architecture; half-precision random tensors halve the file (~0.6 GB)
     path = tmp_path / "dinov2_vitl14_pretrain.pth"

@@ -63,6 +63,7 @@ def reference_forward(sd: dict, x: torch.Tensor, heads: int) -> torch.Tensor:
     return reference_blocks(sd, t, heads, eps=1e-5, rope=rope, qkv_bias=masked_bias)
 
 
+@pytest.mark.slow  # a ViT-S forward pass, ours and the reference
 def test_vits16_official_file_loads_and_matches_reference_forward(tmp_path):
     sd = dinov3_random_state("dinov3_vits16")
     path = tmp_path / "dinov3_vits16_pretrain_lvd1689m-08c60483.pth"
@@ -84,6 +85,7 @@ def test_vits16_official_file_loads_and_matches_reference_forward(tmp_path):
     torch.testing.assert_close(p2, F.normalize(ref2[:, 5:], dim=-1), atol=2e-4, rtol=0)
 
 
+@pytest.mark.slow  # a ViT-L state dict
 def test_vitl16_official_layout_strict_load(tmp_path):
     # exact ViT-L/16 architecture; half-precision uninitialised tensors (~0.6 GB file)
     path = tmp_path / "dinov3_vitl16_pretrain_lvd1689m-8aa4cbdd.pth"
@@ -95,6 +97,7 @@ def test_vitl16_official_layout_strict_load(tmp_path):
 
 
 @pytest.mark.parametrize("name", sorted(DINOV3_ARCHS))
+@pytest.mark.slow  # each DINOv3 architecture built twice (ours, timm)
 def test_every_arch_key_layout_matches_timm(name):
     """Meta-device check (no memory) that the official layout converts key for key to timm's
     persistent keys: every official key is used (or documented as dropped) and every timm key
@@ -117,6 +120,7 @@ def test_every_arch_key_layout_matches_timm(name):
         assert tuple(v.shape) == tuple(model.state_dict()[k].shape), k
 
 
+@pytest.mark.slow  # ViT state dicts of the wrong sizes
 def test_wrong_or_missing_checkpoint(tmp_path):
     check_checkpoint_errors(tmp_path, load_dinov3, dinov3_random_state, "dinov3_vits16",
                             "dinov3_vitb16", "dinov3_vitl16",

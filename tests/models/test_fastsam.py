@@ -66,6 +66,7 @@ def test_decode_handmade_outputs():
     assert len(det1.scores) == 1
 
 
+@pytest.mark.slow  # FastSAM-shaped ONNX graph runs
 def test_fastsam_onnx_end_to_end(fastsam_like_onnx):
     from pipeline.models.segmenters.fastsam import FastSamSegmenter
 
@@ -361,6 +362,7 @@ def test_decode_equals_ultralytics_84_geometry(hw):
     assert torch.equal(det.masks, ref_m)
 
 
+@pytest.mark.slow  # FastSAM-shaped ONNX graph runs
 def test_fastsam_boxes_and_channel_quirk(fastsam_like_onnx):
     """``box_source`` regressed (default): the network's boxes truncated to integers as CNOS's
     ``Detections`` does, in BOP's +1 convention; ``mask``: the masks' tight boxes. The
@@ -436,6 +438,7 @@ def test_torch_graph_initializer_aliases_external_data(tmp_path):
         np.testing.assert_allclose(o.numpy(), r, atol=1e-5, rtol=1e-5)
 
 
+@pytest.mark.slow  # the FastSAM-x architecture in both runtimes
 def test_fastsam_x_architecture_random_weights_both_runtimes(tmp_path):
     """FastSAM-x's real graph (ultralytics 8.4.190 export, weights external and absent:
     scripts/export_fastsam_arch_graph.py), filled as bench/bench_inference.py --fastsam-graph

@@ -144,6 +144,7 @@ def test_propose_resizes_filters_and_sorts_the_generator_masks(vit_b_file):
     assert len(seg.propose(img, ImageContext(1, 0))) == 0
 
 
+@pytest.mark.slow  # a 1.3 GB ViT-H state dict written and loaded
 def test_vit_h_strict_load(tmp_path):
     # exact ViT-H architecture; uninitialised half-precision tensors keep the file at ~1.3 GB
     path = tmp_path / "sam_vit_h_4b8939.pth"

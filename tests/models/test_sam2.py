@@ -42,6 +42,7 @@ def _image(h=120, w=160, seed=0):
     return cv2.resize(img, (w, h), interpolation=cv2.INTER_NEAREST)
 
 
+@pytest.mark.slow  # SAM 2 built twice (ours, the library's)
 def test_loader_equals_library_loader_and_hydra_is_left_alone(tiny_file):
     from hydra import initialize_config_module
     from hydra.core.global_hydra import GlobalHydra
@@ -88,6 +89,7 @@ def _amg_parity(tiny_file, iou_thr, stab_thr):
     return iou, stab
 
 
+@pytest.mark.slow  # SAM 2 passes, ours and the library's
 def test_device_amg_equals_library_generator(tiny_file):
     iou, stab = _amg_parity(tiny_file, 0.0, 0.0)
     assert len(iou) > 3
@@ -97,6 +99,7 @@ def test_device_amg_equals_library_generator(tiny_file):
     assert 0 < len(iou2) < len(iou)
 
 
+@pytest.mark.slow  # a SAM 2 pass on the CPU
 def test_propose_resizes_filters_and_sorts(tiny_file):
     seg = Sam2Segmenter(str(tiny_file), model_size="tiny", points_per_side=4,
                         points_per_batch=16, pred_iou_thresh=0.0, stability_score_thresh=0.0,
@@ -132,6 +135,7 @@ def test_propose_resizes_filters_and_sorts(tiny_file):
     assert len(one) == 1 and one.scores[0] == props.scores[0]
 
 
+@pytest.mark.slow  # the SAM 2 large state dict
 def test_large_strict_load(tmp_path):
     path = tmp_path / "sam2.1_hiera_large.pt"
     torch.save(sam2_random_state("large", torch.float16), path)
@@ -150,6 +154,7 @@ def test_every_size_has_a_config():
         sam2_random_state(size)
 
 
+@pytest.mark.slow  # SAM 2 state dicts of the wrong sizes
 def test_sam2_errors(tmp_path, tiny_file):
     with pytest.raises(MissingCheckpointError, match=r"segmentor.checkpoint.*sam2.1_hiera_large"
                        r".*dl.fbaipublicfiles.com/segment_anything_2"):

@@ -26,6 +26,7 @@ def _image(seed=0):
     return np.kron(blocks, np.ones((12, 12, 1))).astype(np.uint8)  # 288 x 384
 
 
+@pytest.mark.slow  # a YOLOE-shaped ONNX graph (4585 classes) run
 def test_yoloe_onnx_end_to_end(yoloe_like_onnx):
     from pipeline.models.segmenters.yoloe import YoloeSegmenter
 
@@ -76,6 +77,7 @@ def test_class_aware_nms_handmade():
     assert agn.scores.tolist() == pytest.approx([0.9])
 
 
+@pytest.mark.slow  # a YOLOE-shaped graph in both runtimes
 def test_yoloe_torch_runtime_matches_onnxruntime(yoloe_like_onnx):
     from pipeline.models.segmenters.yoloe import YoloeSegmenter
 

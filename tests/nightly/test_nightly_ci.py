@@ -20,8 +20,9 @@ from tests.nightly.chromium import chromium, inspect_page
 from tests.output_lines import OutputLines
 
 ROOT = Path(__file__).resolve().parents[2]
-# one worker runs the whole module: its tests share the runs of one repository copy
-pytestmark = pytest.mark.xdist_group("nightly_ci")
+# one worker runs the whole module: its tests share the runs of one repository copy (slow:
+# four nightly runs of the ci DAG)
+pytestmark = [pytest.mark.xdist_group("nightly_ci"), pytest.mark.slow]
 FEWER = "segmentor_overrides.classical=[segmentor.max_proposals=3]"
 TRACE = "reads.jsonl"  # what the stages of the first run read
 

@@ -67,6 +67,7 @@ def _manifests(out: Path) -> list[dict]:
     return [json.loads(p.read_text()) for p in sorted((out / "runs").glob("*/manifest.json"))]
 
 
+@pytest.mark.slow  # nightly runs, one killed
 def test_history_follows_the_manifests_after_a_kill(nightly, tmp_path, monkeypatch):
     from pipeline.nightly import record
 
@@ -158,6 +159,7 @@ def test_run_folders_of_the_same_second_are_distinct(tmp_path):
     assert len({p.name for p in got}) == 8 and all(p.is_dir() for p in got)
 
 
+@pytest.mark.slow  # nightly runs of two experiments
 def test_experiments_do_not_share_outputs_that_differ(nightly, tmp_path, capsys):
     from pipeline.nightly.experiment import ExperimentError, claim_outputs, load_experiment
 

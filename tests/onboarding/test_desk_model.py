@@ -66,6 +66,7 @@ def _desk_error(seq, gts, fr, **kw) -> float:
     return bad / max(n, 1)
 
 
+@pytest.mark.slow  # desk-model sweeps of both sides
 def test_own_side_frames_keep_the_object_out_of_the_desk_mosaic(toy):
     seq, gts, fr = toy
     all_frames = _desk_error(seq, gts, fr, front_cos=None)
@@ -73,6 +74,7 @@ def test_own_side_frames_keep_the_object_out_of_the_desk_mosaic(toy):
     assert own_side < 0.5 * all_frames, (own_side, all_frames)
 
 
+@pytest.mark.slow  # a desk-model sweep
 def test_hidden_cells_are_unknown(toy):
     seq, gts, fr = toy
     est = estimate_grabcut_hull(seq, CFG, seed=0)
@@ -111,6 +113,7 @@ def test_flat_object_found_by_its_footprint(half_mm):
     assert np.mean([mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]) >= 0.95
 
 
+@pytest.mark.slow  # two desk-model sweeps
 def test_retry_from_the_footprint_keeps_the_more_consistent_run(toy):
     seq, gts, _ = toy
     always = OmegaConf.merge(CFG, {"footprint": {"retry_below_agree": 1.01}})
@@ -122,6 +125,7 @@ def test_retry_from_the_footprint_keeps_the_more_consistent_run(toy):
     assert np.mean([mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]) >= 0.9
 
 
+@pytest.mark.slow  # two desk-model sweeps
 def test_wider_sweep_when_the_desk_plane_is_not_found(toy, monkeypatch):
     import pipeline.onboarding.grabcut_hull as gh
     from pipeline.onboarding.desk import PlaneFit

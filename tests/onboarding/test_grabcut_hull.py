@@ -34,6 +34,7 @@ def test_toy_masks_match_gt(toy_up):
     assert p["box_xyxy"] is not None and len(p["origin_uv"]) == 2
 
 
+@pytest.mark.slow  # two GrabCut + hull runs
 def test_deterministic():
     seq, _ = render_sequence(n_frames=6, width=64, height=48, seed=1)
     a, b = estimate_grabcut_hull(seq, CFG, seed=0), estimate_grabcut_hull(seq, CFG, seed=0)

@@ -45,6 +45,7 @@ def test_keys_and_loading(bop_root):
     assert load_sequence(ds.onboarding(2, "down"), 2, "down").gt_masks is None
 
 
+@pytest.mark.slow  # the onboard_masks stage twice on a built dataset
 def test_stage_writes_masks_metrics_and_resumes(bop_root, tmp_path, capsys):
     out = tmp_path / "out"
     assert stage.main(_args(bop_root, out)) == 0
@@ -134,6 +135,7 @@ def test_a_setting_the_yaml_lacks_is_named_not_defaulted():
         method.estimate(seq)
 
 
+@pytest.mark.slow  # the onboard_masks stage on a built dataset
 def test_flagged_sequences_are_named_in_a_warning(bop_root, tmp_path, capsys, caplog):
     """A threshold no mask set reaches: every sequence is flagged, the table marks it and a
     warning names dataset, object and sequence."""

@@ -21,6 +21,8 @@ from pipeline.bop.dataset import BopDataset
 from pipeline.layout import Layout
 from pipeline.synth.verify import raw_vs_ideal_box_shift
 
+pytestmark = pytest.mark.slow  # builds a raw HOT3D-layout dataset and runs the stages on it
+
 REPO = Path(__file__).resolve().parents[2]
 SCALE = 0.5  # image_scale of the build (tiny is 0.25): box shifts scale with it
 

@@ -14,6 +14,8 @@ from pipeline.bop.dataset import BopDataset
 from pipeline.config import load_config
 from tests.realdata.layouts import DATASETS, GT_SPLIT, LAYOUT, build_real_layout, classic_layout
 
+pytestmark = pytest.mark.slow  # builds real-layout datasets and runs the stages on them
+
 
 @pytest.fixture(scope="module")
 def layouts(tmp_path_factory):

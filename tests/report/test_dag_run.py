@@ -35,6 +35,7 @@ def repo(tmp_path, monkeypatch):
     return tmp_path
 
 
+@pytest.mark.slow  # dvc repro of a DAG
 def test_progress_eta_and_timings(repo, capsys):
     assert dag_run.main([]) == 0
     out = capsys.readouterr().out
@@ -102,6 +103,7 @@ def _status(repo: Path) -> set[str]:
     return set(json.loads(r.stdout or "{}"))
 
 
+@pytest.mark.slow  # dvc repro of a DAG
 def test_parallel_runs_independent_stages_at_once(repo, capsys):
     _parallel_dag(repo, timeout=60)
     assert dag_run.main(["--jobs", "2", "join"]) == 0
@@ -120,6 +122,7 @@ def test_parallel_runs_independent_stages_at_once(repo, capsys):
     assert "Stage 'join' didn't change, skipping" in out and "[1/3]" not in out
 
 
+@pytest.mark.slow  # dvc repro of a DAG
 def test_serial_run_of_waiting_branches_fails(repo, capsys):
     """What makes the check above able to fail: one stage at a time, the first branch waits
     in vain."""
@@ -128,6 +131,7 @@ def test_serial_run_of_waiting_branches_fails(repo, capsys):
     assert not (repo / "j.txt").exists()
 
 
+@pytest.mark.slow  # dvc repro of a DAG
 def test_parallel_failure_stops_new_starts(repo, capsys):
     _parallel_dag(repo, timeout=60)
     rc = dag_run.main(["-j", "2"])
@@ -183,6 +187,7 @@ def _alive(pid: int) -> bool:
 
 
 @pytest.mark.parametrize("jobs", ["1", "2"])
+@pytest.mark.slow  # dvc repro of a DAG, killed
 def test_sigkill_of_the_run_ends_dvc_and_its_stage(repo, jobs):
     import signal
     import time
@@ -236,6 +241,7 @@ bad = os.path.exists("fail.flag")
 
 
 @pytest.mark.parametrize("jobs", [1, 2])
+@pytest.mark.slow  # dvc repro of a DAG, twice
 def test_a_stage_that_failed_units_runs_again(repo, capsys, jobs):
     """DVC records a stage that failed some units as up to date (its inputs did not change);
     the next run starts it again, and what it then makes reruns downstream."""

@@ -3,10 +3,13 @@
 import json
 from pathlib import Path
 
+import pytest
+
 from pipeline.layout import Layout
 from stages import data as stage
 
 
+@pytest.mark.slow  # builds a synthetic dataset
 def test_data_stage_builds_summarises_and_skips(tmp_path, capsys):
     args = ["dataset=synth_handal", "dataset.synth.size=tiny", f"outputs_root={tmp_path}",
             "engine.progress=false", "dataset.synth.workers=1"]

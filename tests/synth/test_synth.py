@@ -293,6 +293,7 @@ def test_verifier_catches_broken_gt(built, tmp_path):
         verify_dataset(BopDataset(root, "test"), onboarding=False)
 
 
+@pytest.mark.slow  # builds a synthetic dataset twice
 def test_parallel_build_gives_the_same_bytes(built, tmp_path):
     d0, _, _ = built["synth_hot3d"]
     d = dataset_cfg("synth_hot3d", tmp_path)
