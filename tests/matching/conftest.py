@@ -16,6 +16,7 @@ import pytest
 
 from pipeline.bop import io
 from pipeline.config import CONF_DIR
+from pipeline.layout import Layout
 from pipeline.masks import bbox_no_plus1
 
 W, H = 320, 240
@@ -123,6 +124,6 @@ def tiny_bop(tmp_path_factory) -> dict:
     base = tmp_path_factory.mktemp("tiny")
     root = build_tiny_bop(base / "bop" / "tiny")
     outputs = base / "outputs"
-    build_templates(outputs / "tiny" / "templates" / "static")
-    build_templates(outputs / "tiny" / "templates" / "cad")
+    for source in ("static", "cad"):
+        build_templates(Layout.at(outputs).templates("tiny", source))
     return {"root": root, "outputs": outputs, "base": base}

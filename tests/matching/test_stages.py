@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pandas as pd
 
+from pipeline.layout import Layout
 from pipeline.masks import box_iou_xywh
 from tests.matching.conftest import ABSENT_GROUPS, SCENE
 
@@ -99,9 +100,8 @@ def test_classical_pipeline_and_cad_method_name(tiny_bop):
     for r in recs:
         times.setdefault(r["image_id"], set()).add(r["time"])
     assert all(len(v) == 1 and next(iter(v)) > 0 for v in times.values())
-    props = pd.read_parquet(tiny_bop["outputs"] / "tiny" / "proposals" / "classical" /
-                            "scene_000001.parquet")
+    lay = Layout.at(tiny_bop["outputs"])
+    props = pd.read_parquet(lay.proposal_file("tiny", "classical", "scene_000001"))
     assert props["time_s"].gt(0).all()
-    tmpl = pd.read_parquet(tiny_bop["outputs"] / "tiny" / "descriptors" / "classical" / "cad" /
-                           "templates.parquet")
+    tmpl = pd.read_parquet(lay.template_descriptors("tiny", "classical", "cad"))
     assert sorted(tmpl["obj_id"].unique()) == [1, 2, 3] and len(tmpl) == 18
