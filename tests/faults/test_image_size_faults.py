@@ -13,6 +13,7 @@ import pytest
 
 from pipeline.bop import io
 from pipeline.formats.proposals import read_proposal_table
+from pipeline.layout import Layout
 from pipeline.utils.files import FileFormatError
 from tests.faults.conftest import DS, fresh_copy, infer
 
@@ -27,13 +28,14 @@ def _check_skipped_and_rest_proposed(d, words):
     assert (s["unit"], s["item"], s["error"]) == ("scene_000001", ITEM, "FileFormatError")
     for w in words:
         assert w in s["message"]
-    pdir = d["out"] / DS / "proposals" / "classical"
+    pdir = Layout.at(d["out"]).proposals(DS, "classical")
     assert set(read_proposal_table(pdir / "scene_000001.parquet")["im_id"]) == {1}
     m = got["match"]["report"]
     assert m["n_failed"] == 0 and m["left_out_upstream"]["items"] == [ITEM]
     return prop
 
 
+@pytest.mark.slow  # propose, match and score on a damaged copy of the tiny dataset
 def test_image_of_the_wrong_size_is_skipped(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path)
     img = d["root"] / "test" / "000001" / "rgb" / "000000.png"
@@ -42,6 +44,7 @@ def test_image_of_the_wrong_size_is_skipped(tiny, tmp_path):
     _check_skipped_and_rest_proposed(d, [str(img), "1x1", f"{w}x{h}", "scene_camera.json"])
 
 
+@pytest.mark.slow  # propose, match and score on a damaged copy of the tiny dataset
 def test_image_without_a_camera_entry_is_skipped(tiny, tmp_path):
     d = fresh_copy(tiny, tmp_path)
     cam = d["root"] / "test" / "000001" / "scene_camera.json"
