@@ -106,6 +106,7 @@ def test_generate_on_device_equals_generate_on_the_network(tiny_sam, image):
     assert_same(ref, generate_on_device(gen, image))
 
 
+@pytest.mark.slow  # two to three generator runs a case on the CPU
 @pytest.mark.parametrize("case", ["unfiltered", "filtered", "crop_layers", "offset"])
 def test_generate_on_device_equals_generate(tiny_sam, image, case):
     iou_t, stab_t = quantile_thresholds(tiny_sam, image)
@@ -138,6 +139,7 @@ def test_boxes_plus1_torch_equals_numpy():
     np.testing.assert_array_equal(boxes_plus1_torch(torch.from_numpy(m)).numpy(), bboxes_plus1(m))
 
 
+@pytest.mark.slow  # three generator runs a case on the CPU
 @pytest.mark.parametrize("upsample,max_proposals", [("bilinear", None), ("nearest", 3)])
 def test_segmenter_device_path_gives_the_reference_proposals(tiny_sam, image, monkeypatch,
                                                              upsample, max_proposals):
