@@ -12,84 +12,84 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
+    code: a5831d44580ddd7cd31d21e30b0b8458645dd6dcf6f5721466588aa9d460143d
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
+    code: a5831d44580ddd7cd31d21e30b0b8458645dd6dcf6f5721466588aa9d460143d
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
+    code: a5831d44580ddd7cd31d21e30b0b8458645dd6dcf6f5721466588aa9d460143d
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: e5887cb042981a135d9ef8c0173e2caff455cdc1ba1b8c23f7e812056020381a
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: e5887cb042981a135d9ef8c0173e2caff455cdc1ba1b8c23f7e812056020381a
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: e5887cb042981a135d9ef8c0173e2caff455cdc1ba1b8c23f7e812056020381a
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: 5aaa719dca43da9b076ec7ed766e008f330652cede4ac2797d04b1096bafe574
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: 5aaa719dca43da9b076ec7ed766e008f330652cede4ac2797d04b1096bafe574
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: 5aaa719dca43da9b076ec7ed766e008f330652cede4ac2797d04b1096bafe574
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
+    code: d3684c61962b341273b9462327b555f60f0735d71e53eaf6613b034bdfa16e67
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
+    code: 1f5a97aaf82a3c1d0633af2c059abe84244faa0cbf349255ee0deade3d970eee
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
+    code: d3684c61962b341273b9462327b555f60f0735d71e53eaf6613b034bdfa16e67
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
+    code: 1f5a97aaf82a3c1d0633af2c059abe84244faa0cbf349255ee0deade3d970eee
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
+    code: d3684c61962b341273b9462327b555f60f0735d71e53eaf6613b034bdfa16e67
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
+    code: 1f5a97aaf82a3c1d0633af2c059abe84244faa0cbf349255ee0deade3d970eee
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -456,4 +456,4 @@ leaderboard_masks:
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
-leaderboard_code: 8a647fbd7a5762286ceb0b0c60520bdfd4f05b9b7e0b08cfbae0b35c6d2a3369
+leaderboard_code: de59ee152c0009edf8908aeb9527586202f1f06c3da07b86699679a3fa459edc

@@ -3,18 +3,17 @@ processes (``engine.workers``), or a Ray actor pool (``engine=ray``); and the st
 every entry point of ``stages/`` declares itself to (``pipeline.engine.runner.Stage``)."""
 
 from pipeline.engine.batching import BatchOOMError, run_batched
-from pipeline.engine.local import (
+from pipeline.engine.dispatch import run_units
+from pipeline.engine.local import commit_inputs, skip_item
+from pipeline.engine.lock import StageLockedError
+from pipeline.engine.run_report import (
     RunReport,
     SkippedItem,
     UnitFailure,
-    commit_inputs,
     failed_units,
     left_out_upstream,
-    run_units,
-    skip_item,
     skipped_items,
 )
-from pipeline.engine.lock import StageLockedError
 from pipeline.engine.runner import Stage, StageRun, Upstream, ray_options, unit_options
 from pipeline.engine.stage import Finishing, stage_main
 from pipeline.engine.state import open_stage_dir, write_report

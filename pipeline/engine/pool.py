@@ -5,7 +5,8 @@ here when more than one unit is pending. The stage process is one of the N worke
 its ``work`` already); the other N - 1 are fresh (spawned) processes: each builds its own
 ``work`` from the factory (``factory_work``: ``make_work(load_config(overrides))``, or
 ``make_work(mapping)`` when the factory carries a plain mapping instead of Hydra overrides, as
-the synthetic data build does), and runs one unit at a time through ``run_units`` (so
+the synthetic data build does), and runs one unit at a time through the serial loop
+(``pipeline.engine.local.run_serial``, so
 failures, skipped items and their records behave exactly as in one process). A stage's workers
 share torch's threads out (``torch.set_num_threads``: the parent's count divided by the
 workers, at least 1); a mapping factory's (a build outside a stage config) import no torch.
@@ -26,7 +27,9 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from pipeline.engine.local import run_serial
 from pipeline.engine.progress import Progress
+from pipeline.engine.run_report import RunReport
 from pipeline.engine.unit_record import Records
 
 log = logging.getLogger(__name__)
@@ -75,12 +78,10 @@ def _init(factory: str, args: Any, threads: int | None, parent: int) -> None:
     _WORKER["work"] = factory_work((factory, args))
 
 
-def _one(args: tuple[str, str, Records | None]):
-    from pipeline.engine.local import run_units
-
+def _one(args: tuple[str, str, Records | None]) -> RunReport:
     stage, key, record_dir = args
-    return run_units(stage, [key], _WORKER["work"], None, fail_fast=False, progress=False,
-                     record_dir=record_dir)
+    return run_serial(stage, [key], _WORKER["work"], fail_fast=False, progress=False,
+                      record_dir=record_dir)
 
 
 def _run_here(threads: int | None, take: Callable[[], str | None],
@@ -104,8 +105,8 @@ def _run_here(threads: int | None, take: Callable[[], str | None],
 def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
                    factory: tuple[str, Sequence[str] | Mapping[str, Any]], workers: int,
                    fail_fast: bool,
-                   progress: bool, record_dir: str | Path | None,
-                   load_skips: Callable[[str], list], work: Callable[[str], Any] | None = None):
+                   progress: bool, record_dir: str | Path | Records | None,
+                   work: Callable[[str], Any] | None = None) -> RunReport:
     """The ``run_units`` report of ``keys``, running ``pending`` in ``workers`` processes.
 
     With ``work`` (the stage process's own), the stage process is one of the ``workers``: it
@@ -115,8 +116,6 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
     """
     import threading
     from collections import deque
-
-    from pipeline.engine.local import RunReport, run_units
 
     t0 = time.perf_counter()
     report = RunReport(stage=stage)
@@ -171,8 +170,8 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
             for _ in range(n_spawn):
                 feed()
             if work is not None:
-                _run_here(threads, take, lambda k: finished(k, run_units(
-                    stage, [k], work, None, fail_fast=False, progress=False,
+                _run_here(threads, take, lambda k: finished(k, run_serial(
+                    stage, [k], work, fail_fast=False, progress=False,
                     record_dir=record_dir)))
             with cond:
                 cond.wait_for(lambda: errors or len(parts) == len(pending))
@@ -184,4 +183,4 @@ def run_units_pool(stage: str, keys: Sequence[str], pending: Sequence[str],
         pool.close()
         pool.join()
     bar.close()
-    return report.gather(keys, todo, parts, load_skips, t0)
+    return report.gather(keys, todo, parts, record_dir, t0)

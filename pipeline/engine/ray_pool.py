@@ -11,8 +11,9 @@ actor-pool pattern of Ray's batch inference guide:
   (the stage's ``make_work(load_config(overrides))``), as a spawned pool worker does; a stage
   with a model loads it at its first unit and keeps it for every later unit of that actor;
   what ``work`` returns per unit comes back in ``RunReport.returned``;
-- every pending unit is one actor task, ``run_units(stage, [key], work, record_dir=...)`` on
-  the actor, so failures, skipped items, their records under ``.skipped/`` and the inputs
+- every pending unit is one actor task, the serial loop
+  (``pipeline.engine.local.run_serial(stage, [key], work, record_dir=...)``) on the actor,
+  so failures, skipped items, their records under ``.skipped/`` and the inputs
   record under ``.done/`` behave exactly as in one process; a unit goes only to an actor that
   has started, one at a time per actor;
 - a worker process that dies mid-unit (killed, out of memory) is restarted by Ray
@@ -43,11 +44,14 @@ import socket
 import sys
 import time
 from collections import deque
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from pipeline.engine.local import run_serial
+from pipeline.engine.pool import factory_work
 from pipeline.engine.progress import Progress
+from pipeline.engine.run_report import RunReport, UnitFailure
 from pipeline.engine.unit_record import Records
 from pipeline.utils.files import SetupError
 
@@ -77,8 +81,6 @@ class UnitWorker:
                 import torch
 
                 torch.set_num_threads(threads)
-            from pipeline.engine.pool import factory_work
-
             self.work = factory_work((factory, args))
         except Exception as e:  # said by the first unit sent here, as a set-up error
             self.error = (f"the Ray worker on {socket.gethostname()} could not build the "
@@ -88,13 +90,11 @@ class UnitWorker:
         """(host, pid): sent first, so that units go only to actors that have started."""
         return socket.gethostname(), os.getpid()
 
-    def run(self, stage: str, key: str, record_dir: Records | None):
-        from pipeline.engine.local import run_units
-
+    def run(self, stage: str, key: str, record_dir: Records | None) -> RunReport:
         if self.error is not None:
             raise SetupError(self.error)
-        return run_units(stage, [key], self.work, None, fail_fast=False, progress=False,
-                         record_dir=record_dir)
+        return run_serial(stage, [key], self.work, fail_fast=False, progress=False,
+                          record_dir=record_dir)
 
 
 def import_ray():
@@ -171,11 +171,9 @@ def _cause(e: BaseException) -> BaseException:
 
 def run_units_ray(stage: str, keys: Sequence[str], pending: Sequence[str],
                   factory: tuple[str, Sequence[str]], opts: Mapping[str, Any],
-                  fail_fast: bool, progress: bool, record_dir: str | Path | None,
-                  load_skips: Callable[[str], list]):
+                  fail_fast: bool, progress: bool, record_dir: str | Path | Records | None
+                  ) -> RunReport:
     """The ``run_units`` report of ``keys``, running ``pending`` on a Ray actor pool."""
-    from pipeline.engine.local import RunReport, UnitFailure
-
     t0 = time.perf_counter()
     report = RunReport(stage=stage)
     todo = set(pending)
@@ -270,4 +268,4 @@ def run_units_ray(stage: str, keys: Sequence[str], pending: Sequence[str],
         for a in actors:
             ray.kill(a, no_restart=True)
     bar.close()
-    return report.gather(keys, todo, parts, load_skips, t0)
+    return report.gather(keys, todo, parts, record_dir, t0)

@@ -60,7 +60,8 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from pipeline.engine.local import RunReport, left_out_upstream, run_units
+from pipeline.engine.dispatch import run_units
+from pipeline.engine.run_report import RunReport, left_out_upstream
 from pipeline.engine.stage import Finishing, stage_main
 from pipeline.engine.state import open_stage_dir, write_report
 from pipeline.layout import REPORT, RunPaths, run_paths

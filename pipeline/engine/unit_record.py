@@ -1,6 +1,6 @@
 """A finished unit's record: what it was made from (inputs, code) and what it wrote.
 
-``<stage folder>/.done/<unit key>.json``, written by ``pipeline.engine.local.run_units`` when
+``<stage folder>/.done/<unit key>.json``, written by ``pipeline.engine.local.run_serial`` when
 the unit finishes (and first by ``commit_inputs``, just before the unit's last output)::
 
     {"unit": "scene_000001",

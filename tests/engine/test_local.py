@@ -46,7 +46,7 @@ def test_fail_fast_reraises():
 
 
 def test_exit_code_fails_the_stage_only_when_strict_or_nothing_finished():
-    from pipeline.engine.local import RunReport, UnitFailure
+    from pipeline.engine import RunReport, UnitFailure
 
     fail = UnitFailure("b", "ValueError", "bad")
     assert RunReport("s", done=["a"]).exit_code() == 0
@@ -61,7 +61,7 @@ def test_workers_get_the_longest_units_first_and_report_in_key_order(tmp_path: P
     """cost= hands pending units to the pool longest first (ties in key order); finished
     units are not handed out again; without cost, key order."""
     import pipeline.engine.pool as pool
-    from pipeline.engine.local import RunReport
+    from pipeline.engine import RunReport
 
     handed = []
 

@@ -14,7 +14,7 @@ import pytest
 
 from pipeline.config import load_config
 from pipeline.engine import run_units, unit_options
-from pipeline.engine.local import done_record_path
+from pipeline.engine.run_report import done_record_path
 from pipeline.utils.files import SetupError, read_json, write_json
 from tests.engine.ray_units import make_work
 

@@ -136,7 +136,7 @@ def test_copied_outputs_check_their_own_files(tiny, tmp_path, monkeypatch):
 
 
 def test_a_failed_unit_is_retried_by_the_next_run(tmp_path):
-    from pipeline.engine.local import run_units
+    from pipeline.engine import run_units
     from pipeline.engine.unit_record import Records
     from pipeline.utils.files import write_json
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from pipeline.engine import run_units, skip_item
-from pipeline.engine.local import SKIP_DIR
+from pipeline.engine.unit_record import SKIP_DIR
 from pipeline.metrics.evaluate import problems_of_reports
 from pipeline.utils.files import FileFormatError, write_json
 

@@ -75,7 +75,7 @@ def test_changed_model_is_rendered_again(tiny, tmp_path):
 
 
 def test_forcing_a_redo(tiny, tmp_path):
-    from pipeline.engine.local import done_record_path
+    from pipeline.engine.run_report import done_record_path
 
     d = fresh_copy(tiny, tmp_path, with_descriptors=False)
     assert propose.main(overrides(d["out"])) == 0
@@ -90,7 +90,7 @@ def test_forcing_a_redo(tiny, tmp_path):
 
 
 def test_engine_records_inputs_and_redoes_on_change(tmp_path: Path):
-    from pipeline.engine.local import done_record_path
+    from pipeline.engine.run_report import done_record_path
 
     src = tmp_path / "in" / "a.json"
     write_json(src, {"v": 1})
