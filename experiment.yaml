@@ -12,84 +12,84 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: a5831d44580ddd7cd31d21e30b0b8458645dd6dcf6f5721466588aa9d460143d
+    code: 559c95a6817be81b2f4faefd7c73caff2dbe7e7b47e55d69fe5dc882ec1671be
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: a5831d44580ddd7cd31d21e30b0b8458645dd6dcf6f5721466588aa9d460143d
+    code: 559c95a6817be81b2f4faefd7c73caff2dbe7e7b47e55d69fe5dc882ec1671be
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: a5831d44580ddd7cd31d21e30b0b8458645dd6dcf6f5721466588aa9d460143d
+    code: 559c95a6817be81b2f4faefd7c73caff2dbe7e7b47e55d69fe5dc882ec1671be
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: e5887cb042981a135d9ef8c0173e2caff455cdc1ba1b8c23f7e812056020381a
+    code: 4c671678f6762b796cb4205679cefae656ba43343829dab86f859aabac73a063
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: e5887cb042981a135d9ef8c0173e2caff455cdc1ba1b8c23f7e812056020381a
+    code: 4c671678f6762b796cb4205679cefae656ba43343829dab86f859aabac73a063
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: e5887cb042981a135d9ef8c0173e2caff455cdc1ba1b8c23f7e812056020381a
+    code: 4c671678f6762b796cb4205679cefae656ba43343829dab86f859aabac73a063
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 5aaa719dca43da9b076ec7ed766e008f330652cede4ac2797d04b1096bafe574
+    code: da8f609dd4cd6f47cc4b3bf45ea18b3453fbfb1d7ac9f95ef2a588814760a53f
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 5aaa719dca43da9b076ec7ed766e008f330652cede4ac2797d04b1096bafe574
+    code: da8f609dd4cd6f47cc4b3bf45ea18b3453fbfb1d7ac9f95ef2a588814760a53f
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 5aaa719dca43da9b076ec7ed766e008f330652cede4ac2797d04b1096bafe574
+    code: da8f609dd4cd6f47cc4b3bf45ea18b3453fbfb1d7ac9f95ef2a588814760a53f
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
+    code: 73fd2be385f8046918caaf506b0e8409d59b81c81222bf039dbe2b0079d1192c
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
+    code: 73fd2be385f8046918caaf506b0e8409d59b81c81222bf039dbe2b0079d1192c
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
+    code: 73fd2be385f8046918caaf506b0e8409d59b81c81222bf039dbe2b0079d1192c
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
+    code: 73fd2be385f8046918caaf506b0e8409d59b81c81222bf039dbe2b0079d1192c
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
+    code: 73fd2be385f8046918caaf506b0e8409d59b81c81222bf039dbe2b0079d1192c
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 58c0f61668b0a51e3bb197a1e8e05a1e9f42669840e14c43652b1a557e91ebab
+    code: 73fd2be385f8046918caaf506b0e8409d59b81c81222bf039dbe2b0079d1192c
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
+    code: ff263158b5c9b44d40787450afc2256313c55172b8e8ade8588e043cedbe3e8d
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
+    code: ff263158b5c9b44d40787450afc2256313c55172b8e8ade8588e043cedbe3e8d
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
+    code: ff263158b5c9b44d40787450afc2256313c55172b8e8ade8588e043cedbe3e8d
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
+    code: ff263158b5c9b44d40787450afc2256313c55172b8e8ade8588e043cedbe3e8d
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
+    code: ff263158b5c9b44d40787450afc2256313c55172b8e8ade8588e043cedbe3e8d
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: b044380497e3bff5ac2d7b9e8ef7e4d6b9ba8be84181979bac67bfbc752c9e24
+    code: ff263158b5c9b44d40787450afc2256313c55172b8e8ade8588e043cedbe3e8d
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: d3684c61962b341273b9462327b555f60f0735d71e53eaf6613b034bdfa16e67
+    code: f93f49632bd130ea281fe5df736e3e2266385b00f23453186c44d2c38a98383b
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 1f5a97aaf82a3c1d0633af2c059abe84244faa0cbf349255ee0deade3d970eee
+    code: 7b52e68c84e561cc443100192d7b993300a57405823e864b554a34c293c19425
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: d3684c61962b341273b9462327b555f60f0735d71e53eaf6613b034bdfa16e67
+    code: f93f49632bd130ea281fe5df736e3e2266385b00f23453186c44d2c38a98383b
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 1f5a97aaf82a3c1d0633af2c059abe84244faa0cbf349255ee0deade3d970eee
+    code: 7b52e68c84e561cc443100192d7b993300a57405823e864b554a34c293c19425
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: d3684c61962b341273b9462327b555f60f0735d71e53eaf6613b034bdfa16e67
+    code: f93f49632bd130ea281fe5df736e3e2266385b00f23453186c44d2c38a98383b
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 1f5a97aaf82a3c1d0633af2c059abe84244faa0cbf349255ee0deade3d970eee
+    code: 7b52e68c84e561cc443100192d7b993300a57405823e864b554a34c293c19425
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: 414e73e0d8b0ac384a7f2e1bdd1f3fb3b062a5de37905f09fa9248a3b9d82da8
+    code: 789279c6231b1132607c736f2f625d0952b27560a2d9a3d5663147c6d72fa0d4
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: da5313e108e5c340401fad45b9eceef071ccfc285d3877dab5426465e740602d
+    code: d9a799e3419b2096db82120e9050f73ee9f6a05a773dd9348f35e2c98490287a
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -456,4 +456,4 @@ leaderboard_masks:
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
-leaderboard_code: de59ee152c0009edf8908aeb9527586202f1f06c3da07b86699679a3fa459edc
+leaderboard_code: 49e8ce406fce69ad0892273a1ca3292e906de7a3b978bd2bbf063215793942db

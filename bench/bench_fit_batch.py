@@ -30,8 +30,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from pipeline.bop.camera import Camera  # noqa: E402
 from pipeline.config import load_config  # noqa: E402
+from pipeline.formats.gaussians import Gaussians  # noqa: E402
 from pipeline.gaussians.fit import fit_gaussians  # noqa: E402
-from pipeline.gaussians.model import Gaussians  # noqa: E402
 from pipeline.gaussians.rasterize import build_rasterizer  # noqa: E402
 from pipeline.gaussians.views import OnboardingView, make_crop  # noqa: E402
 from pipeline.utils.files import write_json  # noqa: E402

@@ -34,7 +34,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from pipeline.bop.camera import Camera  # noqa: E402
 from pipeline.config import load_config  # noqa: E402
-from pipeline.gaussians.model import Gaussians  # noqa: E402
+from pipeline.formats.gaussians import Gaussians  # noqa: E402
 from pipeline.gaussians.rasterize import build_rasterizer  # noqa: E402
 from pipeline.render.viewpoints import icosphere, look_at_poses  # noqa: E402
 from pipeline.utils.files import write_json  # noqa: E402

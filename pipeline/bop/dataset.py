@@ -289,6 +289,7 @@ class BopDataset:
                                   f"dataset.root, or build it with `python -m stages.data`)")
         self._scenes: dict[int, BopScene] = {}
         self._scene_dirs: dict[int, Path] | None = None
+        self._by_scene: dict[str | None, dict[int, list[int]]] = {}
 
     @staticmethod
     def from_config(ds_cfg: Mapping[str, Any]) -> BopDataset:
@@ -437,6 +438,18 @@ class BopDataset:
             raise FileFormatError(f"test targets file not found: {p} (dataset.targets_file; "
                                   "set it to null to process every image of the split)")
         return io.load_targets(p)
+
+    def targets_by_scene(self, filename: str | None = "test_targets_bop24.json"
+                         ) -> dict[int, list[int]]:
+        """``{scene_id: sorted unique im_ids}`` of the targets file ``filename`` (``targets``):
+        the images the inference stages process (bop19 targets list an image once per object,
+        bop24 once). Parsed once per dataset object: the stage and its work share it."""
+        if filename not in self._by_scene:
+            by: dict[int, set[int]] = {}
+            for t in self.targets(filename):
+                by.setdefault(int(t["scene_id"]), set()).add(int(t["im_id"]))
+            self._by_scene[filename] = {s: sorted(v) for s, v in sorted(by.items())}
+        return {s: list(v) for s, v in self._by_scene[filename].items()}
 
     def models_info(self) -> dict[int, dict] | None:
         p = inside_root(self._real_root, self.root / self.models_dir / "models_info.json")

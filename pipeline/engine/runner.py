@@ -154,9 +154,7 @@ class StageRun:
     @cached_property
     def scenes(self) -> dict[int, list[int]]:
         """``{scene_id: image ids}`` of the dataset's targets file (the inference stages')."""
-        from pipeline.formats.proposals import targets_by_scene
-
-        return targets_by_scene(self.dataset, self.cfg.dataset.targets_file)
+        return self.dataset.targets_by_scene(self.cfg.dataset.targets_file)
 
     @property
     def strict(self) -> bool:

@@ -4,19 +4,85 @@ The layout of the original 3DGS code (viewers open it): vertex properties
 ``x y z nx ny nz f_dc_0..2 f_rest_0..(3 (K - 1) - 1) opacity scale_0..2 rot_0..3``, float32,
 binary little endian; ``f_rest`` is channel-major (all R coefficients, then G, then B), opacity
 is the logit and scales are logs, exactly as 3DGS stores them (``pipeline.gaussians.model``:
-what they mean).
+what they mean). ``Gaussians`` is the object in memory: the fit (``pipeline.gaussians``) makes
+it, the template renderer (``pipeline.render``) reads it.
 """
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 import numpy as np
 import torch
 
-from pipeline.gaussians.model import Gaussians, num_sh_bases, sh_degree_from_bases
 from pipeline.utils.files import FileFormatError, atomic_write
 from pipeline.utils.inputs import note_input
+
+
+def num_sh_bases(degree: int) -> int:
+    """K = (degree + 1)^2."""
+    return (degree + 1) ** 2
+
+
+def sh_degree_from_bases(k: int) -> int:
+    d = int(round(math.sqrt(k))) - 1
+    if (d + 1) ** 2 != k:
+        raise ValueError(f"{k} SH coefficients per channel is not a square (d + 1)^2")
+    return d
+
+
+@dataclass
+class Gaussians:
+    """A set of 3D Gaussians in the object frame (see the module docstring for units)."""
+
+    means: torch.Tensor           # [N, 3] mm
+    quats: torch.Tensor           # [N, 4] wxyz
+    log_scales: torch.Tensor      # [N, 3] log mm
+    opacity_logits: torch.Tensor  # [N]
+    sh: torch.Tensor              # [N, K, 3]
+
+    def __post_init__(self) -> None:
+        n = self.means.shape[0]
+        shapes = {"means": (n, 3), "quats": (n, 4), "log_scales": (n, 3), "opacity_logits": (n,)}
+        for name, shape in shapes.items():
+            if tuple(getattr(self, name).shape) != shape:
+                raise ValueError(f"Gaussians.{name} must be {list(shape)}, "
+                                 f"got {list(getattr(self, name).shape)}")
+        if self.sh.dim() != 3 or self.sh.shape[0] != n or self.sh.shape[2] != 3:
+            raise ValueError(f"Gaussians.sh must be [N, K, 3], got {list(self.sh.shape)}")
+        sh_degree_from_bases(self.sh.shape[1])
+
+    @property
+    def n(self) -> int:
+        return int(self.means.shape[0])
+
+    @property
+    def sh_degree(self) -> int:
+        """The largest degree the coefficients hold."""
+        return sh_degree_from_bases(self.sh.shape[1])
+
+    @property
+    def scales(self) -> torch.Tensor:  # [N, 3] mm
+        return self.log_scales.exp()
+
+    @property
+    def opacities(self) -> torch.Tensor:  # [N] in (0, 1)
+        return torch.sigmoid(self.opacity_logits)
+
+    def tensors(self) -> dict[str, torch.Tensor]:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+    def to(self, device: str | torch.device) -> Gaussians:
+        return Gaussians(**{k: v.to(device) for k, v in self.tensors().items()})
+
+    def detach(self) -> Gaussians:
+        return Gaussians(**{k: v.detach().clone() for k, v in self.tensors().items()})
+
+    def subset(self, idx: torch.Tensor) -> Gaussians:
+        """The Gaussians at ``idx`` (bool [N] mask or int index)."""
+        return Gaussians(**{k: v[idx] for k, v in self.tensors().items()})
 
 
 def gaussians_ply_properties(sh_degree: int) -> list[str]:

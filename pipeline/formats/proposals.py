@@ -10,20 +10,52 @@ is one row with ``proposal_id = -1`` (empty RLE), so a re-run knows it was done.
 
 from __future__ import annotations
 
-from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from pipeline.masks import rle_decode, rle_encode
-from pipeline.models.segmenters.base import Proposals
+from pipeline.masks import bboxes_plus1, rle_decode, rle_encode
 from pipeline.utils.files import FileFormatError, atomic_write
 from pipeline.utils.inputs import note_input
 
 PROPOSAL_COLUMNS = ("scene_id", "im_id", "proposal_id", "rle_counts", "height", "width", "bbox_x",
            "bbox_y", "bbox_w", "bbox_h", "score", "time_s")
+
+
+@dataclass
+class Proposals:
+    """What a segmenter proposes for one image (``Segmenter.propose``) and what one image's
+    rows of the proposals parquet hold."""
+
+    masks: np.ndarray  # bool [M, H, W]
+    boxes_xywh: np.ndarray  # float32 [M, 4], tight box of each mask (+1 widths)
+    scores: np.ndarray  # float32 [M], the segmenter's own confidence
+
+    def __post_init__(self) -> None:
+        m = self.masks.shape[0]
+        if self.boxes_xywh.shape != (m, 4) or self.scores.shape != (m,):
+            raise ValueError(f"Proposals: inconsistent shapes masks {self.masks.shape}, "
+                             f"boxes {self.boxes_xywh.shape}, scores {self.scores.shape}")
+
+    def __len__(self) -> int:
+        return int(self.masks.shape[0])
+
+    @staticmethod
+    def empty(height: int, width: int) -> Proposals:
+        return Proposals(np.zeros((0, height, width), bool), np.zeros((0, 4), np.float32),
+                         np.zeros((0,), np.float32))
+
+    @staticmethod
+    def from_masks(masks: np.ndarray, scores: np.ndarray) -> Proposals:
+        """Proposals whose boxes are the tight boxes of ``masks`` (bool [M, H, W])."""
+        masks = np.asarray(masks, dtype=bool)
+        return Proposals(masks, bboxes_plus1(masks),
+                         np.asarray(scores, dtype=np.float32).reshape(-1))
+
+    def select(self, keep: np.ndarray) -> Proposals:
+        return Proposals(self.masks[keep], self.boxes_xywh[keep], self.scores[keep])
 
 
 def proposal_rows(scene_id: int, im_id: int, props: Proposals, time_s: float) -> list[dict]:
@@ -114,12 +146,3 @@ def read_proposal_rles(folder: Path) -> tuple[dict[tuple[int, int], list[dict]],
                 lst.append({"size": [int(row.height), int(row.width)],
                             "counts": str(row.rle_counts)})
     return rles, secs
-
-
-def targets_by_scene(dataset, targets_file: str) -> dict[int, list[int]]:
-    """``{scene_id: sorted unique im_ids}`` of a ``BopDataset``'s targets file (the images the
-    inference stages process; bop19 targets list an image once per object, bop24 once)."""
-    by: dict[int, set[int]] = defaultdict(set)
-    for t in dataset.targets(targets_file):
-        by[int(t["scene_id"])].add(int(t["im_id"]))
-    return {s: sorted(v) for s, v in sorted(by.items())}

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import torch
 
+from pipeline.formats.gaussians import Gaussians
 from pipeline.gaussians.losses import masked_psnr
-from pipeline.gaussians.model import Gaussians
 from pipeline.gaussians.rasterize import Rasterizer
 from pipeline.gaussians.views import OnboardingView
 from pipeline.masks import mask_iou

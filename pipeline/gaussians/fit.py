@@ -29,8 +29,8 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from pipeline.formats.gaussians import Gaussians
 from pipeline.gaussians.losses import ssim
-from pipeline.gaussians.model import Gaussians
 from pipeline.gaussians.rasterize import Rasterizer, view_space_grad
 from pipeline.gaussians.seeding import init_gaussians, visual_hull
 from pipeline.gaussians.trainer import GaussianTrainer

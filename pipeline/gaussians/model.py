@@ -1,7 +1,8 @@
-"""The Gaussian object: parameters and spherical harmonics.
+"""What the Gaussian object's parameters mean: spherical harmonics and its extent.
 
-A Gaussian object lives in the object frame (millimetres). Parameters (N Gaussians, SH degree d,
-K = (d + 1)^2 coefficients per channel):
+The object itself (``Gaussians``) is the fit's artifact, with its file, in
+``pipeline.formats.gaussians``. It lives in the object frame (millimetres). Parameters
+(N Gaussians, SH degree d, K = (d + 1)^2 coefficients per channel):
 
 - ``means``           [N, 3]    centres, mm
 - ``quats``           [N, 4]    rotations, (w, x, y, z), not necessarily normalised
@@ -10,16 +11,15 @@ K = (d + 1)^2 coefficients per channel):
 - ``sh``              [N, K, 3] SH coefficients;
                             colour(dir) = clamp_min(sum_k sh_k Y_k(dir) + 0.5, 0)
 
-Its file is the standard 3DGS ``.ply`` (``pipeline.formats.gaussians``).
+Its file is the standard 3DGS ``.ply``.
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, fields
-
 import numpy as np
 import torch
+
+from pipeline.formats.gaussians import Gaussians, num_sh_bases
 
 SH_C0 = 0.28209479177387814
 SH_C1 = 0.4886025119029199
@@ -27,18 +27,6 @@ SH_C2 = (1.0925484305920792, -1.0925484305920792, 0.31539156525252005, -1.092548
          0.5462742152960396)
 SH_C3 = (-0.5900435899266435, 2.890611442640554, -0.4570457994644658, 0.3731763325901154,
          -0.4570457994644658, 1.445305721320277, -0.5900435899266435)
-
-
-def num_sh_bases(degree: int) -> int:
-    """K = (degree + 1)^2."""
-    return (degree + 1) ** 2
-
-
-def sh_degree_from_bases(k: int) -> int:
-    d = int(round(math.sqrt(k))) - 1
-    if (d + 1) ** 2 != k:
-        raise ValueError(f"{k} SH coefficients per channel is not a square (d + 1)^2")
-    return d
 
 
 def eval_sh(degree: int, sh: torch.Tensor, dirs: torch.Tensor) -> torch.Tensor:
@@ -82,58 +70,6 @@ def eval_sh(degree: int, sh: torch.Tensor, dirs: torch.Tensor) -> torch.Tensor:
 def rgb_to_sh_dc(rgb: torch.Tensor) -> torch.Tensor:
     """The degree-0 coefficient [..., 3] that renders colour ``rgb`` [..., 3] in [0, 1]."""
     return (rgb - 0.5) / SH_C0
-
-
-@dataclass
-class Gaussians:
-    """A set of 3D Gaussians in the object frame (see the module docstring for units)."""
-
-    means: torch.Tensor           # [N, 3] mm
-    quats: torch.Tensor           # [N, 4] wxyz
-    log_scales: torch.Tensor      # [N, 3] log mm
-    opacity_logits: torch.Tensor  # [N]
-    sh: torch.Tensor              # [N, K, 3]
-
-    def __post_init__(self) -> None:
-        n = self.means.shape[0]
-        shapes = {"means": (n, 3), "quats": (n, 4), "log_scales": (n, 3), "opacity_logits": (n,)}
-        for name, shape in shapes.items():
-            if tuple(getattr(self, name).shape) != shape:
-                raise ValueError(f"Gaussians.{name} must be {list(shape)}, "
-                                 f"got {list(getattr(self, name).shape)}")
-        if self.sh.dim() != 3 or self.sh.shape[0] != n or self.sh.shape[2] != 3:
-            raise ValueError(f"Gaussians.sh must be [N, K, 3], got {list(self.sh.shape)}")
-        sh_degree_from_bases(self.sh.shape[1])
-
-    @property
-    def n(self) -> int:
-        return int(self.means.shape[0])
-
-    @property
-    def sh_degree(self) -> int:
-        """The largest degree the coefficients hold."""
-        return sh_degree_from_bases(self.sh.shape[1])
-
-    @property
-    def scales(self) -> torch.Tensor:  # [N, 3] mm
-        return self.log_scales.exp()
-
-    @property
-    def opacities(self) -> torch.Tensor:  # [N] in (0, 1)
-        return torch.sigmoid(self.opacity_logits)
-
-    def tensors(self) -> dict[str, torch.Tensor]:
-        return {f.name: getattr(self, f.name) for f in fields(self)}
-
-    def to(self, device: str | torch.device) -> Gaussians:
-        return Gaussians(**{k: v.to(device) for k, v in self.tensors().items()})
-
-    def detach(self) -> Gaussians:
-        return Gaussians(**{k: v.detach().clone() for k, v in self.tensors().items()})
-
-    def subset(self, idx: torch.Tensor) -> Gaussians:
-        """The Gaussians at ``idx`` (bool [N] mask or int index)."""
-        return Gaussians(**{k: v[idx] for k, v in self.tensors().items()})
 
 
 def bounding_sphere(g: Gaussians, min_opacity: float = 0.0) -> tuple[np.ndarray, float]:

@@ -18,10 +18,9 @@ from pathlib import Path
 import numpy as np
 
 from pipeline.config import ConfigError, build
-from pipeline.formats.gaussians import write_gaussians_ply
+from pipeline.formats.gaussians import Gaussians, write_gaussians_ply
 from pipeline.gaussians.evaluate import evaluate_views
 from pipeline.gaussians.fit import fit_gaussians
-from pipeline.gaussians.model import Gaussians
 from pipeline.gaussians.rasterize import Rasterizer, build_rasterizer
 from pipeline.gaussians.views import load_onboarding_views, split_holdout
 from pipeline.layout import Layout, obj_key, sequence_key

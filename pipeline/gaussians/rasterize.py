@@ -20,7 +20,8 @@ import torch
 
 from pipeline.bop.camera import Camera
 from pipeline.config import build
-from pipeline.gaussians.model import Gaussians, eval_sh
+from pipeline.formats.gaussians import Gaussians
+from pipeline.gaussians.model import eval_sh
 from pipeline.gaussians.raster_torch import rasterize_torch
 
 

@@ -16,7 +16,8 @@ import math
 import numpy as np
 import torch
 
-from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
+from pipeline.formats.gaussians import Gaussians
+from pipeline.gaussians.model import rgb_to_sh_dc
 from pipeline.gaussians.views import OnboardingView
 from pipeline.onboarding.geometry import farthest_point_sampling, rotation_angles
 from pipeline.onboarding.hull import carve_min_inside

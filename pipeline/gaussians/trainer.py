@@ -15,7 +15,7 @@ import math
 
 import torch
 
-from pipeline.gaussians.model import Gaussians
+from pipeline.formats.gaussians import Gaussians
 
 PARAM_NAMES = ("means", "quats", "log_scales", "opacity_logits", "sh0", "shN")
 

@@ -17,11 +17,11 @@ import torch
 
 from pipeline.engine.batching import run_batched
 from pipeline.formats.descriptors import decode_descriptor_arrays
+from pipeline.formats.proposals import Proposals
 from pipeline.matching.detect import Detections, select_detections
 from pipeline.matching.scoring import TemplateBank, score_proposals
 from pipeline.models.crops import make_crops, make_crops_torch
 from pipeline.models.descriptors.base import Descriptor
-from pipeline.models.segmenters.base import Proposals
 
 
 def bank_from_table(df: pd.DataFrame, device: str = "cpu") -> TemplateBank:

@@ -27,11 +27,7 @@ from typing import Any
 import numpy as np
 
 from pipeline.engine import commit_inputs, skip_item, skipped_items
-from pipeline.formats.proposals import (
-    iter_image_proposals,
-    read_proposal_table,
-    targets_by_scene,
-)
+from pipeline.formats.proposals import iter_image_proposals, read_proposal_table
 from pipeline.layout import RunPaths, image_item, parse_scene_key
 from pipeline.masks import rle_encode
 from pipeline.matching.detect import bop_records, sort_records
@@ -46,7 +42,7 @@ class MatchScenes:
 
     def __init__(self, dataset, cfg, paths: RunPaths) -> None:
         self.ds, self.cfg, self.paths = dataset, cfg, paths
-        self.scenes = targets_by_scene(dataset, cfg.dataset.targets_file)
+        self.scenes = dataset.targets_by_scene(cfg.dataset.targets_file)
         self.state: dict[str, Any] = {}
 
     def setup(self) -> None:

@@ -63,7 +63,7 @@ def score_run(dataset, cfg, paths: RunPaths) -> tuple[Any, dict[str, int]]:
     """Score ``paths.results_file`` on ``dataset`` by ``cfg.score`` and write
     ``paths.scores`` (scores.json, metrics.json, CSVs, plots with ``score.plots``); returns the
     scores and the failures per upstream stage."""
-    from pipeline.report.plots import plot_per_object_ap, plot_pr_curve
+    from pipeline.metrics.plots import plot_per_object_ap, plot_pr_curve
 
     sc = cfg.score
     scores = score_results_file(

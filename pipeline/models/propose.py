@@ -15,7 +15,7 @@ import logging
 import time
 
 from pipeline.engine import commit_inputs, skip_item
-from pipeline.formats.proposals import proposal_rows, targets_by_scene, write_proposal_table
+from pipeline.formats.proposals import proposal_rows, write_proposal_table
 from pipeline.layout import RunPaths, image_item, parse_scene_key, scene_key
 from pipeline.models.crops import to_model_image
 from pipeline.models.segmenters.base import ImageContext
@@ -26,7 +26,7 @@ log = logging.getLogger(__name__)
 
 
 def scene_keys(scenes: dict[int, list[int]]) -> list[str]:
-    """The scene units of ``targets_by_scene``'s dict, in its order."""
+    """The scene units of ``BopDataset.targets_by_scene``'s dict, in its order."""
     return [scene_key(s) for s in scenes]
 
 
@@ -37,7 +37,7 @@ class ProposeScenes:
     def __init__(self, dataset, segmentor_cfg, device: str, color: str, targets_file: str,
                  paths: RunPaths) -> None:
         self.ds, self.seg_cfg, self.device, self.color = dataset, segmentor_cfg, device, color
-        self.scenes = targets_by_scene(dataset, targets_file)
+        self.scenes = dataset.targets_by_scene(targets_file)
         self.paths = paths
         self._seg = None
 

@@ -52,9 +52,9 @@ def paper_reference(column: str) -> list[tuple[str, float | None, float | None]]
 
 def plot_dataset(hist, dataset: str, path: Path) -> Path:
     """AP (%) and s/image of each method over the complete runs of ``hist`` for ``dataset``."""
-    from pipeline.report.plots import _pyplot
+    from pipeline.metrics.plots import pyplot
 
-    plt = _pyplot()
+    plt = pyplot()
     h = hist[hist["dataset"] == dataset]
     runs = sorted(h["run_id"].unique())
     x = {r: i for i, r in enumerate(runs)}

@@ -66,9 +66,9 @@ def _method_files(layout: Layout, ds: str, split: str, methods: list[str] | None
 
 def _draw(image: np.ndarray, panels: list[tuple[str, list[tuple[list[float], str]]]],
           path: Path, title: str) -> Path:
-    from pipeline.report.plots import _pyplot
+    from pipeline.metrics.plots import pyplot
 
-    plt = _pyplot()
+    plt = pyplot()
     n = len(panels)
     h, w = image.shape[:2]
     fig, axes = plt.subplots(1, n, figsize=(3.6 * n * w / max(h, 1) * 0.75 + 0.5, 3.4), dpi=90)

@@ -11,12 +11,12 @@ from omegaconf import OmegaConf
 from pipeline.config import load_config
 from pipeline.engine import run_units
 from pipeline.engine.batching import simulate_oom_above
+from pipeline.formats.proposals import Proposals
 from pipeline.matching.run import match_image
 from pipeline.matching.scoring import TemplateBank
 from pipeline.models.crops import make_crops
 from pipeline.models.describe import describe_object_templates
 from pipeline.models.descriptors.classical import ClassicalDescriptor
-from pipeline.models.segmenters.base import Proposals
 from pipeline.utils.files import write_json
 
 

@@ -12,8 +12,7 @@ import time
 import pytest
 import torch
 
-from pipeline.formats.gaussians import read_gaussians_ply, write_gaussians_ply
-from pipeline.gaussians.model import Gaussians
+from pipeline.formats.gaussians import Gaussians, read_gaussians_ply, write_gaussians_ply
 from pipeline.utils.files import FileFormatError
 from stages import describe_templates, propose, render_templates
 from tests.faults.conftest import DS, fresh_copy, load, overrides

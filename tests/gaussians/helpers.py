@@ -10,7 +10,8 @@ from omegaconf import OmegaConf
 
 from pipeline.bop.camera import Camera
 from pipeline.config import CONF_DIR
-from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
+from pipeline.formats.gaussians import Gaussians
+from pipeline.gaussians.model import rgb_to_sh_dc
 from pipeline.gaussians.rasterize import Rasterizer, RenderOut, build_rasterizer
 
 

@@ -3,11 +3,12 @@ import pytest
 import torch
 
 from pipeline.formats.gaussians import (
+    Gaussians,
     gaussians_ply_properties,
     read_gaussians_ply,
     write_gaussians_ply,
 )
-from pipeline.gaussians.model import Gaussians, eval_sh, rgb_to_sh_dc
+from pipeline.gaussians.model import eval_sh, rgb_to_sh_dc
 from pipeline.utils.files import FileFormatError
 from tests.gaussians.helpers import random_gaussians
 

@@ -8,7 +8,8 @@ import torch
 
 from pipeline.bop.camera import Camera
 from pipeline.config import ConfigError, load_config
-from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
+from pipeline.formats.gaussians import Gaussians
+from pipeline.gaussians.model import rgb_to_sh_dc
 from pipeline.gaussians.raster_torch import projection_jacobian
 from pipeline.gaussians.rasterize import GsplatRasterizer, TorchRasterizer, build_rasterizer
 from tests.gaussians.helpers import random_gaussians, rasterize

@@ -9,9 +9,10 @@ import numpy as np
 import pytest
 import torch
 
+from pipeline.formats.proposals import Proposals
 from pipeline.masks import box_iou_xywh
 from pipeline.models.descriptors.classical import ClassicalDescriptor, describe_reference
-from pipeline.models.segmenters.base import ImageContext, Proposals, size_filter
+from pipeline.models.segmenters.base import ImageContext, size_filter
 from pipeline.models.segmenters.classical import ClassicalSegmenter
 from pipeline.models.segmenters.oracle import OracleSegmenter
 from tests.matching.conftest import ABSENT_GROUPS

@@ -9,10 +9,11 @@ import numpy as np
 import pytest
 import torch
 
+from pipeline.formats.proposals import Proposals
 from pipeline.masks import bboxes_plus1
 from pipeline.models.checkpoints import MissingCheckpointError
 from pipeline.models.random_checkpoints import sam_random_state
-from pipeline.models.segmenters.base import ImageContext, Proposals, size_filter
+from pipeline.models.segmenters.base import ImageContext, size_filter
 from pipeline.models.segmenters.sam import SamSegmenter, load_sam
 
 

@@ -113,7 +113,8 @@ def test_propose_resizes_filters_and_sorts(tiny_file):
     # the same masks as the work-resolution AMG upsampled nearest on the host, size-filtered
     import cv2
 
-    from pipeline.models.segmenters.base import Proposals, size_filter
+    from pipeline.formats.proposals import Proposals
+    from pipeline.models.segmenters.base import size_filter
 
     work = cv2.resize(img, (80, 60), interpolation=cv2.INTER_LINEAR)
     with torch.inference_mode():

@@ -7,8 +7,9 @@ import torch
 import trimesh
 
 from pipeline.config import load_config
+from pipeline.formats.gaussians import Gaussians
 from pipeline.formats.templates import read_template_views, write_template_views
-from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
+from pipeline.gaussians.model import rgb_to_sh_dc
 from pipeline.render.templates import (
     contact_sheet,
     render_cad_templates,

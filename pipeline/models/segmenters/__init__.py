@@ -5,6 +5,6 @@ selective search on Felzenszwalb regions), ``oracle`` (GT visible masks). Model 
 their heavy dependencies lazily, inside their constructors.
 """
 
-from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter, size_filter
+from pipeline.models.segmenters.base import ImageContext, Segmenter, size_filter
 
-__all__ = ["ImageContext", "Proposals", "Segmenter", "size_filter"]
+__all__ = ["ImageContext", "Segmenter", "size_filter"]

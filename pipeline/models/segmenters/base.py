@@ -1,4 +1,5 @@
-"""The segmenter interface: ``Segmenter.propose(image, ctx) -> Proposals``."""
+"""The segmenter interface: ``Segmenter.propose(image, ctx) -> Proposals`` (the proposals
+artifact's in-memory form, ``pipeline.formats.proposals.Proposals``)."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from pipeline.masks import bboxes_plus1
+from pipeline.formats.proposals import Proposals
 
 
 @dataclass
@@ -22,37 +23,6 @@ class ImageContext:
     scene_id: int
     im_id: int
     dataset: Any = None
-
-
-@dataclass
-class Proposals:
-    masks: np.ndarray  # bool [M, H, W]
-    boxes_xywh: np.ndarray  # float32 [M, 4], tight box of each mask (+1 widths)
-    scores: np.ndarray  # float32 [M], the segmenter's own confidence
-
-    def __post_init__(self) -> None:
-        m = self.masks.shape[0]
-        if self.boxes_xywh.shape != (m, 4) or self.scores.shape != (m,):
-            raise ValueError(f"Proposals: inconsistent shapes masks {self.masks.shape}, "
-                             f"boxes {self.boxes_xywh.shape}, scores {self.scores.shape}")
-
-    def __len__(self) -> int:
-        return int(self.masks.shape[0])
-
-    @staticmethod
-    def empty(height: int, width: int) -> Proposals:
-        return Proposals(np.zeros((0, height, width), bool), np.zeros((0, 4), np.float32),
-                         np.zeros((0,), np.float32))
-
-    @staticmethod
-    def from_masks(masks: np.ndarray, scores: np.ndarray) -> Proposals:
-        """Proposals whose boxes are the tight boxes of ``masks`` (bool [M, H, W])."""
-        masks = np.asarray(masks, dtype=bool)
-        return Proposals(masks, bboxes_plus1(masks),
-                         np.asarray(scores, dtype=np.float32).reshape(-1))
-
-    def select(self, keep: np.ndarray) -> Proposals:
-        return Proposals(self.masks[keep], self.boxes_xywh[keep], self.scores[keep])
 
 
 def size_filter(props: Proposals, min_box_frac: float, min_mask_frac: float) -> Proposals:

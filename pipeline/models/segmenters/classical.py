@@ -26,8 +26,9 @@ import heapq
 import cv2
 import numpy as np
 
+from pipeline.formats.proposals import Proposals
 from pipeline.masks import bboxes_plus1, box_iou_xywh
-from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter, size_filter
+from pipeline.models.segmenters.base import ImageContext, Segmenter, size_filter
 
 
 class _Region:

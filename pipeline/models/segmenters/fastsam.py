@@ -42,8 +42,9 @@ import warnings
 
 import numpy as np
 
+from pipeline.formats.proposals import Proposals
 from pipeline.models.checkpoints import require_checkpoint
-from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter, size_filter
+from pipeline.models.segmenters.base import ImageContext, Segmenter, size_filter
 from pipeline.models.segmenters.yolo_seg import decode, letterbox, to_input
 
 INPUT_NAME = "images"

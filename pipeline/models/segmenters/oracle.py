@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter, size_filter
+from pipeline.formats.proposals import Proposals
+from pipeline.models.segmenters.base import ImageContext, Segmenter, size_filter
 
 
 class OracleSegmenter(Segmenter):

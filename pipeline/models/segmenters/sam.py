@@ -22,14 +22,9 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from pipeline.formats.proposals import Proposals
 from pipeline.models.checkpoints import load_checkpoint
-from pipeline.models.segmenters.base import (
-    ImageContext,
-    Proposals,
-    Segmenter,
-    rgb_work_image,
-    size_filter,
-)
+from pipeline.models.segmenters.base import ImageContext, Segmenter, rgb_work_image, size_filter
 
 SAM_PIXEL_MEAN = (123.675, 116.28, 103.53)
 SAM_PIXEL_STD = (58.395, 57.12, 57.375)

@@ -28,8 +28,9 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from pipeline.formats.proposals import Proposals
 from pipeline.models.checkpoints import load_checkpoint
-from pipeline.models.segmenters.base import ImageContext, Proposals, Segmenter, rgb_work_image
+from pipeline.models.segmenters.base import ImageContext, Segmenter, rgb_work_image
 
 SAM2_SIZES = {"tiny": "t", "small": "s", "base_plus": "b+", "large": "l"}
 # sam2.build_sam.build_sam2(apply_postprocessing=True)

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.models.segmenters.base import Proposals
+from pipeline.formats.proposals import Proposals
 from pipeline.models.segmenters.fastsam import FastSamSegmenter
 
 YOLOE_MODELS = ("yoloe_11s_pf", "yoloe_11m_pf", "yoloe_11l_pf")

@@ -15,7 +15,8 @@ import numpy as np
 from pipeline.utils.files import atomic_write
 
 
-def _pyplot():
+def pyplot():
+    """matplotlib.pyplot on the Agg backend (no display), for every figure the pipeline draws."""
     import matplotlib
 
     matplotlib.use("Agg", force=True)
@@ -32,7 +33,7 @@ def plot_per_object_ap(
     title: str = "",
 ) -> Path:
     """Bars of AP (IoU .50:.95) and AP50 per object id; objects without GT are left out."""
-    plt = _pyplot()
+    plt = pyplot()
     ids = np.asarray(obj_ids)
     a, a50 = np.asarray(ap, float), np.asarray(ap50, float)
     keep = a > -1
@@ -63,7 +64,7 @@ def plot_pr_curve(
     title: str = "",
 ) -> Path:
     """Precision vs recall at IoU 0.5 and averaged over IoU .50:.95 (mean over objects)."""
-    plt = _pyplot()
+    plt = pyplot()
     r = np.asarray(recall, float)
     fig, ax = plt.subplots(figsize=(4.2, 3.4), dpi=100)
     drawn = 0

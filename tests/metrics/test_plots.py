@@ -7,7 +7,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from pipeline.report.plots import plot_per_object_ap, plot_pr_curve
+from pipeline.metrics.plots import plot_per_object_ap, plot_pr_curve
 
 AP_BLUE, AP50_BLUE = (49, 130, 189), (158, 202, 225)  # the bar colours of plot_per_object_ap
 C0, C1 = (31, 119, 180), (255, 127, 14)  # matplotlib's first two line colours
