@@ -2,7 +2,8 @@
 #   make demo   light venv (.venv: torch CPU, weight-free back-ends), then the whole DVC DAG on the
 #               built-in synthetic datasets, ending in the AP report
 #   make test   full venv (.venv-test: + torchvision, timm, segment-anything, onnx, Ray, dev
-#               tools), then ruff and the test suite
+#               tools), then ruff, lint-imports (the import layers of pyproject.toml) and the
+#               test suite
 PYTHON ?= python3
 VENV := .venv
 TEST_VENV := .venv-test
@@ -70,10 +71,12 @@ plots: $(VENV)/.installed
 
 test: $(TEST_VENV)/.installed
 	$(TEST_VENV)/bin/ruff check .
+	$(TEST_VENV)/bin/lint-imports
 	$(TEST_VENV)/bin/python -m pytest -q -n 2 --dist loadgroup --durations=15
 
 lint: $(TEST_VENV)/.installed
 	$(TEST_VENV)/bin/ruff check .
+	$(TEST_VENV)/bin/lint-imports
 	$(TEST_VENV)/bin/ruff format --check .
 
 clean-outputs:
