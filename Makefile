@@ -43,11 +43,11 @@ $(TEST_VENV)/.installed: pyproject.toml
 	$(TEST_VENV)/bin/pip install -q -e '.[models,ray,dev]'
 	touch $@
 
-# the DAG through pipeline.report.dag_run: a progress line per stage with an ETA, then where
+# the DAG through pipeline.engine.dag: a progress line per stage with an ETA, then where
 # the time went; the leaderboard once at the end
 demo: $(VENV)/.installed
 	$(VENV)/bin/python -m pipeline.nightly.experiment demo
-	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/python -m pipeline.report.dag_run \
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/python -m pipeline.engine.dag \
 		$(if $(JOBS),--jobs $(JOBS))
 	@echo; cat outputs/leaderboard.md; echo "(also outputs/leaderboard.html; make metrics, make plots)"
 

@@ -15,7 +15,7 @@ fit: demo                   # the Gaussian fit of the static source (conf/fit/de
 renderer: torch
 templates: demo             # 162 views at 160 px (conf/templates/demo.yaml; the descriptor crops 112)
 workers: 1                  # engine workers of onboard_masks, fit_gaussians, render_templates
-jobs: 2                     # stages run at once (pipeline.report.dag_run), one process each:
+jobs: 2                     # stages run at once (pipeline.engine.dag), one process each:
                             # no worker start-up, no idle core in a stage's tail or in the small
                             # stages (2 cores: DAG 9:19, 9:37 with 2 workers a stage, 11:34+
                             # serially); the s / image column then includes the other stage's

@@ -1,6 +1,8 @@
-"""Execution of work units, resumable and fault-isolating: one process, a pool of spawned
-processes (``engine.workers``), or a Ray actor pool (``engine=ray``); and the stage runner that
-every entry point of ``stages/`` declares itself to (``pipeline.engine.runner.Stage``)."""
+"""Execution: work units, resumable and fault-isolating (``run_units``, ``dispatch``: one
+process, ``local``; a pool of spawned processes, ``pool``, ``engine.workers``; a Ray actor pool,
+``ray_pool``, ``engine=ray``); the stage runner that every entry point of ``stages/`` declares
+itself to (``pipeline.engine.runner.Stage``); and the DAG scheduler over the stages
+(``pipeline.engine.dag``, ``dvc repro``)."""
 
 from pipeline.engine.batching import BatchOOMError, run_batched
 from pipeline.engine.dispatch import run_units

@@ -13,7 +13,7 @@ and report.
    (``-2``, ``-3``... for a second run in the same second; records that an earlier run left
    ``running`` with its process gone become ``interrupted``, and the history follows the
    records: ``pipeline.nightly.history.sync_with_runs``);
-3. runs ``dvc repro`` with a progress line per stage and an ETA (``pipeline.report.dag_run``),
+3. runs ``dvc repro`` with a progress line per stage and an ETA (``pipeline.engine.dag``),
    sampling each stage's wall time and peak memory; Ctrl-C or SIGTERM stops dvc and records
    the run ``interrupted``, a failing stage records it ``failed`` (exit status dvc's);
 4. complete: copies the scores, results and GT beside the manifest, records it ``complete``,
@@ -110,7 +110,7 @@ def new_run_dir(runs_root: Path, run_id: str) -> Path:
 
 
 def run(args: argparse.Namespace) -> int:
-    from pipeline.report.dag_run import run_dag
+    from pipeline.engine.dag import run_dag
 
     exp = load_experiment(args.experiment, args.overrides)
     outputs = args.outputs_root

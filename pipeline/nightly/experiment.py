@@ -257,7 +257,7 @@ def dag_vars(exp: dict[str, Any]) -> dict[str, Any]:
     out: dict[str, Any] = {"experiment": exp["name"], "descriptor": exp["descriptor"],
                            "onboard_masks": exp["onboard_masks"], "renderer": exp["renderer"],
                            "templates": exp["templates"],
-                           # stages dvc runs at once (pipeline.report.dag_run; no stage reads it)
+                           # stages dvc runs at once (pipeline.engine.dag; no stage reads it)
                            "jobs": exp["jobs"]}
 
     def per_ds(stage: str, extra: Sequence[str] = ()) -> dict[str, Any]:

@@ -9,7 +9,7 @@ that writes the scores files (``run_dag``) and the slow probes of the machine st
 - an experiment that would overwrite another's outputs made with other settings (``ci``
   after ``demo``, both on ``synth_hopev2``) is refused, and ``ci`` has a dataset of its own.
 
-The SIGKILL of ``dvc repro`` and its stage is in ``tests/report/test_dag_run.py``.
+The SIGKILL of ``dvc repro`` and its stage is in ``tests/engine/test_dag.py``.
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ class Killed(BaseException):
 @pytest.fixture
 def nightly(tmp_path, monkeypatch):
     """``main(argv)`` of the nightly in ``tmp_path`` (outputs/ and experiment.yaml there)."""
-    import pipeline.report.dag_run as dag_run
+    import pipeline.engine.dag as dag
     from pipeline.layout import Layout, run_name
     from pipeline.nightly import __main__ as nm
     from pipeline.nightly import record
@@ -57,9 +57,9 @@ def nightly(tmp_path, monkeypatch):
             (d / "scores.json").write_text(json.dumps({"AP": 0.5, "AP50": 0.6, "AP75": 0.4,
                                                        "AR100": 0.55,
                                                        "pipeline_failures": {}}))
-        return dag_run.DagResult(rc=0, total_s=1.0)
+        return dag.DagResult(rc=0, total_s=1.0)
 
-    monkeypatch.setattr(dag_run, "run_dag", fake_dag)
+    monkeypatch.setattr(dag, "run_dag", fake_dag)
     return lambda *argv: nm.main(["--no-report", *argv])
 
 

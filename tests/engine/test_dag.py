@@ -1,4 +1,4 @@
-"""dag_run: dvc repro with a [k/N] line per stage, an ETA, and where the time went."""
+"""dag: dvc repro with a [k/N] line per stage, an ETA, and where the time went."""
 
 import json
 import os
@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.report import dag_run
+from pipeline.engine import dag
 
 DVC_YAML = """
 stages:
@@ -36,21 +36,21 @@ def repo(tmp_path, monkeypatch):
 
 
 def test_progress_eta_and_timings(repo, capsys):
-    assert dag_run.main([]) == 0
+    assert dag.main([]) == 0
     out = capsys.readouterr().out
-    assert "dag_run: 2 stages in the DAG" in out
+    assert "dag: 2 stages in the DAG" in out
     assert "[1/2] first" in out and "[2/2] second" in out
     assert "Where the time went" in out and "total (dvc repro)" in out
     t = json.loads((repo / "outputs" / "dag_timings.json").read_text())
     assert set(t["stages"]) == {"first", "second"} and t["exit_status"] == 0
     # nothing changed: both stages are skipped, the timings of the run that ran them are kept
-    assert dag_run.main([]) == 0
+    assert dag.main([]) == 0
     assert json.loads((repo / "outputs" / "dag_timings.json").read_text())["stages"] == \
         t["stages"]
 
 
 def test_timing_table_groups_matrix_stages():
-    text = dag_run.timing_table({"match@a": 30.0, "match@b": 30.0, "data@a": 20.0}, 80.0)
+    text = dag.timing_table({"match@a": 30.0, "match@b": 30.0, "data@a": 20.0}, 80.0)
     lines = text.splitlines()
     assert lines[1].split()[:3] == ["match", "2", "1:00"] and "75%" in lines[1]
     assert lines[2].split()[:3] == ["data", "1", "0:20"]
@@ -104,7 +104,7 @@ def _status(repo: Path) -> set[str]:
 
 def test_parallel_runs_independent_stages_at_once(repo, capsys):
     _parallel_dag(repo, timeout=60)
-    assert dag_run.main(["--jobs", "2", "join"]) == 0
+    assert dag.main(["--jobs", "2", "join"]) == 0
     out = capsys.readouterr().out
     assert "3 stages in the DAG, up to 2 at once" in out
     assert (repo / "j.txt").read_text() == "l.startr.start"
@@ -115,7 +115,7 @@ def test_parallel_runs_independent_stages_at_once(repo, capsys):
     assert set(t["stages"]) == {"left", "right", "join"} and t["jobs"] == 2
     assert "total (up to 2 at once)" in out
     # unchanged: dvc status says so and no stage starts
-    assert dag_run.main(["--jobs", "2", "join"]) == 0
+    assert dag.main(["--jobs", "2", "join"]) == 0
     out = capsys.readouterr().out
     assert "Stage 'join' didn't change, skipping" in out and "[1/3]" not in out
 
@@ -124,16 +124,16 @@ def test_serial_run_of_waiting_branches_fails(repo, capsys):
     """What makes the check above able to fail: one stage at a time, the first branch waits
     in vain."""
     _parallel_dag(repo, timeout=1)
-    assert dag_run.main(["--jobs", "1", "join"]) != 0
+    assert dag.main(["--jobs", "1", "join"]) != 0
     assert not (repo / "j.txt").exists()
 
 
 def test_parallel_failure_stops_new_starts(repo, capsys):
     _parallel_dag(repo, timeout=60)
-    rc = dag_run.main(["-j", "2"])
+    rc = dag.main(["-j", "2"])
     out = capsys.readouterr().out
     assert rc != 0
-    assert "dag_run: stage broken failed" in out
+    assert "dag: stage broken failed" in out
     assert not (repo / "n2.txt").exists() and "after_broken  elapsed" not in out
     # the stages that finished are recorded: only the broken one and its downstream are left
     assert _status(repo) == {"broken", "after_broken"}
@@ -141,25 +141,25 @@ def test_parallel_failure_stops_new_starts(repo, capsys):
 
 def test_parallel_unknown_target(repo, capsys):
     _parallel_dag(repo, timeout=60)
-    assert dag_run.main(["-j", "2", "nosuch"]) == 1
+    assert dag.main(["-j", "2", "nosuch"]) == 1
     assert "no stage or stage group 'nosuch' in dvc.yaml" in capsys.readouterr().out
 
 
 def test_jobs_default_from_experiment_yaml(tmp_path):
     p = tmp_path / "experiment.yaml"
-    assert dag_run.experiment_jobs(p) == 1
+    assert dag.experiment_jobs(p) == 1
     p.write_text("jobs: 2\n")
-    assert dag_run.experiment_jobs(p) == 2
+    assert dag.experiment_jobs(p) == 2
     p.write_text("jobs: [\n")
-    assert dag_run.experiment_jobs(p) == 1
+    assert dag.experiment_jobs(p) == 1
 
 
 def test_stage_threads_share_the_machine(monkeypatch):
     monkeypatch.setenv("OMP_NUM_THREADS", "4")
-    assert dag_run.stage_threads(2) == dict.fromkeys(dag_run.THREAD_VARS, "2")
-    assert dag_run.stage_threads(8)["OMP_NUM_THREADS"] == "1"
+    assert dag.stage_threads(2) == dict.fromkeys(dag.THREAD_VARS, "2")
+    assert dag.stage_threads(8)["OMP_NUM_THREADS"] == "1"
     monkeypatch.delenv("OMP_NUM_THREADS")
-    assert dag_run.stage_threads(1)["OMP_NUM_THREADS"] == str(os.cpu_count() or 1)
+    assert dag.stage_threads(1)["OMP_NUM_THREADS"] == str(os.cpu_count() or 1)
 
 
 # a stage that says its pid and then runs for minutes: what a SIGKILL of the run must not leave
@@ -189,7 +189,7 @@ def test_sigkill_of_the_run_ends_dvc_and_its_stage(repo, jobs):
 
     (repo / "dvc.yaml").write_text(LONG_YAML.format(py=sys.executable))
     env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])}
-    p = subprocess.Popen([sys.executable, "-m", "pipeline.report.dag_run", "--jobs", jobs],
+    p = subprocess.Popen([sys.executable, "-m", "pipeline.engine.dag", "--jobs", jobs],
                          cwd=repo, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     pid_file = repo / "stage.pid"
     t0 = time.monotonic()
@@ -209,7 +209,7 @@ def test_sigkill_of_the_run_ends_dvc_and_its_stage(repo, jobs):
             os.kill(stage, signal.SIGKILL)
     # DVC's lock is free again: the next run starts (and is stopped here)
     (repo / "dvc.yaml").write_text(DVC_YAML.format(py=sys.executable))
-    r = subprocess.run([sys.executable, "-m", "pipeline.report.dag_run", "--jobs", jobs],
+    r = subprocess.run([sys.executable, "-m", "pipeline.engine.dag", "--jobs", jobs],
                        cwd=repo, env=env, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
 
@@ -242,16 +242,16 @@ def test_a_stage_that_failed_units_runs_again(repo, capsys, jobs):
     (repo / "dvc.yaml").write_text(FLAKY_YAML.format(py=sys.executable))
     (repo / "units.py").write_text(FLAKY)
     (repo / "fail.flag").write_text("")
-    assert dag_run.main(["--jobs", str(jobs)]) == 0
+    assert dag.main(["--jobs", str(jobs)]) == 0
     assert (repo / "d.txt").read_text() == "some units"
     assert _status(repo) == set()  # dvc: nothing to do
     capsys.readouterr()
     (repo / "fail.flag").unlink()  # the flaky unit would pass now
-    assert dag_run.main(["--jobs", str(jobs)]) == 0
+    assert dag.main(["--jobs", str(jobs)]) == 0
     out = capsys.readouterr().out
     assert "Stage 'units' failed units in its last run: running it again" in out
     assert (repo / "d.txt").read_text() == "every unit"
     assert _status(repo) == set()
-    assert dag_run.main(["--jobs", str(jobs)]) == 0  # no failures left: nothing runs
+    assert dag.main(["--jobs", str(jobs)]) == 0  # no failures left: nothing runs
     out = capsys.readouterr().out
     assert "running it again" not in out and "Running stage" not in out

@@ -1,6 +1,7 @@
-"""Run the DVC DAG with a progress line per stage, an ETA, and where the time went.
+"""The DAG scheduler: the DVC DAG run with a progress line per stage, an ETA, and where the
+time went.
 
-    python -m pipeline.report.dag_run [dvc repro arguments]      # what `make demo` runs
+    python -m pipeline.engine.dag [dvc repro arguments]      # what `make demo` runs
 
 Runs ``dvc repro`` (arguments passed through), echoes its output, and marks every stage it
 starts (``Running stage 'x'``) with ``[k/N] elapsed, ETA``: N counts the stages of
@@ -212,7 +213,7 @@ def run_dag(args: list[str], timings: Path = TIMINGS, out=None,
     previous, own = _previous_timings(timings)
     unsupported = [a for a in args if a.startswith("-") and a not in PARALLEL_OPTIONS]
     if jobs > 1 and unsupported:
-        print(f"dag_run: running serially: {' '.join(unsupported)} is a dvc repro option "
+        print(f"dag: running serially: {' '.join(unsupported)} is a dvc repro option "
               "the parallel run does not take", file=out, flush=True)
         jobs = 1
     reaper = GroupReaper()  # dvc's groups end with this process, even on a SIGKILL
@@ -236,7 +237,7 @@ def _run_serial(args: list[str], previous: dict[str, float], out, reaper: GroupR
                 ) -> DagResult:
     """One ``dvc repro args``, its output echoed with a [k/N] line at each stage."""
     plan = planned_stages(args)
-    print(f"dag_run: {len(plan)} stages in the DAG", file=out, flush=True)
+    print(f"dag: {len(plan)} stages in the DAG", file=out, flush=True)
     t_start = time.perf_counter()
     res = DagResult(rc=0, total_s=0.0, plan=plan)
     current, t_cur = None, t_start
@@ -412,7 +413,7 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out,
     try:
         plan, ups, outs = stage_graph(targets)
     except ValueError as e:
-        print(f"dag_run: error: {e}", file=out, flush=True)
+        print(f"dag: error: {e}", file=out, flush=True)
         return DagResult(rc=1, total_s=0.0)
     downs: dict[str, set[str]] = {n: set() for n in plan}
     for n in plan:
@@ -423,7 +424,7 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out,
     for n in reversed(plan):  # the longest path from a stage to the end, by the last times
         rank[n] = previous.get(n, mean) + max((rank[d] for d in downs[n]), default=0.0)
     res = DagResult(rc=0, total_s=0.0, plan=plan)
-    print(f"dag_run: {len(plan)} stages in the DAG, up to {jobs} at once", file=out,
+    print(f"dag: {len(plan)} stages in the DAG, up to {jobs} at once", file=out,
           flush=True)
     # not started: a stage dvc status finds unchanged with nothing to run upstream of it
     to_run = set(plan)
@@ -522,7 +523,7 @@ def _run_parallel(args: list[str], jobs: int, previous: dict[str, float], out,
                     if res.failed_stage is None:
                         res.failed_stage = n
                         with lock:
-                            out.write(f"dag_run: stage {n} failed (exit {proc.returncode}); "
+                            out.write(f"dag: stage {n} failed (exit {proc.returncode}); "
                                       f"no new stage starts, {len(running)} running "
                                       "finish\n")
                             out.flush()
@@ -548,7 +549,7 @@ def main(argv: list[str] | None = None) -> int:
         while flag in args:
             i = args.index(flag)
             if i + 1 >= len(args) or not args[i + 1].isdigit() or int(args[i + 1]) < 1:
-                print(f"dag_run: error: {flag} takes a number of stages >= 1", file=sys.stderr)
+                print(f"dag: error: {flag} takes a number of stages >= 1", file=sys.stderr)
                 return 2
             jobs = int(args[i + 1])
             del args[i:i + 2]
