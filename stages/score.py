@@ -25,7 +25,7 @@ from pathlib import Path
 
 from pipeline.cli import entry
 from pipeline.engine import Stage
-from pipeline.engine.stage import one_line
+from pipeline.engine.exit_status import one_line
 from pipeline.metrics.evaluate import format_report
 from pipeline.metrics.score_run import score_run, upstream_reads
 from pipeline.render.sources import source_class

@@ -21,7 +21,7 @@ from pathlib import Path
 import pytest
 
 from pipeline.config import load_config
-from pipeline.engine.runner import StageRun
+from pipeline.engine.stage import StageRun
 from pipeline.layout import Layout
 from pipeline.nightly.experiment import load_experiment, write_vars
 

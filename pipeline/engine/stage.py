@@ -1,95 +1,273 @@
-"""A stage's ``main``: one line and an exit status for what stops a run, never a traceback.
+"""One stage's run: the skeleton every entry point in ``stages/`` shares, so that an entry point
+is its declaration.
 
-``@stage_main("propose")`` wraps ``main(argv) -> int``:
+    STAGE = Stage("fit_gaussians", factory="stages.fit_gaussians:make_work",
+                  folder=lambda run: run.paths.gaussians, config=..., units=..., is_done=...,
+                  reads=..., finish=..., summary=..., parallel=True)
+    main = STAGE.main                          # python -m stages.fit_gaussians [overrides]
 
-- ``StageLockedError`` (another run holds the output folder): the message, exit 1;
-- ``FileFormatError`` (a missing or malformed input, named in the message) and
-  ``SetupError`` (a back-end's package or checkpoint is missing: said once, not per unit): exit 2;
-- ``OSError`` (a full disk, a read-only folder...): ``run failed``, exit 1;
+``Stage.main(argv)`` (wrapped by ``stage_main``: one line and an exit status for a bad input, a
+held lock, a full disk):
 
-each printed as one line on stderr (and logged). The locks the stage took are released on
-the way out. With ``engine.fail_fast=true`` (debugging) the error is re-raised instead.
+1. logging, ``cfg = load_config(argv)``, ``run = StageRun(...)`` (config, layout, dataset);
+2. ``skip(run)``: a reason to do nothing (logged, exit 0), e.g. no fit for CAD templates;
+3. ``open_stage_dir(folder(run), config(run), cfg.engine, root, code)``: lock, config marker
+   (outputs made under another config are emptied; the marker also names the stage's code),
+   disk reserve for the report; without ``config`` the folder is only locked. ``code``
+   (``run.code``): the stage's code, the import closure of its module (``stages.<name>``)
+   and of the ``_target_`` classes of the config groups it ``builds``, as parsed
+   (``pipeline.engine.code``); every unit's record carries its digest, so a unit made by
+   other code is redone;
+4. ``run.work = make_work(cfg)`` of the ``factory`` module; the units ``units(run)``, less
+   those ``upstream(run)`` (an ``Upstream``) says an earlier stage failed and counted: left
+   out, listed under ``left_out_upstream``;
+5. ``run_units`` with that work, ``is_done``, the folder as record (resume, skipped items,
+   inputs) and the ``engine`` options; a ``parallel``
+   stage runs its units in ``engine.workers`` processes, each building its work through the
+   factory (``pipeline.engine.pool``); with ``engine=ray`` a ``distributed`` stage runs them
+   on Ray actors, each building its work through the factory (``pipeline.engine.ray_pool``).
+   The records (``pipeline.engine.unit_record.Records``) hold paths relative to the dataset
+   root, the outputs root and the checkout.
+   What the work returns per unit comes back in ``RunReport.returned`` from wherever the
+   unit ran: a stage reads its per-unit results there, never from its own ``run.work``
+   (which ran none of the units a worker or an actor did);
+6. ``finish(run, report, fin)``: the writes after the units (aggregates, contact sheets),
+   each under ``fin`` (``Finishing``); its dict joins ``report.json``;
+7. ``report.json`` (``write_report``: unchanged on a no-op run), ``summary(run, report, rep)``
+   (the closing log line / print);
+8. exit status ``RunReport.exit_code(engine.strict)`` (``exit_code(run, report, rc)`` may
+   change it), 1 when a finishing write failed.
+
+A stage that is not a set of units (the data build, the leaderboard) gives ``body(run) ->
+exit status`` instead of 3-8.
+
+``reads(run)``: every file and folder the stage reads under ``outputs/`` (``pipeline.layout``)
+and the dataset root -- the declaration ``tests/test_dvc_reads.py`` holds against the deps of
+``dvc.yaml``. With ``GFREEDET_TRACE_READS=<file>`` set, a run appends one JSON line to
+``<file>``: the stage, its overrides, its folder and every file it opened for reading
+(``pipeline.utils.inputs.tracing``), which the test holds against the declaration.
 """
 
 from __future__ import annotations
 
-import contextlib
-import functools
+import importlib
+import json
 import logging
-import sys
-from collections.abc import Callable, Iterator
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+from typing import Any
 
-from pipeline.engine.lock import StageLockedError, release
-from pipeline.utils.files import FileFormatError, SetupError
+from pipeline.engine.dispatch import run_units
+from pipeline.engine.exit_status import Finishing, stage_main
+from pipeline.engine.run_report import RunReport, left_out_upstream
+from pipeline.engine.state import open_stage_dir, write_report
+from pipeline.layout import REPORT, RunPaths, run_paths
 
 log = logging.getLogger(__name__)
-FAIL_FAST_ATTR = "_pipeline_fail_fast"
+TRACE_ENV = "GFREEDET_TRACE_READS"
+LOG_FORMAT = "%(levelname)s %(name)s: %(message)s"
 
 
-def one_line(text: str) -> str:
-    return " | ".join(s.strip() for s in str(text).splitlines() if s.strip())
+def unit_options(cfg) -> dict:
+    """``run_units`` keyword arguments from ``cfg.engine``: fail_fast, progress, redo, and
+    with ``engine=ray`` (``conf/engine/ray.yaml``) ``ray``: the options of the Ray actor pool
+    (``pipeline.engine.ray_pool``) that then runs the units of every stage passing a
+    ``factory`` (the runner passes it for a ``distributed`` stage)."""
+    e = cfg.engine
+    out = {"fail_fast": bool(e.fail_fast), "progress": bool(e.progress),
+           "redo": bool(e.redo)}
+    if e.name == "ray":
+        out["ray"] = ray_options(cfg)
+    return out
 
 
-def stage_main(name: str) -> Callable[[Callable[[list[str]], int]], Callable[[list[str]], int]]:
-    def deco(fn: Callable[[list[str]], int]) -> Callable[[list[str]], int]:
-        @functools.wraps(fn)
-        def main(argv: list[str]) -> int:
+def ray_options(cfg) -> dict:
+    """``cfg.engine.ray`` as plain data; ``num_gpus_per_actor: null`` becomes 1 with
+    ``device=cuda*`` and 0 on the CPU."""
+    from omegaconf import OmegaConf
+
+    opts = OmegaConf.to_container(cfg.engine.ray, resolve=True)
+    if opts.get("num_gpus_per_actor") is None:
+        opts["num_gpus_per_actor"] = 1 if str(cfg.device).startswith("cuda") else 0
+    return opts
+
+
+@dataclass(frozen=True)
+class Upstream:
+    """The earlier stage whose failed units this stage leaves out: its ``report.json``, whether
+    a unit's input is there (``has_output(key)``) and what it is called in the log."""
+
+    report: Path
+    has_output: Callable[[str], bool]
+    what: str
+
+
+class StageRun:
+    """What one run of a stage knows: its config and overrides, its paths, the dataset, and
+    (once opened) its folder, units and work function; ``state`` for the stage's hooks."""
+
+    def __init__(self, stage: Stage, cfg, argv: Sequence[str]) -> None:
+        self.stage, self.cfg, self.argv = stage, cfg, list(argv)
+        self.paths: RunPaths = run_paths(cfg)
+        self.layout = self.paths.layout
+        self.out: Path | None = None
+        self.keys: list[str] = []
+        self.left_out: dict[str, str] = {}
+        self.work: Any = None
+        self.state: dict[str, Any] = {}
+
+    @cached_property
+    def code(self):
+        """The stage's ``Code`` (``pipeline.engine.code``): its module's import closure and
+        that of the back-ends its ``builds`` groups name, as parsed; cached by file content
+        under the outputs root."""
+        from pipeline.engine.code import Analyser, stage_code, targets
+
+        an = Analyser(self.layout.code_cache())
+        names = set().union(*(targets(self.cfg[g]) for g in self.stage.builds
+                              if g in self.cfg)) if self.stage.builds else set()
+        out = stage_code(self.stage.module, sorted(names), an)
+        an.save()
+        return out
+
+    def records(self):
+        """The ``Records`` of the stage folder: this code's digest, paths relative to the
+        dataset root, the outputs root and the checkout."""
+        from pipeline.engine.code import ROOT
+        from pipeline.engine.unit_record import Records
+
+        ds_root = self.cfg.dataset.get("root") if "dataset" in self.cfg else None
+        return Records.make(self.out, self.code.digest,
+                            {"dataset": ds_root, "outputs": self.cfg.outputs_root,
+                             "repo": ROOT})
+
+    @cached_property
+    def dataset(self):
+        """``BopDataset`` of ``cfg.dataset`` (opened on first use)."""
+        from pipeline.bop.dataset import BopDataset
+
+        return BopDataset.from_config(self.cfg.dataset)
+
+    @cached_property
+    def scenes(self) -> dict[int, list[int]]:
+        """``{scene_id: image ids}`` of the dataset's targets file (the inference stages')."""
+        return self.dataset.targets_by_scene(self.cfg.dataset.targets_file)
+
+    @property
+    def strict(self) -> bool:
+        return bool(self.cfg.engine.strict)
+
+
+@dataclass
+class Stage:
+    """A stage's declaration (see the module docstring for what ``main`` does with it)."""
+
+    name: str
+    reads: Callable[[StageRun], list[Path]]
+    factory: str | None = None                          # "module:make_work"
+    folder: Callable[[StageRun], Path] | None = None
+    config: Callable[[StageRun], Any] | None = None
+    units: Callable[[StageRun], list[str]] | None = None
+    is_done: Callable[[StageRun, str], bool] | None = None
+    upstream: Callable[[StageRun], Upstream | None] | None = None
+    skip: Callable[[StageRun], str | None] | None = None
+    finish: Callable[[StageRun, RunReport, Finishing], dict] | None = None
+    summary: Callable[[StageRun, RunReport, dict], None] | None = None
+    exit_code: Callable[[StageRun, RunReport, int], int] | None = None
+    body: Callable[[StageRun], int] | None = None
+    cost: Callable[[StageRun, str], float] | None = None  # a unit's expected time: LPT order
+    parallel: bool = False          # engine.workers processes through the factory
+    distributed: bool = False       # engine=ray: the units on Ray actors through the factory
+    record: bool = True             # the folder keeps the units' records (resume, inputs)
+    progress: bool = True           # a progress bar (engine.progress)
+    builds: tuple[str, ...] = ()    # config groups whose ``_target_`` classes it builds (code)
+    module: str = ""                # its entry point (default ``stages.<name>``)
+
+    def __post_init__(self) -> None:
+        self.module = self.module or f"stages.{self.name}"
+        self.main = stage_main(self.name)(self._main)
+        self.main.__name__ = "main"
+
+    def make_work(self, cfg) -> Any:
+        module, func = str(self.factory).split(":")
+        return getattr(importlib.import_module(module), func)(cfg)
+
+    def _main(self, argv: list[str]) -> int:
+        from pipeline.config import load_config
+        from pipeline.utils.inputs import tracing
+
+        logging.basicConfig(level=logging.INFO, format=LOG_FORMAT)
+        trace = os.environ.get(TRACE_ENV)
+        if not trace:
+            return self._run(load_config(argv), argv)
+        run = None
+        with tracing() as opened:
             try:
-                return fn(argv)
-            except (StageLockedError, FileFormatError, SetupError, OSError) as e:
-                if getattr(e, FAIL_FAST_ATTR, False):
-                    raise
-                if isinstance(e, StageLockedError):
-                    line, rc = f"{name}: {one_line(str(e))}", 1
-                elif isinstance(e, (FileFormatError, SetupError)):
-                    line, rc = f"{name}: error: {one_line(str(e))}", 2
-                else:
-                    what = f"{e.strerror} ({e.filename})" if e.filename and e.strerror else e
-                    line, rc = f"{name}: run failed: {type(e).__name__}: {one_line(str(what))}", 1
-                log.error("%s", line)
-                print(line, file=sys.stderr)
-                return rc
+                cfg = load_config(argv)
+                run = StageRun(self, cfg, argv)
+                return self._run(cfg, argv, run)
             finally:
-                release()
-        return main
-    return deco
+                _append_trace(trace, self.name, argv, run, opened)
 
+    def _run(self, cfg, argv: list[str], run: StageRun | None = None) -> int:
+        run = run or StageRun(self, cfg, argv)
+        if self.body is not None:
+            return int(self.body(run))
+        if self.skip is not None and (why := self.skip(run)):
+            log.info("%s: %s", self.name, why)
+            return 0
+        folder = self.folder(run)
+        if self.config is not None:
+            run.out = open_stage_dir(folder, self.config(run), cfg.engine, run.layout.root,
+                                     code=run.code)
+        else:
+            from pipeline.engine.lock import lock_dir
 
-class Finishing:
-    """The writes a stage does after its units (aggregates, contact sheets, metrics): an
-    ``OSError`` in one (a full disk) is recorded, so that ``report.json`` is still written and
-    names it, and the stage exits 1.
-
-        fin = Finishing("describe_templates")
-        with fin("templates.parquet"):
-            write_templates(...)
+            lock_dir(folder, float(cfg.engine.lock_wait_s))
+            run.out = Path(folder)
+        run.work = self.make_work(cfg)
+        run.keys = list(self.units(run))
+        up = self.upstream(run) if self.upstream is not None else None
+        if up is not None:
+            run.left_out = left_out_upstream(self.name, run.keys, up.report, up.has_output,
+                                             up.what)
+        opts = unit_options(cfg)
+        opts["progress"] = opts["progress"] and self.progress
+        if "ray" in opts and not self.distributed:
+            del opts["ray"]  # a stage of one cheap unit (score) runs where it is
+        if self.parallel or "ray" in opts:
+            opts["factory"] = (str(self.factory), argv)
+            if self.parallel:
+                opts["workers"] = int(cfg.engine.workers)
+            if self.cost is not None:
+                opts["cost"] = lambda k: self.cost(run, k)
+        report = run_units(self.name, [k for k in run.keys if k not in run.left_out], run.work,
+                           is_done=None if self.is_done is None else
+                           (lambda k: self.is_done(run, k)),
+                           record_dir=run.records() if self.record else None, **opts)
+        fin = Finishing(self.name)
+        rep = report.to_dict()
+        if self.finish is not None:
+            rep.update(self.finish(run, report, fin) or {})
+        if up is not None:
+            rep.setdefault("left_out_upstream", {"units": run.left_out})
         rep.update(fin.report())
-        write_report(out / "report.json", rep)
+        write_report(run.out / REPORT, rep, report)
+        if self.summary is not None:
+            self.summary(run, report, rep)
+        rc = report.exit_code(run.strict)
+        if self.exit_code is not None:
+            rc = self.exit_code(run, report, rc)
         return fin.exit_code(rc)
-    """
 
-    def __init__(self, stage: str) -> None:
-        self.stage = stage
-        self.errors: list[dict[str, str]] = []
 
-    @contextlib.contextmanager
-    def __call__(self, what: str) -> Iterator[None]:
-        try:
-            yield
-        except OSError as e:
-            log.error("%s: writing %s failed: %s: %s", self.stage, what, type(e).__name__, e)
-            self.errors.append({"what": what, "error": type(e).__name__, "message": str(e)})
-
-    def report(self) -> dict[str, list[dict[str, str]]]:
-        """``{"finish_failed": [...]}`` for the stage's report when a write failed, else {}."""
-        return {"finish_failed": list(self.errors)} if self.errors else {}
-
-    def exit_code(self, rc: int) -> int:
-        """``rc``, or 1 (with one line on stderr) when a write failed."""
-        if not self.errors:
-            return rc
-        e = self.errors[0]
-        more = f" (and {len(self.errors) - 1} more)" if len(self.errors) > 1 else ""
-        print(f"{self.stage}: run failed: writing {e['what']}: {e['error']}: "
-              f"{one_line(e['message'])}{more}", file=sys.stderr)
-        return 1
+def _append_trace(trace: str, name: str, argv: Sequence[str], run: StageRun | None,
+                  opened: set[str]) -> None:
+    rec = {"stage": name, "argv": list(argv),
+           "folder": None if run is None or run.out is None else os.path.abspath(run.out),
+           "reads": sorted(opened)}
+    with open(trace, "a") as f:  # one line per run: concurrent runs append whole lines
+        f.write(json.dumps(rec) + "\n")

@@ -9,7 +9,7 @@ collected; outside one they cost nothing.
 
 ``tracing()`` collects, for a whole run, every file opened for reading (an audit hook on
 ``open``) and every ``note_input`` (readers in C: parquet, images): what a stage read, which
-``pipeline.engine.runner`` writes out for ``tests/test_dvc_reads.py`` (``GFREEDET_TRACE_READS``).
+``pipeline.engine.stage`` writes out for ``tests/test_dvc_reads.py`` (``GFREEDET_TRACE_READS``).
 
 Outputs likewise: every atomic write (``pipeline.utils.files``) calls ``note_output(path,
 data)``; while ``recording_outputs()`` is active the written files are collected with their
