@@ -12,84 +12,84 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: 0c1562cfcb0f148ac503c89f115ab9b3f6a817f80df5cc11d77a32b808e56584
+    code: 232857c88fb5f34ffaa2694757d8412d8a5499898efdeb71741326a140d98fe7
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: 0c1562cfcb0f148ac503c89f115ab9b3f6a817f80df5cc11d77a32b808e56584
+    code: 232857c88fb5f34ffaa2694757d8412d8a5499898efdeb71741326a140d98fe7
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: 0c1562cfcb0f148ac503c89f115ab9b3f6a817f80df5cc11d77a32b808e56584
+    code: 232857c88fb5f34ffaa2694757d8412d8a5499898efdeb71741326a140d98fe7
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 33f56eda443fa1ca65b1ee9578409824c117c858f92f9859d01856b43482b397
+    code: 0e1c0468e4c14b862f9a05549a0aa19327ef81d6056a91c85a907601a89d8e2c
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 33f56eda443fa1ca65b1ee9578409824c117c858f92f9859d01856b43482b397
+    code: 0e1c0468e4c14b862f9a05549a0aa19327ef81d6056a91c85a907601a89d8e2c
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 33f56eda443fa1ca65b1ee9578409824c117c858f92f9859d01856b43482b397
+    code: 0e1c0468e4c14b862f9a05549a0aa19327ef81d6056a91c85a907601a89d8e2c
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 65e5c594b9054a820a8d4c28687fb24a08710d041da39d41e11a31c1fa19d6d5
+    code: 1517601a6ae86c5e2804aec08da7f4ce490195ededd66e6427d5863b76b6099f
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 65e5c594b9054a820a8d4c28687fb24a08710d041da39d41e11a31c1fa19d6d5
+    code: 1517601a6ae86c5e2804aec08da7f4ce490195ededd66e6427d5863b76b6099f
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 65e5c594b9054a820a8d4c28687fb24a08710d041da39d41e11a31c1fa19d6d5
+    code: 1517601a6ae86c5e2804aec08da7f4ce490195ededd66e6427d5863b76b6099f
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: ba9123824d1acde0402cc0d5a38dfa683e104c1de3fb7436394c8c83884ebe31
+    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: ba9123824d1acde0402cc0d5a38dfa683e104c1de3fb7436394c8c83884ebe31
+    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: ba9123824d1acde0402cc0d5a38dfa683e104c1de3fb7436394c8c83884ebe31
+    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: ba9123824d1acde0402cc0d5a38dfa683e104c1de3fb7436394c8c83884ebe31
+    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: ba9123824d1acde0402cc0d5a38dfa683e104c1de3fb7436394c8c83884ebe31
+    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: ba9123824d1acde0402cc0d5a38dfa683e104c1de3fb7436394c8c83884ebe31
+    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: 1cf6e84b4908dd77c5b13cdaabd0bf459e7f94c68517b1b5d19e3ec4d10ccc68
+    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: 1cf6e84b4908dd77c5b13cdaabd0bf459e7f94c68517b1b5d19e3ec4d10ccc68
+    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: 1cf6e84b4908dd77c5b13cdaabd0bf459e7f94c68517b1b5d19e3ec4d10ccc68
+    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: 1cf6e84b4908dd77c5b13cdaabd0bf459e7f94c68517b1b5d19e3ec4d10ccc68
+    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: 1cf6e84b4908dd77c5b13cdaabd0bf459e7f94c68517b1b5d19e3ec4d10ccc68
+    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: 1cf6e84b4908dd77c5b13cdaabd0bf459e7f94c68517b1b5d19e3ec4d10ccc68
+    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 6973e7347715dfcf51272c7c58531e9138a6ddd51f78aaf20ace9fb69897e8cb
+    code: 105859542c271647bb1adee99edde58979bed08c0f352a3c0cba26c8128c0bf7
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: a2bfc863bac13f6acfe6c462f6d2459d0cd94bc7567624120ef9699888f8727b
+    code: 4213338c80d11ecd9e85efa695adfcb33ea703d698d943a548a0f27a9bbfd3bb
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 6973e7347715dfcf51272c7c58531e9138a6ddd51f78aaf20ace9fb69897e8cb
+    code: 105859542c271647bb1adee99edde58979bed08c0f352a3c0cba26c8128c0bf7
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: a2bfc863bac13f6acfe6c462f6d2459d0cd94bc7567624120ef9699888f8727b
+    code: 4213338c80d11ecd9e85efa695adfcb33ea703d698d943a548a0f27a9bbfd3bb
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 6973e7347715dfcf51272c7c58531e9138a6ddd51f78aaf20ace9fb69897e8cb
+    code: 105859542c271647bb1adee99edde58979bed08c0f352a3c0cba26c8128c0bf7
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: a2bfc863bac13f6acfe6c462f6d2459d0cd94bc7567624120ef9699888f8727b
+    code: 4213338c80d11ecd9e85efa695adfcb33ea703d698d943a548a0f27a9bbfd3bb
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: a850f9a8d25479407b042b8f37fab4bacf647153544a6b839266b27001297629
+    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: 177257deec0a03fc3ae794bdd1468ea0a18d2e4321aa006332869fe4ab16f000
+    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -456,4 +456,4 @@ leaderboard_masks:
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
-leaderboard_code: 56bf1f98b5f65d6cf7a475e961e773c0a5b476e4a5956267ed92707baec0bcd7
+leaderboard_code: 090ead4dc65032196a165326eef368cedf4b4b173732dac508a9c0c7246ffc0a

@@ -30,12 +30,13 @@ from pipeline.utils.files import write_json
 log = logging.getLogger("stages.fit_gaussians")
 
 
-def make_work(cfg):
-    """``work(key)`` fitting one object (also built in each engine worker)."""
+def make_work(cfg, dataset=None):
+    """``work(key)`` fitting one object (also built in each engine worker); ``dataset``: the
+    stage process's, opened once (``Stage.make_work``), else opened here."""
     from pipeline.bop.dataset import BopDataset
     from pipeline.layout import Layout
 
-    ds = BopDataset.from_config(cfg.dataset)
+    ds = BopDataset.from_config(cfg.dataset) if dataset is None else dataset
     out = Layout.from_config(cfg).gaussians(cfg.dataset.name)
     return lambda key: onboard_object(ds, parse_obj_key(key), cfg, out)
 

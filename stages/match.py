@@ -38,11 +38,13 @@ from pipeline.utils.files import write_json
 log = logging.getLogger("stages.match")
 
 
-def make_work(cfg):
-    """``work(key)`` matching one scene (a Ray or pool worker builds its own)."""
+def make_work(cfg, dataset=None):
+    """``work(key)`` matching one scene (a Ray or pool worker builds its own); ``dataset``: the
+    stage process's, opened once (``Stage.make_work``), else opened here."""
     from pipeline.bop.dataset import BopDataset
 
-    return MatchScenes(BopDataset.from_config(cfg.dataset), cfg, run_paths(cfg))
+    ds = BopDataset.from_config(cfg.dataset) if dataset is None else dataset
+    return MatchScenes(ds, cfg, run_paths(cfg))
 
 
 def config(run) -> dict:

@@ -33,11 +33,13 @@ from pipeline.utils.files import write_json
 log = logging.getLogger("stages.onboard_masks")
 
 
-def make_work(cfg):
-    """``work(key)`` for one onboarding sequence (also built in each engine worker)."""
+def make_work(cfg, dataset=None):
+    """``work(key)`` for one onboarding sequence (also built in each engine worker);
+    ``dataset``: the stage process's, opened once (``Stage.make_work``), else opened here."""
     from pipeline.bop.dataset import BopDataset
 
-    return EstimateSequences(BopDataset.from_config(cfg.dataset), cfg.onboard_masks,
+    ds = BopDataset.from_config(cfg.dataset) if dataset is None else dataset
+    return EstimateSequences(ds, cfg.onboard_masks,
                              Layout.from_config(cfg).onboarding_masks(cfg.dataset.name),
                              str(cfg.device), int(cfg.seed), cfg.mask_check)
 

@@ -32,11 +32,13 @@ from pipeline.models.propose import ProposeScenes, scene_keys
 log = logging.getLogger("stages.propose")
 
 
-def make_work(cfg):
-    """``work(key)`` proposing one scene (a Ray or pool worker builds its own)."""
+def make_work(cfg, dataset=None):
+    """``work(key)`` proposing one scene (a Ray or pool worker builds its own); ``dataset``:
+    the stage process's, opened once (``Stage.make_work``), else opened here."""
     from pipeline.bop.dataset import BopDataset
 
-    return ProposeScenes(BopDataset.from_config(cfg.dataset), cfg.segmentor, str(cfg.device),
+    ds = BopDataset.from_config(cfg.dataset) if dataset is None else dataset
+    return ProposeScenes(ds, cfg.segmentor, str(cfg.device),
                          cfg.dataset.color, cfg.dataset.targets_file, run_paths(cfg))
 
 

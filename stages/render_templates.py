@@ -34,11 +34,13 @@ from pipeline.utils.files import FileFormatError, read_json
 log = logging.getLogger("stages.render_templates")
 
 
-def make_work(cfg):
-    """``work(key)`` rendering one object's templates (also built in each engine worker)."""
+def make_work(cfg, dataset=None):
+    """``work(key)`` rendering one object's templates (also built in each engine worker);
+    ``dataset``: the stage process's, opened once (``Stage.make_work``), else opened here."""
     from pipeline.bop.dataset import BopDataset
 
-    return RenderObjects(BopDataset.from_config(cfg.dataset), cfg, run_paths(cfg))
+    ds = BopDataset.from_config(cfg.dataset) if dataset is None else dataset
+    return RenderObjects(ds, cfg, run_paths(cfg))
 
 
 def fitted(run) -> bool:

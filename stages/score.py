@@ -32,14 +32,17 @@ from pipeline.render.sources import source_class
 from pipeline.utils.files import FileFormatError
 
 
-def make_work(cfg):
+def make_work(cfg, dataset=None):
     """``work(key)`` scoring the run's results file (one unit); returns ``(scores, failures)``
-    (``RunReport.returned``, which crosses processes should the unit run elsewhere)."""
+    (``RunReport.returned``, which crosses processes should the unit run elsewhere);
+    ``dataset``: the stage process's, opened once (``Stage.make_work``), else opened in the
+    unit. Its files are read inside the unit either way (the stage reads no GT before)."""
     from pipeline.bop.dataset import BopDataset
     from pipeline.layout import run_paths
 
     def work(_key: str):
-        return score_run(BopDataset.from_config(cfg.dataset), cfg, run_paths(cfg))
+        ds = BopDataset.from_config(cfg.dataset) if dataset is None else dataset
+        return score_run(ds, cfg, run_paths(cfg))
 
     return work
 

@@ -18,7 +18,8 @@ held lock, a full disk):
    and of the ``_target_`` classes of the config groups it ``builds``, as parsed
    (``pipeline.engine.code``); every unit's record carries its digest, so a unit made by
    other code is redone;
-4. ``run.work = make_work(cfg)`` of the ``factory`` module; the units ``units(run)``, less
+4. ``run.work = make_work(cfg)`` of the ``factory`` module (``make_work(cfg, dataset=...)``
+   where it takes the run's dataset, opened once); the units ``units(run)``, less
    those ``upstream(run)`` (an ``Upstream``) says an earlier stage failed and counted: left
    out, listed under ``left_out_upstream``;
 5. ``run_units`` with that work, ``is_done``, the folder as record (resume, skipped items,
@@ -51,6 +52,7 @@ and the dataset root -- the declaration ``tests/test_dvc_reads.py`` holds agains
 from __future__ import annotations
 
 import importlib
+import inspect
 import json
 import logging
 import os
@@ -191,9 +193,15 @@ class Stage:
         self.main = stage_main(self.name)(self._main)
         self.main.__name__ = "main"
 
-    def make_work(self, cfg) -> Any:
+    def make_work(self, cfg, run: StageRun | None = None) -> Any:
+        """The factory's work, ``make_work(cfg)``; a factory that takes ``dataset`` gets the
+        run's (``run.dataset``), so that the stage process opens its dataset and parses its
+        targets once (a pool worker or a Ray actor opens its own: ``pool.factory_work``)."""
         module, func = str(self.factory).split(":")
-        return getattr(importlib.import_module(module), func)(cfg)
+        fn = getattr(importlib.import_module(module), func)
+        if run is not None and "dataset" in inspect.signature(fn).parameters:
+            return fn(cfg, dataset=run.dataset)
+        return fn(cfg)
 
     def _main(self, argv: list[str]) -> int:
         from pipeline.config import load_config
@@ -228,7 +236,7 @@ class Stage:
 
             lock_dir(folder, float(cfg.engine.lock_wait_s))
             run.out = Path(folder)
-        run.work = self.make_work(cfg)
+        run.work = self.make_work(cfg, run)
         run.keys = list(self.units(run))
         up = self.upstream(run) if self.upstream is not None else None
         if up is not None:
