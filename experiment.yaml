@@ -12,84 +12,84 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: 232857c88fb5f34ffaa2694757d8412d8a5499898efdeb71741326a140d98fe7
+    code: 2947bd94d82cb53ea6b79356fef0a30607492105e6bd6e1380e1bbb8fde6d856
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: 232857c88fb5f34ffaa2694757d8412d8a5499898efdeb71741326a140d98fe7
+    code: 2947bd94d82cb53ea6b79356fef0a30607492105e6bd6e1380e1bbb8fde6d856
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: 232857c88fb5f34ffaa2694757d8412d8a5499898efdeb71741326a140d98fe7
+    code: 2947bd94d82cb53ea6b79356fef0a30607492105e6bd6e1380e1bbb8fde6d856
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 0e1c0468e4c14b862f9a05549a0aa19327ef81d6056a91c85a907601a89d8e2c
+    code: fa3ac323378e20cebaaae12391ec119a21a910efa5190441f9e08fc536789030
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 0e1c0468e4c14b862f9a05549a0aa19327ef81d6056a91c85a907601a89d8e2c
+    code: fa3ac323378e20cebaaae12391ec119a21a910efa5190441f9e08fc536789030
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 0e1c0468e4c14b862f9a05549a0aa19327ef81d6056a91c85a907601a89d8e2c
+    code: fa3ac323378e20cebaaae12391ec119a21a910efa5190441f9e08fc536789030
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 1517601a6ae86c5e2804aec08da7f4ce490195ededd66e6427d5863b76b6099f
+    code: b051c60d8edf4278f565c5eb9aa4c2380684c9f0c6bbbfe69fc5d4608734cd7b
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 1517601a6ae86c5e2804aec08da7f4ce490195ededd66e6427d5863b76b6099f
+    code: b051c60d8edf4278f565c5eb9aa4c2380684c9f0c6bbbfe69fc5d4608734cd7b
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 1517601a6ae86c5e2804aec08da7f4ce490195ededd66e6427d5863b76b6099f
+    code: b051c60d8edf4278f565c5eb9aa4c2380684c9f0c6bbbfe69fc5d4608734cd7b
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
+    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
+    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
+    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
+    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
+    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: da73330bfcf84b32d6b9b025b2901b5dd305e5aadcb1259d734f25bbd5c6d183
+    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
+    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
+    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
+    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
+    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
+    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: ae60f14e7f056de0257475dd50394daad75c066fbbfd768d693a7da82f7e7ff6
+    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 105859542c271647bb1adee99edde58979bed08c0f352a3c0cba26c8128c0bf7
+    code: 3dec76943ac89cd916821bebd3845ff5c4943a86f3e9bb001afde77c75a771fb
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 4213338c80d11ecd9e85efa695adfcb33ea703d698d943a548a0f27a9bbfd3bb
+    code: cffe51e29763d596833abd6e9e95047635bf3d2df5a6e7e4f17a1a33fc839590
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 105859542c271647bb1adee99edde58979bed08c0f352a3c0cba26c8128c0bf7
+    code: 3dec76943ac89cd916821bebd3845ff5c4943a86f3e9bb001afde77c75a771fb
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 4213338c80d11ecd9e85efa695adfcb33ea703d698d943a548a0f27a9bbfd3bb
+    code: cffe51e29763d596833abd6e9e95047635bf3d2df5a6e7e4f17a1a33fc839590
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 105859542c271647bb1adee99edde58979bed08c0f352a3c0cba26c8128c0bf7
+    code: 3dec76943ac89cd916821bebd3845ff5c4943a86f3e9bb001afde77c75a771fb
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 4213338c80d11ecd9e85efa695adfcb33ea703d698d943a548a0f27a9bbfd3bb
+    code: cffe51e29763d596833abd6e9e95047635bf3d2df5a6e7e4f17a1a33fc839590
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: 4a28b7d6112964754389d6653a37a6f3c8d25dff4caa12f73a47cd153a5043ab
+    code: 90c50d581ed3560606d912930c9b482566c169c530bcdfd08e10e0cb6dcd0a20
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: f16e5cab4d1f34984c1a9a096396f960b7d7a784bc6323450c76efedf670daaf
+    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -456,4 +456,4 @@ leaderboard_masks:
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
-leaderboard_code: 090ead4dc65032196a165326eef368cedf4b4b173732dac508a9c0c7246ffc0a
+leaderboard_code: 1dfddd117e11ae588355bd4e8339324496b643ee2f72032198f893f883ebda46

@@ -18,4 +18,3 @@ defaults:
 seed: 0
 device: cpu            # cpu | cuda
 outputs_root: outputs  # every artifact: outputs/<dataset.name>/...
-bop_root: ${outputs_root}/${paths.bop}  # built-in synthetic datasets; real ones set dataset.root

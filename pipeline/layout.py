@@ -402,7 +402,7 @@ class Layout:
 
     # across datasets
     def bop_root(self) -> Path:
-        """Where the data stage builds the synthetic datasets (``bop_root``)."""
+        """Where the data stage builds the synthetic datasets (``paths.bop``)."""
         return self.path("bop")
 
     def synth_dataset(self, ds: str) -> Path:
@@ -563,8 +563,8 @@ def check_synth_root(cfg) -> None:
     if not layout.contains(cfg.dataset.root):
         raise OutsideOutputsError(
             f"dataset.root={str(cfg.dataset.root)!r}: the data stage would build a synthetic "
-            f"dataset there, outside the outputs root {layout.root}: refused (bop_root belongs "
-            f"under outputs_root, e.g. {layout.bop_root()})")
+            f"dataset there, outside the outputs root {layout.root}: refused (a synthetic "
+            f"dataset's root is the layout's, under {layout.bop_root()})")
 
 
 def run_paths(cfg) -> RunPaths:

@@ -182,6 +182,17 @@ def _check(exp: dict[str, Any], path: Path) -> None:
     if len(kinds) > 1:
         raise ExperimentError(f"{path}: datasets mix built-in synthetic and real ones; make "
                               "one experiment of each")
+    if kinds == {"synthetic"}:
+        for x in (*exp["dataset_overrides"], *(o for v in exp["stage_overrides"].values()
+                                              if isinstance(v, list) for o in v)):
+            if str(x).split("=", 1)[0].lstrip("+~") == "dataset.root":
+                raise ExperimentError(
+                    f"{path}: override {x!r}: a built-in synthetic dataset's root is the "
+                    f"layout's ({OUTPUTS.synth_dataset(exp['datasets'][0])}, "
+                    "pipeline.layout.Layout.synth_dataset), which dvc.yaml names as the data "
+                    "stage's output and the other stages' deps: with dataset.root=<other> the "
+                    "stages would read what DVC does not track. Build a dataset elsewhere with "
+                    "python -m stages.data outside the DAG")
     for k in ("segmentor_overrides", "stage_overrides"):
         for key, v in exp[k].items():
             if not isinstance(v, list) or not all(isinstance(x, str) and "=" in x for x in v):
