@@ -2,7 +2,8 @@
 #   make demo   light venv (.venv: torch CPU, weight-free back-ends), then the whole DVC DAG on the
 #               built-in synthetic datasets, ending in the AP report
 #   make test   full venv (.venv-test: + torchvision, timm, segment-anything, onnx, Ray, dev
-#               tools), then ruff and the test suite (make test-fast: less the tests marked slow)
+#               tools), then ruff, lint-imports (the import layers of pyproject.toml) and the
+#               test suite (make test-fast: less the tests marked slow)
 PYTHON ?= python3
 VENV := .venv
 TEST_VENV := .venv-test
@@ -42,11 +43,11 @@ $(TEST_VENV)/.installed: pyproject.toml
 	$(TEST_VENV)/bin/pip install -q -e '.[models,ray,dev]'
 	touch $@
 
-# the DAG through pipeline.report.dag_run: a progress line per stage with an ETA, then where
+# the DAG through pipeline.engine.dag: a progress line per stage with an ETA, then where
 # the time went; the leaderboard once at the end
 demo: $(VENV)/.installed
 	$(VENV)/bin/python -m pipeline.nightly.experiment demo
-	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/python -m pipeline.report.dag_run \
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(VENV)/bin/python -m pipeline.engine.dag \
 		$(if $(JOBS),--jobs $(JOBS))
 	@echo; cat outputs/leaderboard.md; echo "(also outputs/leaderboard.html; make metrics, make plots)"
 
@@ -70,6 +71,7 @@ plots: $(VENV)/.installed
 
 test: $(TEST_VENV)/.installed
 	$(TEST_VENV)/bin/ruff check .
+	$(TEST_VENV)/bin/lint-imports
 	$(TEST_VENV)/bin/python -m pytest -q -n 2 --dist loadgroup --durations=15
 
 # the suite less the tests marked slow (pyproject's markers: DAG and nightly runs, Ray, full
@@ -80,6 +82,7 @@ test-fast: $(TEST_VENV)/.installed
 
 lint: $(TEST_VENV)/.installed
 	$(TEST_VENV)/bin/ruff check .
+	$(TEST_VENV)/bin/lint-imports
 	$(TEST_VENV)/bin/ruff format --check .
 
 clean-outputs:

@@ -22,10 +22,10 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from pipeline.formats.proposals import Proposals
 from pipeline.models.checkpoints import load_checkpoint
 from pipeline.models.segmenters.base import (
     ImageContext,
-    Proposals,
     Segmenter,
     rgb_work_image,
     size_filter,
