@@ -12,84 +12,84 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
+    code: 9322c53486ac69096206953bf60c35a9131e1d8e6a4b93354e800154c468413a
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
+    code: 9322c53486ac69096206953bf60c35a9131e1d8e6a4b93354e800154c468413a
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: bec7f844cf9934ac55812ed77a56a304fd7471d013eb0e20d9150a04db9ff9fe
+    code: 9322c53486ac69096206953bf60c35a9131e1d8e6a4b93354e800154c468413a
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: ecaa37fe2099b5ac6ab2ace533ab06aa0b21eb0ffecd4c4e20ca09e2d42e00cf
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: ecaa37fe2099b5ac6ab2ace533ab06aa0b21eb0ffecd4c4e20ca09e2d42e00cf
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: ecaa37fe2099b5ac6ab2ace533ab06aa0b21eb0ffecd4c4e20ca09e2d42e00cf
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: d4c05c0d800034d3434f3940ff722dedd41e9896c823786552b43d09865c49a0
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: d4c05c0d800034d3434f3940ff722dedd41e9896c823786552b43d09865c49a0
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: d4c05c0d800034d3434f3940ff722dedd41e9896c823786552b43d09865c49a0
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 49be17a29f82b5dce750009bf3d53321504d01be9eb829607ebb3527852ee029
+    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: 74ff6627a01d5b151f1e0fe23358203f77b3241e7931c4a422f42aac0fa5c16c
+    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
+    code: 1ddd6155930642e1ea34a0399aff0b071fe6d462030df18048e03dcd6287f516
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
+    code: 7a75819764648a6f22baa190e2a546ed435e79a1972fd183b3de92d3b9658fa9
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
+    code: 1ddd6155930642e1ea34a0399aff0b071fe6d462030df18048e03dcd6287f516
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
+    code: 7a75819764648a6f22baa190e2a546ed435e79a1972fd183b3de92d3b9658fa9
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 6abeccec33c7869a463dfc3775c7990613df70f965f93ef3ee05132a48763c04
+    code: 1ddd6155930642e1ea34a0399aff0b071fe6d462030df18048e03dcd6287f516
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: c36bed01cf05f850ff5fba0a2ed80076b9adf9b3707bc5dde08f638aefbe210b
+    code: 7a75819764648a6f22baa190e2a546ed435e79a1972fd183b3de92d3b9658fa9
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: 2e05e93d7ce41bb2e254cb91c0dc611100afddb594fb9f3e795ae71720fab983
+    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: ef9c6b60b33e53c7bfc02f16b3eb60eaa272ee239f1fe3ddb7c720174683b7dd
+    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -456,4 +456,4 @@ leaderboard_masks:
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
-leaderboard_code: 8a647fbd7a5762286ceb0b0c60520bdfd4f05b9b7e0b08cfbae0b35c6d2a3369
+leaderboard_code: 32b0ebfc75658b00311b3a51226da073facc50430b1df63cecffdee6f2107dd1

@@ -82,3 +82,15 @@ def build(node: Mapping, what: str, name: str = "name", pass_name: bool = False,
             f"{label} needs the Python package {e.name or ''!r}, which is not installed "
             f"({e}): it comes with the project's 'models' extra: "
             f"pip install -e '.[models]' (make test's .venv-test has it)") from e
+
+
+def setting(node: Mapping, what: str, key: str, kind: type) -> Any:
+    """``kind(node[key])`` for the typed settings below a stage (built once, in its
+    ``make_work``); a missing key or a value that is no ``kind`` is a ``ConfigError`` naming
+    ``<what>.<key>`` and the value."""
+    if key not in node:
+        raise ConfigError(f"{what}.{key} is missing (conf/{what}/ has every key of the group)")
+    try:
+        return kind(node[key])
+    except (TypeError, ValueError):
+        raise ConfigError(f"{what}.{key}={node[key]!r}: expected a {kind.__name__}") from None

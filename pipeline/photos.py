@@ -162,7 +162,7 @@ def detect_photos(cfg, folder: str | Path, out_dir: str | Path,
     from pipeline.formats.descriptors import read_descriptor_table
     from pipeline.layout import results_file_name, run_paths
     from pipeline.matching.detect import bop_records, sort_records
-    from pipeline.matching.run import bank_from_table, match_image
+    from pipeline.matching.run import MatchSettings, bank_from_table, match_image
     from pipeline.models import build_descriptor, build_segmenter
     from pipeline.models.crops import to_model_image
     from pipeline.models.segmenters.base import ImageContext
@@ -181,6 +181,7 @@ def detect_photos(cfg, folder: str | Path, out_dir: str | Path,
             + (" (static templates need onboard_masks and fit_gaussians before)"
                if paths.source == "static" else ""))
     device = str(cfg.device)
+    settings = MatchSettings.from_config(cfg.matching, source=paths.source)
     seg = build_segmenter(cfg.segmentor, device)
     if seg.reads_gt:
         raise FileFormatError(f"segmentor={paths.segmentor} reads GT masks; photos have none: "
@@ -201,8 +202,7 @@ def detect_photos(cfg, folder: str | Path, out_dir: str | Path,
         t0 = time.perf_counter()
         props = seg.propose(img, ImageContext(PHOTO_SCENE_ID, ph.image_id, None))
         t_seg = time.perf_counter() - t0
-        m = match_image(img, props, desc, bank, cfg.matching, what=str(ph.path),
-                        source=paths.source)
+        m = match_image(img, props, desc, bank, settings, what=str(ph.path))
         recs = bop_records(PHOTO_SCENE_ID, ph.image_id, m.detections, t_seg + m.seconds)
         records += recs
         seconds.append(t_seg + m.seconds)

@@ -31,6 +31,7 @@ from omegaconf import OmegaConf
 from pipeline.cli import entry
 from pipeline.engine import Stage, Upstream, skipped_items
 from pipeline.layout import REPORT, run_paths
+from pipeline.matching.run import MatchSettings
 from pipeline.matching.scene import MatchScenes, merge_scenes
 from pipeline.models.propose import scene_keys
 from pipeline.utils.files import write_json
@@ -39,10 +40,16 @@ log = logging.getLogger("stages.match")
 
 
 def make_work(cfg):
-    """``work(key)`` matching one scene (a Ray or pool worker builds its own)."""
+    """``work(key)`` matching one scene (a Ray or pool worker builds its own); the matching
+    settings are built and checked here, once."""
     from pipeline.bop.dataset import BopDataset
 
-    return MatchScenes(BopDataset.from_config(cfg.dataset), cfg, run_paths(cfg))
+    paths = run_paths(cfg)
+    return MatchScenes(BopDataset.from_config(cfg.dataset), descriptor_cfg=cfg.descriptor,
+                       device=str(cfg.device), color=str(cfg.dataset.color),
+                       targets_file=str(cfg.dataset.targets_file),
+                       settings=MatchSettings.from_config(cfg.matching, source=paths.source),
+                       write_segmentation=bool(cfg.matching.write_segmentation), paths=paths)
 
 
 def config(run) -> dict:

@@ -9,16 +9,18 @@ counted (BOP counts processing time; I/O is the same for every method).
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 import torch
 
+from pipeline.config import ConfigError, setting
 from pipeline.engine.batching import run_batched
 from pipeline.formats.descriptors import decode_descriptor_arrays
 from pipeline.matching.detect import Detections, select_detections
-from pipeline.matching.scoring import TemplateBank, score_proposals
+from pipeline.matching.scoring import LOCAL_RULES, TemplateBank, score_proposals
 from pipeline.models.crops import make_crops, make_crops_torch
 from pipeline.models.descriptors.base import Descriptor
 from pipeline.models.segmenters.base import Proposals
@@ -44,23 +46,73 @@ def _sync(device: torch.device) -> None:
         torch.cuda.synchronize(device)
 
 
+CROP_BACKENDS = ("auto", "cv2", "torch")
+
+
 def resolve_scoring(scoring: str, source: str) -> str:
     """``matching.scoring``: ``auto`` is ``cnos`` for CAD templates (the ``cnos-*`` rows: CNOS's
     method) and ``gfreedet`` otherwise (the paper's global + local score)."""
     if scoring == "auto":
         return "cnos" if source == "cad" else "gfreedet"
     if scoring not in ("gfreedet", "cnos"):
-        raise ValueError(f"matching.scoring={scoring!r}: expected auto, gfreedet or cnos")
+        raise ConfigError(f"matching.scoring={scoring!r}: expected auto, gfreedet or cnos")
     return scoring
 
 
+@dataclass(frozen=True, kw_only=True)
+class MatchSettings:
+    """How one image's proposals are matched (``conf/matching/default.yaml`` describes each
+    setting), checked once when built: ``scoring`` already resolved for the template source
+    (``gfreedet`` | ``cnos``), ``crop_backend`` ``auto`` | ``cv2`` | ``torch``."""
+
+    scoring: str
+    local_rule: str
+    top_k: int
+    visible_ratio: bool
+    score_threshold: float
+    nms_iou: float
+    max_dets: int
+    proposal_batch: int
+    crop_backend: str
+
+    def __post_init__(self) -> None:
+        if self.scoring not in ("gfreedet", "cnos"):
+            raise ConfigError(f"matching.scoring={self.scoring!r}: expected gfreedet or cnos "
+                              "(auto is resolved by MatchSettings.from_config)")
+        if self.local_rule not in LOCAL_RULES:
+            raise ConfigError(f"matching.local_rule={self.local_rule!r}: expected one of "
+                              f"{', '.join(LOCAL_RULES)}")
+        if self.crop_backend not in CROP_BACKENDS:
+            raise ConfigError(f"matching.crop_backend={self.crop_backend!r}: expected auto, cv2 "
+                              "or torch")
+        for key in ("top_k", "max_dets", "proposal_batch"):
+            if getattr(self, key) < 1:
+                raise ConfigError(f"matching.{key}={getattr(self, key)!r}: expected an integer "
+                                  ">= 1")
+
+    @classmethod
+    def from_config(cls, mcfg: Mapping, *, source: str) -> MatchSettings:
+        """The settings of ``cfg.matching`` for templates of ``source`` (``templates.source``:
+        ``scoring`` auto picks CNOS's method for ``cad``; no default, so that no caller scores
+        CAD templates the paper's way by leaving it out)."""
+        def get(key: str, kind: type):
+            return setting(mcfg, "matching", key, kind)
+
+        return cls(scoring=resolve_scoring(get("scoring", str), source),
+                   local_rule=get("local_rule", str), top_k=get("top_k", int),
+                   visible_ratio=get("visible_ratio", bool),
+                   score_threshold=get("score_threshold", float),
+                   nms_iou=get("nms_iou", float), max_dets=get("max_dets", int),
+                   proposal_batch=get("proposal_batch", int),
+                   crop_backend=get("crop_backend", str))
+
+
 def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
-                bank: TemplateBank, mcfg, *, source: str, what: str = "an image"
+                bank: TemplateBank, settings: MatchSettings, *, what: str = "an image"
                 ) -> ImageMatch:
-    """Detections of one image (``image`` uint8 [H, W, 3], already colour-converted);
-    ``source`` the template source of ``bank`` (``templates.source``: ``matching.scoring``
-    auto picks CNOS's method for ``cad``; no default, so that no caller scores CAD templates
-    the paper's way by leaving it out), ``what`` names the image in error messages."""
+    """Detections of one image (``image`` uint8 [H, W, 3], already colour-converted) by
+    ``settings`` (``MatchSettings.from_config``: the scoring of the bank's template source);
+    ``what`` names the image in error messages."""
     dev = bank.cls.device
     _sync(dev)
     t0 = time.perf_counter()
@@ -70,10 +122,8 @@ def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
                          np.zeros((0, 4), np.float32), np.zeros(0, np.int64))
         return ImageMatch(det, time.perf_counter() - t0, 0)
     cls_l, pat_l, val_l = [], [], []
-    step = int(mcfg.proposal_batch)
-    backend = str(mcfg.crop_backend)
-    if backend not in ("auto", "cv2", "torch"):
-        raise ValueError(f"matching.crop_backend={backend!r}: expected auto, cv2 or torch")
+    step = settings.proposal_batch
+    backend = settings.crop_backend
     on_device = backend == "torch" or (backend == "auto" and dev.type == "cuda")
     if on_device:
         img_t = torch.from_numpy(image).to(dev)
@@ -97,13 +147,12 @@ def match_image(image: np.ndarray, props: Proposals, descriptor: Descriptor,
         val_l.append(v)
     _sync(dev)
     t_desc = time.perf_counter() - t0
-    scoring = resolve_scoring(str(mcfg.scoring), source)
     ms = score_proposals(torch.cat(cls_l), torch.cat(pat_l), torch.cat(val_l), bank,
-                         top_k=int(mcfg.top_k), visible_ratio=bool(mcfg.visible_ratio),
-                         scoring=scoring, local_rule=str(mcfg.local_rule))
+                         top_k=settings.top_k, visible_ratio=settings.visible_ratio,
+                         scoring=settings.scoring, local_rule=settings.local_rule)
     boxes = torch.from_numpy(np.array(props.boxes_xywh, np.float32)).to(dev)
-    det = select_detections(boxes, ms.score, ms.obj_id, float(mcfg.score_threshold),
-                            float(mcfg.nms_iou), int(mcfg.max_dets), style=scoring)
+    det = select_detections(boxes, ms.score, ms.obj_id, settings.score_threshold,
+                            settings.nms_iou, settings.max_dets, style=settings.scoring)
     _sync(dev)
     return ImageMatch(det, time.perf_counter() - t0, n, t_desc)
 

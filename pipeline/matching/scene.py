@@ -35,18 +35,23 @@ from pipeline.formats.proposals import (
 from pipeline.layout import RunPaths, image_item, parse_scene_key
 from pipeline.masks import rle_encode
 from pipeline.matching.detect import bop_records, sort_records
+from pipeline.matching.run import MatchSettings
 from pipeline.models.crops import to_model_image
 from pipeline.utils.files import FileFormatError, read_json, write_json
 from pipeline.utils.inputs import not_recording
 
 
 class MatchScenes:
-    """``work(key)`` of the match stage: descriptor and template bank built on first use, then
-    one scene matched into its part."""
+    """``work(key)`` of the match stage: descriptor (``descriptor_cfg``, the back-end's config
+    group) and template bank built on first use, then one scene matched into its part by
+    ``settings``; ``write_segmentation`` adds each detection's mask RLE."""
 
-    def __init__(self, dataset, cfg, paths: RunPaths) -> None:
-        self.ds, self.cfg, self.paths = dataset, cfg, paths
-        self.scenes = targets_by_scene(dataset, cfg.dataset.targets_file)
+    def __init__(self, dataset, *, descriptor_cfg, device: str, color: str, targets_file: str,
+                 settings: MatchSettings, write_segmentation: bool, paths: RunPaths) -> None:
+        self.ds, self.paths = dataset, paths
+        self.descriptor_cfg, self.device, self.color = descriptor_cfg, device, color
+        self.settings, self.write_segmentation = settings, write_segmentation
+        self.scenes = targets_by_scene(dataset, targets_file)
         self.state: dict[str, Any] = {}
 
     def setup(self) -> None:
@@ -57,9 +62,9 @@ class MatchScenes:
         from pipeline.models import build_descriptor
 
         with not_recording():  # stage-wide (in the folder's config), no scene's input
-            desc = build_descriptor(self.cfg.descriptor, self.cfg.device)
+            desc = build_descriptor(self.descriptor_cfg, self.device)
             bank = bank_from_table(read_descriptor_table(self.paths.template_descriptors),
-                                   self.cfg.device)
+                                   self.device)
         # both or neither: a failed set-up is tried (and reported) again by the next scene
         self.state["desc"], self.state["bank"] = desc, bank
 
@@ -67,7 +72,7 @@ class MatchScenes:
         from pipeline.matching.run import match_image
 
         self.setup()
-        cfg, sid = self.cfg, parse_scene_key(key)
+        sid = parse_scene_key(key)
         wanted = set(self.scenes[sid])
         df = read_proposal_table(self.paths.proposal_file(key))
         self.ds.open_scene(sid)  # a bad scene-level file fails the whole scene
@@ -80,15 +85,14 @@ class MatchScenes:
                 continue
             try:
                 img = to_model_image(self.ds.read_image(sid, ip.im_id, undistort=False),
-                                     cfg.dataset.color)
+                                     self.color)
             except FileFormatError as e:  # this image's file: left out, the scene goes on
                 skip_item(image_item(sid, ip.im_id), e)
                 continue
             m = match_image(img, ip.proposals, self.state["desc"], self.state["bank"],
-                            cfg.matching, what=f"scene {sid} image {ip.im_id}",
-                            source=str(cfg.templates.source))
+                            self.settings, what=f"scene {sid} image {ip.im_id}")
             segs = None
-            if cfg.matching.write_segmentation:
+            if self.write_segmentation:
                 segs = [rle_encode(ip.proposals.masks[i]) for i in m.detections.proposal_index]
             recs += bop_records(sid, ip.im_id, m.detections, ip.time_s + m.seconds, segs)
             split.append([ip.im_id, round(float(ip.time_s), 6), round(m.describe_seconds, 6),

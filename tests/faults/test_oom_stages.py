@@ -11,7 +11,7 @@ from omegaconf import OmegaConf
 from pipeline.config import load_config
 from pipeline.engine import run_units
 from pipeline.engine.batching import simulate_oom_above
-from pipeline.matching.run import match_image
+from pipeline.matching.run import MatchSettings, match_image
 from pipeline.matching.scoring import TemplateBank
 from pipeline.models.crops import make_crops
 from pipeline.models.describe import describe_object_templates
@@ -42,13 +42,14 @@ def test_match_halves_the_proposal_batch_and_gives_the_same_detections():
                                               desc.crop_size))
     bank = TemplateBank.build(np.array([1, 1, 2, 2]), np.arange(4), cls.numpy(),
                               pat.half().numpy(), val.numpy(), device="cpu")
-    mcfg = OmegaConf.merge(load_config([]).matching,  # conf/matching/default.yaml, then:
-                           {"proposal_batch": 8, "crop_backend": "cv2", "top_k": 2,
-                            "score_threshold": 0.0})
-    ref = match_image(img, props, desc, bank, mcfg, source=SOURCE).detections
+    mcfg = MatchSettings.from_config(OmegaConf.merge(
+        load_config([]).matching,  # conf/matching/default.yaml, then:
+        {"proposal_batch": 8, "crop_backend": "cv2", "top_k": 2, "score_threshold": 0.0}),
+        source=SOURCE)
+    ref = match_image(img, props, desc, bank, mcfg).detections
     assert len(ref.obj_ids) > 0
     with simulate_oom_above(2):  # every call with more than 2 proposals runs out of memory
-        got = match_image(img, props, desc, bank, mcfg, source=SOURCE,
+        got = match_image(img, props, desc, bank, mcfg,
                           what="scene 1 image 3").detections
     np.testing.assert_array_equal(got.obj_ids, ref.obj_ids)
     np.testing.assert_array_equal(got.proposal_index, ref.proposal_index)
@@ -56,7 +57,7 @@ def test_match_halves_the_proposal_batch_and_gives_the_same_detections():
 
     def work(key: str) -> None:
         with simulate_oom_above(0):
-            match_image(img, props, desc, bank, mcfg, source=SOURCE, what="scene 1 image 3")
+            match_image(img, props, desc, bank, mcfg, what="scene 1 image 3")
 
     rep = run_units("match", ["scene_000001"], work, progress=False)
     assert rep.failed[0].error == "BatchOOMError"
