@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: 37c5b3159d739395dc72aac163e17ca52daad76b360220600b9411cbfb9a7a74
+    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores

@@ -27,7 +27,7 @@ from pipeline.cli import entry
 from pipeline.engine import Stage
 from pipeline.engine.stage import one_line
 from pipeline.metrics.evaluate import format_report
-from pipeline.metrics.score_run import score_run, upstream_reads
+from pipeline.metrics.score_run import ScoreSettings, score_evaluator, score_run, upstream_reads
 from pipeline.render.sources import source_class
 from pipeline.utils.files import FileFormatError
 
@@ -38,8 +38,13 @@ def make_work(cfg):
     from pipeline.bop.dataset import BopDataset
     from pipeline.layout import run_paths
 
+    settings, evaluator = ScoreSettings.from_config(cfg.score), score_evaluator(cfg.score)
+    fitted = source_class(cfg).needs_fit
+
     def work(_key: str):
-        return score_run(BopDataset.from_config(cfg.dataset), cfg, run_paths(cfg))
+        return score_run(BopDataset.from_config(cfg.dataset), run_paths(cfg), settings,
+                         evaluator, targets_file=str(cfg.dataset.targets_file),
+                         split=str(cfg.dataset.split), fitted=fitted)
 
     return work
 

@@ -13,14 +13,57 @@ files are broken under ``score`` (``score.skip_broken_gt=true``).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from pipeline.config import ConfigError, setting
 from pipeline.layout import METRICS, REPORT, RunPaths
-from pipeline.metrics.cocoeval_bop import build_evaluator
+from pipeline.metrics.cocoeval_bop import Evaluator, build_evaluator
 from pipeline.metrics.evaluate import problems_of_reports, score_results_file, write_scores
-from pipeline.render.sources import source_class
 from pipeline.utils.files import FileFormatError, read_json
+
+
+@dataclass(frozen=True, kw_only=True)
+class ScoreSettings:
+    """How a run is scored (``conf/score/default.yaml`` describes each setting), checked once
+    when built (``from_config``, in the score stage's ``make_work``); the evaluator is built
+    beside them (``build_evaluator``)."""
+
+    visib_gt_min: float
+    iou_thresholds: tuple[float, ...]
+    max_dets: tuple[int, ...]
+    time_tolerance_s: float
+    plots: bool
+    gt_cache: bool
+    skip_broken_gt: bool
+
+    def __post_init__(self) -> None:
+        if not self.iou_thresholds or not all(0 < t <= 1 for t in self.iou_thresholds):
+            raise ConfigError(f"score.iou_thresholds={list(self.iou_thresholds)}: expected IoUs "
+                              "in (0, 1]")
+        if not self.max_dets or min(self.max_dets) < 1:
+            raise ConfigError(f"score.max_dets={list(self.max_dets)}: expected counts >= 1")
+
+    @classmethod
+    def from_config(cls, scfg: Mapping) -> ScoreSettings:
+        """The settings of ``cfg.score`` (a missing or mistyped key: ``ConfigError`` naming
+        it)."""
+        def get(key: str, kind: type):
+            return setting(scfg, "score", key, kind)
+
+        return cls(visib_gt_min=get("visib_gt_min", float),
+                   iou_thresholds=tuple(float(t) for t in get("iou_thresholds", list)),
+                   max_dets=tuple(int(m) for m in get("max_dets", list)),
+                   time_tolerance_s=get("time_tolerance_s", float), plots=get("plots", bool),
+                   gt_cache=get("gt_cache", bool), skip_broken_gt=get("skip_broken_gt", bool))
+
+
+def score_evaluator(scfg: Mapping) -> Evaluator:
+    """The evaluator ``cfg.score.evaluator`` names among ``cfg.score.evaluators``."""
+    return build_evaluator(str(setting(scfg, "score", "evaluator", str)),
+                           setting(scfg, "score", "evaluators", dict))
 
 
 def fit_masks(paths: RunPaths) -> str:
@@ -59,27 +102,28 @@ def _reasons(errors: list[dict]) -> dict[str, int]:
     return dict(sorted(out.items()))
 
 
-def score_run(dataset, cfg, paths: RunPaths) -> tuple[Any, dict[str, int]]:
-    """Score ``paths.results_file`` on ``dataset`` by ``cfg.score`` and write
-    ``paths.scores`` (scores.json, metrics.json, CSVs, plots with ``score.plots``); returns the
-    scores and the failures per upstream stage."""
+def score_run(dataset, paths: RunPaths, settings: ScoreSettings, evaluator: Evaluator, *,
+              targets_file: str, split: str, fitted: bool) -> tuple[Any, dict[str, int]]:
+    """Score ``paths.results_file`` on ``dataset`` (its ``targets_file``, split ``split``) by
+    ``settings`` and ``evaluator`` and write ``paths.scores`` (scores.json, metrics.json, CSVs,
+    plots with ``settings.plots``); ``fitted``: the run's template source is fitted
+    (``needs_fit``: the fit's and the onboarding masks' failures count). Returns the scores and
+    the failures per upstream stage."""
     from pipeline.report.plots import plot_per_object_ap, plot_pr_curve
 
-    sc = cfg.score
+    sc = settings
     scores = score_results_file(
-        dataset, paths.results_file, cfg.dataset.targets_file, float(sc.visib_gt_min),
-        build_evaluator(str(sc.evaluator), sc.evaluators), list(sc.iou_thresholds),
-        list(sc.max_dets),
-        float(sc.time_tolerance_s), gt_cache_dir=paths.gt_cache if sc.gt_cache else None,
-        skip_broken_gt=bool(sc.skip_broken_gt))
-    problems = problems_of_reports(upstream_reports(paths, source_class(cfg).needs_fit))
+        dataset, paths.results_file, targets_file, sc.visib_gt_min, evaluator,
+        list(sc.iou_thresholds), list(sc.max_dets), sc.time_tolerance_s,
+        gt_cache_dir=paths.gt_cache if sc.gt_cache else None, skip_broken_gt=sc.skip_broken_gt)
+    problems = problems_of_reports(upstream_reports(paths, fitted))
     if scores.gt_errors:  # target images whose GT files are broken: not scored
         problems["score"] = {"failed_units": 0, "skipped_items": len(scores.gt_errors),
                              "skipped_by_reason": _reasons(scores.gt_errors)}
     failures = {k: v["failed_units"] + v["skipped_items"] for k, v in problems.items()}
     meta = {"dataset": paths.ds, "method": paths.method, "segmentor": paths.segmentor,
             "source": paths.source, "descriptor": paths.descriptor,
-            "split": cfg.dataset.split, "targets": cfg.dataset.targets_file,
+            "split": split, "targets": targets_file,
             "results_file": str(paths.results_file)}
     write_scores(paths.scores, scores, meta, failures, pipeline_problems=problems)
     if sc.plots:
