@@ -47,17 +47,17 @@ fit_gaussians:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: d4c05c0d800034d3434f3940ff722dedd41e9896c823786552b43d09865c49a0
+    code: 49400b4afb5269c3d6408aecf322ea9312e8aedd911e7294d983b6f174e81065
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: d4c05c0d800034d3434f3940ff722dedd41e9896c823786552b43d09865c49a0
+    code: 49400b4afb5269c3d6408aecf322ea9312e8aedd911e7294d983b6f174e81065
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: d4c05c0d800034d3434f3940ff722dedd41e9896c823786552b43d09865c49a0
+    code: 49400b4afb5269c3d6408aecf322ea9312e8aedd911e7294d983b6f174e81065
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2

@@ -22,7 +22,7 @@ from omegaconf import OmegaConf
 
 from pipeline.cli import entry
 from pipeline.engine import Stage
-from pipeline.gaussians.onboard import fit_metrics, onboard_object
+from pipeline.gaussians.onboard import build_fit, fit_metrics, onboard_object
 from pipeline.layout import METRICS, obj_key, parse_obj_key
 from pipeline.render.sources import require_onboarding, source_class
 from pipeline.utils.files import write_json
@@ -31,13 +31,19 @@ log = logging.getLogger("stages.fit_gaussians")
 
 
 def make_work(cfg):
-    """``work(key)`` fitting one object (also built in each engine worker)."""
+    """``work(key)`` fitting one object (also built in each engine worker); the fit's settings
+    are built and checked here, once (``build_fit``)."""
     from pipeline.bop.dataset import BopDataset
     from pipeline.layout import Layout
 
+    fit = build_fit(cfg.fit)  # a bad setting stops here, before any data is read
     ds = BopDataset.from_config(cfg.dataset)
-    out = Layout.from_config(cfg).gaussians(cfg.dataset.name)
-    return lambda key: onboard_object(ds, parse_obj_key(key), cfg, out)
+    layout, name = Layout.from_config(cfg), str(cfg.dataset.name)
+    kw = {"fit": fit, "renderer": cfg.renderer, "device": str(cfg.device),
+          "seed": int(cfg.seed), "gray": str(cfg.dataset.color) == "gray",
+          "masks_dir": layout.onboarding_masks(name) if fit.masks == "estimated" else None,
+          "out_dir": layout.gaussians(name)}
+    return lambda key: onboard_object(ds, parse_obj_key(key), **kw)
 
 
 def finish(run, report, fin) -> dict:

@@ -24,7 +24,7 @@ from pipeline.gaussians.fit import fit_gaussians
 from pipeline.gaussians.model import Gaussians
 from pipeline.gaussians.rasterize import Rasterizer, build_rasterizer
 from pipeline.gaussians.views import load_onboarding_views, split_holdout
-from pipeline.layout import Layout, obj_key, sequence_key
+from pipeline.layout import obj_key, sequence_key
 from pipeline.onboarding.masks import RECORD
 from pipeline.utils.files import read_json, write_json
 
@@ -177,9 +177,13 @@ class ObjectFitError(RuntimeError):
     """No onboarding sequence of the object gave a fit: the one-line reason per attempt."""
 
 
-def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians, dict]:
-    """Fit ``obj_id`` with ``cfg.fit`` / ``cfg.renderer`` on ``cfg.device``; write
-    ``obj_XXXXXX.ply`` and ``obj_XXXXXX.json`` (metrics) into ``out_dir``.
+def onboard_object(dataset, obj_id: int, *, fit: GaussianFit, renderer: Mapping, device: str,
+                   seed: int, gray: bool, masks_dir: Path | None, out_dir: Path
+                   ) -> tuple[Gaussians, dict]:
+    """Fit ``obj_id`` by ``fit`` (``build_fit(cfg.fit)``) with the rasterizer of ``renderer``
+    (the ``cfg.renderer`` group) on ``device``, seeded ``seed + obj_id``, from the estimated
+    masks of ``masks_dir`` (``None``: the dataset's, ``fit.masks=gt``); ``gray``: a gray
+    dataset. Writes ``obj_XXXXXX.ply`` and ``obj_XXXXXX.json`` (metrics) into ``out_dir``.
 
     With estimated masks (and ``skip_flagged``), a sequence the GT-free check flagged is left
     out while another one passes, and a fit that fails is tried again from each sequence alone
@@ -187,21 +191,19 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
     reason) only when no attempt fits.
     """
     t0 = time.perf_counter()
-    onb0 = build_fit(cfg.fit)
-    masks_dir = (Layout.from_config(cfg).onboarding_masks(cfg.dataset.name)
-                 if onb0.masks == "estimated" else None)
-    checks = mask_checks(masks_dir, obj_id, onb0.sides)
+    checks = mask_checks(masks_dir, obj_id, fit.sides)
     errors = []
-    for sides in side_attempts(onb0.sides, checks if onb0.skip_flagged else {}):
-        onb = replace(onb0, sides=sides)
+    for sides in side_attempts(fit.sides, checks if fit.skip_flagged else {}):
+        onb = replace(fit, sides=sides)
         try:
-            g, metrics = _fit_object(dataset, obj_id, cfg, onb, masks_dir, t0)
+            g, metrics = _fit_object(dataset, obj_id, onb, renderer, device, seed, gray,
+                                     masks_dir, t0)
         except ValueError as e:  # no frame with a mask, an empty visual hull
             errors.append(f"{'+'.join(sides)}: {e}")
             continue
         metrics["sides_used"] = list(sides)
         metrics["mask_check"] = checks
-        left = [s for s in onb0.sides if s not in sides]
+        left = [s for s in fit.sides if s not in sides]
         metrics["left_out"] = (None if not left else "; ".join(
             f"{s}: " + (f"flagged by the mask check ({checks[s]['score']:.3f})"
                         if checks.get(s, {}).get("flagged") else "its fit failed")
@@ -215,16 +217,16 @@ def onboard_object(dataset, obj_id: int, cfg, out_dir: Path) -> tuple[Gaussians,
                          + "; ".join(errors) + ")")
 
 
-def _fit_object(dataset, obj_id: int, cfg, onb: GaussianFit, masks_dir: Path | None,
-                t0: float) -> tuple[Gaussians, dict]:
+def _fit_object(dataset, obj_id: int, onb: GaussianFit, renderer: Mapping, device: str,
+                seed: int, gray: bool, masks_dir: Path | None, t0: float
+                ) -> tuple[Gaussians, dict]:
     views = onb.load_views(dataset, obj_id, masks_dir)
     train, test = split_holdout(views, int(onb.holdout_every))
-    gray = str(cfg.dataset.color) == "gray"
     t_load = time.perf_counter() - t0
-    raster = build_rasterizer(cfg.renderer)
-    g, stats = onb.fit(train, raster, str(cfg.device), int(cfg.seed) + obj_id, gray=gray,
+    raster = build_rasterizer(renderer)
+    g, stats = onb.fit(train, raster, device, seed + obj_id, gray=gray,
                        log_name=obj_key(obj_id))
-    ev = onb.evaluate(g, test, raster, str(cfg.device), gray=gray)
+    ev = onb.evaluate(g, test, raster, device, gray=gray)
     metrics = {"obj_id": obj_id, "psnr_masked": _finite(ev["psnr_masked"]),
                "iou": _finite(ev["iou"]), "psnr_min": _finite(ev.get("psnr_min")),
                "iou_min": _finite(ev.get("iou_min")), "n_train": len(train),
@@ -233,7 +235,7 @@ def _fit_object(dataset, obj_id: int, cfg, onb: GaussianFit, masks_dir: Path | N
                "hull_seconds": stats["hull_seconds"], "fit_seconds": stats["fit_seconds"],
                "total_seconds": round(time.perf_counter() - t0, 3),
                "iterations": stats["iterations"], "masks": str(onb.masks),
-               "device": str(cfg.device), "backend": str(cfg.renderer.backend),
+               "device": device, "backend": str(renderer["backend"]),
                "densify": stats["densify"]}
     return g, metrics
 

@@ -67,7 +67,7 @@ def test_nonfinite_steps_are_skipped_and_counted(views, monkeypatch):
 
 
 def test_persistent_nan_fails_that_object_only(views, monkeypatch, tmp_path):
-    from pipeline.gaussians.onboard import onboard_object
+    from pipeline.gaussians.onboard import build_fit, onboard_object
 
     cfg, ds, _ = views
     bad = {"step": 0}
@@ -75,7 +75,10 @@ def test_persistent_nan_fails_that_object_only(views, monkeypatch, tmp_path):
 
     def work(key: str) -> None:
         bad["always"] = key == "obj_000001"  # object 1's fit is poisoned at every step
-        onboard_object(ds, int(key[4:]), cfg, tmp_path)
+        onboard_object(ds, int(key[4:]), fit=build_fit(cfg.fit), renderer=cfg.renderer,
+                       device=str(cfg.device), seed=int(cfg.seed),
+                       gray=cfg.dataset.color == "gray", masks_dir=None,
+                       out_dir=tmp_path)
 
     rep = run_units("fit_gaussians", ["obj_000001", "obj_000002"], work, progress=False,
                     is_done=lambda k: (tmp_path / f"{k}.json").is_file())

@@ -27,3 +27,16 @@ def test_a_missing_or_unknown_setting_is_named():
         build_fit({k: v for k, v in fit.items() if k != "log_every"})
     with pytest.raises(ConfigError, match="fit.masks.*'shipped'"):
         build_fit({**fit, "masks": "shipped"})
+
+
+def test_the_fit_stage_checks_the_fit_once_when_it_builds_its_work(tmp_path):
+    """A bad fit setting stops the stage's ``make_work`` (before any object), and the work it
+    builds takes typed settings, not the config."""
+    import inspect
+
+    from pipeline.gaussians.onboard import onboard_object
+    from stages.fit_gaussians import make_work
+
+    with pytest.raises(ConfigError, match="fit.masks.*'shipped'"):
+        make_work(load_config(["fit=demo", "fit.masks=shipped", f"outputs_root={tmp_path}"]))
+    assert "cfg" not in inspect.signature(onboard_object).parameters
