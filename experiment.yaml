@@ -47,49 +47,49 @@ fit_gaussians:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 49400b4afb5269c3d6408aecf322ea9312e8aedd911e7294d983b6f174e81065
+    code: dd97d068c82978a2b0e3979b2701621aeb8b78e3f7d884f3b4e488c1edf5de1a
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 49400b4afb5269c3d6408aecf322ea9312e8aedd911e7294d983b6f174e81065
+    code: dd97d068c82978a2b0e3979b2701621aeb8b78e3f7d884f3b4e488c1edf5de1a
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 49400b4afb5269c3d6408aecf322ea9312e8aedd911e7294d983b6f174e81065
+    code: dd97d068c82978a2b0e3979b2701621aeb8b78e3f7d884f3b4e488c1edf5de1a
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
+    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
+    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
+    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
+    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
+    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 8c04524344d699ce3ce771b88f314c11bc39cf2aa096f75b1f8c792c9f97445e
+    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: d227524f27f3d0e5a2d3bc6f0ccb90597938ba2ee79ca27034bec77f6b7f3068
+    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: dfc6aff637978571da0263ada3b9b32a06acd36f21969be1881324174285d9a6
+    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores

@@ -33,6 +33,7 @@ from pipeline.gaussians.fit import fit_gaussians  # noqa: E402
 from pipeline.gaussians.rasterize import build_rasterizer  # noqa: E402
 from pipeline.gaussians.views import load_onboarding_views, split_holdout  # noqa: E402
 from pipeline.layout import Layout  # noqa: E402
+from pipeline.render.settings import TemplateSettings  # noqa: E402
 from pipeline.render.templates import render_gaussian_templates  # noqa: E402
 from pipeline.utils.files import write_json  # noqa: E402
 
@@ -69,6 +70,7 @@ def main() -> int:
     ds = BopDataset.from_config(cfg.dataset)
     objs = ds.obj_ids()[: args.objects or None]
     onb, dev, raster = cfg.fit, str(cfg.device), build_rasterizer(cfg.renderer)
+    tsettings = TemplateSettings.from_config(cfg.templates)
     bg = np.asarray(list(onb.background), dtype=np.float32)
     gray = str(cfg.dataset.color) == "gray"
     rows = []
@@ -82,12 +84,12 @@ def main() -> int:
         if dev == "cuda":
             torch.cuda.synchronize()
         ev = evaluate_views(g, test, onb, raster, dev, gray=gray)
-        render_gaussian_templates(g, cfg.templates, str(cfg.templates.camera_model),
+        render_gaussian_templates(g, tsettings, tsettings.camera_model,
                                   raster, dev)  # warm-up (gsplat JIT, caches)
         if dev == "cuda":
             torch.cuda.synchronize()
         t1 = time.perf_counter()
-        ts = render_gaussian_templates(g, cfg.templates, str(cfg.templates.camera_model),
+        ts = render_gaussian_templates(g, tsettings, tsettings.camera_model,
                                        raster, dev)
         if dev == "cuda":
             torch.cuda.synchronize()

@@ -45,10 +45,10 @@ def make_work(cfg):
     from pipeline.bop.dataset import BopDataset
 
     paths = run_paths(cfg)
+    settings = MatchSettings.from_config(cfg.matching, source=paths.source)  # before any read
     return MatchScenes(BopDataset.from_config(cfg.dataset), descriptor_cfg=cfg.descriptor,
                        device=str(cfg.device), color=str(cfg.dataset.color),
-                       targets_file=str(cfg.dataset.targets_file),
-                       settings=MatchSettings.from_config(cfg.matching, source=paths.source),
+                       targets_file=str(cfg.dataset.targets_file), settings=settings,
                        write_segmentation=bool(cfg.matching.write_segmentation), paths=paths)
 
 

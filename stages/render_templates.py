@@ -28,17 +28,21 @@ from pipeline.cli import entry
 from pipeline.engine import Stage, Upstream
 from pipeline.layout import REPORT, obj_key, run_paths
 from pipeline.render.objects import CONTACT_SHEET, RenderObjects, write_contact_sheet
-from pipeline.render.sources import require_onboarding, source_class
+from pipeline.render.settings import ContactSheet
+from pipeline.render.sources import build_template_source, require_onboarding, source_class
 from pipeline.utils.files import FileFormatError, read_json
 
 log = logging.getLogger("stages.render_templates")
 
 
 def make_work(cfg):
-    """``work(key)`` rendering one object's templates (also built in each engine worker)."""
+    """``work(key)`` rendering one object's templates (also built in each engine worker); the
+    template settings are built and checked here, once (``build_template_source``)."""
     from pipeline.bop.dataset import BopDataset
 
-    return RenderObjects(BopDataset.from_config(cfg.dataset), cfg, run_paths(cfg))
+    paths = run_paths(cfg)
+    source = build_template_source(cfg, BopDataset.from_config(cfg.dataset), paths)
+    return RenderObjects(source, depth_scale_mm=source.settings.depth_scale_mm, paths=paths)
 
 
 def fitted(run) -> bool:
@@ -68,7 +72,8 @@ def config(run) -> dict:
 
 def finish(run, report, fin) -> dict:
     with fin(str(run.out / CONTACT_SHEET)):
-        run.state["sheet"] = write_contact_sheet(run.out, run.paths.source, run.cfg.templates)
+        run.state["sheet"] = write_contact_sheet(
+            run.out, run.paths.source, ContactSheet.from_config(run.cfg.templates.contact_sheet))
     return {"render_seconds": {k: read_json(run.paths.template_poses(k)).get("render_seconds")
                                for k in report.done},
             "left_out_upstream": {"units": run.left_out}}

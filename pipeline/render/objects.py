@@ -18,19 +18,21 @@ from pipeline.engine import commit_inputs
 from pipeline.formats import templates as template_files
 from pipeline.layout import TEMPLATE_POSES, RunPaths, parse_obj_key
 from pipeline.render import templates as tmpl
-from pipeline.render.sources import build_template_source
+from pipeline.render.settings import ContactSheet
+from pipeline.render.sources import TemplateSource
 from pipeline.utils.files import write_bytes
 
 CONTACT_SHEET = "contact_sheet.png"
 
 
 class RenderObjects:
-    """``work(key)`` of the render_templates stage: one object's templates, by the source of
-    ``cfg.templates.source``."""
+    """``work(key)`` of the render_templates stage: one object's templates by ``source``
+    (``pipeline.render.sources.build_template_source``), depth PNGs in units of
+    ``depth_scale_mm``."""
 
-    def __init__(self, dataset, cfg, paths: RunPaths) -> None:
-        self.paths, self.tcfg = paths, cfg.templates
-        self.source = build_template_source(cfg, dataset, paths)
+    def __init__(self, source: TemplateSource, *, depth_scale_mm: float, paths: RunPaths
+                 ) -> None:
+        self.source, self.depth_scale_mm, self.paths = source, depth_scale_mm, paths
 
     def __call__(self, key: str) -> None:
         t0 = time.perf_counter()
@@ -38,23 +40,23 @@ class RenderObjects:
         seconds = round(time.perf_counter() - t0, 3)
         commit_inputs()  # before poses.json, the output is_done looks for
         template_files.write_template_views(
-            self.paths.template_object(key), ts, float(self.tcfg.depth_scale_mm),
+            self.paths.template_object(key), ts, self.depth_scale_mm,
             {"obj_id": parse_obj_key(key), "source": self.paths.source, "render_seconds": seconds})
 
 
-def write_contact_sheet(folder: str | Path, source: str, tcfg) -> Path | None:
+def write_contact_sheet(folder: str | Path, source: str, sheet: ContactSheet) -> Path | None:
     """``<folder>/contact_sheet.png`` (a source's templates folder): per object a row of its
-    templates ``tcfg.contact_sheet.template_ids``, for the first ``n_objects`` objects. The
-    sheets of the two sources show the same objects and views, to lay side by side."""
+    templates ``sheet.template_ids``, for the first ``sheet.n_objects`` objects. The sheets of
+    the two sources show the same objects and views, to lay side by side."""
     folder = Path(folder)
     objs = sorted(p.name for p in folder.iterdir() if (p / TEMPLATE_POSES).is_file())
     rows = []
-    for o in objs[: int(tcfg.contact_sheet.n_objects)]:
+    for o in objs[: sheet.n_objects]:
         ts = template_files.read_template_views(folder / o)
-        ids = [i for i in tcfg.contact_sheet.template_ids if i < len(ts.rgb)]
+        ids = [i for i in sheet.template_ids if i < len(ts.rgb)]
         rows.append((f"{o} {source}", [ts.rgb[i] for i in ids]))
     if not rows:
         return None
-    sheet = tmpl.contact_sheet(rows, int(tcfg.contact_sheet.tile))
-    ok, buf = cv2.imencode(".png", cv2.cvtColor(sheet, cv2.COLOR_RGB2BGR))
+    image = tmpl.contact_sheet(rows, sheet.tile)
+    ok, buf = cv2.imencode(".png", cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
     return write_bytes(folder / CONTACT_SHEET, buf.tobytes()) if ok else None

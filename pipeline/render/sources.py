@@ -2,7 +2,7 @@
 
 ``templates.source`` (``static`` | ``cad``, as the command line and the DAG write it) picks
 one entry of ``templates.sources`` (``conf/templates/default.yaml``), whose ``_target_`` is
-the source's class:
+the source's class, built with the typed template settings (``pipeline.render.settings``):
 - ``GaussianTemplates`` (``static``): the object's Gaussians fitted by the fit stage
   (``<gaussians>/obj_XXXXXX.ply``), rasterized by ``cfg.renderer`` on the fit's background;
 - ``CadTemplates`` (``cad``): the dataset's CAD mesh (``models/obj_XXXXXX.ply``), ray-cast
@@ -24,6 +24,7 @@ from hydra.utils import get_class
 from pipeline.config import ConfigError, build
 from pipeline.formats.templates import TemplateSet
 from pipeline.layout import RunPaths, parse_obj_key
+from pipeline.render.settings import TemplateSettings
 from pipeline.utils.files import FileFormatError, SetupError
 
 # pipeline.render.templates (torch) is imported where templates are rendered: the score stage
@@ -32,9 +33,11 @@ from pipeline.utils.files import FileFormatError, SetupError
 
 class TemplateSource:
     """An object's templates from one kind of object model: ``input_file(key)`` (what one
-    object's templates are rendered from) and ``render(key) -> TemplateSet``."""
+    object's templates are rendered from) and ``render(key) -> TemplateSet`` by its
+    ``settings``."""
 
     needs_fit: bool = False  # its objects are the fit stage's Gaussians
+    settings: TemplateSettings
 
     def input_file(self, key: str) -> Path:
         raise NotImplementedError
@@ -75,25 +78,32 @@ def require_onboarding(cfg, dataset) -> None:
 
 def build_template_source(cfg, dataset, paths: RunPaths) -> TemplateSource:
     """The ``TemplateSource`` of ``cfg.templates.source`` for ``dataset``, writing under
-    ``paths`` (``cfg.templates``, ``cfg.renderer``, ``cfg.device``, ``cfg.fit.background`` for
-    the sources that use them)."""
+    ``paths``, with the template settings typed and checked here, once
+    (``TemplateSettings.from_config(cfg.templates)``). A fitted source (``needs_fit``) takes
+    the fit's Gaussians (``paths``), the ``cfg.renderer`` rasterizer, ``cfg.device`` and the
+    fit's background (``cfg.fit.background``); a mesh source the dataset's models."""
     name, node = _entry(cfg)
-    return build(node, "templates.source", cfg=cfg, dataset=dataset, paths=paths)
+    settings = TemplateSettings.from_config(cfg.templates)
+    if source_class(cfg).needs_fit:
+        from pipeline.gaussians.rasterize import build_rasterizer
+
+        return build(node, "templates.source", settings=settings, paths=paths,
+                     rasterizer=build_rasterizer(cfg.renderer), device=str(cfg.device),
+                     background=tuple(cfg.fit.background))
+    return build(node, "templates.source", settings=settings, dataset=dataset)
 
 
 class GaussianTemplates(TemplateSource):
-    """``templates.source=static``: the fitted Gaussian object (``pipeline.render.templates.
-    render_gaussian_templates``), by the ``cfg.renderer`` rasterizer on ``cfg.device``, on the
-    fit's background."""
+    """``templates.source=static``: the fitted Gaussian object of ``paths`` (``pipeline.render.
+    templates.render_gaussian_templates``), by ``rasterizer`` on ``device``, on the fit's
+    ``background``."""
 
     needs_fit = True
 
-    def __init__(self, *, cfg, dataset, paths: RunPaths) -> None:
-        from pipeline.gaussians.rasterize import build_rasterizer
-
-        self.paths, self.tcfg, self.device = paths, cfg.templates, str(cfg.device)
-        self.rasterizer = build_rasterizer(cfg.renderer)
-        self.background = tuple(cfg.fit.background)
+    def __init__(self, *, settings: TemplateSettings, paths: RunPaths, rasterizer,
+                 device: str, background: tuple[float, float, float]) -> None:
+        self.settings, self.paths, self.device = settings, paths, device
+        self.rasterizer, self.background = rasterizer, background
 
     def input_file(self, key: str) -> Path:
         return self.paths.gaussian(key)
@@ -106,8 +116,8 @@ class GaussianTemplates(TemplateSource):
         if not ply.is_file():
             raise FileFormatError(f"Gaussian object not found: {ply} (run "
                                   "`python -m stages.fit_gaussians` first)")
-        return tmpl.render_gaussian_templates(read_gaussians_ply(ply), self.tcfg,
-                                              str(self.tcfg.camera_model), self.rasterizer,
+        return tmpl.render_gaussian_templates(read_gaussians_ply(ply), self.settings,
+                                              self.settings.camera_model, self.rasterizer,
                                               self.device, self.background)
 
 
@@ -115,8 +125,8 @@ class CadTemplates(TemplateSource):
     """``templates.source=cad``: the dataset's CAD mesh, ray-cast (``pipeline.render.templates.
     render_cad_templates``)."""
 
-    def __init__(self, *, cfg, dataset, paths: RunPaths) -> None:
-        self.ds, self.tcfg = dataset, cfg.templates
+    def __init__(self, *, settings: TemplateSettings, dataset) -> None:
+        self.settings, self.ds = settings, dataset
 
     def input_file(self, key: str) -> Path:
         return self.ds.model_path(parse_obj_key(key))
@@ -125,5 +135,5 @@ class CadTemplates(TemplateSource):
         from pipeline.render import templates as tmpl
         from pipeline.render.mesh import load_textured_mesh
 
-        return tmpl.render_cad_templates(load_textured_mesh(self.input_file(key)), self.tcfg,
-                                         str(self.tcfg.camera_model))
+        return tmpl.render_cad_templates(load_textured_mesh(self.input_file(key)),
+                                         self.settings, self.settings.camera_model)

@@ -32,6 +32,7 @@ import inspect
 import math
 import sys
 import types
+from dataclasses import replace
 from unittest import mock
 
 import torch
@@ -205,6 +206,7 @@ def scene(model: str, size: int = 48, n: int = 300, seed: int = 1):
 
     from pipeline.bop.camera import Camera
     from pipeline.config import load_config
+    from pipeline.render.settings import TemplateSettings
     from pipeline.render.templates import template_camera, template_poses
     from tests.gaussians.helpers import random_gaussians
 
@@ -218,8 +220,7 @@ def scene(model: str, size: int = 48, n: int = 300, seed: int = 1):
         cams = [Camera("pinhole", 90.0, 95.0, 23.5, 20.0, size, size - 8),
                 Camera("pinhole", 84.0, 83.0, 26.25, 17.75, size, size - 8)]
         return g, vm, cams
-    tcfg = load_config([]).templates.copy()
-    tcfg.size = size
+    tcfg = replace(TemplateSettings.from_config(load_config([]).templates), size=size)
     R, t = template_poses(tcfg, np.zeros(3), 30.0)
     for i, k in enumerate((0, 40)):
         vm[i, :3, :3], vm[i, :3, 3] = torch.as_tensor(R[k]), torch.as_tensor(t[k])

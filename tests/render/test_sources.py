@@ -4,6 +4,7 @@ import pytest
 
 from pipeline.config import ConfigError, load_config
 from pipeline.layout import run_paths
+from pipeline.render.settings import TemplateSettings
 from pipeline.render.sources import (
     CadTemplates,
     GaussianTemplates,
@@ -26,6 +27,18 @@ def test_a_source_renders_from_its_own_inputs(tmp_path):
     g = build_template_source(cfg, None, paths)  # the static source needs no dataset
     assert g.input_file("obj_000003") == paths.gaussians / "obj_000003.ply"
     assert g.rasterizer.backend == "torch" and g.background == tuple(cfg.fit.background)
+    assert g.settings == TemplateSettings.from_config(cfg.templates)  # typed once, here
+    assert g.settings.up == (0.0, 0.0, 1.0) and g.settings.contact_sheet.tile == 96
+
+
+@pytest.mark.parametrize(("key", "value", "message"), [
+    ("camera_model", "fisheye", r"templates\.camera_model='fisheye'"),
+    ("size", "big", r"templates\.size='big'"), ("batch", 0, r"templates\.batch=0"),
+    ("contact_sheet.tile", "x", r"templates\.contact_sheet\.tile='x'")])
+def test_a_bad_template_setting_is_one_error_naming_the_key(key, value, message, tmp_path):
+    cfg = load_config([f"outputs_root={tmp_path}", f"templates.{key}={value}"])
+    with pytest.raises(ConfigError, match=message):
+        build_template_source(cfg, None, run_paths(cfg))
 
 
 @pytest.mark.parametrize("stage", ["render_templates", "fit_gaussians"])

@@ -9,6 +9,7 @@ import trimesh
 from pipeline.config import load_config
 from pipeline.formats.templates import read_template_views, write_template_views
 from pipeline.gaussians.model import Gaussians, rgb_to_sh_dc
+from pipeline.render.settings import TemplateSettings
 from pipeline.render.templates import (
     contact_sheet,
     render_cad_templates,
@@ -21,9 +22,9 @@ RASTER = rasterizer("torch")  # conf/renderer/torch.yaml
 
 
 @pytest.fixture(scope="module")
-def cfg():
+def settings():
     c = load_config(["renderer=torch", "templates.level=0", "templates.size=48"])
-    return c
+    return TemplateSettings.from_config(c.templates)
 
 
 def _sphere_gaussians(radius=40.0, n=800) -> Gaussians:
@@ -37,8 +38,8 @@ def _sphere_gaussians(radius=40.0, n=800) -> Gaussians:
 
 
 @pytest.mark.parametrize("model", ["pinhole", "equidistant"])
-def test_gaussian_templates_fill_the_view_and_round_trip(cfg, tmp_path, model):
-    ts = render_gaussian_templates(_sphere_gaussians(), cfg.templates, model, RASTER)
+def test_gaussian_templates_fill_the_view_and_round_trip(settings, tmp_path, model):
+    ts = render_gaussian_templates(_sphere_gaussians(), settings, model, RASTER)
     assert ts.rgb.shape == (42, 48, 48, 3) and ts.camera.model == model
     frac = ts.mask.reshape(42, -1).mean(1)
     assert (frac > 0.3).all() and (frac < 0.9).all()  # object fills the template
@@ -54,14 +55,14 @@ def test_gaussian_templates_fill_the_view_and_round_trip(cfg, tmp_path, model):
     assert np.allclose(back.R, ts.R) and back.camera == ts.camera
 
 
-def test_cad_templates_match_gaussian_sphere_geometry(cfg):
+def test_cad_templates_match_gaussian_sphere_geometry(settings):
     mesh_tm = trimesh.creation.icosphere(subdivisions=3, radius=40.0)
     from pipeline.render.mesh import TexturedMesh
 
     mesh = TexturedMesh(mesh_tm.vertices, mesh_tm.faces,
                         vertex_colors=np.full((len(mesh_tm.vertices), 3), 180, np.uint8))
-    cad = render_cad_templates(mesh, cfg.templates, "pinhole")
-    gs = render_gaussian_templates(_sphere_gaussians(), cfg.templates, "pinhole", RASTER)
+    cad = render_cad_templates(mesh, settings, "pinhole")
+    gs = render_gaussian_templates(_sphere_gaussians(), settings, "pinhole", RASTER)
     assert cad.mask.shape == gs.mask.shape
     inter = (cad.mask & gs.mask).sum()
     assert inter / (cad.mask | gs.mask).sum() > 0.75  # same poses, same silhouettes
@@ -70,11 +71,11 @@ def test_cad_templates_match_gaussian_sphere_geometry(cfg):
     assert cad.depth[0, 23:25, 23:25].mean() == pytest.approx(dist - 40.0, abs=1.0)
 
 
-def test_template_camera_fov(cfg):
-    c = template_camera(cfg.templates, "pinhole")
-    half = np.radians(cfg.templates.fov_deg) / 2
+def test_template_camera_fov(settings):
+    c = template_camera(settings, "pinhole")
+    half = np.radians(settings.fov_deg) / 2
     assert c.fx == pytest.approx(24 / np.tan(half))
-    e = template_camera(cfg.templates, "equidistant")
+    e = template_camera(settings, "equidistant")
     assert e.fx == pytest.approx(24 / half)
 
 
