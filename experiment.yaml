@@ -12,84 +12,84 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: 9322c53486ac69096206953bf60c35a9131e1d8e6a4b93354e800154c468413a
+    code: 2def767ac53ae1f8cc07fe01e8f55f24faf7976ff9fce4c944d9511c9fbb2769
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: 9322c53486ac69096206953bf60c35a9131e1d8e6a4b93354e800154c468413a
+    code: 2def767ac53ae1f8cc07fe01e8f55f24faf7976ff9fce4c944d9511c9fbb2769
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: 9322c53486ac69096206953bf60c35a9131e1d8e6a4b93354e800154c468413a
+    code: 2def767ac53ae1f8cc07fe01e8f55f24faf7976ff9fce4c944d9511c9fbb2769
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: ecaa37fe2099b5ac6ab2ace533ab06aa0b21eb0ffecd4c4e20ca09e2d42e00cf
+    code: 632a926fe3e8008fb8b725d3e9aab874c4cd98a24f4f70650bcd76d9ed9aab73
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: ecaa37fe2099b5ac6ab2ace533ab06aa0b21eb0ffecd4c4e20ca09e2d42e00cf
+    code: 632a926fe3e8008fb8b725d3e9aab874c4cd98a24f4f70650bcd76d9ed9aab73
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: ecaa37fe2099b5ac6ab2ace533ab06aa0b21eb0ffecd4c4e20ca09e2d42e00cf
+    code: 632a926fe3e8008fb8b725d3e9aab874c4cd98a24f4f70650bcd76d9ed9aab73
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: dd97d068c82978a2b0e3979b2701621aeb8b78e3f7d884f3b4e488c1edf5de1a
+    code: 570a0660dbcb0e16e7c2d9debe2a899be3cd863c687639e3a7acd260f94482e5
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: dd97d068c82978a2b0e3979b2701621aeb8b78e3f7d884f3b4e488c1edf5de1a
+    code: 570a0660dbcb0e16e7c2d9debe2a899be3cd863c687639e3a7acd260f94482e5
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: dd97d068c82978a2b0e3979b2701621aeb8b78e3f7d884f3b4e488c1edf5de1a
+    code: 570a0660dbcb0e16e7c2d9debe2a899be3cd863c687639e3a7acd260f94482e5
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
+    code: 2364a55b8f4b352cea7d95b1dba08301064eb4b83942e4646c6cbaa47b5c9a2b
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
+    code: 2364a55b8f4b352cea7d95b1dba08301064eb4b83942e4646c6cbaa47b5c9a2b
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
+    code: 2364a55b8f4b352cea7d95b1dba08301064eb4b83942e4646c6cbaa47b5c9a2b
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
+    code: 2364a55b8f4b352cea7d95b1dba08301064eb4b83942e4646c6cbaa47b5c9a2b
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
+    code: 2364a55b8f4b352cea7d95b1dba08301064eb4b83942e4646c6cbaa47b5c9a2b
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 325cb5667ae29bbfafe9312599fbf707123cd4eaffa17a95db4cbadf02557807
+    code: 2364a55b8f4b352cea7d95b1dba08301064eb4b83942e4646c6cbaa47b5c9a2b
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
+    code: ff9da6de59464c401ce22e7986d403b39deb697a8f00d515251450fc169c2666
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
+    code: ff9da6de59464c401ce22e7986d403b39deb697a8f00d515251450fc169c2666
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
+    code: ff9da6de59464c401ce22e7986d403b39deb697a8f00d515251450fc169c2666
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
+    code: ff9da6de59464c401ce22e7986d403b39deb697a8f00d515251450fc169c2666
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
+    code: ff9da6de59464c401ce22e7986d403b39deb697a8f00d515251450fc169c2666
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: 6e647682515d8996de739e5ba6985a6ca49c75f51705a72f479974254daa3b26
+    code: ff9da6de59464c401ce22e7986d403b39deb697a8f00d515251450fc169c2666
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 1ddd6155930642e1ea34a0399aff0b071fe6d462030df18048e03dcd6287f516
+    code: 8d32d8efa0386d0cd5b709412db8264acc74a47e73286a8281bffee731548bbb
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 7a75819764648a6f22baa190e2a546ed435e79a1972fd183b3de92d3b9658fa9
+    code: 2d806bcc6d98151ae6eac54bbb94e0bde76a22b33bb4bc965660734151006cda
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 1ddd6155930642e1ea34a0399aff0b071fe6d462030df18048e03dcd6287f516
+    code: 8d32d8efa0386d0cd5b709412db8264acc74a47e73286a8281bffee731548bbb
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 7a75819764648a6f22baa190e2a546ed435e79a1972fd183b3de92d3b9658fa9
+    code: 2d806bcc6d98151ae6eac54bbb94e0bde76a22b33bb4bc965660734151006cda
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 1ddd6155930642e1ea34a0399aff0b071fe6d462030df18048e03dcd6287f516
+    code: 8d32d8efa0386d0cd5b709412db8264acc74a47e73286a8281bffee731548bbb
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 7a75819764648a6f22baa190e2a546ed435e79a1972fd183b3de92d3b9658fa9
+    code: 2d806bcc6d98151ae6eac54bbb94e0bde76a22b33bb4bc965660734151006cda
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: ccaa511a0a1b8bbd0b99b7db1a441b45066cd40f7644cc5b79ebe8724b63f46a
+    code: 629407ab1ba47a8eb4925d8f1395d9cffce7ad5442e9d3fae8c6e66d4888862e
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: d630b3faf85793ed290baf33b2f9f99e3ca78eed6cd17d398aa2d9a6fd789056
+    code: 732539255cdac888e70bd3231a94610f1065f9f734daf27df599d92dd31db3c0
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -456,4 +456,4 @@ leaderboard_masks:
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
-leaderboard_code: 32b0ebfc75658b00311b3a51226da073facc50430b1df63cecffdee6f2107dd1
+leaderboard_code: 5972cde8b51134fe1e1a62e87a9683c38118c7e7c5aa1313f8675dac263a950e

@@ -40,10 +40,9 @@ sys.path.insert(0, str(ROOT))
 from pipeline.masks import bboxes_plus1  # noqa: E402
 from pipeline.matching.detect import select_detections  # noqa: E402
 from pipeline.matching.scoring import TemplateBank, score_proposals  # noqa: E402
+from pipeline.models import build_from_yaml  # noqa: E402
 from pipeline.models.crops import make_crops  # noqa: E402
-from pipeline.models.descriptors.classical import ClassicalDescriptor  # noqa: E402
 from pipeline.models.segmenters.base import ImageContext  # noqa: E402
-from pipeline.models.segmenters.classical import ClassicalSegmenter  # noqa: E402
 
 
 def timeit(fn, device: str, repeat: int = 5, warmup: int = 1) -> float:
@@ -176,16 +175,19 @@ def main(argv: list[str]) -> int:
     boxes = bboxes_plus1(masks)
     # --- weight-free path (CPU, the demo's back-ends) -------------------------------------
     small = np.ascontiguousarray(img[::2, ::2][:480, :640])
-    seg = ClassicalSegmenter()
+    seg = build_from_yaml("segmentor", "classical")  # conf/segmentor/classical.yaml
     add("proposals", "classical", timeit(lambda: seg.propose(small, ImageContext(0, 0)), "cpu",
                                          args.repeat), "640x480, CPU")
     add("crops", f"make_crops x{args.proposals}",
         timeit(lambda: make_crops(img, masks, boxes, 224), "cpu", args.repeat),
         f"{args.width}x{args.height}, CPU (cv2)")
     crops, cmasks = make_crops(img, masks, boxes, 224)
-    cdesc = ClassicalDescriptor(device="cpu")
+    # the DAG's descriptor (conf/descriptor/classical.yaml: 112 px crops of 7 px cells)
+    cdesc = build_from_yaml("descriptor", "classical")
+    ccrops, ccmasks = make_crops(img, masks, boxes, cdesc.crop_size)
     add("descriptor", f"classical x{args.proposals}",
-        timeit(lambda: cdesc.describe(crops, cmasks), "cpu", args.repeat), "CPU")
+        timeit(lambda: cdesc.describe(ccrops, ccmasks), "cpu", args.repeat),
+        f"CPU, {cdesc.crop_size} px crops")
 
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
@@ -209,8 +211,6 @@ def main(argv: list[str]) -> int:
 
         # --- DINOv2 / DINOv3 + matching ---------------------------------------------------
         from pipeline.models.checkpoints import KNOWN_CHECKPOINTS
-        from pipeline.models.descriptors.dinov2 import Dinov2Descriptor
-        from pipeline.models.descriptors.dinov3 import Dinov3Descriptor
         from pipeline.models.random_checkpoints import dinov2_random_state, dinov3_random_state
 
         for name, dim in (("dinov2_vits14", 384), ("dinov2_vitb14", 768),
@@ -223,9 +223,8 @@ def main(argv: list[str]) -> int:
             path, official = weights(KNOWN_CHECKPOINTS[name].official_name, lambda n=name, v=v3:
                                      (dinov3_random_state if v else dinov2_random_state)(n))
             note = "official weights" if official else "random weights, exact architecture"
-            cls_ = Dinov3Descriptor if v3 else Dinov2Descriptor
-            desc = cls_(str(path), model=name, batch_size=args.proposals,
-                        device=dev if cuda else "cpu")
+            desc = build_from_yaml("descriptor", name, device=dev if cuda else "cpu",
+                                   checkpoint=str(path), batch_size=args.proposals)
             ct = torch.from_numpy(crops).to(desc.device)
             mt = torch.from_numpy(cmasks).to(desc.device)
             flops = count_flops(lambda d=desc, c=ct, m=mt: d.describe(c[:1], m[:1]))
@@ -247,11 +246,10 @@ def main(argv: list[str]) -> int:
         # --- SAM ViT-H ---------------------------------------------------------------------
         if cuda:
             from pipeline.models.random_checkpoints import sam_random_state
-            from pipeline.models.segmenters.sam import SamSegmenter
 
             path, official = weights("sam_vit_h_4b8939.pth", lambda: sam_random_state("vit_h"))
             note, kw = amg_weights(official)
-            sam = SamSegmenter(str(path), model_type="vit_h", device="cuda", **kw)
+            sam = build_from_yaml("segmentor", "sam", device="cuda", checkpoint=str(path), **kw)
             add("proposals", "SAM ViT-H AMG 32x32 @640w",
                 timeit(lambda: sam.propose(img, ImageContext(0, 0)), "cuda", 3), note)
             del sam
@@ -267,14 +265,13 @@ def main(argv: list[str]) -> int:
                     "skipped: no sam2 package (models extra)")
             else:
                 from pipeline.models.random_checkpoints import sam2_random_state
-                from pipeline.models.segmenters.sam2_amg import Sam2Segmenter
 
                 path, official = weights("sam2.1_hiera_large.pt",
                                          lambda: sam2_random_state("large"))
                 note, kw = amg_weights(official)
                 for amp in (None, "bf16"):
-                    s2 = Sam2Segmenter(str(path), model_size="large", device="cuda",
-                                       autocast=amp, **kw)
+                    s2 = build_from_yaml("segmentor", "sam2", device="cuda",
+                                         checkpoint=str(path), autocast=amp, **kw)
                     add("proposals", f"SAM 2.1 hiera-L AMG 32x32 @640w{' bf16' if amp else ''}",
                         timeit(lambda s2=s2: s2.propose(img, ImageContext(0, 0)), "cuda", 3),
                         note)
@@ -283,7 +280,6 @@ def main(argv: list[str]) -> int:
         else:
             add("proposals", "SAM 2.1 hiera-L AMG", None, "skipped: needs CUDA")
         # --- FastSAM -----------------------------------------------------------------------
-        from pipeline.models.segmenters.fastsam import FastSamSegmenter
         from pipeline.models.segmenters.yolo_seg import decode
 
         onnx_path = args.fastsam_onnx
@@ -301,24 +297,24 @@ def main(argv: list[str]) -> int:
         tdev = "cuda" if cuda else "cpu"
         note = f"{note}, runtime {fs_runtime}"
         try:
-            # random weights score every anchor ~0.01: conf 0 keeps the decode at max_det masks
+            # random weights score every anchor ~0.01: conf 0 keeps the decode at
+            # max_proposals masks
             conf = 0.0 if "random weights" in note else 0.25
-            fs = FastSamSegmenter(onnx_path, device="cuda" if cuda else "cpu", conf=conf,
-                                  max_det=200, runtime=fs_runtime)
+            fs = build_from_yaml("segmentor", "fastsam", device="cuda" if cuda else "cpu",
+                                 checkpoint=onnx_path, conf=conf, max_proposals=200,
+                                 runtime=fs_runtime)
         except (RuntimeError, ImportError) as e:  # no onnx2torch
             add("proposals", "FastSAM", None, f"skipped: {e}")
         else:
             out0, out1, lb = fs.raw(img)
             o0, o1 = torch.from_numpy(out0).to(tdev), torch.from_numpy(out1).to(tdev)
             add("proposals", "FastSAM decode (NMS + 200 masks)",
-                timeit(lambda: decode(o0, o1, lb, conf=conf, iou=0.9, max_det=200), tdev,
+                timeit(lambda: decode(o0, o1, lb, conf=conf, iou=0.9, max_proposals=200), tdev,
                        args.repeat), note)
             add("proposals", "FastSAM propose (graph + decode + to CPU)",
                 timeit(lambda: fs.propose(img, ImageContext(0, 0)), tdev, args.repeat), note)
 
         # --- YOLOE-seg (prompt-free) --------------------------------------------------------
-        from pipeline.models.segmenters.yoloe import YoloeSegmenter
-
         onnx_path = args.yoloe_onnx
         note = "YOLOE-11L-seg-pf ONNX"
         if not onnx_path:
@@ -329,14 +325,15 @@ def main(argv: list[str]) -> int:
             note = "test graph (4585 classes): decoding cost only"
         note = f"{note}, runtime {runtime}"
         try:
-            ye = YoloeSegmenter(onnx_path, device="cuda" if cuda else "cpu", runtime=runtime)
+            ye = build_from_yaml("segmentor", "yoloe", device="cuda" if cuda else "cpu",
+                                 checkpoint=onnx_path, runtime=runtime)
         except (RuntimeError, ImportError) as e:
             add("proposals", "YOLOE-seg", None, f"skipped: {e}")
         else:
             out0, out1, lb = ye.raw(img)
             o0, o1 = torch.from_numpy(out0).to(tdev), torch.from_numpy(out1).to(tdev)
             add("proposals", "YOLOE-seg decode (class NMS + 300 masks)",
-                timeit(lambda: decode(o0, o1, lb, conf=0.25, iou=0.7, max_det=300,
+                timeit(lambda: decode(o0, o1, lb, conf=0.25, iou=0.7, max_proposals=300,
                                       agnostic=False), tdev, args.repeat), note)
             add("proposals", "YOLOE-seg propose (graph + decode + to CPU)",
                 timeit(lambda: ye.propose(img, ImageContext(0, 0)), tdev, args.repeat), note)

@@ -11,7 +11,7 @@ model_name: fastsam_x        # fastsam_x | fastsam_s (for the missing-checkpoint
 imgsz: 640
 conf: 0.25
 iou: 0.9
-max_det: 200
+max_proposals: 200           # kept after NMS, best first (ultralytics' / CNOS's max_det)
 mask_threshold: 0.5
 num_masks: 32
 letterbox_fill: 114

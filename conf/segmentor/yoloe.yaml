@@ -7,7 +7,7 @@ model_name: yoloe_11l_pf     # yoloe_11s_pf | yoloe_11m_pf | yoloe_11l_pf (missi
 imgsz: 640
 conf: 0.25                   # best class confidence (prompt-free vocabulary, 4585 classes)
 iou: 0.7
-max_det: 300
+max_proposals: 300           # kept after NMS, best first (ultralytics' max_det)
 agnostic_nms: false          # false: NMS only within a class (ultralytics' default)
 mask_threshold: 0.5
 num_masks: 32

@@ -11,6 +11,6 @@ Nothing here imports torchvision, timm, segment-anything or onnxruntime at modul
 weight-free back-ends (classical, oracle) must run in an install without them.
 """
 
-from pipeline.models.build import build_descriptor, build_segmenter
+from pipeline.models.build import build_descriptor, build_from_yaml, build_segmenter
 
-__all__ = ["build_descriptor", "build_segmenter"]
+__all__ = ["build_descriptor", "build_from_yaml", "build_segmenter"]

@@ -13,9 +13,9 @@ from pipeline.engine import run_units
 from pipeline.engine.batching import simulate_oom_above
 from pipeline.matching.run import MatchSettings, match_image
 from pipeline.matching.scoring import TemplateBank
+from pipeline.models import build_from_yaml
 from pipeline.models.crops import make_crops
 from pipeline.models.describe import describe_object_templates
-from pipeline.models.descriptors.classical import ClassicalDescriptor
 from pipeline.models.segmenters.base import Proposals
 from pipeline.utils.files import write_json
 
@@ -36,7 +36,7 @@ SOURCE = "static"  # the template source the bank stands for (the paper's scorin
 
 
 def test_match_halves_the_proposal_batch_and_gives_the_same_detections():
-    desc = ClassicalDescriptor(device="cpu")
+    desc = build_from_yaml("descriptor", "classical")  # the DAG's: 112 px crops, 7 px cells
     img, props = _image_and_proposals()
     cls, pat, val = desc.describe(*make_crops(img, props.masks[:4], props.boxes_xywh[:4],
                                               desc.crop_size))
@@ -77,7 +77,7 @@ def test_template_descriptors_survive_oom_unchanged(tmp_path):
         cv2.imwrite(str(d / "mask" / f"{t:06d}.png"), m)
     write_json(d / "poses.json", {"templates": [
         {"template_id": t, "R": np.eye(3).tolist(), "t_mm": [0, 0, 500]} for t in range(5)]})
-    desc = ClassicalDescriptor(device="cpu")
+    desc = build_from_yaml("descriptor", "classical")  # the DAG's: 112 px crops, 7 px cells
     ref, _ = describe_object_templates(d, 1, desc)
     with simulate_oom_above(1):  # only single templates fit
         got, _ = describe_object_templates(d, 1, desc)

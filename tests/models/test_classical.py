@@ -10,10 +10,10 @@ import pytest
 import torch
 
 from pipeline.masks import box_iou_xywh
+from pipeline.models import build_from_yaml
 from pipeline.models.descriptors.classical import ClassicalDescriptor, describe_reference
 from pipeline.models.segmenters.base import ImageContext, Proposals, size_filter
 from pipeline.models.segmenters.classical import ClassicalSegmenter
-from pipeline.models.segmenters.oracle import OracleSegmenter
 from tests.matching.conftest import ABSENT_GROUPS
 
 
@@ -29,7 +29,7 @@ def _scene():
 
 def test_classical_segmenter_finds_whole_objects():
     img, gt = _scene()
-    seg = ClassicalSegmenter(work_size=320)
+    seg = build_from_yaml("segmentor", "classical")  # conf/segmentor/classical.yaml
     props = seg.propose(img, ImageContext(1, 0))
     assert 0 < len(props) <= 200
     assert box_iou_xywh(gt, props.boxes_xywh).max(axis=1).min() > 0.9
@@ -50,7 +50,8 @@ def test_size_filter_cnos_rule():
 
 
 def test_classical_descriptor_matches_loop_reference():
-    desc = ClassicalDescriptor(crop_size=28, patch_size=14, layout=2, shape_grid=4)
+    desc = build_from_yaml("descriptor", "classical", crop_size=28, patch_size=14, layout=2,
+                           shape_grid=4)
     rng = np.random.default_rng(1)
     crop = rng.random((3, 28, 28)).astype(np.float32)
     mask = np.zeros((28, 28), bool)
@@ -68,12 +69,13 @@ def test_classical_descriptor_matches_loop_reference():
 def test_classical_descriptor_discriminates_objects():
     from tests.matching.conftest import draw_object
 
-    desc = ClassicalDescriptor()
+    desc = build_from_yaml("descriptor", "classical")  # the DAG's crops: 112 px, 7 px cells
+    n = desc.crop_size
     crops, masks, labels = [], [], []
     for obj in (1, 2, 3):
         for s, a in ((1.0, 0.0), (1.4, 20.0)):
-            img = np.zeros((224, 224, 3), np.uint8)
-            m = draw_object(obj, img, 112, 112, s * 3, a)
+            img = np.zeros((n, n, 3), np.uint8)
+            m = draw_object(obj, img, n // 2, n // 2, s * 3 * n / 224, a)
             crops.append(img.transpose(2, 0, 1) / 255.0)
             masks.append(m)
             labels.append(obj)
@@ -103,11 +105,11 @@ def test_oracle_returns_visible_gt_masks():
     m = np.zeros((3, 50, 60), bool)
     m[0, 10:30, 10:40] = True
     m[2, 0:20, 0:20] = True  # m[1] is empty: skipped
-    seg = OracleSegmenter(min_visib_fract=0.0)
+    seg = build_from_yaml("segmentor", "oracle", min_visib_fract=0.0)
     p = seg.propose(np.zeros((50, 60, 3), np.uint8), ImageContext(1, 0, _FakeDataset(m, [1, 0,
                                                                                          .05])))
     assert len(p) == 2 and p.boxes_xywh.tolist() == [[10, 10, 30, 20], [0, 0, 20, 20]]
-    seg = OracleSegmenter(min_visib_fract=0.1)
+    seg = build_from_yaml("segmentor", "oracle", min_visib_fract=0.1)
     p = seg.propose(np.zeros((50, 60, 3), np.uint8), ImageContext(1, 0, _FakeDataset(m, [1, 0,
                                                                                          .05])))
     assert len(p) == 1

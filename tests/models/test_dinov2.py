@@ -9,9 +9,9 @@ import pytest
 import torch
 import torch.nn.functional as F
 
+from pipeline.models import build_from_yaml
 from pipeline.models.descriptors.dinov2 import (
     DINOV2_ARCHS,
-    Dinov2Descriptor,
     convert_official_state_dict,
     load_dinov2,
     resample_pos_embed,
@@ -90,8 +90,8 @@ def test_descriptor_tokens_equal_the_reference_with_its_offset(tmp_path, offset)
     sd = dinov2_random_state("dinov2_vits14")
     path = tmp_path / "dinov2_vits14_pretrain.pth"
     torch.save(sd, path)
-    desc = Dinov2Descriptor(str(path), model="dinov2_vits14", batch_size=2,
-                            interpolate_offset=offset)
+    desc = build_from_yaml("descriptor", "dinov2_vits14", checkpoint=str(path),
+                           model="dinov2_vits14", batch_size=2, interpolate_offset=offset)
     x = torch.rand(2, 3, 224, 224, generator=torch.Generator().manual_seed(1))
     with torch.no_grad():
         ref = reference_forward(sd, (x - IMAGENET_MEAN) / IMAGENET_STD, 6,
@@ -108,7 +108,8 @@ def test_vits14_official_file_loads_and_matches_reference_forward(tmp_path):
     sd = dinov2_random_state("dinov2_vits14")
     path = tmp_path / "dinov2_vits14_pretrain.pth"
     torch.save(sd, path)
-    desc = Dinov2Descriptor(str(path), model="dinov2_vits14", batch_size=2)
+    desc = build_from_yaml("descriptor", "dinov2_vits14", checkpoint=str(path),
+                           model="dinov2_vits14", batch_size=2)
     assert (desc.crop_size, desc.grid, desc.dim) == (224, 16, 384)
     v = check_describe(desc, sd, reference_forward, 6, 1, np.random.default_rng(0))
     # valid patches: rows 20..119 -> patch rows 2..7 fully (14 * 2 = 28 > 20 ... 8 * 14 = 112)

@@ -13,9 +13,9 @@ import pytest
 import torch
 import torch.nn.functional as F
 
+from pipeline.models import build_from_yaml
 from pipeline.models.descriptors.dinov3 import (
     DINOV3_ARCHS,
-    Dinov3Descriptor,
     convert_official_state_dict,
     load_dinov3,
 )
@@ -67,14 +67,16 @@ def test_vits16_official_file_loads_and_matches_reference_forward(tmp_path):
     sd = dinov3_random_state("dinov3_vits16")
     path = tmp_path / "dinov3_vits16_pretrain_lvd1689m-08c60483.pth"
     torch.save(sd, path)
-    desc = Dinov3Descriptor(str(path), model="dinov3_vits16", batch_size=2)
+    desc = build_from_yaml("descriptor", "dinov3_vits16", checkpoint=str(path),
+                           model="dinov3_vits16", batch_size=2)
     assert (desc.crop_size, desc.grid, desc.dim) == (224, 14, 384)
     rng = np.random.default_rng(0)
     v = check_describe(desc, sd, reference_forward, 6, 5, rng)  # CLS + 4 registers first
     # valid patches of 16 px: rows 20..119 -> patch rows 2..6 fully (32 ... 112), cols 30..199
     assert v[2:7, 2:12].all() and not v[0].any() and not v[:, 13].any()
     # a 256 px crop gives DINOv2's 16 x 16 grid; the RoPE adapts, no weights change
-    d256 = Dinov3Descriptor(str(path), model="dinov3_vits16", crop_size=256)
+    d256 = build_from_yaml("descriptor", "dinov3_vits16", checkpoint=str(path),
+                           model="dinov3_vits16", crop_size=256)
     c256 = rng.random((1, 3, 256, 256)).astype(np.float32)
     cls2, p2, _ = d256.describe(c256, np.ones((1, 256, 256), bool))
     with torch.no_grad():
@@ -136,4 +138,5 @@ def test_wrong_or_missing_checkpoint(tmp_path):
     with pytest.raises(RuntimeError, match="storage_tokens"):
         load_dinov3("dinov3_vits16", str(tmp_path / "v2.pth"))
     with pytest.raises(ValueError, match="multiple of 16"):
-        Dinov3Descriptor(str(tmp_path / "s.pth"), model="dinov3_vits16", crop_size=224 + 14)
+        build_from_yaml("descriptor", "dinov3_vits16", checkpoint=str(tmp_path / "s.pth"),
+                        model="dinov3_vits16", crop_size=224 + 14)

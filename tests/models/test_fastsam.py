@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import torch
 
+from pipeline.models import build_from_yaml
 from pipeline.models.checkpoints import MissingCheckpointError
 from pipeline.models.segmenters.base import ImageContext
 from pipeline.models.segmenters.yolo_seg import decode, letterbox, to_input
@@ -49,7 +50,7 @@ def test_decode_handmade_outputs():
     _, lb = letterbox(img, 640)
     out0, protos = _handmade()
     det = decode(torch.from_numpy(out0), torch.from_numpy(protos), lb, conf=0.25, iou=0.9,
-                 max_det=200)
+                 max_proposals=200)
     assert det.scores.tolist() == pytest.approx([0.9, 0.6])
     # letterbox box (160, 240, 480, 400) -> image (50, 25, 150, 75)
     np.testing.assert_allclose(det.boxes_xyxy[0].numpy(), [50, 25, 150, 75], atol=1e-4)
@@ -62,15 +63,14 @@ def test_decode_handmade_outputs():
     ys, xs = np.nonzero(m1)
     assert xs.min() == 19 and abs(xs.max() - 62) <= 1 and (ys.min(), ys.max()) == (35, 65)
     det1 = decode(torch.from_numpy(out0), torch.from_numpy(protos), lb, conf=0.25, iou=0.9,
-                  max_det=1)
+                  max_proposals=1)
     assert len(det1.scores) == 1
 
 
 def test_fastsam_onnx_end_to_end(fastsam_like_onnx):
-    from pipeline.models.segmenters.fastsam import FastSamSegmenter
 
-    seg = FastSamSegmenter(str(fastsam_like_onnx), conf=0.5, iou=0.9, max_det=50,
-                           intra_op_threads=1, box_source="mask")
+    seg = build_from_yaml("segmentor", "fastsam", checkpoint=str(fastsam_like_onnx), conf=0.5,
+                          iou=0.9, max_proposals=50, intra_op_threads=1, box_source="mask")
     rng = np.random.default_rng(0)
     img = rng.integers(0, 255, (300, 400, 3)).astype(np.uint8)
     out0, out1, lb = seg.raw(img)
@@ -78,7 +78,7 @@ def test_fastsam_onnx_end_to_end(fastsam_like_onnx):
     props = seg.propose(img, ImageContext(1, 0))
     assert props.masks.shape[1:] == (300, 400) and 0 < len(props) <= 50
     ref = decode(torch.from_numpy(out0), torch.from_numpy(out1), lb, conf=0.5, iou=0.9,
-                 max_det=50)
+                 max_proposals=50)
     assert len(props) <= len(ref.scores)
     # every proposal's mask lies inside its decoded box, its box is the mask's tight box
     for m, b in zip(props.masks, props.boxes_xywh, strict=True):
@@ -93,30 +93,31 @@ def test_fastsam_onnx_end_to_end(fastsam_like_onnx):
 
 def test_fastsam_errors(tmp_path):
     from pipeline.models.random_checkpoints import build_yolov8_seg_onnx
-    from pipeline.models.segmenters.fastsam import FastSamSegmenter
 
     with pytest.raises(MissingCheckpointError, match="segmentor.checkpoint.*FastSAM-x"):
-        FastSamSegmenter(str(tmp_path / "nope.onnx"))
+        build_from_yaml("segmentor", "fastsam", checkpoint=str(tmp_path / "nope.onnx"))
     bad = build_yolov8_seg_onnx(tmp_path / "bad.onnx", size=320, output_names=("boxes", "protos"))
     with pytest.raises(RuntimeError, match="outputs"):
-        FastSamSegmenter(str(bad), imgsz=320)
+        build_from_yaml("segmentor", "fastsam", checkpoint=str(bad), imgsz=320)
     ok = build_yolov8_seg_onnx(tmp_path / "s320.onnx", size=320)
     with pytest.raises(ValueError, match="imgsz 320"):
-        FastSamSegmenter(str(ok), imgsz=640)
+        build_from_yaml("segmentor", "fastsam", checkpoint=str(ok), imgsz=640)
     with pytest.raises(RuntimeError, match="CUDAExecutionProvider|onnxruntime-gpu"):
         import onnxruntime as ort
 
         if "CUDAExecutionProvider" in ort.get_available_providers():
             pytest.skip("CUDA provider present: the missing-provider error cannot be shown")
-        FastSamSegmenter(str(ok), imgsz=320, device="cuda", runtime="onnxruntime")
+        build_from_yaml("segmentor", "fastsam", checkpoint=str(ok), imgsz=320, device="cuda",
+                        runtime="onnxruntime")
     with pytest.raises(ValueError, match="segmentor.runtime"):
-        FastSamSegmenter(str(ok), imgsz=320, runtime="tensorrt")
+        build_from_yaml("segmentor", "fastsam", checkpoint=str(ok), imgsz=320, runtime="tensorrt")
     with pytest.raises(RuntimeError, match="outputs"):  # the torch runtime checks the same
-        FastSamSegmenter(str(bad), imgsz=320, runtime="torch")
+        build_from_yaml("segmentor", "fastsam", checkpoint=str(bad), imgsz=320, runtime="torch")
     with pytest.raises(ValueError, match="imgsz 320"):
-        FastSamSegmenter(str(ok), imgsz=640, runtime="torch")
+        build_from_yaml("segmentor", "fastsam", checkpoint=str(ok), imgsz=640, runtime="torch")
     with pytest.raises(ValueError, match="autocast"):
-        FastSamSegmenter(str(ok), imgsz=320, runtime="torch", autocast="int8")
+        build_from_yaml("segmentor", "fastsam", checkpoint=str(ok), imgsz=320, runtime="torch",
+                        autocast="int8")
 
 
 def _images():
@@ -143,12 +144,12 @@ def _assert_same_proposals(p, q):
 
 
 def test_fastsam_torch_runtime_matches_onnxruntime(fastsam_like_onnx):
-    from pipeline.models.segmenters.fastsam import FastSamSegmenter
 
-    kw = dict(conf=0.5, iou=0.9, max_det=50)
-    ort_seg = FastSamSegmenter(str(fastsam_like_onnx), runtime="onnxruntime",
-                               intra_op_threads=1, **kw)
-    torch_seg = FastSamSegmenter(str(fastsam_like_onnx), runtime="torch", **kw)
+    kw = dict(conf=0.5, iou=0.9, max_proposals=50)
+    ort_seg = build_from_yaml("segmentor", "fastsam", checkpoint=str(fastsam_like_onnx),
+                              runtime="onnxruntime", intra_op_threads=1, **kw)
+    torch_seg = build_from_yaml("segmentor", "fastsam", checkpoint=str(fastsam_like_onnx),
+                                runtime="torch", **kw)
     assert (ort_seg.runtime, torch_seg.runtime) == ("onnxruntime", "torch")
     for img in _images():
         a, b = ort_seg.raw(img), torch_seg.raw(img)
@@ -255,28 +256,30 @@ def test_fastsam_runtime_auto(monkeypatch, fastsam_like_onnx):
 
     cfg = load_config(["segmentor=fastsam"])
     assert cfg.segmentor.runtime == "auto" and cfg.segmentor.autocast is None
-    assert fastsam.FastSamSegmenter(str(fastsam_like_onnx)).runtime == "onnxruntime"
+    assert build_from_yaml("segmentor", "fastsam",
+                           checkpoint=str(fastsam_like_onnx)).runtime == "onnxruntime"
 
 
 def test_fastsam_torch_runtime_needs_onnx2torch(monkeypatch, fastsam_like_onnx):
-    from pipeline.models.segmenters.fastsam import FastSamSegmenter
 
     monkeypatch.setitem(sys.modules, "onnx2torch", None)  # import fails as if not installed
     with pytest.raises(ImportError, match=r"onnx2torch.*models extra"):
-        FastSamSegmenter(str(fastsam_like_onnx), runtime="torch")
+        build_from_yaml("segmentor", "fastsam", checkpoint=str(fastsam_like_onnx), runtime="torch")
     with pytest.warns(UserWarning, match="runtime=torch only"):  # ORT is unaffected
-        FastSamSegmenter(str(fastsam_like_onnx), runtime="onnxruntime", autocast="bf16")
+        build_from_yaml("segmentor", "fastsam", checkpoint=str(fastsam_like_onnx),
+                        runtime="onnxruntime", autocast="bf16")
 
 
 @pytest.mark.gpu
 @pytest.mark.skipif(not torch.cuda.is_available(), reason="needs a CUDA device")
 def test_fastsam_torch_runtime_cuda_matches_cpu_onnxruntime(fastsam_like_onnx, monkeypatch):
-    from pipeline.models.segmenters.fastsam import FastSamSegmenter
 
     monkeypatch.setattr(torch.backends.cudnn, "allow_tf32", False)  # compare float32 to float32
-    kw = dict(conf=0.5, iou=0.9, max_det=50)
-    ref = FastSamSegmenter(str(fastsam_like_onnx), runtime="onnxruntime", device="cpu", **kw)
-    seg = FastSamSegmenter(str(fastsam_like_onnx), runtime="torch", device="cuda", **kw)
+    kw = dict(conf=0.5, iou=0.9, max_proposals=50)
+    ref = build_from_yaml("segmentor", "fastsam", checkpoint=str(fastsam_like_onnx),
+                          runtime="onnxruntime", device="cpu", **kw)
+    seg = build_from_yaml("segmentor", "fastsam", checkpoint=str(fastsam_like_onnx),
+                          runtime="torch", device="cuda", **kw)
     assert next(seg.graph.module.parameters()).is_cuda
     for img in _images():
         a, b = ref.raw(img), seg.raw(img)
@@ -287,8 +290,8 @@ def test_fastsam_torch_runtime_cuda_matches_cpu_onnxruntime(fastsam_like_onnx, m
         assert (p.masks != q.masks).mean() < 1e-4  # a logit at the threshold may flip
         np.testing.assert_allclose(p.scores, q.scores, atol=1e-4)
     # bf16 autocast runs and gives float32 outputs of the same shape
-    amp = FastSamSegmenter(str(fastsam_like_onnx), runtime="torch", device="cuda",
-                           autocast="bf16", **kw)
+    amp = build_from_yaml("segmentor", "fastsam", checkpoint=str(fastsam_like_onnx),
+                          runtime="torch", device="cuda", autocast="bf16", **kw)
     out0, out1, _ = amp.raw(_images()[0])
     assert out0.dtype == np.float32 and out0.shape == (1, 37, 8400)
 
@@ -353,7 +356,7 @@ def test_decode_equals_ultralytics_84_geometry(hw):
     out0[0, 5:, idx] = rng.normal(size=(k, 32))
     protos = rng.normal(size=(1, 32, 160, 160)).astype(np.float32)
     det = decode(torch.from_numpy(out0), torch.from_numpy(protos), lb, conf=0.25, iou=0.99,
-                 max_det=200)
+                 max_proposals=200)
     order = idx[np.argsort(-out0[0, 4, idx], kind="stable")]
     assert len(det.scores) == k
     ref_b, ref_m = ul84_decode_geometry(out0, protos, h, w, 640, order)
@@ -366,17 +369,18 @@ def test_fastsam_boxes_and_channel_quirk(fastsam_like_onnx):
     ``Detections`` does, in BOP's +1 convention; ``mask``: the masks' tight boxes. The
     ``cnos_bgr_quirk`` reverses the channels the graph gets (off by default)."""
     from pipeline.masks import bboxes_plus1
-    from pipeline.models.segmenters.fastsam import FastSamSegmenter, integer_boxes_xywh
+    from pipeline.models.segmenters.fastsam import integer_boxes_xywh
     from pipeline.models.segmenters.yolo_seg import decode as decode_
 
-    seg = FastSamSegmenter(str(fastsam_like_onnx), imgsz=640, conf=0.0, iou=0.9,
-                           min_box_frac=0.0, min_mask_frac=0.0, runtime="onnxruntime")
+    seg = build_from_yaml("segmentor", "fastsam", checkpoint=str(fastsam_like_onnx), imgsz=640,
+                          conf=0.0, iou=0.9, min_box_frac=0.0, min_mask_frac=0.0,
+                          runtime="onnxruntime")
     assert seg.box_source == "regressed" and not seg.cnos_bgr_quirk
     rng = np.random.default_rng(1)
     img = rng.integers(0, 255, (300, 400, 3)).astype(np.uint8)
     props = seg.propose(img, ImageContext(1, 0))
     out0, out1, lb = seg._graph(img)
-    det = decode_(out0, out1, lb, conf=0.0, iou=0.9, max_det=seg.max_det)
+    det = decode_(out0, out1, lb, conf=0.0, iou=0.9, max_proposals=seg.max_proposals)
     b = det.boxes_xyxy.numpy().astype(np.int64)  # torch .long(): truncation (boxes >= 0)
     want = np.stack([b[:, 0], b[:, 1], b[:, 2] - b[:, 0] + 1, b[:, 3] - b[:, 1] + 1], 1)
     nonempty = np.flatnonzero(det.masks.numpy().any(axis=(1, 2)))  # the size filter's > 0
@@ -444,7 +448,6 @@ def test_fastsam_x_architecture_random_weights_both_runtimes(tmp_path):
     import importlib.util
     from pathlib import Path
 
-    from pipeline.models.segmenters.fastsam import FastSamSegmenter
 
     root = Path(__file__).resolve().parents[2]
     spec = importlib.util.spec_from_file_location("bench_inference",
@@ -453,9 +456,10 @@ def test_fastsam_x_architecture_random_weights_both_runtimes(tmp_path):
     spec.loader.exec_module(bench)
     path = bench.random_weights_onnx(root / "tests" / "models" / "assets" / "fastsam_x_arch.onnx",
                                      tmp_path / "fastsam_x.onnx")
-    kw = dict(conf=0.0, iou=0.9, max_det=50)  # random weights score every anchor ~0.01
-    ort_seg = FastSamSegmenter(str(path), runtime="onnxruntime", intra_op_threads=1, **kw)
-    torch_seg = FastSamSegmenter(str(path), runtime="torch", **kw)
+    kw = dict(conf=0.0, iou=0.9, max_proposals=50)  # random weights score every anchor ~0.01
+    ort_seg = build_from_yaml("segmentor", "fastsam", checkpoint=str(path), runtime="onnxruntime",
+                              intra_op_threads=1, **kw)
+    torch_seg = build_from_yaml("segmentor", "fastsam", checkpoint=str(path), runtime="torch", **kw)
     img = _images()[0]
     a, b = ort_seg.raw(img), torch_seg.raw(img)
     assert a[0].shape == (1, 37, 8400) and a[1].shape == (1, 32, 160, 160)

@@ -10,10 +10,11 @@ import pytest
 import torch
 
 from pipeline.masks import bboxes_plus1
+from pipeline.models import build_from_yaml
 from pipeline.models.checkpoints import MissingCheckpointError
 from pipeline.models.random_checkpoints import sam_random_state
 from pipeline.models.segmenters.base import ImageContext, Proposals, size_filter
-from pipeline.models.segmenters.sam import SamSegmenter, load_sam
+from pipeline.models.segmenters.sam import load_sam
 
 
 @pytest.fixture(scope="module")
@@ -33,9 +34,10 @@ def test_vit_b_loader_equals_library_loader_and_amg_runs(vit_b_file):
         assert torch.equal(v, ref[k]), k
     assert torch.equal(ours.pixel_mean, lib.pixel_mean) and torch.equal(ours.pixel_std,
                                                                         lib.pixel_std)
-    seg = SamSegmenter(str(vit_b_file), model_type="vit_b", points_per_side=2,
-                       points_per_batch=4, pred_iou_thresh=0.0, stability_score_thresh=0.0,
-                       resize_width=160, min_box_frac=0.05, min_mask_frac=3e-4)
+    seg = build_from_yaml("segmentor", "sam", checkpoint=str(vit_b_file), model_type="vit_b",
+                          points_per_side=2, points_per_batch=4, pred_iou_thresh=0.0,
+                          stability_score_thresh=0.0, resize_width=160, min_box_frac=0.05,
+                          min_mask_frac=3e-4)
     # what segment-anything's generator is given and gives back (one ViT-B pass: ~1 min)
     seen: dict = {}
     generate = seg.amg.generate
@@ -104,8 +106,8 @@ class _Generator:
 
 
 def test_propose_resizes_filters_and_sorts_the_generator_masks(vit_b_file):
-    seg = SamSegmenter(str(vit_b_file), model_type="vit_b", resize_width=80, min_box_frac=0.2,
-                       min_mask_frac=0.01)
+    seg = build_from_yaml("segmentor", "sam", checkpoint=str(vit_b_file), model_type="vit_b",
+                          resize_width=80, min_box_frac=0.2, min_mask_frac=0.01)
 
     def rec(iou, *boxes):  # a work-resolution (48 x 80) mask of the given row/col ranges
         m = np.zeros((48, 80), bool)

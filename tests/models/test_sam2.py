@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 import torch
 
+from pipeline.models import build_from_yaml
 from pipeline.models.checkpoints import MissingCheckpointError
 from pipeline.models.segmenters.base import ImageContext
 
@@ -22,7 +23,6 @@ if importlib.util.find_spec("sam2") is None:
 from pipeline.models.random_checkpoints import sam2_random_state  # noqa: E402
 from pipeline.models.segmenters.sam2_amg import (  # noqa: E402
     SAM2_SIZES,
-    Sam2Segmenter,
     load_sam2,
 )
 
@@ -74,8 +74,8 @@ def _amg_parity(tiny_file, iou_thr, stab_thr):
 
     kw = dict(points_per_side=4, points_per_batch=8, pred_iou_thresh=iou_thr,
               stability_score_thresh=stab_thr, box_nms_thresh=0.7, **RANDOM_NET)
-    seg = Sam2Segmenter(str(tiny_file), model_size="tiny", resize_width=None, min_box_frac=0.0,
-                        min_mask_frac=0.0, **kw)
+    seg = build_from_yaml("segmentor", "sam2", checkpoint=str(tiny_file), model_size="tiny",
+                          resize_width=None, min_box_frac=0.0, min_mask_frac=0.0, **kw)
     img = _image()
     with torch.inference_mode():
         masks, iou, stab = seg.generate(img)
@@ -98,9 +98,10 @@ def test_device_amg_equals_library_generator(tiny_file):
 
 
 def test_propose_resizes_filters_and_sorts(tiny_file):
-    seg = Sam2Segmenter(str(tiny_file), model_size="tiny", points_per_side=4,
-                        points_per_batch=16, pred_iou_thresh=0.0, stability_score_thresh=0.0,
-                        resize_width=80, min_box_frac=0.05, min_mask_frac=3e-4, **RANDOM_NET)
+    seg = build_from_yaml("segmentor", "sam2", checkpoint=str(tiny_file), model_size="tiny",
+                          points_per_side=4, points_per_batch=16, pred_iou_thresh=0.0,
+                          stability_score_thresh=0.0, resize_width=80, min_box_frac=0.05,
+                          min_mask_frac=3e-4, **RANDOM_NET)
     img = _image(120, 160)
     props = seg.propose(img, ImageContext(1, 0))
     assert props.masks.shape[1:] == (120, 160) and len(props) > 0
@@ -126,9 +127,10 @@ def test_propose_resizes_filters_and_sorts(tiny_file):
     np.testing.assert_allclose(ref.scores, props.scores)
     gray = seg.propose(img[..., 0], ImageContext(1, 0))
     assert gray.masks.shape[1:] == (120, 160)
-    one = Sam2Segmenter(str(tiny_file), model_size="tiny", points_per_side=4,
-                        pred_iou_thresh=0.0, stability_score_thresh=0.0, resize_width=80,
-                        max_proposals=1, **RANDOM_NET).propose(img, ImageContext(1, 0))
+    one = build_from_yaml("segmentor", "sam2", checkpoint=str(tiny_file), model_size="tiny",
+                          points_per_side=4, pred_iou_thresh=0.0, stability_score_thresh=0.0,
+                          resize_width=80, max_proposals=1,
+                          **RANDOM_NET).propose(img, ImageContext(1, 0))
     assert len(one) == 1 and one.scores[0] == props.scores[0]
 
 
@@ -162,10 +164,12 @@ def test_sam2_errors(tmp_path, tiny_file):
     with pytest.raises(RuntimeError, match="'model' state dict"):
         load_sam2("tiny", str(tmp_path / "bare.pt"))
     with pytest.raises(ValueError, match="autocast"):
-        Sam2Segmenter(str(tiny_file), model_size="tiny", autocast="fp8")
+        build_from_yaml("segmentor", "sam2", checkpoint=str(tiny_file), model_size="tiny",
+                        autocast="fp8")
     if not torch.cuda.is_available():
         with pytest.raises(RuntimeError, match="no CUDA"):
-            Sam2Segmenter(str(tiny_file), model_size="tiny", device="cuda")
+            build_from_yaml("segmentor", "sam2", checkpoint=str(tiny_file), model_size="tiny",
+                            device="cuda")
 
 
 @pytest.mark.gpu
@@ -175,13 +179,14 @@ def test_sam2_cuda_matches_cpu(tiny_file, monkeypatch):
     monkeypatch.setattr(torch.backends.cudnn, "allow_tf32", False)
     kw = dict(model_size="tiny", points_per_side=8, points_per_batch=64, pred_iou_thresh=0.0,
               stability_score_thresh=0.0, resize_width=160, **RANDOM_NET)
-    cpu = Sam2Segmenter(str(tiny_file), device="cpu", **kw)
-    gpu = Sam2Segmenter(str(tiny_file), device="cuda", **kw)
+    cpu = build_from_yaml("segmentor", "sam2", checkpoint=str(tiny_file), device="cpu", **kw)
+    gpu = build_from_yaml("segmentor", "sam2", checkpoint=str(tiny_file), device="cuda", **kw)
     img = _image(240, 320)
     p, q = cpu.propose(img, ImageContext(1, 0)), gpu.propose(img, ImageContext(1, 0))
     assert abs(len(p) - len(q)) <= max(1, len(p) // 20)  # NMS ties may flip
     n = min(len(p), len(q), 5)
     np.testing.assert_allclose(p.scores[:n], q.scores[:n], atol=1e-3)
-    amp = Sam2Segmenter(str(tiny_file), device="cuda", autocast="bf16", **kw)
+    amp = build_from_yaml("segmentor", "sam2", checkpoint=str(tiny_file), device="cuda",
+                          autocast="bf16", **kw)
     r = amp.propose(img, ImageContext(1, 0))
     assert r.masks.shape[1:] == (240, 320) and r.scores.dtype == np.float32

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 import torch
 
+from pipeline.models import build_from_yaml
 from pipeline.models.checkpoints import MissingCheckpointError
 from pipeline.models.segmenters.base import ImageContext
 from pipeline.models.segmenters.yolo_seg import decode, letterbox
@@ -27,9 +28,9 @@ def _image(seed=0):
 
 
 def test_yoloe_onnx_end_to_end(yoloe_like_onnx):
-    from pipeline.models.segmenters.yoloe import YoloeSegmenter
 
-    seg = YoloeSegmenter(str(yoloe_like_onnx), intra_op_threads=1, max_det=100)
+    seg = build_from_yaml("segmentor", "yoloe", checkpoint=str(yoloe_like_onnx), intra_op_threads=1,
+                          max_proposals=100)
     img = _image()
     out0, out1, lb = seg.raw(img)
     assert out0.shape == (1, 4 + NC + 32, 8400) and out1.shape == (1, 32, 160, 160)
@@ -41,16 +42,17 @@ def test_yoloe_onnx_end_to_end(yoloe_like_onnx):
         assert (xs.min(), ys.min(), xs.max() - xs.min() + 1, ys.max() - ys.min() + 1) == tuple(b)
     # class-aware NMS (ultralytics' default) keeps at least what the class-agnostic one keeps
     o0, o1 = torch.from_numpy(out0), torch.from_numpy(out1)
-    aware = decode(o0, o1, lb, conf=0.25, iou=0.7, max_det=10_000, agnostic=False)
-    agn = decode(o0, o1, lb, conf=0.25, iou=0.7, max_det=10_000, agnostic=True)
+    aware = decode(o0, o1, lb, conf=0.25, iou=0.7, max_proposals=10_000, agnostic=False)
+    agn = decode(o0, o1, lb, conf=0.25, iou=0.7, max_proposals=10_000, agnostic=True)
     assert len(aware.scores) > len(agn.scores) > 0
     labels = o0[0, 4:4 + NC].argmax(0)
     assert len(set(labels.tolist())) > 10  # the best class varies between anchors
     # the max mask-size filter drops large masks, never adds
     frac = props.masks.reshape(len(props), -1).mean(1)
     thr = float(np.sort(frac)[-1]) * 0.999  # below the largest mask's area fraction
-    small = YoloeSegmenter(str(yoloe_like_onnx), intra_op_threads=1, max_det=100,
-                           max_mask_frac=thr).propose(img, ImageContext(1, 0))
+    small = build_from_yaml("segmentor", "yoloe", checkpoint=str(yoloe_like_onnx),
+                            intra_op_threads=1, max_proposals=100,
+                            max_mask_frac=thr).propose(img, ImageContext(1, 0))
     assert len(small) == int((frac <= thr).sum()) < len(props)
     assert (small.masks.reshape(len(small), -1).mean(1) <= thr).all()
     # the FastSAM graph (nc = 1) still decodes: class-aware equals agnostic there
@@ -77,11 +79,12 @@ def test_class_aware_nms_handmade():
 
 
 def test_yoloe_torch_runtime_matches_onnxruntime(yoloe_like_onnx):
-    from pipeline.models.segmenters.yoloe import YoloeSegmenter
 
-    kw = dict(max_det=100)
-    a = YoloeSegmenter(str(yoloe_like_onnx), runtime="onnxruntime", intra_op_threads=1, **kw)
-    b = YoloeSegmenter(str(yoloe_like_onnx), runtime="torch", **kw)
+    kw = dict(max_proposals=100)
+    a = build_from_yaml("segmentor", "yoloe", checkpoint=str(yoloe_like_onnx),
+                        runtime="onnxruntime", intra_op_threads=1, **kw)
+    b = build_from_yaml("segmentor", "yoloe", checkpoint=str(yoloe_like_onnx), runtime="torch",
+                        **kw)
     img = _image(1)
     ra, rb = a.raw(img), b.raw(img)
     np.testing.assert_allclose(ra[0], rb[0], atol=1e-4, rtol=1e-5)
@@ -102,19 +105,20 @@ def test_yoloe_from_config_and_errors(tmp_path, yoloe_like_onnx):
                        "segmentor.intra_op_threads=1"])
     seg = build_segmenter(cfg.segmentor, cfg.device)
     assert isinstance(seg, YoloeSegmenter) and seg.name == "yoloe" and not seg.agnostic
-    assert (seg.conf, seg.iou, seg.max_det, seg.max_mask_frac) == (0.25, 0.7, 300, 1.0)
+    assert (seg.conf, seg.iou, seg.max_proposals, seg.max_mask_frac) == (0.25, 0.7, 300, 1.0)
     assert method_name(cfg) == "gfreedet-yoloe"
     with pytest.raises(MissingCheckpointError, match=r"segmentor.checkpoint.*"
                        r"yoloe-11l-seg-pf.onnx.*ultralytics/assets.*export_yoloe_onnx.py"):
-        YoloeSegmenter(str(tmp_path / "nope.onnx"))
+        build_from_yaml("segmentor", "yoloe", checkpoint=str(tmp_path / "nope.onnx"))
     with pytest.raises(ValueError, match="model_name"):
-        YoloeSegmenter(str(yoloe_like_onnx), model_name="yoloe_11x_pf")
+        build_from_yaml("segmentor", "yoloe", checkpoint=str(yoloe_like_onnx),
+                        model_name="yoloe_11x_pf")
     with pytest.raises(ValueError, match="max_mask_frac"):
-        YoloeSegmenter(str(yoloe_like_onnx), max_mask_frac=0.0)
+        build_from_yaml("segmentor", "yoloe", checkpoint=str(yoloe_like_onnx), max_mask_frac=0.0)
     bad = build_yolov8_seg_onnx(tmp_path / "bad.onnx", size=320, nc=5,
                                 output_names=("boxes", "protos"))
     with pytest.raises(RuntimeError, match="export_yoloe_onnx.py"):
-        YoloeSegmenter(str(bad), imgsz=320)
+        build_from_yaml("segmentor", "yoloe", checkpoint=str(bad), imgsz=320)
 
 
 def test_export_script_checks_the_interface(tmp_path, yoloe_like_onnx):

@@ -65,28 +65,29 @@ class ClassicalDescriptor(Descriptor):
 
     def __init__(
         self,
-        crop_size: int = 224,
-        patch_size: int = 14,
-        hue_bins: int = 12,
-        sat_bins: int = 4,
-        value_bins: int = 8,
-        orient_bins: int = 8,
-        layout: int = 4,
-        w_colour: float = 1.0,
-        w_layout: float = 1.0,
-        w_hog: float = 1.0,
-        w_shape: float = 0.0,
-        shape_grid: int = 8,
-        valid_thresh: float = 0.5,
-        batch_size: int = 32,
-        crop_fill: int = 0,
-        crop_style: str = "cnos",
+        *,
+        crop_size: int,
+        patch_size: int,
+        hue_bins: int,
+        sat_bins: int,
+        value_bins: int,
+        orient_bins: int,
+        layout: int,
+        w_colour: float,
+        w_layout: float,
+        w_hog: float,
+        w_shape: float,
+        shape_grid: int,
+        valid_thresh: float,
+        batch_size: int,
+        crop_fill: int,
+        crop_style: str,
         device: str = "cpu",
     ) -> None:
         """
         Args:
             crop_size: crop side S (pixels); must be a multiple of patch_size.
-            patch_size: cell side (pixels); the grid is S / patch_size (16 at 224 / 14).
+            patch_size: cell side (pixels); the grid is S / patch_size (16 at 112 / 7).
             hue_bins: hue histogram bins (saturation-weighted).
             sat_bins: saturation histogram bins.
             value_bins: value (brightness) histogram bins.

@@ -131,33 +131,33 @@ class Dinov2Descriptor(Descriptor):
 
     A subclass (``Dinov3Descriptor``) changes only what differs between the DINO versions:
     ``patch`` (px), ``n_prefix`` (tokens before the patches), ``archs`` (model name ->
-    (timm name, D, ...)), ``default_model`` and ``load_model`` (the checkpoint loader).
+    (timm name, D, ...)) and ``load_model`` (the checkpoint loader). Every setting is a
+    keyword without a default: its one home is ``conf/descriptor/<name>.yaml``.
     """
 
     patch = 14        # ViT patch side (px)
     n_prefix = 1      # tokens before the patch tokens: CLS
     archs = DINOV2_ARCHS
-    default_model = "dinov2_vitl14"
 
     def __init__(
         self,
+        *,
         checkpoint: str,
-        model: str | None = None,
-        crop_size: int = 224,
-        valid_thresh: float = 0.5,
-        batch_size: int = 64,
-        amp_dtype: str | None = "bfloat16",
-        crop_fill: int = 0,
-        crop_style: str = "cnos",
+        model: str,
+        crop_size: int,
+        valid_thresh: float,
+        batch_size: int,
+        amp_dtype: str | None,
+        crop_fill: int,
+        crop_style: str,
+        interpolate_offset: float,
         device: str = "cpu",
-        interpolate_offset: float = 0.1,
     ) -> None:
         """
         Args:
             checkpoint: the official file of ``model`` (``dinov2_vitX14_pretrain.pth``,
                 ``dinov3_vitX16_pretrain_lvd1689m-<hash>.pth``).
-            model: a key of ``archs`` (``dinov2_vit{s,b,l,g}14``; ``dinov3_vit{s,b,l}16``);
-                None: ``default_model``.
+            model: a key of ``archs`` (``dinov2_vit{s,b,l,g}14``; ``dinov3_vit{s,b,l}16``).
             crop_size: crop side S, a multiple of ``patch`` (224: a 16 x 16 patch grid for
                 DINOv2, 14 x 14 for DINOv3).
             valid_thresh: a patch is valid when the crop mask covers more than this of it.
@@ -168,14 +168,13 @@ class Dinov2Descriptor(Descriptor):
                 ``project`` style's crops and of CNOS's template crops (``make_crops``; follows
                 ``dataset.crop_fill``; CNOS's templates: 0 = black, grey on HOT3D; its
                 proposals carry the ImageNet mean whatever this is).
-            crop_style: ``cnos`` (CNOS's crops, the default) or ``project``
+            crop_style: ``cnos`` (CNOS's crops, the YAML's) or ``project``
                 (``pipeline.models.crops``; docs/PARITY.md).
             device: ``cpu`` or ``cuda``.
             interpolate_offset: DINOv2 only: the offset of the position-embedding resampling
-                (DINOv2's hub models: 0.1, the default; 0: resample to the grid size, timm's
+                (DINOv2's hub models: 0.1, the YAML's; 0: resample to the grid size, timm's
                 way; see the module doc). DINOv3 has no absolute position embedding.
         """
-        model = model or self.default_model
         if crop_size % self.patch:
             raise ValueError(f"descriptor.crop_size={crop_size} must be a multiple of "
                              f"{self.patch}")

@@ -27,7 +27,7 @@ exactly these documented changes, every official key accounted for:
 
 Outputs: ``forward_features`` (final LayerNorm on every token): token 0 = CLS, tokens 1..4 =
 registers (not used), tokens 5.. = patches (row-major ``(S/16)^2``: 14 x 14 = 196 at the
-default 224 px crop, 16 x 16 at 256). CLS and patches are L2-normalised. Input normalisation:
+YAML's 224 px crop, 16 x 16 at 256). CLS and patches are L2-normalised. Input normalisation:
 ImageNet mean / std. Valid patch: crop-mask mean over the 16 x 16 patch > ``valid_thresh``.
 """
 
@@ -125,7 +125,16 @@ class Dinov3Descriptor(Dinov2Descriptor):
     patch = PATCH
     n_prefix = 1 + N_REGISTERS  # CLS + registers
     archs = DINOV3_ARCHS
-    default_model = "dinov3_vitl16"
+
+    def __init__(self, *, checkpoint: str, model: str, crop_size: int, valid_thresh: float,
+                 batch_size: int, amp_dtype: str | None, crop_fill: int, crop_style: str,
+                 device: str = "cpu") -> None:
+        """DINOv2's arguments (``conf/descriptor/dinov3_*.yaml``) but ``interpolate_offset``:
+        RoPE has no absolute position embedding to resample."""
+        super().__init__(checkpoint=checkpoint, model=model, crop_size=crop_size,
+                         valid_thresh=valid_thresh, batch_size=batch_size, amp_dtype=amp_dtype,
+                         crop_fill=crop_fill, crop_style=crop_style, interpolate_offset=0.0,
+                         device=device)
 
     def load_model(self, model: str, checkpoint: str, crop_size: int):
         # RoPE on the crop's own patch grid: no position embedding to resample

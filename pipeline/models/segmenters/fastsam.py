@@ -14,13 +14,13 @@ Runtimes (``runtime``), both giving the graph's raw ``output0`` / ``output1``:
 - ``torch``: the same graph read with ``onnx.load`` and converted to a ``torch.fx``
   module by ``onnx2torch`` (the ``models`` extra), run on any torch device under
   ``torch.inference_mode()``; on CUDA optionally under bf16 / fp16 autocast (``autocast``,
-  default off; outputs are returned as float32).
-- ``auto`` (default): ``torch`` when ``device`` is CUDA and onnxruntime has no
+  off in the YAML; outputs are returned as float32).
+- ``auto`` (the YAML's): ``torch`` when ``device`` is CUDA and onnxruntime has no
   ``CUDAExecutionProvider``, else ``onnxruntime``.
 
 Post-processing runs in torch on the same device.
 
-Boxes (``box_source``): ``regressed`` (default) as CNOS bfa5a25 uses FastSAM
+Boxes (``box_source``): ``regressed`` (the YAML's) as CNOS bfa5a25 uses FastSAM
 (``src/model/fast_sam.py`` keeps ``boxes.data[:, :4]``, the network's regressed boxes, and
 ``src/model/utils.py`` ``Detections`` truncates them to integers): the proposal box is that
 integer box ``(x1, y1, x2, y2)`` written in BOP's convention ``[x1, y1, x2 - x1 + 1,
@@ -29,7 +29,7 @@ y2 - y1 + 1]``, so that CNOS's crop and NMS (``descriptor.crop_style`` cnos,
 earlier way; REFERENCE.md section 2.9). The proposals of one segmenter serve both rows: the
 ``gfreedet-*`` rows get the regressed box too unless ``box_source: mask``.
 
-``cnos_bgr_quirk`` (default off): CNOS hands ultralytics its RGB array, which ultralytics takes
+``cnos_bgr_quirk`` (off in the YAML): CNOS hands ultralytics its RGB array, which ultralytics takes
 for BGR and flips, so CNOS's FastSAM sees the image's channels reversed. On, the image's
 channels are reversed before the letterbox, to reproduce CNOS's published FastSAM numbers;
 off, the network gets RGB as it was trained.
@@ -214,22 +214,23 @@ class FastSamSegmenter(Segmenter):
 
     def __init__(
         self,
+        *,
         checkpoint: str,
-        model_name: str = "fastsam_x",
-        imgsz: int = 640,
-        conf: float = 0.25,
-        iou: float = 0.9,
-        max_det: int = 200,
-        mask_threshold: float = 0.5,
-        num_masks: int = 32,
-        letterbox_fill: int = 114,
-        intra_op_threads: int = 0,
-        min_box_frac: float = 0.05,
-        min_mask_frac: float = 3e-4,
-        runtime: str = "auto",
-        autocast: str | None = None,
-        box_source: str = "regressed",
-        cnos_bgr_quirk: bool = False,
+        model_name: str,
+        imgsz: int,
+        conf: float,
+        iou: float,
+        max_proposals: int,
+        mask_threshold: float,
+        num_masks: int,
+        letterbox_fill: int,
+        intra_op_threads: int,
+        min_box_frac: float,
+        min_mask_frac: float,
+        runtime: str,
+        autocast: str | None,
+        box_source: str,
+        cnos_bgr_quirk: bool,
         device: str = "cpu",
     ) -> None:
         """
@@ -239,7 +240,8 @@ class FastSamSegmenter(Segmenter):
             imgsz: letterbox side S the graph was exported at (CNOS 640).
             conf: keep anchors whose confidence exceeds this (CNOS 0.25).
             iou: NMS IoU between boxes (CNOS 0.9).
-            max_det: keep at most this many detections after NMS (CNOS 200).
+            max_proposals: keep at most this many detections after NMS (ultralytics' and
+                CNOS's ``max_det``, 200).
             mask_threshold: a pixel is in the mask when sigmoid(logit) exceeds this.
             num_masks: mask coefficients per anchor (YOLOv8-seg: 32).
             letterbox_fill: grey value of the letterbox padding (ultralytics 114).
@@ -252,7 +254,7 @@ class FastSamSegmenter(Segmenter):
             box_source: ``regressed`` (CNOS: the network's boxes, as integers) or ``mask``
                 (the tight box of the mask); module doc.
             cnos_bgr_quirk: reverse the image's channels first, as CNOS's call feeds
-                ultralytics (module doc; off by default).
+                ultralytics (module doc).
             device: ``cpu`` or ``cuda``.
         """
         path = require_checkpoint(checkpoint, "segmentor.checkpoint", model_name)
@@ -275,7 +277,7 @@ class FastSamSegmenter(Segmenter):
         self.imgsz = int(imgsz)
         self.conf = float(conf)
         self.iou = float(iou)
-        self.max_det = int(max_det)
+        self.max_proposals = int(max_proposals)
         self.mask_threshold = float(mask_threshold)
         self.num_masks = int(num_masks)
         self.letterbox_fill = int(letterbox_fill)
@@ -313,7 +315,8 @@ class FastSamSegmenter(Segmenter):
 
     def propose(self, image: np.ndarray, ctx: ImageContext) -> Proposals:
         out0, out1, lb = self._graph(image)
-        det = decode(out0, out1, lb, conf=self.conf, iou=self.iou, max_det=self.max_det,
+        det = decode(out0, out1, lb, conf=self.conf, iou=self.iou,
+                     max_proposals=self.max_proposals,
                      mask_threshold=self.mask_threshold, num_masks=self.num_masks,
                      agnostic=self.agnostic)
         masks = det.masks.cpu().numpy()

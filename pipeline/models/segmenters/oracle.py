@@ -22,10 +22,11 @@ class OracleSegmenter(Segmenter):
 
     def __init__(
         self,
-        min_visib_fract: float = 0.0,
-        apply_size_filter: bool = True,
-        min_box_frac: float = 0.05,
-        min_mask_frac: float = 3e-4,
+        *,
+        min_visib_fract: float,
+        apply_size_filter: bool,
+        min_box_frac: float,
+        min_mask_frac: float,
         device: str = "cpu",
     ) -> None:
         """

@@ -7,9 +7,9 @@ checkpoint key used, every model key present). The two non-persistent buffers
 (``pixel_mean``, ``pixel_std``, not in the checkpoint) are re-created with SAM's constants.
 
 CNOS runs SAM on the image resized to a width of 640 px (``resize_width``) and upsamples the
-masks back; the thresholds default to CNOS's (``conf/segmentor/sam.yaml``).
+masks back; the thresholds are CNOS's in ``conf/segmentor/sam.yaml``, their one home.
 
-Upsampling (``mask_upsample``): ``bilinear`` (default) as CNOS bfa5a25 ``src/model/sam.py``
+Upsampling (``mask_upsample``): ``bilinear`` (the YAML's) as CNOS bfa5a25 ``src/model/sam.py``
 ``postprocess_resize``: ``F.interpolate(masks.float(), size=(H, W), mode="bilinear",
 align_corners=False)``. CNOS keeps the soft values (its crops multiply the image by them, its
 saved masks are the values > 0); a proposal here is a binary mask, the values >
@@ -89,25 +89,26 @@ class SamSegmenter(Segmenter):
 
     def __init__(
         self,
+        *,
         checkpoint: str,
-        model_type: str = "vit_h",
-        points_per_side: int = 32,
-        points_per_batch: int = 64,
-        pred_iou_thresh: float = 0.88,
-        stability_score_thresh: float = 0.97,
-        stability_score_offset: float = 1.0,
-        box_nms_thresh: float = 0.7,
-        crop_n_layers: int = 0,
-        crop_nms_thresh: float = 0.7,
-        crop_overlap_ratio: float = 512 / 1500,
-        crop_n_points_downscale_factor: int = 1,
-        min_mask_region_area: int = 0,
-        resize_width: int | None = 640,
-        min_box_frac: float = 0.05,
-        min_mask_frac: float = 3e-4,
-        max_proposals: int | None = None,
-        mask_upsample: str = "bilinear",
-        mask_threshold: float = 0.5,
+        model_type: str,
+        points_per_side: int,
+        points_per_batch: int,
+        pred_iou_thresh: float,
+        stability_score_thresh: float,
+        stability_score_offset: float,
+        box_nms_thresh: float,
+        crop_n_layers: int,
+        crop_nms_thresh: float,
+        crop_overlap_ratio: float,
+        crop_n_points_downscale_factor: int,
+        min_mask_region_area: int,
+        resize_width: int | None,
+        min_box_frac: float,
+        min_mask_frac: float,
+        max_proposals: int | None,
+        mask_upsample: str,
+        mask_threshold: float,
         device: str = "cpu",
     ) -> None:
         """

@@ -14,7 +14,7 @@ Decoding (ultralytics 8.4.190 ``non_max_suppression``, ``scale_boxes`` and
 
 1. keep anchors with conf = max_c p_c > ``conf``; box xywh -> xyxy;
 2. greedy NMS at IoU ``iou``, class-agnostic (``agnostic``, always so for nc = 1) or, as
-   ultralytics' default, only between boxes of the same best class; the ``max_det`` best
+   ultralytics' default, only between boxes of the same best class; the ``max_proposals`` best
    remain;
 3. boxes un-letterboxed with the letterbox's own per-axis gains: x = (x' - pad_x) / g_x,
    g_x = round(W r) / W (g_y likewise), clipped to [0, W] x [0, H];
@@ -105,7 +105,7 @@ def decode(
     lb: Letterbox,
     conf: float = 0.25,
     iou: float = 0.9,
-    max_det: int = 200,
+    max_proposals: int = 200,
     mask_threshold: float = 0.5,
     num_masks: int = 32,
     chunk: int = 32,
@@ -123,7 +123,7 @@ def decode(
     xy, wh = pred[:, 0:2], pred[:, 2:4]
     boxes = torch.cat([xy - wh / 2, xy + wh / 2], dim=1)  # letterbox pixels
     keep = nms(boxes, score, iou, labels=None if agnostic or nc == 1 else label,
-               max_keep=max_det)
+               max_keep=max_proposals)
     boxes, score, coef = boxes[keep], score[keep], pred[keep, 4 + nc:]
     H, W = lb.height, lb.width
     # un-letterbox the boxes (scale_boxes: the letterbox's rounded size gives per-axis gains)

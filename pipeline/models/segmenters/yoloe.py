@@ -39,22 +39,23 @@ class YoloeSegmenter(FastSamSegmenter):
 
     def __init__(
         self,
+        *,
         checkpoint: str,
-        model_name: str = "yoloe_11l_pf",
-        imgsz: int = 640,
-        conf: float = 0.25,
-        iou: float = 0.7,
-        max_det: int = 300,
-        agnostic_nms: bool = False,
-        mask_threshold: float = 0.5,
-        num_masks: int = 32,
-        letterbox_fill: int = 114,
-        intra_op_threads: int = 0,
-        min_box_frac: float = 0.05,
-        min_mask_frac: float = 3e-4,
-        max_mask_frac: float = 1.0,
-        runtime: str = "auto",
-        autocast: str | None = None,
+        model_name: str,
+        imgsz: int,
+        conf: float,
+        iou: float,
+        max_proposals: int,
+        agnostic_nms: bool,
+        mask_threshold: float,
+        num_masks: int,
+        letterbox_fill: int,
+        intra_op_threads: int,
+        min_box_frac: float,
+        min_mask_frac: float,
+        max_mask_frac: float,
+        runtime: str,
+        autocast: str | None,
         device: str = "cpu",
     ) -> None:
         """
@@ -65,7 +66,8 @@ class YoloeSegmenter(FastSamSegmenter):
             imgsz: letterbox side S the graph was exported at (640).
             conf: keep anchors whose best class confidence exceeds this (ultralytics 0.25).
             iou: NMS IoU between boxes (ultralytics 0.7).
-            max_det: keep at most this many detections after NMS (ultralytics 300).
+            max_proposals: keep at most this many detections after NMS (ultralytics'
+                ``max_det``, 300).
             agnostic_nms: NMS across classes (False: only between boxes of the same class,
                 ultralytics' default).
             mask_threshold: a pixel is in the mask when sigmoid(logit) exceeds this.
@@ -84,11 +86,12 @@ class YoloeSegmenter(FastSamSegmenter):
                              f"{YOLOE_MODELS}")
         if not 0.0 < max_mask_frac <= 1.0:
             raise ValueError(f"segmentor.max_mask_frac={max_mask_frac}: expected (0, 1]")
-        super().__init__(checkpoint, model_name=model_name, imgsz=imgsz, conf=conf, iou=iou,
-                         max_det=max_det, mask_threshold=mask_threshold, num_masks=num_masks,
-                         letterbox_fill=letterbox_fill, intra_op_threads=intra_op_threads,
-                         min_box_frac=min_box_frac, min_mask_frac=min_mask_frac,
-                         runtime=runtime, autocast=autocast, device=device,
+        super().__init__(checkpoint=checkpoint, model_name=model_name, imgsz=imgsz, conf=conf,
+                         iou=iou, max_proposals=max_proposals, mask_threshold=mask_threshold,
+                         num_masks=num_masks, letterbox_fill=letterbox_fill,
+                         intra_op_threads=intra_op_threads, min_box_frac=min_box_frac,
+                         min_mask_frac=min_mask_frac, runtime=runtime, autocast=autocast,
+                         device=device, cnos_bgr_quirk=False,  # (a CNOS call's quirk)
                          box_source="mask")  # CNOS25's box rule is not read here: the mask's
         self.agnostic = bool(agnostic_nms)
         self.max_mask_frac = float(max_mask_frac)
