@@ -12,84 +12,84 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: 2947bd94d82cb53ea6b79356fef0a30607492105e6bd6e1380e1bbb8fde6d856
+    code: ddba4e21ad7d54a23d4b4f34a06fcc1e7e6bc36ba4b971d113b15f146c9c69a2
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: 2947bd94d82cb53ea6b79356fef0a30607492105e6bd6e1380e1bbb8fde6d856
+    code: ddba4e21ad7d54a23d4b4f34a06fcc1e7e6bc36ba4b971d113b15f146c9c69a2
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: 2947bd94d82cb53ea6b79356fef0a30607492105e6bd6e1380e1bbb8fde6d856
+    code: ddba4e21ad7d54a23d4b4f34a06fcc1e7e6bc36ba4b971d113b15f146c9c69a2
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: fa3ac323378e20cebaaae12391ec119a21a910efa5190441f9e08fc536789030
+    code: 912763981555d152cb0c0303fe21a598eb507b0cc0abca8c19a7f7db65c34086
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: fa3ac323378e20cebaaae12391ec119a21a910efa5190441f9e08fc536789030
+    code: 912763981555d152cb0c0303fe21a598eb507b0cc0abca8c19a7f7db65c34086
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: fa3ac323378e20cebaaae12391ec119a21a910efa5190441f9e08fc536789030
+    code: 912763981555d152cb0c0303fe21a598eb507b0cc0abca8c19a7f7db65c34086
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: b051c60d8edf4278f565c5eb9aa4c2380684c9f0c6bbbfe69fc5d4608734cd7b
+    code: 833359e92e47172776cb743de1c7225887de46e1f37d220acb159cfee5b2c562
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: b051c60d8edf4278f565c5eb9aa4c2380684c9f0c6bbbfe69fc5d4608734cd7b
+    code: 833359e92e47172776cb743de1c7225887de46e1f37d220acb159cfee5b2c562
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: b051c60d8edf4278f565c5eb9aa4c2380684c9f0c6bbbfe69fc5d4608734cd7b
+    code: 833359e92e47172776cb743de1c7225887de46e1f37d220acb159cfee5b2c562
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
+    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
+    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
+    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
+    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
+    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: daf78391d7a6281554ebc9a148629ee6a6a4e95c89a1ed4359a42b5f0b84583a
+    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
+    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
+    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
+    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
+    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
+    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: 3b26c71b36c7431be93b9f90ad9bbf565aee715e65ee3fd39b98e4c2cd634f55
+    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 4e405ea2ded90ae978317452f439b5e2db01a5787b9bd474020b4c434b706518
+    code: e3b9b37feace80597a56eb7fa711f7246b5fe4263177c939c0a261f8382d8f29
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: da9e8e02a147495c201d1e43f37b3e31a7b9ad1a8fa0028b6189b2d9da3f6969
+    code: 5a8d9c9b161dff65d0228fd7045ad78efae2ca5732cac22afe2d76caa9403d66
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 4e405ea2ded90ae978317452f439b5e2db01a5787b9bd474020b4c434b706518
+    code: e3b9b37feace80597a56eb7fa711f7246b5fe4263177c939c0a261f8382d8f29
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: da9e8e02a147495c201d1e43f37b3e31a7b9ad1a8fa0028b6189b2d9da3f6969
+    code: 5a8d9c9b161dff65d0228fd7045ad78efae2ca5732cac22afe2d76caa9403d66
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 4e405ea2ded90ae978317452f439b5e2db01a5787b9bd474020b4c434b706518
+    code: e3b9b37feace80597a56eb7fa711f7246b5fe4263177c939c0a261f8382d8f29
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: da9e8e02a147495c201d1e43f37b3e31a7b9ad1a8fa0028b6189b2d9da3f6969
+    code: 5a8d9c9b161dff65d0228fd7045ad78efae2ca5732cac22afe2d76caa9403d66
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: 61c94ed6646132c9e35689092e9616677c781cb1465e1e5f94b6c5b61b764e98
+    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: bd7d5289fd1cb65166abb582d49cd868ae34d5c7f8bc996bd71d612ede04e770
+    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -456,4 +456,4 @@ leaderboard_masks:
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
-leaderboard_code: 1dfddd117e11ae588355bd4e8339324496b643ee2f72032198f893f883ebda46
+leaderboard_code: bccc6c2ce7a15bf3d592f75690afc76e3e12a993b8824e44fee6cf61424f998a

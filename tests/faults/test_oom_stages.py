@@ -12,11 +12,11 @@ from pipeline.config import load_config
 from pipeline.engine import run_units
 from pipeline.engine.batching import simulate_oom_above
 from pipeline.formats.proposals import Proposals
-from pipeline.matching.run import match_image
+from pipeline.matching.run import MatchSettings, match_image
 from pipeline.matching.scoring import TemplateBank
+from pipeline.models import build_from_yaml
 from pipeline.models.crops import make_crops
 from pipeline.models.describe import describe_object_templates
-from pipeline.models.descriptors.classical import ClassicalDescriptor
 from pipeline.utils.files import write_json
 
 
@@ -36,19 +36,20 @@ SOURCE = "static"  # the template source the bank stands for (the paper's scorin
 
 
 def test_match_halves_the_proposal_batch_and_gives_the_same_detections():
-    desc = ClassicalDescriptor(device="cpu")
+    desc = build_from_yaml("descriptor", "classical")  # the DAG's: 112 px crops, 7 px cells
     img, props = _image_and_proposals()
     cls, pat, val = desc.describe(*make_crops(img, props.masks[:4], props.boxes_xywh[:4],
                                               desc.crop_size))
     bank = TemplateBank.build(np.array([1, 1, 2, 2]), np.arange(4), cls.numpy(),
                               pat.half().numpy(), val.numpy(), device="cpu")
-    mcfg = OmegaConf.merge(load_config([]).matching,  # conf/matching/default.yaml, then:
-                           {"proposal_batch": 8, "crop_backend": "cv2", "top_k": 2,
-                            "score_threshold": 0.0})
-    ref = match_image(img, props, desc, bank, mcfg, source=SOURCE).detections
+    mcfg = MatchSettings.from_config(OmegaConf.merge(
+        load_config([]).matching,  # conf/matching/default.yaml, then:
+        {"proposal_batch": 8, "crop_backend": "cv2", "top_k": 2, "score_threshold": 0.0}),
+        source=SOURCE)
+    ref = match_image(img, props, desc, bank, mcfg).detections
     assert len(ref.obj_ids) > 0
     with simulate_oom_above(2):  # every call with more than 2 proposals runs out of memory
-        got = match_image(img, props, desc, bank, mcfg, source=SOURCE,
+        got = match_image(img, props, desc, bank, mcfg,
                           what="scene 1 image 3").detections
     np.testing.assert_array_equal(got.obj_ids, ref.obj_ids)
     np.testing.assert_array_equal(got.proposal_index, ref.proposal_index)
@@ -56,7 +57,7 @@ def test_match_halves_the_proposal_batch_and_gives_the_same_detections():
 
     def work(key: str) -> None:
         with simulate_oom_above(0):
-            match_image(img, props, desc, bank, mcfg, source=SOURCE, what="scene 1 image 3")
+            match_image(img, props, desc, bank, mcfg, what="scene 1 image 3")
 
     rep = run_units("match", ["scene_000001"], work, progress=False)
     assert rep.failed[0].error == "BatchOOMError"
@@ -76,7 +77,7 @@ def test_template_descriptors_survive_oom_unchanged(tmp_path):
         cv2.imwrite(str(d / "mask" / f"{t:06d}.png"), m)
     write_json(d / "poses.json", {"templates": [
         {"template_id": t, "R": np.eye(3).tolist(), "t_mm": [0, 0, 500]} for t in range(5)]})
-    desc = ClassicalDescriptor(device="cpu")
+    desc = build_from_yaml("descriptor", "classical")  # the DAG's: 112 px crops, 7 px cells
     ref, _ = describe_object_templates(d, 1, desc)
     with simulate_oom_above(1):  # only single templates fit
         got, _ = describe_object_templates(d, 1, desc)
