@@ -152,17 +152,17 @@ def test_compiled_forward_on_cuda_matches_eager(tmp_path):
     """``compile=true``: the torch.compile'd forward (chunks padded to a batch bucket) gives
     the eager descriptors, bf16 autocast both, for a chunk that needs padding and one that does
     not; the CPU ignores the setting."""
-    from pipeline.models.descriptors.dinov2 import Dinov2Descriptor, batch_bucket
-    from pipeline.models.random_checkpoints import dinov2_random_state
+    from pipeline.models import build_from_yaml
+    from pipeline.models.descriptors.dinov2 import batch_bucket
 
     path = tmp_path / "dinov2_vits14_pretrain.pth"
     torch.save(dinov2_random_state("dinov2_vits14"), path)
     g = torch.Generator().manual_seed(0)
     crops = torch.randint(0, 255, (21, 3, 224, 224), generator=g).float()
     masks = torch.rand(21, 224, 224, generator=g) > 0.3
-    eager = Dinov2Descriptor(str(path), model="dinov2_vits14", batch_size=16, device="cuda")
-    comp = Dinov2Descriptor(str(path), model="dinov2_vits14", batch_size=16, device="cuda",
-                            compile=True)
+    kw = dict(checkpoint=str(path), batch_size=16)
+    eager = build_from_yaml("descriptor", "dinov2_vits14", device="cuda", **kw)
+    comp = build_from_yaml("descriptor", "dinov2_vits14", device="cuda", compile=True, **kw)
     assert comp.compiled and not eager.compiled and batch_bucket(5, 16) == 8
     for a, b in zip(eager.describe(crops, masks), comp.describe(crops, masks), strict=True):
         assert a.shape == b.shape
@@ -171,7 +171,7 @@ def test_compiled_forward_on_cuda_matches_eager(tmp_path):
         else:
             cos = torch.nn.functional.cosine_similarity(a.flatten(1), b.flatten(1), dim=-1)
             assert cos.min() > 0.995, cos.min()
-    assert not Dinov2Descriptor(str(path), model="dinov2_vits14", compile=True).compiled
+    assert not build_from_yaml("descriptor", "dinov2_vits14", compile=True, **kw).compiled
 
 
 def test_batch_buckets_bound_the_compiled_shapes():

@@ -16,6 +16,7 @@ import torch
 pytest.importorskip("segment_anything")
 pytest.importorskip("torchvision")
 
+from pipeline.models import build_from_yaml  # noqa: E402
 from pipeline.models.segmenters import sam as sam_mod  # noqa: E402
 from pipeline.models.segmenters.base import ImageContext  # noqa: E402
 from pipeline.models.segmenters.sam_device_amg import (  # noqa: E402
@@ -149,12 +150,11 @@ def test_segmenter_device_path_gives_the_reference_proposals(tiny_sam, image, mo
     iou_t, _ = quantile_thresholds(tiny_sam, image[::2, ::2].copy())
     props = {}
     for path in ("reference", "device"):
-        seg = sam_mod.SamSegmenter("unused.pth", model_type="vit_b", points_per_side=6,
-                                   points_per_batch=10, pred_iou_thresh=iou_t * 0.9,
-                                   stability_score_thresh=0.0, resize_width=80,
-                                   min_box_frac=0.1, min_mask_frac=0.01,
-                                   max_proposals=max_proposals, mask_upsample=upsample,
-                                   amg=path)
+        seg = build_from_yaml("segmentor", "sam", checkpoint="unused.pth", model_type="vit_b",
+                              points_per_side=6, points_per_batch=10,
+                              pred_iou_thresh=iou_t * 0.9, stability_score_thresh=0.0,
+                              resize_width=80, min_box_frac=0.1, min_mask_frac=0.01,
+                              max_proposals=max_proposals, mask_upsample=upsample, amg=path)
         seg.amg.predictor.predict_torch = blob_logits(seg.amg.predictor)
         props[path] = seg.propose(image, ImageContext(1, 0))
     ref, dev = props["reference"], props["device"]
@@ -167,7 +167,7 @@ def test_segmenter_device_path_gives_the_reference_proposals(tiny_sam, image, mo
 
 def test_unknown_amg_path_is_refused():
     with pytest.raises(ValueError, match="segmentor.amg='fast'"):
-        sam_mod.SamSegmenter("unused.pth", amg="fast")
+        build_from_yaml("segmentor", "sam", checkpoint="unused.pth", amg="fast")
 
 
 @pytest.mark.gpu
@@ -184,10 +184,10 @@ def test_device_path_on_cuda_gives_the_cpu_reference_proposals(tiny_sam, image, 
     for path, dev in (("reference", "cpu"), ("device", "cuda")):
         net = copy.deepcopy(tiny_sam).to(dev)
         monkeypatch.setattr(sam_mod, "load_sam", lambda *a, net=net, **k: net)
-        seg = sam_mod.SamSegmenter("unused.pth", model_type="vit_b", points_per_side=6,
-                                   points_per_batch=10, pred_iou_thresh=0.0,
-                                   stability_score_thresh=0.0, resize_width=80,
-                                   min_box_frac=0.1, min_mask_frac=0.01, amg=path, device=dev)
+        seg = build_from_yaml("segmentor", "sam", device=dev, checkpoint="unused.pth",
+                              model_type="vit_b", points_per_side=6, points_per_batch=10,
+                              pred_iou_thresh=0.0, stability_score_thresh=0.0, resize_width=80,
+                              min_box_frac=0.1, min_mask_frac=0.01, amg=path)
         cpu_blobs = blob_logits(seg.amg.predictor)
 
         def on_device(*a, f=cpu_blobs, d=dev, **k):
@@ -204,9 +204,10 @@ def test_device_path_on_cuda_gives_the_cpu_reference_proposals(tiny_sam, image, 
 
 def test_encoder_autocast_needs_the_device_path():
     with pytest.raises(ValueError, match="encoder_autocast needs segmentor.amg=device"):
-        sam_mod.SamSegmenter("unused.pth", amg="reference", encoder_autocast="bf16")
+        build_from_yaml("segmentor", "sam", checkpoint="unused.pth", amg="reference",
+                        encoder_autocast="bf16")
     with pytest.raises(ValueError, match="encoder_autocast='fp16'"):
-        sam_mod.SamSegmenter("unused.pth", encoder_autocast="fp16")
+        build_from_yaml("segmentor", "sam", checkpoint="unused.pth", encoder_autocast="fp16")
 
 
 @pytest.mark.gpu
