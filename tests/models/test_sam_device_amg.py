@@ -100,6 +100,7 @@ def assert_same(ref: list[dict], dev) -> None:
         assert o["bbox"] == [b[0], b[1], b[2] - b[0], b[3] - b[1]]
 
 
+@pytest.mark.slow  # the small SAM's encoder and decoder twice on the CPU (~20 s loaded)
 def test_generate_on_device_equals_generate_on_the_network(tiny_sam, image):
     gen = amg(tiny_sam)
     ref = gen.generate(image)

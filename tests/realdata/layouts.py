@@ -49,10 +49,9 @@ GT_SPLIT = {"hot3d": "train", "hopev2": "val", "handal": "val"}
 
 def _build_synth(flavour: str, base: Path) -> Path:
     from pipeline.synth.generate import build_dataset
+    from tests.synth_files import synth_dataset_file
 
-    cfg = OmegaConf.create({"bop_root": str(base),
-                            "dataset": OmegaConf.load(REPO / "conf" / "dataset" /
-                                                      f"{flavour}.yaml")})
+    cfg = OmegaConf.create({"dataset": synth_dataset_file(flavour, base)})
     cfg.dataset.synth.size = "tiny"
     cfg.dataset.synth.workers = 1
     OmegaConf.resolve(cfg)

@@ -29,9 +29,9 @@ SCALE = 0.5  # image_scale of the build (tiny is 0.25): box shifts scale with it
 
 def _build(base: Path) -> tuple[Path, list[str]]:
     from pipeline.synth.generate import build_dataset
+    from tests.synth_files import synth_dataset_file
 
-    cfg = OmegaConf.create({"bop_root": str(base / "bop"), "dataset": OmegaConf.load(
-        REPO / "conf" / "dataset" / "synth_hot3d.yaml")})
+    cfg = OmegaConf.create({"dataset": synth_dataset_file("synth_hot3d", base / "bop")})
     cfg.dataset.synth.size = "tiny"
     cfg.dataset.synth.workers = 1
     cfg.dataset.synth.sizes.tiny.image_scale = SCALE

@@ -15,14 +15,14 @@ from pipeline.bop.dataset import BopDataset
 from pipeline.render.mesh import load_textured_mesh
 from pipeline.synth.generate import build_dataset, resolve_size
 from pipeline.synth.verify import verify_dataset
+from tests.synth_files import synth_dataset_file
 
 CONF = Path(__file__).resolve().parents[2] / "conf" / "dataset"
 FLAVOURS = ("synth_hopev2", "synth_handal", "synth_hot3d")
 
 
 def dataset_cfg(name: str, bop_root: Path, size: str = "tiny"):
-    cfg = OmegaConf.create({"bop_root": str(bop_root), "dataset": OmegaConf.load(CONF /
-                                                                                  f"{name}.yaml")})
+    cfg = OmegaConf.create({"dataset": synth_dataset_file(name, bop_root)})
     cfg.dataset.synth.size = size
     OmegaConf.resolve(cfg)
     return cfg.dataset
@@ -313,7 +313,7 @@ def test_hard_variant_changes_only_the_onboarding_images(tmp_path):
     for on in (True, False):
         cfg = load_config(["dataset=synth_hard", "dataset.synth.size=tiny",
                            f"dataset.synth.hard.enabled={str(on).lower()}",
-                           f"bop_root={tmp_path / str(on)}"])
+                           f"outputs_root={tmp_path / str(on)}"])
         cfg.dataset.synth.objects = [{"name": "box", "kind": "box"},
                                      {"name": "can", "kind": "can"}]  # (seconds)
         assert build_dataset(cfg.dataset.synth, cfg.dataset.root, fail_fast=True,
