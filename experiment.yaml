@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: c3df0815e848d748020002f10c26ddada6e56d659be9199ccd22eb67a6210fc4
+    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: a453a81fe57eb19c2a51996eb0926f247177f3dce0680e15a4a7027037d10f95
+    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores

@@ -50,7 +50,7 @@ def make_work(cfg, dataset=None):
     ds = BopDataset.from_config(cfg.dataset) if dataset is None else dataset
     return MatchScenes(ds, descriptor_cfg=cfg.descriptor,
                        device=str(cfg.device), color=str(cfg.dataset.color),
-                       targets_file=str(cfg.dataset.targets_file), settings=settings,
+                       targets_file=cfg.dataset.targets_file, settings=settings,
                        write_segmentation=bool(cfg.matching.write_segmentation), paths=paths)
 
 

@@ -46,7 +46,7 @@ def make_work(cfg, dataset=None):
     def work(_key: str):
         ds = BopDataset.from_config(cfg.dataset) if dataset is None else dataset
         return score_run(ds, run_paths(cfg), settings,
-                         evaluator, targets_file=str(cfg.dataset.targets_file),
+                         evaluator, targets_file=cfg.dataset.targets_file,
                          split=str(cfg.dataset.split), fitted=fitted)
 
     return work

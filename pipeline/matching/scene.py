@@ -42,7 +42,8 @@ class MatchScenes:
     group) and template bank built on first use, then one scene matched into its part by
     ``settings``; ``write_segmentation`` adds each detection's mask RLE."""
 
-    def __init__(self, dataset, *, descriptor_cfg, device: str, color: str, targets_file: str,
+    def __init__(self, dataset, *, descriptor_cfg, device: str, color: str,
+                 targets_file: str | None,
                  settings: MatchSettings, write_segmentation: bool, paths: RunPaths) -> None:
         self.ds, self.paths = dataset, paths
         self.descriptor_cfg, self.device, self.color = descriptor_cfg, device, color

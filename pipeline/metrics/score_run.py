@@ -103,7 +103,7 @@ def _reasons(errors: list[dict]) -> dict[str, int]:
 
 
 def score_run(dataset, paths: RunPaths, settings: ScoreSettings, evaluator: Evaluator, *,
-              targets_file: str, split: str, fitted: bool) -> tuple[Any, dict[str, int]]:
+              targets_file: str | None, split: str, fitted: bool) -> tuple[Any, dict[str, int]]:
     """Score ``paths.results_file`` on ``dataset`` (its ``targets_file``, split ``split``) by
     ``settings`` and ``evaluator`` and write ``paths.scores`` (scores.json, metrics.json, CSVs,
     plots with ``settings.plots``); ``fitted``: the run's template source is fitted
