@@ -31,33 +31,33 @@ onboard_masks_units:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: ca5dfb0448bdc64b8b59d627682ceca1baf5cd4f45a3f380681d43a93033b9ea
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: ca5dfb0448bdc64b8b59d627682ceca1baf5cd4f45a3f380681d43a93033b9ea
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 54a578697b6ca13ced63a8c124fb8529016cce6deff6430f607d06a758daa7a9
+    code: ca5dfb0448bdc64b8b59d627682ceca1baf5cd4f45a3f380681d43a93033b9ea
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: 7877de770124fd4f17eacc251399a2af5f97fd2e39297fabc848e5d278bff7ba
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: 7877de770124fd4f17eacc251399a2af5f97fd2e39297fabc848e5d278bff7ba
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: db6470d491c15ba3ed6a17a6e30c69217642f49fabfe734e8d9152aae128d1b5
+    code: 7877de770124fd4f17eacc251399a2af5f97fd2e39297fabc848e5d278bff7ba
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2

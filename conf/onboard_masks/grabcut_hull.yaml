@@ -25,7 +25,11 @@ desk:
   min_contrast: 0.08    # sweep contrast below this: desk untextured, plane not used to carve
   retry_sweep_extent: 2.0  # ... unless a sweep over this wider patch reaches it (null: no retry)
   min_views: 3          # a mosaic cell needs this many frames that see it
-  mosaic_extents: [1.5]  # desk mosaics (near first, then farther ones): half-sizes in field half-widths
+  mosaic_extents: [1.5, 4.0]  # desk mosaics (near first, then farther ones): half-sizes in
+                        # field half-widths; a farther one takes the rays that meet the desk
+                        # beyond the nearer ones (over a tall object, the part of a wide one
+                        # seen from low: with the near one alone, they were unknown, and the
+                        # tops of standing tools and mugs were cut off the seeds)
   cells_mosaic: 192     # cells per side of each desk mosaic
   envelope_px: 1        # desk difference tolerates this misregistration (working px)
   exclude_dilate_px: 3  # current silhouettes, dilated by this, are left out of the mosaic

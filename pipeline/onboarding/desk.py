@@ -112,6 +112,14 @@ class MosaicGrid:
         return (self.plane.foot[None, None] + c[None, :, None] * e1[None, None]
                 + c[:, None, None] * e2[None, None])
 
+    def covers(self, frames: Frames, i: int) -> np.ndarray:
+        """bool [H, W]: the pixels of frame i whose ray meets the plane inside this grid."""
+        C = camera_centers(frames.R[i:i + 1], frames.t_mm[i:i + 1])[0]
+        pts, hit = intersect_plane(C, frames.rays(i), self.plane)
+        e1, e2 = self.plane.basis()
+        d = pts - self.plane.foot
+        return hit & (np.abs(d @ e1) <= self.half_mm) & (np.abs(d @ e2) <= self.half_mm)
+
     def to_cell(self, pts: np.ndarray) -> np.ndarray:
         """Plane points [..., 3] -> fractional cell coordinates [..., 2] (col, row)."""
         e1, e2 = self.plane.basis()

@@ -4,9 +4,13 @@ From images, intrinsics and object poses alone (no CAD, no network):
 
 1. Geometry: the up direction from the camera axes (``geometry.estimate_up``); the field
    half-width at the object's distance bounds the object's size.
-2. Desk: the plane under the object by a photo-consistency sweep, and its mosaic (median desk
-   colour seen from all frames); per frame, the desk difference ``D`` (``desk.DeskModel``).
-3. Seeds: ``D > seed.tau`` (opened, holes filled) in every frame.
+2. Desk: the plane under the object by a photo-consistency sweep, and its mosaics (median desk
+   colour seen from all frames; a near fine one, and farther ones for the rays that meet the
+   desk beyond it, over a tall object); per frame, the desk difference ``D``
+   (``desk.DeskModel``).
+3. Seeds: ``D > seed.tau`` (opened, holes filled) in every frame. A later seed round rebuilds
+   the mosaics without the current hull; where that leaves a pixel without desk, the earlier
+   round's seed stands.
 4. Visual hull from the seeds (coarse grid around the origin, then fine), nothing below the
    desk; its silhouette in each frame is a multi-view-consistent prior.
 5. GrabCut per frame (``cv2.GC_INIT_WITH_MASK``) on a crop around the silhouette: sure
@@ -303,12 +307,17 @@ class GrabCutHull:
         excl = None if sils is None else [cv2.dilate(s.astype(np.uint8), self.k_ex) > 0
                                           for s in sils]
         out = [np.full((c.height, c.width), np.nan, np.float32) for c in fr.cameras]
-        for grid in self.grids:
+        for k, grid in enumerate(self.grids):
             desk = DeskModel.build(fr, grid, excl, int(cfg.desk.min_views),
                                    front_cos=self.front_cos, front_min_r_mm=self.front_min_r,
                                    hidden_unknown=self.hidden_unknown)
             for i in range(self.V):
                 todo = np.isnan(out[i])
+                if k > 0:
+                    # a farther mosaic takes only the rays that meet the desk beyond the
+                    # nearer ones: where a nearer mosaic is unknown (the desk under the
+                    # object), its coarse cells would give the object's own colour
+                    todo &= ~self.grids[k - 1].covers(fr, i)
                 if todo.any():
                     d = desk.difference(fr, i, int(cfg.desk.envelope_px))
                     out[i][todo] = d[todo]
@@ -328,12 +337,22 @@ class GrabCutHull:
             lo[2] = self.fit.plane.h
         sils = None
         hull: VoxelHull | None = None
+        prev: tuple[list[np.ndarray], list[np.ndarray]] | None = None
         for _ in range(int(cfg.seed.rounds)):
             D = self.desk_differences(sils)
             seeds = [seed_mask(d, cfg.seed, k_open) for d in D]
             # pixels without a desk model (beyond it, off the desk) give no evidence: no vote
             known = [~np.isnan(d) if fr.valid is None else (~np.isnan(d) & fr.valid[i])
                      for i, d in enumerate(D)]
+            if prev is not None:
+                # a later round leaves the current silhouettes out of the mosaic, so the desk
+                # they hide from most frames becomes unknown; where a loose first hull hides
+                # most of the object, the object would lose its votes and the hull collapse.
+                # There, the earlier round's evidence stands
+                seeds = [np.where(k, s, ps) for s, k, ps in zip(seeds, known, prev[0],
+                                                                 strict=True)]
+                known = [k | pk for k, pk in zip(known, prev[1], strict=True)]
+            prev = (seeds, known)
             try:
                 # seeds miss parts of the object (desk-coloured parts): carve leniently (a
                 # soft hull)

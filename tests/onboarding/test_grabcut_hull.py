@@ -105,3 +105,54 @@ def test_collapsed_grabcut_keeps_hull(monkeypatch):
     # the masks are the (loose) seed hull's silhouettes
     assert all(m.any() for m in est.masks)
     assert np.mean([mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]) >= 0.2
+
+
+def test_a_tall_thin_objects_top_is_seen_against_the_far_desk():
+    """Rays over the top of a tall, thin object meet the desk beyond the near mosaic (the
+    handle of synth_handal's upside-down screwdriver lost its top, IoU 0.77): with the near
+    mosaic alone those pixels are unknown and the top is cut off the hull; the far mosaic
+    gives them a desk to differ from."""
+    seq, gts = render_sequence(n_frames=12, width=96, height=80, seed=3, shape="cylinder",
+                               half_mm=(12.0, 12.0, 110.0), offset_mm=(0.0, 0.0, 0.0))
+    assert len(CFG.desk.mosaic_extents) > 1
+    near = OmegaConf.merge(CFG, {"desk": {"mosaic_extents": CFG.desk.mosaic_extents[:1]}})
+
+    def ious(cfg):
+        est = estimate_grabcut_hull(seq, cfg, seed=0)
+        return [mask_iou(m, g) for m, g in zip(est.masks, gts, strict=True)]
+
+    assert min(ious(near)) < 0.8  # the failure
+    got = ious(CFG)
+    assert np.mean(got) >= 0.98 and min(got) >= 0.9, got
+
+
+def test_a_later_seed_round_keeps_the_evidence_its_mosaic_lost(monkeypatch):
+    """A later seed round leaves the current silhouettes out of the desk mosaic; where a loose
+    first hull hides the object's desk from most frames, that round's desk difference is
+    unknown over most of the object (synth_handal's mug: the second round's hull kept a strip
+    of it, IoU 0.006). The earlier round's seeds stand where the later one has no desk."""
+    from pipeline.onboarding.grabcut_hull import GrabCutHull
+
+    seq, gts = render_sequence(n_frames=10, width=96, height=80, seed=1)
+    g = GrabCutHull(seq, CFG, 0)
+    g.fit_desk()
+    real = g.desk_differences
+    calls = []
+
+    def hiding(sils):
+        D = real(sils)
+        if sils is not None:  # later rounds: the desk behind the top 2/3 of the hull unknown
+            for d, m in zip(D, sils, strict=True):
+                ys = np.nonzero(m.any(1))[0]
+                cut = ys.min() + 2 * (ys.max() - ys.min()) // 3
+                d[: cut + 1][m[: cut + 1]] = np.nan
+        calls.append(sils is None)
+        return D
+
+    monkeypatch.setattr(g, "desk_differences", hiding)
+    hull, sils, err = g.seed_hull()
+    assert "seed_hull_kept" not in g.info  # the later round's hull was taken
+    assert err is None and calls == [True] * 1 + [False] * (int(CFG.seed.rounds) - 1)
+    # the hull still holds the object: its silhouettes cover the GT masks
+    cover = [float((s & m).sum() / m.sum()) for s, m in zip(sils, gts, strict=True)]
+    assert min(cover) >= 0.9, cover
