@@ -31,33 +31,33 @@ onboard_masks_units:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: ca5dfb0448bdc64b8b59d627682ceca1baf5cd4f45a3f380681d43a93033b9ea
+    code: cb18a30516c8cf84e60fd18d05aa04537ef734bf8b41ecfe971194d62ad1b237
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: ca5dfb0448bdc64b8b59d627682ceca1baf5cd4f45a3f380681d43a93033b9ea
+    code: cb18a30516c8cf84e60fd18d05aa04537ef734bf8b41ecfe971194d62ad1b237
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: ca5dfb0448bdc64b8b59d627682ceca1baf5cd4f45a3f380681d43a93033b9ea
+    code: cb18a30516c8cf84e60fd18d05aa04537ef734bf8b41ecfe971194d62ad1b237
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 7877de770124fd4f17eacc251399a2af5f97fd2e39297fabc848e5d278bff7ba
+    code: 6b6fcd2dec8e1586061cff44a6f010d34575f0bc1cfbe68d60862d7dd7be1ba9
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 7877de770124fd4f17eacc251399a2af5f97fd2e39297fabc848e5d278bff7ba
+    code: 6b6fcd2dec8e1586061cff44a6f010d34575f0bc1cfbe68d60862d7dd7be1ba9
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 7877de770124fd4f17eacc251399a2af5f97fd2e39297fabc848e5d278bff7ba
+    code: 6b6fcd2dec8e1586061cff44a6f010d34575f0bc1cfbe68d60862d7dd7be1ba9
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2

@@ -287,7 +287,10 @@ class GrabCutHull:
                     plane_used=bool(plane_ok), field_half_mm=round(half, 2))
         # near (fine) and far (coarse) desk mosaics: rays passing over a tall object meet the
         # desk far behind it
-        self.grids = [MosaicGrid(fit.plane, e * half, int(cfg.desk.cells_mosaic))
+        # (farther mosaics keep the near one's cell size: coarser cells blur a textured desk,
+        # and the whole far desk then differs from its mosaic)
+        e0 = float(cfg.desk.mosaic_extents[0])
+        self.grids = [MosaicGrid(fit.plane, e * half, round(int(cfg.desk.cells_mosaic) * e / e0))
                       for e in cfg.desk.mosaic_extents]
         info["t_desk_s"] = self._seconds()
         e1, e2 = fit.plane.basis()

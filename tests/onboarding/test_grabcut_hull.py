@@ -65,7 +65,8 @@ def test_inconsistent_poses_are_reported_in_the_diagnostics(toy_up):
     rounds = int(CFG.iterations) - 1
     assert est.info["hull_kept"] == rounds and len(est.info["hull_mask_iou"]) == rounds
     assert max(est.info["hull_mask_iou"]) < CFG.hull.min_agree_iou
-    assert est.info["seed_hull_kept"]  # the second seed round disagreed with the first too
+    # (the second seed round no longer comes out empty here: where its mosaic lost the desk,
+    # the first round's seeds stand, test_a_later_seed_round_keeps_the_evidence_its_mosaic_lost)
     # consistent poses: every re-carve agrees and is taken
     good = toy_up[2].info
     assert "hull_kept" not in good and "seed_hull_kept" not in good
