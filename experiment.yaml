@@ -31,33 +31,33 @@ onboard_masks_units:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: cb18a30516c8cf84e60fd18d05aa04537ef734bf8b41ecfe971194d62ad1b237
+    code: e5c5a0229f4d27c443e4f0a04f7ced24988922afdc949318f1f383495ce58f34
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: cb18a30516c8cf84e60fd18d05aa04537ef734bf8b41ecfe971194d62ad1b237
+    code: e5c5a0229f4d27c443e4f0a04f7ced24988922afdc949318f1f383495ce58f34
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: cb18a30516c8cf84e60fd18d05aa04537ef734bf8b41ecfe971194d62ad1b237
+    code: e5c5a0229f4d27c443e4f0a04f7ced24988922afdc949318f1f383495ce58f34
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 6b6fcd2dec8e1586061cff44a6f010d34575f0bc1cfbe68d60862d7dd7be1ba9
+    code: 20f2f702822d8bf4b75e6602598ea5854ff1e78aa58037c628e1de28d2a44d0d
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 6b6fcd2dec8e1586061cff44a6f010d34575f0bc1cfbe68d60862d7dd7be1ba9
+    code: 20f2f702822d8bf4b75e6602598ea5854ff1e78aa58037c628e1de28d2a44d0d
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 6b6fcd2dec8e1586061cff44a6f010d34575f0bc1cfbe68d60862d7dd7be1ba9
+    code: 20f2f702822d8bf4b75e6602598ea5854ff1e78aa58037c628e1de28d2a44d0d
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2

@@ -90,7 +90,10 @@ def main() -> int:
                    "mean_iou": float(np.mean(ious)) if ious else None,
                    "min_iou": float(np.min(ious)) if ious else None,
                    "plane_contrast": est.info.get("plane_contrast"),
-                   "check_score": q["score"], "flagged": q["flagged"], "retries": retries}
+                   "check_score": q["score"], "flagged": q["flagged"], "retries": retries,
+                   "check": {k: q.get(k) for k in ("inside", "min_inside", "area_cv",
+                                                   "consistency", "separability", "outside_px",
+                                                   "max_outside_px")}}
             rows.append(row)
             mi = f"{row['mean_iou']:>9.4f} {row['min_iou']:>9.4f}" if ious else f"{'(no GT)':>19}"
             print(f"{key:<18} {len(seq):>6} {mi} {dt:>7.2f} {q['score']:>6.3f} "

@@ -190,13 +190,13 @@ def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
                                   6)}
 
     best, q, err = attempt(method)
-    retries = [{"retry": 0, "score": q["score"], "flagged": q["flagged"], **gt_iou(best),
+    retries = [{"retry": 0, **_check_record(q), **gt_iou(best),
                 **({"error": err} if err else {})}]
     for k, alt in enumerate(method.alternatives() if q["flagged"] else [], start=1):
         est, q2, err2 = attempt(alt)
         kept = est is not None and (best is None or q2["score"] > q["score"])
-        retries.append({"retry": k, "score": q2["score"], "flagged": q2["flagged"],
-                        **gt_iou(est), **({"error": err2} if err2 else {})})
+        retries.append({"retry": k, **_check_record(q2), **gt_iou(est),
+                        **({"error": err2} if err2 else {})})
         if kept:
             best, q = est, q2
         if not q["flagged"]:
@@ -207,6 +207,12 @@ def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
     for r in retries:
         r["kept"] = r["retry"] == kept
     return best, q, (retries if len(retries) > 1 else [])
+
+
+def _check_record(q: dict) -> dict:
+    """What a retry's record keeps of its check: the score, the flag and the features."""
+    return {k: q[k] for k in ("score", "flagged", "inside", "area_cv", "outside_px",
+                              "max_outside_px") if k in q}
 
 
 def _jsonable(x):

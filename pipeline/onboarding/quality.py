@@ -20,6 +20,13 @@ datasets is not there to warn a user. This check scores a mask set with what is 
   desk around the object has the object's colours, which is where estimated masks go wrong.
   Recorded beside the score (a good mask on a look-alike desk is still a good mask).
 
+- ``outside_px``: the area of each mask outside that projection over the mask's boundary
+  length (working pixels; mean over the frames): how far the masks stick out of the other
+  views' hulls along their boundary. Unlike ``inside`` it does not depend on the object's
+  shape (a one-pixel rim is a large share of a thin tool's mask, a small one of a box's).
+  Recorded beside the score: on the four synthetic datasets it does not tell the sequences
+  under IoU 0.8 (0.47 and 0.65 px) from those at 0.88-0.93 (0.47-0.83 px).
+
 The ``score`` is ``inside - area_cv_weight * area_cv``; a sequence is flagged when it is
 under ``threshold`` (``conf/mask_check/default.yaml``), or when more than half of its masks
 are empty or they carve no hull at all (score 0).
@@ -139,6 +146,7 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
     if V < 3 or len(empty) > V // 2:
         out.update(score=0.0, flagged=True, inside=0.0, min_inside=0.0, consistency=0.0,
                    area_cv=None, separability=None, frame_consistency=[],
+                   outside_px=None, max_outside_px=None,
                    reason=f"{len(empty)} of {V} masks empty")
         return out
     dists = mask_distances(ms)
@@ -153,6 +161,7 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
     if not keep.any():
         out.update(score=0.0, flagged=True, inside=0.0, min_inside=0.0, consistency=0.0,
                    area_cv=None, separability=None, frame_consistency=[],
+                   outside_px=None, max_outside_px=None,
                    reason="the masks carve an empty hull")
         return out
     kp = pts[keep]
@@ -161,7 +170,8 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
     shape, pts = G.shape[:3], G.reshape(-1, 3)
     Sv, Iv = _votes(pts, s, dists, cams, R, t_mm, float(cfg.tol_px), bool(cfg.footprint))
     S_all, I_all = Sv.sum(0), Iv.sum(0)
-    cons, ratios, seps, prec = [], [], [], []
+    cons, ratios, seps, prec, out_px = [], [], [], [], []
+    k3 = np.ones((3, 3), np.uint8)
     for i in range(V):
         keep = keep_rule(S_all - Sv[i], I_all - Iv[i], need - 1, float(cfg.miss_frac),
                          int(cfg.min_miss))
@@ -171,6 +181,9 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
         sil = silhouette(_hull(occ, pts, s, g0), cams[i], R[i], t_mm[i])
         cons.append(mask_iou(ms[i], sil))
         prec.append(float((ms[i] & sil).sum() / max(1, ms[i].sum())) if ms[i].any() else 0.0)
+        if ms[i].any():
+            edge = int((ms[i] & ~(cv2.erode(ms[i].astype(np.uint8), k3) > 0)).sum())
+            out_px.append(float((ms[i] & ~sil).sum()) / max(1, edge))
         if sil.sum() > 0:
             ratios.append(ms[i].sum() / sil.sum())
         sp = _separability(ims[i], ms[i], int(cfg.band_px), int(cfg.bins))
@@ -181,15 +194,18 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
         else 1.0
     inside = float(np.mean(prec))
     score = inside - float(cfg.area_cv_weight) * area_cv
+    outside = float(np.mean(out_px)) if out_px else 0.0
     flagged = bool(score < float(cfg.threshold))
     reason = None
     if flagged:
         reason = (f"{100 * (1 - inside):.1f}% of the masks fall outside the hull of the other "
-                  f"views, area spread {area_cv:.2f}"
+                  f"views ({outside:.1f} px along their boundary), area spread {area_cv:.2f}"
                   + (f", {len(empty)} empty" if empty else ""))
     out.update(score=round(score, 4), flagged=flagged, consistency=round(consistency, 4),
                area_cv=round(area_cv, 4),
                separability=round(float(np.mean(seps)), 4) if seps else None,
                inside=round(inside, 4), min_inside=round(float(np.min(prec)), 4),
+               outside_px=round(outside, 4) if out_px else None,
+               max_outside_px=round(float(np.max(out_px)), 4) if out_px else None,
                frame_consistency=[round(c, 4) for c in cons], reason=reason)
     return out

@@ -122,3 +122,27 @@ def test_grabcut_hull_alternatives_merge_the_retry_settings():
     bad = build_mask_method(load_config(["onboard_masks.retry=[{seed: {nope: 1}}]"]).onboard_masks)
     with pytest.raises(Exception, match="nope"):
         bad.alternatives()
+
+
+def test_outside_px_measures_a_leak_along_the_boundary_not_per_area(check):
+    """The area spread depends on the object's shape (a one-pixel rim in every other frame
+    swings a thin tool's mask area far more than a wide can's); ``outside_px``, the outside
+    area over the mask's boundary length, is the width of what sticks out in working pixels,
+    whatever the shape: near 0 for such a rim, the leak's width for a leak."""
+    k3 = np.ones((3, 3), np.uint8)
+    k31 = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (31, 31))
+    got = {}
+    for name, half in (("thin", (6.0, 6.0, 60.0)), ("wide", (40.0, 40.0, 40.0))):
+        seq, _ = render_sequence(n_frames=12, width=160, height=120, seed=3, shape="cylinder",
+                                 half_mm=half, offset_mm=(0.0, 0.0, 0.0))
+        rim = [cv2.dilate(m.astype(np.uint8), k3) > 0 if i % 2 else m
+               for i, m in enumerate(seq.gt_masks)]
+        leak = [cv2.dilate(m.astype(np.uint8), k31) > 0 if i % 2 else m
+                for i, m in enumerate(seq.gt_masks)]
+        got[name] = [_score(seq, m, check) for m in (seq.gt_masks, rim, leak)]
+    for name, (exact, rim, leak) in got.items():
+        assert exact["outside_px"] < 0.1 and rim["outside_px"] < 0.1, (name, exact, rim)
+        assert leak["outside_px"] > 2.0 and leak["max_outside_px"] >= leak["outside_px"]
+        assert leak["flagged"], (name, leak)
+    assert got["thin"][1]["area_cv"] > 2 * got["wide"][1]["area_cv"]
+    assert abs(got["thin"][2]["outside_px"] - got["wide"][2]["outside_px"]) < 1.0
