@@ -31,33 +31,33 @@ onboard_masks_units:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: e5c5a0229f4d27c443e4f0a04f7ced24988922afdc949318f1f383495ce58f34
+    code: 3b3d55420bdad13ca1f4380aab78a9edc18625e9766b6da88f725fa4caf3b823
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: e5c5a0229f4d27c443e4f0a04f7ced24988922afdc949318f1f383495ce58f34
+    code: 3b3d55420bdad13ca1f4380aab78a9edc18625e9766b6da88f725fa4caf3b823
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: e5c5a0229f4d27c443e4f0a04f7ced24988922afdc949318f1f383495ce58f34
+    code: 3b3d55420bdad13ca1f4380aab78a9edc18625e9766b6da88f725fa4caf3b823
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 20f2f702822d8bf4b75e6602598ea5854ff1e78aa58037c628e1de28d2a44d0d
+    code: 8b7d2658a92bb3976575435ad8248d74ed7dd46dec89d21ca45e266ff711acec
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 20f2f702822d8bf4b75e6602598ea5854ff1e78aa58037c628e1de28d2a44d0d
+    code: 8b7d2658a92bb3976575435ad8248d74ed7dd46dec89d21ca45e266ff711acec
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 20f2f702822d8bf4b75e6602598ea5854ff1e78aa58037c628e1de28d2a44d0d
+    code: 8b7d2658a92bb3976575435ad8248d74ed7dd46dec89d21ca45e266ff711acec
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2

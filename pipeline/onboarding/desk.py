@@ -139,27 +139,41 @@ def sample_views(frames: Frames, pts: np.ndarray, exclude: list[np.ndarray] | No
         samples [V, ..., C] float32 and ok [V, ...] bool; with ``with_unexcluded`` also the
         validity [V, ...] ignoring ``exclude``.
     """
+    S, OK0, maps = _sample_unexcluded(frames, pts)
+    OK = OK0 if exclude is None else OK0 & ~_excluded(exclude, maps, pts.shape[:-1])
+    if with_unexcluded:
+        return S, OK, OK0
+    return S, OK
+
+
+def _sample_unexcluded(frames: Frames, pts: np.ndarray
+                       ) -> tuple[np.ndarray, np.ndarray, list[tuple[np.ndarray, np.ndarray]]]:
+    """``sample_views`` without an exclusion: samples [V, ..., C], validity [V, ...] and each
+    frame's remap maps of the points (for ``_excluded``)."""
     shape = pts.shape[:-1]
     flat = pts.reshape(-1, 3)
-    S, OK, OK0 = [], [], []
+    n = len(flat)
+    S, OK0, maps = [], [], []
     for i, (im, cam) in enumerate(zip(frames.images, frames.cameras, strict=True)):
         uv, inside, _ = project_points(cam, frames.R[i], frames.t_mm[i], flat)
         mx, my = _as_map(uv[:, 0]), _as_map(uv[:, 1])  # cv2.remap maps must be < 32767 long
-        n = len(flat)
         s = _as_hwc(cv2.remap(im, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE))
         s = s.reshape(-1, s.shape[-1])[:n]
         ok = inside.copy()
         if frames.valid is not None:
             ok &= _lookup(~frames.valid[i], mx, my, n) == 0
-        ok0 = ok.copy()
-        if exclude is not None:
-            ok &= _lookup(exclude[i], mx, my, n) == 0
         S.append(s.reshape(*shape, -1))
-        OK.append(ok.reshape(shape))
-        OK0.append(ok0.reshape(shape))
-    if with_unexcluded:
-        return np.stack(S), np.stack(OK), np.stack(OK0)
-    return np.stack(S), np.stack(OK)
+        OK0.append(ok.reshape(shape))
+        maps.append((mx, my))
+    return np.stack(S), np.stack(OK0), maps
+
+
+def _excluded(exclude: list[np.ndarray], maps: list[tuple[np.ndarray, np.ndarray]],
+              shape: tuple[int, ...]) -> np.ndarray:
+    """bool [V, *shape]: the points whose nearest pixel (remap ``maps``) is excluded."""
+    n = int(np.prod(shape))
+    return np.stack([(_lookup(ex, mx, my, n) != 0).reshape(shape)
+                     for ex, (mx, my) in zip(exclude, maps, strict=True)])
 
 
 def _lookup(mask: np.ndarray, mx: np.ndarray, my: np.ndarray, n: int) -> np.ndarray:
@@ -177,12 +191,18 @@ def masked_median(S: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray
     Returns:
         median [..., C] float32 (0 where no view is valid) and count [...] int of valid views.
     """
+    return _lower_median(np.moveaxis(S, 0, -1), np.moveaxis(ok, 0, -1))
+
+
+def _lower_median(X: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``masked_median`` of samples with the views last: X [..., C, V], ok [..., V] (a
+    contiguous X is sorted along its rows)."""
     big = np.float32(3e38)
-    X = np.where(ok[..., None], S, big)
-    X = np.sort(X, axis=0)
-    cnt = ok.sum(0)
+    X = np.where(ok[..., None, :], X, big)
+    X.sort(axis=-1)
+    cnt = ok.sum(-1)
     k = np.maximum(cnt - 1, 0) // 2
-    med = np.take_along_axis(X, k[None, ..., None].repeat(X.shape[-1], -1), axis=0)[0]
+    med = np.take_along_axis(X, k[..., None, None], axis=-1)[..., 0]
     med = np.where(cnt[..., None] > 0, med, 0.0).astype(np.float32)
     return med, cnt
 
@@ -339,6 +359,69 @@ def front_views(frames: Frames, pts: np.ndarray, plane: Plane, cos_min: float,
     return (cos >= cos_min) | (r <= min_r_mm)[None]
 
 
+def _frame_cells(frames: Frames, grid: MosaicGrid, i: int
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``DeskSamples.cells`` of frame i, uncached."""
+    C = camera_centers(frames.R[i:i + 1], frames.t_mm[i:i + 1])[0]
+    pts, hit = intersect_plane(C, frames.rays(i), grid.plane)
+    cell = grid.to_cell(pts).astype(np.float32)
+    return np.ascontiguousarray(cell[..., 0]), np.ascontiguousarray(cell[..., 1]), hit
+
+
+@dataclass
+class DeskSamples:
+    """What a desk mosaic's rebuilds share: the colours of the grid's cells in every frame,
+    their validity, the own-side views and each frame's cells, computed once (they depend only
+    on the frames, their poses and the grid; the seed and GrabCut rounds that rebuild the
+    mosaic change only the exclusion).
+
+    Only the cells that some frame sees (``seen``) are kept: the others have no valid view in
+    any rebuild, so their mosaic is unknown (colour 0, count 0) without a median over them.
+    A far mosaic is mostly such cells (beyond every frame's field).
+    """
+
+    frames: Frames
+    grid: MosaicGrid
+    seen: np.ndarray  # [n, n] bool: cells that some frame sees (valid, in the image)
+    X: np.ndarray  # [M, C, V] float32: the samples of the M seen cells (views last)
+    ok: np.ndarray  # [V, M] bool: their validity (no exclusion)
+    maps: list  # V (mx, my): each frame's remap maps of all the grid's cells
+    front: np.ndarray | None  # [V, M] bool: the own-side views (``front_views``) or None
+    _cells: dict = field(default_factory=dict)
+    _covers: dict = field(default_factory=dict)
+
+    @staticmethod
+    def take(frames: Frames, grid: MosaicGrid, front_cos: float | None = None,
+             front_min_r_mm: float = 0.0, only_seen: bool = True) -> DeskSamples:
+        """Sample the grid in every frame (``only_seen=False`` keeps every cell: the
+        reference that the seen cells alone must reproduce)."""
+        pts = grid.points()
+        S, ok, maps = _sample_unexcluded(frames, pts)
+        front = (None if front_cos is None
+                 else front_views(frames, pts, grid.plane, front_cos, front_min_r_mm))
+        seen = ok.any(0) if only_seen else np.ones(pts.shape[:2], bool)
+        X = np.ascontiguousarray(np.moveaxis(S[:, seen], 0, -1))
+        return DeskSamples(frames, grid, seen, X, ok[:, seen], maps,
+                           None if front is None else front[:, seen])
+
+    def excluded(self, exclude: list[np.ndarray]) -> np.ndarray:
+        """bool [V, M]: the seen cells whose pixel in each frame is in ``exclude``."""
+        return _excluded(exclude, self.maps, self.seen.shape)[:, self.seen]
+
+    def cells(self, i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Frame i's pixel rays on the grid (cached): cell column and row maps (float32
+        [H, W], ``MosaicGrid.to_cell``) and whether the ray meets the plane ([H, W] bool)."""
+        if i not in self._cells:
+            self._cells[i] = _frame_cells(self.frames, self.grid, i)
+        return self._cells[i]
+
+    def covers(self, i: int) -> np.ndarray:
+        """``MosaicGrid.covers`` of frame i (cached)."""
+        if i not in self._covers:
+            self._covers[i] = self.grid.covers(self.frames, i)
+        return self._covers[i]
+
+
 @dataclass
 class DeskModel:
     """The desk mosaic: median colour [n, n, C] per grid cell and the views that saw it."""
@@ -347,40 +430,49 @@ class DeskModel:
     colour: np.ndarray  # [n, n, C] float32
     count: np.ndarray  # [n, n] int
     gain: np.ndarray  # [V, C] per frame and channel: frame colour = gain * desk colour
+    samples: DeskSamples | None = None  # what it was built from (its frames' cells cached)
 
     @staticmethod
     def build(frames: Frames, grid: MosaicGrid, exclude: list[np.ndarray] | None,
               min_views: int, gain_rounds: int = 2, front_cos: float | None = None,
-              front_min_r_mm: float = 0.0, hidden_unknown: bool = False) -> DeskModel:
+              front_min_r_mm: float = 0.0, hidden_unknown: bool = False,
+              samples: DeskSamples | None = None) -> DeskModel:
         """Median mosaic over the frames, with a per-frame, per-channel gain (lighting).
 
         Alternates ``M = med_v(S_v / g_v)`` and ``g_v = med_p(S_v(p) / M(p))`` (over cells
         that ``min_views`` frames see and that are not dark), starting from ``g = 1``.
         With ``front_cos``, a cell only takes the views of its own side (``front_views``)
-        where ``min_views`` of them see it.
+        where ``min_views`` of them see it. ``samples`` (``DeskSamples.take`` of the same
+        frames, grid and ``front_cos``) saves the sampling when the mosaic is rebuilt.
         """
-        pts = grid.points()
-        S, ok, ok_all = sample_views(frames, pts, exclude, with_unexcluded=True)
+        if samples is None:
+            samples = DeskSamples.take(frames, grid, front_cos, front_min_r_mm)
+        X, ok_all = samples.X, samples.ok
+        ok = ok_all if exclude is None else ok_all & ~samples.excluded(exclude)
         if exclude is not None and not hidden_unknown:
             # cells that the exclusion hides from too many frames keep all their samples
             few = ok.sum(0) < min_views
             ok = np.where(few[None], ok_all, ok)
-        if front_cos is not None:
-            okf = ok & front_views(frames, pts, grid.plane, front_cos, front_min_r_mm)
+        if samples.front is not None:
+            okf = ok & samples.front
             ok = np.where((okf.sum(0) >= min_views)[None], okf, ok)
-        g = np.ones((S.shape[0], S.shape[-1]), np.float32)
+        okT = ok.T  # [M, V]
+        g = np.ones((X.shape[-1], X.shape[1]), np.float32)
         for r in range(gain_rounds + 1):
-            med, cnt = masked_median(S / g[:, None, None, :], ok)
+            med, cnt = _lower_median(X / g.T[None], okT)
             if r == gain_rounds:
                 break
-            use = ok & (cnt >= min_views)[None] & (med.min(-1) > 8.0)[None]
-            ratio = S / np.maximum(med, 1.0)[None]
-            for v in range(len(S)):
-                if use[v].sum() >= 16:
-                    g[v] = np.median(ratio[v][use[v]], axis=0)
+            use = okT & ((cnt >= min_views) & (med.min(-1) > 8.0))[:, None]
+            den = np.maximum(med, 1.0)
+            for v in range(len(g)):
+                if use[:, v].sum() >= 16:
+                    g[v] = np.median(X[use[:, v], :, v] / den[use[:, v]], axis=0)
             g /= np.median(g, axis=0, keepdims=True)
         cnt = np.where(cnt >= min_views, cnt, 0)
-        return DeskModel(grid, med, cnt, g)
+        colour = np.zeros((*samples.seen.shape, X.shape[1]), np.float32)
+        count = np.zeros(samples.seen.shape, cnt.dtype)
+        colour[samples.seen], count[samples.seen] = med, cnt
+        return DeskModel(grid, colour, count, g, samples)
 
     def difference(self, frames: Frames, i: int, radius_px: int) -> np.ndarray:
         """Desk difference of frame i: float32 [H, W], NaN where the desk model is unknown.
@@ -389,12 +481,12 @@ class DeskModel:
         pixel's colour to the min/max envelope of the desk colours ``M`` that its ray meets,
         over a (2 radius_px + 1)^2 neighbourhood ``N`` (tolerates small misregistration).
         """
-        C = camera_centers(frames.R[i:i + 1], frames.t_mm[i:i + 1])[0]
-        pts, hit = intersect_plane(C, frames.rays(i), self.grid.plane)
-        cell = self.grid.to_cell(pts).astype(np.float32)
+        if self.samples is not None and self.samples.frames is frames:
+            mx, my, hit = self.samples.cells(i)
+        else:
+            mx, my, hit = _frame_cells(frames, self.grid, i)
         M = self.colour
         known = (self.count > 0).astype(np.float32)
-        mx, my = np.ascontiguousarray(cell[..., 0]), np.ascontiguousarray(cell[..., 1])
         Mi = _as_hwc(cv2.remap(M, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE))
         Ki = cv2.remap(known, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT,
                        borderValue=0)

@@ -44,6 +44,7 @@ from pipeline.bop.camera import Camera
 from pipeline.masks import fill_holes, mask_iou
 from pipeline.onboarding.desk import (
     DeskModel,
+    DeskSamples,
     Frames,
     MosaicGrid,
     fit_desk_plane,
@@ -292,6 +293,7 @@ class GrabCutHull:
         e0 = float(cfg.desk.mosaic_extents[0])
         self.grids = [MosaicGrid(fit.plane, e * half, round(int(cfg.desk.cells_mosaic) * e / e0))
                       for e in cfg.desk.mosaic_extents]
+        self.samples: list[DeskSamples] = []  # taken by the first ``desk_differences``
         info["t_desk_s"] = self._seconds()
         e1, e2 = fit.plane.basis()
         self.basis = np.stack([e1, e2, fit.plane.n])  # desk frame: the grid's third axis is up
@@ -310,17 +312,22 @@ class GrabCutHull:
         excl = None if sils is None else [cv2.dilate(s.astype(np.uint8), self.k_ex) > 0
                                           for s in sils]
         out = [np.full((c.height, c.width), np.nan, np.float32) for c in fr.cameras]
+        if not self.samples:
+            # the grids' samples, cells and coverage depend only on the frames, their poses
+            # and the plane: taken once, shared by every round's rebuild
+            self.samples = [DeskSamples.take(fr, g, self.front_cos, self.front_min_r)
+                            for g in self.grids]
         for k, grid in enumerate(self.grids):
             desk = DeskModel.build(fr, grid, excl, int(cfg.desk.min_views),
                                    front_cos=self.front_cos, front_min_r_mm=self.front_min_r,
-                                   hidden_unknown=self.hidden_unknown)
+                                   hidden_unknown=self.hidden_unknown, samples=self.samples[k])
             for i in range(self.V):
                 todo = np.isnan(out[i])
                 if k > 0:
                     # a farther mosaic takes only the rays that meet the desk beyond the
                     # nearer ones: where a nearer mosaic is unknown (the desk under the
                     # object), its coarse cells would give the object's own colour
-                    todo &= ~self.grids[k - 1].covers(fr, i)
+                    todo &= ~self.samples[k - 1].covers(i)
                 if todo.any():
                     d = desk.difference(fr, i, int(cfg.desk.envelope_px))
                     out[i][todo] = d[todo]

@@ -6,7 +6,7 @@ from omegaconf import OmegaConf
 
 from pipeline.config import CONF_DIR
 from pipeline.masks import mask_iou
-from pipeline.onboarding.desk import DeskModel, Frames, MosaicGrid, front_views
+from pipeline.onboarding.desk import DeskModel, DeskSamples, Frames, MosaicGrid, front_views
 from pipeline.onboarding.footprint import footprint_slab, hull_footprint_cells
 from pipeline.onboarding.geometry import Plane
 from pipeline.onboarding.grabcut_hull import (
@@ -158,3 +158,26 @@ def _sweep_args(seq, gh):
     sweep = fr.subset(gh.farthest_views(fr.R, fr.t_mm, int(CFG.desk.n_views)))
     return (sweep, estimate_up(fr.R, fr.t_mm, CFG.up_min_spread),
             field_half_width_mm(fr.cameras, fr.t_mm), CFG.desk)
+
+
+def test_shared_samples_of_the_seen_cells_give_the_full_build(toy):
+    """A mosaic rebuilt from ``DeskSamples`` taken once (only the cells some frame sees) is
+    the mosaic sampled afresh over every cell, exclusions and differences included."""
+    seq, gts, fr = toy
+    plane = Plane(np.array([0.0, 0.0, 1.0]), 0.0)
+    grid = MosaicGrid(plane, 600.0, 96)  # wide: many cells beyond every frame's field
+    kw = dict(front_cos=0.0, front_min_r_mm=5.0)
+    shared = DeskSamples.take(fr, grid, **kw)
+    full = DeskSamples.take(fr, grid, only_seen=False, **kw)
+    assert 0 < shared.seen.sum() < shared.seen.size
+    for excl, hidden in ((None, False), ([g.copy() for g in gts], False),
+                         ([g.copy() for g in gts], True)):
+        a = DeskModel.build(fr, grid, excl, 3, hidden_unknown=hidden, samples=shared, **kw)
+        b = DeskModel.build(fr, grid, excl, 3, hidden_unknown=hidden, samples=full, **kw)
+        for x, y in ((a.colour, b.colour), (a.count, b.count), (a.gain, b.gain)):
+            np.testing.assert_array_equal(x, y)
+        for i in (0, 5):
+            d_cached = a.difference(fr, i, 1)
+            b.samples = None  # the uncached cells
+            np.testing.assert_array_equal(d_cached, b.difference(fr, i, 1))
+        np.testing.assert_array_equal(shared.covers(3), grid.covers(fr, 3))
