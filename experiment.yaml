@@ -31,33 +31,33 @@ onboard_masks_units:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 3b3d55420bdad13ca1f4380aab78a9edc18625e9766b6da88f725fa4caf3b823
+    code: efdb59320fe6b8b58628f693a564941c52c5d4d3625e7bb53f925620689ea875
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 3b3d55420bdad13ca1f4380aab78a9edc18625e9766b6da88f725fa4caf3b823
+    code: efdb59320fe6b8b58628f693a564941c52c5d4d3625e7bb53f925620689ea875
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 3b3d55420bdad13ca1f4380aab78a9edc18625e9766b6da88f725fa4caf3b823
+    code: efdb59320fe6b8b58628f693a564941c52c5d4d3625e7bb53f925620689ea875
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 8b7d2658a92bb3976575435ad8248d74ed7dd46dec89d21ca45e266ff711acec
+    code: af09eb65e49c12cbad0c30d0f2dda6a217bda1ec760d07809294bf80480d97d7
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 8b7d2658a92bb3976575435ad8248d74ed7dd46dec89d21ca45e266ff711acec
+    code: af09eb65e49c12cbad0c30d0f2dda6a217bda1ec760d07809294bf80480d97d7
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 8b7d2658a92bb3976575435ad8248d74ed7dd46dec89d21ca45e266ff711acec
+    code: af09eb65e49c12cbad0c30d0f2dda6a217bda1ec760d07809294bf80480d97d7
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2

@@ -194,11 +194,16 @@ def masked_median(S: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return _lower_median(np.moveaxis(S, 0, -1), np.moveaxis(ok, 0, -1))
 
 
-def _lower_median(X: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _lower_median(X: np.ndarray, ok: np.ndarray, scratch: bool = False
+                  ) -> tuple[np.ndarray, np.ndarray]:
     """``masked_median`` of samples with the views last: X [..., C, V], ok [..., V] (a
-    contiguous X is sorted along its rows)."""
+    contiguous X is sorted along its rows; with ``scratch``, X is a temporary and sorted in
+    place)."""
     big = np.float32(3e38)
-    X = np.where(ok[..., None, :], X, big)
+    if scratch:
+        np.copyto(X, big, where=~ok[..., None, :])
+    else:
+        X = np.where(ok[..., None, :], X, big)
     X.sort(axis=-1)
     cnt = ok.sum(-1)
     k = np.maximum(cnt - 1, 0) // 2
@@ -459,7 +464,7 @@ class DeskModel:
         okT = ok.T  # [M, V]
         g = np.ones((X.shape[-1], X.shape[1]), np.float32)
         for r in range(gain_rounds + 1):
-            med, cnt = _lower_median(X / g.T[None], okT)
+            med, cnt = _lower_median(X / g.T[None], okT, scratch=True)
             if r == gain_rounds:
                 break
             use = okT & ((cnt >= min_views) & (med.min(-1) > 8.0))[:, None]
