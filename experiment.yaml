@@ -31,33 +31,33 @@ onboard_masks_units:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 912763981555d152cb0c0303fe21a598eb507b0cc0abca8c19a7f7db65c34086
+    code: e55ef99a7103483fa85b7e05ecae230c6c3788df7e600ec671e1aaa017373b37
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 912763981555d152cb0c0303fe21a598eb507b0cc0abca8c19a7f7db65c34086
+    code: e55ef99a7103483fa85b7e05ecae230c6c3788df7e600ec671e1aaa017373b37
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 912763981555d152cb0c0303fe21a598eb507b0cc0abca8c19a7f7db65c34086
+    code: e55ef99a7103483fa85b7e05ecae230c6c3788df7e600ec671e1aaa017373b37
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 833359e92e47172776cb743de1c7225887de46e1f37d220acb159cfee5b2c562
+    code: 39b46f300afb851cd6409f54a5d126702e3487adacdbcd947f03bd071c4fb123
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 833359e92e47172776cb743de1c7225887de46e1f37d220acb159cfee5b2c562
+    code: 39b46f300afb851cd6409f54a5d126702e3487adacdbcd947f03bd071c4fb123
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 833359e92e47172776cb743de1c7225887de46e1f37d220acb159cfee5b2c562
+    code: 39b46f300afb851cd6409f54a5d126702e3487adacdbcd947f03bd071c4fb123
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
