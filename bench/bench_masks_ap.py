@@ -58,7 +58,8 @@ def main(argv: list[str]) -> int:
         if not (dag / "bop" / ds).is_dir() or _scores(dag, ds, "classical") is None:
             raise SystemExit(f"{dag}/{ds}: no DAG outputs (run `make demo` first)")
         t0 = time.perf_counter()
-        common = [f"dataset={ds}", f"outputs_root={out}", f"bop_root={dag / 'bop'}",
+        common = [f"dataset={ds}", f"outputs_root={out}",
+                  f"dataset.root={Layout.at(dag).synth_dataset(ds)}",  # the DAG's dataset
                   "engine.progress=false"]
         static = [*common, "fit=demo"]
         _run("fit_gaussians", *static, "fit.masks=gt", "engine.workers=2")

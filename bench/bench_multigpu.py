@@ -175,11 +175,14 @@ def main(argv: list[str] | None = None) -> int:
         per_ds = -(-a.images // len(datasets))
         data.append(f"dataset.synth.sizes.{a.size}.test.scenes={-(-per_ds // 10)}")
         data.append(f"dataset.synth.sizes.{a.size}.test.images_per_scene=10")
-    bop = work / "data" / "bop"  # inside the data stage's outputs root (it writes only there)
+    from pipeline.layout import Layout
+
+    # the datasets live inside the data stage's outputs root (it writes only there)
+    roots = {ds: Layout.at(work / "data").synth_dataset(ds) for ds in datasets}
     log = open(work / "log.txt", "a")
     t0 = time.perf_counter()
     for ds in datasets:
-        run_stage("data", [f"dataset={ds}", f"bop_root={bop}", f"outputs_root={work / 'data'}",
+        run_stage("data", [f"dataset={ds}", f"outputs_root={work / 'data'}",
                            f"dataset.synth.workers={os.cpu_count()}", *data], env, log)
     t_data = time.perf_counter() - t0
     sampler = GpuSampler(a.device == "cuda")
@@ -200,7 +203,8 @@ def main(argv: list[str] | None = None) -> int:
             for phase, stages in PHASES.items():
                 p0 = time.perf_counter()
                 for ds in datasets:
-                    base = [f"dataset={ds}", f"bop_root={bop}", f"outputs_root={out}", *ray]
+                    base = [f"dataset={ds}", f"dataset.root={roots[ds]}", f"outputs_root={out}",
+                            *ray]
                     sargs = stage_args(a.device, ds)
                     for st in stages:
                         run_stage(st, base + sargs[st], e, log)
@@ -208,7 +212,8 @@ def main(argv: list[str] | None = None) -> int:
                 row["phases"][phase] = {"seconds": round(p1 - p0, 2),
                                         "gpu_util_pct": sampler.mean(p0, p1, n)}
             for ds in datasets:  # scores (CPU), for the byte-identity check
-                run_stage("score", [f"dataset={ds}", f"bop_root={bop}", f"outputs_root={out}",
+                run_stage("score", [f"dataset={ds}", f"dataset.root={roots[ds]}",
+                                    f"outputs_root={out}",
                                     *stage_args(a.device, ds)["score"]], env, log)
             files = outputs_digest(out, datasets)
             if ref is None:
