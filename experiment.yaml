@@ -12,84 +12,84 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: ddba4e21ad7d54a23d4b4f34a06fcc1e7e6bc36ba4b971d113b15f146c9c69a2
+    code: 82c0087824c9169ad8b0000fbfa58811c9a54165842008fd30898e3bca5f1b54
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: ddba4e21ad7d54a23d4b4f34a06fcc1e7e6bc36ba4b971d113b15f146c9c69a2
+    code: 82c0087824c9169ad8b0000fbfa58811c9a54165842008fd30898e3bca5f1b54
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: ddba4e21ad7d54a23d4b4f34a06fcc1e7e6bc36ba4b971d113b15f146c9c69a2
+    code: 82c0087824c9169ad8b0000fbfa58811c9a54165842008fd30898e3bca5f1b54
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: e55ef99a7103483fa85b7e05ecae230c6c3788df7e600ec671e1aaa017373b37
+    code: 86e0751971448ff01e00eb19a8176469b1a54159246018997b968e83611894de
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: e55ef99a7103483fa85b7e05ecae230c6c3788df7e600ec671e1aaa017373b37
+    code: 86e0751971448ff01e00eb19a8176469b1a54159246018997b968e83611894de
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: e55ef99a7103483fa85b7e05ecae230c6c3788df7e600ec671e1aaa017373b37
+    code: 86e0751971448ff01e00eb19a8176469b1a54159246018997b968e83611894de
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 39b46f300afb851cd6409f54a5d126702e3487adacdbcd947f03bd071c4fb123
+    code: 05b032a8224dde73c85da2efec1e28deeabc51ff07bad3c8629a471bebfdcf23
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 39b46f300afb851cd6409f54a5d126702e3487adacdbcd947f03bd071c4fb123
+    code: 05b032a8224dde73c85da2efec1e28deeabc51ff07bad3c8629a471bebfdcf23
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 39b46f300afb851cd6409f54a5d126702e3487adacdbcd947f03bd071c4fb123
+    code: 05b032a8224dde73c85da2efec1e28deeabc51ff07bad3c8629a471bebfdcf23
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
+    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
+    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
+    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
+    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
+    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 91f846b4502973e4b49672bfbdf168351f1e66b719617100804d11ab9269d04a
+    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
+    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
+    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
+    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
+    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
+    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: b6d254e6aea40c555cc23cb308748b1a5a226a0262faeff773f05e94c5eea929
+    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: e3b9b37feace80597a56eb7fa711f7246b5fe4263177c939c0a261f8382d8f29
+    code: 521a145087db03e951aa0fd868ad748d4c9a3ce44209f468650c96f523ab25bc
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 5a8d9c9b161dff65d0228fd7045ad78efae2ca5732cac22afe2d76caa9403d66
+    code: 21c5f167a3573e734aaafcb4d6ce08ba8af1e5b8ff6079e12234d220a93e300f
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: e3b9b37feace80597a56eb7fa711f7246b5fe4263177c939c0a261f8382d8f29
+    code: 521a145087db03e951aa0fd868ad748d4c9a3ce44209f468650c96f523ab25bc
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 5a8d9c9b161dff65d0228fd7045ad78efae2ca5732cac22afe2d76caa9403d66
+    code: 21c5f167a3573e734aaafcb4d6ce08ba8af1e5b8ff6079e12234d220a93e300f
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: e3b9b37feace80597a56eb7fa711f7246b5fe4263177c939c0a261f8382d8f29
+    code: 521a145087db03e951aa0fd868ad748d4c9a3ce44209f468650c96f523ab25bc
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 5a8d9c9b161dff65d0228fd7045ad78efae2ca5732cac22afe2d76caa9403d66
+    code: 21c5f167a3573e734aaafcb4d6ce08ba8af1e5b8ff6079e12234d220a93e300f
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: 8cf2cbe2e77e5d1716f28fabb493ec530db6f84363fe310ab82f59bbddcbe590
+    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: 0f534deec6d645ad735d26338ad98fef46aa08a1480f30baa5bbe8a7ba6c62be
+    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores
@@ -456,4 +456,4 @@ leaderboard_masks:
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
 - outputs/synth_hot3d/onboarding_masks/metrics.json
-leaderboard_code: bccc6c2ce7a15bf3d592f75690afc76e3e12a993b8824e44fee6cf61424f998a
+leaderboard_code: 23d6093e47eae5c5dbb2becec31e9a44b667e1e8ee01bbeb4da1d960ce0e49ac

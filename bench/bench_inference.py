@@ -277,7 +277,8 @@ def main(argv: list[str]) -> int:
                 n = len(sam.propose(img, ImageContext(0, 0)))
                 add("proposals", f"SAM ViT-H AMG 32x32 @640w amg={amg}"
                     f"{' bf16' if 'encoder_autocast' in kw_ else ''}",
-                    timeit(lambda s=sam: s.propose(img, ImageContext(0, 0)), "cuda", 3),
+                    timeit(lambda s=sam: s.propose(img, ImageContext(0, 0)), "cuda", 3,
+                           warmup=0),  # the call that counted the proposals warmed it up
                     f"{note_}, {n} proposals")
                 if amg == "device" and kw_ is kw:  # the image encoder alone: the network's part
                     work = np.ascontiguousarray(img[::3, ::3])

@@ -11,6 +11,7 @@ from __future__ import annotations
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 import pandas as pd
@@ -95,8 +96,7 @@ class MatchSettings:
         """The settings of ``cfg.matching`` for templates of ``source`` (``templates.source``:
         ``scoring`` auto picks CNOS's method for ``cad``; no default, so that no caller scores
         CAD templates the paper's way by leaving it out)."""
-        def get(key: str, kind: type):
-            return setting(mcfg, "matching", key, kind)
+        get = partial(setting, mcfg, "matching")  # get(key, kind)
 
         return cls(scoring=resolve_scoring(get("scoring", str), source),
                    local_rule=get("local_rule", str), top_k=get("top_k", int),

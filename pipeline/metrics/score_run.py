@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -50,8 +51,7 @@ class ScoreSettings:
     def from_config(cls, scfg: Mapping) -> ScoreSettings:
         """The settings of ``cfg.score`` (a missing or mistyped key: ``ConfigError`` naming
         it)."""
-        def get(key: str, kind: type):
-            return setting(scfg, "score", key, kind)
+        get = partial(setting, scfg, "score")  # get(key, kind)
 
         return cls(visib_gt_min=get("visib_gt_min", float),
                    iou_thresholds=tuple(float(t) for t in get("iou_thresholds", list)),

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import partial
 
 from pipeline.config import ConfigError, setting
 
@@ -25,8 +26,7 @@ class ContactSheet:
 
     @classmethod
     def from_config(cls, node: Mapping) -> ContactSheet:
-        def get(key: str, kind: type):
-            return setting(node, "templates.contact_sheet", key, kind)
+        get = partial(setting, node, "templates.contact_sheet")  # get(key, kind)
 
         return cls(n_objects=get("n_objects", int),
                    template_ids=tuple(int(i) for i in get("template_ids", list)),
@@ -67,8 +67,7 @@ class TemplateSettings:
     def from_config(cls, tcfg: Mapping) -> TemplateSettings:
         """The settings of ``cfg.templates`` (a missing or mistyped key: ``ConfigError``
         naming it)."""
-        def get(key: str, kind: type):
-            return setting(tcfg, "templates", key, kind)
+        get = partial(setting, tcfg, "templates")  # get(key, kind)
 
         return cls(level=get("level", int), size=get("size", int), fov_deg=get("fov_deg", float),
                    radius_factor=get("radius_factor", float),

@@ -95,14 +95,18 @@ def note_output(path: str | Path, data: bytes | memoryview | None = None) -> Non
 
 
 @contextlib.contextmanager
-def recording_outputs() -> Iterator[dict[str, dict[str, Any]]]:
-    """Collect the files written inside the block: ``{absolute path: digest}``."""
-    rec: dict[str, dict[str, Any]] = {}
-    token = _OUTPUTS.set(rec)
+def _bound(var: contextvars.ContextVar, value: Any) -> Iterator[Any]:
+    """``var`` set to ``value`` inside the block (which gets ``value``), reset after it."""
+    token = var.set(value)
     try:
-        yield rec
+        yield value
     finally:
-        _OUTPUTS.reset(token)
+        var.reset(token)
+
+
+def recording_outputs() -> contextlib.AbstractContextManager[dict[str, dict[str, Any]]]:
+    """Collect the files written inside the block: ``{absolute path: digest}``."""
+    return _bound(_OUTPUTS, {})
 
 
 def note_missing(path: str | Path) -> None:
@@ -113,15 +117,9 @@ def note_missing(path: str | Path) -> None:
         rec.setdefault(_key(path), {"missing": True})
 
 
-@contextlib.contextmanager
-def recording() -> Iterator[dict[str, dict[str, Any]]]:
+def recording() -> contextlib.AbstractContextManager[dict[str, dict[str, Any]]]:
     """Collect the inputs read inside the block: ``{absolute path: digest}``."""
-    rec: dict[str, dict[str, Any]] = {}
-    token = _CURRENT.set(rec)
-    try:
-        yield rec
-    finally:
-        _CURRENT.reset(token)
+    return _bound(_CURRENT, {})
 
 
 def _audit(event: str, args: tuple) -> None:
@@ -151,14 +149,9 @@ def tracing() -> Iterator[set[str]]:
         _TRACES.remove(opened)
 
 
-@contextlib.contextmanager
-def not_recording() -> Iterator[None]:
+def not_recording() -> contextlib.AbstractContextManager[None]:
     """Reads inside the block are not a unit's inputs (stage-wide set-up, e.g. a model)."""
-    token = _CURRENT.set(None)
-    try:
-        yield
-    finally:
-        _CURRENT.reset(token)
+    return _bound(_CURRENT, None)
 
 
 def stale_inputs(recorded: Mapping[str, Mapping[str, Any]],
