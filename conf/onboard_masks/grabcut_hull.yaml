@@ -71,6 +71,10 @@ grabcut:
   iterations: 2         # cv2.grabCut iterations
   min_component_frac: 0.1  # drop components smaller than this fraction of the largest
   fill_holes: true
+  boundary:             # last round: the boundary placed again on a finer crop, within a band
+    band_px: 2          # ... of this many px (full resolution) of the coarse one (0: off)
+    max_side: 480       # finer crop's longest side (px); the built-in 320 px images: full res
+    iterations: 2       # cv2.grabCut iterations
   min_sil_iou: 0.0      # last round: GrabCut mask with IoU < this vs the hull silhouette
                         # collapsed or flipped: keep the silhouette for that frame (0: off)
 retry:                  # the GT-free check (conf/mask_check) flagged the masks, or no hull was

@@ -20,7 +20,9 @@ From images, intrinsics and object poses alone (no CAD, no network):
    silhouettes (so the object does not pollute it), the hull is re-carved from the GrabCut
    masks, and the loop repeats ``iterations`` times. A re-carve that comes out empty, or whose
    silhouettes barely overlap the masks it came from (``hull.min_agree_iou``: GrabCut
-   collapsed), keeps the previous hull instead.
+   collapsed), keeps the previous hull instead. The last round's masks have their boundary
+   placed again on a finer crop, within a band of a few pixels (``refine_boundary``): the
+   coarse crop leaves a thin part a pixel or two wide and its edge a pixel off.
 6. Flat and low objects (``footprint``): to the desk model a flat object is desk texture, so
    its seeds are empty or fragments. Its footprint, cut out of the desk mosaic around the
    origin's foot, gives a slab prior (``pipeline.onboarding.footprint``) that step 5 starts
@@ -207,6 +209,76 @@ def grabcut_frame(image: np.ndarray, sil_w: np.ndarray, D_w: np.ndarray, s: floa
         fg = cv2.resize(fg.astype(np.float32), (w, h), interpolation=cv2.INTER_LINEAR) > 0.5
     out[y0:y1, x0:x1] = fg
     return out, [x0, y0, w, h]
+
+
+def refine_boundary(image: np.ndarray, mask: np.ndarray, valid: np.ndarray | None, cfg,
+                    seed: int) -> np.ndarray:
+    """The last round's mask with its boundary placed at a finer resolution.
+
+    GrabCut runs on crops of at most ``grabcut.max_side`` px, where a thin part (a tool's
+    shaft, a few px wide) keeps only a pixel or two and its edge lands a pixel off. Here a
+    second GrabCut, on a crop of at most ``boundary.max_side`` px (the full image for the
+    built-in sizes), may move the boundary only within ``boundary.band_px`` of it: sure
+    object inside the mask eroded by the band, sure background beyond it dilated by the band.
+    A finer crop alone, with no band, let the boundary run onto desk tiles of the object's
+    colours (synth_handal's screwdriver lying on a pink board: IoU 0.91 -> 0.80).
+
+    Args:
+        image: uint8 [H, W(, 3)]; mask: bool [H, W] (the coarse GrabCut's); valid: bool [H, W]
+            or None.
+        cfg: ``onboard_masks.grabcut`` (boundary.{band_px, max_side, iterations},
+            min_component_frac, fill_holes).
+    Returns:
+        bool [H, W]; ``mask`` itself where the band leaves nothing to decide or GrabCut
+        returns no object.
+    """
+    bcfg = cfg.boundary
+    band = int(bcfg.band_px)
+    if band <= 0 or not mask.any():
+        return mask
+    H, W = mask.shape
+    ys, xs = np.nonzero(mask)
+    pad = 2 * band + 2
+    x0, y0 = max(0, xs.min() - pad), max(0, ys.min() - pad)
+    x1, y1 = min(W, xs.max() + pad + 1), min(H, ys.max() + pad + 1)
+    w, h = x1 - x0, y1 - y0
+    g = min(1.0, int(bcfg.max_side) / max(w, h))
+    gw, gh = max(8, round(w * g)), max(8, round(h * g))
+    crop, m = image[y0:y1, x0:x1], mask[y0:y1, x0:x1]
+    if (gw, gh) != (w, h):
+        crop = cv2.resize(crop, (gw, gh), interpolation=cv2.INTER_AREA)
+        m = cv2.resize(m.astype(np.float32), (gw, gh), interpolation=cv2.INTER_LINEAR) > 0.5
+    if crop.ndim == 2:
+        crop = np.repeat(crop[:, :, None], 3, axis=2)
+    crop = np.ascontiguousarray(crop)
+    b = max(1, round(band * g))
+    k = _odd_kernel(b)
+    m8 = m.astype(np.uint8)
+    lab = np.full((gh, gw), cv2.GC_BGD, np.uint8)
+    lab[cv2.dilate(m8, k) > 0] = cv2.GC_PR_BGD
+    lab[m] = cv2.GC_PR_FGD
+    lab[cv2.erode(m8, k) > 0] = cv2.GC_FGD
+    if valid is not None:
+        vc = valid[y0:y1, x0:x1]
+        if vc.shape != (gh, gw):
+            vc = cv2.resize(vc.astype(np.uint8), (gw, gh), interpolation=cv2.INTER_NEAREST) > 0
+        lab[~vc] = cv2.GC_BGD
+    if not ((lab == cv2.GC_PR_FGD) | (lab == cv2.GC_FGD)).any() or (lab != cv2.GC_BGD).all():
+        return mask
+    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
+    cv2.setRNGSeed(int(seed))
+    cv2.grabCut(crop, lab, None, bgd, fgd, int(bcfg.iterations), cv2.GC_INIT_WITH_MASK)
+    fg = (lab == cv2.GC_FGD) | (lab == cv2.GC_PR_FGD)
+    fg = keep_components(fg, m, cfg.min_component_frac)
+    if cfg.fill_holes:
+        fg = fill_holes(fg)
+    if not fg.any():
+        return mask
+    if (gw, gh) != (w, h):
+        fg = cv2.resize(fg.astype(np.float32), (w, h), interpolation=cv2.INTER_LINEAR) > 0.5
+    out = np.zeros_like(mask)
+    out[y0:y1, x0:x1] = fg
+    return out
 
 
 def _to_full(mask_w: np.ndarray, cam: Camera) -> np.ndarray:
@@ -405,6 +477,10 @@ class GrabCutHull:
                 m, _ = grabcut_frame(seq.images[i], sils[i], D[i], self.scales[i],
                                      None if seq.valid is None else seq.valid[i], cfg.grabcut,
                                      self.seed + 7919 * i + it)
+                if it + 1 == n_it:
+                    m = refine_boundary(seq.images[i], m,
+                                        None if seq.valid is None else seq.valid[i],
+                                        cfg.grabcut, self.seed + 7919 * i + it)
                 if min_sil_iou > 0 and it + 1 == n_it:  # (earlier rounds: the carve decides)
                     sf = _to_full(sils[i], seq.cameras[i])
                     if mask_iou(m, sf) < min_sil_iou:  # GrabCut collapsed or flipped

@@ -158,3 +158,55 @@ def test_a_later_seed_round_keeps_the_evidence_its_mosaic_lost(monkeypatch):
     # the hull still holds the object: its silhouettes cover the GT masks
     cover = [float((s & m).sum() / m.sum()) for s, m in zip(sils, gts, strict=True)]
     assert min(cover) >= 0.9, cover
+
+
+def _tool_on_checkerboard(rng, tile_rgb=(200, 90, 150)):
+    """A 5 px wide shaft and a 14 px handle (a standing screwdriver, 160 x 120 px) on a
+    checkerboard of grey and ``tile_rgb`` tiles, with a little noise."""
+    H, W = 160, 120
+    yy, xx = np.mgrid[:H, :W]
+    board = ((yy // 20 + xx // 20) % 2).astype(bool)
+    img = np.where(board[..., None], np.array(tile_rgb, float), np.array([90.0, 120.0, 110.0]))
+    gt = ((np.abs(xx - 60.3) < 2.5) & (yy > 20) & (yy < 110)) | \
+         ((np.abs(xx - 60.3) < 7) & (yy >= 110) & (yy < 150))
+    img[gt] = (230, 170, 30)
+    img += rng.normal(0, 3, img.shape)
+    return np.clip(img, 0, 255).astype(np.uint8), gt
+
+
+def test_the_boundary_of_a_thin_part_is_placed_at_full_resolution():
+    """The coarse GrabCut's mask of a thin shaft, brought up from a half-resolution crop, is
+    a pixel off along every edge (IoU ~0.8 on a 5 px shaft); the band refinement puts the
+    edge back (synth_handal's tools: mean mask IoU 0.939 -> 0.98)."""
+    import cv2
+
+    from pipeline.onboarding.grabcut_hull import refine_boundary
+
+    img, gt = _tool_on_checkerboard(np.random.default_rng(0))
+    half = cv2.resize(gt.astype(np.float32), (60, 80), interpolation=cv2.INTER_AREA) > 0.5
+    coarse = cv2.resize(half.astype(np.float32), (120, 160), interpolation=cv2.INTER_LINEAR) > 0.3
+    coarse = cv2.dilate(coarse.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
+    before = mask_iou(coarse, gt)
+    got = refine_boundary(img, coarse, None, CFG.grabcut, seed=0)
+    assert before < 0.85 and mask_iou(got, gt) >= 0.95, (before, mask_iou(got, gt))
+    # off: the mask as it came
+    off = OmegaConf.merge(CFG.grabcut, {"boundary": {"band_px": 0}})
+    assert refine_boundary(img, coarse, None, off, seed=0) is coarse
+
+
+def test_the_boundary_moves_only_within_its_band():
+    """Desk tiles of the object's own colour touch the shaft: a GrabCut free to move the
+    boundary takes them in (synth_handal's screwdriver on a pink board, IoU 0.91 -> 0.80 at a
+    full-resolution crop); the band keeps it within ``band_px`` of the coarse mask."""
+    import cv2
+
+    from pipeline.onboarding.grabcut_hull import refine_boundary
+
+    img, gt = _tool_on_checkerboard(np.random.default_rng(1), tile_rgb=(225, 165, 40))
+    band = int(CFG.grabcut.boundary.band_px)
+    k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * band + 1, 2 * band + 1))
+    got = refine_boundary(img, gt, None, CFG.grabcut, seed=0)
+    assert not (got & ~(cv2.dilate(gt.astype(np.uint8), k) > 0)).any()
+    assert (got | ~(cv2.erode(gt.astype(np.uint8), k) > 0)).all()
+    # the rest of the object's-colour tiles stay desk
+    assert mask_iou(got, gt) >= 0.85
