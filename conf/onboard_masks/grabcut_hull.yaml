@@ -11,6 +11,9 @@ desk:
   n_views: 12           # frames used by the plane sweep (farthest viewing directions)
   sweep_below: 2.0      # sweep h from -sweep_below * field half-width ...
   sweep_above: 0.1      # ... to +sweep_above * field half-width (object origin at 0)
+  below_origin: true    # a least cost above the origin is the object's own flat top (BOP
+                        # origins are inside the object): take the best basin below it, if
+                        # any (desk.desk_basin; false: the least cost, wherever it is)
   sweep_extent: 1.0     # swept plane patch half-size, in field half-widths
   cells_coarse: 32      # patch cells per side, coarse sweep (a wide basin)
   coarse_step_cells: 0.5  # coarse sweep step, in coarse patch cells

@@ -275,6 +275,29 @@ class PlaneFit:
     costs: list[tuple[float, float]]  # (h, cost) of the fine sweep
 
 
+def desk_basin(hs: np.ndarray, costs: np.ndarray) -> int:
+    """Index of the coarse sweep's desk plane: its least cost, unless that lies above the
+    object's origin (``h > 0``).
+
+    BOP models have their origin inside the object (the centre of its box), so the desk lies
+    below it. A plane above it that every view agrees on is a flat, textured face of the
+    object itself: a puzzle cube's or a lidded mug's top (synth_hot3d obj 1 upside down:
+    desk found at +7.5 mm instead of -28.9, the lower third of the cube cut off every mask,
+    and the GT-free check could not tell, the masks being cut alike). The desk is then the
+    best basin below the origin: an interior local minimum of the cost, no higher than the
+    sweep's median (a basin on the noise floor far below is no desk). With none, the least
+    cost stands.
+    """
+    c = np.asarray(costs, float)
+    k = int(np.argmin(c))
+    if hs[k] <= 0 or len(c) < 3:
+        return k
+    med = float(np.median(c))
+    inner = [j for j in range(1, len(c) - 1)
+             if hs[j] <= 0 and c[j] <= c[j - 1] and c[j] <= c[j + 1] and c[j] <= med]
+    return min(inner, key=lambda j: c[j]) if inner else k
+
+
 def fit_desk_plane(frames: Frames, up: np.ndarray, half_mm: float, cfg) -> PlaneFit:
     """Sweep the desk height ``h`` (coarse then fine), then refine the normal's tilt.
 
@@ -282,7 +305,7 @@ def fit_desk_plane(frames: Frames, up: np.ndarray, half_mm: float, cfg) -> Plane
         frames: the sweep views at working resolution.
         up: [3] initial normal (``geometry.estimate_up``).
         half_mm: half-size of the object's neighbourhood (field half-width at its distance).
-        cfg: ``onboard_masks.desk`` (sweep_extent, sweep_below, sweep_above,
+        cfg: ``onboard_masks.desk`` (sweep_extent, sweep_below, sweep_above, below_origin,
             coarse_step_cells, cells_fine (list), span_steps, n_fine, cells_coarse, ncc_window,
             ncc_min_std,
             tilt_deg, tilt_rounds, tilt_min_gain).
@@ -306,7 +329,7 @@ def fit_desk_plane(frames: Frames, up: np.ndarray, half_mm: float, cfg) -> Plane
     costs_c = consistency_costs(
         fr_c, [MosaicGrid(Plane(up, float(h)), ext, int(cfg.cells_coarse)) for h in hs],
         cfg.ncc_window, cfg.ncc_min_std)
-    k = int(np.argmin(costs_c))
+    k = desk_basin(hs, costs_c) if cfg.below_origin else int(np.argmin(costs_c))
     # finer levels: +-span_steps of the previous step around its best, n_fine planes each
     h_best, step = float(hs[k]), (hs[1] - hs[0] if len(hs) > 1 else half_mm)
     costs_f: np.ndarray = costs_c

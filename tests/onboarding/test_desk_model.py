@@ -185,3 +185,31 @@ def test_shared_samples_of_the_seen_cells_give_the_full_build(toy):
             b.samples = None  # the uncached cells
             np.testing.assert_array_equal(d_cached, b.difference(fr, i, 1))
         np.testing.assert_array_equal(shared.covers(3), grid.covers(fr, 3))
+
+
+def test_a_flat_top_above_the_origin_is_not_taken_for_the_desk():
+    """synth_hot3d's puzzle cube upside down: its coarse sweep (these costs, h in mm; origin at
+    the cube's centre, desk at -28.9) falls towards the cube's textured top face above the
+    origin, so the least cost (+6.3) cut the lower third of the cube off every mask. The desk
+    is the best basin below the origin."""
+    from pipeline.onboarding.desk import desk_basin
+
+    hs = np.array([-52.9, -50.1, -47.3, -44.5, -41.6, -38.8, -36.0, -33.2, -30.4, -27.5,
+                   -24.7, -21.9, -19.1, -16.3, -13.4, -10.6, -7.8, -5.0, -2.1, 0.7, 3.5, 6.3,
+                   9.1])
+    c = np.array([0.765, 0.766, 0.766, 0.768, 0.763, 0.759, 0.754, 0.746, 0.750, 0.748, 0.749,
+                  0.754, 0.760, 0.761, 0.763, 0.767, 0.765, 0.751, 0.739, 0.729, 0.696, 0.679,
+                  0.682])
+    assert hs[int(np.argmin(c))] > 0
+    assert hs[desk_basin(hs, c)] == -33.2
+    # the least cost below the origin stands, wherever the basins are
+    assert desk_basin(hs[::-1] * -1, c[::-1]) == int(np.argmin(c[::-1]))
+    # above the origin with no basin below it (the cost falls all the way): the least cost
+    up = np.linspace(-50, 9, 12)
+    falling = np.linspace(0.9, 0.7, 12)
+    assert desk_basin(up, falling) == 11
+    # a basin below the origin but above the sweep's median is the noise floor, not a desk
+    bumpy = falling.copy()
+    bumpy[2] = bumpy[1] - 0.001 - (bumpy[1] - bumpy[3])  # a dip at 0.86
+    bumpy[3] = bumpy[2] + 0.01
+    assert bumpy[2] > np.median(bumpy) and desk_basin(up, bumpy) == 11
