@@ -31,33 +31,33 @@ onboard_masks_units:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 86e0751971448ff01e00eb19a8176469b1a54159246018997b968e83611894de
+    code: 4632c9ee30eea7fbefdbc9ba0dfc56809460b978cb3eb38bf864e7b00f1f108f
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 86e0751971448ff01e00eb19a8176469b1a54159246018997b968e83611894de
+    code: 4632c9ee30eea7fbefdbc9ba0dfc56809460b978cb3eb38bf864e7b00f1f108f
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 86e0751971448ff01e00eb19a8176469b1a54159246018997b968e83611894de
+    code: 4632c9ee30eea7fbefdbc9ba0dfc56809460b978cb3eb38bf864e7b00f1f108f
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 05b032a8224dde73c85da2efec1e28deeabc51ff07bad3c8629a471bebfdcf23
+    code: 78586c19e1831e586523f3f2c489765646948f8660bb0f6edddc90a5b343e70b
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 05b032a8224dde73c85da2efec1e28deeabc51ff07bad3c8629a471bebfdcf23
+    code: 78586c19e1831e586523f3f2c489765646948f8660bb0f6edddc90a5b343e70b
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 05b032a8224dde73c85da2efec1e28deeabc51ff07bad3c8629a471bebfdcf23
+    code: 78586c19e1831e586523f3f2c489765646948f8660bb0f6edddc90a5b343e70b
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
