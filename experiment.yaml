@@ -31,33 +31,33 @@ onboard_masks_units:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 4632c9ee30eea7fbefdbc9ba0dfc56809460b978cb3eb38bf864e7b00f1f108f
+    code: 5c3434ed9d87a554272d55e1277c9eb691b2fd825b7138205fba498984fdaceb
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 4632c9ee30eea7fbefdbc9ba0dfc56809460b978cb3eb38bf864e7b00f1f108f
+    code: 5c3434ed9d87a554272d55e1277c9eb691b2fd825b7138205fba498984fdaceb
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 4632c9ee30eea7fbefdbc9ba0dfc56809460b978cb3eb38bf864e7b00f1f108f
+    code: 5c3434ed9d87a554272d55e1277c9eb691b2fd825b7138205fba498984fdaceb
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 78586c19e1831e586523f3f2c489765646948f8660bb0f6edddc90a5b343e70b
+    code: 6c3290c7070b22eca9dfb54a888b738b38f0811bbfb0241d618b6040c5df59fe
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 78586c19e1831e586523f3f2c489765646948f8660bb0f6edddc90a5b343e70b
+    code: 6c3290c7070b22eca9dfb54a888b738b38f0811bbfb0241d618b6040c5df59fe
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 78586c19e1831e586523f3f2c489765646948f8660bb0f6edddc90a5b343e70b
+    code: 6c3290c7070b22eca9dfb54a888b738b38f0811bbfb0241d618b6040c5df59fe
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2

@@ -277,7 +277,8 @@ class PlaneFit:
 
 def desk_basin(hs: np.ndarray, costs: np.ndarray) -> int:
     """Index of the coarse sweep's desk plane: its least cost, unless that lies above the
-    object's origin (``h > 0``).
+    object's origin (``h > 0``) at the top end of the sweep (one of its two highest planes:
+    the cost still falls there, towards a surface above the range).
 
     BOP models have their origin inside the object (the centre of its box), so the desk lies
     below it. A plane above it that every view agrees on is a flat, textured face of the
@@ -286,11 +287,13 @@ def desk_basin(hs: np.ndarray, costs: np.ndarray) -> int:
     and the GT-free check could not tell, the masks being cut alike). The desk is then the
     best basin below the origin: an interior local minimum of the cost, no higher than the
     sweep's median (a basin on the noise floor far below is no desk). With none, the least
-    cost stands.
+    cost stands. A least cost above the origin but below the top end is a basin of its own,
+    and stands: a flat object's desk (synth_hot3d's cellphone, 5 mm below its origin) can
+    come out a step above the origin on the coarse sweep, and the finer ones place it.
     """
     c = np.asarray(costs, float)
     k = int(np.argmin(c))
-    if hs[k] <= 0 or len(c) < 3:
+    if hs[k] <= 0 or k < len(c) - 2 or len(c) < 3:
         return k
     med = float(np.median(c))
     inner = [j for j in range(1, len(c) - 1)

@@ -204,6 +204,11 @@ def test_a_flat_top_above_the_origin_is_not_taken_for_the_desk():
     assert hs[desk_basin(hs, c)] == -33.2
     # the least cost below the origin stands, wherever the basins are
     assert desk_basin(hs[::-1] * -1, c[::-1]) == int(np.argmin(c[::-1]))
+    # a least cost above the origin that is a basin of its own (not at the sweep's top end)
+    # stands: a flat object's desk a coarse step above its origin (the cellphone's)
+    flat = c.copy()
+    flat[19] = 0.670  # +0.7 mm
+    assert desk_basin(hs, flat) == 19
     # above the origin with no basin below it (the cost falls all the way): the least cost
     up = np.linspace(-50, 9, 12)
     falling = np.linspace(0.9, 0.7, 12)
