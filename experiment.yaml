@@ -31,33 +31,33 @@ onboard_masks_units:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 5c3434ed9d87a554272d55e1277c9eb691b2fd825b7138205fba498984fdaceb
+    code: 3f38a40e97c71588b940bb3cf02bd055ae5f9f962c8e7549ae700d398640341c
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 5c3434ed9d87a554272d55e1277c9eb691b2fd825b7138205fba498984fdaceb
+    code: 3f38a40e97c71588b940bb3cf02bd055ae5f9f962c8e7549ae700d398640341c
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 5c3434ed9d87a554272d55e1277c9eb691b2fd825b7138205fba498984fdaceb
+    code: 3f38a40e97c71588b940bb3cf02bd055ae5f9f962c8e7549ae700d398640341c
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 6c3290c7070b22eca9dfb54a888b738b38f0811bbfb0241d618b6040c5df59fe
+    code: aa7b593e3aeff57c9ae309f82af2cfaddf0de54fb15b2155242fb5573c4b0fad
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 6c3290c7070b22eca9dfb54a888b738b38f0811bbfb0241d618b6040c5df59fe
+    code: aa7b593e3aeff57c9ae309f82af2cfaddf0de54fb15b2155242fb5573c4b0fad
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 6c3290c7070b22eca9dfb54a888b738b38f0811bbfb0241d618b6040c5df59fe
+    code: aa7b593e3aeff57c9ae309f82af2cfaddf0de54fb15b2155242fb5573c4b0fad
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2

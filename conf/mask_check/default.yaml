@@ -19,3 +19,8 @@ min_seen_share: 0.5     # a voxel needs this share of the frames to see it
 area_cv_weight: 0.1     # weight of the spread of mask area / hull silhouette area over frames
 band_px: 3              # colour separability: bands this wide (working px) in / out the mask
 bins: 8                 # ... histogram bins a channel
+clip_below: 0.9         # a frame with less of its mask than this inside the hull of the other
+                        # frames has its mask cut to that hull (kept where the score gains;
+                        # 0: off): one frame that ran onto the desk among good ones ...
+clip_max_share: 0.125   # ... as long as at most this share of the frames leak (3 of 24); more:
+                        # the sequence's fault, left to the check to flag

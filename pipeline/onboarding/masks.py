@@ -18,6 +18,7 @@ from __future__ import annotations
 import copy
 import time
 from collections.abc import Mapping
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -33,7 +34,7 @@ from pipeline.onboarding.grabcut_hull import (
     NoObjectFoundError,
     estimate_grabcut_hull,
 )
-from pipeline.onboarding.quality import QualityCheck, mask_quality
+from pipeline.onboarding.quality import QualityCheck, consensus_clip, mask_quality
 from pipeline.onboarding.sequence import OnboardingSequence, load_sequence
 from pipeline.utils.files import FileFormatError, read_json, write_json
 
@@ -179,8 +180,16 @@ def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
             est = m.estimate(seq, seed)
         except NoObjectFoundError as e:
             return None, {"score": -1.0, "flagged": True, "reason": str(e)}, str(e)
-        return est, mask_quality(seq.images, est.masks, seq.cameras, seq.R, seq.t_mm,
-                                 check), None
+        sils: list[np.ndarray] = []
+        q = mask_quality(seq.images, est.masks, seq.cameras, seq.R, seq.t_mm, check,
+                         silhouettes=sils)
+        clipped, frames = consensus_clip(est.masks, sils, q, check)
+        if frames:  # frames that leak, cut to the others' hull: kept where the score gains
+            q2 = mask_quality(seq.images, clipped, seq.cameras, seq.R, seq.t_mm, check)
+            if q2["score"] > q["score"]:
+                est = replace(est, masks=clipped, info={**est.info, "clipped_frames": frames})
+                q = {**q2, "clipped_frames": frames}
+        return est, q, None
 
     def gt_iou(est: MaskEstimate | None) -> dict:
         if est is None or seq.gt_masks is None:
@@ -212,7 +221,7 @@ def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
 def _check_record(q: dict) -> dict:
     """What a retry's record keeps of its check: the score, the flag and the features."""
     return {k: q[k] for k in ("score", "flagged", "inside", "area_cv", "outside_px",
-                              "max_outside_px") if k in q}
+                              "max_outside_px", "clipped_frames") if k in q}
 
 
 def _jsonable(x):

@@ -71,6 +71,8 @@ class QualityCheck:
     area_cv_weight: float
     band_px: int
     bins: int
+    clip_below: float
+    clip_max_share: float
 
 
 def _working(masks: list[np.ndarray], images: list[np.ndarray], cams: list[Camera],
@@ -128,7 +130,8 @@ def _separability(image: np.ndarray, mask: np.ndarray, band_px: int, bins: int) 
 
 
 def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: list[Camera],
-                 R: np.ndarray, t_mm: np.ndarray, cfg: QualityCheck) -> dict:
+                 R: np.ndarray, t_mm: np.ndarray, cfg: QualityCheck,
+                 silhouettes: list | None = None) -> dict:
     """The GT-free check of one sequence's masks (module docstring).
 
     Args:
@@ -136,8 +139,9 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
         R: [V, 3, 3], t_mm: [V, 3] model-to-camera poses (mm).
     Returns:
         ``score``, ``flagged``, ``inside``, ``min_inside``, ``area_cv``, ``consistency``,
-        ``separability``, per-frame ``frame_consistency`` and the ``reason`` of a flag (or
-        None).
+        ``separability``, per-frame ``frame_consistency`` and ``frame_inside`` and the
+        ``reason`` of a flag (or None). ``silhouettes``, when a list, receives each frame's
+        leave-one-out hull silhouette (bool, at the check's working resolution).
     """
     V = len(masks)
     ms, ims, cams = _working(masks, images, cameras, int(cfg.work_max_side))
@@ -145,7 +149,7 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
     out: dict = {"threshold": float(cfg.threshold)}
     if V < 3 or len(empty) > V // 2:
         out.update(score=0.0, flagged=True, inside=0.0, min_inside=0.0, consistency=0.0,
-                   area_cv=None, separability=None, frame_consistency=[],
+                   area_cv=None, separability=None, frame_consistency=[], frame_inside=[],
                    outside_px=None, max_outside_px=None,
                    reason=f"{len(empty)} of {V} masks empty")
         return out
@@ -160,7 +164,7 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
     keep = keep_rule(seen, ins, need, float(cfg.miss_frac), int(cfg.min_miss))
     if not keep.any():
         out.update(score=0.0, flagged=True, inside=0.0, min_inside=0.0, consistency=0.0,
-                   area_cv=None, separability=None, frame_consistency=[],
+                   area_cv=None, separability=None, frame_consistency=[], frame_inside=[],
                    outside_px=None, max_outside_px=None,
                    reason="the masks carve an empty hull")
         return out
@@ -179,6 +183,8 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
         if occ.any():
             occ = largest_components(occ, 0.2)
         sil = silhouette(_hull(occ, pts, s, g0), cams[i], R[i], t_mm[i])
+        if silhouettes is not None:
+            silhouettes.append(sil)
         cons.append(mask_iou(ms[i], sil))
         prec.append(float((ms[i] & sil).sum() / max(1, ms[i].sum())) if ms[i].any() else 0.0)
         if ms[i].any():
@@ -207,5 +213,45 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
                inside=round(inside, 4), min_inside=round(float(np.min(prec)), 4),
                outside_px=round(outside, 4) if out_px else None,
                max_outside_px=round(float(np.max(out_px)), 4) if out_px else None,
-               frame_consistency=[round(c, 4) for c in cons], reason=reason)
+               frame_consistency=[round(c, 4) for c in cons],
+               frame_inside=[round(p, 4) for p in prec], reason=reason)
     return out
+
+
+def consensus_clip(masks: list[np.ndarray], silhouettes: list[np.ndarray], q: dict,
+                   cfg: QualityCheck) -> tuple[list[np.ndarray], list[int]]:
+    """The masks with each frame that leaks clipped to the hull of the other frames.
+
+    A frame whose mask has less than ``clip_below`` of its area inside the visual hull carved
+    from the other frames' masks (``q['frame_inside']`` and ``silhouettes``, from the
+    ``mask_quality`` call that made ``q``) ran onto the desk where the others did not: its
+    mask is cut to that hull's silhouette (a visual hull, looser than the object). One such
+    frame among 24 good ones drags a sequence's score under the threshold (synth_hard obj 7
+    upside down: mean IoU 0.98, one frame 0.77, flagged); where the others agree on missing
+    a part, the one mask that holds it loses it, which the majority of views decides.
+
+    Only a few frames are clipped: where more than ``clip_max_share`` of them leak, the
+    fault is the sequence's, not a frame's, and the masks are left for the check to flag (cut
+    to each other's hulls, such masks agree with one another however wrong they are:
+    synth_hard seed 12's can upside down, 21 of 24 frames under 0.9, IoU 0.65, would have
+    passed at 0.98).
+
+    Returns:
+        the masks (the same objects where not clipped) and the indices of the frames clipped.
+    """
+    lim = float(cfg.clip_below)
+    inside = q.get("frame_inside") or []
+    todo = [i for i, p in enumerate(inside) if p < lim and masks[i].any()]
+    if lim <= 0 or not todo or len(todo) > float(cfg.clip_max_share) * len(masks):
+        return masks, []
+    out, done = list(masks), []
+    for i in todo:
+        sil = silhouettes[i]
+        if not sil.any():  # (no hull of the others here: nothing to clip to)
+            continue
+        if sil.shape != masks[i].shape:
+            sil = cv2.resize(sil.astype(np.uint8), masks[i].shape[::-1],
+                             interpolation=cv2.INTER_NEAREST) > 0
+        out[i] = masks[i] & sil
+        done.append(i)
+    return out, done

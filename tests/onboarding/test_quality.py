@@ -146,3 +146,39 @@ def test_outside_px_measures_a_leak_along_the_boundary_not_per_area(check):
         assert leak["flagged"], (name, leak)
     assert got["thin"][1]["area_cv"] > 2 * got["wide"][1]["area_cv"]
     assert abs(got["thin"][2]["outside_px"] - got["wide"][2]["outside_px"]) < 1.0
+
+
+def test_one_frame_that_leaks_is_cut_to_the_hull_of_the_others(toy, check):
+    """One frame's mask runs far onto the desk among exact ones (synth_hard obj 7 upside down:
+    one frame at IoU 0.77 flagged a sequence at 0.98): the consensus clip cuts that frame to
+    the others' hull, leaves the exact frames as they are, and the score passes again."""
+    from pipeline.masks import mask_iou
+    from pipeline.onboarding.quality import consensus_clip
+
+    k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (41, 41))
+    masks = list(toy.gt_masks)
+    masks[5] = cv2.dilate(masks[5].astype(np.uint8), k) > 0
+    sils: list = []
+    q = mask_quality(toy.images, masks, toy.cameras, toy.R, toy.t_mm, check, silhouettes=sils)
+    assert q["frame_inside"][5] < check.clip_below <= min(
+        p for i, p in enumerate(q["frame_inside"]) if i != 5)
+    clipped, frames = consensus_clip(masks, sils, q, check)
+    assert frames == [5]
+    assert all(clipped[i] is masks[i] for i in range(len(masks)) if i != 5)
+    before, after = mask_iou(masks[5], toy.gt_masks[5]), mask_iou(clipped[5], toy.gt_masks[5])
+    # the clip takes the leak back to the others' hull, which is looser than the object (an
+    # exact mask's IoU with it is that frame's consistency)
+    hull_iou = _score(toy, toy.gt_masks, check)["frame_consistency"][5]
+    assert before < 0.3 and after >= hull_iou - 0.05, (before, after, hull_iou)
+    q2 = _score(toy, clipped, check)
+    assert q2["score"] > q["score"] and not q2["flagged"], (q["score"], q2["score"])
+    # a leak in more frames than clip_max_share is the sequence's: left for the check to flag
+    many = [cv2.dilate(m.astype(np.uint8), k) > 0 if i % 2 else m
+            for i, m in enumerate(toy.gt_masks)]
+    sils2: list = []
+    q3 = mask_quality(toy.images, many, toy.cameras, toy.R, toy.t_mm, check, silhouettes=sils2)
+    assert sum(p < check.clip_below for p in q3["frame_inside"]) > check.clip_max_share * 16
+    assert consensus_clip(many, sils2, q3, check) == (many, [])
+    # off: nothing clipped
+    off = build_check(load_config(["mask_check.clip_below=0"]).mask_check)
+    assert consensus_clip(masks, sils, q, off) == (masks, [])
