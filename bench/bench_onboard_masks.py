@@ -11,6 +11,13 @@ is skipped with the reason), with the GT-free check and its retries as the stage
 under IoU 0.85 and mean >= 0.95; on ``synth_hard`` mean >= 0.90, and the check flags every
 sequence under IoU ``--bad-iou`` (0.8; recall 100%) with precision >= 0.8. Seconds per
 sequence (estimate, check and retries) are reported beside it.
+
+The check's threshold was set on ``synth_hard`` (seed 11); other seeds of the same recipe
+(other desks, lighting and poses) are held-out sets to measure it on, e.g. seed 12:
+
+    python -m stages.data dataset=synth_hard dataset.name=synth_hard12 dataset.synth.seed=12
+    python bench/bench_onboard_masks.py --datasets synth_hard dataset.name=synth_hard12 \
+        dataset.synth.seed=12 --out bench/results/onboard_masks_hard12.json
 """
 
 from __future__ import annotations
