@@ -12,84 +12,84 @@ data:
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
     base: synth_hopev2
-    code: 82c0087824c9169ad8b0000fbfa58811c9a54165842008fd30898e3bca5f1b54
+    code: 2b0e0f9843695ca4899d0432ceed9e4c49b5876827384a6b29640892a939afb3
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
     base: synth_handal
-    code: 82c0087824c9169ad8b0000fbfa58811c9a54165842008fd30898e3bca5f1b54
+    code: 2b0e0f9843695ca4899d0432ceed9e4c49b5876827384a6b29640892a939afb3
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
     base: synth_hot3d
-    code: 82c0087824c9169ad8b0000fbfa58811c9a54165842008fd30898e3bca5f1b54
+    code: 2b0e0f9843695ca4899d0432ceed9e4c49b5876827384a6b29640892a939afb3
 dataset_index: {}
 onboard_masks_units:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 3f38a40e97c71588b940bb3cf02bd055ae5f9f962c8e7549ae700d398640341c
+    code: 7dee29cab2dbbf9a449557198dba007c55b009073d4b1f551e959cbe90c7e40a
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 3f38a40e97c71588b940bb3cf02bd055ae5f9f962c8e7549ae700d398640341c
+    code: 7dee29cab2dbbf9a449557198dba007c55b009073d4b1f551e959cbe90c7e40a
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 3f38a40e97c71588b940bb3cf02bd055ae5f9f962c8e7549ae700d398640341c
+    code: 7dee29cab2dbbf9a449557198dba007c55b009073d4b1f551e959cbe90c7e40a
 fit_gaussians:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: aa7b593e3aeff57c9ae309f82af2cfaddf0de54fb15b2155242fb5573c4b0fad
+    code: 417d96186a8fe4be7f473d168a76470199f4ecaed8e488dc5aa359930e89add5
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: aa7b593e3aeff57c9ae309f82af2cfaddf0de54fb15b2155242fb5573c4b0fad
+    code: 417d96186a8fe4be7f473d168a76470199f4ecaed8e488dc5aa359930e89add5
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: aa7b593e3aeff57c9ae309f82af2cfaddf0de54fb15b2155242fb5573c4b0fad
+    code: 417d96186a8fe4be7f473d168a76470199f4ecaed8e488dc5aa359930e89add5
 render_static_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
+    code: 11c29274e619ef201bb0efa0f5f9e01574766d8f00997739e8c798a50e9da7c3
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
+    code: 11c29274e619ef201bb0efa0f5f9e01574766d8f00997739e8c798a50e9da7c3
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
+    code: 11c29274e619ef201bb0efa0f5f9e01574766d8f00997739e8c798a50e9da7c3
 render_cad_templates:
   synth_hopev2:
     ds: synth_hopev2
     data: outputs/bop/synth_hopev2/hopev2
     args: ' templates=demo'
-    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
+    code: 11c29274e619ef201bb0efa0f5f9e01574766d8f00997739e8c798a50e9da7c3
   synth_handal:
     ds: synth_handal
     data: outputs/bop/synth_handal/handal
     args: ' templates=demo'
-    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
+    code: 11c29274e619ef201bb0efa0f5f9e01574766d8f00997739e8c798a50e9da7c3
   synth_hot3d:
     ds: synth_hot3d
     data: outputs/bop/synth_hot3d/hot3d
     args: ' templates=demo'
-    code: 0bfda22c301949fc251d085ae0eedb737e54825cd1ba651b8b4f43356b145316
+    code: 11c29274e619ef201bb0efa0f5f9e01574766d8f00997739e8c798a50e9da7c3
 fit: demo
 describe:
   synth_hopev2-source0:
@@ -101,7 +101,7 @@ describe:
       run: ''
       args: ''
     args: ''
-    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
+    code: d138284c891ad116f7253498ac9fe4a4accd8d67229b4babc40dbac19f4e8f54
   synth_hopev2-source1:
     ds: synth_hopev2
     source: &id002
@@ -111,64 +111,64 @@ describe:
       run: -cad
       args: ' templates.source=cad'
     args: ''
-    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
+    code: d138284c891ad116f7253498ac9fe4a4accd8d67229b4babc40dbac19f4e8f54
   synth_handal-source0:
     ds: synth_handal
     source: *id001
     args: ''
-    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
+    code: d138284c891ad116f7253498ac9fe4a4accd8d67229b4babc40dbac19f4e8f54
   synth_handal-source1:
     ds: synth_handal
     source: *id002
     args: ''
-    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
+    code: d138284c891ad116f7253498ac9fe4a4accd8d67229b4babc40dbac19f4e8f54
   synth_hot3d-source0:
     ds: synth_hot3d
     source: *id001
     args: ''
-    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
+    code: d138284c891ad116f7253498ac9fe4a4accd8d67229b4babc40dbac19f4e8f54
   synth_hot3d-source1:
     ds: synth_hot3d
     source: *id002
     args: ''
-    code: 08207c14137d400b9b89c1441da777ccb71e361f73fd7ed89e29352ea4b49d4f
+    code: d138284c891ad116f7253498ac9fe4a4accd8d67229b4babc40dbac19f4e8f54
 propose:
   synth_hopev2-classical:
     ds: synth_hopev2
     seg: classical
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 521a145087db03e951aa0fd868ad748d4c9a3ce44209f468650c96f523ab25bc
+    code: 3f9f74c6de5aa9f51b7ea9aa8118ff163ab5517dff15aa6b9106dbb09b7d480e
   synth_hopev2-oracle:
     ds: synth_hopev2
     seg: oracle
     data: outputs/bop/synth_hopev2/hopev2
     args: ''
-    code: 21c5f167a3573e734aaafcb4d6ce08ba8af1e5b8ff6079e12234d220a93e300f
+    code: c625c0d9518284e2e010ae73adb2066fd8aff088e09925ae422eb91656f8932c
   synth_handal-classical:
     ds: synth_handal
     seg: classical
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 521a145087db03e951aa0fd868ad748d4c9a3ce44209f468650c96f523ab25bc
+    code: 3f9f74c6de5aa9f51b7ea9aa8118ff163ab5517dff15aa6b9106dbb09b7d480e
   synth_handal-oracle:
     ds: synth_handal
     seg: oracle
     data: outputs/bop/synth_handal/handal
     args: ''
-    code: 21c5f167a3573e734aaafcb4d6ce08ba8af1e5b8ff6079e12234d220a93e300f
+    code: c625c0d9518284e2e010ae73adb2066fd8aff088e09925ae422eb91656f8932c
   synth_hot3d-classical:
     ds: synth_hot3d
     seg: classical
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 521a145087db03e951aa0fd868ad748d4c9a3ce44209f468650c96f523ab25bc
+    code: 3f9f74c6de5aa9f51b7ea9aa8118ff163ab5517dff15aa6b9106dbb09b7d480e
   synth_hot3d-oracle:
     ds: synth_hot3d
     seg: oracle
     data: outputs/bop/synth_hot3d/hot3d
     args: ''
-    code: 21c5f167a3573e734aaafcb4d6ce08ba8af1e5b8ff6079e12234d220a93e300f
+    code: c625c0d9518284e2e010ae73adb2066fd8aff088e09925ae422eb91656f8932c
 match:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -178,7 +178,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-classical_hopev2-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -187,7 +187,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-classical_hopev2-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -196,7 +196,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/gfreedet-oracle_hopev2-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -205,7 +205,7 @@ match:
     data: outputs/bop/synth_hopev2/hopev2
     results: outputs/synth_hopev2/results/cnos-oracle_hopev2-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -214,7 +214,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-classical_handal-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -223,7 +223,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-classical_handal-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -232,7 +232,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/gfreedet-oracle_handal-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -241,7 +241,7 @@ match:
     data: outputs/bop/synth_handal/handal
     results: outputs/synth_handal/results/cnos-oracle_handal-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -250,7 +250,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-classical_hot3d-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -259,7 +259,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-classical_hot3d-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -268,7 +268,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/gfreedet-oracle_hot3d-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -277,7 +277,7 @@ match:
     data: outputs/bop/synth_hot3d/hot3d
     results: outputs/synth_hot3d/results/cnos-oracle_hot3d-test.json
     args: ''
-    code: 86c0a90b617cdf9d0de5344158f783e9bd9b52ca21b8d9156e55717b691f0813
+    code: 79a178d5519d667e82a2aafe2006ed61d7f549bb0795a83ca287eabe4bfd50a2
 score:
   synth_hopev2-classical-source0:
     ds: synth_hopev2
@@ -291,7 +291,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
   synth_hopev2-classical-source1:
     ds: synth_hopev2
     seg: classical
@@ -304,7 +304,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
   synth_hopev2-oracle-source0:
     ds: synth_hopev2
     seg: oracle
@@ -317,7 +317,7 @@ score:
     - outputs/synth_hopev2/gaussians/metrics.json
     - outputs/synth_hopev2/onboarding_masks/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
   synth_hopev2-oracle-source1:
     ds: synth_hopev2
     seg: oracle
@@ -330,7 +330,7 @@ score:
     - outputs/synth_hopev2/templates/cad/report.json
     - outputs/synth_hopev2/templates/cad/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
   synth_handal-classical-source0:
     ds: synth_handal
     seg: classical
@@ -343,7 +343,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
   synth_handal-classical-source1:
     ds: synth_handal
     seg: classical
@@ -356,7 +356,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
   synth_handal-oracle-source0:
     ds: synth_handal
     seg: oracle
@@ -369,7 +369,7 @@ score:
     - outputs/synth_handal/gaussians/metrics.json
     - outputs/synth_handal/onboarding_masks/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
   synth_handal-oracle-source1:
     ds: synth_handal
     seg: oracle
@@ -382,7 +382,7 @@ score:
     - outputs/synth_handal/templates/cad/report.json
     - outputs/synth_handal/templates/cad/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
   synth_hot3d-classical-source0:
     ds: synth_hot3d
     seg: classical
@@ -395,7 +395,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
   synth_hot3d-classical-source1:
     ds: synth_hot3d
     seg: classical
@@ -408,7 +408,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
   synth_hot3d-oracle-source0:
     ds: synth_hot3d
     seg: oracle
@@ -421,7 +421,7 @@ score:
     - outputs/synth_hot3d/gaussians/metrics.json
     - outputs/synth_hot3d/onboarding_masks/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
   synth_hot3d-oracle-source1:
     ds: synth_hot3d
     seg: oracle
@@ -434,7 +434,7 @@ score:
     - outputs/synth_hot3d/templates/cad/report.json
     - outputs/synth_hot3d/templates/cad/report.json
     args: ''
-    code: dc05b43b86c343c30a052d575248c4acb1d25d66323d7a33acde9e67ce35cc61
+    code: 75046de5e7bb45b2f5cc13d67662f191011c29e9cd45b5b4025e72e3f9974f98
 leaderboard_deps:
 - outputs/synth_hopev2/scores
 - outputs/synth_handal/scores

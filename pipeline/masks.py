@@ -50,6 +50,23 @@ def rle_decode(counts: str, height: int, width: int) -> np.ndarray:
     return mask_utils.decode(rle).astype(bool)
 
 
+def grabcut_labels(image: np.ndarray, labels: np.ndarray, iterations: int, seed: int
+                   ) -> np.ndarray:
+    """bool [H, W]: the object (sure or probable foreground) of ``cv2.grabCut`` started from
+    the label map ``labels`` (``cv2.GC_*``, uint8 [H, W]; updated in place), seeded.
+
+    ``image``: uint8 [H, W], [H, W, 1] or [H, W, 3] (grey is repeated to the three channels
+    GrabCut takes)."""
+    img = image[:, :, None] if image.ndim == 2 else image
+    if img.shape[2] == 1:
+        img = np.repeat(img, 3, axis=2)
+    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
+    cv2.setRNGSeed(int(seed))
+    cv2.grabCut(np.ascontiguousarray(img), labels, None, bgd, fgd, int(iterations),
+                cv2.GC_INIT_WITH_MASK)
+    return (labels == cv2.GC_FGD) | (labels == cv2.GC_PR_FGD)
+
+
 def fill_holes(mask: np.ndarray) -> np.ndarray:
     """bool [H, W]: the mask with every background region not touching the border filled."""
     m = np.pad(mask.astype(np.uint8), 1)

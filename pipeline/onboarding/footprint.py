@@ -18,7 +18,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-from pipeline.masks import fill_holes
+from pipeline.masks import fill_holes, grabcut_labels
 from pipeline.onboarding.desk import DeskModel, Frames, MosaicGrid
 from pipeline.onboarding.geometry import Plane
 from pipeline.onboarding.hull import VoxelHull
@@ -32,8 +32,7 @@ def mosaic_footprint(model: DeskModel, cfg, seed: int = 0) -> np.ndarray:
         cfg: ``onboard_masks.footprint`` (core_px, pr_fg_radius, rim, iterations).
     """
     col = np.clip(model.colour, 0, 255).astype(np.uint8)
-    img = np.ascontiguousarray(np.repeat(col, 3, axis=2) if col.shape[2] == 1 else col)
-    n = img.shape[0]
+    n = col.shape[0]
     c = (n - 1) / 2.0
     yy, xx = np.mgrid[:n, :n]
     r = np.hypot(xx - c, yy - c) / (n / 2.0)  # 1 at the mosaic's inscribed circle
@@ -43,10 +42,7 @@ def mosaic_footprint(model: DeskModel, cfg, seed: int = 0) -> np.ndarray:
     lab[(r >= 1.0 - float(cfg.rim)) | (model.count == 0)] = cv2.GC_BGD
     if not (lab == cv2.GC_FGD).any():
         return np.zeros((n, n), bool)
-    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
-    cv2.setRNGSeed(int(seed))
-    cv2.grabCut(img, lab, None, bgd, fgd, int(cfg.iterations), cv2.GC_INIT_WITH_MASK)
-    fg = ((lab == cv2.GC_FGD) | (lab == cv2.GC_PR_FGD)).astype(np.uint8)
+    fg = grabcut_labels(col, lab, cfg.iterations, seed).astype(np.uint8)
     _, comp = cv2.connectedComponents(fg, connectivity=8)
     centre = comp[int(round(c)), int(round(c))]
     if centre == 0:

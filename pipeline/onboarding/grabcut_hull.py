@@ -43,7 +43,7 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from pipeline.bop.camera import Camera
-from pipeline.masks import fill_holes, mask_iou
+from pipeline.masks import fill_holes, grabcut_labels, mask_iou
 from pipeline.onboarding.desk import (
     DeskModel,
     DeskSamples,
@@ -146,6 +146,13 @@ def _crop_maps(x0: float, y0: float, w: float, h: float, gw: int, gh: int, s: fl
     return np.ascontiguousarray(mx), np.ascontiguousarray(my)
 
 
+def _object(fg: np.ndarray, prior: np.ndarray, cfg) -> np.ndarray:
+    """A GrabCut result's object: the components that touch ``prior`` and are not tiny
+    (``cfg.min_component_frac``), holes filled where ``cfg.fill_holes``."""
+    fg = keep_components(fg, prior, cfg.min_component_frac)
+    return fill_holes(fg) if cfg.fill_holes else fg
+
+
 def grabcut_frame(image: np.ndarray, sil_w: np.ndarray, D_w: np.ndarray, s: float,
                   valid: np.ndarray | None, cfg, seed: int) -> tuple[np.ndarray, list[int]]:
     """GrabCut one full-resolution frame, seeded by a working-resolution prior.
@@ -174,9 +181,6 @@ def grabcut_frame(image: np.ndarray, sil_w: np.ndarray, D_w: np.ndarray, s: floa
     gw, gh = max(8, round(w * g)), max(8, round(h * g))
     crop = image[y0:y1, x0:x1]
     img = cv2.resize(crop, (gw, gh), interpolation=cv2.INTER_AREA) if (gw, gh) != (w, h) else crop
-    if img.ndim == 2:
-        img = np.repeat(img[:, :, None], 3, axis=2)
-    img = np.ascontiguousarray(img)
     mx, my = _crop_maps(x0, y0, w, h, gw, gh, s)
     sil = cv2.remap(sil_w.astype(np.float32), mx, my, cv2.INTER_LINEAR,
                     borderMode=cv2.BORDER_CONSTANT, borderValue=0) > 0.5
@@ -198,13 +202,7 @@ def grabcut_frame(image: np.ndarray, sil_w: np.ndarray, D_w: np.ndarray, s: floa
         return out, [x0, y0, w, h]
     if fgl.all():
         lab[0, :] = lab[-1, :] = lab[:, 0] = lab[:, -1] = cv2.GC_PR_BGD
-    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
-    cv2.setRNGSeed(int(seed))
-    cv2.grabCut(img, lab, None, bgd, fgd, int(cfg.iterations), cv2.GC_INIT_WITH_MASK)
-    fg = (lab == cv2.GC_FGD) | (lab == cv2.GC_PR_FGD)
-    fg = keep_components(fg, sil, cfg.min_component_frac)
-    if cfg.fill_holes:
-        fg = fill_holes(fg)
+    fg = _object(grabcut_labels(img, lab, cfg.iterations, seed), sil, cfg)
     if (gw, gh) != (w, h):
         fg = cv2.resize(fg.astype(np.float32), (w, h), interpolation=cv2.INTER_LINEAR) > 0.5
     out[y0:y1, x0:x1] = fg
@@ -248,9 +246,6 @@ def refine_boundary(image: np.ndarray, mask: np.ndarray, valid: np.ndarray | Non
     if (gw, gh) != (w, h):
         crop = cv2.resize(crop, (gw, gh), interpolation=cv2.INTER_AREA)
         m = cv2.resize(m.astype(np.float32), (gw, gh), interpolation=cv2.INTER_LINEAR) > 0.5
-    if crop.ndim == 2:
-        crop = np.repeat(crop[:, :, None], 3, axis=2)
-    crop = np.ascontiguousarray(crop)
     b = max(1, round(band * g))
     k = _odd_kernel(b)
     m8 = m.astype(np.uint8)
@@ -265,13 +260,7 @@ def refine_boundary(image: np.ndarray, mask: np.ndarray, valid: np.ndarray | Non
         lab[~vc] = cv2.GC_BGD
     if not ((lab == cv2.GC_PR_FGD) | (lab == cv2.GC_FGD)).any() or (lab != cv2.GC_BGD).all():
         return mask
-    bgd, fgd = np.zeros((1, 65), np.float64), np.zeros((1, 65), np.float64)
-    cv2.setRNGSeed(int(seed))
-    cv2.grabCut(crop, lab, None, bgd, fgd, int(bcfg.iterations), cv2.GC_INIT_WITH_MASK)
-    fg = (lab == cv2.GC_FGD) | (lab == cv2.GC_PR_FGD)
-    fg = keep_components(fg, m, cfg.min_component_frac)
-    if cfg.fill_holes:
-        fg = fill_holes(fg)
+    fg = _object(grabcut_labels(crop, lab, bcfg.iterations, seed), m, cfg)
     if not fg.any():
         return mask
     if (gw, gh) != (w, h):
