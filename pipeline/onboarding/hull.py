@@ -191,6 +191,8 @@ def carve_keep(pts: np.ndarray, voxel_mm: float, dists: list[np.ndarray], cams: 
         ins += ok_in
         left = V - 1 - i
         lost = seen - ins > np.maximum(min_miss, np.floor(miss_frac * (seen + left)))
+        if not len(lost):  # every voxel lost: nothing left to vote on
+            break
         if lost.mean() > 0.1:  # (a pass over the survivors costs less than the lost ones')
             live = ~lost
             alive, seen, ins, n_img = alive[live], seen[live], ins[live], n_img[live]
