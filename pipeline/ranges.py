@@ -210,7 +210,7 @@ _FIT = {
     "eval_alpha_threshold": FRACTION}
 
 _MASK_CHECK = {
-    "threshold": NUMBER,  # a score (inside share - a weighted spread): above 1 flags all
+    "threshold": NUMBER, "drop_below": NUMBER,  # scores (inside share - a weighted spread)
     "work_max_side": COUNT, "coarse_n": COUNT, "fine_n": COUNT,
     "tol_px": NONNEG, "miss_frac": FRACTION, "min_miss": COUNT0, "min_seen_share": FRACTION,
     "area_cv_weight": NONNEG, "band_px": COUNT, "bins": COUNT, "clip_below": FRACTION,

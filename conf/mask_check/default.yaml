@@ -1,18 +1,24 @@
 # The GT-free check of the onboarding masks (pipeline/onboarding/quality.py), from the images
 # and poses alone: per frame, how much of its mask falls inside the visual hull carved from the
 # other frames' masks, and how much of that hull's silhouette it covers. A frame scoring under
-# `frame_threshold` is flagged (named in a warning; the fit leaves it out); a sequence with too
-# few good frames left (`min_good_share`) or whose score stays under `threshold` after the
-# retries is flagged as a whole, and the fit leaves it out while the object's other sequence
-# passes.
+# `frame_threshold` is flagged (named in a warning; the fit leaves it out); a sequence scoring
+# under `threshold` is estimated again; one with too few good frames left (`min_good_share`) or
+# whose score stays under `drop_below` after the retries is flagged as a whole, and the fit
+# leaves it out while the object's other sequence passes.
 _target_: pipeline.onboarding.quality.QualityCheck
 enabled: true
 threshold: 0.975        # sequence score (inside - area_cv_weight * area_cv) under this: the
-                        # masks are estimated again with onboard_masks.retry's settings, and
-                        # flagged if they stay under (set on synth_hard seed 11 without
+                        # masks are estimated again with onboard_masks.retry's settings (set on
+                        # synth_hard seed 11 without
                         # effects: its 5 sequences under IoU 0.8 scored <= 0.970, its others
                         # >= 0.983; with effects, held-out seeds 31-33: both sequences under
                         # 0.8 score <= 0.932, the others >= 0.977)
+drop_below: 0.935       # a sequence still scoring under this after the retries is left out as a
+                        # whole (between it and `threshold`: only its flagged frames are). Set
+                        # with capture effects on synth_hard seeds 11 and 31-33 and the built-in
+                        # datasets: sequences under mean IoU 0.8 scored <= 0.932, those over 0.84
+                        # >= 0.941 (0.975 left out whole sequences at IoU 0.89-0.93, their good
+                        # frames with them); seeds 41-43 held out
 frame_threshold: 0.9    # a frame scoring min(inside, cover / neighbours' cover) under this:
                         # flagged (left out of the fit). Set on synth_hard seed 11 and
                         # synth_hopev2, capture effects on: of seed 11's 8 frames under IoU

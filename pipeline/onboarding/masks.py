@@ -168,7 +168,9 @@ def run_sequence(ds: BopDataset, obj_id: int, side: str, method: MaskMethod,
 def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
                       check: QualityCheck | None) -> tuple[MaskEstimate, dict | None, list]:
     """The method's masks and their GT-free check, retried on ``method.alternatives()`` while the
-    check scores them under ``threshold`` (or finds no hull), keeping the best score.
+    check scores them under ``threshold`` or flags them (too few good frames, a score under
+    ``drop_below``, no hull), keeping the best: masks it does not flag before those it flags,
+    then the higher score.
 
     Returns the masks kept, their check and, where there were retries, one record per attempt
     (``retry`` 0: the first; each one's ``mean_iou`` where GT exists, for the record only: the
@@ -203,12 +205,17 @@ def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
     best, q, err = attempt(method)
     retries = [{"retry": 0, **_check_record(q), **gt_iou(best),
                 **({"error": err} if err else {})}]
-    def passes(q: dict) -> bool:  # (an empty hull or masks: score 0)
-        return q["score"] >= check.threshold
+    def rank(q: dict) -> tuple[bool, float]:
+        # a score over the threshold is not enough: masks that all run along the image border
+        # (a desk of the object's colours taken in whole) agree with each other perfectly
+        return not q["flagged"], q["score"]
+
+    def passes(q: dict) -> bool:
+        return not q["flagged"] and q["score"] >= check.threshold
 
     for k, alt in enumerate(method.alternatives() if not passes(q) else [], start=1):
         est, q2, err2 = attempt(alt)
-        kept = est is not None and (best is None or q2["score"] > q["score"])
+        kept = est is not None and (best is None or rank(q2) > rank(q))
         retries.append({"retry": k, **_check_record(q2), **gt_iou(est),
                         **({"error": err2} if err2 else {})})
         if kept:
@@ -217,7 +224,7 @@ def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
             break
     if best is None:
         raise NoObjectFoundError(err)
-    kept = max((r for r in retries if "error" not in r), key=lambda r: r["score"])["retry"]
+    kept = max((r for r in retries if "error" not in r), key=rank)["retry"]
     for r in retries:
         r["kept"] = r["retry"] == kept
     return best, q, (retries if len(retries) > 1 else [])

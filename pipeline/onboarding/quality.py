@@ -19,9 +19,10 @@ hull's silhouette a mask covers against the median of the ``cover_neighbours`` n
 frame is flagged (left out of the fit) under ``frame_threshold``, with an empty mask, or when
 its mask runs along more than ``border_max`` of the image border. The sequence ``score`` is
 ``inside - area_cv_weight * area_cv``; under ``threshold`` (``conf/mask_check/default.yaml``)
-the masks are estimated again (``masks.estimate_checked``). The sequence is flagged when fewer
-than ``min_good_share`` of its frames are good, its score stays under ``threshold``, or its
-masks carve no hull.
+the masks are estimated again (``masks.estimate_checked``). The sequence is flagged (left out
+as a whole) when fewer than ``min_good_share`` of its frames are good, its score is under
+``drop_below`` (lower: a sequence between the two keeps its good frames), or its masks carve no
+hull.
 """
 
 from __future__ import annotations
@@ -52,6 +53,7 @@ class QualityCheck:
 
     enabled: bool
     threshold: float
+    drop_below: float
     work_max_side: int
     coarse_n: int
     fine_n: int
@@ -145,7 +147,8 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
     V = len(masks)
     ms, ims, cams = _working(masks, images, cameras, int(cfg.work_max_side))
     empty = [i for i, m in enumerate(ms) if not m.any()]
-    out: dict = {"threshold": float(cfg.threshold), "frame_threshold": float(cfg.frame_threshold),
+    out: dict = {"threshold": float(cfg.threshold), "drop_below": float(cfg.drop_below),
+                 "frame_threshold": float(cfg.frame_threshold),
                  "n_frames": V}
     none = dict(score=0.0, flagged=True, inside=0.0, min_inside=0.0, consistency=0.0,
                 area_cv=None, separability=None, frame_consistency=[], frame_inside=[],
@@ -226,14 +229,14 @@ def mask_quality(images: list[np.ndarray], masks: list[np.ndarray], cameras: lis
 def _verdict(V: int, n_bad: int, score: float, inside: float, outside: float, area_cv: float,
              n_empty: int, cfg: QualityCheck) -> tuple[bool, str | None]:
     """The sequence's flag and its reason: fewer good frames than ``min_good_share`` of ``V``, or a
-    score under ``threshold`` (masks wrong the same way pass frame by frame).
+    score under ``drop_below`` (masks wrong the same way pass frame by frame).
     """
     need = int(np.ceil(float(cfg.min_good_share) * V))
-    few, low = V - n_bad < need, score < float(cfg.threshold)
+    few, low = V - n_bad < need, score < float(cfg.drop_below)
     if not few and not low:
         return False, None
     why = ([f"{n_bad} of {V} frames' masks look wrong (fewer than {need} good)"] if few else []
-           ) + ([f"score {score:.3f} < {float(cfg.threshold)}"] if low else [])
+           ) + ([f"score {score:.3f} < {float(cfg.drop_below)}"] if low else [])
     return True, ("; ".join(why) + f": {100 * (1 - inside):.1f}% of the masks fall outside the "
                   f"hull of the other views ({outside:.1f} px along their boundary), area "
                   f"spread {area_cv:.2f}" + (f", {n_empty} empty" if n_empty else ""))

@@ -112,6 +112,27 @@ def test_flagged_masks_are_estimated_again_and_the_best_kept(toy, check):
         estimate_checked(toy, _Fixed(None, [_Fixed(None)]), 0, check)
 
 
+def test_masks_that_take_in_the_whole_desk_are_estimated_again(toy, check):
+    """Every mask the whole image (a desk of the object's colours taken in: synth_hard seed
+    11's tea can with capture effects, IoU 0.35-0.42 in every frame): they agree with each
+    other, so the score passes (here with the threshold at 0.9: on this toy they score 0.974),
+    but each runs along the image border and every frame is flagged. The sequence is flagged
+    and estimated again (before, only a score under the threshold was), and the retry the
+    check passes is kept."""
+    from pipeline.onboarding.masks import estimate_checked
+
+    check = build_check(load_config(["mask_check.threshold=0.9"]).mask_check)
+    whole = [np.ones_like(m) for m in toy.gt_masks]
+    q = _score(toy, whole, check)
+    assert q["score"] >= check.threshold and q["flagged"], (q["score"], q["reason"])
+    assert len(q["flagged_frames"]) == len(whole)
+    good = _Fixed(toy.gt_masks)
+    est, q, retries = estimate_checked(toy, _Fixed(whole, [good]), 0, check)
+    assert good.calls == 1 and not q["flagged"]
+    assert [r["kept"] for r in retries] == [False, True]
+    assert all(np.array_equal(a, b) for a, b in zip(est.masks, toy.gt_masks, strict=True))
+
+
 def test_grabcut_hull_alternatives_merge_the_retry_settings():
     from pipeline.onboarding.masks import build_mask_method
 
@@ -196,7 +217,8 @@ def test_each_frame_is_scored_and_a_bad_one_flagged_alone(toy, check):
     are the only other frames flagged. The sequence score's rule is off here: one frame this
     far out drags it under the threshold, where the stage first cuts it to the others' hull,
     ``consensus_clip``.)"""
-    check = build_check(load_config(["mask_check.threshold=0"]).mask_check)
+    check = build_check(load_config(["mask_check.threshold=0",
+                                     "mask_check.drop_below=0"]).mask_check)
     k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (31, 31))
     masks = list(toy.gt_masks)
     masks[3] = cv2.dilate(masks[3].astype(np.uint8), k) > 0
@@ -216,16 +238,18 @@ def test_each_frame_is_scored_and_a_bad_one_flagged_alone(toy, check):
 
 def test_a_sequence_is_left_out_when_too_few_good_frames_remain_or_its_score_is_low(toy,
                                                                                      check):
-    """Every fourth frame lost (empty masks): those frames are flagged; with the score rule
-    off (``threshold`` 0) the sequence stays while its good frames reach ``min_good_share``
-    of them, and is flagged (naming the count) once they fall one short; with the default
-    threshold its score (a quarter of the masks inside nothing) flags it anyway."""
+    """Every fourth frame lost (empty masks): those frames are flagged; with the score rules
+    off (``threshold`` and ``drop_below`` 0) the sequence stays while its good frames reach
+    ``min_good_share`` of them, and is flagged (naming the count) once they fall one short; with
+    the default ``drop_below`` its score (a quarter of the masks inside nothing) flags it
+    anyway."""
     n = len(toy.gt_masks)
     half = [m if i % 4 else np.zeros_like(m) for i, m in enumerate(toy.gt_masks)]
 
     def cfg(share):
         return build_check(load_config([f"mask_check.min_good_share={share}",
-                                        "mask_check.threshold=0"]).mask_check)
+                                        "mask_check.threshold=0",
+                                        "mask_check.drop_below=0"]).mask_check)
 
     q = _score(toy, half, cfg(0.25))
     assert set(range(0, n, 4)) <= set(q["flagged_frames"]) and not q["flagged"], q["reason"]
@@ -236,5 +260,30 @@ def test_a_sequence_is_left_out_when_too_few_good_frames_remain_or_its_score_is_
     assert q["flagged"] and f"{n - good} of {n} frames" in q["reason"], q["reason"]
     assert "score" not in q["reason"].split(":")[0]
     q = _score(toy, half, check)
-    assert q["score"] < check.threshold and q["flagged"]
-    assert f"score {q['score']:.3f} < {check.threshold}" in q["reason"], q["reason"]
+    assert q["score"] < check.drop_below and q["flagged"]
+    assert f"score {q['score']:.3f} < {check.drop_below}" in q["reason"], q["reason"]
+
+
+def test_a_score_between_drop_below_and_the_threshold_retries_but_keeps_the_sequence(toy):
+    """A sequence scoring under ``threshold`` is estimated again; still under it after the
+    retries, but not under ``drop_below``, it is not left out as a whole: only the frames the
+    check flags are (synth_hard seed 11 with capture effects: sequences at mean IoU 0.89-0.93
+    scored 0.954-0.974 and took their good frames out of the fit with them)."""
+    from pipeline.onboarding.masks import estimate_checked
+
+    masks = list(toy.gt_masks)
+    k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (31, 31))
+    masks[3] = cv2.dilate(masks[3].astype(np.uint8), k) > 0  # one frame leaks onto the desk
+    base = build_check(load_config(["mask_check.clip_below=0"]).mask_check)
+    score = _score(toy, masks, base)["score"]
+    assert score < base.threshold, score
+    band = build_check(load_config(["mask_check.clip_below=0",
+                                    f"mask_check.drop_below={score - 0.01:.4f}"]).mask_check)
+    same = _Fixed(masks)
+    est, q, retries = estimate_checked(toy, _Fixed(masks, [same]), 0, band)
+    assert same.calls == 1 and len(retries) == 2  # retried: under the threshold
+    assert not q["flagged"] and q["reason"] is None and 3 in q["flagged_frames"]
+    drop = build_check(load_config(["mask_check.clip_below=0",
+                                    f"mask_check.drop_below={score + 0.01:.4f}"]).mask_check)
+    q = _score(toy, masks, drop)
+    assert q["flagged"] and f"score {q['score']:.3f} < " in q["reason"], q["reason"]
