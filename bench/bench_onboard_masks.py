@@ -17,9 +17,11 @@ the summary gives their mean and median). ``--build-root DIR`` builds only what 
 (models and onboarding sequences, no test scenes) under ``DIR/<dataset.name>``, e.g. the
 issue-39 speed figures, clean and with capture effects:
 
-    python bench/bench_onboard_masks.py --threads 1 --build-root /tmp/om --out clean.json
-    python bench/bench_onboard_masks.py dataset.synth.effects.clean=false --threads 1 \
-        --build-root /tmp/om_fx --out fx.json
+    python bench/bench_onboard_masks.py --threads 1 --build-root /tmp/om_fx --out fx.json
+    python bench/bench_onboard_masks.py dataset.synth.effects.clean=true --threads 1 \
+        --build-root /tmp/om_clean --out clean.json
+
+(the built-in datasets have the effects on; ``clean=true`` renders them exactly).
 
 The check's thresholds were set on ``synth_hard`` seed 11; other seeds of the same recipe
 (other desks, lighting and poses) are held-out sets to measure it on, e.g. seed 31:

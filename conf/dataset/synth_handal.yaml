@@ -41,9 +41,8 @@ synth:
   effects:                # capture effects (pipeline/synth/effects.py) of a phone-like RGB camera; drawn per frame from
                           # seeded streams of their own: the same config gives the same bytes, and
                           # the same scenes as without them
-    clean: true           # off by default until the onboarding masks hold on them (issue 39: with
-                          # them on, synth_handal's masks reach mean IoU 0.74 and its object 2 is lost);
-                          # false: the effects below (synth_hard: on); true: the exact renders
+    clean: false          # false: the effects below, on by default (issue 39); true: the exact
+                          # renders (what a test of the renderer or of a figure on exact edges asks for)
     parts: [onboarding, test]   # (test images: no motion blur, the dataset's own JPEG quality)
     fixed_light: true     # onboarding: the light stays put in the world (a room's lamp), not one a frame
     antialias: 3          # rays a side over each edge pixel, averaged (1: one ray a pixel)
