@@ -23,12 +23,13 @@ issue-39 speed figures, clean and with capture effects:
 
 (the built-in datasets have the effects on; ``clean=true`` renders them exactly).
 
-The check's thresholds were set on ``synth_hard`` seed 11; other seeds of the same recipe
-(other desks, lighting and poses) are held-out sets to measure it on, e.g. seed 31:
+The check's thresholds were set on ``synth_hard`` seeds 11 and 31-33 and the built-in datasets
+(``conf/mask_check/default.yaml`` says which chose what); other seeds of the same recipe (other
+desks, lighting and poses) are held-out sets to measure it on, seeds 41-43 so far, e.g.:
 
-    python -m stages.data dataset=synth_hard dataset.name=synth_hard31 dataset.synth.seed=31
-    python bench/bench_onboard_masks.py dataset.name=synth_hard31 dataset.synth.seed=31 \
-        --datasets synth_hard --threads 1 --out bench/results/onboard_masks_hard31.json
+    python bench/bench_onboard_masks.py dataset.name=synth_hard41 dataset.synth.seed=41 \
+        --datasets synth_hard --threads 1 --build-root /tmp/om_fx \
+        --out bench/results/onboard_masks_hard41.json
 
 (the overrides before ``--datasets``: after it, they would be read as dataset names).
 """

@@ -11,7 +11,7 @@ threshold: 0.975        # sequence score (inside - area_cv_weight * area_cv) und
                         # masks are estimated again with onboard_masks.retry's settings (set on
                         # synth_hard seed 11 without
                         # effects: its 5 sequences under IoU 0.8 scored <= 0.970, its others
-                        # >= 0.983; with effects, held-out seeds 31-33: both sequences under
+                        # >= 0.983; with effects, seeds 31-33 (then held out): both sequences under
                         # 0.8 score <= 0.932, the others >= 0.977)
 drop_below: 0.935       # a sequence still scoring under this after the retries is left out as a
                         # whole (between it and `threshold`: only its flagged frames are). Set
@@ -22,7 +22,7 @@ drop_below: 0.935       # a sequence still scoring under this after the retries 
 frame_threshold: 0.9    # a frame scoring min(inside, cover / neighbours' cover) under this:
                         # flagged (left out of the fit). Set on synth_hard seed 11 and
                         # synth_hopev2, capture effects on: of seed 11's 8 frames under IoU
-                        # 0.8, 6 flagged, with 13 others (0.85: 5 with 7); seeds 31-33 held out
+                        # 0.8, 6 flagged, with 13 others (0.85: 5 with 7); seeds 41-43 held out
 cover_neighbours: 4     # neighbours: the frames whose cameras look from the nearest directions
 border_max: 0.02        # a frame whose mask runs along more of the image border: flagged (an
                         # onboarding video frames its object; a mask there took the desk in)
