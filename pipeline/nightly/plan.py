@@ -76,10 +76,11 @@ def fit_costs(runs: Sequence[tuple], units: Mapping[str, str]) -> dict[str, dict
     for name, pts in points.items():
         n = np.array([p[0] for p in pts], float)
         s = np.array([p[1] for p in pts], float)
-        if len(set(n.tolist())) < 2 and name in loops and len(pts) == 1:
+        one_size = len(set(n.tolist())) < 2
+        if one_size and name in loops and len(pts) == 1:
             split = "report"
             fixed, slope = float(s[0] - loops[name]), loops[name] / max(float(n[0]), 1.0)
-        elif len(set(n.tolist())) < 2:
+        elif one_size:
             split = "wall"
             fixed, slope = 0.0, float(s.mean() / max(n.mean(), 1.0))
         else:
