@@ -4,18 +4,14 @@ every input it has to assume while a file is missing."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
+from tests.bench_script import load_script
 
 
 def _bench(results: Path):
-    spec = importlib.util.spec_from_file_location("bench_scaleout",
-                                                  ROOT / "bench" / "bench_scaleout.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    mod = load_script("bench/bench_scaleout.py")
     mod.RESULTS = results
     return mod
 

@@ -4,28 +4,18 @@ the history's time after many nights), here on a run record built as the nightly
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import pandas as pd
 
+from tests.bench_script import ROOT, load_script
 from tests.nightly.test_regression_bench import DS, METHOD, SETTINGS, _gt, _results
-
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def _module(name: str):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "bench" / f"{name}.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def test_nights_bench_times_each_part_and_the_history_grows(tmp_path):
-    rp = _module("bench_regression_power")
+    rp = load_script("bench/bench_regression_power.py")
     n = 20
     runs = tmp_path / "src" / "runs"
     rp.write_run(runs, "20000101T000000Z_src", "x", {**SETTINGS, "datasets": [DS]}, DS,

@@ -4,13 +4,13 @@ part 3); and its ``drop`` removes exactly the proposals of the named objects."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
+from tests.bench_script import load_script
+
 DS, METHOD = "synth_x", "cnos-oracle"
 SETTINGS = {"regression": {"margin_ap": 0.01, "time_ratio": 1.5, "n_boot": 300, "level": 0.95,
                            "seed": 0}}
@@ -19,11 +19,7 @@ BOXES = {1: [10.0, 10.0, 40.0, 40.0], 2: [100.0, 10.0, 40.0, 40.0], 3: [10.0, 10
 
 @pytest.fixture(scope="module")
 def bench():
-    spec = importlib.util.spec_from_file_location(
-        "bench_regression_power", ROOT / "bench" / "bench_regression_power.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("bench/bench_regression_power.py")
 
 
 def _gt(n_images: int) -> dict:
