@@ -213,18 +213,17 @@ def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
     def passes(q: dict) -> bool:
         return not q["flagged"] and q["score"] >= check.threshold
 
+    kept = 0  # the attempt whose masks are kept (the best so far: the first of equals)
     for k, alt in enumerate(method.alternatives() if not passes(q) else [], start=1):
         est, q2, err2 = attempt(alt)
-        kept = est is not None and (best is None or rank(q2) > rank(q))
         retries.append({"retry": k, **_check_record(q2), **gt_iou(est),
                         **({"error": err2} if err2 else {})})
-        if kept:
-            best, q = est, q2
+        if est is not None and (best is None or rank(q2) > rank(q)):
+            best, q, kept = est, q2, k
         if passes(q):
             break
     if best is None:
         raise NoObjectFoundError(err)
-    kept = max((r for r in retries if "error" not in r), key=rank)["retry"]
     for r in retries:
         r["kept"] = r["retry"] == kept
     return best, q, (retries if len(retries) > 1 else [])
