@@ -20,6 +20,7 @@ from typing import Any
 from hydra import compose, initialize_config_dir
 from hydra.utils import get_class
 from omegaconf import DictConfig, ListConfig, OmegaConf
+from omegaconf.errors import ConfigAttributeError
 
 from pipeline.ranges import problem, problems
 from pipeline.utils.files import SetupError
@@ -78,6 +79,52 @@ def load_config(overrides: Sequence[str] = (), config_name: str = "config") -> D
         raise ConfigError(f"{type(e).__name__}: {' '.join(str(e).split())}") from None
     check_ranges(OmegaConf.to_container(cfg, resolve=True))
     return cfg
+
+
+class Settings(dict):
+    """A resolved config subtree as plain nested dicts and lists, read by attribute as a
+    ``DictConfig`` is (``s.grabcut.max_side``); ``settings`` makes one.
+
+    For the loops that read their settings per frame or per voxel block: a ``DictConfig``
+    attribute read costs about 0.1 ms (validation, interpolation, node wrapping), a dict's
+    well under 1 us; the onboarding-mask bench paid 17 s of its 362 s in such reads. A key it
+    lacks is a ``ConfigAttributeError`` naming its dotted path, as a struct ``DictConfig``'s.
+    (``OmegaConf.merge`` takes no dict subclass first: ``settings({**s, key: value})`` sets a
+    key.)
+    """
+
+    __slots__ = ("_path",)
+
+    def __init__(self, items: Mapping, path: str = "") -> None:
+        super().__init__(items)
+        self._path = path
+
+    def __getattr__(self, key: str) -> Any:
+        try:
+            return self[key]
+        except KeyError:
+            if key.startswith("_"):  # (copy and pickle ask for __setstate__ and the like)
+                raise AttributeError(key) from None
+            raise ConfigAttributeError(f"Missing key {key}\n    full_key: {self._path}{key}"
+                                       ) from None
+
+    def __reduce__(self) -> tuple:
+        return Settings, (dict(self), self._path)
+
+
+def settings(node: Any, path: str = "") -> Any:
+    """``node`` (a ``DictConfig``, ``ListConfig``, mapping or plain value; ``path``: its dotted
+    key) with every interpolation resolved, its mappings ``Settings`` and its sequences lists."""
+    if isinstance(node, (DictConfig, ListConfig)):
+        path = path or (node._get_full_key(None) + "." if node._get_full_key(None) else "")
+        node = OmegaConf.to_container(node, resolve=True)
+    if isinstance(node, Settings):
+        path = path or node._path
+    if isinstance(node, Mapping):
+        return Settings({str(k): settings(v, f"{path}{k}.") for k, v in node.items()}, path)
+    if isinstance(node, (list, tuple)):
+        return [settings(v, f"{path}{i}.") for i, v in enumerate(node)]
+    return node
 
 
 def check_ranges(node: Mapping, what: str = "") -> None:

@@ -24,20 +24,22 @@ the full resolution of the ideal cameras.
 
 from __future__ import annotations
 
+import json
 import time
 from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
-from omegaconf import OmegaConf
 
 from pipeline.bop.camera import Camera
+from pipeline.config import settings
 from pipeline.masks import fill_holes, grabcut_labels, mask_iou
 from pipeline.onboarding.desk import (
     DeskModel,
     DeskSamples,
     Frames,
     MosaicGrid,
+    PlaneFit,
     estimate_vignetting,
     fit_desk_plane,
     frames_from_images,
@@ -294,6 +296,31 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
     return GrabCutHull(seq, cfg, seed).estimate()
 
 
+@dataclass
+class DeskFit:
+    """What ``GrabCutHull.fit_desk`` finds: the working frames (vignetting divided out where
+    estimated), the desk plane, the mosaics' grids and samples, and the ``info`` it adds.
+
+    It depends on the frames, their poses and the ``desk``, ``work_max_side`` and
+    ``up_min_spread`` settings alone (``desk_key``), so one sequence's retries, whose settings
+    change the seeds and GrabCut, share it: 0.6 s a retry on the built-in datasets. The samples'
+    lazily filled caches are shared with it; nothing else in it changes after the fit.
+    """
+
+    fr: Frames
+    fit: PlaneFit
+    plane_ok: bool
+    grids: list[MosaicGrid]
+    samples: list[DeskSamples]
+    info: dict
+
+
+def desk_key(cfg) -> str:
+    """The settings a ``DeskFit`` depends on (``onboard_masks`` options), as one string."""
+    return json.dumps({k: settings(cfg[k]) for k in ("desk", "work_max_side", "up_min_spread")},
+                      sort_keys=True)
+
+
 class GrabCutHull:
     """One sequence's masks, step by step (``estimate`` runs them in the module's order):
 
@@ -303,8 +330,10 @@ class GrabCutHull:
     the hull's silhouettes (``prior_silhouettes``) are what the steps share.
     """
 
-    def __init__(self, seq: OnboardingSequence, cfg, seed: int = 0):
-        self.seq, self.cfg, self.seed = seq, cfg, seed
+    def __init__(self, seq: OnboardingSequence, cfg, seed: int = 0, desk: DeskFit | None = None):
+        # plain settings: the per-frame loops read them thousands of times a sequence
+        self.seq, self.cfg, self.seed, self.desk = seq, settings(cfg), seed, desk
+        cfg = self.cfg
         self.t0 = time.perf_counter()
         self.info: dict = {}
         self.seconds: dict[str, float] = {}  # step -> seconds since t0 (``MaskEstimate.seconds``)
@@ -324,8 +353,22 @@ class GrabCutHull:
     # ---- desk ------------------------------------------------------------------------------
     def fit_desk(self) -> None:
         """The desk plane (a wider sweep when the narrow one finds no contrast), its mosaics
-        and the desk frame the hull grids use."""
-        cfg, fr, half, info = self.cfg, self.fr, self.half, self.info
+        and the desk frame the hull grids use; ``self.desk`` where given (a retry's)."""
+        if self.desk is None:
+            self.desk = self._fit_desk()
+        d = self.desk
+        self.fr, self.fit, self.plane_ok = d.fr, d.fit, d.plane_ok
+        self.grids, self.samples = d.grids, d.samples
+        self.hull_plane = d.fit.plane if d.plane_ok else None
+        self.info.update(d.info)
+        self.seconds["desk"] = self._seconds()
+        e1, e2 = d.fit.plane.basis()
+        self.basis = np.stack([e1, e2, d.fit.plane.n])  # desk frame: the grid's third axis is up
+        self.extrude = bool(self.cfg.extrude_to_desk) and d.plane_ok
+
+    def _fit_desk(self) -> DeskFit:
+        cfg, fr, half = self.cfg, self.fr, self.half
+        info: dict = {}
         sweep = fr.subset(farthest_views(fr.R, fr.t_mm, int(cfg.desk.n_views)))
         fit = fit_desk_plane(sweep, self.up, half, cfg.desk)
         plane_ok = fit.contrast >= cfg.desk.min_contrast
@@ -337,32 +380,27 @@ class GrabCutHull:
             # so the wider sweep is trusted only when it finds the desk lower: the desk is the
             # lowest surface around the object
             fit2 = fit_desk_plane(sweep, self.up, half,
-                                  OmegaConf.merge(cfg.desk, {"sweep_extent": wide}))
+                                  settings({**cfg.desk, "sweep_extent": float(wide)},
+                                           cfg.desk._path))
             info.update(plane_contrast_narrow=round(fit.contrast, 4),
                         plane_h_wide_mm=round(fit2.plane.h, 3))
             if fit2.contrast >= cfg.desk.min_contrast and fit2.plane.h < fit.plane.h:
                 fit, plane_ok = fit2, True
                 info["plane_sweep_extent"] = float(wide)
-        self.fit, self.plane_ok = fit, plane_ok
-        self.hull_plane = fit.plane if plane_ok else None
         info.update(up=self.up.round(5).tolist(), plane_n=fit.plane.n.round(5).tolist(),
                     plane_h_mm=round(fit.plane.h, 3), plane_contrast=round(fit.contrast, 4),
                     plane_used=bool(plane_ok), field_half_mm=round(half, 2))
         # near (fine) and far desk mosaics: rays passing over a tall object meet the desk far
         # behind it; a farther mosaic's cells are far_cell_scale times the near one's
         e0, fs = float(cfg.desk.mosaic_extents[0]), float(cfg.desk.far_cell_scale)
-        self.grids = [MosaicGrid(fit.plane, e * half,
-                                 round(int(cfg.desk.cells_mosaic) * e / e0 / (fs if k else 1.0)))
-                      for k, e in enumerate(cfg.desk.mosaic_extents)]
+        grids = [MosaicGrid(fit.plane, e * half,
+                            round(int(cfg.desk.cells_mosaic) * e / e0 / (fs if k else 1.0)))
+                 for k, e in enumerate(cfg.desk.mosaic_extents)]
         # the grids' samples, cells and coverage depend only on the frames, their poses and
         # the plane: taken once, shared by every round's rebuild
-        self.samples = [DeskSamples.take(fr, g, self.front_cos, self.front_min_r)
-                        for g in self.grids]
-        self.flat_field()
-        self.seconds["desk"] = self._seconds()
-        e1, e2 = fit.plane.basis()
-        self.basis = np.stack([e1, e2, fit.plane.n])  # desk frame: the grid's third axis is up
-        self.extrude = bool(cfg.extrude_to_desk) and plane_ok
+        samples = [DeskSamples.take(fr, g, self.front_cos, self.front_min_r) for g in grids]
+        fr = self.flat_field(fr, samples, info)
+        return DeskFit(fr, fit, bool(plane_ok), grids, samples, info)
 
     def prior_silhouettes(self, h: VoxelHull) -> list[np.ndarray]:
         """The hull's silhouette in every frame (standing on the desk when extruded)."""
@@ -442,21 +480,24 @@ class GrabCutHull:
             sils = self.prior_silhouettes(hull)
         return hull, sils, None
 
-    def flat_field(self) -> None:
-        """Divide the lens's vignetting out of the working frames and the mosaics' samples.
+    def flat_field(self, fr: Frames, samples: list[DeskSamples], info: dict) -> Frames:
+        """The working frames with the lens's vignetting divided out, and the mosaics'
+        ``samples`` alike (in place); ``fr`` itself where it is not.
 
         The falloff is estimated on the near mosaic's desk cells (``estimate_vignetting``) and
         divided out where it reaches ``desk.vignetting_min`` (null, the default: nothing estimated).
         """
         vmin = self.cfg.desk.vignetting_min
         if vmin is None:
-            return
-        a = estimate_vignetting(self.samples[0], None, int(self.cfg.desk.min_views))
-        self.info["vignetting"] = round(a, 4)
-        if a >= float(vmin):
-            self.fr = self.fr.flat_fielded(a)
-            for smp in self.samples:
-                smp.flat_field(self.fr, a)
+            return fr
+        a = estimate_vignetting(samples[0], None, int(self.cfg.desk.min_views))
+        info["vignetting"] = round(a, 4)
+        if a < float(vmin):
+            return fr
+        fr = fr.flat_fielded(a)
+        for smp in samples:
+            smp.flat_field(fr, a)
+        return fr
 
     def find_slab(self, hull: VoxelHull | None) -> tuple[VoxelHull | None, dict]:
         """A flat object is part of the desk to the desk model: its footprint in the mosaic
@@ -603,7 +644,7 @@ def _carve_twice(lo: np.ndarray, hi: np.ndarray, masks: list[np.ndarray], fr: Fr
     # a voxel seen by a handful of frames only is not carved by the others: ask for a share
     hc["min_seen"] = max(int(cfg.hull.min_seen),
                          int(np.floor(float(cfg.hull.min_seen_share) * len(masks))))
-    hc = OmegaConf.merge(cfg.hull, hc)
+    hc = settings({**cfg.hull, **hc}, cfg.hull._path)
     valid = fr.valid if valid is None else valid
     if coarse:
         h0 = carve(lo, hi, int(hc.coarse_n), masks, fr.cameras, fr.R, fr.t_mm, plane, hc,

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import copy
 import time
+import weakref
 from collections.abc import Mapping
 from dataclasses import replace
 from pathlib import Path
@@ -28,9 +29,11 @@ from pipeline.formats.timings import read_unit_seconds, write_unit_seconds
 from pipeline.layout import frame_file, frame_names, parse_sequence_key, sequence_key
 from pipeline.masks import mask_iou
 from pipeline.onboarding.grabcut_hull import (
+    DeskFit,
+    GrabCutHull,
     MaskEstimate,
     NoObjectFoundError,
-    estimate_grabcut_hull,
+    desk_key,
 )
 from pipeline.onboarding.quality import QualityCheck, consensus_clip, mask_quality
 from pipeline.onboarding.sequence import OnboardingSequence, load_sequence
@@ -97,9 +100,16 @@ class GrabCutHullMasks(MaskMethod):
             "desk": desk, "seed": seed, "hull": hull, "grabcut": grabcut,
             "footprint": footprint})
         OmegaConf.set_struct(self.options, True)  # a key the YAML lacks is an error naming it
+        self.desks = LastDesk()  # shared with the alternatives (their copies): retries reuse it
 
     def estimate(self, seq: OnboardingSequence, seed: int = 0) -> MaskEstimate:
-        return estimate_grabcut_hull(seq, self.options, seed=seed)
+        key = desk_key(self.options)
+        g = GrabCutHull(seq, self.options, seed, desk=self.desks.get(seq, key))
+        try:
+            return g.estimate()
+        finally:  # (a hull that came out empty still fitted the desk)
+            if g.desk is not None:
+                self.desks.put(seq, key, g.desk)
 
     def alternatives(self) -> list[MaskMethod]:
         """One method per ``retry`` entry: its settings merged over these (no retries of its
@@ -111,6 +121,25 @@ class GrabCutHullMasks(MaskMethod):
             alt.retry = []
             out.append(alt)
         return out
+
+
+class LastDesk:
+    """The last sequence's ``DeskFit``, for the retries of that sequence: given back only for
+    the same sequence object and the same desk settings (``desk_key``), and let go as soon as
+    that sequence is (its samples are tens of MB)."""
+
+    def __init__(self) -> None:
+        self._entry: tuple[weakref.ref, str, DeskFit] | None = None
+
+    def get(self, seq: OnboardingSequence, key: str) -> DeskFit | None:
+        e = self._entry
+        return e[2] if e is not None and e[0]() is seq and e[1] == key else None
+
+    def put(self, seq: OnboardingSequence, key: str, desk: DeskFit) -> None:
+        self._entry = (weakref.ref(seq, lambda _: self._drop()), key, desk)
+
+    def _drop(self) -> None:
+        self._entry = None
 
 
 def sequence_keys(ds: BopDataset) -> list[str]:

@@ -287,3 +287,39 @@ def test_a_score_between_drop_below_and_the_threshold_retries_but_keeps_the_sequ
                                     f"mask_check.drop_below={score + 0.01:.4f}"]).mask_check)
     q = _score(toy, masks, drop)
     assert q["flagged"] and f"score {q['score']:.3f} < " in q["reason"], q["reason"]
+
+
+@pytest.mark.slow  # five GrabCut + hull runs on the toy sequence
+def test_retries_share_the_sequence_desk_fit_and_get_the_same_masks(monkeypatch):
+    """A retry changes the seed and GrabCut settings, not the desk's: it takes the desk plane,
+    mosaics and samples of the attempt before it on the same sequence (0.6 s a retry), and its
+    masks are those of a retry that fits the desk again. Another sequence, or a retry that
+    changes a desk setting, fits its own."""
+    from pipeline.onboarding import grabcut_hull
+    from pipeline.onboarding.masks import build_mask_method
+
+    fits = []
+    real = grabcut_hull.fit_desk_plane
+    monkeypatch.setattr(grabcut_hull, "fit_desk_plane",
+                        lambda *a, **k: fits.append(1) or real(*a, **k))
+    seq, _ = render_sequence(n_frames=6, width=64, height=48, seed=1)
+    cfg = load_config(["onboard_masks.retry=[{seed: {miss_frac: 0.25}}, "
+                       "{desk: {ncc_window: 7}}]"]).onboard_masks
+    m = build_mask_method(cfg)
+    first = m.estimate(seq)
+    shared, other_desk = m.alternatives()
+    n = len(fits)
+    a = shared.estimate(seq)
+    assert len(fits) == n  # no new fit: the first attempt's
+    assert a.info["plane_h_mm"] == first.info["plane_h_mm"]
+    fresh = build_mask_method(cfg).alternatives()[0].estimate(seq)  # its own fit
+    assert len(fits) > n
+    assert all((x == y).all() for x, y in zip(a.masks, fresh.masks, strict=True))
+    assert a.info == fresh.info
+    n = len(fits)
+    other_desk.estimate(seq)
+    assert len(fits) > n  # a desk setting changed: fitted again
+    n = len(fits)
+    seq2, _ = render_sequence(n_frames=6, width=64, height=48, seed=1)
+    shared.estimate(seq2)
+    assert len(fits) > n  # another sequence (equal, not the same): fitted again
