@@ -199,7 +199,7 @@ def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
     """The method's masks and their GT-free check, retried on ``method.alternatives()`` while the
     check scores them under ``threshold`` or flags them (too few good frames, a score under
     ``drop_below``, no hull), keeping the best: masks it does not flag before those it flags,
-    then the higher score.
+    flagged ones with some good frame before those with none, then the higher score.
 
     Returns the masks kept, their check and, where there were retries, one record per attempt
     (``retry`` 0: the first; each one's ``mean_iou`` where GT exists, for the record only: the
@@ -234,10 +234,16 @@ def estimate_checked(seq: OnboardingSequence, method: MaskMethod, seed: int,
     best, q, err = attempt(method)
     retries = [{"retry": 0, **_check_record(q), **gt_iou(best),
                 **({"error": err} if err else {})}]
-    def rank(q: dict) -> tuple[bool, float]:
+    def rank(q: dict) -> tuple[bool, bool, float]:
         # a score over the threshold is not enough: masks that all run along the image border
-        # (a desk of the object's colours taken in whole) agree with each other perfectly
-        return not q["flagged"], q["score"]
+        # (a desk of the object's colours taken in whole) agree with each other perfectly.
+        # Among flagged masks, those with no good frame at all come last: the whole desk
+        # (every frame flagged, scoring 0.96-0.99) had been kept over masks with half their
+        # frames good (0.94; synth_hopev2's can on a desk of its colours, IoU 0.43 kept over
+        # 0.89). (More good frames first, whatever the score, cost synth_hot3d's mugs: IoU 0.79
+        # -> 0.64 on one side for 0.74 -> 0.77 on another)
+        some_good = len(q.get("flagged_frames", range(len(seq)))) < len(seq)
+        return not q["flagged"], some_good, q["score"]
 
     def passes(q: dict) -> bool:
         return not q["flagged"] and q["score"] >= check.threshold

@@ -133,6 +133,28 @@ def test_masks_that_take_in_the_whole_desk_are_estimated_again(toy, check):
     assert all(np.array_equal(a, b) for a, b in zip(est.masks, toy.gt_masks, strict=True))
 
 
+def test_flagged_masks_with_no_good_frame_come_after_those_with_some(toy, check):
+    """No attempt passes: masks with every frame flagged (the whole image, which agree with
+    each other and score high) lose to masks with some frames good (two whole-image frames
+    among exact ones, which spoil their neighbours' cover too) and a lower score
+    (synth_hopev2's can on a desk of its colours with capture effects: IoU 0.43 had been kept
+    over 0.89, the scores 0.988 and 0.941)."""
+    from pipeline.onboarding.masks import estimate_checked
+
+    check = build_check(load_config(["mask_check.threshold=0.9", "mask_check.min_good_share=0.75",
+                                     "mask_check.clip_below=0"]).mask_check)  # (no clip: it
+    whole = [np.ones_like(m) for m in toy.gt_masks]  # would cut the two frames to the hull)
+    half = [np.ones_like(g) if i in (0, 8) else g for i, g in enumerate(toy.gt_masks)]
+    qw, qh = _score(toy, whole, check), _score(toy, half, check)
+    assert qw["flagged"] and qh["flagged"], (qw["reason"], qh["reason"])
+    assert len(qh["flagged_frames"]) < len(qw["flagged_frames"]) == len(whole)
+    assert qw["score"] > qh["score"]  # the score alone would keep the whole image
+    third = _Fixed(whole)
+    est, q, retries = estimate_checked(toy, _Fixed(whole, [_Fixed(half), third]), 0, check)
+    assert [r["kept"] for r in retries] == [False, True, False] and third.calls == 1
+    assert all(np.array_equal(a, b) for a, b in zip(est.masks, half, strict=True))
+
+
 def test_grabcut_hull_alternatives_merge_the_retry_settings():
     from pipeline.onboarding.masks import build_mask_method
 
