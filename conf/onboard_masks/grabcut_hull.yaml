@@ -90,8 +90,8 @@ grabcut:
   min_component_frac: 0.1  # drop components smaller than this fraction of the largest
   fill_holes: true
   shadow_factors: [0.35, 0.55, 0.75]  # the sure background darkened by these joins GrabCut's
-                        # background model (the object's shadow is the desk darkened; [] off)
-  shadow_rows: 4        # ... in this many rows of the crop's width a factor
+                        # background model (the object's shadow is the desk darkened)
+  shadow_rows: 4        # ... in this many rows of the crop's width a factor (0: off)
   boundary:             # last round: the boundary placed again on a finer crop, within a band
     band_px: 2          # ... of this many px (full resolution) of the coarse one (0: off)
     max_side: 480       # finer crop's longest side (px); the built-in 320 px images: full res
