@@ -86,11 +86,11 @@ class Settings(dict):
     ``DictConfig`` is (``s.grabcut.max_side``); ``settings`` makes one.
 
     For the loops that read their settings per frame or per voxel block: a ``DictConfig``
-    attribute read costs about 0.1 ms (validation, interpolation, node wrapping), a dict's
-    well under 1 us; the onboarding-mask bench paid 17 s of its 362 s in such reads. A key it
-    lacks is a ``ConfigAttributeError`` naming its dotted path, as a struct ``DictConfig``'s.
-    (``OmegaConf.merge`` takes no dict subclass first: ``settings({**s, key: value})`` sets a
-    key.)
+    attribute read costs about 16 us (validation, interpolation, node wrapping), a dict's under
+    1 us; the onboarding-mask bench made 124k such reads (about 2 of its 280 CPU s; cProfile
+    made them look like 17). A key it lacks is a ``ConfigAttributeError`` naming its dotted
+    path, as a struct ``DictConfig``'s. (``OmegaConf.merge`` takes no dict subclass first:
+    ``settings({**s, key: value})`` sets a key.)
     """
 
     __slots__ = ("_path",)

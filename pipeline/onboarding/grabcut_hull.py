@@ -303,8 +303,9 @@ class DeskFit:
 
     It depends on the frames, their poses and the ``desk``, ``work_max_side`` and
     ``up_min_spread`` settings alone (``desk_key``), so one sequence's retries, whose settings
-    change the seeds and GrabCut, share it: 0.6 s a retry on the built-in datasets. The samples'
-    lazily filled caches are shared with it; nothing else in it changes after the fit.
+    change the seeds and GrabCut, share it: the plane sweep and the mosaic sampling, about a
+    tenth of an attempt. The samples' lazily filled caches are shared with it; nothing else in
+    it changes after the fit.
     """
 
     fr: Frames

@@ -314,9 +314,9 @@ def test_a_score_between_drop_below_and_the_threshold_retries_but_keeps_the_sequ
 @pytest.mark.slow  # five GrabCut + hull runs on the toy sequence
 def test_retries_share_the_sequence_desk_fit_and_get_the_same_masks(monkeypatch):
     """A retry changes the seed and GrabCut settings, not the desk's: it takes the desk plane,
-    mosaics and samples of the attempt before it on the same sequence (0.6 s a retry), and its
-    masks are those of a retry that fits the desk again. Another sequence, or a retry that
-    changes a desk setting, fits its own."""
+    mosaics and samples of the attempt before it on the same sequence, and its masks are those
+    of a retry that fits the desk again. Another sequence, or a retry that changes a desk
+    setting, fits its own."""
     from pipeline.onboarding import grabcut_hull
     from pipeline.onboarding.masks import build_mask_method
 
