@@ -28,8 +28,13 @@ stages:
 def repo(tmp_path, monkeypatch):
     need("dvc", "dvc is not installed in this environment", import_it=False)
     monkeypatch.setenv("PATH", f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
+    # a new DVC repo has usage analytics on: every dvc command would spawn a daemon that tries
+    # to send a report and leaves its file in the temp folder (64 a run of this module); off,
+    # as the project's own .dvc/config has it
+    monkeypatch.setenv("DVC_NO_ANALYTICS", "1")
     subprocess.run(["git", "init", "-q"], cwd=tmp_path, check=True)
     subprocess.run(["dvc", "init", "-q"], cwd=tmp_path, check=True)
+    subprocess.run(["dvc", "config", "core.analytics", "false"], cwd=tmp_path, check=True)
     (tmp_path / "dvc.yaml").write_text(DVC_YAML.format(py=sys.executable))
     monkeypatch.chdir(tmp_path)
     return tmp_path
