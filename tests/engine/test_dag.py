@@ -78,7 +78,7 @@ stages:
     outs: [j.txt]
   broken:
     cmd: {py} -c "import sys; sys.exit(3)"
-    deps: [l.txt]
+    deps: [l.txt, r.txt]
     outs: [never.txt]
   after_broken:
     cmd: {py} -c "open('n2.txt', 'w').write('x')"
@@ -138,6 +138,11 @@ def test_serial_run_of_waiting_branches_fails(repo, capsys):
 
 @pytest.mark.slow  # dvc repro of a DAG
 def test_parallel_failure_stops_new_starts(repo, capsys):
+    """``broken`` and ``join`` become ready together (both need both branches) and start
+    together; ``broken`` fails, ``join`` finishes and is recorded, ``after_broken`` never
+    starts. (With ``broken`` needing ``l.txt`` alone it could start and fail while ``right``
+    still ran, and ``join`` then never started: a race, lost once DVC stopped spawning its
+    analytics daemon a command.)"""
     _parallel_dag(repo, timeout=60)
     rc = dag.main(["-j", "2"])
     out = capsys.readouterr().out
