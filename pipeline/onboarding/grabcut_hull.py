@@ -299,7 +299,9 @@ def estimate_grabcut_hull(seq: OnboardingSequence, cfg, seed: int = 0) -> MaskEs
 @dataclass
 class DeskFit:
     """What ``GrabCutHull.fit_desk`` finds: the working frames (vignetting divided out where
-    estimated), the desk plane, the mosaics' grids and samples, and the ``info`` it adds.
+    estimated) and their scales, the desk plane, the mosaics' grids and samples, and the
+    ``info`` it adds. A retry given it takes its working frames too (``work_max_side`` is in
+    ``desk_key``) instead of shrinking the images again.
 
     It depends on the frames, their poses and the ``desk``, ``work_max_side`` and
     ``up_min_spread`` settings alone (``desk_key``), so one sequence's retries, whose settings
@@ -309,6 +311,7 @@ class DeskFit:
     """
 
     fr: Frames
+    scales: list[float]  # ``working_frames``' per-frame scales of ``fr``
     fit: PlaneFit
     plane_ok: bool
     grids: list[MosaicGrid]
@@ -338,7 +341,10 @@ class GrabCutHull:
         self.t0 = time.perf_counter()
         self.info: dict = {}
         self.seconds: dict[str, float] = {}  # step -> seconds since t0 (``MaskEstimate.seconds``)
-        self.fr, self.scales = working_frames(seq, int(cfg.work_max_side))
+        if desk is None:
+            self.fr, self.scales = working_frames(seq, int(cfg.work_max_side))
+        else:  # a retry: the working frames its desk was fitted on (same poses, same cameras)
+            self.fr, self.scales = desk.fr, desk.scales
         self.V = len(self.fr.images)
         self.up = estimate_up(self.fr.R, self.fr.t_mm, cfg.up_min_spread)
         self.half = field_half_width_mm(self.fr.cameras, self.fr.t_mm)
@@ -401,7 +407,7 @@ class GrabCutHull:
         # the plane: taken once, shared by every round's rebuild
         samples = [DeskSamples.take(fr, g, self.front_cos, self.front_min_r) for g in grids]
         fr = self.flat_field(fr, samples, info)
-        return DeskFit(fr, fit, bool(plane_ok), grids, samples, info)
+        return DeskFit(fr, self.scales, fit, bool(plane_ok), grids, samples, info)
 
     def prior_silhouettes(self, h: VoxelHull) -> list[np.ndarray]:
         """The hull's silhouette in every frame (standing on the desk when extruded)."""
