@@ -116,7 +116,8 @@ def settings(node: Any, path: str = "") -> Any:
     """``node`` (a ``DictConfig``, ``ListConfig``, mapping or plain value; ``path``: its dotted
     key) with every interpolation resolved, its mappings ``Settings`` and its sequences lists."""
     if isinstance(node, (DictConfig, ListConfig)):
-        path = path or (node._get_full_key(None) + "." if node._get_full_key(None) else "")
+        full = node._get_full_key(None)
+        path = path or (f"{full}." if full else "")
         node = OmegaConf.to_container(node, resolve=True)
     if isinstance(node, Settings):
         path = path or node._path
